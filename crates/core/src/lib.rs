@@ -1,0 +1,27 @@
+//! # imoabc-core
+//!
+//! Bee-colony multi-objective optimizers, generic over a [`Problem`] trait:
+//! ABC (Karaboga 2005), MOABC (paper §2.1) and IMOABC (paper §3.1), the Pareto toolkit
+//! they share ([`pareto`]), CEC 2009 UF and ZDT test problems ([`problems`]) and quality
+//! indicators ([`indicators`]).
+//!
+//! A run is a pure function of (problem, configuration, seed): random numbers are drawn
+//! on the driver's thread, the colony is evaluated in parallel with rayon, and selection
+//! is sequential, so the result is bit-identical for any number of threads.
+
+pub mod algorithms;
+pub mod driver;
+pub mod error;
+pub mod indicators;
+pub mod pareto;
+pub mod problem;
+pub mod problems;
+pub mod solution;
+
+pub use driver::{
+    optimize, Algorithm, Context, CycleReport, Observer, OptimizationResult, RunOptions,
+    StopReason, Termination,
+};
+pub use error::{Error, ProblemError, Result};
+pub use problem::Problem;
+pub use solution::Solution;

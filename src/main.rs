@@ -1,0 +1,35 @@
+//! The `imoabc` command-line tool: plan routes, inspect maps, run the UF benchmarks and
+//! reproduce the paper's experiments. Every subcommand lives in its own module under
+//! `src/cli/`; this file only parses arguments and reports errors as one clear line.
+
+use clap::{Parser, Subcommand};
+
+mod cli;
+
+/// Multi-objective bee-colony path planning (IMOABC) for mobile robots.
+#[derive(Parser, Debug)]
+#[command(name = "imoabc", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Run a bee-colony optimizer on a CEC 2009 UF test problem and report IGD / hypervolume.
+    Uf(cli::uf::UfArgs),
+    /// Load a map, polygonize its obstacles and report (optionally as JSON / SVG).
+    Map(cli::map::MapArgs),
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let outcome = match &cli.command {
+        Command::Uf(args) => cli::uf::run(args),
+        Command::Map(args) => cli::map::run(args),
+    };
+    if let Err(error) = outcome {
+        eprintln!("imoabc: error: {error}");
+        std::process::exit(1);
+    }
+}
