@@ -1,16 +1,83 @@
-//! `imoabc uf`: a bee colony on a CEC 2009 UF problem.
+//! `imoabc uf`: a bee colony on a CEC 2009 UF problem, scored by IGD and hypervolume.
 
-use super::CliError;
+use super::{progress_bar, write_json, CliError};
+use imoabc::algorithm::{AlgorithmKind, AlgorithmSettings};
+use imoabc::experiments::uf::{run_many, Stats};
+use imoabc_core::problems::by_name;
+use imoabc_core::Termination;
+use std::path::PathBuf;
 
 /// Arguments of `imoabc uf`.
 #[derive(clap::Args, Debug)]
 pub struct UfArgs {
-    /// The problem, uf1 ... uf10.
+    /// The problem: uf1 ... uf10 (or zdt1, zdt2, zdt3, zdt4, zdt6).
     #[arg(long, default_value = "uf1")]
     pub problem: String,
+    /// The optimizer.
+    #[arg(long, default_value = "imoabc")]
+    pub algorithm: AlgorithmKind,
+    /// Independent runs (seeds SEED, SEED+1, ...), executed in parallel.
+    #[arg(long, default_value_t = 20)]
+    pub runs: usize,
+    /// Seed of the first run.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Colony size SN.
+    #[arg(long, default_value_t = 100)]
+    pub colony: usize,
+    /// Cycles per run (the paper's maxCycle), unless --evaluations is given.
+    #[arg(long, default_value_t = 5000)]
+    pub cycles: usize,
+    /// Evaluation budget per run; never exceeded. Replaces --cycles.
+    #[arg(long)]
+    pub evaluations: Option<u64>,
+    /// Write every run (seed, IGD, hypervolume, evaluations, front) and the summary as JSON.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
 }
 
 /// Runs `imoabc uf`.
-pub fn run(_args: &UfArgs) -> Result<(), CliError> {
-    Err("not implemented yet".into())
+pub fn run(args: &UfArgs) -> Result<(), CliError> {
+    if args.runs == 0 {
+        return Err("--runs must be at least 1".into());
+    }
+    if !args.algorithm.is_multi_objective() {
+        return Err(format!("'{}' is single-objective; use imoabc or moabc", args.algorithm).into());
+    }
+    let problem = by_name(&args.problem)?;
+    let termination = match args.evaluations {
+        Some(n) => Termination::evaluations(n),
+        None => Termination::cycles(args.cycles),
+    };
+    let settings = AlgorithmSettings { colony: args.colony, ..AlgorithmSettings::new(args.algorithm) };
+    let bar = progress_bar(args.runs as u64, "runs");
+    let started = std::time::Instant::now();
+    let report = run_many(problem.as_ref(), &settings, termination, args.seed, args.runs, &|| bar.inc(1))?;
+    bar.finish_and_clear();
+    let s = &report.summary;
+    println!(
+        "{} on {} ({} variables), {} runs, seeds {}..{}",
+        report.algorithm,
+        report.problem,
+        problem.dimension(),
+        args.runs,
+        args.seed,
+        args.seed + args.runs as u64 - 1
+    );
+    println!("{:<12} {:>12} {:>12} {:>12} {:>12}", "", "mean", "std", "min", "max");
+    let row = |name: &str, st: &Stats| {
+        println!("{name:<12} {:>12.4e} {:>12.4e} {:>12.4e} {:>12.4e}", st.mean, st.std, st.min, st.max)
+    };
+    row("IGD (eq.14)", &s.igd);
+    row("hypervolume", &s.hypervolume);
+    println!(
+        "{:<12} {:>12.0} {:>12.0} {:>12.0} {:>12.0}",
+        "evaluations", s.evaluations.mean, s.evaluations.std, s.evaluations.min, s.evaluations.max
+    );
+    println!("wall time    {:.2} s", started.elapsed().as_secs_f64());
+    if let Some(path) = &args.json {
+        write_json(path, &report)?;
+        println!("wrote {}", path.display());
+    }
+    Ok(())
 }

@@ -1,0 +1,2 @@
+//! Geometry benchmarks (being written).
+fn main() {}

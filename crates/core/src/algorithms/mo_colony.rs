@@ -1,0 +1,270 @@
+//! The multi-objective bee colony engine shared by MOABC and IMOABC: a colony of food
+//! sources, an external archive, and the employed / onlooker / scout phases. The two
+//! algorithms differ only in the [`ColonySettings`] they run it with.
+
+use super::colony::{FoodSources, IncomparableRule};
+use super::operators::{abc_move, clamp_to_bounds, index_other_than, roulette, simplex3};
+use crate::driver::Context;
+use crate::error::{Error, Result};
+use crate::pareto::archive::{Archive, ArchiveConfig};
+use crate::pareto::crowding::crowding_distance;
+use crate::pareto::dominance::constrained_dominates;
+use crate::problem::Problem;
+use crate::solution::Solution;
+use rand::RngExt;
+use serde::{Deserialize, Serialize};
+
+/// The employed bees' move.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EmployedMove {
+    /// MOABC (§2.1): eq. 2 with the neighbour x_k drawn from the external archive.
+    ArchiveGuided,
+    /// IMOABC (§3.1.4): the global neighbourhood search operator of eq. 13,
+    /// `v = r1 x_i + r2 x_gbest + r3 (x_a − x_b)`, with (r1, r2, r3) uniform on the
+    /// simplex, drawn once per bee update and shared by every coordinate it changes.
+    GlobalNeighbourhood {
+        /// The form of eq. 13 (see [`GlobalForm`]).
+        form: GlobalForm,
+        /// Probability that a coordinate takes the eq.-13 value besides the one that
+        /// always does; `1` changes every coordinate, as printed in the paper.
+        rate: f64,
+    },
+}
+
+/// How eq. 13 is read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GlobalForm {
+    /// Exactly as printed: `r1 x_i + r2 x_gbest + r3 (x_a − x_b)`. With
+    /// `r1 + r2 + r3 = 1` this equals `x_i + r2 (x_gbest − x_i) + r3 (x_a − x_b − x_i)`:
+    /// it pulls every coordinate towards 0 by the factor `1 − r3`, so it is not
+    /// invariant under a shift of the coordinates.
+    AsPrinted,
+    /// The shift-invariant reading: `x_i + r2 (x_gbest − x_i) + r3 (x_a − x_b)`, the
+    /// same weights without the pull towards the origin.
+    ShiftInvariant,
+}
+
+/// How a guide (x_k of eq. 2 in MOABC, x_gbest of eq. 13 in IMOABC) is drawn from the
+/// archive.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum GuideSelection {
+    /// Uniformly among the archive's members.
+    Uniform,
+    /// Binary tournament on crowding distance: of two random members the less crowded one
+    /// (sparse regions of the front guide more bees, which spreads the front).
+    CrowdingTournament,
+}
+
+/// Everything that distinguishes one multi-objective bee colony from another.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ColonySettings {
+    /// Number of food sources SN (= employed bees = onlooker bees).
+    pub colony: usize,
+    /// Trials without improvement before a source is abandoned to a scout.
+    pub limit: usize,
+    /// The external archive's capacity and neighbourhood radius.
+    pub archive: ArchiveConfig,
+    /// The employed bees' move.
+    pub employed: EmployedMove,
+    /// How archive guides are drawn.
+    pub guide: GuideSelection,
+    /// Coordinates changed by an eq.-2 move.
+    pub dims_per_move: usize,
+    /// Greedy selection when neither source nor candidate dominates.
+    pub incomparable: IncomparableRule,
+}
+
+impl ColonySettings {
+    /// Checks every parameter; an error names the bad one.
+    pub fn validate(&self) -> Result<()> {
+        if self.colony < 4 {
+            return Err(Error::InvalidConfig(format!(
+                "colony must hold at least 4 food sources, got {}",
+                self.colony
+            )));
+        }
+        if let EmployedMove::GlobalNeighbourhood { rate, .. } = self.employed {
+            if !(0.0..=1.0).contains(&rate) {
+                return Err(Error::InvalidConfig(format!("eq. 13 rate must be in [0, 1], got {rate}")));
+            }
+        }
+        if self.dims_per_move == 0 {
+            return Err(Error::InvalidConfig("dims_per_move must be positive".into()));
+        }
+        self.archive.validate()
+    }
+}
+
+/// The state of a multi-objective bee colony run.
+#[derive(Clone, Debug)]
+pub struct ColonyState {
+    food: FoodSources,
+    archive: Archive,
+    candidates: Vec<Solution>,
+    chosen: Vec<usize>,
+    weights: Vec<f64>,
+    guide_crowding: Vec<f64>,
+}
+
+impl ColonyState {
+    /// The external archive.
+    pub fn archive(&self) -> &Archive {
+        &self.archive
+    }
+
+    /// The current food sources.
+    pub fn sources(&self) -> &[Solution] {
+        &self.food.sources
+    }
+}
+
+/// Creates the colony (eq. 1), evaluates it and fills the archive (steps 1–2).
+pub fn initialize<P: Problem + ?Sized>(s: &ColonySettings, ctx: &mut Context<'_, P>) -> Result<ColonyState> {
+    let food = FoodSources::random(s.colony, ctx)?;
+    let mut archive = Archive::new(s.archive);
+    archive.update(food.sources.iter());
+    Ok(ColonyState {
+        candidates: food.sources.clone(),
+        food,
+        archive,
+        chosen: Vec::with_capacity(s.colony),
+        weights: Vec::with_capacity(s.colony),
+        guide_crowding: Vec::new(),
+    })
+}
+
+/// One cycle: employed phase, onlooker phase (eq. 3), scouts, archive update and pruning
+/// (steps 3–7).
+pub fn cycle<P: Problem + ?Sized>(s: &ColonySettings, st: &mut ColonyState, ctx: &mut Context<'_, P>) -> Result<()> {
+    let sn = st.food.len();
+    if sn < 4 || st.archive.is_empty() {
+        return Ok(());
+    }
+    let bounds = ctx.bounds().to_vec();
+    refresh_guide_crowding(s, st);
+
+    // Employed bees (step 3).
+    st.chosen.clear();
+    st.chosen.extend(0..sn);
+    prepare_candidates(st);
+    for c in 0..sn {
+        let i = c;
+        let g = pick_guide(s.guide, &st.guide_crowding, &mut ctx.rng);
+        let guide = &st.archive.members()[g].x;
+        let x = &st.food.sources[i].x;
+        let v = &mut st.candidates[c].x;
+        v.copy_from_slice(x);
+        match s.employed {
+            EmployedMove::ArchiveGuided => abc_move(v, x, guide, s.dims_per_move, &bounds, &mut ctx.rng),
+            EmployedMove::GlobalNeighbourhood { form, rate } => {
+                let a = index_other_than(sn, i, &mut ctx.rng);
+                let mut b = index_other_than(sn, i, &mut ctx.rng);
+                while b == a {
+                    b = index_other_than(sn, i, &mut ctx.rng);
+                }
+                let [r1, r2, r3] = simplex3(&mut ctx.rng);
+                let (xa, xb) = (&st.food.sources[a].x, &st.food.sources[b].x);
+                let forced = ctx.rng.random_range(0..v.len());
+                for j in 0..v.len() {
+                    if j != forced && (rate <= 0.0 || (rate < 1.0 && ctx.rng.random::<f64>() >= rate)) {
+                        continue;
+                    }
+                    v[j] = match form {
+                        GlobalForm::AsPrinted => r1 * x[j] + r2 * guide[j] + r3 * (xa[j] - xb[j]),
+                        GlobalForm::ShiftInvariant => x[j] + r2 * (guide[j] - x[j]) + r3 * (xa[j] - xb[j]),
+                    };
+                }
+                clamp_to_bounds(v, &bounds);
+            }
+        }
+    }
+    evaluate_and_select(s, st, ctx)?;
+
+    // Onlooker bees (step 4): sources drawn by eq. 3, moved by eq. 2 with a colony neighbour.
+    onlooker_weights(&st.food.sources, &mut st.weights);
+    let total: f64 = st.weights.iter().sum();
+    st.chosen.clear();
+    for _ in 0..sn {
+        let i = roulette(&st.weights, total, &mut ctx.rng);
+        st.chosen.push(i);
+    }
+    prepare_candidates(st);
+    for c in 0..sn {
+        let i = st.chosen[c];
+        let k = index_other_than(sn, i, &mut ctx.rng);
+        let v = &mut st.candidates[c].x;
+        v.copy_from_slice(&st.food.sources[i].x);
+        abc_move(v, &st.food.sources[i].x, &st.food.sources[k].x, s.dims_per_move, &bounds, &mut ctx.rng);
+    }
+    evaluate_and_select(s, st, ctx)?;
+
+    // Scouts (step 6), then the archive is pruned (steps 5 and 7).
+    let fresh = st.food.scouts(s.limit, false, ctx)?;
+    for i in fresh {
+        st.archive.offer(&st.food.sources[i]);
+    }
+    st.archive.prune();
+    Ok(())
+}
+
+fn prepare_candidates(st: &mut ColonyState) {
+    let n = st.chosen.len();
+    let template = &st.food.sources[0];
+    st.candidates.resize_with(n, || template.clone());
+}
+
+/// Evaluates the candidates of `st.chosen`, applies greedy selection in order and offers
+/// every evaluated candidate to the archive (pruning waits for the end of the cycle).
+fn evaluate_and_select<P: Problem + ?Sized>(
+    s: &ColonySettings,
+    st: &mut ColonyState,
+    ctx: &mut Context<'_, P>,
+) -> Result<()> {
+    let count = st.chosen.len();
+    let n = ctx.evaluate(&mut st.candidates[..count])?;
+    for c in 0..n {
+        st.food.greedy(st.chosen[c], &st.candidates[c], s.incomparable, &mut ctx.rng);
+        st.archive.offer(&st.candidates[c]);
+    }
+    Ok(())
+}
+
+/// Eq. 3 with DESIGN's reading: fit_i = (dom(i) + 1) / SN, where dom(i) counts the colony
+/// members i constrained-dominates; the `+1` makes an all-non-dominated colony uniform.
+/// Probabilities are `fit_i / Σ fit`; `roulette` normalises, so the weights are dom(i)+1.
+pub fn onlooker_weights(sources: &[Solution], weights: &mut Vec<f64>) {
+    weights.clear();
+    weights.extend(sources.iter().map(|a| {
+        1.0 + sources.iter().filter(|b| constrained_dominates(a, b)).count() as f64
+    }));
+}
+
+fn refresh_guide_crowding(s: &ColonySettings, st: &mut ColonyState) {
+    st.guide_crowding.clear();
+    match s.guide {
+        GuideSelection::Uniform => st.guide_crowding.resize(st.archive.len(), 0.0),
+        GuideSelection::CrowdingTournament => {
+            let points: Vec<&[f64]> = st.archive.members().iter().map(|m| m.objectives.as_slice()).collect();
+            st.guide_crowding = crowding_distance(&points);
+        }
+    }
+}
+
+fn pick_guide(rule: GuideSelection, crowding: &[f64], rng: &mut crate::driver::Rng) -> usize {
+    let n = crowding.len();
+    let a = rng.random_range(0..n);
+    match rule {
+        GuideSelection::Uniform => a,
+        GuideSelection::CrowdingTournament => {
+            let b = rng.random_range(0..n);
+            if crowding[b] > crowding[a] {
+                b
+            } else {
+                a
+            }
+        }
+    }
+}

@@ -1,0 +1,85 @@
+//! MOABC (Hedayatzadeh et al. 2010; paper §2.1, eq. 1–3): archive-guided employed bees,
+//! dominance-based onlooker probabilities, scouts, and an external archive clipped by
+//! crowding distance.
+
+use super::colony::IncomparableRule;
+use super::mo_colony::{self, ColonySettings, ColonyState, EmployedMove, GuideSelection};
+use crate::driver::{Algorithm, Context};
+use crate::error::Result;
+use crate::pareto::archive::ArchiveConfig;
+use crate::problem::Problem;
+use crate::solution::Solution;
+use serde::{Deserialize, Serialize};
+
+/// Configuration of [`Moabc`]. `Default` is the paper's (colony 100, limit 100; Table 1)
+/// with an archive of 100.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MoabcConfig {
+    /// Number of food sources SN.
+    pub colony: usize,
+    /// Trials without improvement before a source is abandoned.
+    pub limit: usize,
+    /// Capacity of the external archive (crowding clipping beyond it).
+    pub archive_capacity: usize,
+    /// Coordinates changed by an eq.-2 move (classic: 1).
+    pub dims_per_move: usize,
+    /// Greedy selection when neither source nor candidate dominates.
+    pub incomparable: IncomparableRule,
+}
+
+impl Default for MoabcConfig {
+    fn default() -> Self {
+        Self { colony: 100, limit: 100, archive_capacity: 100, dims_per_move: 1, incomparable: IncomparableRule::Random }
+    }
+}
+
+/// The multi-objective artificial bee colony of the paper's §2.1.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Moabc {
+    /// The configuration.
+    pub config: MoabcConfig,
+}
+
+impl Moabc {
+    /// A MOABC with the given configuration.
+    pub fn new(config: MoabcConfig) -> Self {
+        Self { config }
+    }
+
+    fn settings(&self) -> ColonySettings {
+        let c = &self.config;
+        ColonySettings {
+            colony: c.colony,
+            limit: c.limit,
+            archive: ArchiveConfig::with_capacity(c.archive_capacity),
+            employed: EmployedMove::ArchiveGuided,
+            guide: GuideSelection::Uniform,
+            dims_per_move: c.dims_per_move,
+            incomparable: c.incomparable,
+        }
+    }
+}
+
+impl Algorithm for Moabc {
+    type State = ColonyState;
+
+    fn name(&self) -> &'static str {
+        "moabc"
+    }
+
+    fn validate(&self) -> Result<()> {
+        self.settings().validate()
+    }
+
+    fn initialize<P: Problem + ?Sized>(&self, ctx: &mut Context<'_, P>) -> Result<ColonyState> {
+        mo_colony::initialize(&self.settings(), ctx)
+    }
+
+    fn cycle<P: Problem + ?Sized>(&self, state: &mut ColonyState, ctx: &mut Context<'_, P>) -> Result<()> {
+        mo_colony::cycle(&self.settings(), state, ctx)
+    }
+
+    fn front<'s>(&self, state: &'s ColonyState) -> &'s [Solution] {
+        state.archive().members()
+    }
+}

@@ -1,0 +1,151 @@
+//! The one error type of this crate: every way a map can fail to load or build.
+
+use std::path::PathBuf;
+
+/// Why a map could not be loaded or built.
+///
+/// Every variant names the file involved (where there is one) and reads as a sentence a
+/// user can act on. No loader panics on bad input: it returns one of these.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum MapError {
+    /// The map file does not exist.
+    #[error("map file not found: {}", path.display())]
+    NotFound {
+        /// The path that was asked for.
+        path: PathBuf,
+    },
+    /// The file exists but could not be read.
+    #[error("cannot read map file {}: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The operating-system error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The file extension is not one this crate reads.
+    #[error(
+        "unsupported map format for {}: expected .bmp, .png, .pgm, .yaml, .yml or .json",
+        path.display()
+    )]
+    UnsupportedFormat {
+        /// The file.
+        path: PathBuf,
+    },
+    /// The image could not be decoded (corrupt, truncated, or an unsupported variant).
+    #[error("cannot decode image {}: {source}", path.display())]
+    Image {
+        /// The file (`<memory>` for bytes).
+        path: PathBuf,
+        /// What the decoder said.
+        #[source]
+        source: image::ImageError,
+    },
+    /// The image has no pixels.
+    #[error("image {} is empty ({width}x{height} pixels)", path.display())]
+    EmptyImage {
+        /// The file (`<memory>` for bytes).
+        path: PathBuf,
+        /// Width in pixels.
+        width: u32,
+        /// Height in pixels.
+        height: u32,
+    },
+    /// A ROS map YAML file does not parse or lacks a required field.
+    #[error("invalid ROS map YAML {}: {message}", path.display())]
+    Yaml {
+        /// The YAML file.
+        path: PathBuf,
+        /// What is wrong.
+        message: String,
+    },
+    /// A ROS map YAML names an image file that does not exist.
+    #[error("ROS map YAML {} names image {}, which does not exist", yaml.display(), image.display())]
+    MissingRosImage {
+        /// The YAML file.
+        yaml: PathBuf,
+        /// The image path, resolved against the YAML file's folder.
+        image: PathBuf,
+    },
+    /// A ROS map YAML asks for something this crate does not support (e.g. a rotated origin).
+    #[error("unsupported ROS map YAML {}: {what}", path.display())]
+    UnsupportedRos {
+        /// The YAML file.
+        path: PathBuf,
+        /// What is not supported.
+        what: String,
+    },
+    /// The resolution (world units per pixel) is not a finite positive number in a sane range.
+    #[error("absurd map resolution {value}: it must be a finite number between 1e-9 and 1e6 world units per pixel")]
+    BadResolution {
+        /// The value given.
+        value: f64,
+    },
+    /// The map origin is not finite.
+    #[error("map origin [{x}, {y}] is not a finite point")]
+    BadOrigin {
+        /// x of the origin.
+        x: f64,
+        /// y of the origin.
+        y: f64,
+    },
+    /// A threshold is outside its valid range.
+    #[error("invalid threshold {name} = {value}: {expected}")]
+    BadThreshold {
+        /// Which threshold.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// The valid range, in words.
+        expected: &'static str,
+    },
+    /// A polygon JSON file does not parse.
+    #[error("invalid polygon JSON {}: {source}", path.display())]
+    Json {
+        /// The file (`<memory>` for text).
+        path: PathBuf,
+        /// What the parser said.
+        #[source]
+        source: serde_json::Error,
+    },
+    /// A polygon is unusable (too few vertices, non-finite coordinates, zero area, ...).
+    #[error("obstacle polygon {index} is invalid: {reason}")]
+    BadPolygon {
+        /// Index of the obstacle in the input list.
+        index: usize,
+        /// What is wrong.
+        reason: String,
+    },
+    /// The map size is zero, negative, not finite, or too large.
+    #[error("invalid map size {width} x {height}: {reason}")]
+    BadSize {
+        /// Width as given.
+        width: f64,
+        /// Height as given.
+        height: f64,
+        /// What is wrong.
+        reason: &'static str,
+    },
+    /// A mask's length does not match `width * height`.
+    #[error("occupancy mask has {got} cells but the map is {width} x {height} = {} cells", width * height)]
+    MaskSize {
+        /// Width in cells.
+        width: usize,
+        /// Height in cells.
+        height: usize,
+        /// Number of cells given.
+        got: usize,
+    },
+    /// A polygon could not be decomposed into convex pieces (self-intersecting or degenerate).
+    #[error("obstacle polygon {index} could not be decomposed into convex pieces; is it self-intersecting?")]
+    Decomposition {
+        /// Index of the obstacle in the input list.
+        index: usize,
+    },
+}
+
+/// The path used in errors for maps that come from memory rather than a file.
+pub(crate) fn memory_path() -> PathBuf {
+    PathBuf::from("<memory>")
+}

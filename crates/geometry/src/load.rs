@@ -1,0 +1,125 @@
+//! Reading maps from files and bytes: images (BMP, PNG, PGM) into occupancy grids.
+
+use std::path::{Path, PathBuf};
+
+use image::{DynamicImage, GenericImageView};
+
+use crate::error::{memory_path, MapError};
+use crate::grid::{OccupancyGrid, MAX_CELLS};
+
+/// How an image is turned into an occupancy grid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoadOptions {
+    /// A pixel is an obstacle when its luminance (0–255) is strictly below this. Default 128.
+    pub threshold: u8,
+    /// World units per pixel. Default 1.
+    pub resolution: f64,
+    /// World position of the image's bottom-left corner. Default `[0, 0]`.
+    pub origin: [f64; 2],
+}
+
+impl Default for LoadOptions {
+    fn default() -> Self {
+        Self {
+            threshold: 128,
+            resolution: 1.0,
+            origin: [0.0, 0.0],
+        }
+    }
+}
+
+/// The kind of map file, from its extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum MapKind {
+    /// A raster image.
+    Image,
+    /// A ROS map_server YAML file.
+    RosYaml,
+    /// A polygon JSON file.
+    PolygonJson,
+}
+
+/// Classifies a path by its (case-insensitive) extension.
+pub(crate) fn map_kind(path: &Path) -> Result<MapKind, MapError> {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.to_ascii_lowercase());
+    match ext.as_deref() {
+        Some("bmp" | "png" | "pgm" | "pbm" | "ppm" | "pnm") => Ok(MapKind::Image),
+        Some("yaml" | "yml") => Ok(MapKind::RosYaml),
+        Some("json") => Ok(MapKind::PolygonJson),
+        _ => Err(MapError::UnsupportedFormat {
+            path: path.to_path_buf(),
+        }),
+    }
+}
+
+/// Reads a whole file, mapping "not found" to its own error.
+pub(crate) fn read_file(path: &Path) -> Result<Vec<u8>, MapError> {
+    std::fs::read(path).map_err(|source| {
+        if source.kind() == std::io::ErrorKind::NotFound {
+            MapError::NotFound {
+                path: path.to_path_buf(),
+            }
+        } else {
+            MapError::Io {
+                path: path.to_path_buf(),
+                source,
+            }
+        }
+    })
+}
+
+/// Decodes image bytes (format guessed from the content).
+pub(crate) fn decode_image(bytes: &[u8], path: &Path) -> Result<DynamicImage, MapError> {
+    let err = |source| MapError::Image {
+        path: path.to_path_buf(),
+        source,
+    };
+    let reader = image::ImageReader::new(std::io::Cursor::new(bytes))
+        .with_guessed_format()
+        .map_err(|e| err(image::ImageError::IoError(e)))?;
+    let img = reader.decode().map_err(err)?;
+    let (w, h) = img.dimensions();
+    if w == 0 || h == 0 {
+        return Err(MapError::EmptyImage {
+            path: path.to_path_buf(),
+            width: w,
+            height: h,
+        });
+    }
+    if (w as usize).saturating_mul(h as usize) > MAX_CELLS {
+        return Err(MapError::BadSize {
+            width: w as f64,
+            height: h as f64,
+            reason: "the image has too many pixels",
+        });
+    }
+    Ok(img)
+}
+
+/// Turns a decoded image into an obstacle mask (row-major, row 0 = top): a pixel is an
+/// obstacle when its luminance is below `threshold`; fully transparent pixels are free.
+pub(crate) fn image_mask(img: &DynamicImage, threshold: u8) -> Vec<bool> {
+    let la = img.to_luma_alpha8();
+    la.pixels().map(|p| p[1] != 0 && p[0] < threshold).collect()
+}
+
+/// Reads an image file or bytes into a grid with the given options.
+pub(crate) fn grid_from_image_bytes(
+    bytes: &[u8],
+    options: &LoadOptions,
+    path: Option<&Path>,
+) -> Result<OccupancyGrid, MapError> {
+    let path: PathBuf = path.map_or_else(memory_path, Path::to_path_buf);
+    let img = decode_image(bytes, &path)?;
+    let mask = image_mask(&img, options.threshold);
+    OccupancyGrid::new(
+        img.width() as usize,
+        img.height() as usize,
+        mask,
+        options.resolution,
+        options.origin,
+    )
+}

@@ -1,0 +1,438 @@
+//! The exact queries of [`ObstacleMap`]: point, segment and polyline against the obstacles
+//! and the map box. None allocates; all are safe to call from many threads at once.
+
+use parry2d_f64::partitioning::{BvhNode, TraversalAction};
+
+use crate::prim::{
+    clip_box, clip_convex, collinear_overlap, point_on_segment, segment_box, segment_box_dist2,
+    segment_convex, Vector,
+};
+use crate::world::{ObstacleMap, Pieces};
+use crate::Point;
+
+/// The distance from a segment (or polyline) to the nearest obstacle, with the two nearest points.
+///
+/// With no obstacles, `distance` is `f64::INFINITY` and both points are the query's first point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Clearance {
+    /// Euclidean distance to the nearest obstacle (0 when touching or inside).
+    pub distance: f64,
+    /// The nearest point on the query segment or polyline.
+    pub on_segment: Point,
+    /// The nearest point on an obstacle.
+    pub on_obstacle: Point,
+}
+
+/// Exact piece geometry behind the BVH leaves.
+trait PieceSet {
+    /// Parameter interval of the segment inside piece `i` (open piece when `strict`).
+    fn clip(&self, i: usize, a: Point, d: Vector, strict: bool) -> Option<(f64, f64)>;
+    /// Squared distance from the segment to closed piece `i`, with nearest points.
+    fn dist2(&self, i: usize, a: Point, d: Vector) -> (f64, Point, Point);
+    /// Whether `p` is strictly inside piece `i`.
+    fn contains_strict(&self, i: usize, p: Point) -> bool;
+}
+
+impl PieceSet for [(Point, Point)] {
+    #[inline(always)]
+    fn clip(&self, i: usize, a: Point, d: Vector, strict: bool) -> Option<(f64, f64)> {
+        let (min, max) = self[i];
+        clip_box(a, d, min, max, strict)
+    }
+    #[inline(always)]
+    fn dist2(&self, i: usize, a: Point, d: Vector) -> (f64, Point, Point) {
+        let (min, max) = self[i];
+        segment_box(a, d, min, max)
+    }
+    #[inline(always)]
+    fn contains_strict(&self, i: usize, p: Point) -> bool {
+        let (min, max) = self[i];
+        min.x < p.x && p.x < max.x && min.y < p.y && p.y < max.y
+    }
+}
+
+impl PieceSet for [Vec<Point>] {
+    #[inline(always)]
+    fn clip(&self, i: usize, a: Point, d: Vector, strict: bool) -> Option<(f64, f64)> {
+        clip_convex(a, d, &self[i], strict)
+    }
+    #[inline(always)]
+    fn dist2(&self, i: usize, a: Point, d: Vector) -> (f64, Point, Point) {
+        segment_convex(a, d, &self[i])
+    }
+    #[inline(always)]
+    fn contains_strict(&self, i: usize, p: Point) -> bool {
+        let v = &self[i];
+        let n = v.len();
+        (0..n).all(|k| {
+            let (s, e) = (v[k], v[(k + 1) % n]);
+            (e.x - s.x) * (p.y - s.y) - (e.y - s.y) * (p.x - s.x) > 0.0
+        })
+    }
+}
+
+#[inline(always)]
+fn node_box(node: &BvhNode) -> (Point, Point) {
+    (node.mins(), node.maxs())
+}
+
+fn collides_with<P: PieceSet + ?Sized>(m: &ObstacleMap, pieces: &P, a: Point, d: Vector) -> bool {
+    let mut hit = false;
+    m.piece_bvh.traverse(|node| {
+        if let Some(i) = node.leaf_data() {
+            if pieces.clip(i as usize, a, d, true).is_some() {
+                hit = true;
+                return TraversalAction::EarlyExit;
+            }
+            return TraversalAction::Prune;
+        }
+        let (min, max) = node_box(node);
+        if clip_box(a, d, min, max, false).is_some() {
+            TraversalAction::Continue
+        } else {
+            TraversalAction::Prune
+        }
+    });
+    hit
+}
+
+fn inside_length_with<P: PieceSet + ?Sized>(
+    m: &ObstacleMap,
+    pieces: &P,
+    a: Point,
+    d: Vector,
+) -> f64 {
+    let mut sum = 0.0;
+    m.piece_bvh.traverse(|node| {
+        if let Some(i) = node.leaf_data() {
+            if let Some((lo, hi)) = pieces.clip(i as usize, a, d, true) {
+                sum += hi - lo;
+            }
+            return TraversalAction::Prune;
+        }
+        let (min, max) = node_box(node);
+        if clip_box(a, d, min, max, false).is_some() {
+            TraversalAction::Continue
+        } else {
+            TraversalAction::Prune
+        }
+    });
+    sum * d.norm()
+}
+
+/// Best-first nearest piece, only considering distances below `max_d2`.
+fn clearance_with<P: PieceSet + ?Sized>(
+    m: &ObstacleMap,
+    pieces: &P,
+    a: Point,
+    d: Vector,
+    max_d2: f64,
+) -> Option<(f64, Point, Point)> {
+    m.piece_bvh
+        .find_best(
+            max_d2,
+            |node, best| {
+                if best == 0.0 {
+                    return f64::MAX;
+                }
+                let (min, max) = node_box(node);
+                segment_box_dist2(a, d, min, max)
+            },
+            |i, _best| {
+                let (d2, ps, po) = pieces.dist2(i as usize, a, d);
+                Some((d2, (ps, po)))
+            },
+        )
+        .map(|(_, (d2, (ps, po)))| (d2, ps, po))
+}
+
+fn clearance_at_least_with<P: PieceSet + ?Sized>(
+    m: &ObstacleMap,
+    pieces: &P,
+    a: Point,
+    d: Vector,
+    c2: f64,
+) -> bool {
+    let mut close = false;
+    m.piece_bvh.traverse(|node| {
+        if let Some(i) = node.leaf_data() {
+            if pieces.dist2(i as usize, a, d).0 < c2 {
+                close = true;
+                return TraversalAction::EarlyExit;
+            }
+            return TraversalAction::Prune;
+        }
+        let (min, max) = node_box(node);
+        if segment_box_dist2(a, d, min, max) < c2 {
+            TraversalAction::Continue
+        } else {
+            TraversalAction::Prune
+        }
+    });
+    !close
+}
+
+impl ObstacleMap {
+    #[inline]
+    fn seams_apply(&self, d: Vector) -> bool {
+        !self.seams.is_empty() && (!self.seams_horizontal || d.y == 0.0)
+    }
+
+    /// Length of the segment that runs along seams (shared edges inside the obstacles).
+    fn seam_length(&self, a: Point, d: Vector, stop_at_first: bool) -> f64 {
+        if !self.seams_apply(d) {
+            return 0.0;
+        }
+        let mut sum = 0.0;
+        self.seam_bvh.traverse(|node| {
+            if let Some(i) = node.leaf_data() {
+                let s = self.seams[i as usize];
+                sum += collinear_overlap(a, d, s[0], s[1]);
+                if stop_at_first && sum > 0.0 {
+                    return TraversalAction::EarlyExit;
+                }
+                return TraversalAction::Prune;
+            }
+            let (min, max) = node_box(node);
+            if clip_box(a, d, min, max, false).is_some() {
+                TraversalAction::Continue
+            } else {
+                TraversalAction::Prune
+            }
+        });
+        sum
+    }
+
+    /// Whether the closed segment passes through a pinch point.
+    fn touches_pinch(&self, a: Point, d: Vector) -> bool {
+        if self.pinches.is_empty() {
+            return false;
+        }
+        let mut hit = false;
+        self.pinch_bvh.traverse(|node| {
+            if let Some(i) = node.leaf_data() {
+                if point_on_segment(self.pinches[i as usize], a, d) {
+                    hit = true;
+                    return TraversalAction::EarlyExit;
+                }
+                return TraversalAction::Prune;
+            }
+            let (min, max) = node_box(node);
+            if clip_box(a, d, min, max, false).is_some() {
+                TraversalAction::Continue
+            } else {
+                TraversalAction::Prune
+            }
+        });
+        hit
+    }
+
+    /// Whether `p` is in an obstacle's interior (on an outer edge or convex corner: no; at a
+    /// pinch point: yes). Points outside the map box are free.
+    pub fn point_in_obstacle(&self, p: Point) -> bool {
+        if !(p.x.is_finite() && p.y.is_finite()) {
+            return false;
+        }
+        if let Some(g) = &self.grid {
+            return grid_point_interior(g, p);
+        }
+        let Pieces::Convex(pieces) = &self.pieces else {
+            return false;
+        };
+        let mut inside = false;
+        self.piece_bvh.traverse(|node| {
+            let (min, max) = node_box(node);
+            if !(min.x <= p.x && p.x <= max.x && min.y <= p.y && p.y <= max.y) {
+                return TraversalAction::Prune;
+            }
+            if let Some(i) = node.leaf_data() {
+                if pieces.as_slice().contains_strict(i as usize, p) {
+                    inside = true;
+                    return TraversalAction::EarlyExit;
+                }
+            }
+            TraversalAction::Continue
+        });
+        inside
+            || self
+                .seams
+                .iter()
+                .any(|s| point_on_segment(p, s[0], s[1] - s[0]) && p != s[0] && p != s[1])
+            || self.pinches.contains(&p)
+    }
+
+    /// Whether the closed segment `ab` meets an obstacle's interior. Running along an edge or
+    /// touching a corner is allowed; passing through (or ending at) a pinch point is not.
+    pub fn segment_collides(&self, a: Point, b: Point) -> bool {
+        let d = b - a;
+        if d.x == 0.0 && d.y == 0.0 {
+            return self.point_in_obstacle(a);
+        }
+        let hit = match &self.pieces {
+            Pieces::Rects(r) => collides_with(self, r.as_slice(), a, d),
+            Pieces::Convex(c) => collides_with(self, c.as_slice(), a, d),
+        };
+        hit || self.touches_pinch(a, d) || self.seam_length(a, d, true) > 0.0
+    }
+
+    /// Length of the segment that lies inside the obstacles' interior (0 for a free
+    /// segment). This is the continuous constraint violation of a path. A segment that only
+    /// passes a pinch point collides but has inside length 0.
+    pub fn segment_inside_length(&self, a: Point, b: Point) -> f64 {
+        let d = b - a;
+        if d.x == 0.0 && d.y == 0.0 {
+            return 0.0;
+        }
+        let pieces = match &self.pieces {
+            Pieces::Rects(r) => inside_length_with(self, r.as_slice(), a, d),
+            Pieces::Convex(c) => inside_length_with(self, c.as_slice(), a, d),
+        };
+        pieces + self.seam_length(a, d, false)
+    }
+
+    /// Distance from the closed segment `ab` to the nearest obstacle (0 when it touches or
+    /// enters one), with the nearest points. `f64::INFINITY` when the map has no obstacles.
+    pub fn segment_clearance(&self, a: Point, b: Point) -> Clearance {
+        self.segment_clearance_below(a, b, f64::MAX)
+            .unwrap_or(Clearance {
+                distance: f64::INFINITY,
+                on_segment: a,
+                on_obstacle: a,
+            })
+    }
+
+    /// The clearance of `ab` if it is below `limit` (squared internally), else `None`.
+    fn segment_clearance_below(&self, a: Point, b: Point, limit2: f64) -> Option<Clearance> {
+        let d = b - a;
+        let found = match &self.pieces {
+            Pieces::Rects(r) => clearance_with(self, r.as_slice(), a, d, limit2),
+            Pieces::Convex(c) => clearance_with(self, c.as_slice(), a, d, limit2),
+        };
+        found.map(|(d2, ps, po)| Clearance {
+            distance: d2.sqrt(),
+            on_segment: ps,
+            on_obstacle: po,
+        })
+    }
+
+    /// Whether the segment's clearance is at least `c` (faster than computing it: stops at
+    /// the first piece closer than `c`).
+    pub fn segment_clearance_at_least(&self, a: Point, b: Point, c: f64) -> bool {
+        if c <= 0.0 || c.is_nan() {
+            return true;
+        }
+        let d = b - a;
+        let c2 = c * c;
+        match &self.pieces {
+            Pieces::Rects(r) => clearance_at_least_with(self, r.as_slice(), a, d, c2),
+            Pieces::Convex(cv) => clearance_at_least_with(self, cv.as_slice(), a, d, c2),
+        }
+    }
+
+    /// The minimum clearance over the polyline's segments (a single point: its own clearance;
+    /// empty: infinite).
+    pub fn polyline_clearance(&self, points: &[Point]) -> Clearance {
+        let Some(&first) = points.first() else {
+            return Clearance {
+                distance: f64::INFINITY,
+                on_segment: Point::origin(),
+                on_obstacle: Point::origin(),
+            };
+        };
+        if points.len() == 1 {
+            return self.segment_clearance(first, first);
+        }
+        let mut best = Clearance {
+            distance: f64::INFINITY,
+            on_segment: first,
+            on_obstacle: first,
+        };
+        let mut limit2 = f64::MAX;
+        for w in points.windows(2) {
+            if let Some(c) = self.segment_clearance_below(w[0], w[1], limit2) {
+                if c.distance < best.distance {
+                    limit2 = c.distance * c.distance;
+                    best = c;
+                }
+                if best.distance == 0.0 {
+                    break;
+                }
+            }
+        }
+        best
+    }
+
+    /// Whether any segment of the polyline collides.
+    pub fn polyline_collides(&self, points: &[Point]) -> bool {
+        match points {
+            [] => false,
+            [p] => self.point_in_obstacle(*p),
+            _ => points.windows(2).any(|w| self.segment_collides(w[0], w[1])),
+        }
+    }
+
+    /// Total inside length of the polyline's segments.
+    pub fn polyline_inside_length(&self, points: &[Point]) -> f64 {
+        points
+            .windows(2)
+            .map(|w| self.segment_inside_length(w[0], w[1]))
+            .sum()
+    }
+
+    /// Whether `p` lies in the closed map box.
+    pub fn point_in_box(&self, p: Point) -> bool {
+        let b = self.bounds;
+        b.min.x <= p.x && p.x <= b.max.x && b.min.y <= p.y && p.y <= b.max.y
+    }
+
+    /// Whether any part of the segment leaves the closed map box.
+    pub fn segment_leaves_box(&self, a: Point, b: Point) -> bool {
+        !(self.point_in_box(a) && self.point_in_box(b))
+    }
+
+    /// Length of the segment outside the closed map box.
+    pub fn segment_outside_box_length(&self, a: Point, b: Point) -> f64 {
+        let d = b - a;
+        let len = d.norm();
+        if !len.is_finite() {
+            return f64::INFINITY;
+        }
+        match clip_box(a, d, self.bounds.min, self.bounds.max, false) {
+            Some((lo, hi)) => ((1.0 - (hi - lo)) * len).max(0.0),
+            None => len,
+        }
+    }
+}
+
+/// Locates `v` between grid lines: returns the cell index `c` with `line(c) <= v < line(c+1)`
+/// and whether `v == line(c)` exactly, using the same world coordinates as the pieces.
+fn locate(v: f64, origin: f64, res: f64, line: impl Fn(i64) -> f64) -> (i64, bool) {
+    let mut c = ((v - origin) / res).floor() as i64;
+    while line(c) > v {
+        c -= 1;
+    }
+    while line(c + 1) <= v {
+        c += 1;
+    }
+    (c, line(c) == v)
+}
+
+/// Interior test against a grid: open cells, open shared edges, interior vertices, pinches.
+pub(crate) fn grid_point_interior(g: &crate::grid::OccupancyGrid, p: Point) -> bool {
+    let b_max = g.world(g.width() as i64, g.height() as i64);
+    let b_min = g.world(0, 0);
+    if p.x < b_min.x || p.y < b_min.y || p.x > b_max.x || p.y > b_max.y {
+        return false;
+    }
+    let (cx, on_x) = locate(p.x, g.origin()[0], g.resolution(), |c| g.world_x(c));
+    let (cy, on_y) = locate(p.y, g.origin()[1], g.resolution(), |c| g.world_y(c));
+    match (on_x, on_y) {
+        (false, false) => g.occ(cx, cy),
+        (true, false) => g.occ(cx - 1, cy) && g.occ(cx, cy),
+        (false, true) => g.occ(cx, cy - 1) && g.occ(cx, cy),
+        (true, true) => {
+            (g.occ(cx, cy) && g.occ(cx - 1, cy) && g.occ(cx - 1, cy - 1) && g.occ(cx, cy - 1))
+                || g.is_pinch(cx, cy)
+        }
+    }
+}

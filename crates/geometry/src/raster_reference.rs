@@ -1,0 +1,280 @@
+//! A brute-force reference that works on the raw pixel squares of a grid, not on the
+//! polygons, pieces or BVH. It is deliberately simple and slow (every obstacle pixel is
+//! visited), and shares no query code with [`ObstacleMap`](crate::ObstacleMap), so tests —
+//! here and in the planner — can use it as an independent check.
+//!
+//! The interior of the obstacles is the interior of the union of the closed obstacle pixel
+//! squares, i.e. the open squares, the open edges shared by two obstacle pixels and the
+//! corners surrounded by four, plus every *pinch point* (a corner where exactly two
+//! diagonally opposite pixels are obstacles), so that no segment squeezes through a
+//! diagonal contact.
+
+use crate::grid::OccupancyGrid;
+use crate::Point;
+
+fn cross(ax: f64, ay: f64, bx: f64, by: f64) -> f64 {
+    ax * by - ay * bx
+}
+
+/// Whether `p` is on the closed segment `ab`.
+fn on_segment(p: Point, a: Point, b: Point) -> bool {
+    cross(b.x - a.x, b.y - a.y, p.x - a.x, p.y - a.y) == 0.0
+        && p.x >= a.x.min(b.x)
+        && p.x <= a.x.max(b.x)
+        && p.y >= a.y.min(b.y)
+        && p.y <= a.y.max(b.y)
+}
+
+/// Obstacle cells, bottom-up, as `(cx, cy)`.
+fn obstacle_cells(g: &OccupancyGrid) -> impl Iterator<Item = (i64, i64)> + '_ {
+    let (w, h) = (g.width() as i64, g.height() as i64);
+    (0..h)
+        .flat_map(move |cy| (0..w).map(move |cx| (cx, cy)))
+        .filter(|&(cx, cy)| g.occ(cx, cy))
+}
+
+/// Pinch vertices, world coordinates.
+fn pinch_points(g: &OccupancyGrid) -> impl Iterator<Item = Point> + '_ {
+    let (w, h) = (g.width() as i64, g.height() as i64);
+    (1..h)
+        .flat_map(move |y| (1..w).map(move |x| (x, y)))
+        .filter_map(move |(x, y)| {
+            let ne = g.occ(x, y);
+            let nw = g.occ(x - 1, y);
+            let sw = g.occ(x - 1, y - 1);
+            let se = g.occ(x, y - 1);
+            let pinch = (ne && sw && !nw && !se) || (nw && se && !ne && !sw);
+            pinch.then(|| g.world(x, y))
+        })
+}
+
+/// Open edges shared by two obstacle cells, as closed-segment endpoints (world coordinates).
+fn shared_edges(g: &OccupancyGrid) -> impl Iterator<Item = (Point, Point)> + '_ {
+    obstacle_cells(g).flat_map(move |(cx, cy)| {
+        let right = g
+            .occ(cx + 1, cy)
+            .then(|| (g.world(cx + 1, cy), g.world(cx + 1, cy + 1)));
+        let up = g
+            .occ(cx, cy + 1)
+            .then(|| (g.world(cx, cy + 1), g.world(cx + 1, cy + 1)));
+        right.into_iter().chain(up)
+    })
+}
+
+/// The part `(t0, t1)` of segment `ab` (parameter in [0, 1]) inside the *open* square, if
+/// it has positive length.
+fn open_square_part(a: Point, b: Point, min: Point, max: Point) -> Option<(f64, f64)> {
+    let mut t0 = 0.0f64;
+    let mut t1 = 1.0f64;
+    for (p, q, lo, hi) in [(a.x, b.x, min.x, max.x), (a.y, b.y, min.y, max.y)] {
+        let dp = q - p;
+        if dp == 0.0 {
+            if p <= lo || p >= hi {
+                return None;
+            }
+        } else {
+            let ta = (lo - p) / dp;
+            let tb = (hi - p) / dp;
+            t0 = t0.max(ta.min(tb));
+            t1 = t1.min(ta.max(tb));
+        }
+    }
+    (t0 < t1).then_some((t0, t1))
+}
+
+/// Length of the overlap of `ab` with the axis-aligned edge `pq` when they are collinear.
+fn axis_edge_overlap(a: Point, b: Point, p: Point, q: Point) -> f64 {
+    if p.x == q.x {
+        if a.x == p.x && b.x == p.x {
+            let lo = a.y.min(b.y).max(p.y.min(q.y));
+            let hi = a.y.max(b.y).min(p.y.max(q.y));
+            return (hi - lo).max(0.0);
+        }
+    } else if a.y == p.y && b.y == p.y {
+        let lo = a.x.min(b.x).max(p.x.min(q.x));
+        let hi = a.x.max(b.x).min(p.x.max(q.x));
+        return (hi - lo).max(0.0);
+    }
+    0.0
+}
+
+/// The pixel squares, shared edges, four-cell corners and pinch points of a grid, listed once
+/// so that many brute-force queries can be run on the same grid. Every query still visits
+/// every listed item.
+#[derive(Clone, Debug)]
+pub struct PixelReference {
+    squares: Vec<(Point, Point)>,
+    shared: Vec<(Point, Point)>,
+    inner_corners: Vec<Point>,
+    pinches: Vec<Point>,
+}
+
+impl PixelReference {
+    /// Lists the grid's obstacle pixel squares, shared edges, inner corners and pinch points.
+    pub fn new(g: &OccupancyGrid) -> Self {
+        Self {
+            squares: obstacle_cells(g)
+                .map(|(cx, cy)| g.cell_box(cx, cy))
+                .collect(),
+            shared: shared_edges(g).collect(),
+            inner_corners: obstacle_cells(g)
+                .filter(|&(cx, cy)| g.occ(cx + 1, cy) && g.occ(cx, cy + 1) && g.occ(cx + 1, cy + 1))
+                .map(|(cx, cy)| g.world(cx + 1, cy + 1))
+                .collect(),
+            pinches: pinch_points(g).collect(),
+        }
+    }
+
+    /// Whether `p` is in the obstacles' interior (see the module docs).
+    pub fn point_in_interior(&self, p: Point) -> bool {
+        self.squares
+            .iter()
+            .any(|&(min, max)| min.x < p.x && p.x < max.x && min.y < p.y && p.y < max.y)
+            || self
+                .shared
+                .iter()
+                .any(|&(s, e)| on_segment(p, s, e) && p != s && p != e)
+            || self.inner_corners.contains(&p)
+            || self.pinches.contains(&p)
+    }
+
+    /// Whether the closed segment `ab` meets the obstacles' interior.
+    pub fn segment_meets_interior(&self, a: Point, b: Point) -> bool {
+        if a == b {
+            return self.point_in_interior(a);
+        }
+        self.squares
+            .iter()
+            .any(|&(min, max)| open_square_part(a, b, min, max).is_some())
+            || self
+                .shared
+                .iter()
+                .any(|&(p, q)| axis_edge_overlap(a, b, p, q) > 0.0)
+            || self.pinches.iter().any(|&q| on_segment(q, a, b))
+    }
+
+    /// Length of the segment `ab` inside the obstacles' interior.
+    pub fn segment_inside_length(&self, a: Point, b: Point) -> f64 {
+        if a == b {
+            return 0.0;
+        }
+        let len = (b - a).norm();
+        let squares: f64 = self
+            .squares
+            .iter()
+            .filter_map(|&(min, max)| open_square_part(a, b, min, max))
+            .map(|(t0, t1)| (t1 - t0) * len)
+            .sum();
+        let edges: f64 = self
+            .shared
+            .iter()
+            .map(|&(p, q)| axis_edge_overlap(a, b, p, q))
+            .sum();
+        squares + edges
+    }
+
+    /// Distance from the closed segment `ab` to the nearest closed obstacle pixel square
+    /// (`f64::INFINITY` when there is none).
+    pub fn segment_distance(&self, a: Point, b: Point) -> f64 {
+        // Touching or entering any square: distance 0 (a cheap first pass).
+        let touches = self.squares.iter().any(|&(min, max)| {
+            let corners = [min, Point::new(max.x, min.y), max, Point::new(min.x, max.y)];
+            let inside = |p: Point| min.x <= p.x && p.x <= max.x && min.y <= p.y && p.y <= max.y;
+            inside(a)
+                || inside(b)
+                || (0..4).any(|k| segments_intersect(a, b, corners[k], corners[(k + 1) % 4]))
+        });
+        if touches {
+            return 0.0;
+        }
+        squares_distance(self.squares.iter().copied(), a, b)
+    }
+}
+
+/// Whether `p` is in the obstacles' interior (see the module docs).
+pub fn point_in_interior(g: &OccupancyGrid, p: Point) -> bool {
+    PixelReference::new(g).point_in_interior(p)
+}
+
+/// Whether the closed segment `ab` meets the obstacles' interior.
+pub fn segment_meets_interior(g: &OccupancyGrid, a: Point, b: Point) -> bool {
+    PixelReference::new(g).segment_meets_interior(a, b)
+}
+
+/// Length of the segment `ab` inside the obstacles' interior.
+pub fn segment_inside_length(g: &OccupancyGrid, a: Point, b: Point) -> f64 {
+    PixelReference::new(g).segment_inside_length(a, b)
+}
+
+/// Distance from point `p` to the closed segment `ab`.
+fn point_segment_distance(p: Point, a: Point, b: Point) -> f64 {
+    let ab = b - a;
+    let l2 = ab.norm_squared();
+    if l2 == 0.0 {
+        return (p - a).norm();
+    }
+    let t = ((p - a).dot(&ab) / l2).clamp(0.0, 1.0);
+    (p - (a + ab * t)).norm()
+}
+
+/// Whether closed segments `ab` and `cd` intersect.
+fn segments_intersect(a: Point, b: Point, c: Point, d: Point) -> bool {
+    let o1 = cross(b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y);
+    let o2 = cross(b.x - a.x, b.y - a.y, d.x - a.x, d.y - a.y);
+    let o3 = cross(d.x - c.x, d.y - c.y, a.x - c.x, a.y - c.y);
+    let o4 = cross(d.x - c.x, d.y - c.y, b.x - c.x, b.y - c.y);
+    if ((o1 > 0.0 && o2 < 0.0) || (o1 < 0.0 && o2 > 0.0))
+        && ((o3 > 0.0 && o4 < 0.0) || (o3 < 0.0 && o4 > 0.0))
+    {
+        return true;
+    }
+    on_segment(c, a, b) || on_segment(d, a, b) || on_segment(a, c, d) || on_segment(b, c, d)
+}
+
+/// Distance between two closed segments.
+fn segment_segment_distance(a: Point, b: Point, c: Point, d: Point) -> f64 {
+    if segments_intersect(a, b, c, d) {
+        return 0.0;
+    }
+    point_segment_distance(a, c, d)
+        .min(point_segment_distance(b, c, d))
+        .min(point_segment_distance(c, a, b))
+        .min(point_segment_distance(d, a, b))
+}
+
+/// Distance from the closed segment `ab` to the nearest closed obstacle pixel square
+/// (`f64::INFINITY` when there is none).
+pub fn segment_distance(g: &OccupancyGrid, a: Point, b: Point) -> f64 {
+    squares_distance(obstacle_cells(g).map(|(cx, cy)| g.cell_box(cx, cy)), a, b)
+}
+
+fn squares_distance(squares: impl Iterator<Item = (Point, Point)>, a: Point, b: Point) -> f64 {
+    let (sx0, sx1) = (a.x.min(b.x), a.x.max(b.x));
+    let (sy0, sy1) = (a.y.min(b.y), a.y.max(b.y));
+    let mut best = f64::INFINITY;
+    for (min, max) in squares {
+        // Cheap lower bound: distance between the two bounding boxes.
+        let gx = (min.x - sx1).max(sx0 - max.x).max(0.0);
+        let gy = (min.y - sy1).max(sy0 - max.y).max(0.0);
+        if (gx * gx + gy * gy).sqrt() >= best {
+            continue;
+        }
+        let inside = |p: Point| min.x <= p.x && p.x <= max.x && min.y <= p.y && p.y <= max.y;
+        if inside(a) || inside(b) {
+            return 0.0;
+        }
+        let corners = [min, Point::new(max.x, min.y), max, Point::new(min.x, max.y)];
+        for k in 0..4 {
+            best = best.min(segment_segment_distance(
+                a,
+                b,
+                corners[k],
+                corners[(k + 1) % 4],
+            ));
+        }
+        if best == 0.0 {
+            return 0.0;
+        }
+    }
+    best
+}

@@ -1,0 +1,468 @@
+//! [`ObstacleMap`]: the obstacle world built from a grid or from polygons, with its
+//! constructors and accessors. The queries live in `query.rs`.
+
+use std::path::Path;
+
+use parry2d_f64::bounding_volume::Aabb;
+use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
+use parry2d_f64::shape::ConvexPolygon;
+
+use crate::decompose::{polygon_pieces, raster_rects};
+use crate::error::{memory_path, MapError};
+use crate::grid::{check_origin, check_resolution, OccupancyGrid};
+use crate::load::{grid_from_image_bytes, map_kind, read_file, LoadOptions, MapKind};
+use crate::polygon::{MapJson, Polygon, PolygonJson};
+use crate::polygonize::trace;
+use crate::Point;
+
+/// Counts that describe a map's polygonization.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct MapStats {
+    /// Connected obstacle regions (8-connected for rasters; one per input polygon otherwise).
+    pub regions: usize,
+    /// Holes over all regions.
+    pub holes: usize,
+    /// Polygon vertices over all rings.
+    pub vertices: usize,
+    /// Convex pieces in the BVH.
+    pub pieces: usize,
+    /// Seams: open edges shared by two pieces (inside the obstacles).
+    pub seams: usize,
+    /// Pinch points: corners where two obstacle cells touch diagonally.
+    pub pinches: usize,
+    /// Obstacle cells (0 for polygon maps).
+    pub obstacle_cells: usize,
+}
+
+/// The axis-aligned map box: the robot lives in `[min, max]`; its border is not an obstacle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bounds {
+    /// Bottom-left corner.
+    pub min: Point,
+    /// Top-right corner.
+    pub max: Point,
+}
+
+/// The convex pieces, in the form the exact queries use.
+#[derive(Clone, Debug)]
+pub(crate) enum Pieces {
+    /// Axis-aligned rectangles `(min, max)` (raster maps).
+    Rects(Vec<(Point, Point)>),
+    /// Convex CCW polygons (polygon maps).
+    Convex(Vec<Vec<Point>>),
+}
+
+/// An obstacle world: the obstacle polygons of a map, decomposed into convex parry2d pieces
+/// behind a BVH, with exact collision, clearance and inside-length queries.
+///
+/// The obstacles' *interior* is the interior of the union of the obstacle pixels (or
+/// polygons), plus every *pinch point*, where two obstacle pixels touch only at a corner:
+/// a segment that touches a pinch point collides, so no route squeezes through a diagonal
+/// gap. Touching an obstacle's edge or convex corner is allowed.
+///
+/// The map is immutable, `Send + Sync`, and queries allocate nothing: share one across
+/// rayon threads.
+#[derive(Clone, Debug)]
+pub struct ObstacleMap {
+    pub(crate) width_cells: f64,
+    pub(crate) height_cells: f64,
+    pub(crate) resolution: f64,
+    pub(crate) origin: [f64; 2],
+    pub(crate) bounds: Bounds,
+    pub(crate) grid: Option<OccupancyGrid>,
+    pub(crate) polygons: Vec<Polygon>,
+    pub(crate) pieces: Pieces,
+    pub(crate) parry_pieces: Vec<ConvexPolygon>,
+    pub(crate) piece_bvh: Bvh,
+    pub(crate) seams: Vec<[Point; 2]>,
+    pub(crate) seam_bvh: Bvh,
+    pub(crate) seams_horizontal: bool,
+    pub(crate) pinches: Vec<Point>,
+    pub(crate) pinch_bvh: Bvh,
+    pub(crate) stats: MapStats,
+}
+
+/// Vertices that occur more than once over all rings: where a weakly simple outline touches
+/// itself (or two polygons touch at a corner). They are pinch points.
+fn repeated_vertices(polygons: &[Polygon]) -> Vec<Point> {
+    let mut count: std::collections::HashMap<(u64, u64), usize> = std::collections::HashMap::new();
+    for poly in polygons {
+        for ring in std::iter::once(&poly.exterior).chain(poly.holes.iter()) {
+            let n = if ring.len() > 1 && ring.first() == ring.last() {
+                ring.len() - 1
+            } else {
+                ring.len()
+            };
+            for p in &ring[..n] {
+                *count.entry((p.x.to_bits(), p.y.to_bits())).or_default() += 1;
+            }
+        }
+    }
+    let mut out: Vec<Point> = count
+        .into_iter()
+        .filter(|&(_, c)| c > 1)
+        .map(|((x, y), _)| Point::new(f64::from_bits(x), f64::from_bits(y)))
+        .collect();
+    out.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    out
+}
+
+fn bvh_of(aabbs: impl Iterator<Item = Aabb>) -> Bvh {
+    Bvh::from_iter(BvhBuildStrategy::Binned, aabbs.enumerate())
+}
+
+fn aabb_of(points: &[Point]) -> Aabb {
+    let mut min = points[0];
+    let mut max = points[0];
+    for p in points {
+        min = min.inf(p);
+        max = max.sup(p);
+    }
+    Aabb::new(min, max)
+}
+
+impl ObstacleMap {
+    /// Loads a map file, choosing the reader by extension: `.bmp`, `.png`, `.pgm` (image with
+    /// default [`LoadOptions`]), `.yaml`/`.yml` (ROS map_server), `.json` (polygons, see [`MapJson`]).
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, MapError> {
+        Self::load_with(path, &LoadOptions::default())
+    }
+
+    /// Like [`load`](Self::load), with options for images (ignored by YAML and JSON maps,
+    /// which carry their own).
+    pub fn load_with(path: impl AsRef<Path>, options: &LoadOptions) -> Result<Self, MapError> {
+        let path = path.as_ref();
+        match map_kind(path)? {
+            MapKind::Image => {
+                let bytes = read_file(path)?;
+                Ok(Self::from_grid(grid_from_image_bytes(
+                    &bytes,
+                    options,
+                    Some(path),
+                )?))
+            }
+            MapKind::RosYaml => Ok(Self::from_grid(crate::ros::load_ros(path)?)),
+            MapKind::PolygonJson => {
+                let bytes = read_file(path)?;
+                let json: MapJson =
+                    serde_json::from_slice(&bytes).map_err(|source| MapError::Json {
+                        path: path.to_path_buf(),
+                        source,
+                    })?;
+                Self::from_map_json(&json)
+            }
+        }
+    }
+
+    /// Builds a map from image bytes (BMP, PNG or PGM, detected from the content), e.g. from
+    /// `include_bytes!`.
+    pub fn from_image_bytes(bytes: &[u8], options: &LoadOptions) -> Result<Self, MapError> {
+        Ok(Self::from_grid(grid_from_image_bytes(
+            bytes, options, None,
+        )?))
+    }
+
+    /// Builds a map from polygon JSON text (the format of [`MapJson`]).
+    pub fn from_json_str(text: &str) -> Result<Self, MapError> {
+        let json: MapJson = serde_json::from_str(text).map_err(|source| MapError::Json {
+            path: memory_path(),
+            source,
+        })?;
+        Self::from_map_json(&json)
+    }
+
+    /// Builds a map from a boolean mask, row-major with row 0 the top row (`true` = obstacle).
+    pub fn from_mask(
+        width: usize,
+        height: usize,
+        mask: &[bool],
+        resolution: f64,
+        origin: [f64; 2],
+    ) -> Result<Self, MapError> {
+        Ok(Self::from_grid(OccupancyGrid::new(
+            width,
+            height,
+            mask.to_vec(),
+            resolution,
+            origin,
+        )?))
+    }
+
+    /// Builds a map from an occupancy grid: traces the outlines, decomposes into rectangles.
+    pub fn from_grid(grid: OccupancyGrid) -> Self {
+        let traced = trace(&grid);
+        let (rects, seams) = raster_rects(&grid);
+        let rects: Vec<(Point, Point)> = rects
+            .iter()
+            .map(|r| (grid.world(r.x0, r.y0), grid.world(r.x1, r.y1)))
+            .collect();
+        let seams: Vec<[Point; 2]> = seams
+            .iter()
+            .map(|&(y, x0, x1)| [grid.world(x0, y), grid.world(x1, y)])
+            .collect();
+        let bounds = Bounds {
+            min: grid.world(0, 0),
+            max: grid.world(grid.width() as i64, grid.height() as i64),
+        };
+        let parry_pieces = rects
+            .iter()
+            .filter_map(|&(a, b)| {
+                ConvexPolygon::from_convex_polyline_unmodified(vec![
+                    a,
+                    Point::new(b.x, a.y),
+                    b,
+                    Point::new(a.x, b.y),
+                ])
+            })
+            .collect();
+        let obstacle_cells = grid.obstacle_count();
+        Self::assemble(
+            grid.width() as f64,
+            grid.height() as f64,
+            grid.resolution(),
+            grid.origin(),
+            bounds,
+            traced.polygons,
+            Pieces::Rects(rects),
+            parry_pieces,
+            seams,
+            true,
+            traced.pinches,
+            obstacle_cells,
+            Some(grid),
+        )
+    }
+
+    /// Builds a map of `width × height` world units (origin `[0, 0]`, resolution 1) whose
+    /// obstacles are the given polygons. Polygons should be simple and pairwise disjoint;
+    /// ring orientation does not matter.
+    pub fn from_polygons(
+        width: f64,
+        height: f64,
+        polygons: Vec<Polygon>,
+    ) -> Result<Self, MapError> {
+        Self::from_polygons_placed(width, height, 1.0, [0.0, 0.0], polygons)
+    }
+
+    /// Builds a polygon map from the JSON format.
+    pub fn from_map_json(json: &MapJson) -> Result<Self, MapError> {
+        let polys = json.obstacles.iter().map(Polygon::from).collect();
+        Self::from_polygons_placed(json.width, json.height, json.resolution, json.origin, polys)
+    }
+
+    fn from_polygons_placed(
+        width: f64,
+        height: f64,
+        resolution: f64,
+        origin: [f64; 2],
+        polygons: Vec<Polygon>,
+    ) -> Result<Self, MapError> {
+        if !(width.is_finite() && height.is_finite() && width > 0.0 && height > 0.0) {
+            return Err(MapError::BadSize {
+                width,
+                height,
+                reason: "width and height must be finite and positive",
+            });
+        }
+        check_resolution(resolution)?;
+        check_origin(origin)?;
+        let decomposed = polygon_pieces(&polygons)?;
+        let bounds = Bounds {
+            min: Point::new(origin[0], origin[1]),
+            max: Point::new(
+                origin[0] + width * resolution,
+                origin[1] + height * resolution,
+            ),
+        };
+        let parry_pieces = decomposed
+            .pieces
+            .iter()
+            .filter_map(|p| ConvexPolygon::from_convex_polyline_unmodified(p.clone()))
+            .collect();
+        let seams_horizontal = decomposed.seams.iter().all(|s| s[0].y == s[1].y);
+        let pinches = repeated_vertices(&polygons);
+        Ok(Self::assemble(
+            width,
+            height,
+            resolution,
+            origin,
+            bounds,
+            polygons,
+            Pieces::Convex(decomposed.pieces),
+            parry_pieces,
+            decomposed.seams,
+            seams_horizontal,
+            pinches,
+            0,
+            None,
+        ))
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn assemble(
+        width_cells: f64,
+        height_cells: f64,
+        resolution: f64,
+        origin: [f64; 2],
+        bounds: Bounds,
+        polygons: Vec<Polygon>,
+        pieces: Pieces,
+        parry_pieces: Vec<ConvexPolygon>,
+        seams: Vec<[Point; 2]>,
+        seams_horizontal: bool,
+        pinches: Vec<Point>,
+        obstacle_cells: usize,
+        grid: Option<OccupancyGrid>,
+    ) -> Self {
+        let piece_bvh = match &pieces {
+            Pieces::Rects(r) => bvh_of(r.iter().map(|&(a, b)| Aabb::new(a, b))),
+            Pieces::Convex(c) => bvh_of(c.iter().map(|p| aabb_of(p))),
+        };
+        let n_pieces = match &pieces {
+            Pieces::Rects(r) => r.len(),
+            Pieces::Convex(c) => c.len(),
+        };
+        let seam_bvh = bvh_of(seams.iter().map(|s| aabb_of(s)));
+        let pinch_bvh = bvh_of(pinches.iter().map(|&p| Aabb::new(p, p)));
+        let stats = MapStats {
+            regions: polygons.len(),
+            holes: polygons.iter().map(|p| p.holes.len()).sum(),
+            vertices: polygons.iter().map(Polygon::vertex_count).sum(),
+            pieces: n_pieces,
+            seams: seams.len(),
+            pinches: pinches.len(),
+            obstacle_cells,
+        };
+        Self {
+            width_cells,
+            height_cells,
+            resolution,
+            origin,
+            bounds,
+            grid,
+            polygons,
+            pieces,
+            parry_pieces,
+            piece_bvh,
+            seams,
+            seam_bvh,
+            seams_horizontal,
+            pinches,
+            pinch_bvh,
+            stats,
+        }
+    }
+
+    /// Width of the map box in world units.
+    pub fn width(&self) -> f64 {
+        self.bounds.max.x - self.bounds.min.x
+    }
+
+    /// Height of the map box in world units.
+    pub fn height(&self) -> f64 {
+        self.bounds.max.y - self.bounds.min.y
+    }
+
+    /// Width in cells (pixels); for polygon maps, the width as given.
+    pub fn width_cells(&self) -> f64 {
+        self.width_cells
+    }
+
+    /// Height in cells (pixels); for polygon maps, as given.
+    pub fn height_cells(&self) -> f64 {
+        self.height_cells
+    }
+
+    /// World units per cell.
+    pub fn resolution(&self) -> f64 {
+        self.resolution
+    }
+
+    /// World position of the map's bottom-left corner.
+    pub fn origin(&self) -> [f64; 2] {
+        self.origin
+    }
+
+    /// The map box.
+    pub fn bounds(&self) -> Bounds {
+        self.bounds
+    }
+
+    /// The obstacle polygons (exterior and holes), in world coordinates.
+    pub fn polygons(&self) -> &[Polygon] {
+        &self.polygons
+    }
+
+    /// The convex pieces as parry2d shapes (world coordinates, identity pose), in BVH leaf order.
+    pub fn pieces(&self) -> &[ConvexPolygon] {
+        &self.parry_pieces
+    }
+
+    /// The parry2d BVH over the convex pieces (leaf `i` is `pieces()[i]`).
+    pub fn bvh(&self) -> &Bvh {
+        &self.piece_bvh
+    }
+
+    /// The pinch points (diagonal corner contacts between obstacle cells), world coordinates.
+    pub fn pinch_points(&self) -> &[Point] {
+        &self.pinches
+    }
+
+    /// Counts of regions, holes, vertices, pieces, seams and pinch points.
+    pub fn stats(&self) -> MapStats {
+        self.stats
+    }
+
+    /// The raw occupancy grid for raster maps (`None` for polygon maps).
+    pub fn occupancy(&self) -> Option<&OccupancyGrid> {
+        self.grid.as_ref()
+    }
+
+    /// The map in the JSON format of `imoabc map --json` (world coordinates).
+    pub fn to_json(&self) -> MapJson {
+        MapJson {
+            width: self.width_cells,
+            height: self.height_cells,
+            resolution: self.resolution,
+            origin: self.origin,
+            obstacles: self.polygons.iter().map(PolygonJson::from).collect(),
+        }
+    }
+
+    /// [`to_json`](Self::to_json) as pretty-printed JSON text.
+    pub fn to_json_string(&self) -> String {
+        serde_json::to_string_pretty(&self.to_json()).unwrap_or_default()
+    }
+
+    /// A one-paragraph description for the CLI: size, resolution, regions, vertices, pieces.
+    pub fn summary(&self) -> String {
+        let s = self.stats;
+        let kind = if self.grid.is_some() {
+            "cells"
+        } else {
+            "units (polygon map)"
+        };
+        format!(
+            "size: {} x {} {kind}, resolution {} ({} x {} world units, origin [{}, {}])\n\
+             regions: {} ({} holes)\nvertices: {}\nconvex pieces: {}\npinch points: {}",
+            self.width_cells,
+            self.height_cells,
+            self.resolution,
+            self.width(),
+            self.height(),
+            self.origin[0],
+            self.origin[1],
+            s.regions,
+            s.holes,
+            s.vertices,
+            s.pieces,
+            s.pinches
+        )
+    }
+}
+
+impl std::fmt::Display for ObstacleMap {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.summary())
+    }
+}

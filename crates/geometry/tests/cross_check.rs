@@ -1,0 +1,188 @@
+//! Every query against the brute-force pixel reference (which never looks at the polygons).
+
+mod common;
+
+use common::{bundled, Rng};
+use imoabc_geometry::raster_reference::PixelReference;
+use imoabc_geometry::{ObstacleMap, Point};
+use proptest::prelude::*;
+
+/// Compares the map with the reference on one segment; returns a description of any mismatch.
+fn compare(
+    map: &ObstacleMap,
+    reference: &PixelReference,
+    a: Point,
+    b: Point,
+) -> Result<(), String> {
+    let collides = map.segment_collides(a, b);
+    let ref_collides = reference.segment_meets_interior(a, b);
+    if collides != ref_collides {
+        return Err(format!(
+            "collides {collides} vs reference {ref_collides} for {a} -> {b}"
+        ));
+    }
+    let c = map.segment_clearance(a, b);
+    let ref_d = reference.segment_distance(a, b);
+    let same =
+        (c.distance.is_infinite() && ref_d.is_infinite()) || (c.distance - ref_d).abs() <= 1e-9;
+    if !same {
+        return Err(format!(
+            "distance {} vs reference {ref_d} for {a} -> {b}",
+            c.distance
+        ));
+    }
+    if c.distance.is_finite() {
+        // The reported points realise the distance and lie on the segment.
+        let realised = (c.on_segment - c.on_obstacle).norm();
+        if (realised - c.distance).abs() > 1e-9 {
+            return Err(format!(
+                "nearest points {realised} apart, distance {}",
+                c.distance
+            ));
+        }
+        let ab = b - a;
+        let w = c.on_segment - a;
+        if (ab.x * w.y - ab.y * w.x).abs() > 1e-9 * (1.0 + ab.norm_squared()) {
+            return Err(format!(
+                "nearest point {} not on segment {a} -> {b}",
+                c.on_segment
+            ));
+        }
+        if reference.segment_distance(c.on_obstacle, c.on_obstacle) > 1e-9 {
+            return Err(format!(
+                "nearest obstacle point {} is not on an obstacle",
+                c.on_obstacle
+            ));
+        }
+    }
+    let at_least = map.segment_clearance_at_least(a, b, 2.0);
+    if at_least != (ref_d >= 2.0) {
+        return Err(format!(
+            "clearance_at_least(2) {at_least} but reference distance {ref_d}"
+        ));
+    }
+    let len = map.segment_inside_length(a, b);
+    let ref_len = reference.segment_inside_length(a, b);
+    if (len - ref_len).abs() > 1e-9 {
+        return Err(format!(
+            "inside length {len} vs reference {ref_len} for {a} -> {b}"
+        ));
+    }
+    Ok(())
+}
+
+#[test]
+fn bundled_maps_match_reference_on_random_segments() {
+    let mut rng = Rng(20240611);
+    for (name, map) in bundled() {
+        let reference = PixelReference::new(map.occupancy().unwrap());
+        for _ in 0..150 {
+            let a = rng.point(100.0, 100.0);
+            // Mix long segments with short ones (the planner's typical step).
+            let b = if rng.unit() < 0.5 {
+                rng.point(100.0, 100.0)
+            } else {
+                Point::new(a.x + rng.range(-8.0, 8.0), a.y + rng.range(-8.0, 8.0))
+            };
+            if let Err(e) = compare(&map, &reference, a, b) {
+                panic!("{name}: {e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn bundled_maps_points_match_reference() {
+    let mut rng = Rng(7);
+    for (name, map) in bundled() {
+        let reference = PixelReference::new(map.occupancy().unwrap());
+        for _ in 0..300 {
+            let p = rng.point(100.0, 100.0);
+            assert_eq!(
+                map.point_in_obstacle(p),
+                reference.point_in_interior(p),
+                "{name}: point {p}"
+            );
+        }
+    }
+}
+
+#[test]
+fn polyline_clearance_is_min_over_segments() {
+    let mut rng = Rng(99);
+    for (name, map) in bundled() {
+        for _ in 0..15 {
+            let pts: Vec<Point> = (0..6).map(|_| rng.point(100.0, 100.0)).collect();
+            let c = map.polyline_clearance(&pts);
+            let reference = PixelReference::new(map.occupancy().unwrap());
+            let want = pts
+                .windows(2)
+                .map(|w| reference.segment_distance(w[0], w[1]))
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                (c.distance - want).abs() <= 1e-9,
+                "{name}: {} vs {want}",
+                c.distance
+            );
+        }
+    }
+}
+
+/// A random small map: cells obstacle with the given density.
+fn random_mask() -> impl Strategy<Value = (usize, usize, Vec<bool>)> {
+    (1usize..12, 1usize..12, 0.0f64..0.8).prop_flat_map(|(w, h, p)| {
+        let cells = proptest::collection::vec(proptest::bool::weighted(p.max(0.01)), w * h);
+        (Just(w), Just(h), cells)
+    })
+}
+
+fn coord(extent: usize) -> impl Strategy<Value = f64> {
+    let e = extent as f64;
+    prop_oneof![
+        (-1.0..e + 1.0),
+        (-1i32..=(extent as i32 + 1)).prop_map(f64::from),
+        (-2i32..=(2 * extent as i32 + 2)).prop_map(|v| f64::from(v) / 2.0),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, .. ProptestConfig::default() })]
+
+    #[test]
+    fn random_maps_match_reference((w, h, mask, segs) in random_mask().prop_flat_map(|(w, h, mask)| {
+        let seg = ((coord(w), coord(h)), (coord(w), coord(h)));
+        (Just(w), Just(h), Just(mask), proptest::collection::vec(seg, 20))
+    })) {
+        let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
+        let reference = PixelReference::new(map.occupancy().unwrap());
+        for ((ax, ay), (bx, by)) in segs {
+            let (a, b) = (Point::new(ax, ay), Point::new(bx, by));
+            if let Err(e) = compare(&map, &reference, a, b) {
+                prop_assert!(false, "{}x{} map {:?}: {}", w, h, mask, e);
+            }
+            prop_assert_eq!(map.point_in_obstacle(a), reference.point_in_interior(a), "point {}", a);
+        }
+    }
+
+    #[test]
+    fn scaled_and_shifted_maps_match_reference(
+        (w, h, mask) in random_mask(),
+        res in prop_oneof![Just(0.05), Just(0.5), Just(2.0), 0.01f64..3.0],
+        ox in -20.0f64..20.0,
+        oy in -20.0f64..20.0,
+        t in proptest::collection::vec((0.0f64..1.0, 0.0f64..1.0, 0.0f64..1.0, 0.0f64..1.0), 10),
+    ) {
+        let map = ObstacleMap::from_mask(w, h, &mask, res, [ox, oy]).unwrap();
+        let reference = PixelReference::new(map.occupancy().unwrap());
+        let bb = map.bounds();
+        for (u0, v0, u1, v1) in t {
+            let at = |u: f64, v: f64| Point::new(
+                bb.min.x - res + u * (map.width() + 2.0 * res),
+                bb.min.y - res + v * (map.height() + 2.0 * res),
+            );
+            if let Err(e) = compare(&map, &reference, at(u0, v0), at(u1, v1)) {
+                prop_assert!(false, "res {} origin [{}, {}]: {}", res, ox, oy, e);
+            }
+        }
+    }
+}

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Runs every test of the project: the Rust workspace, then the Python bindings, which it
+# builds as a wheel and installs into its own virtualenv (pinned tools from
+# crates/pyimoabc/requirements-test.txt). Needs only the Rust and Python toolchains.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+echo "== Rust: cargo test --workspace"
+cargo test --workspace --locked
+
+echo "== Python: build and install the pyimoabc wheel into a fresh virtualenv"
+venv="${IMOABC_TEST_VENV:-target/venv-test}"
+python3 -m venv --clear "$venv"
+"$venv/bin/python" -m pip install --quiet --upgrade pip
+"$venv/bin/python" -m pip install --quiet -r crates/pyimoabc/requirements-test.txt
+"$venv/bin/python" -m pip install --quiet ./crates/pyimoabc
+
+echo "== Python: pytest"
+"$venv/bin/python" -m pytest -q crates/pyimoabc/tests

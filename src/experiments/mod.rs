@@ -1,0 +1,3 @@
+//! The paper's experiments, reproduced.
+
+pub mod uf;
