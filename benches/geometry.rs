@@ -1,2 +1,195 @@
-//! Geometry benchmarks (being written).
-fn main() {}
+//! Geometry benches: segment clearance, collision and inside-length queries on the bundled
+//! maps (and the brute-force pixel reference, for the ratio), and polygonization time.
+//!
+//! `cargo bench --bench geometry`. Each query bench runs a fixed batch of random segments
+//! per iteration; divide the reported time by the batch size (or read the element
+//! throughput) for the time per query.
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use imoabc_geometry::raster_reference::PixelReference;
+use imoabc_geometry::{ObstacleMap, Point};
+
+/// SplitMix64, for a fixed set of segments.
+struct Rng(u64);
+
+impl Rng {
+    fn unit(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Planner-like segments: a uniform start in the map, a direction and a length up to 30.
+fn segments(n: usize, seed: u64) -> Vec<(Point, Point)> {
+    let mut rng = Rng(seed);
+    (0..n)
+        .map(|_| {
+            let a = Point::new(100.0 * rng.unit(), 100.0 * rng.unit());
+            let ang = std::f64::consts::TAU * rng.unit();
+            let len = 30.0 * rng.unit();
+            let b = Point::new(
+                (a.x + len * ang.cos()).clamp(0.0, 100.0),
+                (a.y + len * ang.sin()).clamp(0.0, 100.0),
+            );
+            (a, b)
+        })
+        .collect()
+}
+
+fn maps() -> Vec<(String, ObstacleMap)> {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/maps");
+    (1..=4)
+        .map(|i| {
+            let name = format!("map{i}");
+            (
+                name.clone(),
+                ObstacleMap::load(format!("{dir}/{name}.bmp")).expect("bundled map"),
+            )
+        })
+        .collect()
+}
+
+const BATCH: usize = 1000;
+const REF_BATCH: usize = 50;
+
+fn queries(c: &mut Criterion) {
+    let segs = segments(BATCH, 1);
+    let ref_segs = &segs[..REF_BATCH];
+    let maps = maps();
+    let mut g = c.benchmark_group("segment_clearance");
+    g.throughput(Throughput::Elements(BATCH as u64));
+    for (name, map) in &maps {
+        g.bench_with_input(BenchmarkId::new("bvh", name), map, |b, m| {
+            b.iter(|| {
+                let mut s = 0.0;
+                for &(p, q) in &segs {
+                    s += m.segment_clearance(black_box(p), black_box(q)).distance;
+                }
+                s
+            })
+        });
+    }
+    g.finish();
+
+    let mut g = c.benchmark_group("segment_collision");
+    g.throughput(Throughput::Elements(BATCH as u64));
+    for (name, map) in &maps {
+        g.bench_with_input(BenchmarkId::new("bvh", name), map, |b, m| {
+            b.iter(|| {
+                segs.iter()
+                    .filter(|&&(p, q)| m.segment_collides(black_box(p), black_box(q)))
+                    .count()
+            })
+        });
+    }
+    g.finish();
+
+    let mut g = c.benchmark_group("segment_inside_length");
+    g.throughput(Throughput::Elements(BATCH as u64));
+    for (name, map) in &maps {
+        g.bench_with_input(BenchmarkId::new("bvh", name), map, |b, m| {
+            b.iter(|| {
+                segs.iter()
+                    .map(|&(p, q)| m.segment_inside_length(black_box(p), black_box(q)))
+                    .sum::<f64>()
+            })
+        });
+    }
+    g.finish();
+
+    let mut g = c.benchmark_group("reference");
+    g.throughput(Throughput::Elements(REF_BATCH as u64));
+    g.sample_size(10);
+    for (name, map) in &maps {
+        let r = PixelReference::new(map.occupancy().expect("raster"));
+        g.bench_with_input(BenchmarkId::new("clearance", name), &r, |b, r| {
+            b.iter(|| {
+                ref_segs
+                    .iter()
+                    .map(|&(p, q)| r.segment_distance(black_box(p), black_box(q)))
+                    .sum::<f64>()
+            })
+        });
+        g.bench_with_input(BenchmarkId::new("collision", name), &r, |b, r| {
+            b.iter(|| {
+                ref_segs
+                    .iter()
+                    .filter(|&&(p, q)| r.segment_meets_interior(black_box(p), black_box(q)))
+                    .count()
+            })
+        });
+    }
+    g.finish();
+}
+
+/// A deterministic `n × n` mask of random discs and rotated rectangles (about 25 % cover).
+fn big_mask(n: usize) -> Vec<bool> {
+    let mut rng = Rng(42);
+    let shapes: Vec<(f64, f64, f64, f64, f64)> = (0..(n * n) / 2500)
+        .map(|_| {
+            let s = n as f64;
+            (
+                s * rng.unit(),
+                s * rng.unit(),
+                s * (0.005 + 0.02 * rng.unit()),
+                s * (0.005 + 0.02 * rng.unit()),
+                rng.unit() * 3.0,
+            )
+        })
+        .collect();
+    let mut mask = vec![false; n * n];
+    for &(cx, cy, w, h, ang) in &shapes {
+        let (sn, cs) = ang.sin_cos();
+        let r = w.max(h) * 1.5;
+        let (x0, x1) = ((cx - r).max(0.0) as usize, ((cx + r) as usize).min(n - 1));
+        let (y0, y1) = ((cy - r).max(0.0) as usize, ((cy + r) as usize).min(n - 1));
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                let (dx, dy) = (x as f64 + 0.5 - cx, y as f64 + 0.5 - cy);
+                let (u, v) = (dx * cs + dy * sn, -dx * sn + dy * cs);
+                if (u.abs() <= w && v.abs() <= h) || (ang > 2.0 && u * u + v * v <= w * w) {
+                    mask[y * n + x] = true;
+                }
+            }
+        }
+    }
+    mask
+}
+
+fn polygonize(c: &mut Criterion) {
+    let mut g = c.benchmark_group("polygonize");
+    g.sample_size(10);
+    let map4 =
+        ObstacleMap::load(concat!(env!("CARGO_MANIFEST_DIR"), "/maps/map4.bmp")).expect("map4");
+    let m4 = map4.occupancy().expect("raster").cells().to_vec();
+    g.bench_function("map4_100x100", |b| {
+        b.iter(|| ObstacleMap::from_mask(100, 100, black_box(&m4), 1.0, [0.0, 0.0]).expect("map"))
+    });
+    let big = big_mask(1000);
+    let stats = ObstacleMap::from_mask(1000, 1000, &big, 1.0, [0.0, 0.0])
+        .expect("map")
+        .stats();
+    eprintln!(
+        "1000x1000 map: {} obstacle cells, {} regions, {} vertices, {} pieces",
+        stats.obstacle_cells, stats.regions, stats.vertices, stats.pieces
+    );
+    g.bench_function("random_1000x1000", |b| {
+        b.iter(|| {
+            ObstacleMap::from_mask(1000, 1000, black_box(&big), 1.0, [0.0, 0.0]).expect("map")
+        })
+    });
+    g.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(2));
+    targets = queries, polygonize
+}
+criterion_main!(benches);

@@ -1,6 +1,9 @@
 //! Choosing an optimizer by name, and running any of them on any problem.
 
-use imoabc_core::algorithms::{Abc, AbcConfig, Imoabc, ImoabcConfig, Moabc, MoabcConfig};
+use imoabc_core::algorithms::{
+    Abc, AbcConfig, GridArchiveConfig, Imoabc, ImoabcConfig, Moabc, MoabcConfig, Mofa, MofaConfig, Mogwo,
+    MogwoConfig, Mopso, MopsoConfig, Nsga2, Nsga2Config,
+};
 use imoabc_core::{optimize, Observer, OptimizationResult, Problem, Result, RunOptions};
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -16,11 +19,41 @@ pub enum AlgorithmKind {
     Moabc,
     /// Single-objective ABC (Karaboga 2005).
     Abc,
+    /// NSGA-II (Deb et al. 2002), the baseline every reader expects.
+    Nsga2,
+    /// MOPSO (Coello, Pulido & Lechuga 2004), a comparison algorithm of the paper.
+    Mopso,
+    /// MOGWO (Mirjalili et al. 2016), a comparison algorithm of the paper.
+    Mogwo,
+    /// MOFA (Yang 2013), a comparison algorithm of the paper.
+    Mofa,
 }
 
 impl AlgorithmKind {
-    /// Every algorithm, in table order.
+    /// The planner's algorithms (the paper's §4): IMOABC, MOABC, ABC.
     pub const ALL: [AlgorithmKind; 3] = [AlgorithmKind::Imoabc, AlgorithmKind::Moabc, AlgorithmKind::Abc];
+
+    /// The multi-objective algorithms of the UF comparison (the paper's Table 2 plus
+    /// MOABC and NSGA-II).
+    pub const MULTI_OBJECTIVE: [AlgorithmKind; 6] = [
+        AlgorithmKind::Imoabc,
+        AlgorithmKind::Moabc,
+        AlgorithmKind::Nsga2,
+        AlgorithmKind::Mopso,
+        AlgorithmKind::Mogwo,
+        AlgorithmKind::Mofa,
+    ];
+
+    /// Every algorithm.
+    pub const EVERY: [AlgorithmKind; 7] = [
+        AlgorithmKind::Imoabc,
+        AlgorithmKind::Moabc,
+        AlgorithmKind::Abc,
+        AlgorithmKind::Nsga2,
+        AlgorithmKind::Mopso,
+        AlgorithmKind::Mogwo,
+        AlgorithmKind::Mofa,
+    ];
 
     /// The lowercase name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
@@ -28,6 +61,10 @@ impl AlgorithmKind {
             AlgorithmKind::Imoabc => "imoabc",
             AlgorithmKind::Moabc => "moabc",
             AlgorithmKind::Abc => "abc",
+            AlgorithmKind::Nsga2 => "nsga2",
+            AlgorithmKind::Mopso => "mopso",
+            AlgorithmKind::Mogwo => "mogwo",
+            AlgorithmKind::Mofa => "mofa",
         }
     }
 
@@ -46,11 +83,11 @@ impl fmt::Display for AlgorithmKind {
 impl FromStr for AlgorithmKind {
     type Err = String;
     fn from_str(s: &str) -> std::result::Result<Self, String> {
-        Self::ALL
+        Self::EVERY
             .into_iter()
             .find(|k| k.name().eq_ignore_ascii_case(s))
             .ok_or_else(|| {
-                let names: Vec<_> = Self::ALL.iter().map(|k| k.name()).collect();
+                let names: Vec<_> = Self::EVERY.iter().map(|k| k.name()).collect();
                 format!("unknown algorithm '{s}' (expected one of: {})", names.join(", "))
             })
     }
@@ -74,7 +111,8 @@ impl AlgorithmSettings {
         Self { kind, colony: 100, archive_capacity: 100 }
     }
 
-    /// Runs the chosen optimizer on `problem`.
+    /// Runs the chosen optimizer on `problem`. Algorithms whose schedules need the run's
+    /// length (MOPSO, MOGWO) get the cycle budget of `options` as their horizon.
     pub fn run<P: Problem + ?Sized>(
         &self,
         problem: &P,
@@ -94,6 +132,31 @@ impl AlgorithmSettings {
             AlgorithmKind::Abc => {
                 let config = AbcConfig { colony: self.colony, ..Default::default() };
                 optimize(&Abc::new(config), problem, options, observer)
+            }
+            AlgorithmKind::Nsga2 => {
+                let config = Nsga2Config { population: self.colony, ..Default::default() };
+                optimize(&Nsga2::new(config), problem, options, observer)
+            }
+            AlgorithmKind::Mopso => {
+                let config = MopsoConfig {
+                    swarm: self.colony,
+                    archive: GridArchiveConfig::paper(self.archive_capacity, 7),
+                    max_cycles_hint: options.termination.max_cycles,
+                    ..Default::default()
+                };
+                optimize(&Mopso::new(config), problem, options, observer)
+            }
+            AlgorithmKind::Mogwo => {
+                let config = MogwoConfig {
+                    pack: self.colony,
+                    archive: GridArchiveConfig::paper(self.archive_capacity, 10),
+                    max_cycles_hint: options.termination.max_cycles,
+                };
+                optimize(&Mogwo::new(config), problem, options, observer)
+            }
+            AlgorithmKind::Mofa => {
+                let config = MofaConfig { swarm: self.colony, archive_capacity: self.archive_capacity, ..Default::default() };
+                optimize(&Mofa::new(config), problem, options, observer)
             }
         }
     }

@@ -13,3 +13,6 @@ pub use imoabc_geometry as geometry;
 
 pub mod algorithm;
 pub mod experiments;
+pub mod planner;
+pub mod reference;
+pub mod render;

@@ -16,6 +16,10 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
+    /// Plan routes on a map (the bundled map 1 by default) and print, save and draw them.
+    Plan(cli::plan::PlanArgs),
+    /// Reproduce the paper's experiments (path tables; UF table and figures).
+    Reproduce(cli::reproduce::ReproduceArgs),
     /// Run a bee-colony optimizer on a CEC 2009 UF test problem and report IGD / hypervolume.
     Uf(cli::uf::UfArgs),
     /// Load a map, polygonize its obstacles and report (optionally as JSON / SVG).
@@ -25,6 +29,8 @@ enum Command {
 fn main() {
     let cli = Cli::parse();
     let outcome = match &cli.command {
+        Command::Plan(args) => cli::plan::run(args),
+        Command::Reproduce(args) => cli::reproduce::run(args),
         Command::Uf(args) => cli::uf::run(args),
         Command::Map(args) => cli::map::run(args),
     };

@@ -1,15 +1,36 @@
-//! `imoabc map`: load a map and report its polygonization.
+//! `imoabc map`: load a map, polygonize its obstacles and report, save or draw them.
 
-use super::CliError;
+use super::{write_text, CliError};
+use imoabc::geometry::ObstacleMap;
+use std::path::PathBuf;
 
 /// Arguments of `imoabc map`.
 #[derive(clap::Args, Debug)]
 pub struct MapArgs {
     /// The map: a BMP/PNG/PGM image, a ROS map YAML or a polygon JSON file.
-    pub map: std::path::PathBuf,
+    pub map: PathBuf,
+    /// Write the obstacle polygons (world coordinates) as JSON.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Draw the map with the polygons over the pixels as SVG.
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
 }
 
 /// Runs `imoabc map`.
-pub fn run(_args: &MapArgs) -> Result<(), CliError> {
-    Err("not implemented yet".into())
+pub fn run(args: &MapArgs) -> Result<(), CliError> {
+    let map = ObstacleMap::load(&args.map)?;
+    println!("{}: {}", args.map.display(), map.summary());
+    let write = |path: &PathBuf, text: String| -> Result<(), CliError> {
+        write_text(path, &text)?;
+        println!("wrote {}", path.display());
+        Ok(())
+    };
+    if let Some(path) = &args.json {
+        write(path, map.to_json_string())?;
+    }
+    if let Some(path) = &args.svg {
+        write(path, map.render_svg())?;
+    }
+    Ok(())
 }

@@ -1,3 +1,5 @@
 //! The paper's experiments, reproduced.
 
+pub mod paths;
+pub mod stats;
 pub mod uf;

@@ -440,7 +440,7 @@ const MOFA_SLOW_ZDT1: f64 = 0.6;
 /// The paper's comparison setting on UF1: 500,000 evaluations, 3 seeds. Measured mean
 /// IGD: NSGA-II 5.68e-2, MOPSO 5.92e-2, MOGWO 1.21e-1, MOFA 3.54e-1 (pygmo's NSGA-II:
 /// about 8.0e-2). Release only:
-/// `cargo test --release -p imoabc-core --test baselines -- --ignored --nocapture`).
+/// `cargo test --release -p imoabc-core --test baselines -- --ignored --nocapture`.
 #[test]
 #[ignore = "long: 4 algorithms x 3 seeds x 500,000 evaluations on UF1"]
 fn uf1_at_500k_evaluations() {

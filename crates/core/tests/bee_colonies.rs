@@ -5,14 +5,25 @@ use imoabc_core::algorithms::{Abc, AbcConfig, Imoabc, ImoabcConfig, Moabc, Moabc
 use imoabc_core::indicators::igd;
 use imoabc_core::pareto::dominance::pareto_dominates;
 use imoabc_core::problems::{Rastrigin, Sphere, TestProblem, Zdt};
-use imoabc_core::{optimize, Algorithm, Error, OptimizationResult, Problem, RunOptions, Termination};
+use imoabc_core::{
+    optimize, Algorithm, Error, OptimizationResult, Problem, RunOptions, Termination,
+};
 use std::ops::ControlFlow;
 
 fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
-    rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap().install(f)
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+        .install(f)
 }
 
-fn run<A: Algorithm + Sync, P: Problem>(a: &A, p: &P, seed: u64, term: Termination) -> OptimizationResult {
+fn run<A: Algorithm + Sync, P: Problem>(
+    a: &A,
+    p: &P,
+    seed: u64,
+    term: Termination,
+) -> OptimizationResult {
     optimize(a, p, &RunOptions::new(seed, term), None).expect("run succeeds")
 }
 
@@ -29,6 +40,20 @@ fn assert_same_on_one_and_two_threads<A: Algorithm + Sync>(a: &A) {
 #[test]
 fn imoabc_is_bit_identical_on_one_and_two_threads() {
     assert_same_on_one_and_two_threads(&Imoabc::default());
+}
+
+#[test]
+fn imoabc_variants_are_bit_identical_on_one_and_two_threads() {
+    use imoabc_core::algorithms::mo_colony::{OnlookerNeighbour, OnlookerSelection};
+    use imoabc_core::algorithms::IncomparableRule;
+    let c = ImoabcConfig {
+        onlooker_selection: OnlookerSelection::DominanceCount,
+        onlooker_neighbour: OnlookerNeighbour::Archive,
+        incomparable: IncomparableRule::Random,
+        global_rate: 0.5,
+        ..Default::default()
+    };
+    assert_same_on_one_and_two_threads(&Imoabc::new(c));
 }
 
 #[test]
@@ -50,11 +75,28 @@ fn evaluation_budget_is_never_exceeded() {
     let p = Zdt::standard(1).unwrap();
     for budget in [1u64, 99, 100, 101, 1234, 5000] {
         let r = run(&Imoabc::default(), &p, 1, Termination::evaluations(budget));
-        assert!(r.evaluations <= budget, "imoabc spent {} of {budget}", r.evaluations);
+        assert!(
+            r.evaluations <= budget,
+            "imoabc spent {} of {budget}",
+            r.evaluations
+        );
         let r = run(&Moabc::default(), &p, 1, Termination::evaluations(budget));
-        assert!(r.evaluations <= budget, "moabc spent {} of {budget}", r.evaluations);
-        let r = run(&Abc::default(), &Sphere::new(5).unwrap(), 1, Termination::evaluations(budget));
-        assert!(r.evaluations <= budget, "abc spent {} of {budget}", r.evaluations);
+        assert!(
+            r.evaluations <= budget,
+            "moabc spent {} of {budget}",
+            r.evaluations
+        );
+        let r = run(
+            &Abc::default(),
+            &Sphere::new(5).unwrap(),
+            1,
+            Termination::evaluations(budget),
+        );
+        assert!(
+            r.evaluations <= budget,
+            "abc spent {} of {budget}",
+            r.evaluations
+        );
     }
     // A budget that the cycles exhaust exactly is spent to the last evaluation.
     let r = run(&Imoabc::default(), &p, 1, Termination::evaluations(5000));
@@ -63,7 +105,12 @@ fn evaluation_budget_is_never_exceeded() {
 
 #[test]
 fn cycle_termination_counts_cycles_and_evaluations() {
-    let r = run(&Moabc::default(), &Zdt::standard(1).unwrap(), 3, Termination::cycles(10));
+    let r = run(
+        &Moabc::default(),
+        &Zdt::standard(1).unwrap(),
+        3,
+        Termination::cycles(10),
+    );
     assert_eq!(r.cycles, 10);
     // 100 initial + 10 cycles x (100 employed + 100 onlookers) + scouts (none this early).
     assert_eq!(r.evaluations, 100 + 10 * 200);
@@ -72,8 +119,18 @@ fn cycle_termination_counts_cycles_and_evaluations() {
 #[test]
 fn final_set_is_non_dominated_feasible_and_ranked() {
     for r in [
-        run(&Imoabc::default(), &Zdt::standard(2).unwrap(), 9, Termination::cycles(40)),
-        run(&Moabc::default(), &Zdt::standard(2).unwrap(), 9, Termination::cycles(40)),
+        run(
+            &Imoabc::default(),
+            &Zdt::standard(2).unwrap(),
+            9,
+            Termination::cycles(40),
+        ),
+        run(
+            &Moabc::default(),
+            &Zdt::standard(2).unwrap(),
+            9,
+            Termination::cycles(40),
+        ),
     ] {
         assert!(!r.solutions.is_empty());
         assert!(r.solutions.len() <= 100);
@@ -84,7 +141,10 @@ fn final_set_is_non_dominated_feasible_and_ranked() {
             }
         }
         assert!((r.memberships.iter().sum::<f64>() - 1.0).abs() < 1e-9);
-        assert!(r.memberships.windows(2).all(|w| w[0] >= w[1]), "ordered by membership");
+        assert!(
+            r.memberships.windows(2).all(|w| w[0] >= w[1]),
+            "ordered by membership"
+        );
     }
 }
 
@@ -99,27 +159,77 @@ fn observer_sees_every_cycle_and_can_stop_the_run() {
             ControlFlow::Continue(())
         }
     };
-    let r = optimize(&Imoabc::default(), &Zdt::standard(1).unwrap(), &RunOptions::new(1, Termination::cycles(100)), Some(&mut obs)).unwrap();
+    let r = optimize(
+        &Imoabc::default(),
+        &Zdt::standard(1).unwrap(),
+        &RunOptions::new(1, Termination::cycles(100)),
+        Some(&mut obs),
+    )
+    .unwrap();
     assert_eq!(r.cycles, 5);
     assert_eq!(r.stop_reason, imoabc_core::StopReason::Observer);
-    assert_eq!(seen.iter().map(|s| s.0).collect::<Vec<_>>(), vec![0, 1, 2, 3, 4, 5]);
+    assert_eq!(
+        seen.iter().map(|s| s.0).collect::<Vec<_>>(),
+        vec![0, 1, 2, 3, 4, 5]
+    );
     assert!(seen.windows(2).all(|w| w[0].1 < w[1].1));
 }
 
 #[test]
 fn bad_configurations_are_errors_not_panics() {
     let p = Zdt::standard(1).unwrap();
-    let zero = Imoabc::new(ImoabcConfig { colony: 0, ..Default::default() });
-    assert!(matches!(optimize(&zero, &p, &RunOptions::new(1, Termination::cycles(1)), None), Err(Error::InvalidConfig(_))));
+    let zero = Imoabc::new(ImoabcConfig {
+        colony: 0,
+        ..Default::default()
+    });
+    assert!(matches!(
+        optimize(&zero, &p, &RunOptions::new(1, Termination::cycles(1)), None),
+        Err(Error::InvalidConfig(_))
+    ));
     let mut nan = ImoabcConfig::default();
     nan.archive.neighbourhood_radius = f64::NAN;
-    assert!(matches!(optimize(&Imoabc::new(nan), &p, &RunOptions::new(1, Termination::cycles(1)), None), Err(Error::InvalidConfig(_))));
-    let no_archive = Moabc::new(MoabcConfig { archive_capacity: 0, ..Default::default() });
-    assert!(optimize(&no_archive, &p, &RunOptions::new(1, Termination::cycles(1)), None).is_err());
-    let abc = Abc::new(AbcConfig { colony: 1, ..Default::default() });
-    assert!(optimize(&abc, &Sphere::new(3).unwrap(), &RunOptions::new(1, Termination::cycles(1)), None).is_err());
-    let no_termination = Termination { max_cycles: None, max_evaluations: None };
-    assert!(optimize(&Imoabc::default(), &p, &RunOptions::new(1, no_termination), None).is_err());
+    assert!(matches!(
+        optimize(
+            &Imoabc::new(nan),
+            &p,
+            &RunOptions::new(1, Termination::cycles(1)),
+            None
+        ),
+        Err(Error::InvalidConfig(_))
+    ));
+    let no_archive = Moabc::new(MoabcConfig {
+        archive_capacity: 0,
+        ..Default::default()
+    });
+    assert!(optimize(
+        &no_archive,
+        &p,
+        &RunOptions::new(1, Termination::cycles(1)),
+        None
+    )
+    .is_err());
+    let abc = Abc::new(AbcConfig {
+        colony: 1,
+        ..Default::default()
+    });
+    assert!(optimize(
+        &abc,
+        &Sphere::new(3).unwrap(),
+        &RunOptions::new(1, Termination::cycles(1)),
+        None
+    )
+    .is_err());
+    let no_termination = Termination {
+        max_cycles: None,
+        max_evaluations: None,
+    };
+    assert!(optimize(
+        &Imoabc::default(),
+        &p,
+        &RunOptions::new(1, no_termination),
+        None
+    )
+    .is_err());
 }
 
 struct NanBounds;
@@ -142,7 +252,12 @@ impl Problem for NanBounds {
 
 #[test]
 fn nan_bounds_are_an_error() {
-    let r = optimize(&Imoabc::default(), &NanBounds, &RunOptions::new(1, Termination::cycles(1)), None);
+    let r = optimize(
+        &Imoabc::default(),
+        &NanBounds,
+        &RunOptions::new(1, Termination::cycles(1)),
+        None,
+    );
     assert!(matches!(r, Err(Error::InvalidProblem(_))), "{r:?}");
 }
 
@@ -175,23 +290,51 @@ fn constrained_front_is_found_feasible() {
         assert!(r.solutions.len() > 20);
         for s in &r.solutions {
             assert!(s.objectives[0] + s.objectives[1] >= 1.0 - 1e-12);
-            assert!(s.objectives[0] + s.objectives[1] < 1.05, "{:?}", s.objectives);
+            assert!(
+                s.objectives[0] + s.objectives[1] < 1.05,
+                "{:?}",
+                s.objectives
+            );
         }
     }
 }
 
 #[test]
 fn abc_minimises_sphere_and_rastrigin() {
-    let r = run(&Abc::default(), &Sphere::new(10).unwrap(), 1, Termination::evaluations(60_000));
+    let r = run(
+        &Abc::default(),
+        &Sphere::new(10).unwrap(),
+        1,
+        Termination::evaluations(60_000),
+    );
     assert_eq!(r.solutions.len(), 1);
-    assert!(r.solutions[0].objectives[0] < 1e-6, "sphere: {}", r.solutions[0].objectives[0]);
-    let r = run(&Abc::default(), &Rastrigin::new(5).unwrap(), 1, Termination::evaluations(60_000));
-    assert!(r.solutions[0].objectives[0] < 1.0, "rastrigin: {}", r.solutions[0].objectives[0]);
+    assert!(
+        r.solutions[0].objectives[0] < 1e-6,
+        "sphere: {}",
+        r.solutions[0].objectives[0]
+    );
+    let r = run(
+        &Abc::default(),
+        &Rastrigin::new(5).unwrap(),
+        1,
+        Termination::evaluations(60_000),
+    );
+    assert!(
+        r.solutions[0].objectives[0] < 1.0,
+        "rastrigin: {}",
+        r.solutions[0].objectives[0]
+    );
 }
 
 fn zdt1_igd<A: Algorithm>(a: &A, seed: u64) -> f64 {
     let p = Zdt::standard(1).unwrap();
-    let r = optimize(a, &p, &RunOptions::new(seed, Termination::evaluations(50_000)), None).unwrap();
+    let r = optimize(
+        a,
+        &p,
+        &RunOptions::new(seed, Termination::evaluations(50_000)),
+        None,
+    )
+    .unwrap();
     igd(&p.pareto_front(1000), &r.objectives())
 }
 

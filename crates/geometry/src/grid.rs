@@ -144,7 +144,7 @@ impl OccupancyGrid {
 
 /// Checks that a resolution is finite, positive and not absurdly large.
 pub(crate) fn check_resolution(resolution: f64) -> Result<(), MapError> {
-    if resolution.is_finite() && resolution > 0.0 && resolution <= 1e6 && resolution >= 1e-9 {
+    if (1e-9..=1e6).contains(&resolution) {
         Ok(())
     } else {
         Err(MapError::BadResolution { value: resolution })

@@ -24,17 +24,45 @@ pub(crate) struct Traced {
     pub pinches: Vec<Point>,
 }
 
-/// Outgoing boundary directions at bottom-up grid vertex `(x, y)`, as a 4-bit mask (E, N, W, S).
-#[inline]
-fn out_dirs(g: &OccupancyGrid, x: i64, y: i64) -> u8 {
-    let ne = g.occ(x, y);
-    let nw = g.occ(x - 1, y);
-    let sw = g.occ(x - 1, y - 1);
-    let se = g.occ(x, y - 1);
-    u8::from(ne && !se)
-        | u8::from(nw && !ne) << 1
-        | u8::from(sw && !nw) << 2
-        | u8::from(se && !sw) << 3
+/// Outgoing boundary directions (bits E, N, W, S) for each 4-bit vertex code
+/// `ne | nw << 1 | sw << 2 | se << 3` of the cells around a vertex.
+const OUT: [u8; 16] = {
+    let mut t = [0u8; 16];
+    let mut c = 0;
+    while c < 16 {
+        let (ne, nw, sw, se) = (c & 1 != 0, c & 2 != 0, c & 4 != 0, c & 8 != 0);
+        t[c] = (ne && !se) as u8
+            | ((nw && !ne) as u8) << 1
+            | ((sw && !nw) as u8) << 2
+            | ((se && !sw) as u8) << 3;
+        c += 1;
+    }
+    t
+};
+
+/// The 4-bit code of every grid vertex, `(w + 1) × (h + 1)`, bottom-up, row-major.
+fn vertex_codes(g: &OccupancyGrid) -> Vec<u8> {
+    let (w, h) = (g.width(), g.height());
+    let cells = g.cells();
+    // Bottom-up cell value, shifted by one so that the border reads as free.
+    let occ = |cx: usize, cy: usize| -> u8 {
+        if cx == 0 || cy == 0 || cx > w || cy > h {
+            0
+        } else {
+            u8::from(cells[(h - cy) * w + (cx - 1)])
+        }
+    };
+    let mut codes = vec![0u8; (w + 1) * (h + 1)];
+    for y in 0..=h {
+        for x in 0..=w {
+            let ne = occ(x + 1, y + 1);
+            let nw = occ(x, y + 1);
+            let sw = occ(x, y);
+            let se = occ(x + 1, y);
+            codes[y * (w + 1) + x] = ne | nw << 1 | sw << 2 | se << 3;
+        }
+    }
+    codes
 }
 
 /// Labels the 8-connected obstacle components; returns labels (bottom-up, `u32::MAX` = free)
@@ -47,7 +75,7 @@ fn label_components(g: &OccupancyGrid) -> (Vec<u32>, usize) {
     for cy in 0..h {
         for cx in 0..w {
             let i = (cy * w + cx) as usize;
-            if labels[i] != u32::MAX || !g.occ(cx, cy) {
+            if labels[i] != u32::MAX || !g.cells()[((h - 1 - cy) * w + cx) as usize] {
                 continue;
             }
             labels[i] = count;
@@ -79,10 +107,15 @@ pub(crate) fn trace(g: &OccupancyGrid) -> Traced {
     let mut polygons = vec![Polygon::default(); regions];
     let vw = w + 1;
     let mut visited = vec![0u8; ((w + 1) * (h + 1)) as usize];
+    let codes = vertex_codes(g);
+    let out_dirs = |x: i64, y: i64| OUT[codes[(y * vw + x) as usize] as usize];
     let mut ring: Vec<(i64, i64)> = Vec::new();
     for sy in 0..=h {
         for sx in 0..=w {
-            let mut todo = out_dirs(g, sx, sy) & !visited[(sy * vw + sx) as usize];
+            if codes[(sy * vw + sx) as usize] == 0 || codes[(sy * vw + sx) as usize] == 15 {
+                continue;
+            }
+            let mut todo = out_dirs(sx, sy) & !visited[(sy * vw + sx) as usize];
             while todo != 0 {
                 let sd = todo.trailing_zeros() as usize;
                 ring.clear();
@@ -91,7 +124,7 @@ pub(crate) fn trace(g: &OccupancyGrid) -> Traced {
                     visited[(y * vw + x) as usize] |= 1 << d;
                     x += DX[d];
                     y += DY[d];
-                    let outs = out_dirs(g, x, y);
+                    let outs = out_dirs(x, y);
                     let nd = if outs.count_ones() == 1 {
                         outs.trailing_zeros() as usize
                     } else {
@@ -105,7 +138,7 @@ pub(crate) fn trace(g: &OccupancyGrid) -> Traced {
                         break;
                     }
                 }
-                todo = out_dirs(g, sx, sy) & !visited[(sy * vw + sx) as usize];
+                todo = out_dirs(sx, sy) & !visited[(sy * vw + sx) as usize];
                 // The cell on the left of the first edge owns this loop.
                 let (lx, ly) = match sd {
                     0 => (sx, sy),
@@ -132,7 +165,8 @@ pub(crate) fn trace(g: &OccupancyGrid) -> Traced {
     let mut pinches = Vec::new();
     for y in 1..h {
         for x in 1..w {
-            if g.is_pinch(x, y) {
+            let code = codes[(y * vw + x) as usize];
+            if code == 0b0101 || code == 0b1010 {
                 pinches.push(g.world(x, y));
             }
         }

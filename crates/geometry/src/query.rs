@@ -128,6 +128,9 @@ fn clearance_with<P: PieceSet + ?Sized>(
     d: Vector,
     max_d2: f64,
 ) -> Option<(f64, Point, Point)> {
+    let b = a + d;
+    let smin = a.inf(&b);
+    let smax = a.sup(&b);
     m.piece_bvh
         .find_best(
             max_d2,
@@ -136,6 +139,13 @@ fn clearance_with<P: PieceSet + ?Sized>(
                     return f64::MAX;
                 }
                 let (min, max) = node_box(node);
+                // Cheap lower bound first (box to box); the exact one only if it may beat `best`.
+                let gx = (min.x - smax.x).max(smin.x - max.x).max(0.0);
+                let gy = (min.y - smax.y).max(smin.y - max.y).max(0.0);
+                let lb = gx * gx + gy * gy;
+                if lb >= best {
+                    return lb;
+                }
                 segment_box_dist2(a, d, min, max)
             },
             |i, _best| {
@@ -184,6 +194,17 @@ impl ObstacleMap {
             return 0.0;
         }
         let mut sum = 0.0;
+        if self.seams_horizontal {
+            // Only a horizontal segment can run along a horizontal seam: binary search its y.
+            let start = self.seams.partition_point(|s| s[0].y < a.y);
+            for s in self.seams[start..].iter().take_while(|s| s[0].y == a.y) {
+                sum += collinear_overlap(a, d, s[0], s[1]);
+                if stop_at_first && sum > 0.0 {
+                    break;
+                }
+            }
+            return sum;
+        }
         self.seam_bvh.traverse(|node| {
             if let Some(i) = node.leaf_data() {
                 let s = self.seams[i as usize];

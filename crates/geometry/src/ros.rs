@@ -155,7 +155,7 @@ pub(crate) fn ros_mask(img: &DynamicImage, meta: &RosMapMeta) -> Vec<bool> {
         }
         let occ = (255.0 - avg) / 255.0;
         // Occupied (occ > occupied_thresh) or unknown: only a free cell is not an obstacle.
-        !(occ < meta.free_thresh)
+        occ >= meta.free_thresh || occ.is_nan()
     };
     match img.color() {
         C::L8 | C::L16 => img

@@ -322,7 +322,16 @@ impl ObstacleMap {
             Pieces::Rects(r) => r.len(),
             Pieces::Convex(c) => c.len(),
         };
-        let seam_bvh = bvh_of(seams.iter().map(|s| aabb_of(s)));
+        // Horizontal seams (rasters) are searched by y in a sorted list, not through a BVH.
+        let mut seams = seams;
+        if seams_horizontal {
+            seams.sort_by(|a, b| a[0].y.total_cmp(&b[0].y).then(a[0].x.total_cmp(&b[0].x)));
+        }
+        let seam_bvh = if seams_horizontal {
+            Bvh::new()
+        } else {
+            bvh_of(seams.iter().map(|s| aabb_of(s)))
+        };
         let pinch_bvh = bvh_of(pinches.iter().map(|&p| Aabb::new(p, p)));
         let stats = MapStats {
             regions: polygons.len(),

@@ -23,7 +23,11 @@ pub struct AbcConfig {
 
 impl Default for AbcConfig {
     fn default() -> Self {
-        Self { colony: 100, limit: 100, dims_per_move: 1 }
+        Self {
+            colony: 100,
+            limit: 100,
+            dims_per_move: 1,
+        }
     }
 }
 
@@ -63,13 +67,23 @@ fn remember_best(best: &mut Vec<Solution>, s: &Solution) {
 /// Onlooker weights of Karaboga & Akay (2011): feasible sources `0.5 + 0.5 fit/max fit`
 /// with `fit = 1/(1+f)` (f >= 0) or `1+|f|`; infeasible ones `0.5 (1 − cv/Σcv)`.
 fn onlooker_weights(sources: &[Solution], weights: &mut Vec<f64>) {
-    let fit = |f: f64| if f >= 0.0 { 1.0 / (1.0 + f) } else { 1.0 + f.abs() };
+    let fit = |f: f64| {
+        if f >= 0.0 {
+            1.0 / (1.0 + f)
+        } else {
+            1.0 + f.abs()
+        }
+    };
     let max_fit = sources
         .iter()
         .filter(|s| s.is_feasible())
         .map(|s| fit(s.objectives[0]))
         .fold(0.0, f64::max);
-    let total_cv: f64 = sources.iter().filter(|s| !s.is_feasible()).map(|s| s.violation).sum();
+    let total_cv: f64 = sources
+        .iter()
+        .filter(|s| !s.is_feasible())
+        .map(|s| s.violation)
+        .sum();
     weights.clear();
     weights.extend(sources.iter().map(|s| {
         if s.is_feasible() {
@@ -101,7 +115,9 @@ impl Algorithm for Abc {
             )));
         }
         if self.config.dims_per_move == 0 {
-            return Err(Error::InvalidConfig("dims_per_move must be positive".into()));
+            return Err(Error::InvalidConfig(
+                "dims_per_move must be positive".into(),
+            ));
         }
         Ok(())
     }
@@ -121,7 +137,11 @@ impl Algorithm for Abc {
         Ok(state)
     }
 
-    fn cycle<P: Problem + ?Sized>(&self, st: &mut AbcState, ctx: &mut Context<'_, P>) -> Result<()> {
+    fn cycle<P: Problem + ?Sized>(
+        &self,
+        st: &mut AbcState,
+        ctx: &mut Context<'_, P>,
+    ) -> Result<()> {
         let sn = st.food.len();
         if sn < 2 {
             return Ok(());
@@ -165,17 +185,30 @@ impl Abc {
     ) -> Result<()> {
         let sn = st.food.len();
         let count = st.chosen.len();
-        st.candidates.resize_with(count, || st.food.sources[0].clone());
+        st.candidates
+            .resize_with(count, || st.food.sources[0].clone());
         for (c, &i) in st.chosen.iter().enumerate() {
             let k = index_other_than(sn, i, &mut ctx.rng);
             let cand = &mut st.candidates[c];
             cand.copy_from(&st.food.sources[i]);
-            abc_move(&mut cand.x, &st.food.sources[i].x, &st.food.sources[k].x, dims, bounds, &mut ctx.rng);
+            abc_move(
+                &mut cand.x,
+                &st.food.sources[i].x,
+                &st.food.sources[k].x,
+                dims,
+                bounds,
+                &mut ctx.rng,
+            );
         }
         let n = ctx.evaluate(&mut st.candidates[..count])?;
         for (c, &i) in st.chosen[..n].iter().enumerate() {
             // Single objective: incomparable means equal, so the source is kept.
-            st.food.greedy(i, &st.candidates[c], IncomparableRule::KeepSource, &mut ctx.rng);
+            st.food.greedy(
+                i,
+                &st.candidates[c],
+                IncomparableRule::KeepSource,
+                &mut ctx.rng,
+            );
             remember_best(&mut st.best, &st.candidates[c]);
         }
         Ok(())

@@ -14,11 +14,12 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum IncomparableRule {
-    /// Keep the source (the candidate is still offered to the archive).
+    /// Keep the source (the candidate is still offered to the archive). IMOABC's
+    /// default: a source moves only to a candidate that dominates it.
     KeepSource,
     /// Move to the candidate.
     AcceptCandidate,
-    /// Move with probability 1/2 (drawn from the run's generator).
+    /// Move with probability 1/2 (drawn from the run's generator). MOABC's default.
     #[default]
     Random,
 }
@@ -98,7 +99,9 @@ impl FoodSources {
         only_worst: bool,
         ctx: &mut Context<'_, P>,
     ) -> Result<Vec<usize>> {
-        let mut abandoned: Vec<usize> = (0..self.len()).filter(|&i| self.trials[i] > limit).collect();
+        let mut abandoned: Vec<usize> = (0..self.len())
+            .filter(|&i| self.trials[i] > limit)
+            .collect();
         if only_worst && abandoned.len() > 1 {
             let worst = abandoned
                 .iter()

@@ -8,7 +8,8 @@ use crate::driver::Context;
 use crate::error::{Error, Result};
 use crate::pareto::archive::{Archive, ArchiveConfig};
 use crate::pareto::crowding::crowding_distance;
-use crate::pareto::dominance::constrained_dominates;
+use crate::pareto::dominance::domination_counts;
+use crate::pareto::sorting::fast_non_dominated_sort;
 use crate::problem::Problem;
 use crate::solution::Solution;
 use rand::RngExt;
@@ -58,6 +59,32 @@ pub enum GuideSelection {
     CrowdingTournament,
 }
 
+/// How the onlooker bees choose the food source they exploit (step 4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum OnlookerSelection {
+    /// Roulette wheel on eq. 3, `P_i ∝ dom(i) + 1` (MOABC §2.1; DESIGN's reading).
+    #[default]
+    DominanceCount,
+    /// Binary tournament on (non-dominated rank, crowding distance) of the colony: of two
+    /// random sources the one of lower rank wins, and of equal rank the less crowded
+    /// (§3.1.2: "x is superior to y iff x_rank < y_rank or x_rank = y_rank and
+    /// x_dist > y_dist", so that "top-performing individuals have a higher probability
+    /// of survival").
+    RankCrowding,
+}
+
+/// Where the onlookers' eq.-2 neighbour x_k comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum OnlookerNeighbour {
+    /// A random other food source, `k ≠ i` (eq. 2 as printed).
+    #[default]
+    Colony,
+    /// An archive member, drawn like the employed bees' guide.
+    Archive,
+}
+
 /// Everything that distinguishes one multi-objective bee colony from another.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ColonySettings {
@@ -75,6 +102,10 @@ pub struct ColonySettings {
     pub dims_per_move: usize,
     /// Greedy selection when neither source nor candidate dominates.
     pub incomparable: IncomparableRule,
+    /// How onlookers choose a source.
+    pub onlooker_selection: OnlookerSelection,
+    /// Where the onlookers' neighbour comes from.
+    pub onlooker_neighbour: OnlookerNeighbour,
 }
 
 impl ColonySettings {
@@ -88,11 +119,15 @@ impl ColonySettings {
         }
         if let EmployedMove::GlobalNeighbourhood { rate, .. } = self.employed {
             if !(0.0..=1.0).contains(&rate) {
-                return Err(Error::InvalidConfig(format!("eq. 13 rate must be in [0, 1], got {rate}")));
+                return Err(Error::InvalidConfig(format!(
+                    "eq. 13 rate must be in [0, 1], got {rate}"
+                )));
             }
         }
         if self.dims_per_move == 0 {
-            return Err(Error::InvalidConfig("dims_per_move must be positive".into()));
+            return Err(Error::InvalidConfig(
+                "dims_per_move must be positive".into(),
+            ));
         }
         self.archive.validate()
     }
@@ -107,6 +142,8 @@ pub struct ColonyState {
     chosen: Vec<usize>,
     weights: Vec<f64>,
     guide_crowding: Vec<f64>,
+    rank: Vec<usize>,
+    crowding: Vec<f64>,
 }
 
 impl ColonyState {
@@ -122,7 +159,10 @@ impl ColonyState {
 }
 
 /// Creates the colony (eq. 1), evaluates it and fills the archive (steps 1–2).
-pub fn initialize<P: Problem + ?Sized>(s: &ColonySettings, ctx: &mut Context<'_, P>) -> Result<ColonyState> {
+pub fn initialize<P: Problem + ?Sized>(
+    s: &ColonySettings,
+    ctx: &mut Context<'_, P>,
+) -> Result<ColonyState> {
     let food = FoodSources::random(s.colony, ctx)?;
     let mut archive = Archive::new(s.archive);
     archive.update(food.sources.iter());
@@ -133,12 +173,18 @@ pub fn initialize<P: Problem + ?Sized>(s: &ColonySettings, ctx: &mut Context<'_,
         chosen: Vec::with_capacity(s.colony),
         weights: Vec::with_capacity(s.colony),
         guide_crowding: Vec::new(),
+        rank: Vec::new(),
+        crowding: Vec::new(),
     })
 }
 
 /// One cycle: employed phase, onlooker phase (eq. 3), scouts, archive update and pruning
 /// (steps 3–7).
-pub fn cycle<P: Problem + ?Sized>(s: &ColonySettings, st: &mut ColonyState, ctx: &mut Context<'_, P>) -> Result<()> {
+pub fn cycle<P: Problem + ?Sized>(
+    s: &ColonySettings,
+    st: &mut ColonyState,
+    ctx: &mut Context<'_, P>,
+) -> Result<()> {
     let sn = st.food.len();
     if sn < 4 || st.archive.is_empty() {
         return Ok(());
@@ -158,7 +204,9 @@ pub fn cycle<P: Problem + ?Sized>(s: &ColonySettings, st: &mut ColonyState, ctx:
         let v = &mut st.candidates[c].x;
         v.copy_from_slice(x);
         match s.employed {
-            EmployedMove::ArchiveGuided => abc_move(v, x, guide, s.dims_per_move, &bounds, &mut ctx.rng),
+            EmployedMove::ArchiveGuided => {
+                abc_move(v, x, guide, s.dims_per_move, &bounds, &mut ctx.rng)
+            }
             EmployedMove::GlobalNeighbourhood { form, rate } => {
                 let a = index_other_than(sn, i, &mut ctx.rng);
                 let mut b = index_other_than(sn, i, &mut ctx.rng);
@@ -169,12 +217,16 @@ pub fn cycle<P: Problem + ?Sized>(s: &ColonySettings, st: &mut ColonyState, ctx:
                 let (xa, xb) = (&st.food.sources[a].x, &st.food.sources[b].x);
                 let forced = ctx.rng.random_range(0..v.len());
                 for j in 0..v.len() {
-                    if j != forced && (rate <= 0.0 || (rate < 1.0 && ctx.rng.random::<f64>() >= rate)) {
+                    if j != forced
+                        && (rate <= 0.0 || (rate < 1.0 && ctx.rng.random::<f64>() >= rate))
+                    {
                         continue;
                     }
                     v[j] = match form {
                         GlobalForm::AsPrinted => r1 * x[j] + r2 * guide[j] + r3 * (xa[j] - xb[j]),
-                        GlobalForm::ShiftInvariant => x[j] + r2 * (guide[j] - x[j]) + r3 * (xa[j] - xb[j]),
+                        GlobalForm::ShiftInvariant => {
+                            x[j] + r2 * (guide[j] - x[j]) + r3 * (xa[j] - xb[j])
+                        }
                     };
                 }
                 clamp_to_bounds(v, &bounds);
@@ -183,21 +235,45 @@ pub fn cycle<P: Problem + ?Sized>(s: &ColonySettings, st: &mut ColonyState, ctx:
     }
     evaluate_and_select(s, st, ctx)?;
 
-    // Onlooker bees (step 4): sources drawn by eq. 3, moved by eq. 2 with a colony neighbour.
-    onlooker_weights(&st.food.sources, &mut st.weights);
-    let total: f64 = st.weights.iter().sum();
+    // Onlooker bees (step 4): sources drawn by eq. 3 (or by rank and crowding), moved
+    // by eq. 2 with a colony (or archive) neighbour.
     st.chosen.clear();
-    for _ in 0..sn {
-        let i = roulette(&st.weights, total, &mut ctx.rng);
-        st.chosen.push(i);
+    match s.onlooker_selection {
+        OnlookerSelection::DominanceCount => {
+            onlooker_weights(&st.food.sources, &mut st.weights);
+            let total: f64 = st.weights.iter().sum();
+            for _ in 0..sn {
+                let i = roulette(&st.weights, total, &mut ctx.rng);
+                st.chosen.push(i);
+            }
+        }
+        OnlookerSelection::RankCrowding => {
+            rank_and_crowding(&st.food.sources, &mut st.rank, &mut st.crowding);
+            for _ in 0..sn {
+                let a = ctx.rng.random_range(0..sn);
+                let b = ctx.rng.random_range(0..sn);
+                let better = st.rank[b] < st.rank[a]
+                    || (st.rank[b] == st.rank[a] && st.crowding[b] > st.crowding[a]);
+                st.chosen.push(if better { b } else { a });
+            }
+        }
+    }
+    if s.onlooker_neighbour == OnlookerNeighbour::Archive {
+        refresh_guide_crowding(s, st);
     }
     prepare_candidates(st);
     for c in 0..sn {
         let i = st.chosen[c];
-        let k = index_other_than(sn, i, &mut ctx.rng);
         let v = &mut st.candidates[c].x;
-        v.copy_from_slice(&st.food.sources[i].x);
-        abc_move(v, &st.food.sources[i].x, &st.food.sources[k].x, s.dims_per_move, &bounds, &mut ctx.rng);
+        let x = &st.food.sources[i].x;
+        v.copy_from_slice(x);
+        let neighbour = match s.onlooker_neighbour {
+            OnlookerNeighbour::Colony => &st.food.sources[index_other_than(sn, i, &mut ctx.rng)].x,
+            OnlookerNeighbour::Archive => {
+                &st.archive.members()[pick_guide(s.guide, &st.guide_crowding, &mut ctx.rng)].x
+            }
+        };
+        abc_move(v, x, neighbour, s.dims_per_move, &bounds, &mut ctx.rng);
     }
     evaluate_and_select(s, st, ctx)?;
 
@@ -226,7 +302,12 @@ fn evaluate_and_select<P: Problem + ?Sized>(
     let count = st.chosen.len();
     let n = ctx.evaluate(&mut st.candidates[..count])?;
     for c in 0..n {
-        st.food.greedy(st.chosen[c], &st.candidates[c], s.incomparable, &mut ctx.rng);
+        st.food.greedy(
+            st.chosen[c],
+            &st.candidates[c],
+            s.incomparable,
+            &mut ctx.rng,
+        );
         st.archive.offer(&st.candidates[c]);
     }
     Ok(())
@@ -235,11 +316,31 @@ fn evaluate_and_select<P: Problem + ?Sized>(
 /// Eq. 3 with DESIGN's reading: fit_i = (dom(i) + 1) / SN, where dom(i) counts the colony
 /// members i constrained-dominates; the `+1` makes an all-non-dominated colony uniform.
 /// Probabilities are `fit_i / Σ fit`; `roulette` normalises, so the weights are dom(i)+1.
+/// The counts come from [`domination_counts`] (O(n log n) for two feasible objectives).
 pub fn onlooker_weights(sources: &[Solution], weights: &mut Vec<f64>) {
+    let mut counts = Vec::with_capacity(sources.len());
+    domination_counts(sources, &mut counts);
     weights.clear();
-    weights.extend(sources.iter().map(|a| {
-        1.0 + sources.iter().filter(|b| constrained_dominates(a, b)).count() as f64
-    }));
+    weights.extend(counts.iter().map(|&c| 1.0 + c as f64));
+}
+
+/// The non-dominated rank (0 = first front) and the crowding distance within its front of
+/// every source (§3.1.2).
+fn rank_and_crowding(sources: &[Solution], rank: &mut Vec<usize>, crowding: &mut Vec<f64>) {
+    rank.clear();
+    rank.resize(sources.len(), 0);
+    crowding.clear();
+    crowding.resize(sources.len(), 0.0);
+    for (r, front) in fast_non_dominated_sort(sources).iter().enumerate() {
+        let points: Vec<&[f64]> = front
+            .iter()
+            .map(|&i| sources[i].objectives.as_slice())
+            .collect();
+        for (&i, d) in front.iter().zip(crowding_distance(&points)) {
+            rank[i] = r;
+            crowding[i] = d;
+        }
+    }
 }
 
 fn refresh_guide_crowding(s: &ColonySettings, st: &mut ColonyState) {
@@ -247,7 +348,12 @@ fn refresh_guide_crowding(s: &ColonySettings, st: &mut ColonyState) {
     match s.guide {
         GuideSelection::Uniform => st.guide_crowding.resize(st.archive.len(), 0.0),
         GuideSelection::CrowdingTournament => {
-            let points: Vec<&[f64]> = st.archive.members().iter().map(|m| m.objectives.as_slice()).collect();
+            let points: Vec<&[f64]> = st
+                .archive
+                .members()
+                .iter()
+                .map(|m| m.objectives.as_slice())
+                .collect();
             st.guide_crowding = crowding_distance(&points);
         }
     }

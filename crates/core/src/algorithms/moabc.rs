@@ -3,7 +3,10 @@
 //! crowding distance.
 
 use super::colony::IncomparableRule;
-use super::mo_colony::{self, ColonySettings, ColonyState, EmployedMove, GuideSelection};
+use super::mo_colony::{
+    self, ColonySettings, ColonyState, EmployedMove, GuideSelection, OnlookerNeighbour,
+    OnlookerSelection,
+};
 use crate::driver::{Algorithm, Context};
 use crate::error::Result;
 use crate::pareto::archive::ArchiveConfig;
@@ -29,7 +32,13 @@ pub struct MoabcConfig {
 
 impl Default for MoabcConfig {
     fn default() -> Self {
-        Self { colony: 100, limit: 100, archive_capacity: 100, dims_per_move: 1, incomparable: IncomparableRule::Random }
+        Self {
+            colony: 100,
+            limit: 100,
+            archive_capacity: 100,
+            dims_per_move: 1,
+            incomparable: IncomparableRule::Random,
+        }
     }
 }
 
@@ -56,6 +65,8 @@ impl Moabc {
             guide: GuideSelection::Uniform,
             dims_per_move: c.dims_per_move,
             incomparable: c.incomparable,
+            onlooker_selection: OnlookerSelection::DominanceCount,
+            onlooker_neighbour: OnlookerNeighbour::Colony,
         }
     }
 }
@@ -75,7 +86,11 @@ impl Algorithm for Moabc {
         mo_colony::initialize(&self.settings(), ctx)
     }
 
-    fn cycle<P: Problem + ?Sized>(&self, state: &mut ColonyState, ctx: &mut Context<'_, P>) -> Result<()> {
+    fn cycle<P: Problem + ?Sized>(
+        &self,
+        state: &mut ColonyState,
+        ctx: &mut Context<'_, P>,
+    ) -> Result<()> {
         mo_colony::cycle(&self.settings(), state, ctx)
     }
 

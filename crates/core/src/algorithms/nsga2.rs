@@ -69,6 +69,7 @@ impl Nsga2Config {
     }
 }
 
+/// `Ok` when `p` is in `[0, 1]` (NaN is not), an `InvalidConfig` naming `name` otherwise.
 pub(crate) fn check_probability(name: &str, p: f64) -> Result<()> {
     if (0.0..=1.0).contains(&p) {
         Ok(())

@@ -5,7 +5,10 @@ use rand::RngExt;
 
 /// A uniformly random point in the box (paper eq. 1): `x_j = lo_j + U(0,1) (hi_j − lo_j)`.
 pub fn random_point(bounds: &[(f64, f64)], rng: &mut Rng) -> Vec<f64> {
-    bounds.iter().map(|&(lo, hi)| lo + rng.random::<f64>() * (hi - lo)).collect()
+    bounds
+        .iter()
+        .map(|&(lo, hi)| lo + rng.random::<f64>() * (hi - lo))
+        .collect()
 }
 
 /// Overwrites `x` with a uniformly random point of the box (eq. 1), without allocating.
@@ -47,7 +50,7 @@ pub fn simplex3(rng: &mut Rng) -> [f64; 3] {
 /// Roulette-wheel selection: an index drawn with probability proportional to `weights`
 /// (non-negative, not all zero; all zero gives a uniform draw).
 pub fn roulette(weights: &[f64], total: f64, rng: &mut Rng) -> usize {
-    if !(total > 0.0) {
+    if total.is_nan() || total <= 0.0 {
         return rng.random_range(0..weights.len());
     }
     let mut r = rng.random::<f64>() * total;

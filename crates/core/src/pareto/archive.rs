@@ -29,15 +29,20 @@ pub struct ArchiveConfig {
 impl ArchiveConfig {
     /// An archive of `capacity` members without radius pruning.
     pub fn with_capacity(capacity: usize) -> Self {
-        Self { capacity, neighbourhood_radius: 0.0 }
+        Self {
+            capacity,
+            neighbourhood_radius: 0.0,
+        }
     }
 
     /// Checks that the capacity is positive and the radius finite and non-negative.
     pub fn validate(&self) -> Result<()> {
         if self.capacity == 0 {
-            return Err(Error::InvalidConfig("archive capacity must be positive".into()));
+            return Err(Error::InvalidConfig(
+                "archive capacity must be positive".into(),
+            ));
         }
-        if !(self.neighbourhood_radius >= 0.0) || !self.neighbourhood_radius.is_finite() {
+        if !self.neighbourhood_radius.is_finite() || self.neighbourhood_radius < 0.0 {
             return Err(Error::InvalidConfig(format!(
                 "neighbourhood radius must be finite and >= 0, got {}",
                 self.neighbourhood_radius
@@ -48,16 +53,33 @@ impl ArchiveConfig {
 }
 
 /// A bounded set of mutually non-dominated solutions.
+///
+/// **Two-objective fast path.** While every member is feasible with two finite
+/// objectives, the members are kept sorted by the first objective (the second is then
+/// strictly decreasing), so [`Archive::offer`] finds whether a candidate is dominated with
+/// one binary search and the members it dominates as one contiguous run, and radius
+/// pruning only looks at neighbours within `R_n` along the first objective. The result is
+/// the same set the general O(n) scans give (proptests below compare them).
 #[derive(Clone, Debug)]
 pub struct Archive {
     config: ArchiveConfig,
     members: Vec<Solution>,
+    /// `true` when every member is feasible with exactly two finite objectives; the
+    /// members are then sorted by the first objective, ascending.
+    sorted2: bool,
+    /// Evicted members kept for their allocations.
+    spare: Vec<Solution>,
 }
 
 impl Archive {
     /// An empty archive.
     pub fn new(config: ArchiveConfig) -> Self {
-        Self { config, members: Vec::with_capacity(config.capacity + 1) }
+        Self {
+            config,
+            members: Vec::with_capacity(config.capacity + 1),
+            sorted2: true,
+            spare: Vec::new(),
+        }
     }
 
     /// The configuration.
@@ -65,7 +87,8 @@ impl Archive {
         &self.config
     }
 
-    /// The members, in no particular order.
+    /// The members. While every member is feasible with two finite objectives they are
+    /// sorted by the first objective (ascending); otherwise in no particular order.
     pub fn members(&self) -> &[Solution] {
         &self.members
     }
@@ -80,10 +103,28 @@ impl Archive {
         self.members.is_empty()
     }
 
+    /// `true` when the members are sorted by the first objective and the two-objective
+    /// fast path is in use.
+    pub fn is_sorted_two_objective(&self) -> bool {
+        self.sorted2
+    }
+
     /// Offers one candidate without pruning: it enters when no member dominates it and no
     /// member has the same objective vector and violation; the members it dominates leave.
     /// Returns whether it entered.
     pub fn offer(&mut self, candidate: &Solution) -> bool {
+        if self.sorted2 && fast_eligible(candidate) {
+            return self.offer_sorted2(candidate);
+        }
+        let entered = self.offer_general(candidate);
+        if entered {
+            self.restore_order();
+        }
+        entered
+    }
+
+    /// The general O(n) offer (any number of objectives, constraints).
+    fn offer_general(&mut self, candidate: &Solution) -> bool {
         for m in &self.members {
             match constrained_dominance(m, candidate) {
                 Dominance::First => return false,
@@ -96,9 +137,56 @@ impl Archive {
                 _ => {}
             }
         }
-        self.members.retain(|m| constrained_dominance(candidate, m) != Dominance::First);
-        self.members.push(candidate.clone());
+        self.members
+            .retain(|m| constrained_dominance(candidate, m) != Dominance::First);
+        let entry = self.fresh(candidate);
+        self.members.push(entry);
         true
+    }
+
+    /// The two-objective offer on the sorted archive: O(log n) to decide, plus the
+    /// shift of the members behind the insertion point.
+    fn offer_sorted2(&mut self, c: &Solution) -> bool {
+        let (c1, c2) = (c.objectives[0], c.objectives[1]);
+        // Members with f1 <= c1 form a prefix; its last member has the smallest f2 of it.
+        let p = self.members.partition_point(|m| m.objectives[0] <= c1);
+        if p > 0 && self.members[p - 1].objectives[1] <= c2 {
+            return false; // dominated by, or equal to, members[p - 1]
+        }
+        // Members with f1 >= c1 form a suffix from q; those of it with f2 >= c2 (all
+        // dominated by c, none equal to it) are a run at its start.
+        let q = self.members.partition_point(|m| m.objectives[0] < c1);
+        let r = q + self.members[q..].partition_point(|m| m.objectives[1] >= c2);
+        if r > q {
+            self.members[q].copy_from(c);
+            let evicted = self.members.drain(q + 1..r);
+            self.spare.extend(evicted);
+            self.spare.truncate(self.config.capacity);
+        } else {
+            let entry = self.fresh(c);
+            self.members.insert(q, entry);
+        }
+        true
+    }
+
+    /// A copy of `c`, reusing an evicted member's allocations when one is available.
+    fn fresh(&mut self, c: &Solution) -> Solution {
+        match self.spare.pop() {
+            Some(mut s) => {
+                s.copy_from(c);
+                s
+            }
+            None => c.clone(),
+        }
+    }
+
+    /// Re-establishes the sorted order when every member is fast-path eligible.
+    fn restore_order(&mut self) {
+        self.sorted2 = self.members.iter().all(fast_eligible);
+        if self.sorted2 {
+            self.members
+                .sort_by(|a, b| a.objectives[0].total_cmp(&b.objectives[0]));
+        }
     }
 
     /// Offers every candidate, then prunes (radius, then crowding truncation). Returns
@@ -114,64 +202,150 @@ impl Archive {
     /// Applies radius pruning and then crowding truncation down to the capacity.
     pub fn prune(&mut self) {
         if self.config.neighbourhood_radius > 0.0 && self.members.len() > 2 {
-            self.prune_by_radius();
+            if self.is_sorted_two_objective() {
+                prune_by_radius_sorted2(&mut self.members, self.config.neighbourhood_radius);
+            } else {
+                prune_by_radius(&mut self.members, self.config.neighbourhood_radius);
+            }
         }
         if self.members.len() > self.config.capacity {
-            truncate_by_crowding(&mut self.members, self.config.capacity);
+            if self.is_sorted_two_objective() && self.config.capacity >= 2 {
+                truncate_two_objectives(&mut self.members, self.config.capacity, true);
+            } else {
+                truncate_by_crowding(&mut self.members, self.config.capacity);
+            }
+        }
+        if !self.sorted2 {
+            self.restore_order();
         }
     }
+}
 
-    fn prune_by_radius(&mut self) {
-        let n = self.members.len();
-        let m = self.members[0].objectives.len();
-        let (lo, hi) = extremes(&self.members, m);
-        let normalised = |s: &Solution, k: usize| {
-            let span = hi[k] - lo[k];
-            if span > 0.0 {
-                (s.objectives[k] - lo[k]) / span
-            } else {
-                0.0
-            }
-        };
-        let mut order: Vec<usize> = (0..n).collect();
-        // Extremes first, so that the span of the front survives pruning.
-        let is_extreme = |i: usize| {
-            (0..m).any(|k| {
-                let v = self.members[i].objectives[k];
-                v == lo[k] || v == hi[k]
-            })
-        };
-        order.sort_by(|&a, &b| {
-            is_extreme(b)
-                .cmp(&is_extreme(a))
-                .then_with(|| lexicographic(&self.members[a], &self.members[b]))
+/// Feasible with exactly two finite objectives.
+fn fast_eligible(s: &Solution) -> bool {
+    s.is_feasible() && s.objectives.len() == 2 && s.objectives.iter().all(|v| v.is_finite())
+}
+
+/// Keeps the members flagged in `keep`, in order.
+fn retain_flagged(members: &mut Vec<Solution>, keep: &[bool]) {
+    let mut idx = 0;
+    members.retain(|_| {
+        idx += 1;
+        keep[idx - 1]
+    });
+}
+
+/// Neighbourhood-radius pruning (§3.1.1), the general version: in objective space
+/// normalised by the set's extremes, scanning the extremes first and then the rest in
+/// lexicographic order, a member closer than `radius` to a member already kept is
+/// dropped (extremes are always kept). O(n · kept).
+fn prune_by_radius(members: &mut Vec<Solution>, radius: f64) {
+    let n = members.len();
+    let m = members[0].objectives.len();
+    let (lo, hi) = extremes(members, m);
+    let normalised: Vec<f64> = members
+        .iter()
+        .flat_map(|s| {
+            (0..m)
+                .map(|k| normalise(s.objectives[k], lo[k], hi[k]))
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    let extreme: Vec<bool> = members
+        .iter()
+        .map(|s| (0..m).any(|k| s.objectives[k] == lo[k] || s.objectives[k] == hi[k]))
+        .collect();
+    let mut order: Vec<usize> = (0..n).collect();
+    // Extremes first, so that the span of the front survives pruning.
+    order.sort_by(|&a, &b| {
+        extreme[b]
+            .cmp(&extreme[a])
+            .then_with(|| lexicographic(&members[a], &members[b]))
+    });
+    let r2 = radius * radius;
+    let mut kept: Vec<usize> = Vec::with_capacity(n);
+    for &i in &order {
+        let pi = &normalised[i * m..(i + 1) * m];
+        let close = kept.iter().any(|&j| {
+            let pj = &normalised[j * m..(j + 1) * m];
+            squared_distance(pi, pj) < r2
         });
-        let r2 = self.config.neighbourhood_radius * self.config.neighbourhood_radius;
-        let mut kept: Vec<usize> = Vec::with_capacity(n);
-        for &i in &order {
-            let close = kept.iter().any(|&j| {
-                let d2: f64 = (0..m)
-                    .map(|k| {
-                        let d = normalised(&self.members[i], k) - normalised(&self.members[j], k);
-                        d * d
-                    })
-                    .sum();
-                d2 < r2
-            });
-            if !close || is_extreme(i) {
-                kept.push(i);
+        if !close || extreme[i] {
+            kept.push(i);
+        }
+    }
+    if kept.len() < n {
+        let mut keep = vec![false; n];
+        kept.iter().for_each(|&i| keep[i] = true);
+        retain_flagged(members, &keep);
+    }
+}
+
+#[inline]
+fn normalise(v: f64, lo: f64, hi: f64) -> f64 {
+    let span = hi - lo;
+    if span > 0.0 {
+        (v - lo) / span
+    } else {
+        0.0
+    }
+}
+
+#[inline]
+fn squared_distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| {
+            let d = x - y;
+            d * d
+        })
+        .sum()
+}
+
+/// Radius pruning on a sorted two-objective front (feasible, finite, sorted by f1 with f2
+/// strictly decreasing): the same members as [`prune_by_radius`], found in O(n · w) where
+/// w is the number of kept members within `radius` along the normalised first objective.
+/// The two extremes are the first and the last member; the others are scanned in f1
+/// order, so the kept ones closer than `radius` in f1 are the most recent kept.
+fn prune_by_radius_sorted2(members: &mut Vec<Solution>, radius: f64) {
+    let n = members.len();
+    let (lo0, hi0) = (members[0].objectives[0], members[n - 1].objectives[0]);
+    let (lo1, hi1) = (members[n - 1].objectives[1], members[0].objectives[1]);
+    let point = |s: &Solution| {
+        [
+            normalise(s.objectives[0], lo0, hi0),
+            normalise(s.objectives[1], lo1, hi1),
+        ]
+    };
+    let first = point(&members[0]);
+    let last = point(&members[n - 1]);
+    let r2 = radius * radius;
+    let mut kept: Vec<[f64; 2]> = Vec::with_capacity(n);
+    let mut keep = vec![true; n];
+    for i in 1..n - 1 {
+        let p = point(&members[i]);
+        let mut close = squared_distance(&p, &first) < r2 || squared_distance(&p, &last) < r2;
+        if !close {
+            for q in kept.iter().rev() {
+                // Earlier kept members are further along f1: once the f1 gap alone
+                // reaches the radius, no earlier one can be closer.
+                if p[0] - q[0] >= radius {
+                    break;
+                }
+                if squared_distance(&p, q) < r2 {
+                    close = true;
+                    break;
+                }
             }
         }
-        if kept.len() < n {
-            kept.sort_unstable();
-            let mut keep = vec![false; n];
-            kept.iter().for_each(|&i| keep[i] = true);
-            let mut idx = 0;
-            self.members.retain(|_| {
-                idx += 1;
-                keep[idx - 1]
-            });
+        if close {
+            keep[i] = false;
+        } else {
+            kept.push(p);
         }
+    }
+    if kept.len() + 2 < n {
+        retain_flagged(members, &keep);
     }
 }
 
@@ -206,7 +380,7 @@ pub fn truncate_by_crowding(members: &mut Vec<Solution>, capacity: usize) {
         return;
     }
     if members[0].objectives.len() == 2 && capacity >= 2 {
-        truncate_two_objectives(members, capacity);
+        truncate_two_objectives(members, capacity, false);
         return;
     }
     while members.len() > capacity {
@@ -229,10 +403,13 @@ fn argmin_last(d: &[f64]) -> usize {
 
 /// Iterative crowding truncation for two objectives: along the front sorted by the first
 /// objective, removing a member only changes the distances of its two neighbours.
-fn truncate_two_objectives(members: &mut Vec<Solution>, capacity: usize) {
+/// With `presorted`, the members are already in lexicographic order.
+fn truncate_two_objectives(members: &mut Vec<Solution>, capacity: usize, presorted: bool) {
     let n = members.len();
     let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&a, &b| lexicographic(&members[a], &members[b]).then(a.cmp(&b)));
+    if !presorted {
+        order.sort_by(|&a, &b| lexicographic(&members[a], &members[b]).then(a.cmp(&b)));
+    }
     let f = |i: usize, k: usize| members[order[i]].objectives[k];
     let (lo0, hi0) = (f(0, 0), f(n - 1, 0));
     let (mut lo1, mut hi1) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -241,7 +418,13 @@ fn truncate_two_objectives(members: &mut Vec<Solution>, capacity: usize) {
         hi1 = hi1.max(f(i, 1));
     }
     let (span0, span1) = (hi0 - lo0, hi1 - lo1);
-    let gap = |a: f64, b: f64, span: f64| if span > 0.0 { (b - a).abs() / span } else { 0.0 };
+    let gap = |a: f64, b: f64, span: f64| {
+        if span > 0.0 {
+            (b - a).abs() / span
+        } else {
+            0.0
+        }
+    };
     // Doubly linked list over sorted positions.
     let mut prev: Vec<usize> = (0..n).map(|i| i.wrapping_sub(1)).collect();
     let mut next: Vec<usize> = (1..=n).collect();
@@ -258,7 +441,11 @@ fn truncate_two_objectives(members: &mut Vec<Solution>, capacity: usize) {
     while count > capacity {
         let mut worst = usize::MAX;
         for i in 0..n {
-            if alive[i] && (worst == usize::MAX || d[i] < d[worst] || (d[i] == d[worst] && order[i] > order[worst])) {
+            if alive[i]
+                && (worst == usize::MAX
+                    || d[i] < d[worst]
+                    || (d[i] == d[worst] && order[i] > order[worst]))
+            {
                 worst = i;
             }
         }
@@ -297,7 +484,39 @@ mod tests {
     use proptest::prelude::*;
 
     fn sol(f: Vec<f64>, cv: f64) -> Solution {
-        Solution { x: vec![], objectives: f, violation: cv }
+        Solution {
+            x: vec![],
+            objectives: f,
+            violation: cv,
+        }
+    }
+
+    /// The plain O(n) offer, for comparison with the fast path.
+    fn reference_offer(members: &mut Vec<Solution>, c: &Solution) -> bool {
+        for m in members.iter() {
+            if constrained_dominates(m, c)
+                || (m.violation == c.violation && m.objectives == c.objectives)
+            {
+                return false;
+            }
+        }
+        members.retain(|m| !constrained_dominates(c, m));
+        members.push(c.clone());
+        true
+    }
+
+    fn key(v: &[Solution]) -> Vec<(Vec<u64>, u64)> {
+        let mut k: Vec<(Vec<u64>, u64)> = v
+            .iter()
+            .map(|s| {
+                (
+                    s.objectives.iter().map(|f| f.to_bits()).collect(),
+                    s.violation.to_bits(),
+                )
+            })
+            .collect();
+        k.sort();
+        k
     }
 
     fn reference_truncation(mut members: Vec<Solution>, capacity: usize) -> Vec<Solution> {
@@ -334,7 +553,10 @@ mod tests {
 
     #[test]
     fn radius_pruning_removes_near_duplicates() {
-        let mut a = Archive::new(ArchiveConfig { capacity: 10, neighbourhood_radius: 0.05 });
+        let mut a = Archive::new(ArchiveConfig {
+            capacity: 10,
+            neighbourhood_radius: 0.05,
+        });
         for p in [[0.0, 1.0], [0.5, 0.5], [0.501, 0.499], [1.0, 0.0]] {
             a.offer(&sol(p.to_vec(), 0.0));
         }
@@ -351,7 +573,10 @@ mod tests {
         assert!(a.offer(&sol(vec![9.0, 9.0], 0.0)));
         assert_eq!(a.len(), 1);
         assert!(a.members()[0].is_feasible());
-        assert!(!a.offer(&sol(vec![9.0, 9.0], 0.0)), "duplicates are refused");
+        assert!(
+            !a.offer(&sol(vec![9.0, 9.0], 0.0)),
+            "duplicates are refused"
+        );
     }
 
     proptest! {
@@ -370,6 +595,45 @@ mod tests {
                     }
                 }
             }
+        }
+
+        #[test]
+        fn fast_offer_matches_general_offer(points in prop::collection::vec(
+            (0u8..12, 0u8..12, prop_oneof![6 => Just(0.0), 1 => 0.0f64..1.0]), 1..150),
+            capacity in 2usize..40, radius in prop_oneof![Just(0.0), 0.0f64..0.2]) {
+            // Integer grid points give many ties and duplicates; a few are infeasible, so
+            // the archive moves between the fast path and the general one.
+            let mut fast = Archive::new(ArchiveConfig { capacity, neighbourhood_radius: radius });
+            let mut slow: Vec<Solution> = Vec::new();
+            for chunk in points.chunks(13) {
+                for &(a, b, cv) in chunk {
+                    let s = sol(vec![a as f64, b as f64], cv);
+                    let entered = fast.offer(&s);
+                    prop_assert_eq!(entered, reference_offer(&mut slow, &s));
+                    prop_assert_eq!(key(fast.members()), key(&slow));
+                    if fast.is_sorted_two_objective() {
+                        prop_assert!(fast.members().windows(2).all(|w| w[0].objectives[0] < w[1].objectives[0]
+                            && w[0].objectives[1] > w[1].objectives[1]));
+                    }
+                }
+                fast.prune();
+                slow = fast.members().to_vec();
+            }
+        }
+
+        #[test]
+        fn sorted_radius_pruning_matches_general(xs in prop::collection::btree_set(0u32..2_000, 3..120),
+            radius in 0.0f64..0.3, curve in 0.3f64..3.0) {
+            // A sorted, strictly decreasing front.
+            let members: Vec<Solution> = xs.iter().map(|&x| {
+                let x = x as f64 / 2_000.0;
+                sol(vec![x, 1.0 - x.powf(curve)], 0.0)
+            }).collect();
+            let mut fast = members.clone();
+            prune_by_radius_sorted2(&mut fast, radius);
+            let mut slow = members;
+            prune_by_radius(&mut slow, radius);
+            prop_assert_eq!(fast, slow);
         }
 
         #[test]

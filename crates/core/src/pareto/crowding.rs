@@ -4,6 +4,7 @@
 /// for each objective, the normalised gap between a point's two neighbours in that
 /// objective, summed over objectives. The boundary points of every objective get
 /// `f64::INFINITY`; a front of one or two points is all infinite.
+#[allow(clippy::needless_range_loop)] // `k` indexes the inner objective vectors
 pub fn crowding_distance(points: &[&[f64]]) -> Vec<f64> {
     let n = points.len();
     let mut distance = vec![0.0; n];
@@ -19,7 +20,7 @@ pub fn crowding_distance(points: &[&[f64]]) -> Vec<f64> {
         distance[order[0]] = f64::INFINITY;
         distance[order[n - 1]] = f64::INFINITY;
         let span = hi - lo;
-        if !(span > 0.0) || !span.is_finite() {
+        if !span.is_finite() || span <= 0.0 {
             continue;
         }
         for w in 1..n - 1 {
@@ -38,7 +39,12 @@ mod tests {
 
     #[test]
     fn hand_computed() {
-        let pts: Vec<Vec<f64>> = vec![vec![0.0, 4.0], vec![1.0, 2.0], vec![3.0, 1.0], vec![4.0, 0.0]];
+        let pts: Vec<Vec<f64>> = vec![
+            vec![0.0, 4.0],
+            vec![1.0, 2.0],
+            vec![3.0, 1.0],
+            vec![4.0, 0.0],
+        ];
         let refs: Vec<&[f64]> = pts.iter().map(|p| p.as_slice()).collect();
         let d = crowding_distance(&refs);
         assert!(d[0].is_infinite() && d[3].is_infinite());

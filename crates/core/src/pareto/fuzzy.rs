@@ -17,7 +17,9 @@ pub fn fuzzy_membership(points: &[&[f64]]) -> Vec<f64> {
     for i in 0..m {
         let (lo, hi) = points
             .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p[i]), hi.max(p[i])));
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(p[i]), hi.max(p[i]))
+            });
         for (k, p) in points.iter().enumerate() {
             sums[k] += membership_eq11(p[i], lo, hi);
         }
@@ -32,9 +34,8 @@ pub fn fuzzy_membership(points: &[&[f64]]) -> Vec<f64> {
 
 /// Eq. 11: the membership of value `v` of an objective whose set extremes are `lo`, `hi`.
 fn membership_eq11(v: f64, lo: f64, hi: f64) -> f64 {
-    if !(hi > lo) {
-        1.0
-    } else if v <= lo {
+    let spread = hi.partial_cmp(&lo) == Some(std::cmp::Ordering::Greater);
+    if !spread || v <= lo {
         1.0
     } else if v >= hi {
         0.0

@@ -5,8 +5,49 @@ use crate::solution::Solution;
 
 /// Sorts `set` into fronts under constrained dominance: front 0 holds the members no
 /// other member dominates, front 1 those dominated only by front 0, and so on. Returns
-/// the indices of each front in increasing index order. O(M N²).
+/// the indices of each front in increasing index order. O(M N²) in general; when every
+/// member is feasible with two finite objectives, O(N log N) (see [`sort_two_objectives`]).
 pub fn fast_non_dominated_sort(set: &[Solution]) -> Vec<Vec<usize>> {
+    let eligible = |s: &Solution| {
+        s.is_feasible() && s.objectives.len() == 2 && s.objectives.iter().all(|v| v.is_finite())
+    };
+    if set.len() > 8 && set.iter().all(eligible) {
+        return sort_two_objectives(set);
+    }
+    general_sort(set)
+}
+
+/// Non-dominated sorting of feasible two-objective points (Jensen 2003): in
+/// lexicographic order, each point joins the first front whose latest member does not
+/// dominate it. A front's latest member has the front's smallest second objective among
+/// the points seen so far, so it alone decides; the fronts' latest members dominate a
+/// given point for a prefix of the fronts, found by binary search. Same fronts as the
+/// general O(N²) sort (proptest below).
+fn sort_two_objectives(set: &[Solution]) -> Vec<Vec<usize>> {
+    let f = |i: usize| (set[i].objectives[0], set[i].objectives[1]);
+    let cmp = |a: f64, b: f64| a.partial_cmp(&b).unwrap_or(std::cmp::Ordering::Equal);
+    let mut order: Vec<usize> = (0..set.len()).collect();
+    order.sort_by(|&a, &b| cmp(f(a).0, f(b).0).then(cmp(f(a).1, f(b).1)));
+    let mut fronts: Vec<Vec<usize>> = Vec::new();
+    let mut tails: Vec<(f64, f64)> = Vec::new();
+    for &i in &order {
+        let p = f(i);
+        let dominates = |t: &(f64, f64)| t.0 <= p.0 && t.1 <= p.1 && (t.0 < p.0 || t.1 < p.1);
+        let k = tails.partition_point(dominates);
+        if k == fronts.len() {
+            fronts.push(Vec::new());
+            tails.push(p);
+        }
+        fronts[k].push(i);
+        tails[k] = p;
+    }
+    for front in &mut fronts {
+        front.sort_unstable();
+    }
+    fronts
+}
+
+fn general_sort(set: &[Solution]) -> Vec<Vec<usize>> {
     let n = set.len();
     let mut dominated_by_count = vec![0usize; n];
     let mut dominates: Vec<Vec<usize>> = vec![Vec::new(); n];
@@ -64,7 +105,11 @@ mod tests {
     fn set_from(points: &[(f64, f64, f64)]) -> Vec<Solution> {
         points
             .iter()
-            .map(|&(a, b, cv)| Solution { x: vec![], objectives: vec![a, b], violation: cv })
+            .map(|&(a, b, cv)| Solution {
+                x: vec![],
+                objectives: vec![a, b],
+                violation: cv,
+            })
             .collect()
     }
 
@@ -76,7 +121,11 @@ mod tests {
             let front: Vec<usize> = remaining
                 .iter()
                 .copied()
-                .filter(|&i| !remaining.iter().any(|&j| constrained_dominates(&set[j], &set[i])))
+                .filter(|&i| {
+                    !remaining
+                        .iter()
+                        .any(|&j| constrained_dominates(&set[j], &set[i]))
+                })
                 .collect();
             remaining.retain(|i| !front.contains(i));
             fronts.push(front);
@@ -86,8 +135,16 @@ mod tests {
 
     #[test]
     fn hand_made_fronts() {
-        let set = set_from(&[(1.0, 4.0, 0.0), (2.0, 2.0, 0.0), (3.0, 3.0, 0.0), (0.0, 0.0, 1.0)]);
-        assert_eq!(fast_non_dominated_sort(&set), vec![vec![0, 1], vec![2], vec![3]]);
+        let set = set_from(&[
+            (1.0, 4.0, 0.0),
+            (2.0, 2.0, 0.0),
+            (3.0, 3.0, 0.0),
+            (0.0, 0.0, 1.0),
+        ]);
+        assert_eq!(
+            fast_non_dominated_sort(&set),
+            vec![vec![0, 1], vec![2], vec![3]]
+        );
     }
 
     proptest! {
@@ -95,6 +152,13 @@ mod tests {
         fn equals_brute_force(points in prop::collection::vec(
             (0u8..6, 0u8..6, prop_oneof![Just(0.0), 0.0f64..2.0]), 0..40)) {
             let set = set_from(&points.iter().map(|&(a, b, cv)| (a as f64, b as f64, cv)).collect::<Vec<_>>());
+            prop_assert_eq!(fast_non_dominated_sort(&set), brute_force_fronts(&set));
+        }
+
+        #[test]
+        fn two_objective_fast_path_equals_general(points in prop::collection::vec((0u8..10, 0u8..10), 0..120)) {
+            let set = set_from(&points.iter().map(|&(a, b)| (a as f64, b as f64, 0.0)).collect::<Vec<_>>());
+            prop_assert_eq!(sort_two_objectives(&set), general_sort(&set));
             prop_assert_eq!(fast_non_dominated_sort(&set), brute_force_fronts(&set));
         }
     }

@@ -1,5 +1,57 @@
-"""Multi-objective bee-colony (IMOABC) path planning and optimisation, from Rust."""
+"""Multi-objective bee-colony (IMOABC) path planning and optimisation, from Rust.
 
-from ._pyimoabc import __version__
+Numpy in, numpy out:
 
-__all__ = ["__version__"]
+- :class:`Map` -- obstacle maps from images (BMP/PNG/PGM), ROS map YAML, polygon JSON,
+  polygons or a numpy mask, with vectorised clearance and collision queries;
+- :func:`plan` -- ranked, collision-free (length, safety) Pareto routes on a map;
+- :func:`minimize` -- a bee colony on your own Python objective (or a Rust test problem),
+  returning pymoo-style ``X``, ``F``, ``CV`` arrays;
+- :mod:`pyimoabc.problems` -- the CEC 2009 UF and ZDT test problems; :func:`igd`,
+  :func:`gd`, :func:`hypervolume`, :func:`spacing` -- quality indicators;
+- :mod:`pyimoabc.plot` -- matplotlib pictures of routes and fronts (imported on use).
+
+Defaults equal the Rust API's: ``seed=None`` means seed :data:`DEFAULT_SEED` (0), never a
+random seed; ``threads=None`` means all cores.
+"""
+
+from ._pyimoabc import (
+    DEFAULT_CYCLES,
+    DEFAULT_SEED,
+    DEFAULT_WAYPOINTS,
+    Map,
+    MinimizeResult,
+    PlanResult,
+    Progress,
+    Route,
+    TestProblem,
+    __version__,
+    gd,
+    hypervolume,
+    igd,
+    minimize,
+    plan,
+    spacing,
+)
+from . import plot, problems
+
+__all__ = [
+    "DEFAULT_CYCLES",
+    "DEFAULT_SEED",
+    "DEFAULT_WAYPOINTS",
+    "Map",
+    "MinimizeResult",
+    "PlanResult",
+    "Progress",
+    "Route",
+    "TestProblem",
+    "__version__",
+    "gd",
+    "hypervolume",
+    "igd",
+    "minimize",
+    "plan",
+    "plot",
+    "problems",
+    "spacing",
+]

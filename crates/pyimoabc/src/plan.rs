@@ -1,0 +1,400 @@
+//! `pyimoabc.plan`: the multi-objective path planner, and its result types.
+
+use crate::arrays::{self, count};
+use crate::errors::{no_panic, plan_error};
+use crate::map::Map;
+use crate::run::{cancelled, interruptible};
+use imoabc::algorithm::AlgorithmKind;
+use imoabc::planner::{self, Encoding, Planner};
+use numpy::ndarray::Array1;
+use numpy::{IntoPyArray, PyArray2};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use std::ops::ControlFlow;
+
+/// One route of a plan: start, the intermediate waypoints and goal.
+#[pyclass(module = "pyimoabc._pyimoabc", name = "Route", frozen)]
+#[derive(Clone)]
+pub struct Route {
+    inner: planner::Route,
+}
+
+#[pymethods]
+impl Route {
+    /// 1-based rank by fuzzy membership (1 = best compromise).
+    #[getter]
+    fn rank(&self) -> usize {
+        self.inner.rank
+    }
+
+    /// Start, the intermediate waypoints and goal as an (n, 2) float64 array (world units).
+    #[getter]
+    fn waypoints<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        arrays::matrix(&self.inner.waypoints, 2).into_pyarray(py)
+    }
+
+    /// Length of the route (paper eq. 8).
+    #[getter]
+    fn length(&self) -> f64 {
+        self.inner.length
+    }
+
+    /// Safety: the clearance of the whole route (every segment) from the obstacles,
+    /// capped at `safe_distance` when one was given (eq. 6-7).
+    #[getter]
+    fn safety(&self) -> f64 {
+        self.inner.safety
+    }
+
+    /// Fuzzy membership (eq. 11-12) over (length, -safety); a result's memberships sum to 1.
+    #[getter]
+    fn membership(&self) -> f64 {
+        self.inner.membership
+    }
+
+    /// The route as a dict (rank, waypoints as a list of [x, y], length, safety, membership),
+    /// the shape of one route in the CLI's JSON.
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        d.set_item("rank", self.inner.rank)?;
+        d.set_item(
+            "waypoints",
+            self.inner
+                .waypoints
+                .iter()
+                .map(|p| p.to_vec())
+                .collect::<Vec<_>>(),
+        )?;
+        d.set_item("length", self.inner.length)?;
+        d.set_item("safety", self.inner.safety)?;
+        d.set_item("membership", self.inner.membership)?;
+        Ok(d)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Route(rank={}, length={:.4}, safety={:.4}, membership={:.4}, {} points)",
+            self.inner.rank,
+            self.inner.length,
+            self.inner.safety,
+            self.inner.membership,
+            self.inner.waypoints.len()
+        )
+    }
+}
+
+/// What `plan` returns: the feasible Pareto routes ordered by membership (best first),
+/// empty when no feasible route was found.
+#[pyclass(module = "pyimoabc._pyimoabc", name = "PlanResult", frozen)]
+pub struct PlanResult {
+    inner: planner::PlanResult,
+}
+
+fn route(r: &planner::Route) -> Route {
+    Route { inner: r.clone() }
+}
+
+#[pymethods]
+impl PlanResult {
+    /// The routes, best compromise first (a list of Route).
+    #[getter]
+    fn routes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        PyList::new(py, self.inner.routes.iter().map(route))
+    }
+
+    /// The best-membership route, or None when no feasible route was found.
+    #[getter]
+    fn best(&self) -> Option<Route> {
+        self.inner.best().map(route)
+    }
+
+    /// The Pareto front as an (m, 2) float64 array of (length, safety), in route order.
+    #[getter]
+    fn front<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        arrays::matrix(self.inner.front(), 2).into_pyarray(py)
+    }
+
+    /// Objective evaluations spent.
+    #[getter]
+    fn evaluations(&self) -> u64 {
+        self.inner.evaluations
+    }
+
+    /// Cycles (iterations) completed.
+    #[getter]
+    fn cycles(&self) -> usize {
+        self.inner.cycles
+    }
+
+    /// Why the run stopped: "cycles", "evaluations" or "observer" (a progress callback
+    /// asked to stop).
+    #[getter]
+    fn stop_reason(&self) -> String {
+        stop_reason(self.inner.stop_reason)
+    }
+
+    /// One entry per cycle (0 = after initialisation) as a dict of 1-D arrays: "cycle",
+    /// "evaluations" (int64), "best_length", "best_safety" (float64, NaN while no feasible
+    /// route was known).
+    #[getter]
+    fn history<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let h = &self.inner.history;
+        let d = PyDict::new(py);
+        d.set_item(
+            "cycle",
+            Array1::from_iter(h.iter().map(|p| p.cycle as i64)).into_pyarray(py),
+        )?;
+        d.set_item(
+            "evaluations",
+            Array1::from_iter(h.iter().map(|p| p.evaluations as i64)).into_pyarray(py),
+        )?;
+        let opt = |v: Option<f64>| v.unwrap_or(f64::NAN);
+        d.set_item(
+            "best_length",
+            Array1::from_iter(h.iter().map(|p| opt(p.best_length))).into_pyarray(py),
+        )?;
+        d.set_item(
+            "best_safety",
+            Array1::from_iter(h.iter().map(|p| opt(p.best_safety))).into_pyarray(py),
+        )?;
+        Ok(d)
+    }
+
+    /// The whole result as JSON text (routes, evaluations, cycles, stop_reason, history),
+    /// the serialisation of the Rust `PlanResult`.
+    fn to_json(&self) -> PyResult<String> {
+        serde_json::to_string_pretty(&self.inner).map_err(|e| PyValueError::new_err(e.to_string()))
+    }
+
+    fn __len__(&self) -> usize {
+        self.inner.routes.len()
+    }
+
+    fn __repr__(&self) -> String {
+        let best = self.inner.best().map_or("none".to_string(), |r| {
+            format!("length {:.4}, safety {:.4}", r.length, r.safety)
+        });
+        format!(
+            "PlanResult({} routes, best: {best}, {} evaluations, {} cycles)",
+            self.inner.routes.len(),
+            self.inner.evaluations,
+            self.inner.cycles
+        )
+    }
+}
+
+pub fn stop_reason(r: imoabc_core::StopReason) -> String {
+    match r {
+        imoabc_core::StopReason::Cycles => "cycles",
+        imoabc_core::StopReason::Evaluations => "evaluations",
+        imoabc_core::StopReason::Observer => "observer",
+    }
+    .to_string()
+}
+
+/// The progress of a plan, shown to a `progress` callback after every cycle.
+#[pyclass(module = "pyimoabc._pyimoabc", name = "Progress", frozen)]
+pub struct Progress {
+    /// Cycles done (0 = after initialisation).
+    #[pyo3(get)]
+    cycle: usize,
+    /// Cycles requested.
+    #[pyo3(get)]
+    cycles: usize,
+    /// Evaluations spent so far.
+    #[pyo3(get)]
+    evaluations: u64,
+    /// Shortest feasible length in the archive (None while nothing feasible is known).
+    #[pyo3(get)]
+    best_length: Option<f64>,
+    /// Largest feasible safety in the archive (None while nothing feasible is known).
+    #[pyo3(get)]
+    best_safety: Option<f64>,
+}
+
+#[pymethods]
+impl Progress {
+    fn __repr__(&self) -> String {
+        format!(
+            "Progress(cycle={}/{}, evaluations={}, best_length={:?}, best_safety={:?})",
+            self.cycle, self.cycles, self.evaluations, self.best_length, self.best_safety
+        )
+    }
+}
+
+/// What `progress=` asks for.
+enum Report {
+    None,
+    Bar,
+    Callback(Py<PyAny>),
+}
+
+fn report_of(progress: &Bound<'_, PyAny>) -> PyResult<Report> {
+    if progress.is_none() {
+        return Ok(Report::None);
+    }
+    if progress.is_callable() {
+        return Ok(Report::Callback(progress.clone().unbind()));
+    }
+    match progress.extract::<bool>() {
+        Ok(true) => Ok(Report::Bar),
+        Ok(false) => Ok(Report::None),
+        Err(_) => Err(PyValueError::new_err(format!(
+            "progress must be a bool or a callable taking a Progress, got {progress}"
+        ))),
+    }
+}
+
+/// Shows one cycle: a stderr bar line or the user's callback. Returns Break when the
+/// callback returned False or raised (the exception is kept in `failure`).
+fn show(
+    py: Python<'_>,
+    report: &Report,
+    p: &planner::Progress,
+    failure: &mut Option<PyErr>,
+) -> ControlFlow<()> {
+    let outcome: PyResult<bool> = (|| match report {
+        Report::None => Ok(true),
+        Report::Bar => {
+            let best = p
+                .history
+                .best_length
+                .map_or("-".to_string(), |l| format!("{l:.3}"));
+            let end = if p.cycle >= p.cycles { "\n" } else { "" };
+            let line = format!(
+                "\rimoabc: cycle {}/{}  best length {best}{end}",
+                p.cycle, p.cycles
+            );
+            let stderr = py.import("sys")?.getattr("stderr")?;
+            stderr.call_method1("write", (line,))?;
+            stderr.call_method0("flush")?;
+            Ok(true)
+        }
+        Report::Callback(f) => {
+            let arg = Progress {
+                cycle: p.cycle,
+                cycles: p.cycles,
+                evaluations: p.history.evaluations,
+                best_length: p.history.best_length,
+                best_safety: p.history.best_safety,
+            };
+            let r = f.bind(py).call1((arg,))?;
+            // Returning False (not None) stops the run.
+            Ok(!(r.is_instance_of::<pyo3::types::PyBool>() && !r.extract::<bool>()?))
+        }
+    })();
+    match outcome {
+        Ok(true) => ControlFlow::Continue(()),
+        Ok(false) => ControlFlow::Break(()),
+        Err(e) => {
+            *failure = Some(e);
+            ControlFlow::Break(())
+        }
+    }
+}
+
+/// Plans collision-free routes on `map` from `start` to `goal` with a bee colony and
+/// returns the Pareto set of (length, safety) routes, ranked by fuzzy membership.
+///
+/// Defaults equal the Rust `Planner`'s: start at the map's bottom-left corner, goal at its
+/// top-right corner, IMOABC with colony 100 for 200 iterations, 6 waypoints, the "line"
+/// encoding, no safe-distance cap, seed 0 (`seed=None` means 0, not a random seed; the
+/// `imoabc plan` CLI's default seed is 1), all cores (`threads=None`).
+///
+/// `algorithm` is "imoabc", "moabc" or "abc" (length only, one route); `encoding` is
+/// "line" (lateral offsets across start->goal) or "free" (x, y per waypoint). The same
+/// seed gives the same routes for any thread count, and the same routes as the Rust API
+/// and the CLI. `progress=True` draws a progress line on stderr; a callable is called
+/// with a `Progress` after every cycle (from a worker thread, holding the GIL) and stops
+/// the run by returning False. The GIL is released while planning; Ctrl-C stops the run
+/// and raises KeyboardInterrupt.
+///
+/// Raises ValueError for a start or goal outside the map or inside an obstacle, and for
+/// invalid settings.
+#[pyfunction]
+#[pyo3(signature = (
+    map, start = None, goal = None, algorithm = "imoabc", colony = 100, iterations = 200,
+    waypoints = 6, encoding = "line", safe_distance = None, seed = None, threads = None,
+    progress = None
+))]
+#[pyo3(
+    text_signature = "(map, start=None, goal=None, algorithm='imoabc', colony=100, iterations=200, \
+                      waypoints=6, encoding='line', safe_distance=None, seed=None, threads=None, \
+                      progress=False)"
+)]
+#[allow(clippy::too_many_arguments)]
+pub fn plan(
+    py: Python<'_>,
+    map: PyRef<'_, Map>,
+    start: Option<&Bound<'_, PyAny>>,
+    goal: Option<&Bound<'_, PyAny>>,
+    algorithm: &str,
+    colony: i64,
+    iterations: i64,
+    waypoints: i64,
+    encoding: &str,
+    safe_distance: Option<f64>,
+    seed: Option<&Bound<'_, PyAny>>,
+    threads: Option<i64>,
+    progress: Option<&Bound<'_, PyAny>>,
+) -> PyResult<PlanResult> {
+    let kind: AlgorithmKind = algorithm.parse().map_err(PyValueError::new_err)?;
+    let encoding: Encoding = encoding.parse().map_err(PyValueError::new_err)?;
+    let start = start
+        .filter(|s| !s.is_none())
+        .map(|s| arrays::point(s, "start"))
+        .transpose()?;
+    let goal = goal
+        .filter(|g| !g.is_none())
+        .map(|g| arrays::point(g, "goal"))
+        .transpose()?;
+    let colony = count("colony", colony)?;
+    let iterations = count("iterations", iterations)?;
+    let waypoints = count("waypoints", waypoints)?;
+    let threads = threads.map(|t| count("threads", t)).transpose()?;
+    let seed = arrays::seed(seed)?;
+    let report = match progress {
+        Some(p) => report_of(p)?,
+        None => Report::None,
+    };
+    let map = map.inner.clone();
+    let result = interruptible(py, |cancel| {
+        no_panic(|| {
+            let mut failure: Option<PyErr> = None;
+            let mut planner = Planner::new(&map)
+                .algorithm(kind)
+                .colony(colony)
+                .iterations(iterations)
+                .waypoints(waypoints)
+                .encoding(encoding)
+                .safe_distance(safe_distance)
+                .seed(seed)
+                .threads(threads);
+            if let Some(s) = start {
+                planner = planner.start(s);
+            }
+            if let Some(g) = goal {
+                planner = planner.goal(g);
+            }
+            let report = &report;
+            let failure_ref = &mut failure;
+            let planned = planner
+                .observer(move |p| {
+                    if cancelled(cancel) {
+                        return ControlFlow::Break(());
+                    }
+                    if matches!(report, Report::None) {
+                        return ControlFlow::Continue(());
+                    }
+                    Python::attach(|py| show(py, report, p, failure_ref))
+                })
+                .plan();
+            match failure {
+                Some(e) => Err(e),
+                None => planned.map_err(plan_error),
+            }
+        })
+    })??;
+    Ok(PlanResult { inner: result })
+}

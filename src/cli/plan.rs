@@ -1,0 +1,188 @@
+//! `imoabc plan`: plan routes on a map and print, save and draw them. The README's main job.
+
+use super::{progress_bar, write_json, write_text, CliError};
+use imoabc::algorithm::AlgorithmKind;
+use imoabc::geometry::{LoadOptions, ObstacleMap};
+use imoabc::planner::{Encoding, PlanResult, Planner, DEFAULT_WAYPOINTS};
+use serde::Serialize;
+use std::ops::ControlFlow;
+use std::path::PathBuf;
+
+/// The bundled map 1, embedded so that `imoabc plan` works anywhere.
+pub const BUNDLED_MAP1: &[u8] = include_bytes!("../../maps/map1.bmp");
+
+/// Arguments of `imoabc plan`.
+#[derive(clap::Args, Debug)]
+pub struct PlanArgs {
+    /// The map (BMP/PNG/PGM image, ROS map YAML or polygon JSON); the bundled map 1 when omitted.
+    pub map: Option<PathBuf>,
+    /// Start point "X,Y" in world coordinates (default: the bottom-left corner).
+    #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
+    pub start: Option<[f64; 2]>,
+    /// Goal point "X,Y" (default: the top-right corner).
+    #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
+    pub goal: Option<[f64; 2]>,
+    /// The optimizer: imoabc, moabc or abc.
+    #[arg(long, default_value = "imoabc")]
+    pub algorithm: AlgorithmKind,
+    /// Colony size SN.
+    #[arg(long, default_value_t = 100)]
+    pub colony: usize,
+    /// Iterations (cycles).
+    #[arg(long, default_value_t = 200)]
+    pub iterations: usize,
+    /// Intermediate waypoints.
+    #[arg(long, default_value_t = DEFAULT_WAYPOINTS)]
+    pub waypoints: usize,
+    /// Waypoint encoding: line (offsets across start→goal) or free (x, y per waypoint).
+    #[arg(long, default_value = "line")]
+    pub encoding: Encoding,
+    /// Cap safety at this distance (the paper's safe distance).
+    #[arg(long)]
+    pub safe_distance: Option<f64>,
+    /// Seed; the same seed gives the same routes for any thread count.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Threads for evaluating the colony (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Write the routes as JSON.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Draw the map, the routes and the Pareto front as SVG.
+    #[arg(long)]
+    pub svg: Option<PathBuf>,
+    /// The same picture as PNG.
+    #[arg(long)]
+    pub png: Option<PathBuf>,
+}
+
+/// Parses "X,Y".
+pub fn parse_point(s: &str) -> Result<[f64; 2], String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let [x, y] = parts.as_slice() else {
+        return Err(format!("expected X,Y, got '{s}'"));
+    };
+    let num = |v: &str| v.parse::<f64>().map_err(|_| format!("'{v}' is not a number"));
+    let p = [num(x)?, num(y)?];
+    if p.iter().all(|v| v.is_finite()) {
+        Ok(p)
+    } else {
+        Err(format!("'{s}' is not a finite point"))
+    }
+}
+
+/// Loads `path`, or the bundled map 1; returns the map and its display name.
+pub fn load_map(path: Option<&PathBuf>) -> Result<(ObstacleMap, String), CliError> {
+    Ok(match path {
+        Some(p) => (ObstacleMap::load(p)?, p.display().to_string()),
+        None => (ObstacleMap::from_image_bytes(BUNDLED_MAP1, &LoadOptions::default())?, "bundled map 1".to_string()),
+    })
+}
+
+/// `imoabc plan --json` output.
+#[derive(Serialize)]
+struct PlanJson<'a> {
+    map: &'a str,
+    width: f64,
+    height: f64,
+    start: [f64; 2],
+    goal: [f64; 2],
+    algorithm: &'a str,
+    seed: u64,
+    evaluations: u64,
+    routes: &'a [imoabc::planner::Route],
+}
+
+/// Runs `imoabc plan`.
+pub fn run(args: &PlanArgs) -> Result<(), CliError> {
+    let (map, name) = load_map(args.map.as_ref())?;
+    let b = map.bounds();
+    let start = args.start.unwrap_or([b.min.x, b.min.y]);
+    let goal = args.goal.unwrap_or([b.max.x, b.max.y]);
+    let bar = progress_bar(args.iterations as u64, "iterations");
+    let started = std::time::Instant::now();
+    let result = Planner::new(&map)
+        .start(start)
+        .goal(goal)
+        .algorithm(args.algorithm)
+        .colony(args.colony)
+        .iterations(args.iterations)
+        .waypoints(args.waypoints)
+        .encoding(args.encoding)
+        .safe_distance(args.safe_distance)
+        .seed(args.seed)
+        .threads(args.threads)
+        .observer(|p| {
+            bar.set_position(p.cycle as u64);
+            ControlFlow::Continue(())
+        })
+        .plan()?;
+    let elapsed = started.elapsed();
+    bar.finish_and_clear();
+    print_routes(&result);
+    println!(
+        "{} on {name} ({} x {}), start ({}, {}), goal ({}, {}), seed {}: {} routes, {} evaluations, {:.3} s",
+        args.algorithm,
+        map.width(),
+        map.height(),
+        start[0],
+        start[1],
+        goal[0],
+        goal[1],
+        args.seed,
+        result.routes.len(),
+        result.evaluations,
+        elapsed.as_secs_f64()
+    );
+    if result.routes.is_empty() {
+        println!("no feasible route found: try more iterations, more waypoints or --encoding free");
+    }
+    if let Some(path) = &args.json {
+        let json = PlanJson {
+            map: &name,
+            width: map.width(),
+            height: map.height(),
+            start,
+            goal,
+            algorithm: args.algorithm.name(),
+            seed: args.seed,
+            evaluations: result.evaluations,
+            routes: &result.routes,
+        };
+        write_json(path, &json)?;
+        println!("wrote {}", path.display());
+    }
+    draw(&map, &result, start, goal, &name, args)?;
+    Ok(())
+}
+
+fn print_routes(result: &PlanResult) {
+    println!("{:>4} {:>10} {:>10} {:>11}", "rank", "length", "safety", "membership");
+    for r in &result.routes {
+        println!("{:>4} {:>10.3} {:>10.4} {:>11.4}", r.rank, r.length, r.safety, r.membership);
+    }
+}
+
+/// Writes the --svg / --png pictures: the map with every route, the best highlighted,
+/// and the Pareto front beside it.
+fn draw(map: &ObstacleMap, result: &PlanResult, start: [f64; 2], goal: [f64; 2], name: &str, args: &PlanArgs) -> Result<(), CliError> {
+    let figure = imoabc::render::PlanFigure {
+        map,
+        result,
+        start,
+        goal,
+        title: format!("{} on {name}, seed {}", args.algorithm, args.seed),
+        reference_front: None,
+    };
+    if let Some(path) = &args.svg {
+        write_text(path, &imoabc::render::plan_svg(&figure)?)?;
+        println!("wrote {}", path.display());
+    }
+    if let Some(path) = &args.png {
+        super::create_parent(path)?;
+        imoabc::render::plan_png(&figure, path)?;
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}

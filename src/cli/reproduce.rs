@@ -1,0 +1,300 @@
+//! `imoabc reproduce`: the paper's experiments, as tables (markdown + CSV) and pictures.
+
+use super::{progress_bar, write_json, write_text, CliError};
+use imoabc::algorithm::{AlgorithmKind, AlgorithmSettings};
+use imoabc::experiments::paths::{self, PathExperiment, CASES};
+use imoabc::experiments::stats::rank_sum_p_value;
+use imoabc::experiments::uf::{run_many, Stats, UfReport};
+use imoabc::geometry::{LoadOptions, ObstacleMap};
+use imoabc::planner::Planner;
+use imoabc_core::problems::{by_name, TestProblem};
+use imoabc_core::Termination;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// The bundled maps 1–4, embedded in the binary.
+pub const BUNDLED_MAPS: [&[u8]; 4] = [
+    include_bytes!("../../maps/map1.bmp"),
+    include_bytes!("../../maps/map2.bmp"),
+    include_bytes!("../../maps/map3.bmp"),
+    include_bytes!("../../maps/map4.bmp"),
+];
+
+/// Arguments of `imoabc reproduce`.
+#[derive(clap::Args, Debug)]
+pub struct ReproduceArgs {
+    /// Which experiment.
+    #[command(subcommand)]
+    pub experiment: Experiment,
+}
+
+/// The experiments.
+#[derive(clap::Subcommand, Debug)]
+pub enum Experiment {
+    /// Tables 3 and 4: IMOABC, MOABC and ABC on maps 1–4, cases 1 and 2.
+    Paths(PathsArgs),
+    /// Table 2, Figures 4 and 5: IGD on UF1–UF6 for every multi-objective algorithm.
+    Uf(ReproduceUfArgs),
+}
+
+/// Arguments of `imoabc reproduce paths`.
+#[derive(clap::Args, Debug)]
+pub struct PathsArgs {
+    /// Runs per map, case and algorithm (seeds 1..=RUNS).
+    #[arg(long, default_value_t = 20)]
+    pub runs: usize,
+    /// Colony size.
+    #[arg(long, default_value_t = 100)]
+    pub colony: usize,
+    /// Iterations.
+    #[arg(long, default_value_t = 200)]
+    pub iterations: usize,
+    /// Output folder.
+    #[arg(long, default_value = "out/paths")]
+    pub out: PathBuf,
+}
+
+/// Arguments of `imoabc reproduce uf`.
+#[derive(clap::Args, Debug)]
+pub struct ReproduceUfArgs {
+    /// Runs per problem and algorithm (seeds 1..=RUNS).
+    #[arg(long, default_value_t = 20)]
+    pub runs: usize,
+    /// Evaluations per run (equal for every algorithm).
+    #[arg(long, default_value_t = 500_000)]
+    pub evaluations: u64,
+    /// Problems, comma separated.
+    #[arg(long, default_value = "uf1,uf2,uf3,uf4,uf5,uf6", value_delimiter = ',')]
+    pub problems: Vec<String>,
+    /// Algorithms, comma separated (default: imoabc, moabc, nsga2, mopso, mogwo, mofa).
+    #[arg(long, value_delimiter = ',')]
+    pub algorithms: Vec<AlgorithmKind>,
+    /// Output folder.
+    #[arg(long, default_value = "out/uf")]
+    pub out: PathBuf,
+}
+
+/// Runs `imoabc reproduce`.
+pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
+    match &args.experiment {
+        Experiment::Paths(a) => run_paths(a),
+        Experiment::Uf(a) => run_uf(a),
+    }
+}
+
+fn run_paths(args: &PathsArgs) -> Result<(), CliError> {
+    if args.runs == 0 {
+        return Err("--runs must be at least 1".into());
+    }
+    let maps = BUNDLED_MAPS
+        .iter()
+        .map(|bytes| ObstacleMap::from_image_bytes(bytes, &LoadOptions::default()))
+        .collect::<Result<Vec<_>, _>>()?;
+    let algorithms = AlgorithmKind::ALL.to_vec();
+    let experiment = PathExperiment {
+        maps,
+        algorithms: algorithms.clone(),
+        runs: args.runs,
+        first_seed: 1,
+        colony: args.colony,
+        iterations: args.iterations,
+    };
+    let total = experiment.maps.len() * CASES.len() * algorithms.len() * args.runs;
+    let bar = progress_bar(total as u64, "plans");
+    let started = std::time::Instant::now();
+    let runs = paths::run_paths(&experiment, &|| bar.inc(1))?;
+    bar.finish_and_clear();
+    let cells = paths::cells(&runs, &algorithms);
+    let mut md = format!(
+        "# Path experiments (paper §4.2, Tables 3–4)\n\nColony {}, {} iterations, {} runs per cell (seeds 1..={}), medians over runs.\nCommand: `imoabc reproduce paths --runs {}`. Wall time {:.1} s.\n",
+        args.colony,
+        args.iterations,
+        args.runs,
+        args.runs,
+        args.runs,
+        started.elapsed().as_secs_f64()
+    );
+    md.push_str(&paths::markdown(&cells, &algorithms));
+    println!("{md}");
+    write_text(&args.out.join("paths.md"), &md)?;
+    write_text(&args.out.join("paths.csv"), &paths::csv(&cells))?;
+    write_json(&args.out.join("paths-runs.json"), &runs)?;
+    // One picture per map and case, from the first seed's run of every algorithm.
+    for (mi, map) in experiment.maps.iter().enumerate() {
+        for (ci, &(start, goal)) in CASES.iter().enumerate() {
+            let results = algorithms
+                .iter()
+                .map(|&a| {
+                    Planner::new(map)
+                        .start(start)
+                        .goal(goal)
+                        .algorithm(a)
+                        .colony(args.colony)
+                        .iterations(args.iterations)
+                        .seed(1)
+                        .plan()
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            let names: Vec<String> = algorithms.iter().map(|a| a.name().to_uppercase()).collect();
+            let panels: Vec<(&str, &imoabc::planner::PlanResult)> =
+                names.iter().map(String::as_str).zip(results.iter()).collect();
+            let title = format!("map {}, case {}: ({}, {}) → ({}, {}), seed 1", mi + 1, ci + 1, start[0], start[1], goal[0], goal[1]);
+            let svg = imoabc::render::compare_svg(map, &panels, start, goal, &title)?;
+            write_text(&args.out.join(format!("map{}-case{}.svg", mi + 1, ci + 1)), &svg)?;
+        }
+    }
+    println!("wrote {}/paths.md, paths.csv, paths-runs.json and map*-case*.svg", args.out.display());
+    Ok(())
+}
+
+fn run_uf(args: &ReproduceUfArgs) -> Result<(), CliError> {
+    if args.runs == 0 {
+        return Err("--runs must be at least 1".into());
+    }
+    let algorithms =
+        if args.algorithms.is_empty() { AlgorithmKind::MULTI_OBJECTIVE.to_vec() } else { args.algorithms.clone() };
+    if let Some(a) = algorithms.iter().find(|a| !a.is_multi_objective()) {
+        return Err(format!("'{a}' is single-objective").into());
+    }
+    let problems = args.problems.iter().map(|p| by_name(p)).collect::<Result<Vec<_>, _>>()?;
+    let bar = progress_bar((problems.len() * algorithms.len() * args.runs) as u64, "runs");
+    let started = std::time::Instant::now();
+    let mut reports: Vec<UfReport> = Vec::new();
+    for p in &problems {
+        for &a in &algorithms {
+            let settings = AlgorithmSettings::new(a);
+            let termination = Termination::evaluations(args.evaluations);
+            reports.push(run_many(p.as_ref(), &settings, termination, 1, args.runs, &|| bar.inc(1))?);
+        }
+    }
+    bar.finish_and_clear();
+    let md = uf_markdown(&reports, &problems, &algorithms, args, started.elapsed().as_secs_f64());
+    println!("{md}");
+    write_text(&args.out.join("uf.md"), &md)?;
+    write_text(&args.out.join("uf.csv"), &uf_csv(&reports))?;
+    write_json(&args.out.join("uf-runs.json"), &reports)?;
+    write_uf_figures(&args.out, &reports, &problems, &algorithms)?;
+    println!("wrote {}/uf.md, uf.csv, uf-runs.json, boxplot-*.svg and fronts-*.svg", args.out.display());
+    Ok(())
+}
+
+fn find<'a>(reports: &'a [UfReport], problem: &str, algorithm: AlgorithmKind) -> Option<&'a UfReport> {
+    reports.iter().find(|r| r.problem == problem && r.algorithm == algorithm.name())
+}
+
+fn igds(r: &UfReport) -> Vec<f64> {
+    r.runs.iter().map(|x| x.igd).collect()
+}
+
+fn uf_markdown(
+    reports: &[UfReport],
+    problems: &[Box<dyn TestProblem>],
+    algorithms: &[AlgorithmKind],
+    args: &ReproduceUfArgs,
+    seconds: f64,
+) -> String {
+    let mut s = format!(
+        "# UF benchmark (paper Table 2)\n\nIGD (paper eq. 14, mean distance from 1,000 true-front points) over {} runs (seeds 1..={}), {} evaluations per run for every algorithm, colony/population 100, archive 100. Command: `imoabc reproduce uf --runs {} --evaluations {}`. Wall time {:.0} s.\n\n",
+        args.runs, args.runs, args.evaluations, args.runs, args.evaluations, seconds
+    );
+    let _ = write!(s, "| problem | |");
+    for a in algorithms {
+        let _ = write!(s, " {} |", a.name().to_uppercase());
+    }
+    let _ = writeln!(s);
+    let _ = writeln!(s, "|---|---|{}", "---|".repeat(algorithms.len()));
+    for p in problems {
+        let name = p.name();
+        let stats: Vec<Option<Stats>> = algorithms.iter().map(|&a| find(reports, &name, a).map(|r| r.summary.igd)).collect();
+        let best_mean = stats.iter().flatten().map(|s| s.mean).fold(f64::INFINITY, f64::min);
+        let rows: [(&str, fn(&Stats) -> f64); 4] =
+            [("max", |s| s.max), ("min", |s| s.min), ("mean", |s| s.mean), ("std", |s| s.std)];
+        for (label, f) in rows {
+            let _ = write!(s, "| {} | {label} |", if label == "max" { name.to_uppercase() } else { String::new() });
+            for st in &stats {
+                match st {
+                    Some(st) if label == "mean" && st.mean == best_mean => {
+                        let _ = write!(s, " **{:.3e}** |", f(st));
+                    }
+                    Some(st) => {
+                        let _ = write!(s, " {:.3e} |", f(st));
+                    }
+                    None => {
+                        let _ = write!(s, " – |");
+                    }
+                }
+            }
+            let _ = writeln!(s);
+        }
+        // Wilcoxon rank-sum p-values of IMOABC against each other algorithm.
+        if let Some(base) = find(reports, &name, AlgorithmKind::Imoabc) {
+            let _ = write!(s, "| | p (vs IMOABC) |");
+            for &a in algorithms {
+                match (a, find(reports, &name, a)) {
+                    (AlgorithmKind::Imoabc, _) | (_, None) => {
+                        let _ = write!(s, " – |");
+                    }
+                    (_, Some(other)) => {
+                        let _ = write!(s, " {:.2e} |", rank_sum_p_value(&igds(base), &igds(other)));
+                    }
+                }
+            }
+            let _ = writeln!(s);
+        }
+    }
+    s.push_str("\nBold: the best mean. p: two-sided Wilcoxon rank-sum test of IMOABC's IGDs against the column's (normal approximation with tie and continuity correction).\n");
+    s
+}
+
+fn uf_csv(reports: &[UfReport]) -> String {
+    let mut s = String::from("problem,algorithm,runs,igd_mean,igd_std,igd_min,igd_max,hv_mean,evaluations_mean\n");
+    for r in reports {
+        let (i, h) = (&r.summary.igd, &r.summary.hypervolume);
+        let _ = writeln!(
+            s,
+            "{},{},{},{},{},{},{},{},{}",
+            r.problem,
+            r.algorithm,
+            r.runs.len(),
+            i.mean,
+            i.std,
+            i.min,
+            i.max,
+            h.mean,
+            r.summary.evaluations.mean
+        );
+    }
+    s
+}
+
+fn write_uf_figures(
+    out: &Path,
+    reports: &[UfReport],
+    problems: &[Box<dyn TestProblem>],
+    algorithms: &[AlgorithmKind],
+) -> Result<(), CliError> {
+    for p in problems {
+        let name = p.name();
+        let groups: Vec<(&str, Vec<f64>)> =
+            algorithms.iter().filter_map(|&a| find(reports, &name, a).map(|r| (a.name(), igds(r)))).collect();
+        let title = format!("{}: IGD over runs", name.to_uppercase());
+        write_text(&out.join(format!("boxplot-{name}.svg")), &imoabc::render::boxplot_svg(&title, "IGD", &groups, true)?)?;
+        if p.n_objectives() != 2 {
+            continue;
+        }
+        // Each algorithm's median-IGD run.
+        let series: Vec<(&str, Vec<Vec<f64>>)> = algorithms
+            .iter()
+            .filter_map(|&a| {
+                let r = find(reports, &name, a)?;
+                let mut order: Vec<usize> = (0..r.runs.len()).collect();
+                order.sort_by(|&x, &y| r.runs[x].igd.total_cmp(&r.runs[y].igd));
+                Some((a.name(), r.runs[order[order.len() / 2]].front.clone()))
+            })
+            .collect();
+        let front = p.pareto_front(1000);
+        let title = format!("{}: median-IGD fronts", name.to_uppercase());
+        write_text(&out.join(format!("fronts-{name}.svg")), &imoabc::render::fronts_svg(&title, Some(&front), &series)?)?;
+    }
+    Ok(())
+}

@@ -1,0 +1,388 @@
+//! The multi-objective path planner: a builder over a map that returns ranked,
+//! collision-free routes (DESIGN "The planner").
+//!
+//! ```
+//! use imoabc::planner::Planner;
+//! use imoabc::geometry::ObstacleMap;
+//! let map = ObstacleMap::from_mask(20, 20, &vec![false; 400], 1.0, [0.0, 0.0]).unwrap();
+//! let result = Planner::new(&map).start([0.0, 0.0]).goal([20.0, 20.0]).iterations(20).seed(1).plan().unwrap();
+//! let best = &result.routes[0];
+//! assert!(best.length < 20.0 * 2f64.sqrt() * 1.01);
+//! ```
+
+mod encoding;
+mod problem;
+
+pub use encoding::{Decoder, Encoding};
+pub use problem::{Objectives, PathProblem, PINCH_VIOLATION};
+
+use crate::algorithm::{AlgorithmKind, AlgorithmSettings};
+use imoabc_core::pareto::fuzzy_membership;
+use imoabc_core::{CycleReport, RunOptions, Solution, StopReason, Termination};
+use imoabc_geometry::{ObstacleMap, Point};
+use serde::{Deserialize, Serialize};
+use std::ops::ControlFlow;
+
+/// Why a plan could not be made. A run that finds no feasible route is not an error:
+/// its [`PlanResult::routes`] is empty.
+#[derive(Debug, thiserror::Error)]
+pub enum PlanError {
+    /// The start or goal is not a finite point inside the map box.
+    #[error("the {which} ({x}, {y}) is outside the map [{min_x}, {max_x}] x [{min_y}, {max_y}]")]
+    OutsideMap {
+        /// "start" or "goal".
+        which: &'static str,
+        /// Its x.
+        x: f64,
+        /// Its y.
+        y: f64,
+        /// The map box.
+        min_x: f64,
+        /// The map box.
+        max_x: f64,
+        /// The map box.
+        min_y: f64,
+        /// The map box.
+        max_y: f64,
+    },
+    /// The start or goal lies inside an obstacle.
+    #[error("the {which} ({x}, {y}) is inside an obstacle")]
+    InsideObstacle {
+        /// "start" or "goal".
+        which: &'static str,
+        /// Its x.
+        x: f64,
+        /// Its y.
+        y: f64,
+    },
+    /// Start and goal coincide.
+    #[error("start and goal are the same point ({0}, {1})")]
+    StartEqualsGoal(f64, f64),
+    /// A planner setting is out of range.
+    #[error("invalid planner setting: {0}")]
+    InvalidSetting(String),
+    /// The optimizer failed (its configuration was rejected).
+    #[error(transparent)]
+    Optimizer(#[from] imoabc_core::Error),
+}
+
+/// One route of the result.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Route {
+    /// 1-based rank by fuzzy membership (1 = best compromise).
+    pub rank: usize,
+    /// Start, the intermediate waypoints, goal, in world coordinates.
+    pub waypoints: Vec<[f64; 2]>,
+    /// Length (eq. 8).
+    pub length: f64,
+    /// Safety: the clearance of the whole route (eq. 6–7), capped as configured.
+    pub safety: f64,
+    /// Fuzzy membership (eq. 11–12) over (length, −safety); the memberships of a result
+    /// sum to 1.
+    pub membership: f64,
+}
+
+/// The archive's best length and best safety after one cycle.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct HistoryPoint {
+    /// Cycle (0 = after initialisation).
+    pub cycle: usize,
+    /// Evaluations spent so far.
+    pub evaluations: u64,
+    /// Shortest feasible length in the archive (`None` while nothing feasible is known).
+    pub best_length: Option<f64>,
+    /// Largest feasible safety in the archive.
+    pub best_safety: Option<f64>,
+}
+
+/// What [`Planner::plan`] returns.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlanResult {
+    /// The feasible Pareto routes, deduplicated, ordered by membership (best first);
+    /// empty when no feasible route was found.
+    pub routes: Vec<Route>,
+    /// Objective evaluations spent.
+    pub evaluations: u64,
+    /// Cycles completed.
+    pub cycles: usize,
+    /// Why the run stopped.
+    pub stop_reason: StopReason,
+    /// One entry per cycle: the archive's best length and safety.
+    pub history: Vec<HistoryPoint>,
+}
+
+impl PlanResult {
+    /// The best-membership route, if any.
+    pub fn best(&self) -> Option<&Route> {
+        self.routes.first()
+    }
+
+    /// The routes' (length, safety) pairs, in route order.
+    pub fn front(&self) -> Vec<[f64; 2]> {
+        self.routes.iter().map(|r| [r.length, r.safety]).collect()
+    }
+}
+
+/// A progress report shown to a planner observer after each cycle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Progress {
+    /// Cycles done.
+    pub cycle: usize,
+    /// Cycles requested.
+    pub cycles: usize,
+    /// The latest history point.
+    pub history: HistoryPoint,
+}
+
+type ProgressFn<'a> = dyn FnMut(&Progress) -> ControlFlow<()> + Send + 'a;
+
+/// Builds and runs a plan on a map. Defaults: start at the map's bottom-left corner, goal
+/// at its top-right corner, IMOABC with colony 100 for 200 iterations (the paper's
+/// §4.2), 6 waypoints, the line encoding, no safe-distance cap, seed 0, the current
+/// rayon pool.
+pub struct Planner<'m, 'o> {
+    map: &'m ObstacleMap,
+    start: Option<[f64; 2]>,
+    goal: Option<[f64; 2]>,
+    algorithm: AlgorithmKind,
+    colony: usize,
+    iterations: usize,
+    waypoints: usize,
+    encoding: Encoding,
+    safe_distance: Option<f64>,
+    seed: u64,
+    threads: Option<usize>,
+    observer: Option<Box<ProgressFn<'o>>>,
+}
+
+/// The default number of intermediate waypoints.
+pub const DEFAULT_WAYPOINTS: usize = 6;
+
+impl<'m, 'o> Planner<'m, 'o> {
+    /// A planner on `map` with the defaults.
+    pub fn new(map: &'m ObstacleMap) -> Self {
+        Self {
+            map,
+            start: None,
+            goal: None,
+            algorithm: AlgorithmKind::Imoabc,
+            colony: 100,
+            iterations: 200,
+            waypoints: DEFAULT_WAYPOINTS,
+            encoding: Encoding::default(),
+            safe_distance: None,
+            seed: 0,
+            threads: None,
+            observer: None,
+        }
+    }
+
+    /// The start point (world coordinates; default: the map's bottom-left corner).
+    pub fn start(mut self, p: [f64; 2]) -> Self {
+        self.start = Some(p);
+        self
+    }
+
+    /// The goal point (default: the map's top-right corner).
+    pub fn goal(mut self, p: [f64; 2]) -> Self {
+        self.goal = Some(p);
+        self
+    }
+
+    /// The optimizer (default IMOABC). ABC minimises length alone and returns one route.
+    pub fn algorithm(mut self, kind: AlgorithmKind) -> Self {
+        self.algorithm = kind;
+        self
+    }
+
+    /// Colony size SN (default 100).
+    pub fn colony(mut self, n: usize) -> Self {
+        self.colony = n;
+        self
+    }
+
+    /// Iterations (cycles, default 200).
+    pub fn iterations(mut self, n: usize) -> Self {
+        self.iterations = n;
+        self
+    }
+
+    /// Intermediate waypoints n (default [`DEFAULT_WAYPOINTS`]).
+    pub fn waypoints(mut self, n: usize) -> Self {
+        self.waypoints = n;
+        self
+    }
+
+    /// The encoding (default [`Encoding::Line`]).
+    pub fn encoding(mut self, e: Encoding) -> Self {
+        self.encoding = e;
+        self
+    }
+
+    /// Cap safety at this distance (eq. 6's safe distance; default none).
+    pub fn safe_distance(mut self, d: Option<f64>) -> Self {
+        self.safe_distance = d;
+        self
+    }
+
+    /// The seed (default 0). The same seed gives the same routes for any thread count.
+    pub fn seed(mut self, s: u64) -> Self {
+        self.seed = s;
+        self
+    }
+
+    /// Threads for evaluating the colony (default: the current rayon pool).
+    pub fn threads(mut self, n: Option<usize>) -> Self {
+        self.threads = n;
+        self
+    }
+
+    /// A callback after every cycle; returning `ControlFlow::Break(())` stops the run.
+    pub fn observer(mut self, f: impl FnMut(&Progress) -> ControlFlow<()> + Send + 'o) -> Self {
+        self.observer = Some(Box::new(f));
+        self
+    }
+
+    fn endpoint(&self, which: &'static str, p: Option<[f64; 2]>) -> Result<Point, PlanError> {
+        let b = self.map.bounds();
+        let [x, y] = p.unwrap_or(if which == "start" { [b.min.x, b.min.y] } else { [b.max.x, b.max.y] });
+        let point = Point::new(x, y);
+        if !x.is_finite() || !y.is_finite() || !self.map.point_in_box(point) {
+            return Err(PlanError::OutsideMap {
+                which,
+                x,
+                y,
+                min_x: b.min.x,
+                max_x: b.max.x,
+                min_y: b.min.y,
+                max_y: b.max.y,
+            });
+        }
+        if self.map.point_in_obstacle(point) {
+            return Err(PlanError::InsideObstacle { which, x, y });
+        }
+        Ok(point)
+    }
+
+    /// Checks the settings and endpoints and builds the path problem.
+    pub fn problem(&self) -> Result<PathProblem<'m>, PlanError> {
+        let start = self.endpoint("start", self.start)?;
+        let goal = self.endpoint("goal", self.goal)?;
+        if start == goal {
+            return Err(PlanError::StartEqualsGoal(start.x, start.y));
+        }
+        if self.waypoints == 0 {
+            return Err(PlanError::InvalidSetting("waypoints must be at least 1".into()));
+        }
+        if self.iterations == 0 {
+            return Err(PlanError::InvalidSetting("iterations must be at least 1".into()));
+        }
+        if let Some(d) = self.safe_distance {
+            if !(d > 0.0) || !d.is_finite() {
+                return Err(PlanError::InvalidSetting(format!("safe distance must be positive, got {d}")));
+            }
+        }
+        if self.threads == Some(0) {
+            return Err(PlanError::InvalidSetting("threads must be at least 1".into()));
+        }
+        let decoder = Decoder::new(self.encoding, start, goal, self.waypoints, self.map.bounds());
+        let objectives = if self.algorithm.is_multi_objective() {
+            Objectives::LengthAndSafety
+        } else {
+            Objectives::LengthOnly
+        };
+        Ok(PathProblem::new(self.map, decoder, self.safe_distance, objectives))
+    }
+
+    /// Runs the plan.
+    pub fn plan(mut self) -> Result<PlanResult, PlanError> {
+        let problem = self.problem()?;
+        let settings = AlgorithmSettings { colony: self.colony, ..AlgorithmSettings::new(self.algorithm) };
+        let options = RunOptions::new(self.seed, Termination::cycles(self.iterations));
+        let iterations = self.iterations;
+        let mut history = Vec::with_capacity(iterations + 1);
+        let mut user = self.observer.take();
+        let mut watch = |r: &CycleReport<'_>| {
+            let point = history_point(r);
+            history.push(point);
+            match user.as_mut() {
+                Some(f) => f(&Progress { cycle: r.cycle, cycles: iterations, history: point }),
+                None => ControlFlow::Continue(()),
+            }
+        };
+        let mut run = || settings.run(&problem, &options, Some(&mut watch));
+        let result = match self.threads {
+            None => run(),
+            Some(n) => rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| PlanError::InvalidSetting(format!("cannot start {n} threads: {e}")))?
+                .install(run),
+        }?;
+        let routes = routes_of(&problem, &result.solutions);
+        Ok(PlanResult {
+            routes,
+            evaluations: result.evaluations,
+            cycles: result.cycles,
+            stop_reason: result.stop_reason,
+            history,
+        })
+    }
+}
+
+/// The archive's best length and safety (objectives (length, −safety), or (length)).
+fn history_point(r: &CycleReport<'_>) -> HistoryPoint {
+    let feasible = r.front.iter().filter(|s| s.is_feasible());
+    let (mut best_length, mut best_safety) = (None::<f64>, None::<f64>);
+    for s in feasible {
+        best_length = Some(best_length.map_or(s.objectives[0], |b| b.min(s.objectives[0])));
+        if let Some(&neg) = s.objectives.get(1) {
+            best_safety = Some(best_safety.map_or(-neg, |b| b.max(-neg)));
+        }
+    }
+    HistoryPoint { cycle: r.cycle, evaluations: r.evaluations, best_length, best_safety }
+}
+
+/// Turns the optimizer's feasible set into routes: recomputes length and safety from the
+/// decoded waypoints, drops any route that an exact segment test finds colliding (none
+/// should), merges routes with the same rounded (length, safety), and ranks by fuzzy
+/// membership over (length, −safety).
+fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution]) -> Vec<Route> {
+    let mut routes: Vec<Route> = Vec::new();
+    for s in solutions {
+        if problem.collides(&s.x) {
+            continue;
+        }
+        let points = problem.route(&s.x);
+        let length: f64 = points.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        let safety = problem.safety(&s.x);
+        let key = |l: f64, f: f64| ((l * 1e9).round(), (f * 1e9).round());
+        if routes.iter().any(|r| key(r.length, r.safety) == key(length, safety)) {
+            continue;
+        }
+        routes.push(Route {
+            rank: 0,
+            waypoints: points.iter().map(|p| [p.x, p.y]).collect(),
+            length,
+            safety,
+            membership: 0.0,
+        });
+    }
+    // Keep only the non-dominated routes in (length, −safety).
+    let objectives: Vec<[f64; 2]> = routes.iter().map(|r| [r.length, -r.safety]).collect();
+    let keep: Vec<bool> = objectives
+        .iter()
+        .map(|a| !objectives.iter().any(|b| imoabc_core::pareto::pareto_dominates(b, a)))
+        .collect();
+    let mut kept: Vec<Route> = routes.into_iter().zip(keep).filter(|(_, k)| *k).map(|(r, _)| r).collect();
+    let points: Vec<[f64; 2]> = kept.iter().map(|r| [r.length, -r.safety]).collect();
+    let refs: Vec<&[f64]> = points.iter().map(|p| p.as_slice()).collect();
+    for (r, m) in kept.iter_mut().zip(fuzzy_membership(&refs)) {
+        r.membership = m;
+    }
+    kept.sort_by(|a, b| b.membership.total_cmp(&a.membership).then(a.length.total_cmp(&b.length)));
+    for (i, r) in kept.iter_mut().enumerate() {
+        r.rank = i + 1;
+    }
+    kept
+}

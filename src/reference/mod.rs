@@ -1,0 +1,176 @@
+//! The exact reference Pareto front of a planning problem: for each clearance `c`, the
+//! shortest route whose clearance is at least `c`.
+//!
+//! This is the physical limit a planner is measured against. At `c = 0` the shortest route
+//! is the shortest path in the visibility graph of the obstacle polygons' convex vertices
+//! (T. Lozano-Pérez and M. A. Wesley, "An algorithm for planning collision-free paths among
+//! polyhedral obstacles", *Communications of the ACM* 22(10), 560–570, 1979); touching an
+//! edge or a corner is allowed, squeezing through a pinch point is not. For `c > 0` the
+//! obstacles are grown by a disc of radius `c`, and the shortest route is made of common
+//! tangents of the circles of radius `c` round the convex corners and arcs of those circles
+//! (L. P. Chew, "Planning the shortest path for a disc in O(n² log n) time", *Proc. ACM
+//! Symposium on Computational Geometry*, 1985). The search is A* over this tangent graph
+//! with lazily checked edges; see `visibility.rs`.
+//!
+//! ## What a reference route is
+//! * A polyline (`waypoints`) from start to goal whose every segment the geometry crate
+//!   finds collision-free (`c = 0`) or with clearance at least `c`, inside the map box.
+//! * Arcs are replaced by circumscribed polylines of pieces spanning at most 0.05 rad
+//!   round circles of radius `c·(1 + 10⁻⁹) + 10⁻⁹`, so each polyline stays outside the
+//!   circle; it is at most 0.03 % longer than the exact route with arcs. `length` is the
+//!   length of `waypoints`.
+//! * `clearance` is the route's measured clearance (the geometry crate's polyline
+//!   clearance), at least the level `c` it was searched for, capped at the diagonal of the
+//!   map box. The cap only matters on a map without obstacles, whose clearance is infinite:
+//!   there the front is the single point (straight-line length, diagonal).
+//!
+//! ## The front
+//! [`reference_front`] searches levels `c_k = k·c_max/(levels − 1)`, `k = 0..levels`
+//! (just `c = 0` for one level), where `c_max` = [`max_clearance`], in parallel, and keeps
+//! the non-dominated (length, clearance) pairs, by increasing length. The result is
+//! deterministic and independent of the number of threads.
+//!
+//! ```
+//! use imoabc::geometry::ObstacleMap;
+//! use imoabc::reference::reference_front;
+//! // 20 x 20 map, one 4 x 4 block in the middle.
+//! let mask: Vec<bool> = (0..400).map(|i| (8..12).contains(&(i % 20)) && (8..12).contains(&(i / 20))).collect();
+//! let map = ObstacleMap::from_mask(20, 20, &mask, 1.0, [0.0, 0.0]).unwrap();
+//! let front = reference_front(&map, [0.0, 0.0], [20.0, 20.0], 5).unwrap();
+//! let shortest = &front.points[0];
+//! assert!((shortest.length - 2.0 * (8f64.powi(2) + 12f64.powi(2)).sqrt()).abs() < 1e-9);
+//! assert!(front.points.windows(2).all(|w| w[0].length < w[1].length && w[0].clearance < w[1].clearance));
+//! ```
+
+use imoabc_geometry::ObstacleMap;
+use serde::{Deserialize, Serialize};
+
+mod front;
+mod inflate;
+mod report;
+mod visibility;
+
+pub use report::{gap_summary, hypervolume_ratio, length_gap, GapSummary};
+
+/// One point of the reference front: the shortest route found with at least some
+/// clearance, with its measured clearance and length.
+///
+/// JSON: `{"clearance": c, "length": l, "waypoints": [[x, y], ...]}`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ReferencePoint {
+    /// The route's clearance (minimum distance of the whole polyline to the obstacles),
+    /// capped at the map box's diagonal.
+    pub clearance: f64,
+    /// The route's length (the length of `waypoints`).
+    pub length: f64,
+    /// The route from start to goal, world coordinates.
+    pub waypoints: Vec<[f64; 2]>,
+}
+
+/// The reference Pareto front of one start–goal pair on a map.
+///
+/// JSON: `{"start": [x, y], "goal": [x, y], "points": [ReferencePoint, ...]}`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ReferenceFront {
+    /// The start point.
+    pub start: [f64; 2],
+    /// The goal point.
+    pub goal: [f64; 2],
+    /// The non-dominated points, by increasing length (and so increasing clearance).
+    pub points: Vec<ReferencePoint>,
+}
+
+/// Why a reference front could not be computed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ReferenceError {
+    /// The start or goal is not a finite point inside the map box.
+    #[error("{which} ({x}, {y}) is not a finite point inside the map box")]
+    OutsideMap {
+        /// "start" or "goal".
+        which: &'static str,
+        /// x coordinate.
+        x: f64,
+        /// y coordinate.
+        y: f64,
+    },
+    /// The start or goal lies inside an obstacle.
+    #[error("{which} ({x}, {y}) lies inside an obstacle")]
+    InObstacle {
+        /// "start" or "goal".
+        which: &'static str,
+        /// x coordinate.
+        x: f64,
+        /// y coordinate.
+        y: f64,
+    },
+    /// Start and goal coincide.
+    #[error("start and goal are the same point ({0}, {1})")]
+    StartEqualsGoal(f64, f64),
+    /// Zero clearance levels were asked for.
+    #[error("the number of clearance levels must be at least 1")]
+    NoLevels,
+    /// No collision-free route joins start and goal, even touching the obstacles.
+    #[error("no collision-free route joins start and goal")]
+    NoRoute,
+}
+
+/// The shortest route from `start` to `goal` whose clearance is at least `clearance`
+/// (`0`: collision-free, touching allowed), inside the map box.
+///
+/// Returns `None` when there is no such route, and also for an invalid start or goal (see
+/// [`ReferenceError`]) or a negative or NaN clearance. The route is feasible by the
+/// geometry crate's own tests and at most 0.03 % longer than the exact shortest route (see
+/// the module notes).
+pub fn shortest_path(
+    map: &ObstacleMap,
+    start: [f64; 2],
+    goal: [f64; 2],
+    clearance: f64,
+) -> Option<ReferencePoint> {
+    if !(clearance >= 0.0) {
+        return None;
+    }
+    front::context(map, start, goal).ok()?.solve(clearance)
+}
+
+/// The largest clearance `c` for which [`shortest_path`] finds a route, capped at the map
+/// box's diagonal.
+///
+/// It is at most the clearance of the start and of the goal themselves. Found by
+/// trisection to within 10⁻⁴ of that bound (the value returned is the largest level
+/// proved feasible, so a route at exactly this clearance exists). Returns NaN when there is
+/// no route at all or start or goal is invalid; [`reference_front`] reports these as typed
+/// errors.
+pub fn max_clearance(map: &ObstacleMap, start: [f64; 2], goal: [f64; 2]) -> f64 {
+    match front::context(map, start, goal) {
+        Ok(ctx) => ctx.max_clearance(),
+        Err(_) => f64::NAN,
+    }
+}
+
+/// The reference Pareto front: shortest routes at `levels` clearance levels evenly spaced
+/// from 0 to [`max_clearance`], reduced to the non-dominated (length, clearance) pairs.
+///
+/// # Errors
+/// [`ReferenceError::OutsideMap`] or [`ReferenceError::InObstacle`] for a bad start or
+/// goal, [`ReferenceError::StartEqualsGoal`], [`ReferenceError::NoLevels`] for
+/// `levels == 0`, and [`ReferenceError::NoRoute`] when start and goal are not connected
+/// (rather than an empty front).
+pub fn reference_front(
+    map: &ObstacleMap,
+    start: [f64; 2],
+    goal: [f64; 2],
+    levels: usize,
+) -> Result<ReferenceFront, ReferenceError> {
+    let ctx = front::context(map, start, goal)?;
+    if levels == 0 {
+        return Err(ReferenceError::NoLevels);
+    }
+    let points = ctx.front(levels)?;
+    Ok(ReferenceFront {
+        start,
+        goal,
+        points,
+    })
+}
+

@@ -1,0 +1,108 @@
+//! How close a planner run comes to the reference front: hypervolume ratio and length gaps.
+
+use imoabc_core::indicators::hypervolume;
+use serde::{Deserialize, Serialize};
+
+use super::ReferenceFront;
+
+/// Relative slack above the reference's top clearance within which a route is still
+/// compared with the top point (the top is a bracket's lower end, 10⁻⁴ below the truth).
+const TOP_SLACK: f64 = 1e-3;
+
+/// The straight-line distance from start to goal.
+fn straight_length(reference: &ReferenceFront) -> f64 {
+    let [sx, sy] = reference.start;
+    let [gx, gy] = reference.goal;
+    (gx - sx).hypot(gy - sy)
+}
+
+/// The hypervolume of a planner run's front divided by that of the reference front.
+///
+/// `front` holds the run's routes as `(length, safety)` pairs. Both fronts are taken in the
+/// minimised space `(length, −safety)` with the reference point
+/// `(2 × straight-line length, 0)` (twice the start–goal distance, zero clearance), and
+/// measured with [`imoabc_core::indicators::hypervolume`]. Routes longer than twice the
+/// straight line or with zero safety add nothing.
+///
+/// The reference front is the physical limit, so the ratio is at most 1 up to the
+/// reference's arc approximation (its lengths are within 0.03 % above exact) and clearance
+/// bracket (10⁻⁴ relative); a run whose safety is capped at a safe distance is compared as
+/// it is. Returns NaN when the reference front has zero hypervolume (its best clearance is
+/// 0, e.g. a start touching an obstacle) or contains non-finite values.
+pub fn hypervolume_ratio(front: &[[f64; 2]], reference: &ReferenceFront) -> f64 {
+    let rp = [2.0 * straight_length(reference), 0.0];
+    let run: Vec<[f64; 2]> = front.iter().map(|&[l, s]| [l, -s]).collect();
+    let refs: Vec<[f64; 2]> = reference
+        .points
+        .iter()
+        .map(|p| [p.length, -p.clearance])
+        .collect();
+    match (hypervolume(&run, &rp), hypervolume(&refs, &rp)) {
+        (Ok(a), Ok(b)) if b > 0.0 && b.is_finite() => a / b,
+        _ => f64::NAN,
+    }
+}
+
+/// The reference's shortest length among its points with clearance at least `safety`
+/// (the top point for a safety up to [`TOP_SLACK`] above the top clearance), if any.
+fn reference_length(reference: &ReferenceFront, safety: f64) -> Option<f64> {
+    let pts = &reference.points;
+    if let Some(p) = pts.iter().find(|p| p.clearance >= safety) {
+        return Some(p.length);
+    }
+    let top = pts.last()?;
+    (safety <= top.clearance * (1.0 + TOP_SLACK)).then_some(top.length)
+}
+
+/// For each route `(length, safety)` of a planner run (in the given order), its safety and
+/// its relative length gap to the reference:
+/// `(length − L_ref(safety)) / L_ref(safety)`, where `L_ref(safety)` is the length of the
+/// shortest reference route whose clearance is at least `safety`.
+///
+/// The reference front is sampled at clearance levels, so `L_ref` is taken from the first
+/// level at or above the route's safety: it can only overstate the exact limit, and a route
+/// between two levels may show a small negative gap. A route up to 0.1 % safer than the
+/// reference's top point is compared with that point; a route safer still (more than any
+/// route can have, so a sign of a measuring mismatch) gets a NaN gap.
+pub fn length_gap(front: &[[f64; 2]], reference: &ReferenceFront) -> Vec<(f64, f64)> {
+    front
+        .iter()
+        .map(|&[length, safety]| {
+            let gap = reference_length(reference, safety)
+                .map_or(f64::NAN, |l_ref| (length - l_ref) / l_ref);
+            (safety, gap)
+        })
+        .collect()
+}
+
+/// Summary statistics of [`length_gap`]: the median and the largest relative gap over the
+/// routes with a defined gap.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GapSummary {
+    /// Routes with a defined (non-NaN) gap.
+    pub routes: usize,
+    /// Routes whose gap is NaN (safer than the reference's top point).
+    pub undefined: usize,
+    /// Median relative gap (mean of the middle two for an even count; NaN for no routes).
+    pub median: f64,
+    /// Largest relative gap (NaN for no routes).
+    pub max: f64,
+}
+
+/// Summarises the per-route gaps of [`length_gap`].
+pub fn gap_summary(gaps: &[(f64, f64)]) -> GapSummary {
+    let mut g: Vec<f64> = gaps.iter().map(|&(_, x)| x).filter(|x| !x.is_nan()).collect();
+    g.sort_by(f64::total_cmp);
+    let n = g.len();
+    let median = match n {
+        0 => f64::NAN,
+        _ if n % 2 == 1 => g[n / 2],
+        _ => 0.5 * (g[n / 2 - 1] + g[n / 2]),
+    };
+    GapSummary {
+        routes: n,
+        undefined: gaps.len() - n,
+        median,
+        max: g.last().copied().unwrap_or(f64::NAN),
+    }
+}

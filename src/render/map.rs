@@ -1,0 +1,317 @@
+//! The map panel: obstacles, routes, start and goal, in world units with equal aspect.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use imoabc_geometry::{ObstacleMap, OccupancyGrid};
+
+use super::style::{
+    caption_strip, fmt_num, text, CAPTION_H, DESC_PX, GOAL, MUTED, OBSTACLE, OUTSIDE, START,
+    TICK_PX,
+};
+use super::RenderError;
+use crate::planner::Route;
+
+/// Margins around a panel's chart, pixels.
+pub(crate) const MARGIN_TOP: u32 = 6;
+pub(crate) const MARGIN_BOTTOM: u32 = 6;
+pub(crate) const MARGIN_LEFT: u32 = 8;
+pub(crate) const MARGIN_RIGHT: u32 = 22;
+/// Room for the x tick labels and description.
+pub(crate) const X_LABEL_AREA: u32 = 46;
+/// Room for the y tick labels and description.
+pub(crate) const Y_LABEL_AREA: u32 = 66;
+
+/// Width and height in pixels of a panel whose plotting area is `plot`.
+pub(crate) fn panel_size(plot: (u32, u32)) -> (u32, u32) {
+    (
+        plot.0 + Y_LABEL_AREA + MARGIN_LEFT + MARGIN_RIGHT,
+        plot.1 + X_LABEL_AREA + MARGIN_TOP + MARGIN_BOTTOM + CAPTION_H,
+    )
+}
+
+/// The plotting area for a map: the longer side `long` pixels, the other in proportion,
+/// but never under a third of `long` (very elongated maps get padding instead).
+pub(crate) fn map_plot_size(map: &ObstacleMap, long: u32) -> (u32, u32) {
+    let (w, h) = (map.width(), map.height());
+    let aspect = if w > 0.0 && h > 0.0 && (w / h).is_finite() {
+        w / h
+    } else {
+        1.0
+    };
+    let long_f = long as f64;
+    let min_short = long_f / 3.0;
+    if aspect >= 1.0 {
+        (long, (long_f / aspect).max(min_short).round() as u32)
+    } else {
+        ((long_f * aspect).max(min_short).round() as u32, long)
+    }
+}
+
+/// One route to draw, with its style.
+pub(crate) struct RouteLine<'a> {
+    pub(crate) route: &'a Route,
+    pub(crate) color: RGBColor,
+    pub(crate) width: u32,
+    /// Mark the intermediate waypoints with dots.
+    pub(crate) waypoints: bool,
+}
+
+/// A map with routes on it.
+pub(crate) struct MapPanel<'a> {
+    pub(crate) map: &'a ObstacleMap,
+    /// Drawn in order: put the highlighted route last.
+    pub(crate) routes: Vec<RouteLine<'a>>,
+    pub(crate) start: [f64; 2],
+    pub(crate) goal: [f64; 2],
+    pub(crate) caption: String,
+    pub(crate) caption_color: RGBColor,
+}
+
+/// A route's waypoints as chart points, or `None` if any is not finite or there are fewer
+/// than two.
+fn route_points(route: &Route) -> Option<Vec<(f64, f64)>> {
+    if route.waypoints.len() < 2 || route.waypoints.iter().flatten().any(|v| !v.is_finite()) {
+        return None;
+    }
+    Some(route.waypoints.iter().map(|p| (p[0], p[1])).collect())
+}
+
+/// World ranges showing the map box, padded on one axis so that the world aspect equals
+/// the pixel aspect of the plotting area.
+fn equal_aspect_ranges(map: &ObstacleMap, plot: (u32, u32)) -> ((f64, f64), (f64, f64)) {
+    let b = map.bounds();
+    let (mut x0, mut x1, mut y0, mut y1) = (b.min.x, b.max.x, b.min.y, b.max.y);
+    if !(x1 > x0 && y1 > y0 && x0.is_finite() && x1.is_finite() && y0.is_finite()) {
+        return ((0.0, 1.0), (0.0, 1.0));
+    }
+    let want = plot.0 as f64 / plot.1.max(1) as f64;
+    let have = (x1 - x0) / (y1 - y0);
+    if have < want {
+        let pad = ((y1 - y0) * want - (x1 - x0)) / 2.0;
+        x0 -= pad;
+        x1 += pad;
+    } else if have > want {
+        let pad = ((x1 - x0) / want - (y1 - y0)) / 2.0;
+        y0 -= pad;
+        y1 += pad;
+    }
+    ((x0, x1), (y0, y1))
+}
+
+/// Obstacle cells merged into rectangles: horizontal runs of a row, extended downwards
+/// while the rows below have the same run. World `(min, max)` corners.
+pub(crate) fn obstacle_rects(grid: &OccupancyGrid) -> Vec<((f64, f64), (f64, f64))> {
+    let (w, h) = (grid.width(), grid.height());
+    let mut out = Vec::new();
+    // Open rectangles: (col0, col1, top image row).
+    let mut open: Vec<(usize, usize, usize)> = Vec::new();
+    let close = |c0: usize, c1: usize, top: usize, end: usize, out: &mut Vec<_>| {
+        // Image rows top..end (exclusive) are bottom-up cells h-end .. h-top.
+        let y_lo = grid.world_y((h - end) as i64);
+        let y_hi = grid.world_y((h - top) as i64);
+        out.push((
+            (grid.world_x(c0 as i64), y_lo),
+            (grid.world_x(c1 as i64), y_hi),
+        ));
+    };
+    for row in 0..=h {
+        let mut runs = Vec::new();
+        if row < h {
+            let mut col = 0;
+            while col < w {
+                if grid.is_obstacle(col, row) {
+                    let c0 = col;
+                    while col < w && grid.is_obstacle(col, row) {
+                        col += 1;
+                    }
+                    runs.push((c0, col));
+                } else {
+                    col += 1;
+                }
+            }
+        }
+        let mut next = Vec::with_capacity(runs.len());
+        for &(c0, c1, top) in &open {
+            if runs.contains(&(c0, c1)) {
+                next.push((c0, c1, top));
+            } else {
+                close(c0, c1, top, row, &mut out);
+            }
+        }
+        for &(c0, c1) in &runs {
+            if !open.iter().any(|&(a, b, _)| (a, b) == (c0, c1)) {
+                next.push((c0, c1, row));
+            }
+        }
+        open = next;
+    }
+    out
+}
+
+impl MapPanel<'_> {
+    /// Draws the panel on `area` (of [`panel_size`] for `plot`).
+    pub(crate) fn draw<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        plot: (u32, u32),
+    ) -> Result<(), RenderError> {
+        let area = caption_strip(area, &self.caption, self.caption_color)?;
+        let ((x0, x1), (y0, y1)) = equal_aspect_ranges(self.map, plot);
+        let mut chart = ChartBuilder::on(&area)
+            .margin_top(MARGIN_TOP)
+            .margin_bottom(MARGIN_BOTTOM)
+            .margin_left(MARGIN_LEFT)
+            .margin_right(MARGIN_RIGHT)
+            .x_label_area_size(X_LABEL_AREA)
+            .y_label_area_size(Y_LABEL_AREA)
+            .build_cartesian_2d(x0..x1, y0..y1)?;
+
+        // The map box on a grey surround (the surround shows only for padded maps).
+        let b = self.map.bounds();
+        chart.draw_series(std::iter::once(Rectangle::new(
+            [(x0, y0), (x1, y1)],
+            OUTSIDE.filled(),
+        )))?;
+        chart.draw_series(std::iter::once(Rectangle::new(
+            [(b.min.x, b.min.y), (b.max.x, b.max.y)],
+            WHITE.filled(),
+        )))?;
+
+        // Obstacles.
+        if let Some(grid) = self.map.occupancy() {
+            chart.draw_series(
+                obstacle_rects(grid)
+                    .into_iter()
+                    .map(|(lo, hi)| Rectangle::new([lo, hi], OBSTACLE.filled())),
+            )?;
+        } else {
+            let mut polys: Vec<_> = self.map.polygons().iter().collect();
+            polys.sort_by(|a, b| {
+                let area =
+                    |p: &imoabc_geometry::Polygon| imoabc_geometry::ring_area(&p.exterior).abs();
+                area(b).total_cmp(&area(a))
+            });
+            for p in polys {
+                let ring = |r: &[imoabc_geometry::Point]| -> Vec<(f64, f64)> {
+                    r.iter().map(|q| (q.x, q.y)).collect()
+                };
+                chart.draw_series(std::iter::once(Polygon::new(
+                    ring(&p.exterior),
+                    OBSTACLE.filled(),
+                )))?;
+                chart.draw_series(
+                    p.holes
+                        .iter()
+                        .map(|h| Polygon::new(ring(h), WHITE.filled())),
+                )?;
+            }
+        }
+
+        // Routes.
+        for line in &self.routes {
+            let Some(points) = route_points(line.route) else {
+                continue;
+            };
+            let style = if line.width <= 1 {
+                line.color.mix(0.8).stroke_width(1)
+            } else {
+                line.color.stroke_width(line.width)
+            };
+            if line.waypoints && points.len() > 2 {
+                let inner = points[1..points.len() - 1].to_vec();
+                chart.draw_series(std::iter::once(PathElement::new(points, style)))?;
+                chart.draw_series(
+                    inner
+                        .into_iter()
+                        .map(|p| Circle::new(p, line.width.max(2) + 1, line.color.filled())),
+                )?;
+            } else {
+                chart.draw_series(std::iter::once(PathElement::new(points, style)))?;
+            }
+        }
+
+        // Start and goal, labelled on the side facing the map's centre, on a white halo.
+        let mid = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+        let finite = |p: [f64; 2]| p[0].is_finite() && p[1].is_finite();
+        let label = |p: [f64; 2], name: &'static str| {
+            let right = p[0] <= mid.0;
+            let above = p[1] <= mid.1;
+            let h = if right { HPos::Left } else { HPos::Right };
+            let v = if above { VPos::Bottom } else { VPos::Top };
+            let dx = if right { 10 } else { -12 };
+            let dy = if above { -8 } else { 8 };
+            let style = text(DESC_PX).pos(Pos::new(h, v));
+            let halo = style.color(&WHITE);
+            [
+                (-1, -1),
+                (-1, 1),
+                (1, -1),
+                (1, 1),
+                (-1, 0),
+                (1, 0),
+                (0, -1),
+                (0, 1),
+                (0, 0),
+            ]
+            .into_iter()
+            .map(move |(ox, oy)| {
+                let st = if (ox, oy) == (0, 0) {
+                    style.clone()
+                } else {
+                    halo.clone()
+                };
+                EmptyElement::at((p[0], p[1])) + Text::new(name, (dx + ox, dy + oy), st)
+            })
+        };
+        if finite(self.start) {
+            let (x, y) = (self.start[0], self.start[1]);
+            chart.draw_series(std::iter::once(
+                EmptyElement::at((x, y))
+                    + Circle::new((0, 0), 7, START.filled())
+                    + Circle::new((0, 0), 7, BLACK.stroke_width(2)),
+            ))?;
+            chart.draw_series(label(self.start, "start"))?;
+        }
+        if finite(self.goal) {
+            let (x, y) = (self.goal[0], self.goal[1]);
+            chart.draw_series(std::iter::once(
+                EmptyElement::at((x, y))
+                    + Rectangle::new([(-6, -6), (6, 6)], GOAL.filled())
+                    + Rectangle::new([(-6, -6), (6, 6)], WHITE.stroke_width(1)),
+            ))?;
+            chart.draw_series(label(self.goal, "goal"))?;
+        }
+
+        let fmt = |v: &f64| fmt_num(*v);
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_labels(6)
+            .y_labels(6)
+            .x_label_formatter(&fmt)
+            .y_label_formatter(&fmt)
+            .label_style(text(TICK_PX))
+            .axis_desc_style(text(DESC_PX))
+            .x_desc("x")
+            .y_desc("y")
+            .draw()?;
+        // The map border on top of everything.
+        chart.draw_series(std::iter::once(Rectangle::new(
+            [(b.min.x, b.min.y), (b.max.x, b.max.y)],
+            BLACK.stroke_width(1),
+        )))?;
+        Ok(())
+    }
+}
+
+/// Default style for routes other than the highlighted one.
+pub(crate) fn muted_line(route: &Route) -> RouteLine<'_> {
+    RouteLine {
+        route,
+        color: MUTED,
+        width: 1,
+        waypoints: false,
+    }
+}

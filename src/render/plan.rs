@@ -1,0 +1,418 @@
+//! Plan figures: a map with its routes beside the routes' Pareto front, for one plan or
+//! for several algorithms on the same map.
+
+use std::path::Path;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use imoabc_geometry::ObstacleMap;
+
+use super::charts::{LineSpec, PointSpec, ScatterPanel};
+use super::map::{map_plot_size, muted_line, panel_size, MapPanel, RouteLine};
+use super::style::{
+    fmt_num, series_color, series_marker, title_strip, Marker, BEST, MUTED, NOTE, TITLE_H,
+};
+use super::{to_png, to_svg, Figure, RenderError};
+use crate::planner::{PlanResult, Route};
+
+/// What [`plan_svg`] and [`plan_png`] draw: one plan on its map.
+#[derive(Clone, Debug)]
+pub struct PlanFigure<'a> {
+    /// The map the plan was made on.
+    pub map: &'a ObstacleMap,
+    /// The plan; `routes[0]` (the best fuzzy membership) is highlighted.
+    pub result: &'a PlanResult,
+    /// The start point, world coordinates.
+    pub start: [f64; 2],
+    /// The goal point, world coordinates.
+    pub goal: [f64; 2],
+    /// The figure's title (empty for none).
+    pub title: String,
+    /// (length, clearance) points of an exact reference Pareto front, drawn as a line on
+    /// the front panel when present (non-finite points are skipped).
+    pub reference_front: Option<&'a [[f64; 2]]>,
+}
+
+/// Long side of a map's plotting area in a plan figure, pixels.
+const PLAN_MAP_LONG: u32 = 500;
+/// Long side of each map's plotting area in a comparison, pixels.
+const COMPARE_MAP_LONG: u32 = 400;
+
+/// The front panel's plotting area beside a map panel whose plotting area is `map_plot`.
+fn front_plot(map_plot: (u32, u32)) -> (u32, u32) {
+    let h = map_plot.1.max(300);
+    (((h as f64) * 1.15).round().clamp(400.0, 560.0) as u32, h)
+}
+
+/// The panels are as tall as the taller of the two.
+fn row_height(map_plot: (u32, u32)) -> u32 {
+    panel_size(map_plot)
+        .1
+        .max(panel_size(front_plot(map_plot)).1)
+}
+
+/// The part of a row-high `area` that a map panel takes: its own height, centred.
+fn centred_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    map_plot: (u32, u32),
+) -> DrawingArea<DB, Shift> {
+    let map_h = panel_size(map_plot).1;
+    let (_, h) = area.dim_in_pixel();
+    let top = h.saturating_sub(map_h) / 2;
+    let (_, rest) = area.split_vertically(top);
+    rest.split_vertically(map_h).0
+}
+
+/// A route's (length, safety) as a chart point, when both are finite.
+fn objective_point(r: &Route) -> Option<(f64, f64)> {
+    (r.length.is_finite() && r.safety.is_finite()).then_some((r.length, r.safety))
+}
+
+/// "length 12.3, safety 4.56".
+fn route_summary(r: &Route) -> String {
+    format!(
+        "length {}, safety {}",
+        fmt_num(r.length),
+        if r.safety.is_finite() {
+            fmt_num(r.safety)
+        } else {
+            "unbounded".into()
+        }
+    )
+}
+
+/// "2 routes with unbounded safety not shown" when some are.
+fn unbounded_note(routes: &[&Route]) -> Option<String> {
+    let n = routes
+        .iter()
+        .filter(|r| objective_point(r).is_none())
+        .count();
+    (n > 0).then(|| {
+        format!(
+            "{n} route{} with unbounded safety not shown",
+            if n == 1 { "" } else { "s" }
+        )
+    })
+}
+
+const X_DESC: &str = "path length";
+const Y_DESC: &str = "safety (clearance)";
+
+struct PlanDrawing<'a> {
+    fig: &'a PlanFigure<'a>,
+    map_plot: (u32, u32),
+}
+
+impl PlanDrawing<'_> {
+    fn front_panel(&self) -> ScatterPanel {
+        let routes = &self.fig.result.routes;
+        let mut lines = Vec::new();
+        if let Some(reference) = self.fig.reference_front {
+            let mut pts: Vec<(f64, f64)> = reference
+                .iter()
+                .filter(|p| p[0].is_finite() && p[1].is_finite())
+                .map(|p| (p[0], p[1]))
+                .collect();
+            pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+            if !pts.is_empty() {
+                lines.push(LineSpec {
+                    name: "reference front".into(),
+                    pieces: vec![pts],
+                    color: BLACK,
+                    width: 2,
+                });
+            }
+        }
+        let mut points = Vec::new();
+        if routes.len() > 1 {
+            points.push(PointSpec {
+                name: Some(format!("other Pareto routes ({})", routes.len() - 1)),
+                points: routes[1..].iter().filter_map(objective_point).collect(),
+                color: MUTED,
+                marker: Marker::Circle,
+                size: 4,
+                outline: false,
+            });
+        }
+        if let Some(best) = routes.first() {
+            points.push(PointSpec {
+                name: Some(format!(
+                    "best compromise (membership {})",
+                    fmt_num(best.membership)
+                )),
+                points: objective_point(best).into_iter().collect(),
+                color: BEST,
+                marker: Marker::Circle,
+                size: 7,
+                outline: true,
+            });
+        }
+        let all: Vec<&Route> = routes.iter().collect();
+        let (caption, color) = match unbounded_note(&all) {
+            Some(n) => (format!("Pareto front ({n})"), NOTE),
+            None => ("Pareto front".to_string(), BLACK),
+        };
+        ScatterPanel {
+            caption: Some((caption, color)),
+            x_desc: X_DESC.into(),
+            y_desc: Y_DESC.into(),
+            lines,
+            points,
+            legend: SeriesLabelPosition::LowerRight,
+            note: routes
+                .is_empty()
+                .then(|| "no feasible route found".to_string()),
+        }
+    }
+
+    fn map_panel(&self) -> MapPanel<'_> {
+        let routes = &self.fig.result.routes;
+        let mut lines: Vec<RouteLine> = routes.iter().skip(1).map(muted_line).collect();
+        let (caption, caption_color) = match routes.first() {
+            Some(best) => {
+                lines.push(RouteLine {
+                    route: best,
+                    color: BEST,
+                    width: 3,
+                    waypoints: true,
+                });
+                (
+                    format!(
+                        "{} route{}; best: {}",
+                        routes.len(),
+                        if routes.len() == 1 { "" } else { "s" },
+                        route_summary(best)
+                    ),
+                    BLACK,
+                )
+            }
+            None => ("no feasible route found".to_string(), NOTE),
+        };
+        MapPanel {
+            map: self.fig.map,
+            routes: lines,
+            start: self.fig.start,
+            goal: self.fig.goal,
+            caption,
+            caption_color,
+        }
+    }
+}
+
+impl Figure for PlanDrawing<'_> {
+    fn size(&self) -> (u32, u32) {
+        let w = panel_size(self.map_plot).0 + panel_size(front_plot(self.map_plot)).0;
+        let h = row_height(self.map_plot)
+            + if self.fig.title.is_empty() {
+                0
+            } else {
+                TITLE_H
+            };
+        (w, h)
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), RenderError> {
+        let area = title_strip(root, &self.fig.title)?;
+        let (left, right) = area.split_horizontally(panel_size(self.map_plot).0);
+        let left = centred_panel(&left, self.map_plot);
+        self.map_panel().draw(&left, self.map_plot)?;
+        self.front_panel().draw(&right)
+    }
+}
+
+fn plan_drawing<'a>(fig: &'a PlanFigure<'a>) -> PlanDrawing<'a> {
+    PlanDrawing {
+        fig,
+        map_plot: map_plot_size(fig.map, PLAN_MAP_LONG),
+    }
+}
+
+/// One plan as SVG: the map (obstacles dark grey, every route thin, the best-membership
+/// route thick with its waypoints, start and goal marked; world units, equal aspect)
+/// beside the Pareto front (length against safety, the best route highlighted, the
+/// reference front as a line when given). A result without routes draws the map and the
+/// note "no feasible route found".
+pub fn plan_svg(fig: &PlanFigure) -> Result<String, RenderError> {
+    to_svg(&plan_drawing(fig))
+}
+
+/// [`plan_svg`] as a PNG file at `path`.
+pub fn plan_png(fig: &PlanFigure, path: &Path) -> Result<(), RenderError> {
+    to_png(&plan_drawing(fig), path)
+}
+
+struct CompareDrawing<'a> {
+    map: &'a ObstacleMap,
+    panels: &'a [(&'a str, &'a PlanResult)],
+    start: [f64; 2],
+    goal: [f64; 2],
+    title: &'a str,
+    map_plot: (u32, u32),
+}
+
+impl CompareDrawing<'_> {
+    fn front_panel(&self) -> ScatterPanel {
+        let mut points = Vec::new();
+        let mut all: Vec<&Route> = Vec::new();
+        for (i, (name, result)) in self.panels.iter().enumerate() {
+            let (color, marker) = (series_color(i), series_marker(i));
+            all.extend(result.routes.iter());
+            points.push(PointSpec {
+                name: Some((*name).to_string()),
+                points: result.routes.iter().filter_map(objective_point).collect(),
+                color,
+                marker,
+                size: 4,
+                outline: false,
+            });
+        }
+        // The best of each on top, outlined.
+        for (i, (_, result)) in self.panels.iter().enumerate() {
+            points.push(PointSpec {
+                name: None,
+                points: result
+                    .best()
+                    .and_then(objective_point)
+                    .into_iter()
+                    .collect(),
+                color: series_color(i),
+                marker: series_marker(i),
+                size: 7,
+                outline: true,
+            });
+        }
+        points.push(PointSpec {
+            name: Some("best compromise (outlined)".into()),
+            points: Vec::new(),
+            color: RGBColor(200, 200, 200),
+            marker: Marker::Circle,
+            size: 6,
+            outline: true,
+        });
+        let (caption, color) = match unbounded_note(&all) {
+            Some(n) => (format!("Pareto fronts ({n})"), NOTE),
+            None => ("Pareto fronts".to_string(), BLACK),
+        };
+        ScatterPanel {
+            caption: Some((caption, color)),
+            x_desc: X_DESC.into(),
+            y_desc: Y_DESC.into(),
+            lines: Vec::new(),
+            points,
+            legend: SeriesLabelPosition::LowerRight,
+            note: all
+                .is_empty()
+                .then(|| "no feasible route found".to_string()),
+        }
+    }
+
+    fn map_panel<'b>(&'b self, i: usize, name: &str, result: &'b PlanResult) -> MapPanel<'b> {
+        let routes = &result.routes;
+        let mut lines: Vec<RouteLine> = routes.iter().skip(1).map(muted_line).collect();
+        let (caption, caption_color) = match routes.first() {
+            Some(best) => {
+                lines.push(RouteLine {
+                    route: best,
+                    color: series_color(i),
+                    width: 3,
+                    waypoints: true,
+                });
+                (
+                    format!(
+                        "{name}: {} route{}; best {}",
+                        routes.len(),
+                        if routes.len() == 1 { "" } else { "s" },
+                        route_summary(best)
+                    ),
+                    BLACK,
+                )
+            }
+            None => (format!("{name}: no feasible route found"), NOTE),
+        };
+        MapPanel {
+            map: self.map,
+            routes: lines,
+            start: self.start,
+            goal: self.goal,
+            caption,
+            caption_color,
+        }
+    }
+}
+
+impl Figure for CompareDrawing<'_> {
+    fn size(&self) -> (u32, u32) {
+        let w = panel_size(self.map_plot).0 * self.panels.len() as u32
+            + panel_size(front_plot(self.map_plot)).0;
+        let h = row_height(self.map_plot) + if self.title.is_empty() { 0 } else { TITLE_H };
+        (w, h)
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), RenderError> {
+        let mut rest = title_strip(root, self.title)?;
+        let map_w = panel_size(self.map_plot).0;
+        for (i, (name, result)) in self.panels.iter().enumerate() {
+            let (panel, r) = rest.split_horizontally(map_w);
+            rest = r;
+            let panel = centred_panel(&panel, self.map_plot);
+            self.map_panel(i, name, result)
+                .draw(&panel, self.map_plot)?;
+        }
+        self.front_panel().draw(&rest)
+    }
+}
+
+fn compare_drawing<'a>(
+    map: &'a ObstacleMap,
+    panels: &'a [(&'a str, &'a PlanResult)],
+    start: [f64; 2],
+    goal: [f64; 2],
+    title: &'a str,
+) -> Result<CompareDrawing<'a>, RenderError> {
+    if panels.is_empty() {
+        return Err(RenderError::InvalidInput(
+            "a comparison needs at least one result".into(),
+        ));
+    }
+    Ok(CompareDrawing {
+        map,
+        panels,
+        start,
+        goal,
+        title,
+        map_plot: map_plot_size(map, COMPARE_MAP_LONG),
+    })
+}
+
+/// Several algorithms' plans on one map as SVG: one map panel per algorithm (its best
+/// route thick in the algorithm's colour, the others thin), then one shared front panel
+/// with a series per algorithm (legend; each algorithm's best route outlined). Used by
+/// `imoabc reproduce paths`, one picture per map and case.
+pub fn compare_svg(
+    map: &ObstacleMap,
+    panels: &[(&str, &PlanResult)],
+    start: [f64; 2],
+    goal: [f64; 2],
+    title: &str,
+) -> Result<String, RenderError> {
+    to_svg(&compare_drawing(map, panels, start, goal, title)?)
+}
+
+/// [`compare_svg`] as a PNG file at `path`.
+pub fn compare_png(
+    map: &ObstacleMap,
+    panels: &[(&str, &PlanResult)],
+    start: [f64; 2],
+    goal: [f64; 2],
+    title: &str,
+    path: &Path,
+) -> Result<(), RenderError> {
+    to_png(&compare_drawing(map, panels, start, goal, title)?, path)
+}
+
+/// The pixel size of [`plan_svg`]'s and [`plan_png`]'s picture.
+#[cfg(test)]
+pub(crate) fn plan_size(fig: &PlanFigure) -> (u32, u32) {
+    plan_drawing(fig).size()
+}

@@ -1,0 +1,527 @@
+use std::path::PathBuf;
+
+use imoabc_core::StopReason;
+use imoabc_geometry::{ObstacleMap, Point, Polygon};
+
+use super::map::obstacle_rects;
+use super::*;
+use crate::planner::{PlanResult, Route};
+
+/// 20 × 20 with a 6 × 6 block in the middle and a 1 × 3 bar at the top left.
+fn small_map() -> ObstacleMap {
+    let mut mask = vec![false; 400];
+    for row in 7..13 {
+        for col in 7..13 {
+            mask[row * 20 + col] = true;
+        }
+    }
+    for col in 1..4 {
+        mask[2 * 20 + col] = true;
+    }
+    ObstacleMap::from_mask(20, 20, &mask, 1.0, [0.0, 0.0]).unwrap()
+}
+
+fn route(rank: usize, waypoints: Vec<[f64; 2]>, safety: f64, membership: f64) -> Route {
+    let length = waypoints
+        .windows(2)
+        .map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt())
+        .sum();
+    Route {
+        rank,
+        waypoints,
+        length,
+        safety,
+        membership,
+    }
+}
+
+fn result(routes: Vec<Route>) -> PlanResult {
+    PlanResult {
+        routes,
+        evaluations: 100,
+        cycles: 10,
+        stop_reason: StopReason::Cycles,
+        history: Vec::new(),
+    }
+}
+
+fn three_routes() -> PlanResult {
+    result(vec![
+        route(1, vec![[1.0, 1.0], [6.0, 14.0], [19.0, 19.0]], 1.0, 0.4),
+        route(2, vec![[1.0, 1.0], [14.0, 6.0], [19.0, 19.0]], 1.0, 0.35),
+        route(
+            3,
+            vec![[1.0, 1.0], [4.0, 17.0], [16.0, 18.0], [19.0, 19.0]],
+            2.0,
+            0.25,
+        ),
+    ])
+}
+
+fn figure<'a>(map: &'a ObstacleMap, result: &'a PlanResult) -> PlanFigure<'a> {
+    PlanFigure {
+        map,
+        result,
+        start: [1.0, 1.0],
+        goal: [19.0, 19.0],
+        title: "test plan".into(),
+        reference_front: None,
+    }
+}
+
+fn count(svg: &str, needle: &str) -> usize {
+    svg.matches(needle).count()
+}
+
+/// Polylines in a colour (route lines use `stroke` colours of the palette).
+fn polylines(svg: &str, color: plotters::style::RGBColor) -> usize {
+    polylines_w(svg, color, "")
+}
+
+/// Polylines in a colour and stroke width (`""` for any width).
+fn polylines_w(svg: &str, color: plotters::style::RGBColor, width: &str) -> usize {
+    let mut stroke = format!("stroke=\"#{:02X}{:02X}{:02X}\"", color.0, color.1, color.2);
+    if !width.is_empty() {
+        stroke.push_str(&format!(" stroke-width=\"{width}\""));
+    }
+    svg.lines()
+        .filter(|l| l.contains("<polyline") && l.contains(&stroke))
+        .count()
+}
+
+fn check_svg(svg: &str) {
+    assert!(svg.starts_with("<svg"), "{}", &svg[..svg.len().min(200)]);
+    assert!(svg.trim_end().ends_with("</svg>"));
+    assert_eq!(count(svg, "<svg"), 1);
+    assert!(svg.len() > 1000);
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("imoabc-render-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+/// Decodes a PNG and checks its size and that it is not blank.
+fn check_png(path: &std::path::Path, size: (u32, u32)) {
+    let img = image::open(path).unwrap().to_rgb8();
+    assert_eq!(img.dimensions(), size);
+    let first = *img.get_pixel(0, 0);
+    let distinct = img.pixels().filter(|p| **p != first).count();
+    assert!(distinct > 1000, "only {distinct} pixels differ");
+    // Some dark pixels (obstacles, text) and some coloured ones.
+    assert!(img.pixels().any(|p| p.0.iter().all(|&c| c < 80)));
+}
+
+#[test]
+fn plan_svg_draws_every_route_once() {
+    let map = small_map();
+    let res = three_routes();
+    let svg = plan_svg(&figure(&map, &res)).unwrap();
+    check_svg(&svg);
+    // Two muted routes on the map, one best route.
+    assert_eq!(polylines(&svg, style::MUTED), 2);
+    assert_eq!(polylines(&svg, style::BEST), 1);
+    assert!(svg.contains("test plan"));
+    assert!(svg.contains("start") && svg.contains("goal"));
+    assert!(svg.contains("path length") && svg.contains("safety"));
+    assert!(svg.contains("best compromise"));
+}
+
+#[test]
+fn plan_svg_with_reference_front() {
+    let map = small_map();
+    let res = three_routes();
+    let reference = [[26.0, 0.5], [27.0, 1.0], [30.0, 2.5], [f64::NAN, 1.0]];
+    let mut fig = figure(&map, &res);
+    fig.reference_front = Some(&reference);
+    let svg = plan_svg(&fig).unwrap();
+    check_svg(&svg);
+    // The line and its legend glyph.
+    assert_eq!(polylines_w(&svg, plotters::style::BLACK, "2"), 2);
+    assert!(svg.contains("reference front"));
+}
+
+#[test]
+fn plan_svg_empty_result() {
+    let map = small_map();
+    let res = result(Vec::new());
+    let svg = plan_svg(&figure(&map, &res)).unwrap();
+    check_svg(&svg);
+    assert!(svg.contains("no feasible route found"));
+    assert_eq!(polylines(&svg, style::MUTED), 0);
+    assert_eq!(polylines(&svg, style::BEST), 0);
+}
+
+#[test]
+fn plan_svg_tolerates_bad_numbers() {
+    let map = small_map();
+    let res = result(vec![
+        route(1, vec![[1.0, 1.0], [19.0, 19.0]], f64::INFINITY, 0.5),
+        route(2, vec![[1.0, 1.0], [f64::NAN, 3.0], [19.0, 19.0]], 1.0, 0.5),
+    ]);
+    let mut fig = figure(&map, &res);
+    fig.start = [f64::NAN, 0.0];
+    let svg = plan_svg(&fig).unwrap();
+    check_svg(&svg);
+    assert!(svg.contains("unbounded"));
+    assert_eq!(polylines(&svg, style::MUTED), 0);
+}
+
+#[test]
+fn plan_png_decodes() {
+    let map = small_map();
+    let res = three_routes();
+    let fig = figure(&map, &res);
+    let path = tmp("plan.png");
+    plan_png(&fig, &path).unwrap();
+    let size = plan::plan_size(&fig);
+    check_png(&path, size);
+    // The empty result too.
+    let empty = result(Vec::new());
+    let path = tmp("plan-empty.png");
+    plan_png(&figure(&map, &empty), &path).unwrap();
+    check_png(&path, plan::plan_size(&figure(&map, &empty)));
+}
+
+#[test]
+fn png_to_a_missing_directory_is_an_error() {
+    let map = small_map();
+    let res = three_routes();
+    let err = plan_png(
+        &figure(&map, &res),
+        std::path::Path::new("/nonexistent-dir/x/plan.png"),
+    )
+    .unwrap_err();
+    assert!(matches!(err, RenderError::Png { .. }), "{err}");
+}
+
+#[test]
+fn polygon_map_with_hole() {
+    let sq = |x0: f64, y0: f64, s: f64| {
+        vec![
+            Point::new(x0, y0),
+            Point::new(x0 + s, y0),
+            Point::new(x0 + s, y0 + s),
+            Point::new(x0, y0 + s),
+        ]
+    };
+    let map = ObstacleMap::from_polygons(
+        30.0,
+        20.0,
+        vec![Polygon {
+            exterior: sq(5.0, 5.0, 10.0),
+            holes: vec![sq(8.0, 8.0, 4.0)],
+        }],
+    )
+    .unwrap();
+    let res = result(vec![route(
+        1,
+        vec![[1.0, 1.0], [20.0, 3.0], [29.0, 19.0]],
+        3.0,
+        1.0,
+    )]);
+    let mut fig = figure(&map, &res);
+    fig.goal = [29.0, 19.0];
+    let svg = plan_svg(&fig).unwrap();
+    check_svg(&svg);
+    // The exterior in obstacle grey, the hole painted back white.
+    assert!(count(&svg, "<polygon") >= 2);
+    assert_eq!(polylines(&svg, style::BEST), 1);
+}
+
+#[test]
+fn obstacle_rects_merge_runs() {
+    let map = small_map();
+    let rects = obstacle_rects(map.occupancy().unwrap());
+    // The block merges into one rectangle, the bar is another.
+    assert_eq!(rects.len(), 2);
+    let area: f64 = rects
+        .iter()
+        .map(|(lo, hi)| (hi.0 - lo.0) * (hi.1 - lo.1))
+        .sum();
+    assert_eq!(area, 39.0);
+    assert!(rects.contains(&((7.0, 7.0), (13.0, 13.0))));
+    assert!(rects.contains(&((1.0, 17.0), (4.0, 18.0))));
+}
+
+#[test]
+fn compare_svg_one_panel_per_algorithm() {
+    let map = small_map();
+    let a = three_routes();
+    let b = result(vec![route(
+        1,
+        vec![[1.0, 1.0], [14.0, 5.0], [19.0, 19.0]],
+        1.0,
+        1.0,
+    )]);
+    let c = result(Vec::new());
+    let panels = [("IMOABC", &a), ("MOABC", &b), ("ABC", &c)];
+    let svg = compare_svg(&map, &panels, [1.0, 1.0], [19.0, 19.0], "map 1, case 1").unwrap();
+    check_svg(&svg);
+    assert_eq!(polylines(&svg, style::MUTED), 2);
+    assert_eq!(polylines(&svg, style::series_color(0)), 1);
+    assert_eq!(polylines(&svg, style::series_color(1)), 1);
+    for name in ["IMOABC", "MOABC", "ABC: no feasible route found"] {
+        assert!(svg.contains(name), "{name}");
+    }
+    let path = tmp("compare.png");
+    compare_png(
+        &map,
+        &panels,
+        [1.0, 1.0],
+        [19.0, 19.0],
+        "map 1, case 1",
+        &path,
+    )
+    .unwrap();
+    let img = image::open(&path).unwrap();
+    assert!(img.width() > img.height() * 2);
+    assert!(matches!(
+        compare_svg(&map, &[], [1.0, 1.0], [19.0, 19.0], ""),
+        Err(RenderError::InvalidInput(_))
+    ));
+}
+
+fn uf_like_front(n: usize) -> Vec<Vec<f64>> {
+    (0..n)
+        .map(|i| {
+            let x = i as f64 / (n - 1) as f64;
+            vec![x, 1.0 - x.sqrt()]
+        })
+        .collect()
+}
+
+#[test]
+fn fronts_svg_series_and_true_front() {
+    let tf = uf_like_front(200);
+    let series = vec![
+        ("IMOABC", uf_like_front(30)),
+        ("MOABC", vec![vec![0.1, 0.9], vec![0.5, 0.5]]),
+        ("NSGA-II", vec![vec![0.2, 0.8, 7.0]]),
+    ];
+    let svg = fronts_svg("UF1", Some(&tf), &series).unwrap();
+    check_svg(&svg);
+    // One connected true front: a line plus its legend glyph.
+    assert_eq!(polylines_w(&svg, plotters::style::BLACK, "2"), 2);
+    for name in ["IMOABC", "MOABC", "NSGA-II", "true front", "UF1"] {
+        assert!(svg.contains(name), "{name}");
+    }
+    // IMOABC's circles: 30 points plus the legend's.
+    assert!(count(&svg, "<circle") >= 31);
+
+    // A disconnected front breaks into pieces.
+    let mut gap: Vec<Vec<f64>> = uf_like_front(200);
+    gap.retain(|p| p[0] < 0.3 || p[0] > 0.6);
+    let svg = fronts_svg("", Some(&gap), &[]).unwrap();
+    assert_eq!(polylines_w(&svg, plotters::style::BLACK, "2"), 3);
+
+    let path = tmp("fronts.png");
+    fronts_png("UF1", Some(&tf), &series, &path).unwrap();
+    check_png(&path, image::image_dimensions(&path).unwrap());
+
+    assert!(matches!(
+        fronts_svg("", None, &[("bad", vec![vec![1.0]])]),
+        Err(RenderError::InvalidInput(_))
+    ));
+    assert!(matches!(
+        fronts_svg("", None, &[("bad", vec![vec![1.0, f64::NAN]])]),
+        Err(RenderError::InvalidInput(_))
+    ));
+    check_svg(&fronts_svg("nothing", None, &[]).unwrap());
+}
+
+#[test]
+fn box_stats_tukey() {
+    let s = BoxStats::new(&[1.0, 2.0, 3.0, 4.0, 5.0, 100.0, f64::NAN]).unwrap();
+    assert_eq!(s.median, 3.5);
+    assert_eq!(s.q1, 2.25);
+    assert_eq!(s.q3, 4.75);
+    assert_eq!(s.low, 1.0);
+    assert_eq!(s.high, 5.0);
+    assert_eq!(s.outliers, vec![100.0]);
+    let one = BoxStats::new(&[2.0]).unwrap();
+    assert_eq!(
+        (one.q1, one.median, one.q3, one.low, one.high),
+        (2.0, 2.0, 2.0, 2.0, 2.0)
+    );
+    assert!(BoxStats::new(&[f64::NAN]).is_none());
+}
+
+#[test]
+fn boxplot_svg_groups() {
+    let groups = vec![
+        ("IMOABC", vec![0.01, 0.012, 0.011, 0.013, 0.05]),
+        ("MOABC", vec![0.02, 0.025, 0.03, 0.021]),
+        ("NSGA-II", vec![]),
+    ];
+    for log in [false, true] {
+        let svg = boxplot_svg("UF1 IGD", "IGD", &groups, log).unwrap();
+        check_svg(&svg);
+        for name in ["IMOABC", "MOABC", "NSGA-II", "IGD"] {
+            assert!(svg.contains(name), "{name}");
+        }
+        // Median lines: black, stroke 3, one per non-empty group.
+        assert_eq!(count(&svg, "stroke=\"#000000\" stroke-width=\"3\""), 2);
+        // One outlier (0.05) in the first group.
+        assert_eq!(count(&svg, "<circle"), 1);
+    }
+    let path = tmp("box.png");
+    boxplot_png("UF1 IGD", "IGD", &groups, true, &path).unwrap();
+    check_png(&path, image::image_dimensions(&path).unwrap());
+    assert!(matches!(
+        boxplot_svg("", "IGD", &[("a", vec![0.0, 1.0])], true),
+        Err(RenderError::InvalidInput(_))
+    ));
+    check_svg(&boxplot_svg("", "IGD", &[], false).unwrap());
+    check_svg(&boxplot_svg("", "IGD", &[("a", vec![])], true).unwrap());
+}
+
+#[test]
+fn write_svg_roundtrip_and_error() {
+    let path = tmp("x.svg");
+    write_svg(&path, "<svg></svg>").unwrap();
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), "<svg></svg>");
+    assert!(matches!(
+        write_svg("/nonexistent-dir/x/y.svg", "<svg/>"),
+        Err(RenderError::Io { .. })
+    ));
+}
+
+/// Renders one picture of each kind from a real plan on `maps/map1.bmp`, for looking at.
+/// `cargo test -p imoabc --lib render::tests::gallery -- --ignored`; the files go to
+/// `$IMOABC_GALLERY` (default: the temp dir).
+#[test]
+#[ignore = "writes pictures for a human to look at"]
+fn gallery() {
+    use crate::algorithm::AlgorithmKind;
+    use crate::planner::Planner;
+    let dir = std::env::var_os("IMOABC_GALLERY")
+        .map(PathBuf::from)
+        .unwrap_or_else(std::env::temp_dir);
+    let map = ObstacleMap::load(concat!(env!("CARGO_MANIFEST_DIR"), "/maps/map1.bmp")).unwrap();
+    let (start, goal) = ([2.0, 2.0], [98.0, 98.0]);
+    let plan = |kind| {
+        Planner::new(&map)
+            .start(start)
+            .goal(goal)
+            .algorithm(kind)
+            .colony(40)
+            .iterations(60)
+            .seed(3)
+            .plan()
+            .unwrap()
+    };
+    let imoabc = plan(AlgorithmKind::Imoabc);
+    let moabc = plan(AlgorithmKind::Moabc);
+    let abc = plan(AlgorithmKind::Abc);
+    let reference: Vec<[f64; 2]> = imoabc
+        .front()
+        .iter()
+        .map(|p| [p[0] * 0.97, p[1] * 1.05])
+        .collect();
+    let fig = PlanFigure {
+        map: &map,
+        result: &imoabc,
+        start,
+        goal,
+        title: "IMOABC on map 1".into(),
+        reference_front: Some(&reference),
+    };
+    plan_png(&fig, &dir.join("gallery-plan.png")).unwrap();
+    write_svg(dir.join("gallery-plan.svg"), &plan_svg(&fig).unwrap()).unwrap();
+    let empty = result(Vec::new());
+    let fig = PlanFigure {
+        result: &empty,
+        title: "nothing found".into(),
+        reference_front: None,
+        ..fig
+    };
+    plan_png(&fig, &dir.join("gallery-empty.png")).unwrap();
+    let panels = [("IMOABC", &imoabc), ("MOABC", &moabc), ("ABC", &abc)];
+    compare_png(
+        &map,
+        &panels,
+        start,
+        goal,
+        "map 1, case 1",
+        &dir.join("gallery-compare.png"),
+    )
+    .unwrap();
+    let tf = uf_like_front(300);
+    let series = vec![
+        ("IMOABC", uf_like_front(40)),
+        (
+            "MOABC",
+            uf_like_front(25)
+                .into_iter()
+                .map(|p| vec![p[0], p[1] + 0.05])
+                .collect(),
+        ),
+        ("NSGA-II", vec![vec![0.2, 0.7], vec![0.6, 0.3]]),
+    ];
+    fronts_png("UF1", Some(&tf), &series, &dir.join("gallery-fronts.png")).unwrap();
+    let groups = vec![
+        ("IMOABC", vec![0.004, 0.005, 0.0045, 0.006, 0.02, 0.0052]),
+        ("MOABC", vec![0.01, 0.012, 0.011, 0.015, 0.009]),
+        ("NSGA-II", vec![0.02, 0.03, 0.025, 0.021, 0.08]),
+        ("MOPSO", vec![0.05, 0.04, 0.06, 0.055]),
+    ];
+    boxplot_png(
+        "UF1: IGD over 30 runs",
+        "IGD",
+        &groups,
+        true,
+        &dir.join("gallery-box.png"),
+    )
+    .unwrap();
+    boxplot_png(
+        "linear",
+        "IGD",
+        &groups,
+        false,
+        &dir.join("gallery-box-lin.png"),
+    )
+    .unwrap();
+
+    // A polygon map and a long, narrow map, without routes.
+    let poly =
+        ObstacleMap::load(concat!(env!("CARGO_MANIFEST_DIR"), "/maps/polygons.json")).unwrap();
+    let b = poly.bounds();
+    let fig = PlanFigure {
+        map: &poly,
+        result: &empty,
+        start: [b.min.x, b.min.y],
+        goal: [b.max.x, b.max.y],
+        title: "polygon map".into(),
+        reference_front: None,
+    };
+    plan_png(&fig, &dir.join("gallery-polygons.png")).unwrap();
+    let mut mask = vec![false; 200 * 20];
+    for row in 5..15 {
+        mask[row * 200 + 100] = true;
+    }
+    let long = ObstacleMap::from_mask(200, 20, &mask, 0.5, [-10.0, 3.0]).unwrap();
+    let fig = PlanFigure {
+        map: &long,
+        result: &empty,
+        start: [-9.0, 4.0],
+        goal: [89.0, 12.0],
+        title: "long map".into(),
+        reference_front: None,
+    };
+    plan_png(&fig, &dir.join("gallery-long.png")).unwrap();
+}
+
+#[test]
+fn log_ticks_are_readable() {
+    use super::charts::log_ticks;
+    let (bold, light) = log_ticks(0.004, 0.08);
+    assert!(bold.len() >= 4, "{bold:?}");
+    assert!(bold.iter().all(|v| (0.004..=0.08).contains(v)));
+    assert!(light.len() >= bold.len());
+    let (bold, _) = log_ticks(1e-6, 1e3);
+    assert!(bold.len() >= 4 && bold.len() <= 10, "{bold:?}");
+    let (bold, _) = log_ticks(2.0, 2.5);
+    assert!(!bold.is_empty() || log_ticks(2.0, 2.5).1.is_empty());
+}

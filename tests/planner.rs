@@ -1,0 +1,144 @@
+//! Integration tests of the planner: every reported route is collision-free by an
+//! independent raster test, known answers on hand-made maps, determinism, errors.
+
+use imoabc::algorithm::AlgorithmKind;
+use imoabc::geometry::raster_reference::segment_meets_interior;
+use imoabc::geometry::{ObstacleMap, Point};
+use imoabc::planner::{Encoding, PlanError, Planner};
+
+fn bundled(n: usize) -> ObstacleMap {
+    let path = format!("{}/maps/map{n}.bmp", env!("CARGO_MANIFEST_DIR"));
+    ObstacleMap::load(&path).expect("bundled map loads")
+}
+
+fn mask_map(w: usize, h: usize, obstacle: impl Fn(usize, usize) -> bool) -> ObstacleMap {
+    // Row 0 is the top row; (col, row) -> obstacle.
+    let mask: Vec<bool> = (0..h).flat_map(|row| (0..w).map(move |col| (col, row))).map(|(c, r)| obstacle(c, r)).collect();
+    ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+}
+
+/// The independent check: every segment against the raw pixel squares, and inside the box.
+fn assert_route_free(map: &ObstacleMap, waypoints: &[[f64; 2]], what: &str) {
+    let grid = map.occupancy().expect("raster map");
+    let b = map.bounds();
+    for w in waypoints {
+        assert!(w[0] >= b.min.x && w[0] <= b.max.x && w[1] >= b.min.y && w[1] <= b.max.y, "{what}: {w:?} outside the box");
+    }
+    for s in waypoints.windows(2) {
+        let (a, c) = (Point::new(s[0][0], s[0][1]), Point::new(s[1][0], s[1][1]));
+        assert!(!segment_meets_interior(grid, a, c), "{what}: segment {a} -> {c} meets an obstacle pixel");
+    }
+}
+
+#[test]
+fn every_reported_route_is_collision_free_on_the_bundled_maps() {
+    for n in 1..=4 {
+        let map = bundled(n);
+        for (start, goal) in [([0.0, 0.0], [100.0, 100.0]), ([0.0, 100.0], [100.0, 0.0])] {
+            for algorithm in AlgorithmKind::ALL {
+                for encoding in Encoding::ALL {
+                    let result = Planner::new(&map)
+                        .start(start)
+                        .goal(goal)
+                        .algorithm(algorithm)
+                        .encoding(encoding)
+                        .colony(40)
+                        .iterations(40)
+                        .seed(3)
+                        .plan()
+                        .unwrap();
+                    let what = format!("map {n} {start:?}->{goal:?} {algorithm} {encoding}");
+                    for r in &result.routes {
+                        assert_eq!(r.waypoints.first(), Some(&start), "{what}");
+                        assert_eq!(r.waypoints.last(), Some(&goal), "{what}");
+                        assert_route_free(&map, &r.waypoints, &what);
+                    }
+                    if algorithm == AlgorithmKind::Abc {
+                        assert!(result.routes.len() <= 1, "{what}: ABC returns one route");
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn empty_map_shortest_route_is_the_straight_line() {
+    let map = mask_map(100, 100, |_, _| false);
+    let result = Planner::new(&map).seed(1).plan().unwrap();
+    let shortest = result.routes.iter().map(|r| r.length).fold(f64::INFINITY, f64::min);
+    let straight = 100.0 * 2f64.sqrt();
+    assert!(shortest <= straight * 1.005, "shortest {shortest} vs straight {straight}");
+    assert!(shortest >= straight - 1e-9);
+}
+
+#[test]
+fn safety_is_the_clearance_of_the_whole_polyline() {
+    // One 20 x 20 obstacle covering [40, 60] x [40, 60] (rows 40..60 from the top).
+    let map = mask_map(100, 100, |c, r| (40..60).contains(&c) && (40..60).contains(&r));
+    let planner = Planner::new(&map).start([0.0, 90.0]).goal([100.0, 90.0]).waypoints(3);
+    let problem = planner.problem().unwrap();
+    // Straight along y = 90: 30 above the obstacle's top edge.
+    assert!((problem.safety(&[0.0, 0.0, 0.0]) - 30.0).abs() < 1e-9);
+    // Push the middle waypoint (x = 50) down to y = 70: the segments' nearest approach
+    // is that waypoint, 10 above the top edge y = 60 (line encoding: the left normal of
+    // +x is +y, so the offset is -20).
+    assert!((problem.safety(&[0.0, -20.0, 0.0]) - 10.0).abs() < 1e-9);
+    // A segment passing a corner diagonally: clearance is measured along the segment,
+    // not at the nodes. Route (0,90) -> (50, 65) -> (100, 90): the node (50, 65) is 5
+    // above the edge.
+    assert!((problem.safety(&[0.0, -25.0, 0.0]) - 5.0).abs() < 1e-9);
+}
+
+#[test]
+fn same_seed_same_routes_on_one_and_two_threads() {
+    let map = bundled(2);
+    let plan = |threads| Planner::new(&map).seed(7).iterations(30).threads(Some(threads)).plan().unwrap();
+    let (one, two) = (plan(1), plan(2));
+    assert_eq!(one.routes, two.routes);
+    assert_eq!(one.history, two.history);
+    assert!(!one.routes.is_empty());
+}
+
+#[test]
+fn bad_endpoints_are_typed_errors() {
+    let map = mask_map(100, 100, |c, r| (40..60).contains(&c) && (40..60).contains(&r));
+    let err = |p: Planner<'_, '_>| p.plan().unwrap_err();
+    assert!(matches!(err(Planner::new(&map).start([50.0, 50.0])), PlanError::InsideObstacle { which: "start", .. }));
+    assert!(matches!(err(Planner::new(&map).goal([45.0, 55.0])), PlanError::InsideObstacle { which: "goal", .. }));
+    assert!(matches!(err(Planner::new(&map).start([-1.0, 0.0])), PlanError::OutsideMap { which: "start", .. }));
+    assert!(matches!(err(Planner::new(&map).goal([0.0, f64::NAN])), PlanError::OutsideMap { which: "goal", .. }));
+    assert!(matches!(err(Planner::new(&map).start([5.0, 5.0]).goal([5.0, 5.0])), PlanError::StartEqualsGoal(..)));
+    assert!(matches!(err(Planner::new(&map).waypoints(0)), PlanError::InvalidSetting(_)));
+    assert!(matches!(err(Planner::new(&map).colony(0)), PlanError::Optimizer(_)));
+    let message = err(Planner::new(&map).start([50.0, 50.0])).to_string();
+    assert!(message.contains("start") && message.contains("obstacle"), "{message}");
+}
+
+#[test]
+fn a_map_with_no_feasible_route_says_so_without_error() {
+    // A full-height wall at columns 48..52 separates start from goal.
+    let map = mask_map(100, 100, |c, _| (48..52).contains(&c));
+    let result = Planner::new(&map).iterations(20).colony(20).seed(1).plan().unwrap();
+    assert!(result.routes.is_empty());
+    assert!(result.best().is_none());
+    assert!(result.evaluations > 0);
+}
+
+#[test]
+fn routes_are_ranked_non_dominated_and_memberships_sum_to_one() {
+    let map = bundled(1);
+    let result = Planner::new(&map).seed(2).iterations(60).plan().unwrap();
+    assert!(result.routes.len() > 1);
+    let sum: f64 = result.routes.iter().map(|r| r.membership).sum();
+    assert!((sum - 1.0).abs() < 1e-9);
+    for (i, r) in result.routes.iter().enumerate() {
+        assert_eq!(r.rank, i + 1);
+        for o in &result.routes {
+            let dominates = o.length <= r.length && o.safety >= r.safety && (o.length < r.length || o.safety > r.safety);
+            assert!(!dominates, "route {} is dominated", r.rank);
+        }
+    }
+    assert!(result.routes.windows(2).all(|w| w[0].membership >= w[1].membership));
+    assert_eq!(result.history.len(), result.cycles + 1);
+}
