@@ -15,5 +15,6 @@ python3 -m venv --clear "$venv"
 "$venv/bin/python" -m pip install --quiet -r crates/pyimoabc/requirements-test.txt
 "$venv/bin/python" -m pip install --quiet ./crates/pyimoabc
 
-echo "== Python: pytest"
-"$venv/bin/python" -m pytest -q crates/pyimoabc/tests
+echo "== Python: pytest (the CLI comparison uses the release binary built here)"
+cargo build --release --locked --bin imoabc
+IMOABC_CLI="$PWD/target/release/imoabc" "$venv/bin/python" -m pytest -q crates/pyimoabc/tests

@@ -18,6 +18,8 @@ struct Cli {
 enum Command {
     /// Plan routes on a map (the bundled map 1 by default) and print, save and draw them.
     Plan(cli::plan::PlanArgs),
+    /// The exact reference Pareto front of a map: the shortest route at each clearance level.
+    Reference(cli::reference::ReferenceArgs),
     /// Reproduce the paper's experiments (path tables; UF table and figures).
     Reproduce(cli::reproduce::ReproduceArgs),
     /// Run a bee-colony optimizer on a CEC 2009 UF test problem and report IGD / hypervolume.
@@ -30,6 +32,7 @@ fn main() {
     let cli = Cli::parse();
     let outcome = match &cli.command {
         Command::Plan(args) => cli::plan::run(args),
+        Command::Reference(args) => cli::reference::run(args),
         Command::Reproduce(args) => cli::reproduce::run(args),
         Command::Uf(args) => cli::uf::run(args),
         Command::Map(args) => cli::map::run(args),

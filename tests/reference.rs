@@ -269,8 +269,8 @@ fn bad_input_is_a_typed_error() {
     assert!(max_clearance(&walled, inside, outside).is_nan());
     // Along the top border past a wall that touches it: allowed (the border is free).
     let wall = mask_map(50, 50, |c, _| c == 25);
-    let p = shortest_path(&wall, [0.0, 0.0], [50.0, 0.0], 0.0).unwrap();
-    assert_eq!(p.waypoints, vec![[0.0, 0.0], [25.0, 50.0], [26.0, 50.0], [50.0, 0.0]]);
+    let p = shortest_path(&wall, [0.0, 30.0], [50.0, 30.0], 0.0).unwrap();
+    assert_eq!(p.waypoints, vec![[0.0, 30.0], [25.0, 50.0], [26.0, 50.0], [50.0, 30.0]]);
     assert!(shortest_path(&map, ok, [100.0, 100.0], -1.0).is_none());
     // A diagonal pinch is no passage either.
     let pinch = mask_map(20, 20, |c, r| (c < 10 && r < 10) || (c >= 10 && r >= 10));

@@ -2,6 +2,7 @@
 
 pub mod map;
 pub mod plan;
+pub mod reference;
 pub mod reproduce;
 pub mod uf;
 

@@ -55,6 +55,10 @@ pub struct PlanArgs {
     /// The same picture as PNG.
     #[arg(long)]
     pub png: Option<PathBuf>,
+    /// Also compute the exact reference front (40 levels) and report the run's
+    /// hypervolume ratio and length gap against it.
+    #[arg(long)]
+    pub reference: bool,
 }
 
 /// Parses "X,Y".
@@ -138,6 +142,24 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
     if result.routes.is_empty() {
         println!("no feasible route found: try more iterations, more waypoints or --encoding free");
     }
+    let reference = if args.reference {
+        let front = imoabc::reference::reference_front(&map, start, goal, 40)?;
+        let ratio = imoabc::reference::hypervolume_ratio(&result.front(), &front);
+        let gaps = imoabc::reference::gap_summary(&imoabc::reference::length_gap(&result.front(), &front));
+        let shortest = front.points.first().map_or(f64::NAN, |p| p.length);
+        let ours = result.routes.iter().map(|r| r.length).fold(f64::INFINITY, f64::min);
+        println!(
+            "reference: shortest {shortest:.3} (ours {:.3}, +{:.2} %), hypervolume ratio {ratio:.4}, length gap at equal safety median {:.2} % max {:.2} % over {} routes",
+            ours,
+            100.0 * (ours / shortest - 1.0),
+            100.0 * gaps.median,
+            100.0 * gaps.max,
+            gaps.routes
+        );
+        Some(front.points.iter().map(|p| [p.length, p.clearance]).collect::<Vec<_>>())
+    } else {
+        None
+    };
     if let Some(path) = &args.json {
         let json = PlanJson {
             map: &name,
@@ -153,7 +175,7 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
         write_json(path, &json)?;
         println!("wrote {}", path.display());
     }
-    draw(&map, &result, start, goal, &name, args)?;
+    draw(&map, &result, start, goal, &name, reference.as_deref(), args)?;
     Ok(())
 }
 
@@ -166,14 +188,22 @@ fn print_routes(result: &PlanResult) {
 
 /// Writes the --svg / --png pictures: the map with every route, the best highlighted,
 /// and the Pareto front beside it.
-fn draw(map: &ObstacleMap, result: &PlanResult, start: [f64; 2], goal: [f64; 2], name: &str, args: &PlanArgs) -> Result<(), CliError> {
+fn draw(
+    map: &ObstacleMap,
+    result: &PlanResult,
+    start: [f64; 2],
+    goal: [f64; 2],
+    name: &str,
+    reference_front: Option<&[[f64; 2]]>,
+    args: &PlanArgs,
+) -> Result<(), CliError> {
     let figure = imoabc::render::PlanFigure {
         map,
         result,
         start,
         goal,
         title: format!("{} on {name}, seed {}", args.algorithm, args.seed),
-        reference_front: None,
+        reference_front,
     };
     if let Some(path) = &args.svg {
         write_text(path, &imoabc::render::plan_svg(&figure)?)?;

@@ -197,6 +197,9 @@ pub fn cells(runs: &[PathRunSummary], algorithms: &[AlgorithmKind]) -> Vec<PathC
     out
 }
 
+/// One row of the markdown table: indicator, which (max/min), value, digits.
+type PathRow = (&'static str, &'static str, fn(&PathCell) -> f64, usize);
+
 /// The tables in the shape of the paper's Tables 3 and 4 (one per case), as markdown.
 pub fn markdown(cells: &[PathCell], algorithms: &[AlgorithmKind]) -> String {
     let mut s = String::new();
@@ -210,7 +213,7 @@ pub fn markdown(cells: &[PathCell], algorithms: &[AlgorithmKind]) -> String {
         }
         let _ = writeln!(s);
         let _ = writeln!(s, "|---|---|---|{}", "---|".repeat(algorithms.len()));
-        let rows: [(&str, &str, fn(&PathCell) -> f64, usize); 6] = [
+        let rows: [PathRow; 6] = [
             ("path length", "max", |c| c.length_max, 3),
             ("", "min", |c| c.length_min, 3),
             ("safety", "max", |c| c.safety_max, 3),

@@ -30,7 +30,7 @@ pub fn rank_sum_p_value(a: &[f64], b: &[f64]) -> f64 {
     let mean = n1 * n2 / 2.0;
     let total = n1 + n2;
     let variance = n1 * n2 / 12.0 * ((total + 1.0) - tie_term / (total * (total - 1.0)));
-    if !(variance > 0.0) {
+    if variance.is_nan() || variance <= 0.0 {
         return f64::NAN;
     }
     let z = ((u - mean).abs() - 0.5).max(0.0) / variance.sqrt();

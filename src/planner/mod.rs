@@ -278,7 +278,7 @@ impl<'m, 'o> Planner<'m, 'o> {
             return Err(PlanError::InvalidSetting("iterations must be at least 1".into()));
         }
         if let Some(d) = self.safe_distance {
-            if !(d > 0.0) || !d.is_finite() {
+            if d.is_nan() || d <= 0.0 || !d.is_finite() {
                 return Err(PlanError::InvalidSetting(format!("safe distance must be positive, got {d}")));
             }
         }

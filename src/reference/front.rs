@@ -58,6 +58,13 @@ impl Context<'_> {
         if self.feasible(hi0) {
             return hi0;
         }
+        // Often the start or goal itself is the bottleneck: try just below its clearance,
+        // where the circles round the nearest corners (a hair bigger than c) still leave
+        // it outside.
+        let just_below = hi0 * (1.0 - 1e-8) - 1e-8;
+        if just_below > 0.0 && self.feasible(just_below) {
+            return just_below;
+        }
         // Trisection: two probes per round, run in parallel; the probes are fixed by the
         // bracket alone, so the result does not depend on the number of threads.
         let (mut lo, mut hi) = (0.0f64, hi0);

@@ -42,6 +42,17 @@ impl Corner {
     pub fn in_cone(&self, u: Vec2) -> bool {
         cross(self.n0, u) >= -TURN_EPS && cross(u, self.n1) >= -TURN_EPS
     }
+
+    /// The cone's opening angle (the corner's turn), in `(0, π)`.
+    pub fn cone_angle(&self) -> f64 {
+        cross(self.n0, self.n1).atan2(self.n0.dot(&self.n1))
+    }
+
+    /// The unit direction at angle `t` counter-clockwise from `n0`.
+    pub fn direction(&self, t: f64) -> Vec2 {
+        let (sn, cs) = t.sin_cos();
+        Vec2::new(self.n0.x * cs - self.n0.y * sn, self.n0.x * sn + self.n0.y * cs)
+    }
 }
 
 /// The 2-D cross product `a × b`.

@@ -16,7 +16,7 @@
 //! the route returned is feasible by the geometry crate's own measure.
 
 use std::cmp::Ordering;
-use std::collections::{BinaryHeap, HashMap, HashSet};
+use std::collections::BinaryHeap;
 
 use imoabc_geometry::{ObstacleMap, Point};
 
@@ -35,6 +35,9 @@ pub(crate) fn inflated_radius(c: f64) -> f64 {
         0.0
     }
 }
+
+/// Point-clearance probes per corner and level before a corner is kept unproved.
+const ARC_PROBES: usize = 16;
 
 /// A map, its convex corners and a checked start and goal: what every level shares.
 pub(crate) struct Context<'m> {
@@ -71,6 +74,23 @@ struct Cand {
     delta: f64,
 }
 
+/// A fixed-size bit set (the keys are dense: `from · (nodes + 2) + to`).
+struct Bits(Vec<u64>);
+
+impl Bits {
+    fn new(n: usize) -> Self {
+        Bits(vec![0; n.div_ceil(64)])
+    }
+    #[inline]
+    fn get(&self, i: usize) -> bool {
+        self.0[i / 64] >> (i % 64) & 1 == 1
+    }
+    #[inline]
+    fn set(&mut self, i: usize) {
+        self.0[i / 64] |= 1 << (i % 64);
+    }
+}
+
 #[derive(PartialEq)]
 struct Item {
     f: f64,
@@ -101,8 +121,13 @@ struct Search<'c, 'm> {
     start_node: usize,
     goal_node: usize,
     outs: Vec<Option<Vec<Out>>>,
-    seg_ok: HashMap<u64, bool>,
-    closed: HashSet<u64>,
+    /// Per corner: whether its arc may have a point with clearance `c` (see `arc_may_be_free`).
+    alive: Vec<bool>,
+    /// Edges (by key) whose segment was tested, and those that passed.
+    seg_tested: Bits,
+    seg_ok: Bits,
+    /// Edges whose far node was reached (A*'s closed set: an edge fixes the arrival point).
+    closed: Bits,
     cands: Vec<Cand>,
     heap: BinaryHeap<Item>,
 }
@@ -121,6 +146,37 @@ impl<'m> Context<'m> {
         }
     }
 
+    /// Whether some point of the corner's arc of radius `r` (inside its cone) may have
+    /// clearance `c`. `false` is a proof that none has: a sample `x` at distance `d < c`
+    /// from the obstacles rules out the arc points within `c − d` of it, and the samples'
+    /// balls cover the arc. A sample outside the box, a free sample or a spent budget
+    /// answers `true`.
+    fn arc_may_be_free(&self, corner: &Corner, c: f64, r: f64) -> bool {
+        let mut stack = vec![(0.0, corner.cone_angle())];
+        for _ in 0..ARC_PROBES {
+            let Some((a, b)) = stack.pop() else {
+                return false;
+            };
+            let m = 0.5 * (a + b);
+            let x = corner.p + corner.direction(m) * r;
+            if !self.map.point_in_box(x) {
+                return true;
+            }
+            let d = self.map.segment_clearance(x, x).distance;
+            if d >= c {
+                return true;
+            }
+            let alpha = 2.0 * ((c - d) / (2.0 * r)).min(1.0).asin();
+            if m - alpha > a {
+                stack.push((a, m - alpha));
+            }
+            if m + alpha < b {
+                stack.push((m + alpha, b));
+            }
+        }
+        !stack.is_empty()
+    }
+
     /// The shortest route with clearance at least `c` (see [`super::shortest_path`]).
     pub fn solve(&self, c: f64) -> Option<ReferencePoint> {
         let r = inflated_radius(c);
@@ -133,11 +189,22 @@ impl<'m> Context<'m> {
             start_node: n_nodes,
             goal_node: n_nodes + 1,
             outs: vec![None; n_nodes],
-            seg_ok: HashMap::new(),
-            closed: HashSet::new(),
+            alive: Vec::new(),
+            seg_tested: Bits::new(0),
+            seg_ok: Bits::new(0),
+            closed: Bits::new(0),
             cands: Vec::new(),
             heap: BinaryHeap::new(),
         };
+        let keys = (n_nodes + 2) * (n_nodes + 2);
+        s.seg_tested = Bits::new(keys);
+        s.seg_ok = Bits::new(keys);
+        s.closed = Bits::new(keys);
+        s.alive = self
+            .corners
+            .iter()
+            .map(|k| c == 0.0 || self.arc_may_be_free(k, c, r))
+            .collect();
         let goal_idx = s.run()?;
         let waypoints = s.waypoints(goal_idx);
         let length = waypoints.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
@@ -156,8 +223,8 @@ impl<'m> Context<'m> {
 
 impl Search<'_, '_> {
     #[inline]
-    fn key(&self, from: usize, to: usize) -> u64 {
-        from as u64 * (self.n_nodes as u64 + 2) + to as u64
+    fn key(&self, from: usize, to: usize) -> usize {
+        from * (self.n_nodes + 2) + to
     }
 
     /// Centre and orientation of a corner node.
@@ -196,27 +263,29 @@ impl Search<'_, '_> {
         while let Some(Item { idx, .. }) = self.heap.pop() {
             let cand = self.cands[idx];
             let key = self.key(cand.from, cand.to);
-            if self.closed.contains(&key) || !self.edge_free(&cand, key) {
+            if self.closed.get(key) || !self.edge_free(&cand, key) {
                 continue;
             }
             if cand.to == self.goal_node {
                 return Some(idx);
             }
-            self.closed.insert(key);
+            self.closed.set(key);
             self.expand(idx);
         }
         None
     }
 
     /// The lazy test of a popped edge: the arc on the parent's circle, then the segment.
-    fn edge_free(&mut self, cand: &Cand, key: u64) -> bool {
-        let seg = match self.seg_ok.get(&key) {
-            Some(&ok) => ok,
-            None => {
-                let ok = self.segment_free(cand.t_out, cand.t_in);
-                self.seg_ok.insert(key, ok);
-                ok
+    fn edge_free(&mut self, cand: &Cand, key: usize) -> bool {
+        let seg = if self.seg_tested.get(key) {
+            self.seg_ok.get(key)
+        } else {
+            let ok = self.segment_free(cand.t_out, cand.t_in);
+            self.seg_tested.set(key);
+            if ok {
+                self.seg_ok.set(key);
             }
+            ok
         };
         if !seg {
             return false;
@@ -250,7 +319,7 @@ impl Search<'_, '_> {
             }
         };
         for (k, corner) in self.ctx.corners.iter().enumerate() {
-            if own.is_some_and(|(j, _)| j == k) {
+            if !self.alive[k] || own.is_some_and(|(j, _)| j == k) {
                 continue;
             }
             for (si, sk) in [(0, 1.0), (1, -1.0)] {
@@ -295,7 +364,7 @@ impl Search<'_, '_> {
     }
 
     fn push(&mut self, parent: usize, from: usize, o: &Out, delta: f64, g: f64) {
-        if self.closed.contains(&self.key(from, o.to)) {
+        if self.closed.get(self.key(from, o.to)) {
             return;
         }
         let idx = self.cands.len();

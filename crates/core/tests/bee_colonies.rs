@@ -351,7 +351,8 @@ fn moabc_converges_on_zdt1() {
 }
 
 /// Thresholds set from measurement with margin: over seeds 11..15 at 50,000 evaluations
-/// IMOABC measured 8.3e-3..1.02e-2 and MOABC 9.2e-3..1.44e-2 (`imoabc uf --problem zdt1
-/// --runs 5 --seed 11 --evaluations 50000`).
+/// IMOABC (default readings: keep-source greedy, rank/crowding onlookers) measured
+/// 8.3e-3..1.14e-2 and MOABC 1.15e-2..1.60e-2 (`imoabc uf --problem zdt1 --runs 5
+/// --seed 11 --evaluations 50000`).
 const IMOABC_ZDT1_IGD: f64 = 0.02;
 const MOABC_ZDT1_IGD: f64 = 0.025;

@@ -36,7 +36,7 @@ impl OccupancyGrid {
                 reason: "a map needs at least one cell",
             });
         }
-        if width.checked_mul(height).map_or(true, |n| n > MAX_CELLS) {
+        if width.checked_mul(height).is_none_or(|n| n > MAX_CELLS) {
             return Err(MapError::BadSize {
                 width: width as f64,
                 height: height as f64,

@@ -45,7 +45,7 @@ pub fn f64_matrix(
 ) -> PyResult<Array2<f64>> {
     let a = f64_array(obj, what)?;
     let shape = a.shape().to_vec();
-    let ok = shape.len() == 2 && cols.map_or(true, |c| shape[1] == c);
+    let ok = shape.len() == 2 && cols.is_none_or(|c| shape[1] == c);
     if !ok {
         let want = cols.map_or("(n, k)".to_string(), |c| format!("(n, {c})"));
         return Err(PyValueError::new_err(format!(

@@ -6,14 +6,14 @@ use numpy::ndarray::Array2;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
+/// A set of objective vectors.
+type Set = Vec<Vec<f64>>;
+
 fn rows(a: &Array2<f64>) -> Vec<Vec<f64>> {
     a.rows().into_iter().map(|r| r.to_vec()).collect()
 }
 
-fn pair(
-    reference_front: &Bound<'_, PyAny>,
-    front: &Bound<'_, PyAny>,
-) -> PyResult<(Vec<Vec<f64>>, Vec<Vec<f64>>)> {
+fn pair(reference_front: &Bound<'_, PyAny>, front: &Bound<'_, PyAny>) -> PyResult<(Set, Set)> {
     let r = arrays::f64_matrix(reference_front, "reference_front", None)?;
     let f = arrays::f64_matrix(front, "front", None)?;
     if r.ncols() != f.ncols() {

@@ -281,7 +281,7 @@ fn show(
             };
             let r = f.bind(py).call1((arg,))?;
             // Returning False (not None) stops the run.
-            Ok(!(r.is_instance_of::<pyo3::types::PyBool>() && !r.extract::<bool>()?))
+            Ok(!r.is_instance_of::<pyo3::types::PyBool>() || r.extract::<bool>()?)
         }
     })();
     match outcome {
