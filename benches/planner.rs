@@ -25,7 +25,14 @@ fn path_evaluation(c: &mut Criterion) {
         state ^= state << 17;
         (state >> 11) as f64 / (1u64 << 53) as f64
     };
-    let xs: Vec<Vec<f64>> = (0..256).map(|_| bounds.iter().map(|&(lo, hi)| lo + next() * (hi - lo)).collect()).collect();
+    let xs: Vec<Vec<f64>> = (0..256)
+        .map(|_| {
+            bounds
+                .iter()
+                .map(|&(lo, hi)| lo + next() * (hi - lo))
+                .collect()
+        })
+        .collect();
     let mut f = [0.0; 2];
     let mut i = 0;
     c.bench_function("path evaluation (map 1, 6 waypoints)", |b| {
@@ -64,7 +71,13 @@ fn whole_plan(c: &mut Criterion) {
     group.sample_size(10);
     for threads in [1, 2] {
         group.bench_function(format!("{threads} thread(s)"), |b| {
-            b.iter(|| Planner::new(&map).seed(1).threads(Some(threads)).plan().unwrap())
+            b.iter(|| {
+                Planner::new(&map)
+                    .seed(1)
+                    .threads(Some(threads))
+                    .plan()
+                    .unwrap()
+            })
         });
     }
     group.finish();

@@ -1,8 +1,8 @@
 //! Choosing an optimizer by name, and running any of them on any problem.
 
 use imoabc_core::algorithms::{
-    Abc, AbcConfig, GridArchiveConfig, Imoabc, ImoabcConfig, Moabc, MoabcConfig, Mofa, MofaConfig, Mogwo,
-    MogwoConfig, Mopso, MopsoConfig, Nsga2, Nsga2Config,
+    Abc, AbcConfig, GridArchiveConfig, Imoabc, ImoabcConfig, Moabc, MoabcConfig, Mofa, MofaConfig,
+    Mogwo, MogwoConfig, Mopso, MopsoConfig, Nsga2, Nsga2Config,
 };
 use imoabc_core::{optimize, Observer, OptimizationResult, Problem, Result, RunOptions};
 use serde::{Deserialize, Serialize};
@@ -31,7 +31,11 @@ pub enum AlgorithmKind {
 
 impl AlgorithmKind {
     /// The planner's algorithms (the paper's §4): IMOABC, MOABC, ABC.
-    pub const ALL: [AlgorithmKind; 3] = [AlgorithmKind::Imoabc, AlgorithmKind::Moabc, AlgorithmKind::Abc];
+    pub const ALL: [AlgorithmKind; 3] = [
+        AlgorithmKind::Imoabc,
+        AlgorithmKind::Moabc,
+        AlgorithmKind::Abc,
+    ];
 
     /// The multi-objective algorithms of the UF comparison (the paper's Table 2 plus
     /// MOABC and NSGA-II).
@@ -88,7 +92,10 @@ impl FromStr for AlgorithmKind {
             .find(|k| k.name().eq_ignore_ascii_case(s))
             .ok_or_else(|| {
                 let names: Vec<_> = Self::EVERY.iter().map(|k| k.name()).collect();
-                format!("unknown algorithm '{s}' (expected one of: {})", names.join(", "))
+                format!(
+                    "unknown algorithm '{s}' (expected one of: {})",
+                    names.join(", ")
+                )
             })
     }
 }
@@ -108,7 +115,11 @@ pub struct AlgorithmSettings {
 impl AlgorithmSettings {
     /// The paper's settings for `kind`: colony 100, archive 100.
     pub fn new(kind: AlgorithmKind) -> Self {
-        Self { kind, colony: 100, archive_capacity: 100 }
+        Self {
+            kind,
+            colony: 100,
+            archive_capacity: 100,
+        }
     }
 
     /// Runs the chosen optimizer on `problem`. Algorithms whose schedules need the run's
@@ -121,20 +132,33 @@ impl AlgorithmSettings {
     ) -> Result<OptimizationResult> {
         match self.kind {
             AlgorithmKind::Imoabc => {
-                let mut config = ImoabcConfig { colony: self.colony, ..Default::default() };
+                let mut config = ImoabcConfig {
+                    colony: self.colony,
+                    ..Default::default()
+                };
                 config.archive.capacity = self.archive_capacity;
                 optimize(&Imoabc::new(config), problem, options, observer)
             }
             AlgorithmKind::Moabc => {
-                let config = MoabcConfig { colony: self.colony, archive_capacity: self.archive_capacity, ..Default::default() };
+                let config = MoabcConfig {
+                    colony: self.colony,
+                    archive_capacity: self.archive_capacity,
+                    ..Default::default()
+                };
                 optimize(&Moabc::new(config), problem, options, observer)
             }
             AlgorithmKind::Abc => {
-                let config = AbcConfig { colony: self.colony, ..Default::default() };
+                let config = AbcConfig {
+                    colony: self.colony,
+                    ..Default::default()
+                };
                 optimize(&Abc::new(config), problem, options, observer)
             }
             AlgorithmKind::Nsga2 => {
-                let config = Nsga2Config { population: self.colony, ..Default::default() };
+                let config = Nsga2Config {
+                    population: self.colony,
+                    ..Default::default()
+                };
                 optimize(&Nsga2::new(config), problem, options, observer)
             }
             AlgorithmKind::Mopso => {
@@ -155,7 +179,11 @@ impl AlgorithmSettings {
                 optimize(&Mogwo::new(config), problem, options, observer)
             }
             AlgorithmKind::Mofa => {
-                let config = MofaConfig { swarm: self.colony, archive_capacity: self.archive_capacity, ..Default::default() };
+                let config = MofaConfig {
+                    swarm: self.colony,
+                    archive_capacity: self.archive_capacity,
+                    ..Default::default()
+                };
                 optimize(&Mofa::new(config), problem, options, observer)
             }
         }

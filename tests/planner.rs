@@ -13,7 +13,10 @@ fn bundled(n: usize) -> ObstacleMap {
 
 fn mask_map(w: usize, h: usize, obstacle: impl Fn(usize, usize) -> bool) -> ObstacleMap {
     // Row 0 is the top row; (col, row) -> obstacle.
-    let mask: Vec<bool> = (0..h).flat_map(|row| (0..w).map(move |col| (col, row))).map(|(c, r)| obstacle(c, r)).collect();
+    let mask: Vec<bool> = (0..h)
+        .flat_map(|row| (0..w).map(move |col| (col, row)))
+        .map(|(c, r)| obstacle(c, r))
+        .collect();
     ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
 }
 
@@ -22,11 +25,17 @@ fn assert_route_free(map: &ObstacleMap, waypoints: &[[f64; 2]], what: &str) {
     let grid = map.occupancy().expect("raster map");
     let b = map.bounds();
     for w in waypoints {
-        assert!(w[0] >= b.min.x && w[0] <= b.max.x && w[1] >= b.min.y && w[1] <= b.max.y, "{what}: {w:?} outside the box");
+        assert!(
+            w[0] >= b.min.x && w[0] <= b.max.x && w[1] >= b.min.y && w[1] <= b.max.y,
+            "{what}: {w:?} outside the box"
+        );
     }
     for s in waypoints.windows(2) {
         let (a, c) = (Point::new(s[0][0], s[0][1]), Point::new(s[1][0], s[1][1]));
-        assert!(!segment_meets_interior(grid, a, c), "{what}: segment {a} -> {c} meets an obstacle pixel");
+        assert!(
+            !segment_meets_interior(grid, a, c),
+            "{what}: segment {a} -> {c} meets an obstacle pixel"
+        );
     }
 }
 
@@ -66,17 +75,29 @@ fn every_reported_route_is_collision_free_on_the_bundled_maps() {
 fn empty_map_shortest_route_is_the_straight_line() {
     let map = mask_map(100, 100, |_, _| false);
     let result = Planner::new(&map).seed(1).plan().unwrap();
-    let shortest = result.routes.iter().map(|r| r.length).fold(f64::INFINITY, f64::min);
+    let shortest = result
+        .routes
+        .iter()
+        .map(|r| r.length)
+        .fold(f64::INFINITY, f64::min);
     let straight = 100.0 * 2f64.sqrt();
-    assert!(shortest <= straight * 1.005, "shortest {shortest} vs straight {straight}");
+    assert!(
+        shortest <= straight * 1.005,
+        "shortest {shortest} vs straight {straight}"
+    );
     assert!(shortest >= straight - 1e-9);
 }
 
 #[test]
 fn safety_is_the_clearance_of_the_whole_polyline() {
     // One 20 x 20 obstacle covering [40, 60] x [40, 60] (rows 40..60 from the top).
-    let map = mask_map(100, 100, |c, r| (40..60).contains(&c) && (40..60).contains(&r));
-    let planner = Planner::new(&map).start([0.0, 90.0]).goal([100.0, 90.0]).waypoints(3);
+    let map = mask_map(100, 100, |c, r| {
+        (40..60).contains(&c) && (40..60).contains(&r)
+    });
+    let planner = Planner::new(&map)
+        .start([0.0, 90.0])
+        .goal([100.0, 90.0])
+        .waypoints(3);
     let problem = planner.problem().unwrap();
     // Straight along y = 90: 30 above the obstacle's top edge.
     assert!((problem.safety(&[0.0, 0.0, 0.0]) - 30.0).abs() < 1e-9);
@@ -93,7 +114,14 @@ fn safety_is_the_clearance_of_the_whole_polyline() {
 #[test]
 fn same_seed_same_routes_on_one_and_two_threads() {
     let map = bundled(2);
-    let plan = |threads| Planner::new(&map).seed(7).iterations(30).threads(Some(threads)).plan().unwrap();
+    let plan = |threads| {
+        Planner::new(&map)
+            .seed(7)
+            .iterations(30)
+            .threads(Some(threads))
+            .plan()
+            .unwrap()
+    };
     let (one, two) = (plan(1), plan(2));
     assert_eq!(one.routes, two.routes);
     assert_eq!(one.history, two.history);
@@ -102,24 +130,55 @@ fn same_seed_same_routes_on_one_and_two_threads() {
 
 #[test]
 fn bad_endpoints_are_typed_errors() {
-    let map = mask_map(100, 100, |c, r| (40..60).contains(&c) && (40..60).contains(&r));
+    let map = mask_map(100, 100, |c, r| {
+        (40..60).contains(&c) && (40..60).contains(&r)
+    });
     let err = |p: Planner<'_, '_>| p.plan().unwrap_err();
-    assert!(matches!(err(Planner::new(&map).start([50.0, 50.0])), PlanError::InsideObstacle { which: "start", .. }));
-    assert!(matches!(err(Planner::new(&map).goal([45.0, 55.0])), PlanError::InsideObstacle { which: "goal", .. }));
-    assert!(matches!(err(Planner::new(&map).start([-1.0, 0.0])), PlanError::OutsideMap { which: "start", .. }));
-    assert!(matches!(err(Planner::new(&map).goal([0.0, f64::NAN])), PlanError::OutsideMap { which: "goal", .. }));
-    assert!(matches!(err(Planner::new(&map).start([5.0, 5.0]).goal([5.0, 5.0])), PlanError::StartEqualsGoal(..)));
-    assert!(matches!(err(Planner::new(&map).waypoints(0)), PlanError::InvalidSetting(_)));
-    assert!(matches!(err(Planner::new(&map).colony(0)), PlanError::Optimizer(_)));
+    assert!(matches!(
+        err(Planner::new(&map).start([50.0, 50.0])),
+        PlanError::InsideObstacle { which: "start", .. }
+    ));
+    assert!(matches!(
+        err(Planner::new(&map).goal([45.0, 55.0])),
+        PlanError::InsideObstacle { which: "goal", .. }
+    ));
+    assert!(matches!(
+        err(Planner::new(&map).start([-1.0, 0.0])),
+        PlanError::OutsideMap { which: "start", .. }
+    ));
+    assert!(matches!(
+        err(Planner::new(&map).goal([0.0, f64::NAN])),
+        PlanError::OutsideMap { which: "goal", .. }
+    ));
+    assert!(matches!(
+        err(Planner::new(&map).start([5.0, 5.0]).goal([5.0, 5.0])),
+        PlanError::StartEqualsGoal(..)
+    ));
+    assert!(matches!(
+        err(Planner::new(&map).waypoints(0)),
+        PlanError::InvalidSetting(_)
+    ));
+    assert!(matches!(
+        err(Planner::new(&map).colony(0)),
+        PlanError::Optimizer(_)
+    ));
     let message = err(Planner::new(&map).start([50.0, 50.0])).to_string();
-    assert!(message.contains("start") && message.contains("obstacle"), "{message}");
+    assert!(
+        message.contains("start") && message.contains("obstacle"),
+        "{message}"
+    );
 }
 
 #[test]
 fn a_map_with_no_feasible_route_says_so_without_error() {
     // A full-height wall at columns 48..52 separates start from goal.
     let map = mask_map(100, 100, |c, _| (48..52).contains(&c));
-    let result = Planner::new(&map).iterations(20).colony(20).seed(1).plan().unwrap();
+    let result = Planner::new(&map)
+        .iterations(20)
+        .colony(20)
+        .seed(1)
+        .plan()
+        .unwrap();
     assert!(result.routes.is_empty());
     assert!(result.best().is_none());
     assert!(result.evaluations > 0);
@@ -135,10 +194,15 @@ fn routes_are_ranked_non_dominated_and_memberships_sum_to_one() {
     for (i, r) in result.routes.iter().enumerate() {
         assert_eq!(r.rank, i + 1);
         for o in &result.routes {
-            let dominates = o.length <= r.length && o.safety >= r.safety && (o.length < r.length || o.safety > r.safety);
+            let dominates = o.length <= r.length
+                && o.safety >= r.safety
+                && (o.length < r.length || o.safety > r.safety);
             assert!(!dominates, "route {} is dominated", r.rank);
         }
     }
-    assert!(result.routes.windows(2).all(|w| w[0].membership >= w[1].membership));
+    assert!(result
+        .routes
+        .windows(2)
+        .all(|w| w[0].membership >= w[1].membership));
     assert_eq!(result.history.len(), result.cycles + 1);
 }

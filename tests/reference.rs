@@ -13,7 +13,8 @@ use imoabc::reference::{
     ReferenceError, ReferenceFront, ReferencePoint,
 };
 
-const CASES: [([f64; 2], [f64; 2]); 2] = [([0.0, 0.0], [100.0, 100.0]), ([0.0, 100.0], [100.0, 0.0])];
+const CASES: [([f64; 2], [f64; 2]); 2] =
+    [([0.0, 0.0], [100.0, 100.0]), ([0.0, 100.0], [100.0, 0.0])];
 
 fn bundled(n: usize) -> ObstacleMap {
     let path = format!("{}/maps/map{n}.bmp", env!("CARGO_MANIFEST_DIR"));
@@ -31,7 +32,9 @@ fn mask_map(w: usize, h: usize, obstacle: impl Fn(usize, usize) -> bool) -> Obst
 
 /// 100 x 100 with the square [40, 60]² blocked.
 fn square_map() -> ObstacleMap {
-    mask_map(100, 100, |c, r| (40..60).contains(&c) && (40..60).contains(&r))
+    mask_map(100, 100, |c, r| {
+        (40..60).contains(&c) && (40..60).contains(&r)
+    })
 }
 
 fn pt(p: [f64; 2]) -> Point {
@@ -44,12 +47,26 @@ fn polyline_length(w: &[[f64; 2]]) -> f64 {
 
 /// The route joins start and goal, stays in the box, has the stated length, and is free
 /// with clearance >= c: by the geometry crate and, on raster maps, by the raw pixels.
-fn assert_route_ok(map: &ObstacleMap, p: &ReferencePoint, start: [f64; 2], goal: [f64; 2], c: f64, what: &str) {
+fn assert_route_ok(
+    map: &ObstacleMap,
+    p: &ReferencePoint,
+    start: [f64; 2],
+    goal: [f64; 2],
+    c: f64,
+    what: &str,
+) {
     let w = &p.waypoints;
     assert_eq!(w.first(), Some(&start), "{what}: starts at the start");
     assert_eq!(w.last(), Some(&goal), "{what}: ends at the goal");
-    assert!((polyline_length(w) - p.length).abs() <= 1e-9 * p.length, "{what}: length");
-    assert!(p.clearance >= c, "{what}: reported clearance {} < {c}", p.clearance);
+    assert!(
+        (polyline_length(w) - p.length).abs() <= 1e-9 * p.length,
+        "{what}: length"
+    );
+    assert!(
+        p.clearance >= c,
+        "{what}: reported clearance {} < {c}",
+        p.clearance
+    );
     let pts: Vec<Point> = w.iter().map(|&q| pt(q)).collect();
     for q in &pts {
         assert!(map.point_in_box(*q), "{what}: {q} outside the box");
@@ -58,11 +75,21 @@ fn assert_route_ok(map: &ObstacleMap, p: &ReferencePoint, start: [f64; 2], goal:
     let clear = map.polyline_clearance(&pts).distance;
     assert!(clear >= c, "{what}: clearance {clear} < {c}");
     for s in pts.windows(2) {
-        assert!(map.segment_clearance_at_least(s[0], s[1], c), "{what}: segment {} -> {} closer than {c}", s[0], s[1]);
+        assert!(
+            map.segment_clearance_at_least(s[0], s[1], c),
+            "{what}: segment {} -> {} closer than {c}",
+            s[0],
+            s[1]
+        );
     }
     if let Some(grid) = map.occupancy() {
         for s in pts.windows(2) {
-            assert!(!segment_meets_interior(grid, s[0], s[1]), "{what}: {} -> {} meets a pixel", s[0], s[1]);
+            assert!(
+                !segment_meets_interior(grid, s[0], s[1]),
+                "{what}: {} -> {} meets a pixel",
+                s[0],
+                s[1]
+            );
             if c > 0.0 {
                 let d = segment_distance(grid, s[0], s[1]);
                 assert!(d >= c * (1.0 - 1e-12), "{what}: raster distance {d} < {c}");
@@ -99,7 +126,10 @@ fn square_on_the_diagonal_at_zero_clearance() {
     assert!((p.length - exact).abs() < 1e-9, "{} vs {exact}", p.length);
     assert_eq!(p.waypoints.len(), 3);
     let corner = p.waypoints[1];
-    assert!(corner == [40.0, 60.0] || corner == [60.0, 40.0], "{corner:?}");
+    assert!(
+        corner == [40.0, 60.0] || corner == [60.0, 40.0],
+        "{corner:?}"
+    );
     assert_eq!(p.clearance, 0.0);
     assert_route_ok(&map, &p, [0.0, 0.0], [100.0, 100.0], 0.0, "square c=0");
 }
@@ -121,12 +151,19 @@ fn square_on_the_diagonal_at_positive_clearance_matches_the_tangent_and_arc_leng
         let p = shortest_path(&map, s, g, c).unwrap();
         let exact = square_length(c);
         let rel = (p.length - exact) / exact;
-        assert!((-1e-9..3e-4).contains(&rel), "c = {c}: {} vs exact {exact} ({rel:e})", p.length);
+        assert!(
+            (-1e-9..3e-4).contains(&rel),
+            "c = {c}: {} vs exact {exact} ({rel:e})",
+            p.length
+        );
         assert_route_ok(&map, &p, s, g, c, &format!("square c={c}"));
     }
     // The top: the gaps between the square and the left/top (or bottom/right) walls are 40.
     let top = max_clearance(&map, s, g);
-    assert!(top <= 40.0 && top >= 40.0 * (1.0 - 2e-4), "max clearance {top}");
+    assert!(
+        top <= 40.0 && top >= 40.0 * (1.0 - 2e-4),
+        "max clearance {top}"
+    );
     assert!(shortest_path(&map, s, g, top).is_some());
     assert!(shortest_path(&map, s, g, 40.01).is_none());
 }
@@ -134,8 +171,21 @@ fn square_on_the_diagonal_at_positive_clearance_matches_the_tangent_and_arc_leng
 #[test]
 fn diamond_polygon_known_lengths() {
     // |x - 50| + |y - 50| <= 20, given clockwise to check that orientation does not matter.
-    let ring = vec![Point::new(30.0, 50.0), Point::new(50.0, 70.0), Point::new(70.0, 50.0), Point::new(50.0, 30.0)];
-    let map = ObstacleMap::from_polygons(100.0, 100.0, vec![Polygon { exterior: ring, holes: vec![] }]).unwrap();
+    let ring = vec![
+        Point::new(30.0, 50.0),
+        Point::new(50.0, 70.0),
+        Point::new(70.0, 50.0),
+        Point::new(50.0, 30.0),
+    ];
+    let map = ObstacleMap::from_polygons(
+        100.0,
+        100.0,
+        vec![Polygon {
+            exterior: ring,
+            holes: vec![],
+        }],
+    )
+    .unwrap();
     let (s, g) = ([0.0, 0.0], [100.0, 100.0]);
     let sa = 3400f64.sqrt();
     let ab = 800f64.sqrt();
@@ -147,7 +197,11 @@ fn diamond_polygon_known_lengths() {
         let exact = 2.0 * (sa * sa - c * c).sqrt() + ab + 2.0 * c * (theta0 + (c / sa).asin());
         let p = shortest_path(&map, s, g, c).unwrap();
         let rel = (p.length - exact) / exact;
-        assert!((-1e-9..3e-4).contains(&rel), "c = {c}: {} vs exact {exact} ({rel:e})", p.length);
+        assert!(
+            (-1e-9..3e-4).contains(&rel),
+            "c = {c}: {} vs exact {exact} ({rel:e})",
+            p.length
+        );
         assert_route_ok(&map, &p, s, g, c, &format!("diamond c={c}"));
     }
 }
@@ -159,10 +213,20 @@ fn bundled_fronts_are_feasible_monotone_and_non_dominated() {
         for (s, g) in CASES {
             let what = format!("map{n} {s:?}->{g:?}");
             let front = reference_front(&map, s, g, 12).unwrap();
-            assert!(front.points.len() >= 2, "{what}: {} points", front.points.len());
-            assert_eq!(front.points[0].clearance, 0.0, "{what}: the shortest route touches");
+            assert!(
+                front.points.len() >= 2,
+                "{what}: {} points",
+                front.points.len()
+            );
+            assert_eq!(
+                front.points[0].clearance, 0.0,
+                "{what}: the shortest route touches"
+            );
             for w in front.points.windows(2) {
-                assert!(w[0].length < w[1].length && w[0].clearance < w[1].clearance, "{what}: not a front");
+                assert!(
+                    w[0].length < w[1].length && w[0].clearance < w[1].clearance,
+                    "{what}: not a front"
+                );
             }
             for p in &front.points {
                 // The reported clearance is the measured one: allow its last bit.
@@ -173,12 +237,19 @@ fn bundled_fronts_are_feasible_monotone_and_non_dominated() {
             let mut last = 0.0;
             for k in 0..=10 {
                 let c = top * k as f64 / 10.0;
-                let p = shortest_path(&map, s, g, c).unwrap_or_else(|| panic!("{what}: no route at {c}"));
+                let p = shortest_path(&map, s, g, c)
+                    .unwrap_or_else(|| panic!("{what}: no route at {c}"));
                 assert_route_ok(&map, &p, s, g, c, &format!("{what} c={c}"));
-                assert!(p.length >= last * (1.0 - 3e-4), "{what}: length fell at c = {c}");
+                assert!(
+                    p.length >= last * (1.0 - 3e-4),
+                    "{what}: length fell at c = {c}"
+                );
                 last = p.length;
             }
-            assert!(shortest_path(&map, s, g, top * 1.01 + 1e-3).is_none(), "{what}: route above the top");
+            assert!(
+                shortest_path(&map, s, g, top * 1.01 + 1e-3).is_none(),
+                "{what}: route above the top"
+            );
         }
     }
 }
@@ -199,14 +270,36 @@ impl PartialOrd for Item {
 
 /// Dijkstra over the pixel corners of a W x H raster map, 16-connected (king and knight
 /// moves), edges that pass the given test: an upper bound on the shortest route.
-fn grid_shortest(map: &ObstacleMap, s: [usize; 2], g: [usize; 2], free: impl Fn(Point, Point) -> bool) -> Option<f64> {
+fn grid_shortest(
+    map: &ObstacleMap,
+    s: [usize; 2],
+    g: [usize; 2],
+    free: impl Fn(Point, Point) -> bool,
+) -> Option<f64> {
     let (w, h) = (map.width() as i64, map.height() as i64);
     let id = |x: i64, y: i64| (y * (w + 1) + x) as usize;
     let mut dist = vec![f64::INFINITY; ((w + 1) * (h + 1)) as usize];
     let (si, gi) = (id(s[0] as i64, s[1] as i64), id(g[0] as i64, g[1] as i64));
     dist[si] = 0.0;
     let mut heap = BinaryHeap::from([Item(0.0, si)]);
-    let moves = [(1, 0), (0, 1), (-1, 0), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1), (1, 2), (2, 1), (-1, 2), (-2, 1), (1, -2), (2, -1), (-1, -2), (-2, -1)];
+    let moves = [
+        (1, 0),
+        (0, 1),
+        (-1, 0),
+        (0, -1),
+        (1, 1),
+        (1, -1),
+        (-1, 1),
+        (-1, -1),
+        (1, 2),
+        (2, 1),
+        (-1, 2),
+        (-2, 1),
+        (1, -2),
+        (2, -1),
+        (-1, -2),
+        (-2, -1),
+    ];
     while let Some(Item(d, i)) = heap.pop() {
         if i == gi {
             return Some(d);
@@ -222,7 +315,12 @@ fn grid_shortest(map: &ObstacleMap, s: [usize; 2], g: [usize; 2], free: impl Fn(
             }
             let j = id(nx, ny);
             let nd = d + ((dx * dx + dy * dy) as f64).sqrt();
-            if nd < dist[j] && free(Point::new(x as f64, y as f64), Point::new(nx as f64, ny as f64)) {
+            if nd < dist[j]
+                && free(
+                    Point::new(x as f64, y as f64),
+                    Point::new(nx as f64, ny as f64),
+                )
+            {
                 dist[j] = nd;
                 heap.push(Item(nd, j));
             }
@@ -236,17 +334,32 @@ fn bundled_reference_is_no_longer_than_a_grid_search() {
     for n in 1..=4 {
         let map = bundled(n);
         for (s, g) in CASES {
-            let (su, gu) = ([s[0] as usize, s[1] as usize], [g[0] as usize, g[1] as usize]);
+            let (su, gu) = (
+                [s[0] as usize, s[1] as usize],
+                [g[0] as usize, g[1] as usize],
+            );
             let straight = (pt(g) - pt(s)).norm();
             let p = shortest_path(&map, s, g, 0.0).unwrap();
             let grid = grid_shortest(&map, su, gu, |a, b| !map.segment_collides(a, b)).unwrap();
-            assert!(p.length <= grid + 1e-9, "map{n}: reference {} > grid {grid}", p.length);
-            assert!(p.length >= straight, "map{n}: shorter than the straight line");
+            assert!(
+                p.length <= grid + 1e-9,
+                "map{n}: reference {} > grid {grid}",
+                p.length
+            );
+            assert!(
+                p.length >= straight,
+                "map{n}: shorter than the straight line"
+            );
             // And with clearance 2 (grid nodes and edges with clearance >= 2).
             let c = 2.0;
             let p = shortest_path(&map, s, g, c).unwrap();
-            let grid = grid_shortest(&map, su, gu, |a, b| map.segment_clearance_at_least(a, b, c)).unwrap();
-            assert!(p.length <= grid + 1e-9, "map{n} c=2: reference {} > grid {grid}", p.length);
+            let grid = grid_shortest(&map, su, gu, |a, b| map.segment_clearance_at_least(a, b, c))
+                .unwrap();
+            assert!(
+                p.length <= grid + 1e-9,
+                "map{n} c=2: reference {} > grid {grid}",
+                p.length
+            );
         }
     }
 }
@@ -255,22 +368,47 @@ fn bundled_reference_is_no_longer_than_a_grid_search() {
 fn bad_input_is_a_typed_error() {
     let map = square_map();
     let ok = [0.0, 0.0];
-    assert!(matches!(reference_front(&map, [-1.0, 0.0], ok, 5), Err(ReferenceError::OutsideMap { which: "start", .. })));
-    assert!(matches!(reference_front(&map, ok, [0.0, f64::NAN], 5), Err(ReferenceError::OutsideMap { which: "goal", .. })));
-    assert!(matches!(reference_front(&map, [50.0, 50.0], ok, 5), Err(ReferenceError::InObstacle { which: "start", .. })));
-    assert_eq!(reference_front(&map, ok, ok, 5), Err(ReferenceError::StartEqualsGoal(0.0, 0.0)));
-    assert_eq!(reference_front(&map, ok, [100.0, 100.0], 0), Err(ReferenceError::NoLevels));
+    assert!(matches!(
+        reference_front(&map, [-1.0, 0.0], ok, 5),
+        Err(ReferenceError::OutsideMap { which: "start", .. })
+    ));
+    assert!(matches!(
+        reference_front(&map, ok, [0.0, f64::NAN], 5),
+        Err(ReferenceError::OutsideMap { which: "goal", .. })
+    ));
+    assert!(matches!(
+        reference_front(&map, [50.0, 50.0], ok, 5),
+        Err(ReferenceError::InObstacle { which: "start", .. })
+    ));
+    assert_eq!(
+        reference_front(&map, ok, ok, 5),
+        Err(ReferenceError::StartEqualsGoal(0.0, 0.0))
+    );
+    assert_eq!(
+        reference_front(&map, ok, [100.0, 100.0], 0),
+        Err(ReferenceError::NoLevels)
+    );
     // The start walled in (a wall that reaches the border would still leave the border,
     // which is not an obstacle, as a touching route).
-    let walled = mask_map(50, 50, |c, r| (10..=20).contains(&c) && (10..=20).contains(&r) && (c == 10 || c == 20 || r == 10 || r == 20));
+    let walled = mask_map(50, 50, |c, r| {
+        (10..=20).contains(&c)
+            && (10..=20).contains(&r)
+            && (c == 10 || c == 20 || r == 10 || r == 20)
+    });
     let (inside, outside) = ([15.0, 35.0], [45.0, 5.0]);
-    assert_eq!(reference_front(&walled, inside, outside, 5), Err(ReferenceError::NoRoute));
+    assert_eq!(
+        reference_front(&walled, inside, outside, 5),
+        Err(ReferenceError::NoRoute)
+    );
     assert!(shortest_path(&walled, inside, outside, 0.0).is_none());
     assert!(max_clearance(&walled, inside, outside).is_nan());
     // Along the top border past a wall that touches it: allowed (the border is free).
     let wall = mask_map(50, 50, |c, _| c == 25);
     let p = shortest_path(&wall, [0.0, 30.0], [50.0, 30.0], 0.0).unwrap();
-    assert_eq!(p.waypoints, vec![[0.0, 30.0], [25.0, 50.0], [26.0, 50.0], [50.0, 30.0]]);
+    assert_eq!(
+        p.waypoints,
+        vec![[0.0, 30.0], [25.0, 50.0], [26.0, 50.0], [50.0, 30.0]]
+    );
     assert!(shortest_path(&map, ok, [100.0, 100.0], -1.0).is_none());
     // A diagonal pinch is no passage either.
     let pinch = mask_map(20, 20, |c, r| (c < 10 && r < 10) || (c >= 10 && r >= 10));
@@ -285,7 +423,11 @@ fn one_level_is_the_zero_clearance_route_and_levels_are_deterministic() {
     assert_eq!(one.points.len(), 1);
     assert_eq!(one.points[0], shortest_path(&map, s, g, 0.0).unwrap());
     let a = reference_front(&map, s, g, 20).unwrap();
-    let b = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap().install(|| reference_front(&map, s, g, 20).unwrap());
+    let b = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| reference_front(&map, s, g, 20).unwrap());
     assert_eq!(a, b);
 }
 
@@ -301,12 +443,19 @@ fn json_has_the_documented_shape_and_round_trips() {
     assert!(p0["clearance"].is_f64() && p0["length"].is_f64());
     assert_eq!(p0["waypoints"][0], serde_json::json!([0.0, 0.0]));
     let back: ReferenceFront = serde_json::from_str(&text).unwrap();
-    assert_eq!((back.start, back.goal, back.points.len()), (front.start, front.goal, front.points.len()));
+    assert_eq!(
+        (back.start, back.goal, back.points.len()),
+        (front.start, front.goal, front.points.len())
+    );
     let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(1.0);
     for (a, b) in back.points.iter().zip(&front.points) {
         assert!(close(a.clearance, b.clearance) && close(a.length, b.length));
         assert_eq!(a.waypoints.len(), b.waypoints.len());
-        assert!(a.waypoints.iter().zip(&b.waypoints).all(|(p, q)| close(p[0], q[0]) && close(p[1], q[1])));
+        assert!(a
+            .waypoints
+            .iter()
+            .zip(&b.waypoints)
+            .all(|(p, q)| close(p[0], q[0]) && close(p[1], q[1])));
     }
 }
 
@@ -315,7 +464,11 @@ fn report_helpers_against_the_reference_itself_and_a_worse_run() {
     let map = bundled(1);
     let (s, g) = CASES[0];
     let front = reference_front(&map, s, g, 20).unwrap();
-    let itself: Vec<[f64; 2]> = front.points.iter().map(|p| [p.length, p.clearance]).collect();
+    let itself: Vec<[f64; 2]> = front
+        .points
+        .iter()
+        .map(|p| [p.length, p.clearance])
+        .collect();
     assert!((hypervolume_ratio(&itself, &front) - 1.0).abs() < 1e-12);
     let gaps = length_gap(&itself, &front);
     assert!(gaps.iter().all(|&(_, x)| x == 0.0), "{gaps:?}");
@@ -326,8 +479,13 @@ fn report_helpers_against_the_reference_itself_and_a_worse_run() {
     let summary = gap_summary(&length_gap(&worse, &front));
     assert_eq!(summary.routes, worse.len());
     assert_eq!(summary.undefined, 0);
-    assert!(summary.median >= 0.05 - 1e-12 && summary.max >= summary.median, "{summary:?}");
-    assert!(length_gap(&worse, &front).iter().all(|&(_, x)| x >= 0.05 - 1e-12));
+    assert!(
+        summary.median >= 0.05 - 1e-12 && summary.max >= summary.median,
+        "{summary:?}"
+    );
+    assert!(length_gap(&worse, &front)
+        .iter()
+        .all(|&(_, x)| x >= 0.05 - 1e-12));
     // A route claiming more clearance than possible has no defined gap.
     let top = front.points.last().unwrap();
     let gaps = length_gap(&[[top.length, top.clearance * 2.0]], &front);
@@ -335,25 +493,40 @@ fn report_helpers_against_the_reference_itself_and_a_worse_run() {
     assert!(hypervolume_ratio(&[], &front) == 0.0);
 }
 
-/// Timing, not asserted: `cargo test --release --test reference -- --ignored --nocapture`.
+/// Best of `reps` wall times of `f`.
+fn best_time<T>(reps: usize, mut f: impl FnMut() -> T) -> (std::time::Duration, T) {
+    let mut best = std::time::Duration::MAX;
+    let mut out = None;
+    for _ in 0..reps {
+        let t = std::time::Instant::now();
+        let v = f();
+        best = best.min(t.elapsed());
+        out = Some(v);
+    }
+    (best, out.unwrap())
+}
+
+/// Timing, not asserted (best of 5, on the default pool and on one thread):
+/// `cargo test --release --test reference -- --ignored --nocapture`.
 #[test]
 #[ignore]
 fn timing_of_40_level_fronts_on_the_bundled_maps() {
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
     for n in 1..=4 {
         let map = bundled(n);
         for (s, g) in CASES {
-            let t = std::time::Instant::now();
-            let top = max_clearance(&map, s, g);
-            let t_top = t.elapsed();
-            let t = std::time::Instant::now();
-            let front = reference_front(&map, s, g, 40).unwrap();
-            let t_front = t.elapsed();
-            let t = std::time::Instant::now();
-            let p0 = shortest_path(&map, s, g, 0.0).unwrap();
-            let t0 = t.elapsed();
+            let (t0, p0) = best_time(5, || shortest_path(&map, s, g, 0.0).unwrap());
+            let (t_top, top) = best_time(5, || max_clearance(&map, s, g));
+            let (t_front, front) = best_time(5, || reference_front(&map, s, g, 40).unwrap());
+            let (t_one, _) = best_time(5, || {
+                one.install(|| reference_front(&map, s, g, 40).unwrap())
+            });
             let last = front.points.last().unwrap();
             println!(
-                "map{n} {s:?}->{g:?}: c=0 length {:.4} ({t0:?}); max clearance {top:.4}, its length {:.4}; {} points; max_clearance {t_top:?}, 40-level front {t_front:?}",
+                "map{n} {s:?}->{g:?}: c=0 length {:.4} ({t0:.2?}); max clearance {top:.4} ({t_top:.2?}), its length {:.4}; {} points; 40-level front {t_front:.2?}, on one thread {t_one:.2?}",
                 p0.length,
                 last.length,
                 front.points.len()

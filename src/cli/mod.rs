@@ -37,7 +37,8 @@ pub fn write_text(path: &Path, text: &str) -> Result<(), CliError> {
 /// Creates the parent folders of `path`.
 pub fn create_parent(path: &Path) -> Result<(), CliError> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
     Ok(())
 }

@@ -67,7 +67,10 @@ pub fn parse_point(s: &str) -> Result<[f64; 2], String> {
     let [x, y] = parts.as_slice() else {
         return Err(format!("expected X,Y, got '{s}'"));
     };
-    let num = |v: &str| v.parse::<f64>().map_err(|_| format!("'{v}' is not a number"));
+    let num = |v: &str| {
+        v.parse::<f64>()
+            .map_err(|_| format!("'{v}' is not a number"))
+    };
     let p = [num(x)?, num(y)?];
     if p.iter().all(|v| v.is_finite()) {
         Ok(p)
@@ -80,7 +83,10 @@ pub fn parse_point(s: &str) -> Result<[f64; 2], String> {
 pub fn load_map(path: Option<&PathBuf>) -> Result<(ObstacleMap, String), CliError> {
     Ok(match path {
         Some(p) => (ObstacleMap::load(p)?, p.display().to_string()),
-        None => (ObstacleMap::from_image_bytes(BUNDLED_MAP1, &LoadOptions::default())?, "bundled map 1".to_string()),
+        None => (
+            ObstacleMap::from_image_bytes(BUNDLED_MAP1, &LoadOptions::default())?,
+            "bundled map 1".to_string(),
+        ),
     })
 }
 
@@ -145,9 +151,14 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
     let reference = if args.reference {
         let front = imoabc::reference::reference_front(&map, start, goal, 40)?;
         let ratio = imoabc::reference::hypervolume_ratio(&result.front(), &front);
-        let gaps = imoabc::reference::gap_summary(&imoabc::reference::length_gap(&result.front(), &front));
+        let gaps =
+            imoabc::reference::gap_summary(&imoabc::reference::length_gap(&result.front(), &front));
         let shortest = front.points.first().map_or(f64::NAN, |p| p.length);
-        let ours = result.routes.iter().map(|r| r.length).fold(f64::INFINITY, f64::min);
+        let ours = result
+            .routes
+            .iter()
+            .map(|r| r.length)
+            .fold(f64::INFINITY, f64::min);
         println!(
             "reference: shortest {shortest:.3} (ours {:.3}, +{:.2} %), hypervolume ratio {ratio:.4}, length gap at equal safety median {:.2} % max {:.2} % over {} routes",
             ours,
@@ -156,7 +167,13 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
             100.0 * gaps.max,
             gaps.routes
         );
-        Some(front.points.iter().map(|p| [p.length, p.clearance]).collect::<Vec<_>>())
+        Some(
+            front
+                .points
+                .iter()
+                .map(|p| [p.length, p.clearance])
+                .collect::<Vec<_>>(),
+        )
     } else {
         None
     };
@@ -175,14 +192,28 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
         write_json(path, &json)?;
         println!("wrote {}", path.display());
     }
-    draw(&map, &result, start, goal, &name, reference.as_deref(), args)?;
+    draw(
+        &map,
+        &result,
+        start,
+        goal,
+        &name,
+        reference.as_deref(),
+        args,
+    )?;
     Ok(())
 }
 
 fn print_routes(result: &PlanResult) {
-    println!("{:>4} {:>10} {:>10} {:>11}", "rank", "length", "safety", "membership");
+    println!(
+        "{:>4} {:>10} {:>10} {:>11}",
+        "rank", "length", "safety", "membership"
+    );
     for r in &result.routes {
-        println!("{:>4} {:>10.3} {:>10.4} {:>11.4}", r.rank, r.length, r.safety, r.membership);
+        println!(
+            "{:>4} {:>10.3} {:>10.4} {:>11.4}",
+            r.rank, r.length, r.safety, r.membership
+        );
     }
 }
 

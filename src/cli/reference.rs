@@ -33,7 +33,11 @@ pub struct ReferenceArgs {
 
 /// The reference front as a plan result (routes ranked by fuzzy membership), for drawing.
 pub fn as_plan_result(front: &ReferenceFront) -> PlanResult {
-    let objectives: Vec<[f64; 2]> = front.points.iter().map(|p| [p.length, -p.clearance]).collect();
+    let objectives: Vec<[f64; 2]> = front
+        .points
+        .iter()
+        .map(|p| [p.length, -p.clearance])
+        .collect();
     let refs: Vec<&[f64]> = objectives.iter().map(|o| o.as_slice()).collect();
     let memberships = fuzzy_membership(&refs);
     let mut routes: Vec<Route> = front
@@ -53,7 +57,13 @@ pub fn as_plan_result(front: &ReferenceFront) -> PlanResult {
         r.rank = i + 1;
     }
     let history: Vec<HistoryPoint> = Vec::new();
-    PlanResult { routes, evaluations: 0, cycles: 0, stop_reason: StopReason::Cycles, history }
+    PlanResult {
+        routes,
+        evaluations: 0,
+        cycles: 0,
+        stop_reason: StopReason::Cycles,
+        history,
+    }
 }
 
 /// Runs `imoabc reference`.
@@ -67,7 +77,12 @@ pub fn run(args: &ReferenceArgs) -> Result<(), CliError> {
     let elapsed = started.elapsed();
     println!("{:>10} {:>10} {:>9}", "clearance", "length", "vertices");
     for p in &front.points {
-        println!("{:>10.4} {:>10.3} {:>9}", p.clearance, p.length, p.waypoints.len());
+        println!(
+            "{:>10.4} {:>10.3} {:>9}",
+            p.clearance,
+            p.length,
+            p.waypoints.len()
+        );
     }
     println!(
         "reference front of {name}, ({}, {}) -> ({}, {}): {} points from {} levels in {:.1} ms",
@@ -85,7 +100,11 @@ pub fn run(args: &ReferenceArgs) -> Result<(), CliError> {
     }
     if let Some(path) = &args.svg {
         let result = as_plan_result(&front);
-        let points: Vec<[f64; 2]> = front.points.iter().map(|p| [p.length, p.clearance]).collect();
+        let points: Vec<[f64; 2]> = front
+            .points
+            .iter()
+            .map(|p| [p.length, p.clearance])
+            .collect();
         let figure = imoabc::render::PlanFigure {
             map: &map,
             result: &result,

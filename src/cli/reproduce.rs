@@ -136,14 +136,31 @@ fn run_paths(args: &PathsArgs) -> Result<(), CliError> {
                 })
                 .collect::<Result<Vec<_>, _>>()?;
             let names: Vec<String> = algorithms.iter().map(|a| a.name().to_uppercase()).collect();
-            let panels: Vec<(&str, &imoabc::planner::PlanResult)> =
-                names.iter().map(String::as_str).zip(results.iter()).collect();
-            let title = format!("map {}, case {}: ({}, {}) → ({}, {}), seed 1", mi + 1, ci + 1, start[0], start[1], goal[0], goal[1]);
+            let panels: Vec<(&str, &imoabc::planner::PlanResult)> = names
+                .iter()
+                .map(String::as_str)
+                .zip(results.iter())
+                .collect();
+            let title = format!(
+                "map {}, case {}: ({}, {}) → ({}, {}), seed 1",
+                mi + 1,
+                ci + 1,
+                start[0],
+                start[1],
+                goal[0],
+                goal[1]
+            );
             let svg = imoabc::render::compare_svg(map, &panels, start, goal, &title)?;
-            write_text(&args.out.join(format!("map{}-case{}.svg", mi + 1, ci + 1)), &svg)?;
+            write_text(
+                &args.out.join(format!("map{}-case{}.svg", mi + 1, ci + 1)),
+                &svg,
+            )?;
         }
     }
-    println!("wrote {}/paths.md, paths.csv, paths-runs.json and map*-case*.svg", args.out.display());
+    println!(
+        "wrote {}/paths.md, paths.csv, paths-runs.json and map*-case*.svg",
+        args.out.display()
+    );
     Ok(())
 }
 
@@ -151,35 +168,67 @@ fn run_uf(args: &ReproduceUfArgs) -> Result<(), CliError> {
     if args.runs == 0 {
         return Err("--runs must be at least 1".into());
     }
-    let algorithms =
-        if args.algorithms.is_empty() { AlgorithmKind::MULTI_OBJECTIVE.to_vec() } else { args.algorithms.clone() };
+    let algorithms = if args.algorithms.is_empty() {
+        AlgorithmKind::MULTI_OBJECTIVE.to_vec()
+    } else {
+        args.algorithms.clone()
+    };
     if let Some(a) = algorithms.iter().find(|a| !a.is_multi_objective()) {
         return Err(format!("'{a}' is single-objective").into());
     }
-    let problems = args.problems.iter().map(|p| by_name(p)).collect::<Result<Vec<_>, _>>()?;
-    let bar = progress_bar((problems.len() * algorithms.len() * args.runs) as u64, "runs");
+    let problems = args
+        .problems
+        .iter()
+        .map(|p| by_name(p))
+        .collect::<Result<Vec<_>, _>>()?;
+    let bar = progress_bar(
+        (problems.len() * algorithms.len() * args.runs) as u64,
+        "runs",
+    );
     let started = std::time::Instant::now();
     let mut reports: Vec<UfReport> = Vec::new();
     for p in &problems {
         for &a in &algorithms {
             let settings = AlgorithmSettings::new(a);
             let termination = Termination::evaluations(args.evaluations);
-            reports.push(run_many(p.as_ref(), &settings, termination, 1, args.runs, &|| bar.inc(1))?);
+            reports.push(run_many(
+                p.as_ref(),
+                &settings,
+                termination,
+                1,
+                args.runs,
+                &|| bar.inc(1),
+            )?);
         }
     }
     bar.finish_and_clear();
-    let md = uf_markdown(&reports, &problems, &algorithms, args, started.elapsed().as_secs_f64());
+    let md = uf_markdown(
+        &reports,
+        &problems,
+        &algorithms,
+        args,
+        started.elapsed().as_secs_f64(),
+    );
     println!("{md}");
     write_text(&args.out.join("uf.md"), &md)?;
     write_text(&args.out.join("uf.csv"), &uf_csv(&reports))?;
     write_json(&args.out.join("uf-runs.json"), &reports)?;
     write_uf_figures(&args.out, &reports, &problems, &algorithms)?;
-    println!("wrote {}/uf.md, uf.csv, uf-runs.json, boxplot-*.svg and fronts-*.svg", args.out.display());
+    println!(
+        "wrote {}/uf.md, uf.csv, uf-runs.json, boxplot-*.svg and fronts-*.svg",
+        args.out.display()
+    );
     Ok(())
 }
 
-fn find<'a>(reports: &'a [UfReport], problem: &str, algorithm: AlgorithmKind) -> Option<&'a UfReport> {
-    reports.iter().find(|r| r.problem == problem && r.algorithm == algorithm.name())
+fn find<'a>(
+    reports: &'a [UfReport],
+    problem: &str,
+    algorithm: AlgorithmKind,
+) -> Option<&'a UfReport> {
+    reports
+        .iter()
+        .find(|r| r.problem == problem && r.algorithm == algorithm.name())
 }
 
 fn igds(r: &UfReport) -> Vec<f64> {
@@ -205,12 +254,31 @@ fn uf_markdown(
     let _ = writeln!(s, "|---|---|{}", "---|".repeat(algorithms.len()));
     for p in problems {
         let name = p.name();
-        let stats: Vec<Option<Stats>> = algorithms.iter().map(|&a| find(reports, &name, a).map(|r| r.summary.igd)).collect();
-        let best_mean = stats.iter().flatten().map(|s| s.mean).fold(f64::INFINITY, f64::min);
-        let rows: [(&str, fn(&Stats) -> f64); 4] =
-            [("max", |s| s.max), ("min", |s| s.min), ("mean", |s| s.mean), ("std", |s| s.std)];
+        let stats: Vec<Option<Stats>> = algorithms
+            .iter()
+            .map(|&a| find(reports, &name, a).map(|r| r.summary.igd))
+            .collect();
+        let best_mean = stats
+            .iter()
+            .flatten()
+            .map(|s| s.mean)
+            .fold(f64::INFINITY, f64::min);
+        let rows: [(&str, fn(&Stats) -> f64); 4] = [
+            ("max", |s| s.max),
+            ("min", |s| s.min),
+            ("mean", |s| s.mean),
+            ("std", |s| s.std),
+        ];
         for (label, f) in rows {
-            let _ = write!(s, "| {} | {label} |", if label == "max" { name.to_uppercase() } else { String::new() });
+            let _ = write!(
+                s,
+                "| {} | {label} |",
+                if label == "max" {
+                    name.to_uppercase()
+                } else {
+                    String::new()
+                }
+            );
             for st in &stats {
                 match st {
                     Some(st) if label == "mean" && st.mean == best_mean => {
@@ -247,7 +315,9 @@ fn uf_markdown(
 }
 
 fn uf_csv(reports: &[UfReport]) -> String {
-    let mut s = String::from("problem,algorithm,runs,igd_mean,igd_std,igd_min,igd_max,hv_mean,evaluations_mean\n");
+    let mut s = String::from(
+        "problem,algorithm,runs,igd_mean,igd_std,igd_min,igd_max,hv_mean,evaluations_mean\n",
+    );
     for r in reports {
         let (i, h) = (&r.summary.igd, &r.summary.hypervolume);
         let _ = writeln!(
@@ -275,10 +345,15 @@ fn write_uf_figures(
 ) -> Result<(), CliError> {
     for p in problems {
         let name = p.name();
-        let groups: Vec<(&str, Vec<f64>)> =
-            algorithms.iter().filter_map(|&a| find(reports, &name, a).map(|r| (a.name(), igds(r)))).collect();
+        let groups: Vec<(&str, Vec<f64>)> = algorithms
+            .iter()
+            .filter_map(|&a| find(reports, &name, a).map(|r| (a.name(), igds(r))))
+            .collect();
         let title = format!("{}: IGD over runs", name.to_uppercase());
-        write_text(&out.join(format!("boxplot-{name}.svg")), &imoabc::render::boxplot_svg(&title, "IGD", &groups, true)?)?;
+        write_text(
+            &out.join(format!("boxplot-{name}.svg")),
+            &imoabc::render::boxplot_svg(&title, "IGD", &groups, true)?,
+        )?;
         if p.n_objectives() != 2 {
             continue;
         }
@@ -294,7 +369,10 @@ fn write_uf_figures(
             .collect();
         let front = p.pareto_front(1000);
         let title = format!("{}: median-IGD fronts", name.to_uppercase());
-        write_text(&out.join(format!("fronts-{name}.svg")), &imoabc::render::fronts_svg(&title, Some(&front), &series)?)?;
+        write_text(
+            &out.join(format!("fronts-{name}.svg")),
+            &imoabc::render::fronts_svg(&title, Some(&front), &series)?,
+        )?;
     }
     Ok(())
 }

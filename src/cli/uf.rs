@@ -42,17 +42,31 @@ pub fn run(args: &UfArgs) -> Result<(), CliError> {
         return Err("--runs must be at least 1".into());
     }
     if !args.algorithm.is_multi_objective() {
-        return Err(format!("'{}' is single-objective; use imoabc or moabc", args.algorithm).into());
+        return Err(format!(
+            "'{}' is single-objective; use imoabc or moabc",
+            args.algorithm
+        )
+        .into());
     }
     let problem = by_name(&args.problem)?;
     let termination = match args.evaluations {
         Some(n) => Termination::evaluations(n),
         None => Termination::cycles(args.cycles),
     };
-    let settings = AlgorithmSettings { colony: args.colony, ..AlgorithmSettings::new(args.algorithm) };
+    let settings = AlgorithmSettings {
+        colony: args.colony,
+        ..AlgorithmSettings::new(args.algorithm)
+    };
     let bar = progress_bar(args.runs as u64, "runs");
     let started = std::time::Instant::now();
-    let report = run_many(problem.as_ref(), &settings, termination, args.seed, args.runs, &|| bar.inc(1))?;
+    let report = run_many(
+        problem.as_ref(),
+        &settings,
+        termination,
+        args.seed,
+        args.runs,
+        &|| bar.inc(1),
+    )?;
     bar.finish_and_clear();
     let s = &report.summary;
     println!(
@@ -64,9 +78,15 @@ pub fn run(args: &UfArgs) -> Result<(), CliError> {
         args.seed,
         args.seed + args.runs as u64 - 1
     );
-    println!("{:<12} {:>12} {:>12} {:>12} {:>12}", "", "mean", "std", "min", "max");
+    println!(
+        "{:<12} {:>12} {:>12} {:>12} {:>12}",
+        "", "mean", "std", "min", "max"
+    );
     let row = |name: &str, st: &Stats| {
-        println!("{name:<12} {:>12.4e} {:>12.4e} {:>12.4e} {:>12.4e}", st.mean, st.std, st.min, st.max)
+        println!(
+            "{name:<12} {:>12.4e} {:>12.4e} {:>12.4e} {:>12.4e}",
+            st.mean, st.std, st.min, st.max
+        )
     };
     row("IGD (eq.14)", &s.igd);
     row("hypervolume", &s.hypervolume);

@@ -11,7 +11,8 @@ use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 
 /// The two start/goal cases of the paper's §4.2.
-pub const CASES: [([f64; 2], [f64; 2]); 2] = [([0.0, 0.0], [100.0, 100.0]), ([0.0, 100.0], [100.0, 0.0])];
+pub const CASES: [([f64; 2], [f64; 2]); 2] =
+    [([0.0, 0.0], [100.0, 100.0]), ([0.0, 100.0], [100.0, 0.0])];
 
 /// One run's summary.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -50,7 +51,14 @@ pub fn path_hypervolume(front: &[[f64; 2]], straight: f64) -> f64 {
 }
 
 /// Summarises one plan.
-pub fn summarise(map: usize, case: usize, algorithm: AlgorithmKind, seed: u64, straight: f64, r: &PlanResult) -> PathRunSummary {
+pub fn summarise(
+    map: usize,
+    case: usize,
+    algorithm: AlgorithmKind,
+    seed: u64,
+    straight: f64,
+    r: &PlanResult,
+) -> PathRunSummary {
     let lengths: Vec<f64> = r.routes.iter().map(|x| x.length).collect();
     let safeties: Vec<f64> = r.routes.iter().map(|x| x.safety).collect();
     let max = |v: &[f64]| v.iter().copied().fold(f64::NAN, f64::max);
@@ -150,7 +158,10 @@ pub struct PathExperiment {
 }
 
 /// Every run of the experiment, executed in parallel; `on_done` is called after each run.
-pub fn run_paths(e: &PathExperiment, on_done: &(dyn Fn() + Sync)) -> Result<Vec<PathRunSummary>, PlanError> {
+pub fn run_paths(
+    e: &PathExperiment,
+    on_done: &(dyn Fn() + Sync),
+) -> Result<Vec<PathRunSummary>, PlanError> {
     let mut jobs = Vec::new();
     for (mi, _) in e.maps.iter().enumerate() {
         for (ci, _) in CASES.iter().enumerate() {
@@ -186,8 +197,10 @@ pub fn cells(runs: &[PathRunSummary], algorithms: &[AlgorithmKind]) -> Vec<PathC
     for map in 1..=maps {
         for case in 1..=CASES.len() {
             for &a in algorithms {
-                let group: Vec<&PathRunSummary> =
-                    runs.iter().filter(|r| r.map == map && r.case == case && r.algorithm == a).collect();
+                let group: Vec<&PathRunSummary> = runs
+                    .iter()
+                    .filter(|r| r.map == map && r.case == case && r.algorithm == a)
+                    .collect();
                 if !group.is_empty() {
                     out.push(cell(&group));
                 }
@@ -206,7 +219,11 @@ pub fn markdown(cells: &[PathCell], algorithms: &[AlgorithmKind]) -> String {
     let maps = cells.iter().map(|c| c.map).max().unwrap_or(0);
     for case in 1..=CASES.len() {
         let (start, goal) = CASES[case - 1];
-        let _ = writeln!(s, "\n**Case {case}: ({}, {}) → ({}, {})**, medians over runs\n", start[0], start[1], goal[0], goal[1]);
+        let _ = writeln!(
+            s,
+            "\n**Case {case}: ({}, {}) → ({}, {})**, medians over runs\n",
+            start[0], start[1], goal[0], goal[1]
+        );
         let _ = write!(s, "| indicator | map | |");
         for a in algorithms {
             let _ = write!(s, " {} |", a.name().to_uppercase());
@@ -223,9 +240,16 @@ pub fn markdown(cells: &[PathCell], algorithms: &[AlgorithmKind]) -> String {
         ];
         for (name, which, f, digits) in rows {
             for map in 1..=maps {
-                let _ = write!(s, "| {} | map {map} | {which} |", if map == 1 { name } else { "" });
+                let _ = write!(
+                    s,
+                    "| {} | map {map} | {which} |",
+                    if map == 1 { name } else { "" }
+                );
                 for &a in algorithms {
-                    let v = cells.iter().find(|c| c.map == map && c.case == case && c.algorithm == a).map(f);
+                    let v = cells
+                        .iter()
+                        .find(|c| c.map == map && c.case == case && c.algorithm == a)
+                        .map(f);
                     match v {
                         Some(v) if v.is_finite() => {
                             let _ = write!(s, " {v:.digits$} |");

@@ -51,7 +51,12 @@ impl Stats {
         };
         let min = values.iter().copied().fold(f64::NAN, f64::min);
         let max = values.iter().copied().fold(f64::NAN, f64::max);
-        Self { mean, std: var.sqrt(), min, max }
+        Self {
+            mean,
+            std: var.sqrt(),
+            min,
+            max,
+        }
     }
 }
 
@@ -88,7 +93,11 @@ pub fn run_once(
     seed: u64,
     parallel: bool,
 ) -> Result<UfRun> {
-    let options = RunOptions { seed, termination, parallel };
+    let options = RunOptions {
+        seed,
+        termination,
+        parallel,
+    };
     let result = settings.run(problem, &options, None)?;
     let front = result.objectives();
     let reference = vec![1.1; problem.n_objectives()];

@@ -66,14 +66,25 @@ pub struct Decoder {
 impl Decoder {
     /// A decoder for `waypoints` intermediate points between `start` and `goal` in `map_box`.
     /// `start != goal` is the caller's to check.
-    pub fn new(encoding: Encoding, start: Point, goal: Point, waypoints: usize, map_box: Bounds) -> Self {
+    pub fn new(
+        encoding: Encoding,
+        start: Point,
+        goal: Point,
+        waypoints: usize,
+        map_box: Bounds,
+    ) -> Self {
         let d = goal - start;
         let len = d.norm();
         let along = [d.x / len, d.y / len];
         let normal = [-along[1], along[0]];
         let bounds = match encoding {
             Encoding::Free => (0..waypoints)
-                .flat_map(|_| [(map_box.min.x, map_box.max.x), (map_box.min.y, map_box.max.y)])
+                .flat_map(|_| {
+                    [
+                        (map_box.min.x, map_box.max.x),
+                        (map_box.min.y, map_box.max.y),
+                    ]
+                })
                 .collect(),
             Encoding::Line => (1..=waypoints)
                 .map(|k| {
@@ -83,7 +94,15 @@ impl Decoder {
                 })
                 .collect(),
         };
-        Self { encoding, start, goal, waypoints, along, normal, bounds }
+        Self {
+            encoding,
+            start,
+            goal,
+            waypoints,
+            along,
+            normal,
+            bounds,
+        }
     }
 
     /// The encoding.
@@ -137,7 +156,8 @@ impl Decoder {
             Encoding::Line => vec![0.0; self.waypoints],
             Encoding::Free => (1..=self.waypoints)
                 .flat_map(|k| {
-                    let p = self.start + (self.goal - self.start) * (k as f64 / (self.waypoints + 1) as f64);
+                    let p = self.start
+                        + (self.goal - self.start) * (k as f64 / (self.waypoints + 1) as f64);
                     [p.x, p.y]
                 })
                 .collect(),
@@ -154,7 +174,10 @@ impl Decoder {
 fn offset_range(base: Point, normal: [f64; 2], b: Bounds) -> (f64, f64) {
     let mut lo = f64::NEG_INFINITY;
     let mut hi = f64::INFINITY;
-    for (p, n, min, max) in [(base.x, normal[0], b.min.x, b.max.x), (base.y, normal[1], b.min.y, b.max.y)] {
+    for (p, n, min, max) in [
+        (base.x, normal[0], b.min.x, b.max.x),
+        (base.y, normal[1], b.min.y, b.max.y),
+    ] {
         if n.abs() < 1e-15 {
             continue;
         }
@@ -174,12 +197,21 @@ mod tests {
     use super::*;
 
     fn unit_box() -> Bounds {
-        Bounds { min: Point::new(0.0, 0.0), max: Point::new(100.0, 100.0) }
+        Bounds {
+            min: Point::new(0.0, 0.0),
+            max: Point::new(100.0, 100.0),
+        }
     }
 
     #[test]
     fn line_encoding_points_lie_on_their_perpendiculars() {
-        let d = Decoder::new(Encoding::Line, Point::new(0.0, 0.0), Point::new(100.0, 100.0), 3, unit_box());
+        let d = Decoder::new(
+            Encoding::Line,
+            Point::new(0.0, 0.0),
+            Point::new(100.0, 100.0),
+            3,
+            unit_box(),
+        );
         let x = [1.0, -2.0, 0.5];
         let route = d.route(&x);
         assert_eq!(route.len(), 5);
@@ -196,7 +228,13 @@ mod tests {
 
     #[test]
     fn free_encoding_is_coordinates() {
-        let d = Decoder::new(Encoding::Free, Point::new(0.0, 0.0), Point::new(10.0, 0.0), 2, unit_box());
+        let d = Decoder::new(
+            Encoding::Free,
+            Point::new(0.0, 0.0),
+            Point::new(10.0, 0.0),
+            2,
+            unit_box(),
+        );
         assert_eq!(d.dimension(), 4);
         let route = d.route(&[1.0, 2.0, 3.0, 4.0]);
         assert_eq!(route[1], Point::new(1.0, 2.0));

@@ -245,7 +245,11 @@ impl<'m, 'o> Planner<'m, 'o> {
 
     fn endpoint(&self, which: &'static str, p: Option<[f64; 2]>) -> Result<Point, PlanError> {
         let b = self.map.bounds();
-        let [x, y] = p.unwrap_or(if which == "start" { [b.min.x, b.min.y] } else { [b.max.x, b.max.y] });
+        let [x, y] = p.unwrap_or(if which == "start" {
+            [b.min.x, b.min.y]
+        } else {
+            [b.max.x, b.max.y]
+        });
         let point = Point::new(x, y);
         if !x.is_finite() || !y.is_finite() || !self.map.point_in_box(point) {
             return Err(PlanError::OutsideMap {
@@ -272,32 +276,54 @@ impl<'m, 'o> Planner<'m, 'o> {
             return Err(PlanError::StartEqualsGoal(start.x, start.y));
         }
         if self.waypoints == 0 {
-            return Err(PlanError::InvalidSetting("waypoints must be at least 1".into()));
+            return Err(PlanError::InvalidSetting(
+                "waypoints must be at least 1".into(),
+            ));
         }
         if self.iterations == 0 {
-            return Err(PlanError::InvalidSetting("iterations must be at least 1".into()));
+            return Err(PlanError::InvalidSetting(
+                "iterations must be at least 1".into(),
+            ));
         }
         if let Some(d) = self.safe_distance {
             if d.is_nan() || d <= 0.0 || !d.is_finite() {
-                return Err(PlanError::InvalidSetting(format!("safe distance must be positive, got {d}")));
+                return Err(PlanError::InvalidSetting(format!(
+                    "safe distance must be positive, got {d}"
+                )));
             }
         }
         if self.threads == Some(0) {
-            return Err(PlanError::InvalidSetting("threads must be at least 1".into()));
+            return Err(PlanError::InvalidSetting(
+                "threads must be at least 1".into(),
+            ));
         }
-        let decoder = Decoder::new(self.encoding, start, goal, self.waypoints, self.map.bounds());
+        let decoder = Decoder::new(
+            self.encoding,
+            start,
+            goal,
+            self.waypoints,
+            self.map.bounds(),
+        );
         let objectives = if self.algorithm.is_multi_objective() {
             Objectives::LengthAndSafety
         } else {
             Objectives::LengthOnly
         };
-        Ok(PathProblem::new(self.map, decoder, self.safe_distance, objectives))
+        Ok(PathProblem::new(
+            self.map,
+            decoder,
+            self.safe_distance,
+            objectives,
+        ))
     }
 
     /// Runs the plan.
     pub fn plan(mut self) -> Result<PlanResult, PlanError> {
         let problem = self.problem()?;
-        let settings = AlgorithmSettings { colony: self.colony, ..AlgorithmSettings::new(self.algorithm) };
+        let settings = AlgorithmSettings {
+            colony: self.colony,
+            ..AlgorithmSettings::new(self.algorithm)
+        };
         let options = RunOptions::new(self.seed, Termination::cycles(self.iterations));
         let iterations = self.iterations;
         let mut history = Vec::with_capacity(iterations + 1);
@@ -306,7 +332,11 @@ impl<'m, 'o> Planner<'m, 'o> {
             let point = history_point(r);
             history.push(point);
             match user.as_mut() {
-                Some(f) => f(&Progress { cycle: r.cycle, cycles: iterations, history: point }),
+                Some(f) => f(&Progress {
+                    cycle: r.cycle,
+                    cycles: iterations,
+                    history: point,
+                }),
                 None => ControlFlow::Continue(()),
             }
         };
@@ -340,7 +370,12 @@ fn history_point(r: &CycleReport<'_>) -> HistoryPoint {
             best_safety = Some(best_safety.map_or(-neg, |b| b.max(-neg)));
         }
     }
-    HistoryPoint { cycle: r.cycle, evaluations: r.evaluations, best_length, best_safety }
+    HistoryPoint {
+        cycle: r.cycle,
+        evaluations: r.evaluations,
+        best_length,
+        best_safety,
+    }
 }
 
 /// Turns the optimizer's feasible set into routes: recomputes length and safety from the
@@ -357,7 +392,10 @@ fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution]) -> Vec<Route> {
         let length: f64 = points.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
         let safety = problem.safety(&s.x);
         let key = |l: f64, f: f64| ((l * 1e9).round(), (f * 1e9).round());
-        if routes.iter().any(|r| key(r.length, r.safety) == key(length, safety)) {
+        if routes
+            .iter()
+            .any(|r| key(r.length, r.safety) == key(length, safety))
+        {
             continue;
         }
         routes.push(Route {
@@ -372,15 +410,28 @@ fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution]) -> Vec<Route> {
     let objectives: Vec<[f64; 2]> = routes.iter().map(|r| [r.length, -r.safety]).collect();
     let keep: Vec<bool> = objectives
         .iter()
-        .map(|a| !objectives.iter().any(|b| imoabc_core::pareto::pareto_dominates(b, a)))
+        .map(|a| {
+            !objectives
+                .iter()
+                .any(|b| imoabc_core::pareto::pareto_dominates(b, a))
+        })
         .collect();
-    let mut kept: Vec<Route> = routes.into_iter().zip(keep).filter(|(_, k)| *k).map(|(r, _)| r).collect();
+    let mut kept: Vec<Route> = routes
+        .into_iter()
+        .zip(keep)
+        .filter(|(_, k)| *k)
+        .map(|(r, _)| r)
+        .collect();
     let points: Vec<[f64; 2]> = kept.iter().map(|r| [r.length, -r.safety]).collect();
     let refs: Vec<&[f64]> = points.iter().map(|p| p.as_slice()).collect();
     for (r, m) in kept.iter_mut().zip(fuzzy_membership(&refs)) {
         r.membership = m;
     }
-    kept.sort_by(|a, b| b.membership.total_cmp(&a.membership).then(a.length.total_cmp(&b.length)));
+    kept.sort_by(|a, b| {
+        b.membership
+            .total_cmp(&a.membership)
+            .then(a.length.total_cmp(&b.length))
+    });
     for (i, r) in kept.iter_mut().enumerate() {
         r.rank = i + 1;
     }

@@ -37,11 +37,21 @@ pub struct PathProblem<'m> {
 
 impl<'m> PathProblem<'m> {
     /// The problem for `decoder`'s start, goal and encoding on `map`.
-    pub fn new(map: &'m ObstacleMap, decoder: Decoder, safe_distance: Option<f64>, objectives: Objectives) -> Self {
+    pub fn new(
+        map: &'m ObstacleMap,
+        decoder: Decoder,
+        safe_distance: Option<f64>,
+        objectives: Objectives,
+    ) -> Self {
         let b = map.bounds();
         let diagonal = (b.max - b.min).norm();
         let safety_cap = safe_distance.map_or(diagonal, |d| d.min(diagonal));
-        Self { map, decoder, safety_cap, objectives }
+        Self {
+            map,
+            decoder,
+            safety_cap,
+            objectives,
+        }
     }
 
     /// The decoder.
@@ -63,10 +73,11 @@ impl<'m> PathProblem<'m> {
         for k in 1..=n + 1 {
             let b = self.decoder.point(x, k);
             length += (b - a).norm();
-            violation += self.map.segment_inside_length(a, b) + self.map.segment_outside_box_length(a, b);
+            violation +=
+                self.map.segment_inside_length(a, b) + self.map.segment_outside_box_length(a, b);
             a = b;
         }
-        if violation == 0.0 && self.collides(x) {
+        if violation == 0.0 && self.touches_pinch(x) {
             violation = PINCH_VIOLATION;
         }
         (length, violation)
@@ -83,16 +94,33 @@ impl<'m> PathProblem<'m> {
         })
     }
 
-    /// Safety (eq. 6–7) of route `x`: its clearance, capped.
+    /// `true` when a segment of route `x` passes through a pinch point.
+    fn touches_pinch(&self, x: &[f64]) -> bool {
+        let mut a = self.decoder.point(x, 0);
+        (1..=self.decoder.waypoints() + 1).any(|k| {
+            let b = self.decoder.point(x, k);
+            let hit = self.map.segment_touches_pinch(a, b);
+            a = b;
+            hit
+        })
+    }
+
+    /// Safety (eq. 6–7) of route `x`: its clearance (the minimum over every segment),
+    /// capped. Each segment only searches for obstacles closer than the best so far.
     pub fn safety(&self, x: &[f64]) -> f64 {
         let mut a = self.decoder.point(x, 0);
-        let mut clearance = f64::INFINITY;
+        let mut clearance = self.safety_cap;
         for k in 1..=self.decoder.waypoints() + 1 {
             let b = self.decoder.point(x, k);
-            clearance = clearance.min(self.map.segment_clearance(a, b).distance);
+            if let Some(d) = self.map.segment_distance_below(a, b, clearance) {
+                clearance = d;
+                if d == 0.0 {
+                    break;
+                }
+            }
             a = b;
         }
-        clearance.min(self.safety_cap)
+        clearance
     }
 
     /// The route's points.
@@ -122,7 +150,11 @@ impl Problem for PathProblem<'_> {
         objectives[0] = length;
         if self.objectives == Objectives::LengthAndSafety {
             // Infeasible routes need no clearance: Deb's rules compare their violations.
-            objectives[1] = if violation > 0.0 { 0.0 } else { -self.safety(x) };
+            objectives[1] = if violation > 0.0 {
+                0.0
+            } else {
+                -self.safety(x)
+            };
         }
         violation
     }

@@ -33,7 +33,19 @@ pub(crate) struct Corner {
     pub p: Point,
     n0: Vec2,
     n1: Vec2,
+    /// Its ring in [`Obstacles::rings`] and its index there.
+    ring: usize,
+    index: usize,
 }
+
+/// The obstacle rings ("obstacle on the left" order) and their convex corners.
+pub(crate) struct Obstacles {
+    pub corners: Vec<Corner>,
+    rings: Vec<Vec<Point>>,
+}
+
+/// Ring vertices on each side of a corner that [`Obstacles::locally_blocked`] looks at.
+const LOCAL_WINDOW: usize = 6;
 
 impl Corner {
     /// Whether the unit direction `u` lies in the normal cone (a supporting line of the
@@ -42,20 +54,8 @@ impl Corner {
     pub fn in_cone(&self, u: Vec2) -> bool {
         cross(self.n0, u) >= -TURN_EPS && cross(u, self.n1) >= -TURN_EPS
     }
-
-    /// The cone's opening angle (the corner's turn), in `(0, π)`.
-    pub fn cone_angle(&self) -> f64 {
-        cross(self.n0, self.n1).atan2(self.n0.dot(&self.n1))
-    }
-
-    /// The unit direction at angle `t` counter-clockwise from `n0`.
-    pub fn direction(&self, t: f64) -> Vec2 {
-        let (sn, cs) = t.sin_cos();
-        Vec2::new(self.n0.x * cs - self.n0.y * sn, self.n0.x * sn + self.n0.y * cs)
-    }
 }
 
-/// The 2-D cross product `a × b`.
 #[inline]
 pub(crate) fn cross(a: Vec2, b: Vec2) -> f64 {
     a.x * b.y - a.y * b.x
@@ -67,48 +67,103 @@ pub(crate) fn perp(a: Vec2) -> Vec2 {
     Vec2::new(-a.y, a.x)
 }
 
-/// The convex corners of all rings of the map's obstacle polygons (exteriors and holes).
-///
-/// Rings are brought to "obstacle on the left" order (exteriors counter-clockwise, holes
-/// clockwise, y up), whatever their stored orientation; straight and repeated vertices are
-/// skipped. A pinch point (a vertex the outline passes twice) yields a corner for each pass.
-pub(crate) fn convex_corners(map: &ObstacleMap) -> Vec<Corner> {
-    let mut out = Vec::new();
-    for poly in map.polygons() {
-        push_ring(&poly.exterior, true, &mut out);
-        for hole in &poly.holes {
-            push_ring(hole, false, &mut out);
+impl Obstacles {
+    /// The convex corners of all rings of the map's obstacle polygons (exteriors and
+    /// holes).
+    ///
+    /// Rings are brought to "obstacle on the left" order (exteriors counter-clockwise,
+    /// holes clockwise, y up), whatever their stored orientation; straight and repeated
+    /// vertices are skipped. A pinch point (a vertex the outline passes twice) yields a
+    /// corner for each pass.
+    pub fn new(map: &ObstacleMap) -> Self {
+        let mut out = Obstacles {
+            corners: Vec::new(),
+            rings: Vec::new(),
+        };
+        for poly in map.polygons() {
+            out.push_ring(&poly.exterior, true);
+            for hole in &poly.holes {
+                out.push_ring(hole, false);
+            }
+        }
+        out
+    }
+
+    fn push_ring(&mut self, ring: &[Point], exterior: bool) {
+        let mut pts = ring.to_vec();
+        pts.dedup();
+        if pts.len() > 1 && pts.first() == pts.last() {
+            pts.pop();
+        }
+        if pts.len() < 3 {
+            return;
+        }
+        let area = ring_area(&pts);
+        if (exterior && area < 0.0) || (!exterior && area > 0.0) {
+            pts.reverse();
+        }
+        let n = pts.len();
+        for i in 0..n {
+            let (a, p, b) = (pts[(i + n - 1) % n], pts[i], pts[(i + 1) % n]);
+            let (e0, e1) = (p - a, b - p);
+            if cross(e0, e1) <= 0.0 {
+                continue;
+            }
+            self.corners.push(Corner {
+                p,
+                n0: Vec2::new(e0.y, -e0.x).normalize(),
+                n1: Vec2::new(e1.y, -e1.x).normalize(),
+                ring: self.rings.len(),
+                index: i,
+            });
+        }
+        self.rings.push(pts);
+    }
+
+    /// A cheap, sound early rejection of the segment `ab` that ends at (a tangent point
+    /// of) corner `k`, looking only at the corner's ring neighbours: for `c > 0`, a
+    /// neighbouring vertex closer than `c` to the segment; for `c = 0`, a neighbouring edge
+    /// that the segment crosses properly (so it enters the obstacle). `false` proves
+    /// nothing; the geometry crate decides.
+    pub fn locally_blocked(&self, k: usize, a: Point, b: Point, c: f64) -> bool {
+        let corner = &self.corners[k];
+        let ring = &self.rings[corner.ring];
+        let n = ring.len();
+        let w = LOCAL_WINDOW.min(n / 2);
+        let at = |off: isize| ring[(corner.index as isize + off).rem_euclid(n as isize) as usize];
+        let w = w as isize;
+        if c > 0.0 {
+            let c2 = c * c;
+            (1..=w).any(|off| {
+                point_segment_dist2(at(off), a, b) < c2 || point_segment_dist2(at(-off), a, b) < c2
+            })
+        } else {
+            (-w..w).any(|off| crosses_properly(a, b, at(off), at(off + 1)))
         }
     }
-    out
 }
 
-fn push_ring(ring: &[Point], exterior: bool, out: &mut Vec<Corner>) {
-    let mut pts = ring.to_vec();
-    pts.dedup();
-    if pts.len() > 1 && pts.first() == pts.last() {
-        pts.pop();
-    }
-    if pts.len() < 3 {
-        return;
-    }
-    let area = ring_area(&pts);
-    if (exterior && area < 0.0) || (!exterior && area > 0.0) {
-        pts.reverse();
-    }
-    let n = pts.len();
-    for i in 0..n {
-        let (a, p, b) = (pts[(i + n - 1) % n], pts[i], pts[(i + 1) % n]);
-        let (e0, e1) = (p - a, b - p);
-        if cross(e0, e1) <= 0.0 {
-            continue;
-        }
-        out.push(Corner {
-            p,
-            n0: Vec2::new(e0.y, -e0.x).normalize(),
-            n1: Vec2::new(e1.y, -e1.x).normalize(),
-        });
-    }
+/// Squared distance from `q` to the segment `ab`.
+#[inline]
+fn point_segment_dist2(q: Point, a: Point, b: Point) -> f64 {
+    let d = b - a;
+    let dd = d.norm_squared();
+    let t = if dd > 0.0 {
+        ((q - a).dot(&d) / dd).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (a + d * t - q).norm_squared()
+}
+
+/// Whether the segments `ab` and `pq` cross at a point inside both (no touching).
+#[inline]
+fn crosses_properly(a: Point, b: Point, p: Point, q: Point) -> bool {
+    let o = |u: Point, v: Point, w: Point| cross(v - u, w - u);
+    let (d1, d2) = (o(a, b, p), o(a, b, q));
+    let (d3, d4) = (o(p, q, a), o(p, q, b));
+    ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
 }
 
 /// The common tangent of two circles, each given by its centre and its signed radius
@@ -150,6 +205,19 @@ fn arc_pieces(delta: f64) -> usize {
     } else {
         0
     }
+}
+
+/// An upper bound on how far the circumscribed polyline of an arc of radius `r` turning by
+/// `delta` (< π) strays from the arc's chord: every point of it is within this distance of
+/// the chord segment.
+#[inline]
+pub(crate) fn arc_bulge(r: f64, delta: f64) -> f64 {
+    let k = arc_pieces(delta);
+    if k == 0 {
+        return 0.0;
+    }
+    let th = delta / k as f64;
+    r / (0.5 * th).cos() - r * (0.5 * delta).cos()
 }
 
 /// Length of the circumscribed polyline of an arc of radius `r` turning by `delta`.
@@ -218,7 +286,14 @@ mod tests {
         let exact = 10.0 * delta;
         assert!(len > exact && len < exact * (1.0 + ARC_STEP * ARC_STEP / 10.0));
         let mut v = Vec::new();
-        arc_vertices(Point::origin(), 10.0, Vec2::new(1.0, 0.0), 1.0, delta, &mut v);
+        arc_vertices(
+            Point::origin(),
+            10.0,
+            Vec2::new(1.0, 0.0),
+            1.0,
+            delta,
+            &mut v,
+        );
         let mut pts = vec![Point::new(10.0, 0.0)];
         pts.extend(v);
         pts.push(Point::new(0.0, 10.0));

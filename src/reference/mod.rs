@@ -173,4 +173,3 @@ pub fn reference_front(
         points,
     })
 }
-

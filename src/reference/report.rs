@@ -91,7 +91,11 @@ pub struct GapSummary {
 
 /// Summarises the per-route gaps of [`length_gap`].
 pub fn gap_summary(gaps: &[(f64, f64)]) -> GapSummary {
-    let mut g: Vec<f64> = gaps.iter().map(|&(_, x)| x).filter(|x| !x.is_nan()).collect();
+    let mut g: Vec<f64> = gaps
+        .iter()
+        .map(|&(_, x)| x)
+        .filter(|x| !x.is_nan())
+        .collect();
     g.sort_by(f64::total_cmp);
     let n = g.len();
     let median = match n {

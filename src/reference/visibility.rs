@@ -21,7 +21,7 @@ use std::collections::BinaryHeap;
 use imoabc_geometry::{ObstacleMap, Point};
 
 use super::inflate::{
-    arc_length, arc_vertices, convex_corners, cross, perp, tangent, turn, Corner, Vec2, TURN_EPS,
+    arc_bulge, arc_length, arc_vertices, cross, perp, tangent, turn, Obstacles, Vec2, TURN_EPS,
 };
 use super::ReferencePoint;
 
@@ -36,13 +36,10 @@ pub(crate) fn inflated_radius(c: f64) -> f64 {
     }
 }
 
-/// Point-clearance probes per corner and level before a corner is kept unproved.
-const ARC_PROBES: usize = 16;
-
 /// A map, its convex corners and a checked start and goal: what every level shares.
 pub(crate) struct Context<'m> {
     pub map: &'m ObstacleMap,
-    pub corners: Vec<Corner>,
+    pub obstacles: Obstacles,
     pub start: Point,
     pub goal: Point,
     /// Length of the map box's diagonal: the cap on reported clearances.
@@ -121,8 +118,6 @@ struct Search<'c, 'm> {
     start_node: usize,
     goal_node: usize,
     outs: Vec<Option<Vec<Out>>>,
-    /// Per corner: whether its arc may have a point with clearance `c` (see `arc_may_be_free`).
-    alive: Vec<bool>,
     /// Edges (by key) whose segment was tested, and those that passed.
     seg_tested: Bits,
     seg_ok: Bits,
@@ -139,48 +134,17 @@ impl<'m> Context<'m> {
         let b = map.bounds();
         Context {
             map,
-            corners: convex_corners(map),
+            obstacles: Obstacles::new(map),
             start,
             goal,
             diagonal: (b.max - b.min).norm(),
         }
     }
 
-    /// Whether some point of the corner's arc of radius `r` (inside its cone) may have
-    /// clearance `c`. `false` is a proof that none has: a sample `x` at distance `d < c`
-    /// from the obstacles rules out the arc points within `c − d` of it, and the samples'
-    /// balls cover the arc. A sample outside the box, a free sample or a spent budget
-    /// answers `true`.
-    fn arc_may_be_free(&self, corner: &Corner, c: f64, r: f64) -> bool {
-        let mut stack = vec![(0.0, corner.cone_angle())];
-        for _ in 0..ARC_PROBES {
-            let Some((a, b)) = stack.pop() else {
-                return false;
-            };
-            let m = 0.5 * (a + b);
-            let x = corner.p + corner.direction(m) * r;
-            if !self.map.point_in_box(x) {
-                return true;
-            }
-            let d = self.map.segment_clearance(x, x).distance;
-            if d >= c {
-                return true;
-            }
-            let alpha = 2.0 * ((c - d) / (2.0 * r)).min(1.0).asin();
-            if m - alpha > a {
-                stack.push((a, m - alpha));
-            }
-            if m + alpha < b {
-                stack.push((m + alpha, b));
-            }
-        }
-        !stack.is_empty()
-    }
-
     /// The shortest route with clearance at least `c` (see [`super::shortest_path`]).
     pub fn solve(&self, c: f64) -> Option<ReferencePoint> {
         let r = inflated_radius(c);
-        let n_nodes = 2 * self.corners.len();
+        let n_nodes = 2 * self.obstacles.corners.len();
         let mut s = Search {
             ctx: self,
             c,
@@ -189,7 +153,6 @@ impl<'m> Context<'m> {
             start_node: n_nodes,
             goal_node: n_nodes + 1,
             outs: vec![None; n_nodes],
-            alive: Vec::new(),
             seg_tested: Bits::new(0),
             seg_ok: Bits::new(0),
             closed: Bits::new(0),
@@ -200,11 +163,6 @@ impl<'m> Context<'m> {
         s.seg_tested = Bits::new(keys);
         s.seg_ok = Bits::new(keys);
         s.closed = Bits::new(keys);
-        s.alive = self
-            .corners
-            .iter()
-            .map(|k| c == 0.0 || self.arc_may_be_free(k, c, r))
-            .collect();
         let goal_idx = s.run()?;
         let waypoints = s.waypoints(goal_idx);
         let length = waypoints.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
@@ -231,7 +189,7 @@ impl Search<'_, '_> {
     #[inline]
     fn node(&self, v: usize) -> (Point, f64) {
         let s = if v % 2 == 0 { 1.0 } else { -1.0 };
-        (self.ctx.corners[v / 2].p, s)
+        (self.ctx.obstacles.corners[v / 2].p, s)
     }
 
     #[inline]
@@ -280,7 +238,10 @@ impl Search<'_, '_> {
         let seg = if self.seg_tested.get(key) {
             self.seg_ok.get(key)
         } else {
-            let ok = self.segment_free(cand.t_out, cand.t_in);
+            let obstacles = &self.ctx.obstacles;
+            let (a, b, c) = (cand.t_out, cand.t_in, self.c);
+            let near = |v: usize| v < self.n_nodes && obstacles.locally_blocked(v / 2, a, b, c);
+            let ok = !near(cand.from) && !near(cand.to) && self.segment_free(a, b);
             self.seg_tested.set(key);
             if ok {
                 self.seg_ok.set(key);
@@ -298,7 +259,14 @@ impl Search<'_, '_> {
         let mut pts = vec![parent.t_in];
         arc_vertices(center, self.r, parent.u_in, s, cand.delta, &mut pts);
         pts.push(cand.t_out);
-        pts.windows(2).all(|w| self.segment_free(w[0], w[1]))
+        let map = self.ctx.map;
+        if !pts.iter().all(|&p| map.point_in_box(p)) {
+            return false;
+        }
+        // One query for the whole arc when its chord is clear by the polyline's bulge.
+        let margin = arc_bulge(self.r, cand.delta) * (1.0 + 1e-9) + 1e-12;
+        map.segment_clearance_at_least(parent.t_in, cand.t_out, self.c + margin)
+            || pts.windows(2).all(|w| self.segment_free(w[0], w[1]))
     }
 
     /// Tangents from a circle (centre `a`, signed radius `sr`; a point has `sr = 0`) to
@@ -308,35 +276,43 @@ impl Search<'_, '_> {
         let map = self.ctx.map;
         let r = self.r;
         let mut list = Vec::new();
-        let source_ok = |d: Vec2| -> Option<(Vec2, Point)> {
+        let corners = &self.ctx.obstacles.corners;
+        // The departure direction and point, if `d` leaves the source inside its cone
+        // (checked first: it rejects most targets); the box test comes last.
+        let source_cone = |d: Vec2| -> Option<Vec2> {
             match own {
                 Some((j, s)) => {
                     let u = -s * perp(d);
-                    let t = a + u * r;
-                    (self.ctx.corners[j].in_cone(u) && map.point_in_box(t)).then_some((u, t))
+                    corners[j].in_cone(u).then_some(u)
                 }
-                None => Some((Vec2::zeros(), a)),
+                None => Some(Vec2::zeros()),
             }
         };
-        for (k, corner) in self.ctx.corners.iter().enumerate() {
-            if !self.alive[k] || own.is_some_and(|(j, _)| j == k) {
+        let source_ok = |d: Vec2| -> Option<(Vec2, Point)> {
+            let u = source_cone(d)?;
+            let t = a + u * r;
+            map.point_in_box(t).then_some((u, t))
+        };
+        for (k, corner) in corners.iter().enumerate() {
+            if own.is_some_and(|(j, _)| j == k) {
                 continue;
             }
             for (si, sk) in [(0, 1.0), (1, -1.0)] {
                 let Some((d, len)) = tangent(a, sr, corner.p, sk * r) else {
                     continue;
                 };
+                let Some(u_out) = source_cone(d) else {
+                    continue;
+                };
                 let u_in = -sk * perp(d);
                 if !corner.in_cone(u_in) {
                     continue;
                 }
+                let t_out = a + u_out * r;
                 let t_in = corner.p + u_in * r;
-                if !map.point_in_box(t_in) {
+                if !(map.point_in_box(t_in) && map.point_in_box(t_out)) {
                     continue;
                 }
-                let Some((u_out, t_out)) = source_ok(d) else {
-                    continue;
-                };
                 list.push(Out {
                     to: 2 * k + si,
                     u_out,

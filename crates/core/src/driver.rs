@@ -27,11 +27,17 @@ pub struct Termination {
 impl Termination {
     /// Stop after `n` cycles.
     pub fn cycles(n: usize) -> Self {
-        Self { max_cycles: Some(n), max_evaluations: None }
+        Self {
+            max_cycles: Some(n),
+            max_evaluations: None,
+        }
     }
     /// Stop before spending more than `n` evaluations.
     pub fn evaluations(n: u64) -> Self {
-        Self { max_cycles: None, max_evaluations: Some(n) }
+        Self {
+            max_cycles: None,
+            max_evaluations: Some(n),
+        }
     }
     fn validate(&self) -> Result<()> {
         match (self.max_cycles, self.max_evaluations) {
@@ -39,7 +45,9 @@ impl Termination {
                 "termination needs a cycle or an evaluation budget".into(),
             )),
             (Some(0), _) => Err(Error::InvalidConfig("max_cycles must be positive".into())),
-            (_, Some(0)) => Err(Error::InvalidConfig("max_evaluations must be positive".into())),
+            (_, Some(0)) => Err(Error::InvalidConfig(
+                "max_evaluations must be positive".into(),
+            )),
             _ => Ok(()),
         }
     }
@@ -61,7 +69,11 @@ pub struct RunOptions {
 impl RunOptions {
     /// Options with the given seed and termination, parallel evaluation on.
     pub fn new(seed: u64, termination: Termination) -> Self {
-        Self { seed, termination, parallel: true }
+        Self {
+            seed,
+            termination,
+            parallel: true,
+        }
     }
 }
 
@@ -156,7 +168,8 @@ impl<'p, P: Problem + ?Sized> Context<'p, P> {
 
     /// Evaluations still allowed (`u64::MAX` without an evaluation budget).
     pub fn remaining(&self) -> u64 {
-        self.budget.map_or(u64::MAX, |b| b.saturating_sub(self.evaluations))
+        self.budget
+            .map_or(u64::MAX, |b| b.saturating_sub(self.evaluations))
     }
 
     /// `true` when the evaluation budget is spent.
@@ -169,7 +182,9 @@ impl<'p, P: Problem + ?Sized> Context<'p, P> {
     /// evaluated. Members past that count are left untouched: callers must use only the
     /// first `n` of the batch.
     pub fn evaluate(&mut self, batch: &mut [Solution]) -> Result<usize> {
-        let n = usize::try_from(self.remaining()).unwrap_or(usize::MAX).min(batch.len());
+        let n = usize::try_from(self.remaining())
+            .unwrap_or(usize::MAX)
+            .min(batch.len());
         if n == 0 {
             return Ok(0);
         }
@@ -235,7 +250,10 @@ pub struct OptimizationResult {
 impl OptimizationResult {
     /// The objective vectors of `solutions`, in their order.
     pub fn objectives(&self) -> Vec<Vec<f64>> {
-        self.solutions.iter().map(|s| s.objectives.clone()).collect()
+        self.solutions
+            .iter()
+            .map(|s| s.objectives.clone())
+            .collect()
     }
 }
 

@@ -336,6 +336,29 @@ impl ObstacleMap {
         })
     }
 
+    /// The distance from `ab` to the nearest obstacle when it is below `limit`, else `None`
+    /// (faster than [`ObstacleMap::segment_clearance`] when a bound is known: pieces
+    /// farther than `limit` are never visited). For the minimum over a polyline, pass the
+    /// best distance found so far.
+    pub fn segment_distance_below(&self, a: Point, b: Point, limit: f64) -> Option<f64> {
+        if limit.is_nan() || limit <= 0.0 {
+            return None;
+        }
+        let limit2 = if limit.is_finite() {
+            limit * limit
+        } else {
+            f64::MAX
+        };
+        self.segment_clearance_below(a, b, limit2)
+            .map(|c| c.distance)
+    }
+
+    /// Whether the closed segment `ab` passes through, starts at or ends at a pinch point
+    /// (the one way a segment can collide with zero inside length).
+    pub fn segment_touches_pinch(&self, a: Point, b: Point) -> bool {
+        self.touches_pinch(a, b - a)
+    }
+
     /// Whether the segment's clearance is at least `c` (faster than computing it: stops at
     /// the first piece closer than `c`).
     pub fn segment_clearance_at_least(&self, a: Point, b: Point, c: f64) -> bool {
