@@ -5,7 +5,8 @@ use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use imoabc::geometry::ObstacleMap;
 use imoabc::planner::Planner;
 use imoabc_core::algorithms::Imoabc;
-use imoabc_core::{Algorithm, Context, Problem, RunOptions, Termination};
+use imoabc_core::problems::Uf;
+use imoabc_core::{optimize, Algorithm, Context, Problem, RunOptions, Termination};
 use std::hint::black_box;
 
 fn map1() -> ObstacleMap {
@@ -83,5 +84,49 @@ fn whole_plan(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, path_evaluation, imoabc_cycle, whole_plan);
+fn reference_front_map1(c: &mut Criterion) {
+    let map = map1();
+    let mut group = c.benchmark_group("reference front (map 1, 40 levels)");
+    group.sample_size(10);
+    group.bench_function("case 1", |b| {
+        b.iter(|| imoabc::reference::reference_front(&map, [0.0, 0.0], [100.0, 100.0], 40).unwrap())
+    });
+    group.finish();
+}
+
+fn whole_uf_run_threads(c: &mut Criterion) {
+    let problem = Uf::standard(1).unwrap();
+    let mut group =
+        c.benchmark_group("whole IMOABC UF1 run (20,000 evaluations, parallel evaluation)");
+    group.sample_size(10);
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        group.bench_function(format!("{threads} thread(s)"), |b| {
+            b.iter(|| {
+                pool.install(|| {
+                    optimize(
+                        &Imoabc::default(),
+                        &problem,
+                        &RunOptions::new(1, Termination::evaluations(20_000)),
+                        None,
+                    )
+                    .unwrap()
+                })
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    path_evaluation,
+    imoabc_cycle,
+    whole_plan,
+    reference_front_map1,
+    whole_uf_run_threads
+);
 criterion_main!(benches);

@@ -161,7 +161,7 @@ fn square_on_the_diagonal_at_positive_clearance_matches_the_tangent_and_arc_leng
     // The top: the gaps between the square and the left/top (or bottom/right) walls are 40.
     let top = max_clearance(&map, s, g);
     assert!(
-        top <= 40.0 && top >= 40.0 * (1.0 - 2e-4),
+        (40.0 * (1.0 - 2e-4)..=40.0).contains(&top),
         "max clearance {top}"
     );
     assert!(shortest_path(&map, s, g, top).is_some());
@@ -410,9 +410,15 @@ fn bad_input_is_a_typed_error() {
         vec![[0.0, 30.0], [25.0, 50.0], [26.0, 50.0], [50.0, 30.0]]
     );
     assert!(shortest_path(&map, ok, [100.0, 100.0], -1.0).is_none());
-    // A diagonal pinch is no passage either.
+    // A diagonal pinch is no passage: the route goes round a block, along the border.
     let pinch = mask_map(20, 20, |c, r| (c < 10 && r < 10) || (c >= 10 && r >= 10));
-    assert!(shortest_path(&pinch, [0.0, 0.0], [20.0, 20.0], 0.0).is_none());
+    let p = shortest_path(&pinch, [5.0, 5.0], [15.0, 15.0], 0.0).unwrap();
+    assert!(!p.waypoints.contains(&[10.0, 10.0]), "{:?}", p.waypoints);
+    assert!(
+        (p.length - (20.0 + 2.0 * 50f64.sqrt())).abs() < 1e-9,
+        "{:?}",
+        p
+    );
 }
 
 #[test]

@@ -6,7 +6,7 @@ use imoabc::experiments::paths::{self, PathExperiment, CASES};
 use imoabc::experiments::stats::rank_sum_p_value;
 use imoabc::experiments::uf::{run_many, Stats, UfReport};
 use imoabc::geometry::{LoadOptions, ObstacleMap};
-use imoabc::planner::Planner;
+use imoabc::planner::{Encoding, Planner};
 use imoabc_core::problems::{by_name, TestProblem};
 use imoabc_core::Termination;
 use std::fmt::Write as _;
@@ -49,6 +49,12 @@ pub struct PathsArgs {
     /// Iterations.
     #[arg(long, default_value_t = 200)]
     pub iterations: usize,
+    /// Waypoint encoding.
+    #[arg(long, default_value = "line")]
+    pub encoding: Encoding,
+    /// Clearance levels of each exact reference front (0: skip the reference columns).
+    #[arg(long, default_value_t = 40)]
+    pub reference_levels: usize,
     /// Output folder.
     #[arg(long, default_value = "out/paths")]
     pub out: PathBuf,
@@ -98,6 +104,8 @@ fn run_paths(args: &PathsArgs) -> Result<(), CliError> {
         first_seed: 1,
         colony: args.colony,
         iterations: args.iterations,
+        encoding: args.encoding,
+        reference_levels: args.reference_levels,
     };
     let total = experiment.maps.len() * CASES.len() * algorithms.len() * args.runs;
     let bar = progress_bar(total as u64, "plans");
@@ -106,12 +114,15 @@ fn run_paths(args: &PathsArgs) -> Result<(), CliError> {
     bar.finish_and_clear();
     let cells = paths::cells(&runs, &algorithms);
     let mut md = format!(
-        "# Path experiments (paper §4.2, Tables 3–4)\n\nColony {}, {} iterations, {} runs per cell (seeds 1..={}), medians over runs.\nCommand: `imoabc reproduce paths --runs {}`. Wall time {:.1} s.\n",
+        "# Path experiments (paper §4.2, Tables 3–4)\n\nColony {}, {} iterations, {} encoding, {} runs per cell (seeds 1..={}), medians over runs; exact reference fronts with {} levels.\nCommand: `imoabc reproduce paths --runs {} --encoding {}`. Wall time {:.1} s.\n",
         args.colony,
         args.iterations,
+        args.encoding,
         args.runs,
         args.runs,
+        args.reference_levels,
         args.runs,
+        args.encoding,
         started.elapsed().as_secs_f64()
     );
     md.push_str(&paths::markdown(&cells, &algorithms));
@@ -131,6 +142,7 @@ fn run_paths(args: &PathsArgs) -> Result<(), CliError> {
                         .algorithm(a)
                         .colony(args.colony)
                         .iterations(args.iterations)
+                        .encoding(args.encoding)
                         .seed(1)
                         .plan()
                 })
@@ -235,6 +247,9 @@ fn igds(r: &UfReport) -> Vec<f64> {
     r.runs.iter().map(|x| x.igd).collect()
 }
 
+/// A row of the UF table: its label and the statistic it shows.
+type StatRow = (&'static str, fn(&Stats) -> f64);
+
 fn uf_markdown(
     reports: &[UfReport],
     problems: &[Box<dyn TestProblem>],
@@ -263,7 +278,7 @@ fn uf_markdown(
             .flatten()
             .map(|s| s.mean)
             .fold(f64::INFINITY, f64::min);
-        let rows: [(&str, fn(&Stats) -> f64); 4] = [
+        let rows: [StatRow; 4] = [
             ("max", |s| s.max),
             ("min", |s| s.min),
             ("mean", |s| s.mean),

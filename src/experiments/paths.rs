@@ -4,7 +4,8 @@
 
 use crate::algorithm::AlgorithmKind;
 use crate::geometry::ObstacleMap;
-use crate::planner::{PlanError, PlanResult, Planner};
+use crate::planner::{Encoding, PlanError, PlanResult, Planner};
+use crate::reference::{gap_summary, hypervolume_ratio, length_gap, ReferenceFront};
 use imoabc_core::indicators::hypervolume;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -38,6 +39,11 @@ pub struct PathRunSummary {
     /// Hypervolume of the routes in (length, −safety) with reference point
     /// (2 × straight-line length, 0).
     pub hypervolume: f64,
+    /// Hypervolume of the run over that of the exact reference front (NaN without one).
+    pub hypervolume_ratio: f64,
+    /// Median relative length gap of the run's routes to the reference's shortest route
+    /// with at least the same safety (NaN without a reference).
+    pub length_gap: f64,
     /// The (length, safety) front.
     pub front: Vec<[f64; 2]>,
 }
@@ -58,6 +64,7 @@ pub fn summarise(
     seed: u64,
     straight: f64,
     r: &PlanResult,
+    reference: Option<&ReferenceFront>,
 ) -> PathRunSummary {
     let lengths: Vec<f64> = r.routes.iter().map(|x| x.length).collect();
     let safeties: Vec<f64> = r.routes.iter().map(|x| x.safety).collect();
@@ -75,6 +82,8 @@ pub fn summarise(
         safety_max: max(&safeties),
         safety_min: min(&safeties),
         hypervolume: path_hypervolume(&front, straight),
+        hypervolume_ratio: reference.map_or(f64::NAN, |f| hypervolume_ratio(&front, f)),
+        length_gap: reference.map_or(f64::NAN, |f| gap_summary(&length_gap(&front, f)).median),
         front,
     }
 }
@@ -119,6 +128,10 @@ pub struct PathCell {
     pub routes: f64,
     /// Median hypervolume.
     pub hypervolume: f64,
+    /// Median hypervolume ratio to the exact reference front.
+    pub hypervolume_ratio: f64,
+    /// Median (over runs) of the median length gap to the reference front.
+    pub length_gap: f64,
 }
 
 /// Aggregates the runs of one (map, case, algorithm).
@@ -137,6 +150,8 @@ pub fn cell(runs: &[&PathRunSummary]) -> PathCell {
         safety_min: m(|r| r.safety_min),
         routes: median(runs.iter().map(|r| r.routes as f64)),
         hypervolume: m(|r| r.hypervolume),
+        hypervolume_ratio: m(|r| r.hypervolume_ratio),
+        length_gap: m(|r| r.length_gap),
     }
 }
 
@@ -155,6 +170,10 @@ pub struct PathExperiment {
     pub colony: usize,
     /// Iterations.
     pub iterations: usize,
+    /// The waypoint encoding.
+    pub encoding: Encoding,
+    /// Clearance levels of the reference front of each map and case (0: no reference).
+    pub reference_levels: usize,
 }
 
 /// Every run of the experiment, executed in parallel; `on_done` is called after each run.
@@ -162,6 +181,22 @@ pub fn run_paths(
     e: &PathExperiment,
     on_done: &(dyn Fn() + Sync),
 ) -> Result<Vec<PathRunSummary>, PlanError> {
+    let references: Vec<Vec<Option<ReferenceFront>>> = e
+        .maps
+        .par_iter()
+        .map(|m| {
+            CASES
+                .iter()
+                .map(|&(s, g)| {
+                    (e.reference_levels > 0)
+                        .then(|| {
+                            crate::reference::reference_front(m, s, g, e.reference_levels).ok()
+                        })
+                        .flatten()
+                })
+                .collect()
+        })
+        .collect();
     let mut jobs = Vec::new();
     for (mi, _) in e.maps.iter().enumerate() {
         for (ci, _) in CASES.iter().enumerate() {
@@ -181,11 +216,20 @@ pub fn run_paths(
                 .algorithm(a)
                 .colony(e.colony)
                 .iterations(e.iterations)
+                .encoding(e.encoding)
                 .seed(seed)
                 .plan()?;
             on_done();
             let straight = ((goal[0] - start[0]).powi(2) + (goal[1] - start[1]).powi(2)).sqrt();
-            Ok(summarise(mi + 1, ci + 1, a, seed, straight, &result))
+            Ok(summarise(
+                mi + 1,
+                ci + 1,
+                a,
+                seed,
+                straight,
+                &result,
+                references[mi][ci].as_ref(),
+            ))
         })
         .collect()
 }
@@ -230,13 +274,20 @@ pub fn markdown(cells: &[PathCell], algorithms: &[AlgorithmKind]) -> String {
         }
         let _ = writeln!(s);
         let _ = writeln!(s, "|---|---|---|{}", "---|".repeat(algorithms.len()));
-        let rows: [PathRow; 6] = [
+        let rows: [PathRow; 8] = [
             ("path length", "max", |c| c.length_max, 3),
             ("", "min", |c| c.length_min, 3),
             ("safety", "max", |c| c.safety_max, 3),
             ("", "min", |c| c.safety_min, 3),
             ("routes", "", |c| c.routes, 0),
             ("hypervolume", "", |c| c.hypervolume, 0),
+            ("hypervolume / reference", "", |c| c.hypervolume_ratio, 3),
+            (
+                "length gap to reference (%)",
+                "",
+                |c| 100.0 * c.length_gap,
+                2,
+            ),
         ];
         for (name, which, f, digits) in rows {
             for map in 1..=maps {
@@ -269,12 +320,12 @@ pub fn markdown(cells: &[PathCell], algorithms: &[AlgorithmKind]) -> String {
 /// The medians as CSV.
 pub fn csv(cells: &[PathCell]) -> String {
     let mut s = String::from(
-        "map,case,algorithm,runs,successful_runs,length_max,length_min,safety_max,safety_min,routes,hypervolume\n",
+        "map,case,algorithm,runs,successful_runs,length_max,length_min,safety_max,safety_min,routes,hypervolume,hypervolume_ratio,length_gap\n",
     );
     for c in cells {
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{}",
             c.map,
             c.case,
             c.algorithm.name(),
@@ -285,7 +336,9 @@ pub fn csv(cells: &[PathCell]) -> String {
             c.safety_max,
             c.safety_min,
             c.routes,
-            c.hypervolume
+            c.hypervolume,
+            c.hypervolume_ratio,
+            c.length_gap
         );
     }
     s

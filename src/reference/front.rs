@@ -123,7 +123,11 @@ pub(crate) fn non_dominated(mut points: Vec<ReferencePoint>) -> Vec<ReferencePoi
     });
     let mut out: Vec<ReferencePoint> = Vec::with_capacity(points.len());
     for p in points {
-        if out.last().map_or(true, |q| p.clearance > q.clearance) {
+        let clearer = match out.last() {
+            None => true,
+            Some(q) => p.clearance > q.clearance,
+        };
+        if clearer {
             out.push(p);
         }
     }

@@ -182,7 +182,7 @@ pub(crate) fn tangent(a: Point, sr_a: f64, b: Point, sr_b: f64) -> Option<(Vec2,
     let m = sr_b - sr_a;
     let dd = dv.norm_squared();
     let l2 = dd - m * m;
-    if !(l2 > 0.0) {
+    if l2.is_nan() || l2 <= 0.0 {
         return None;
     }
     let l = l2.sqrt();

@@ -127,7 +127,7 @@ pub fn shortest_path(
     goal: [f64; 2],
     clearance: f64,
 ) -> Option<ReferencePoint> {
-    if !(clearance >= 0.0) {
+    if clearance.is_nan() || clearance < 0.0 {
         return None;
     }
     front::context(map, start, goal).ok()?.solve(clearance)
@@ -136,9 +136,10 @@ pub fn shortest_path(
 /// The largest clearance `c` for which [`shortest_path`] finds a route, capped at the map
 /// box's diagonal.
 ///
-/// It is at most the clearance of the start and of the goal themselves. Found by
-/// trisection to within 10⁻⁴ of that bound (the value returned is the largest level
-/// proved feasible, so a route at exactly this clearance exists). Returns NaN when there is
+/// It is at most the clearance of the start and of the goal themselves, `b`. Found by
+/// trisection (two searches per round, run in parallel) to within `10⁻⁴·b`; the value
+/// returned is the largest level proved feasible, so a route with this clearance exists
+/// and the true maximum is at most `10⁻⁴·b` higher. Returns NaN when there is
 /// no route at all or start or goal is invalid; [`reference_front`] reports these as typed
 /// errors.
 pub fn max_clearance(map: &ObstacleMap, start: [f64; 2], goal: [f64; 2]) -> f64 {
