@@ -9,7 +9,7 @@ use std::ops::ControlFlow;
 use std::path::PathBuf;
 
 /// The bundled map 1, embedded so that `imoabc plan` works anywhere.
-pub const BUNDLED_MAP1: &[u8] = include_bytes!("../../maps/map1.bmp");
+pub const BUNDLED_MAP1: &[u8] = super::reproduce::BUNDLED_MAPS[0];
 
 /// Arguments of `imoabc plan`.
 #[derive(clap::Args, Debug)]

@@ -5,8 +5,8 @@
 use crate::algorithm::AlgorithmKind;
 use crate::geometry::ObstacleMap;
 use crate::planner::{Encoding, PlanError, PlanResult, Planner};
+pub use crate::reference::path_hypervolume;
 use crate::reference::{gap_summary, hypervolume_ratio, length_gap, ReferenceFront};
-use imoabc_core::indicators::hypervolume;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
@@ -46,14 +46,6 @@ pub struct PathRunSummary {
     pub length_gap: f64,
     /// The (length, safety) front.
     pub front: Vec<[f64; 2]>,
-}
-
-/// Hypervolume of a (length, safety) front in the minimised space (length, −safety) with
-/// reference point (2 × `straight`, 0): the area the routes dominate between the straight
-/// line's double and zero clearance.
-pub fn path_hypervolume(front: &[[f64; 2]], straight: f64) -> f64 {
-    let points: Vec<[f64; 2]> = front.iter().map(|p| [p[0], -p[1]]).collect();
-    hypervolume(&points, &[2.0 * straight, 0.0]).unwrap_or(f64::NAN)
 }
 
 /// Summarises one plan.

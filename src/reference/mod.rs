@@ -50,7 +50,7 @@ mod inflate;
 mod report;
 mod visibility;
 
-pub use report::{gap_summary, hypervolume_ratio, length_gap, GapSummary};
+pub use report::{gap_summary, hypervolume_ratio, length_gap, path_hypervolume, GapSummary};
 
 /// One point of the reference front: the shortest route found with at least some
 /// clearance, with its measured clearance and length.

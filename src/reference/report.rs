@@ -30,17 +30,29 @@ fn straight_length(reference: &ReferenceFront) -> f64 {
 /// it is. Returns NaN when the reference front has zero hypervolume (its best clearance is
 /// 0, e.g. a start touching an obstacle) or contains non-finite values.
 pub fn hypervolume_ratio(front: &[[f64; 2]], reference: &ReferenceFront) -> f64 {
-    let rp = [2.0 * straight_length(reference), 0.0];
-    let run: Vec<[f64; 2]> = front.iter().map(|&[l, s]| [l, -s]).collect();
+    let straight = straight_length(reference);
     let refs: Vec<[f64; 2]> = reference
         .points
         .iter()
-        .map(|p| [p.length, -p.clearance])
+        .map(|p| [p.length, p.clearance])
         .collect();
-    match (hypervolume(&run, &rp), hypervolume(&refs, &rp)) {
-        (Ok(a), Ok(b)) if b > 0.0 && b.is_finite() => a / b,
-        _ => f64::NAN,
+    let (a, b) = (
+        path_hypervolume(front, straight),
+        path_hypervolume(&refs, straight),
+    );
+    if b > 0.0 && b.is_finite() {
+        a / b
+    } else {
+        f64::NAN
     }
+}
+
+/// Hypervolume of a (length, safety) front in the minimised space (length, −safety) with
+/// reference point (2 × `straight`, 0): the area the routes dominate between twice the
+/// straight line's length and zero clearance (NaN for malformed points).
+pub fn path_hypervolume(front: &[[f64; 2]], straight: f64) -> f64 {
+    let points: Vec<[f64; 2]> = front.iter().map(|&[l, s]| [l, -s]).collect();
+    hypervolume(&points, &[2.0 * straight, 0.0]).unwrap_or(f64::NAN)
 }
 
 /// The reference's shortest length among its points with clearance at least `safety`
