@@ -5,7 +5,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-echo "== Rust: cargo test --workspace"
+# Property tests draw from a fixed seed here, so CI cannot flake; random seeds and long runs
+# are scripts/proptest-long.sh.
+export PROPTEST_RNG_SEED="${PROPTEST_RNG_SEED:-20261215}"
+
+echo "== Rust: cargo test --workspace (proptest seed $PROPTEST_RNG_SEED)"
 cargo test --workspace --locked
 
 echo "== Python: build and install the pyimoabc wheel into a fresh virtualenv"

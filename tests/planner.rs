@@ -206,3 +206,30 @@ fn routes_are_ranked_non_dominated_and_memberships_sum_to_one() {
         .all(|w| w[0].membership >= w[1].membership));
     assert_eq!(result.history.len(), result.cycles + 1);
 }
+
+/// Issue 10: a route whose two segments each end on a pinch corner squeezes through the
+/// diagonal gap. The optimizer's own constraint must see it (violation > 0), not only the
+/// final collision filter.
+#[test]
+fn a_route_through_a_pinch_corner_is_infeasible_to_the_optimizer() {
+    use imoabc::core::Problem;
+    use imoabc::planner::{Decoder, Objectives, PathProblem, PINCH_VIOLATION};
+    // 11 x 2: the corner (10, 1) is a pinch between cells (9, row 0) and (10, row 1).
+    let map = mask_map(11, 2, |c, r| {
+        (r == 0 && (6..=9).contains(&c)) || (r == 1 && [1, 2, 6, 7, 10].contains(&c))
+    });
+    let (start, goal) = (Point::new(9.5, 0.2), Point::new(10.6, 1.7));
+    let decoder = Decoder::new(Encoding::Free, start, goal, 1, map.bounds());
+    let problem = PathProblem::new(&map, decoder, None, Objectives::LengthAndSafety);
+    let mut f = [0.0; 2];
+    let through = problem.evaluate(&[10.0, 1.0], &mut f);
+    assert_eq!(through, PINCH_VIOLATION);
+    assert!(problem.collides(&[10.0, 1.0]));
+    // The two free cells meet only at the pinch: any other waypoint crosses an obstacle
+    // cell, by its inside length.
+    let beside = problem.evaluate(&[10.0, 0.4], &mut f);
+    assert!(
+        beside > 0.1,
+        "(10, 0.4) -> (10.6, 1.7) crosses cell (10, row 1): {beside}"
+    );
+}

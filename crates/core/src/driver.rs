@@ -125,13 +125,28 @@ pub struct Context<'p, P: Problem + ?Sized> {
     evaluations: u64,
     budget: Option<u64>,
     parallel: bool,
+    /// The problem's initial solutions not handed out yet, last first.
+    seeds: Vec<Vec<f64>>,
 }
 
 impl<'p, P: Problem + ?Sized> Context<'p, P> {
     /// A context for `problem` (validated) with the options' seed, budget and parallelism.
     pub fn new(problem: &'p P, options: &RunOptions) -> Result<Self> {
         let bounds = validated_bounds(problem)?;
+        let mut seeds: Vec<Vec<f64>> = problem
+            .initial_solutions()
+            .into_iter()
+            .filter(|x| x.len() == bounds.len() && x.iter().all(|v| !v.is_nan()))
+            .map(|x| {
+                x.iter()
+                    .zip(&bounds)
+                    .map(|(&v, &(lo, hi))| v.clamp(lo, hi))
+                    .collect()
+            })
+            .collect();
+        seeds.reverse();
         Ok(Self {
+            seeds,
             problem,
             bounds,
             rng: Rng::seed_from_u64(options.seed),
@@ -195,8 +210,13 @@ impl<'p, P: Problem + ?Sized> Context<'p, P> {
         Ok(n)
     }
 
-    /// A uniformly random point in the box (paper eq. 1), unevaluated.
+    /// The next of the problem's [`initial_solutions`](Problem::initial_solutions) while
+    /// any is left, then a uniformly random point in the box (paper eq. 1); unevaluated.
+    /// Handing out a seed draws no random number.
     pub fn random_solution(&mut self) -> Solution {
+        if let Some(x) = self.seeds.pop() {
+            return Solution::unevaluated(x, self.problem.n_objectives());
+        }
         let x = crate::algorithms::operators::random_point(&self.bounds, &mut self.rng);
         Solution::unevaluated(x, self.problem.n_objectives())
     }

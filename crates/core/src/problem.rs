@@ -23,6 +23,14 @@ pub trait Problem: Sync {
     /// returns the total constraint violation (`>= 0`, `0` = feasible).
     fn evaluate(&self, x: &[f64], objectives: &mut [f64]) -> f64;
 
+    /// Decision vectors the initial population should start from (a problem-specific
+    /// "sampling", e.g. known good routes), in order; the rest of the population is drawn
+    /// uniformly (paper eq. 1). Vectors of the wrong length are ignored and coordinates
+    /// are clamped to the bounds. Default: none.
+    fn initial_solutions(&self) -> Vec<Vec<f64>> {
+        Vec::new()
+    }
+
     /// Evaluates a whole batch in place. The default evaluates the members in parallel
     /// with rayon when `parallel` is set, sequentially otherwise; either way every member
     /// is written only by its own evaluation, so the result does not depend on the number

@@ -102,8 +102,17 @@ fn set(d: usize, max: usize) -> impl Strategy<Value = Vec<Vec<f64>>> {
     prop::collection::vec(point(d), 0..max)
 }
 
+/// 200 cases unless `PROPTEST_CASES` asks for more (the long campaign, `scripts/proptest-long.sh`).
+fn config() -> ProptestConfig {
+    let mut c = ProptestConfig::default();
+    if std::env::var_os("PROPTEST_CASES").is_none() {
+        c.cases = 200;
+    }
+    c
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(200))]
+    #![proptest_config(config())]
 
     #[test]
     fn hypervolume_2d_equals_union_of_rectangles(s in set(2, 25)) {

@@ -188,10 +188,14 @@ pub(crate) fn segment_convex(a: Point, d: Vector, verts: &[Point]) -> (f64, Poin
     best
 }
 
-/// Whether `p` lies on the closed segment `[a, a + d]` (exact orientation test).
+/// Whether `p` lies on the closed segment `[a, b]` (exact orientation test on the true
+/// endpoints: `b` is never rebuilt as `a + (b − a)`, which rounding can move off a corner).
 #[inline]
-pub(crate) fn point_on_segment(p: Point, a: Point, d: Vector) -> bool {
-    let b = a + d;
+pub(crate) fn point_on_segment(p: Point, a: Point, b: Point) -> bool {
+    if p == a || p == b {
+        return true;
+    }
+    let d = b - a;
     let w = p - a;
     d.x * w.y - d.y * w.x == 0.0
         && p.x >= a.x.min(b.x)

@@ -224,26 +224,30 @@ impl ObstacleMap {
         sum
     }
 
-    /// Whether the closed segment passes through a pinch point.
-    fn touches_pinch(&self, a: Point, d: Vector) -> bool {
+    /// Whether the closed segment `ab` passes through, starts at or ends at a pinch point.
+    ///
+    /// The BVH is culled with the segment's bounding box (exact comparisons, no parameter
+    /// arithmetic), and each candidate is tested on the true endpoints, so a segment that
+    /// ends exactly on a pinch corner is always caught.
+    fn touches_pinch(&self, a: Point, b: Point) -> bool {
         if self.pinches.is_empty() {
             return false;
         }
+        let (lo, hi) = (a.inf(&b), a.sup(&b));
         let mut hit = false;
         self.pinch_bvh.traverse(|node| {
+            let (min, max) = node_box(node);
+            if min.x > hi.x || max.x < lo.x || min.y > hi.y || max.y < lo.y {
+                return TraversalAction::Prune;
+            }
             if let Some(i) = node.leaf_data() {
-                if point_on_segment(self.pinches[i as usize], a, d) {
+                if point_on_segment(self.pinches[i as usize], a, b) {
                     hit = true;
                     return TraversalAction::EarlyExit;
                 }
                 return TraversalAction::Prune;
             }
-            let (min, max) = node_box(node);
-            if clip_box(a, d, min, max, false).is_some() {
-                TraversalAction::Continue
-            } else {
-                TraversalAction::Prune
-            }
+            TraversalAction::Continue
         });
         hit
     }
@@ -278,7 +282,7 @@ impl ObstacleMap {
             || self
                 .seams
                 .iter()
-                .any(|s| point_on_segment(p, s[0], s[1] - s[0]) && p != s[0] && p != s[1])
+                .any(|s| p != s[0] && p != s[1] && point_on_segment(p, s[0], s[1]))
             || self.pinches.contains(&p)
     }
 
@@ -293,7 +297,7 @@ impl ObstacleMap {
             Pieces::Rects(r) => collides_with(self, r.as_slice(), a, d),
             Pieces::Convex(c) => collides_with(self, c.as_slice(), a, d),
         };
-        hit || self.touches_pinch(a, d) || self.seam_length(a, d, true) > 0.0
+        hit || self.touches_pinch(a, b) || self.seam_length(a, d, true) > 0.0
     }
 
     /// Length of the segment that lies inside the obstacles' interior (0 for a free
@@ -356,7 +360,7 @@ impl ObstacleMap {
     /// Whether the closed segment `ab` passes through, starts at or ends at a pinch point
     /// (the one way a segment can collide with zero inside length).
     pub fn segment_touches_pinch(&self, a: Point, b: Point) -> bool {
-        self.touches_pinch(a, b - a)
+        self.touches_pinch(a, b)
     }
 
     /// Whether the segment's clearance is at least `c` (faster than computing it: stops at

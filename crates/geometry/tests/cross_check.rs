@@ -145,8 +145,67 @@ fn coord(extent: usize) -> impl Strategy<Value = f64> {
     ]
 }
 
+/// 300 cases unless `PROPTEST_CASES` asks for more (the long campaign, `scripts/proptest-long.sh`).
+fn config() -> ProptestConfig {
+    let mut c = ProptestConfig::default();
+    if std::env::var_os("PROPTEST_CASES").is_none() {
+        c.cases = 300;
+    }
+    c
+}
+
+/// The 11 x 2 mask of issue 10 (row 0 first): the corner (10, 1) is a pinch between the
+/// obstacle cells (9, row 0) and (10, row 1).
+fn issue10_map() -> ObstacleMap {
+    let t = true;
+    let f = false;
+    #[rustfmt::skip]
+    let mask = [f, f, f, f, f, f, t, t, t, t, f,
+                f, t, t, f, f, f, t, t, f, f, t];
+    ObstacleMap::from_mask(11, 2, &mask, 1.0, [0.0, 0.0]).unwrap()
+}
+
+/// Regression (found by `random_maps_match_reference`): a segment that ends exactly on a
+/// pinch corner collides, even when rebuilding its end as `a + (b − a)` rounds off it.
+#[test]
+fn segment_ending_exactly_on_a_pinch_corner_collides() {
+    let map = issue10_map();
+    let reference = PixelReference::new(map.occupancy().unwrap());
+    let a = Point::new(7.0, -0.6561993166647443);
+    let b = Point::new(10.0, 1.0);
+    assert!(reference.segment_meets_interior(a, b));
+    assert!(map.segment_collides(a, b));
+    assert!(map.segment_collides(b, a));
+    assert!(map.segment_touches_pinch(a, b));
+    compare(&map, &reference, a, b).unwrap();
+}
+
+/// Two segments that each only touch the pinch corner squeeze through it together: the
+/// polyline collides, has no inside length, and each half collides too.
+#[test]
+fn polyline_through_a_pinch_corner_collides() {
+    let map = issue10_map();
+    let reference = PixelReference::new(map.occupancy().unwrap());
+    let route = [
+        Point::new(9.5, 0.2),
+        Point::new(10.0, 1.0),
+        Point::new(10.6, 1.7),
+    ];
+    for w in route.windows(2) {
+        assert!(reference.segment_meets_interior(w[0], w[1]));
+        assert!(map.segment_collides(w[0], w[1]));
+        assert_eq!(map.segment_inside_length(w[0], w[1]), 0.0);
+    }
+    assert!(map.polyline_collides(&route));
+    assert_eq!(map.polyline_inside_length(&route), 0.0);
+    assert!(map.point_in_obstacle(Point::new(10.0, 1.0)));
+    // Ending one ulp above the corner, on the free cell's edge, agrees with the reference too.
+    let off = Point::new(10.0, f64::from_bits(1.0f64.to_bits() + 1));
+    compare(&map, &reference, route[0], off).unwrap();
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 300, .. ProptestConfig::default() })]
+    #![proptest_config(config())]
 
     #[test]
     fn random_maps_match_reference((w, h, mask, segs) in random_mask().prop_flat_map(|(w, h, mask)| {
