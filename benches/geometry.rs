@@ -1,5 +1,6 @@
 //! Geometry benches: segment clearance, collision and inside-length queries on the bundled
-//! maps (and the brute-force pixel reference, for the ratio), and polygonization time.
+//! maps (and the brute-force pixel reference, for the ratio), and polygonization time (up to
+//! 2048 x 2048 cells, and the Moving AI Boston and made-up office maps).
 //!
 //! `cargo bench --bench geometry`. Each query bench runs a fixed batch of random segments
 //! per iteration; divide the reported time by the batch size (or read the element
@@ -184,6 +185,34 @@ fn polygonize(c: &mut Criterion) {
             ObstacleMap::from_mask(1000, 1000, black_box(&big), 1.0, [0.0, 0.0]).expect("map")
         })
     });
+    // Large maps (ROS maps at 0.05 m reach these sizes): the same generator at 1024 and 2048
+    // (its cover grows with the size: about 33 % and 80 %), and 20 % independent random cells
+    // at 2048, the worst case for outline tracing (300 k regions).
+    for n in [1024, 2048] {
+        let mask = big_mask(n);
+        g.bench_function(format!("random_{n}x{n}"), |b| {
+            b.iter(|| ObstacleMap::from_mask(n, n, black_box(&mask), 1.0, [0.0, 0.0]).expect("map"))
+        });
+    }
+    let mut rng = Rng(7);
+    let noise: Vec<bool> = (0..2048 * 2048).map(|_| rng.unit() < 0.2).collect();
+    g.bench_function("noise20_2048x2048", |b| {
+        b.iter(|| {
+            ObstacleMap::from_mask(2048, 2048, black_box(&noise), 1.0, [0.0, 0.0]).expect("map")
+        })
+    });
+    // Real maps: the Moving AI Boston map (256 x 256) and the made-up office (1200 x 1000).
+    for (name, file) in [
+        ("boston_256x256", "movingai/Boston_0_256.map"),
+        ("office_1200x1000", "real/office.yaml"),
+    ] {
+        let map = ObstacleMap::load(format!("{}/maps/{file}", env!("CARGO_MANIFEST_DIR")))
+            .expect("bundled map");
+        let grid = map.occupancy().expect("raster").clone();
+        g.bench_function(name, |b| {
+            b.iter(|| ObstacleMap::from_grid(black_box(grid.clone())))
+        });
+    }
     g.finish();
 }
 

@@ -16,3 +16,4 @@ pub mod experiments;
 pub mod planner;
 pub mod reference;
 pub mod render;
+pub mod roadmap;

@@ -20,6 +20,9 @@ enum Command {
     Plan(cli::plan::PlanArgs),
     /// The exact reference Pareto front of a map: the shortest route at each clearance level.
     Reference(cli::reference::ReferenceArgs),
+    /// Run Moving AI scenarios: routes, shortest against the octile optimum and the exact
+    /// shortest, hypervolume ratio and time, per bucket.
+    Scen(cli::scen::ScenArgs),
     /// Reproduce the paper's experiments (path tables; UF table and figures).
     Reproduce(cli::reproduce::ReproduceArgs),
     /// Run a bee-colony optimizer on a CEC 2009 UF test problem and report IGD / hypervolume.
@@ -33,6 +36,7 @@ fn main() {
     let outcome = match &cli.command {
         Command::Plan(args) => cli::plan::run(args),
         Command::Reference(args) => cli::reference::run(args),
+        Command::Scen(args) => cli::scen::run(args),
         Command::Reproduce(args) => cli::reproduce::run(args),
         Command::Uf(args) => cli::uf::run(args),
         Command::Map(args) => cli::map::run(args),

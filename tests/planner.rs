@@ -97,6 +97,7 @@ fn safety_is_the_clearance_of_the_whole_polyline() {
     let planner = Planner::new(&map)
         .start([0.0, 90.0])
         .goal([100.0, 90.0])
+        .encoding(Encoding::Line)
         .waypoints(3);
     let problem = planner.problem().unwrap();
     // Straight along y = 90: 30 above the obstacle's top edge.
@@ -171,9 +172,15 @@ fn bad_endpoints_are_typed_errors() {
 
 #[test]
 fn a_map_with_no_feasible_route_says_so_without_error() {
-    // A full-height wall at columns 48..52 separates start from goal.
-    let map = mask_map(100, 100, |c, _| (48..52).contains(&c));
+    // A closed ring (cells 80..96 x rows 4..20, two thick) round the goal. (A wall that
+    // touches the map border would not do: a route may run along the border, DESIGN.)
+    let map = mask_map(100, 100, |c, r| {
+        let in_box = (80..96).contains(&c) && (4..20).contains(&r);
+        in_box && (!(82..94).contains(&c) || !(6..18).contains(&r))
+    });
+    assert!(imoabc::reference::shortest_path(&map, [0.0, 0.0], [88.0, 88.0], 0.0).is_none());
     let result = Planner::new(&map)
+        .goal([88.0, 88.0])
         .iterations(20)
         .colony(20)
         .seed(1)

@@ -4,6 +4,7 @@ pub mod map;
 pub mod plan;
 pub mod reference;
 pub mod reproduce;
+pub mod scen;
 pub mod uf;
 
 use indicatif::{ProgressBar, ProgressStyle};

@@ -3,7 +3,7 @@
 use super::{progress_bar, write_json, write_text, CliError};
 use imoabc::algorithm::AlgorithmKind;
 use imoabc::geometry::{LoadOptions, ObstacleMap};
-use imoabc::planner::{Encoding, PlanResult, Planner, DEFAULT_WAYPOINTS};
+use imoabc::planner::{Encoding, PlanResult, Planner, Preset, DEFAULT_WAYPOINTS};
 use serde::Serialize;
 use std::ops::ControlFlow;
 use std::path::PathBuf;
@@ -31,12 +31,18 @@ pub struct PlanArgs {
     /// Iterations (cycles).
     #[arg(long, default_value_t = 200)]
     pub iterations: usize,
-    /// Intermediate waypoints.
+    /// Settings preset: guided (routes bend round guide paths, so they wind through doors
+    /// and round blocks) or paper (the paper's line encoding with 6 waypoints).
+    #[arg(long, default_value = "guided")]
+    pub preset: Preset,
+    /// Intermediate waypoints (guided: the least number; a guide with more bends gets one
+    /// per bend).
     #[arg(long, default_value_t = DEFAULT_WAYPOINTS)]
     pub waypoints: usize,
-    /// Waypoint encoding: line (offsets across start→goal) or free (x, y per waypoint).
-    #[arg(long, default_value = "line")]
-    pub encoding: Encoding,
+    /// Waypoint encoding, overriding the preset's: guided, line (offsets across
+    /// start→goal) or free (x, y per waypoint).
+    #[arg(long)]
+    pub encoding: Option<Encoding>,
     /// Cap safety at this distance (the paper's safe distance).
     #[arg(long)]
     pub safe_distance: Option<f64>,
@@ -118,8 +124,9 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
         .algorithm(args.algorithm)
         .colony(args.colony)
         .iterations(args.iterations)
+        .preset(args.preset)
         .waypoints(args.waypoints)
-        .encoding(args.encoding)
+        .encoding(args.encoding.unwrap_or(args.preset.encoding()))
         .safe_distance(args.safe_distance)
         .seed(args.seed)
         .threads(args.threads)

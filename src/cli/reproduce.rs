@@ -6,7 +6,7 @@ use imoabc::experiments::paths::{self, PathExperiment, CASES};
 use imoabc::experiments::stats::rank_sum_p_value;
 use imoabc::experiments::uf::{run_many, Stats, UfReport};
 use imoabc::geometry::{LoadOptions, ObstacleMap};
-use imoabc::planner::{Encoding, Planner};
+use imoabc::planner::{Encoding, Planner, Preset};
 use imoabc_core::problems::{by_name, TestProblem};
 use imoabc_core::Termination;
 use std::fmt::Write as _;
@@ -49,9 +49,13 @@ pub struct PathsArgs {
     /// Iterations.
     #[arg(long, default_value_t = 200)]
     pub iterations: usize,
-    /// Waypoint encoding.
-    #[arg(long, default_value = "line")]
-    pub encoding: Encoding,
+    /// Presets to run, comma separated, each into its own folder under --out: guided (the
+    /// default planner) and paper (the paper's line encoding with 6 waypoints).
+    #[arg(long, default_value = "guided,paper", value_delimiter = ',')]
+    pub presets: Vec<Preset>,
+    /// Waypoint encoding, overriding the presets' (then only one preset runs, into --out).
+    #[arg(long)]
+    pub encoding: Option<Encoding>,
     /// Clearance levels of each exact reference front (0: skip the reference columns).
     #[arg(long, default_value_t = 40)]
     pub reference_levels: usize,
@@ -92,6 +96,30 @@ fn run_paths(args: &PathsArgs) -> Result<(), CliError> {
     if args.runs == 0 {
         return Err("--runs must be at least 1".into());
     }
+    if let Some(e) = args.encoding {
+        return run_paths_with(args, e, &e.to_string(), &args.out);
+    }
+    if args.presets.is_empty() {
+        return Err("--presets must name at least one preset".into());
+    }
+    for p in &args.presets {
+        run_paths_with(
+            args,
+            p.encoding(),
+            &format!("{p} preset"),
+            &args.out.join(p.name()),
+        )?;
+    }
+    Ok(())
+}
+
+/// One path experiment with one encoding, written into `out`.
+fn run_paths_with(
+    args: &PathsArgs,
+    encoding: Encoding,
+    label: &str,
+    out: &Path,
+) -> Result<(), CliError> {
     let maps = BUNDLED_MAPS
         .iter()
         .map(|bytes| ObstacleMap::from_image_bytes(bytes, &LoadOptions::default()))
@@ -104,7 +132,7 @@ fn run_paths(args: &PathsArgs) -> Result<(), CliError> {
         first_seed: 1,
         colony: args.colony,
         iterations: args.iterations,
-        encoding: args.encoding,
+        encoding,
         reference_levels: args.reference_levels,
     };
     let total = experiment.maps.len() * CASES.len() * algorithms.len() * args.runs;
@@ -114,22 +142,22 @@ fn run_paths(args: &PathsArgs) -> Result<(), CliError> {
     bar.finish_and_clear();
     let cells = paths::cells(&runs, &algorithms);
     let mut md = format!(
-        "# Path experiments (paper §4.2, Tables 3–4)\n\nColony {}, {} iterations, {} encoding, {} runs per cell (seeds 1..={}), medians over runs; exact reference fronts with {} levels.\nCommand: `imoabc reproduce paths --runs {} --encoding {}`. Wall time {:.1} s.\n",
+        "# Path experiments (paper §4.2, Tables 3–4), {label}\n\nColony {}, {} iterations, {} encoding, {} runs per cell (seeds 1..={}), medians over runs; exact reference fronts with {} levels.\nCommand: `imoabc reproduce paths --runs {} --encoding {}`. Wall time {:.1} s.\n",
         args.colony,
         args.iterations,
-        args.encoding,
+        encoding,
         args.runs,
         args.runs,
         args.reference_levels,
         args.runs,
-        args.encoding,
+        encoding,
         started.elapsed().as_secs_f64()
     );
     md.push_str(&paths::markdown(&cells, &algorithms));
     println!("{md}");
-    write_text(&args.out.join("paths.md"), &md)?;
-    write_text(&args.out.join("paths.csv"), &paths::csv(&cells))?;
-    write_json(&args.out.join("paths-runs.json"), &runs)?;
+    write_text(&out.join("paths.md"), &md)?;
+    write_text(&out.join("paths.csv"), &paths::csv(&cells))?;
+    write_json(&out.join("paths-runs.json"), &runs)?;
     // One picture per map and case, from the first seed's run of every algorithm.
     for (mi, map) in experiment.maps.iter().enumerate() {
         for (ci, &(start, goal)) in CASES.iter().enumerate() {
@@ -142,7 +170,7 @@ fn run_paths(args: &PathsArgs) -> Result<(), CliError> {
                         .algorithm(a)
                         .colony(args.colony)
                         .iterations(args.iterations)
-                        .encoding(args.encoding)
+                        .encoding(encoding)
                         .seed(1)
                         .plan()
                 })
@@ -163,15 +191,12 @@ fn run_paths(args: &PathsArgs) -> Result<(), CliError> {
                 goal[1]
             );
             let svg = imoabc::render::compare_svg(map, &panels, start, goal, &title)?;
-            write_text(
-                &args.out.join(format!("map{}-case{}.svg", mi + 1, ci + 1)),
-                &svg,
-            )?;
+            write_text(&out.join(format!("map{}-case{}.svg", mi + 1, ci + 1)), &svg)?;
         }
     }
     println!(
         "wrote {}/paths.md, paths.csv, paths-runs.json and map*-case*.svg",
-        args.out.display()
+        out.display()
     );
     Ok(())
 }

@@ -18,17 +18,24 @@ pub enum Encoding {
     /// Each waypoint's (x, y) inside the map box (2n numbers), for maps where a route
     /// must double back.
     Free,
+    /// Offsets from guide paths (see `guides`): the first number picks a guide (its
+    /// integer part), then each waypoint has two: its signed offset along the guide's
+    /// normal at that waypoint (the bisector at a bend) and its shift along the guide
+    /// (2n + 1 numbers). Offsets 0 give the guide itself, so the routes can wind wherever
+    /// a guide does.
+    Guided,
 }
 
 impl Encoding {
     /// Both encodings.
-    pub const ALL: [Encoding; 2] = [Encoding::Line, Encoding::Free];
+    pub const ALL: [Encoding; 3] = [Encoding::Line, Encoding::Free, Encoding::Guided];
 
     /// The lowercase name.
     pub fn name(self) -> &'static str {
         match self {
             Encoding::Line => "line",
             Encoding::Free => "free",
+            Encoding::Guided => "guided",
         }
     }
 }
@@ -45,7 +52,7 @@ impl FromStr for Encoding {
         Self::ALL
             .into_iter()
             .find(|e| e.name().eq_ignore_ascii_case(s))
-            .ok_or_else(|| format!("unknown encoding '{s}' (expected line or free)"))
+            .ok_or_else(|| format!("unknown encoding '{s}' (expected line, free or guided)"))
     }
 }
 
@@ -61,6 +68,65 @@ pub struct Decoder {
     along: [f64; 2],
     normal: [f64; 2],
     bounds: Vec<(f64, f64)>,
+    /// Per guide, the n waypoint bases and unit normals (guided encoding).
+    frames: Vec<Frame>,
+}
+
+/// One guide resampled to n waypoints: base points and the unit normals they move along.
+#[derive(Clone, Debug)]
+struct Frame {
+    base: Vec<Point>,
+    normal: Vec<[f64; 2]>,
+}
+
+impl Frame {
+    /// Resamples `points` (start, bends, goal) to `n >= bends` waypoints: every bend is
+    /// kept (with the bisector of its turn as normal) and the remaining waypoints split
+    /// the longest segments evenly (with the segment's left normal).
+    fn new(points: &[Point], n: usize) -> Self {
+        let segs = points.len() - 1;
+        let len: Vec<f64> = points.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
+        let mut extra = vec![0usize; segs];
+        for _ in 0..n.saturating_sub(segs - 1) {
+            let i = (0..segs)
+                .max_by(|&a, &b| {
+                    (len[a] / (extra[a] + 1) as f64).total_cmp(&(len[b] / (extra[b] + 1) as f64))
+                })
+                .unwrap_or(0);
+            extra[i] += 1;
+        }
+        let unit = |a: Point, b: Point| {
+            let d = b - a;
+            let l = d.norm();
+            if l > 0.0 {
+                [d.x / l, d.y / l]
+            } else {
+                [1.0, 0.0]
+            }
+        };
+        let left = |u: [f64; 2]| [-u[1], u[0]];
+        let (mut base, mut normal) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        for i in 0..segs {
+            let (a, b) = (points[i], points[i + 1]);
+            let u = unit(a, b);
+            if i > 0 {
+                let v = unit(points[i - 1], a);
+                let (lv, lu) = (left(v), left(u));
+                let s = [lv[0] + lu[0], lv[1] + lu[1]];
+                let sl = (s[0] * s[0] + s[1] * s[1]).sqrt();
+                normal.push(if sl > 1e-9 { [s[0] / sl, s[1] / sl] } else { v });
+                base.push(a);
+            }
+            for j in 1..=extra[i] {
+                let t = j as f64 / (extra[i] + 1) as f64;
+                base.push(a + (b - a) * t);
+                normal.push(left(u));
+            }
+        }
+        base.truncate(n);
+        normal.truncate(n);
+        Self { base, normal }
+    }
 }
 
 impl Decoder {
@@ -93,6 +159,11 @@ impl Decoder {
                     offset_range(base, normal, map_box)
                 })
                 .collect(),
+            // Without guides, the guided encoding is the straight line with offsets.
+            Encoding::Guided => {
+                let guide = [start, goal];
+                return Self::guided(start, goal, &[&guide[..]], waypoints, len / 2.0);
+            }
         };
         Self {
             encoding,
@@ -102,6 +173,75 @@ impl Decoder {
             along,
             normal,
             bounds,
+            frames: Vec::new(),
+        }
+    }
+
+    /// The guided encoding over `guides` (each a polyline from `start` to `goal`; at least
+    /// one), with `waypoints` per route (raised to the largest number of bends of any
+    /// guide) and offsets in `[-max_offset, max_offset]`.
+    pub fn guided(
+        start: Point,
+        goal: Point,
+        guides: &[&[Point]],
+        waypoints: usize,
+        max_offset: f64,
+    ) -> Self {
+        let d = goal - start;
+        let len = d.norm();
+        let along = [d.x / len, d.y / len];
+        let normal = [-along[1], along[0]];
+        let straight = [start, goal];
+        let guides: Vec<&[Point]> = if guides.is_empty() {
+            vec![&straight[..]]
+        } else {
+            guides.to_vec()
+        };
+        let n = guides
+            .iter()
+            .map(|g| g.len().saturating_sub(2))
+            .max()
+            .unwrap_or(0)
+            .max(waypoints)
+            .max(1);
+        let frames: Vec<Frame> = guides.iter().map(|g| Frame::new(g, n)).collect();
+        let mut bounds = vec![(0.0, frames.len() as f64)];
+        bounds.extend((0..2 * n).map(|_| (-max_offset, max_offset)));
+        Self {
+            encoding: Encoding::Guided,
+            start,
+            goal,
+            waypoints: n,
+            along,
+            normal,
+            bounds,
+            frames,
+        }
+    }
+
+    /// Number of guides (0 for the line and free encodings).
+    pub fn guides(&self) -> usize {
+        self.frames.len()
+    }
+
+    /// The vector that decodes to guide `g` itself (all offsets 0); `None` for other
+    /// encodings or an unknown guide.
+    pub fn guide_vector(&self, g: usize) -> Option<Vec<f64>> {
+        (g < self.frames.len()).then(|| {
+            let mut x = vec![0.0; 2 * self.waypoints + 1];
+            x[0] = g as f64 + 0.5;
+            x
+        })
+    }
+
+    /// The guide a guided vector picks.
+    #[inline]
+    pub fn guide_of(&self, x: &[f64]) -> usize {
+        let g = x[0].floor();
+        if g >= 0.0 {
+            (g as usize).min(self.frames.len().saturating_sub(1))
+        } else {
+            0
         }
     }
 
@@ -142,6 +282,13 @@ impl Decoder {
                 let o = x[k - 1];
                 Point::new(base.x + o * self.normal[0], base.y + o * self.normal[1])
             }
+            Encoding::Guided => {
+                let f = &self.frames[self.guide_of(x)];
+                let (b, nrm) = (f.base[k - 1], f.normal[k - 1]);
+                let (o, t) = (x[2 * k - 1], x[2 * k]);
+                // Across the guide along the normal, and along it (the normal turned right).
+                Point::new(b.x + o * nrm[0] + t * nrm[1], b.y + o * nrm[1] - t * nrm[0])
+            }
         }
     }
 
@@ -150,9 +297,15 @@ impl Decoder {
         (0..self.waypoints + 2).map(|k| self.point(x, k)).collect()
     }
 
-    /// The decision vector that decodes to the straight segment start→goal.
+    /// The decision vector that decodes to the straight segment start→goal (line and free
+    /// encodings), or to the first guide (guided).
     pub fn straight_line(&self) -> Vec<f64> {
         match self.encoding {
+            Encoding::Guided => {
+                let mut x = vec![0.0; 2 * self.waypoints + 1];
+                x[0] = 0.5;
+                x
+            }
             Encoding::Line => vec![0.0; self.waypoints],
             Encoding::Free => (1..=self.waypoints)
                 .flat_map(|k| {

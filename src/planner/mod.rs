@@ -11,9 +11,12 @@
 //! ```
 
 mod encoding;
+pub mod guides;
+pub mod polish;
 mod problem;
 
 pub use encoding::{Decoder, Encoding};
+pub use guides::{find_guides, Guide, Guides};
 pub use problem::{Objectives, PathProblem, PINCH_VIOLATION};
 
 use crate::algorithm::{AlgorithmKind, AlgorithmSettings};
@@ -136,10 +139,65 @@ pub struct Progress {
 
 type ProgressFn<'a> = dyn FnMut(&Progress) -> ControlFlow<()> + Send + 'a;
 
+/// A named set of planner settings.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Preset {
+    /// The default: the guided encoding (routes bend round guide paths found on the
+    /// visibility graph and a clearance lattice, see [`guides`]), so routes wind through
+    /// doors and round blocks; as many waypoints as the guides need, at least 6.
+    #[default]
+    Guided,
+    /// The paper's configuration (§4.2): a straight start→goal line cut by 6
+    /// perpendicular lines (the line encoding), 6 waypoints, colony 100, 200 iterations.
+    Paper,
+}
+
+impl Preset {
+    /// Both presets.
+    pub const ALL: [Preset; 2] = [Preset::Guided, Preset::Paper];
+
+    /// The lowercase name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Guided => "guided",
+            Preset::Paper => "paper",
+        }
+    }
+
+    /// The preset's encoding.
+    pub fn encoding(self) -> Encoding {
+        match self {
+            Preset::Guided => Encoding::Guided,
+            Preset::Paper => Encoding::Line,
+        }
+    }
+}
+
+impl std::fmt::Display for Preset {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for Preset {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|p| p.name().eq_ignore_ascii_case(s))
+            .ok_or_else(|| format!("unknown preset '{s}' (expected guided or paper)"))
+    }
+}
+
+/// Clearance thresholds of the guide search (see [`guides`]).
+pub const GUIDE_LEVELS: usize = 24;
+
 /// Builds and runs a plan on a map. Defaults: start at the map's bottom-left corner, goal
 /// at its top-right corner, IMOABC with colony 100 for 200 iterations (the paper's
-/// §4.2), 6 waypoints, the line encoding, no safe-distance cap, seed 0, the current
-/// rayon pool.
+/// §4.2), the [`Preset::Guided`] encoding with at least 6 waypoints, no safe-distance
+/// cap, seed 0, the current rayon pool. [`Planner::preset`]`(Preset::Paper)` gives the
+/// paper's line encoding with 6 waypoints.
 pub struct Planner<'m, 'o> {
     map: &'m ObstacleMap,
     start: Option<[f64; 2]>,
@@ -169,7 +227,7 @@ impl<'m, 'o> Planner<'m, 'o> {
             colony: 100,
             iterations: 200,
             waypoints: DEFAULT_WAYPOINTS,
-            encoding: Encoding::default(),
+            encoding: Preset::default().encoding(),
             safe_distance: None,
             seed: 0,
             threads: None,
@@ -207,13 +265,23 @@ impl<'m, 'o> Planner<'m, 'o> {
         self
     }
 
-    /// Intermediate waypoints n (default [`DEFAULT_WAYPOINTS`]).
+    /// Applies a preset: its encoding and waypoints (both presets keep colony 100 and 200
+    /// iterations). Later calls of [`encoding`](Self::encoding) or
+    /// [`waypoints`](Self::waypoints) override it.
+    pub fn preset(mut self, preset: Preset) -> Self {
+        self.encoding = preset.encoding();
+        self.waypoints = DEFAULT_WAYPOINTS;
+        self
+    }
+
+    /// Intermediate waypoints n (default [`DEFAULT_WAYPOINTS`]; with the guided encoding,
+    /// the least number: a guide with more bends gets one waypoint per bend).
     pub fn waypoints(mut self, n: usize) -> Self {
         self.waypoints = n;
         self
     }
 
-    /// The encoding (default [`Encoding::Line`]).
+    /// The encoding (default [`Encoding::Guided`]; the paper's is [`Encoding::Line`]).
     pub fn encoding(mut self, e: Encoding) -> Self {
         self.encoding = e;
         self
@@ -297,13 +365,23 @@ impl<'m, 'o> Planner<'m, 'o> {
                 "threads must be at least 1".into(),
             ));
         }
-        let decoder = Decoder::new(
-            self.encoding,
-            start,
-            goal,
-            self.waypoints,
-            self.map.bounds(),
-        );
+        let decoder = if self.encoding == Encoding::Guided {
+            let graph = crate::roadmap::VisibilityGraph::new(self.map);
+            let found = find_guides(&graph, start, goal, GUIDE_LEVELS);
+            let b = self.map.bounds();
+            let max_offset = (2.0 * found.bottleneck).max(0.02 * (b.max - b.min).norm());
+            let polylines: Vec<&[Point]> =
+                found.guides.iter().map(|g| g.points.as_slice()).collect();
+            Decoder::guided(start, goal, &polylines, self.waypoints, max_offset)
+        } else {
+            Decoder::new(
+                self.encoding,
+                start,
+                goal,
+                self.waypoints,
+                self.map.bounds(),
+            )
+        };
         let objectives = if self.algorithm.is_multi_objective() {
             Objectives::LengthAndSafety
         } else {
@@ -349,7 +427,8 @@ impl<'m, 'o> Planner<'m, 'o> {
                 .map_err(|e| PlanError::InvalidSetting(format!("cannot start {n} threads: {e}")))?
                 .install(run),
         }?;
-        let routes = routes_of(&problem, &result.solutions);
+        let tighten = problem.decoder().encoding() == Encoding::Guided;
+        let routes = routes_of(&problem, &result.solutions, tighten);
         Ok(PlanResult {
             routes,
             evaluations: result.evaluations,
@@ -379,18 +458,35 @@ fn history_point(r: &CycleReport<'_>) -> HistoryPoint {
 }
 
 /// Turns the optimizer's feasible set into routes: recomputes length and safety from the
-/// decoded waypoints, drops any route that an exact segment test finds colliding (none
-/// should), merges routes with the same rounded (length, safety), and ranks by fuzzy
-/// membership over (length, −safety).
-fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution]) -> Vec<Route> {
+/// decoded waypoints (after [`polish::tighten`]ing each at its own safety when `tighten`
+/// is set), drops any route that an exact segment test finds colliding (none should),
+/// merges routes with the same rounded (length, safety), keeps the non-dominated ones and
+/// ranks them by fuzzy membership over (length, −safety).
+fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution], tighten: bool) -> Vec<Route> {
+    use rayon::prelude::*;
+    let map = problem.map();
+    let measured: Vec<Option<(Vec<Point>, f64, f64)>> = solutions
+        .par_iter()
+        .map(|s| {
+            if problem.collides(&s.x) {
+                return None;
+            }
+            let mut points = problem.route(&s.x);
+            let mut safety = problem.safety(&s.x);
+            if tighten {
+                points = polish::subdivide(&points);
+                polish::tighten(map, &mut points, safety);
+                if map.polyline_collides(&points) {
+                    return None;
+                }
+                safety = problem.safety_of(&points);
+            }
+            let length: f64 = points.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+            Some((points, length, safety))
+        })
+        .collect();
     let mut routes: Vec<Route> = Vec::new();
-    for s in solutions {
-        if problem.collides(&s.x) {
-            continue;
-        }
-        let points = problem.route(&s.x);
-        let length: f64 = points.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
-        let safety = problem.safety(&s.x);
+    for (points, length, safety) in measured.into_iter().flatten() {
         let key = |l: f64, f: f64| ((l * 1e9).round(), (f * 1e9).round());
         if routes
             .iter()

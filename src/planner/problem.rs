@@ -123,6 +123,15 @@ impl<'m> PathProblem<'m> {
         clearance
     }
 
+    /// Safety of a route given by its points (start and goal included), capped like
+    /// [`safety`](Self::safety).
+    pub fn safety_of(&self, points: &[Point]) -> f64 {
+        self.map
+            .polyline_clearance(points)
+            .distance
+            .min(self.safety_cap)
+    }
+
     /// The route's points.
     pub fn route(&self, x: &[f64]) -> Vec<Point> {
         self.decoder.route(x)
@@ -143,6 +152,14 @@ impl Problem for PathProblem<'_> {
 
     fn bounds(&self) -> Vec<(f64, f64)> {
         self.decoder.bounds().to_vec()
+    }
+
+    /// The guided encoding starts from its guides (offsets 0); the paper's encodings from
+    /// a uniform colony, as printed.
+    fn initial_solutions(&self) -> Vec<Vec<f64>> {
+        (0..self.decoder.guides())
+            .filter_map(|g| self.decoder.guide_vector(g))
+            .collect()
     }
 
     fn evaluate(&self, x: &[f64], objectives: &mut [f64]) -> f64 {

@@ -6,6 +6,7 @@ use rayon::prelude::*;
 
 use super::visibility::Context;
 use super::{ReferenceError, ReferencePoint};
+use crate::roadmap::VisibilityGraph;
 
 /// Stop the search for the largest clearance when the bracket is narrower than this
 /// fraction of its upper bound.
@@ -24,21 +25,22 @@ fn endpoint(map: &ObstacleMap, which: &'static str, p: [f64; 2]) -> Result<Point
     Ok(point)
 }
 
-/// Checks start and goal and builds the shared search context.
-pub(crate) fn context<'m>(
-    map: &'m ObstacleMap,
+/// Checks start and goal and builds the shared search context on `graph`.
+pub(crate) fn context<'g, 'm>(
+    graph: &'g VisibilityGraph<'m>,
     start: [f64; 2],
     goal: [f64; 2],
-) -> Result<Context<'m>, ReferenceError> {
+) -> Result<Context<'g, 'm>, ReferenceError> {
+    let map = graph.map();
     let s = endpoint(map, "start", start)?;
     let g = endpoint(map, "goal", goal)?;
     if s == g {
         return Err(ReferenceError::StartEqualsGoal(s.x, s.y));
     }
-    Ok(Context::new(map, s, g))
+    Ok(Context::new(graph, s, g))
 }
 
-impl Context<'_> {
+impl Context<'_, '_> {
     fn feasible(&self, c: f64) -> bool {
         self.solve(c).is_some()
     }

@@ -54,6 +54,28 @@ impl Corner {
     pub fn in_cone(&self, u: Vec2) -> bool {
         cross(self.n0, u) >= -TURN_EPS && cross(u, self.n1) >= -TURN_EPS
     }
+
+    /// Whether the point `q` lies in the corner's closed wedge (the intersection of the
+    /// inner half-planes of its two edges), up to a relative `10⁻¹²` slack. Every point
+    /// whose direction from the corner is in the normal cone is at least as far from any
+    /// point of the wedge as from the corner itself.
+    #[inline]
+    pub fn in_wedge(&self, q: Point) -> bool {
+        let d = q - self.p;
+        let slack = 1e-12 * (d.x.abs() + d.y.abs());
+        self.n0.dot(&d) <= slack && self.n1.dot(&d) <= slack
+    }
+
+    /// Whether the segment from the corner in direction `d` (any length) certainly starts
+    /// into the obstacle: `d` points strictly between the corner's two edges, into the
+    /// obstacle's side of both (by more than a relative `10⁻¹²` slack, so rounding never
+    /// makes it claim so wrongly). Then the segment has a positive length inside the
+    /// obstacle's interior. `false` proves nothing.
+    #[inline]
+    pub fn enters(&self, d: Vec2) -> bool {
+        let slack = 1e-12 * (d.x.abs() + d.y.abs());
+        self.n0.dot(&d) < -slack && self.n1.dot(&d) < -slack
+    }
 }
 
 #[inline]

@@ -45,10 +45,12 @@
 use imoabc_geometry::ObstacleMap;
 use serde::{Deserialize, Serialize};
 
+use crate::roadmap::VisibilityGraph;
+
 mod front;
-mod inflate;
+pub(crate) mod inflate;
 mod report;
-mod visibility;
+pub(crate) mod visibility;
 
 pub use report::{gap_summary, hypervolume_ratio, length_gap, path_hypervolume, GapSummary};
 
@@ -120,9 +122,20 @@ pub enum ReferenceError {
 /// Returns `None` when there is no such route, and also for an invalid start or goal (see
 /// [`ReferenceError`]) or a negative or NaN clearance. The route is feasible by the
 /// geometry crate's own tests and at most 0.03 % longer than the exact shortest route (see
-/// the module notes).
+/// the module notes). Builds a fresh [`VisibilityGraph`]; for many queries on one map, use
+/// [`shortest_path_with`].
 pub fn shortest_path(
     map: &ObstacleMap,
+    start: [f64; 2],
+    goal: [f64; 2],
+    clearance: f64,
+) -> Option<ReferencePoint> {
+    shortest_path_with(&VisibilityGraph::new(map), start, goal, clearance)
+}
+
+/// [`shortest_path`] on the map of `graph`, reusing (and filling) its cached visibility.
+pub fn shortest_path_with(
+    graph: &VisibilityGraph<'_>,
     start: [f64; 2],
     goal: [f64; 2],
     clearance: f64,
@@ -130,7 +143,7 @@ pub fn shortest_path(
     if clearance.is_nan() || clearance < 0.0 {
         return None;
     }
-    front::context(map, start, goal).ok()?.solve(clearance)
+    front::context(graph, start, goal).ok()?.solve(clearance)
 }
 
 /// The largest clearance `c` for which [`shortest_path`] finds a route, capped at the map
@@ -143,7 +156,12 @@ pub fn shortest_path(
 /// no route at all or start or goal is invalid; [`reference_front`] reports these as typed
 /// errors.
 pub fn max_clearance(map: &ObstacleMap, start: [f64; 2], goal: [f64; 2]) -> f64 {
-    match front::context(map, start, goal) {
+    max_clearance_with(&VisibilityGraph::new(map), start, goal)
+}
+
+/// [`max_clearance`] on the map of `graph`, reusing (and filling) its cached visibility.
+pub fn max_clearance_with(graph: &VisibilityGraph<'_>, start: [f64; 2], goal: [f64; 2]) -> f64 {
+    match front::context(graph, start, goal) {
         Ok(ctx) => ctx.max_clearance(),
         Err(_) => f64::NAN,
     }
@@ -151,6 +169,9 @@ pub fn max_clearance(map: &ObstacleMap, start: [f64; 2], goal: [f64; 2]) -> f64 
 
 /// The reference Pareto front: shortest routes at `levels` clearance levels evenly spaced
 /// from 0 to [`max_clearance`], reduced to the non-dominated (length, clearance) pairs.
+///
+/// Builds one [`VisibilityGraph`] of the map, shared by all levels and the search for the
+/// largest clearance; for several start–goal pairs on one map, use [`reference_front_with`].
 ///
 /// # Errors
 /// [`ReferenceError::OutsideMap`] or [`ReferenceError::InObstacle`] for a bad start or
@@ -163,7 +184,21 @@ pub fn reference_front(
     goal: [f64; 2],
     levels: usize,
 ) -> Result<ReferenceFront, ReferenceError> {
-    let ctx = front::context(map, start, goal)?;
+    reference_front_with(&VisibilityGraph::new(map), start, goal, levels)
+}
+
+/// [`reference_front`] on the map of `graph`, reusing (and filling) its cached visibility:
+/// the same result as a fresh graph gives, whatever the graph has cached already.
+///
+/// # Errors
+/// As [`reference_front`].
+pub fn reference_front_with(
+    graph: &VisibilityGraph<'_>,
+    start: [f64; 2],
+    goal: [f64; 2],
+    levels: usize,
+) -> Result<ReferenceFront, ReferenceError> {
+    let ctx = front::context(graph, start, goal)?;
     if levels == 0 {
         return Err(ReferenceError::NoLevels);
     }

@@ -9,11 +9,16 @@
 //! classic visibility graph over the convex vertices (Lozano-Pérez & Wesley 1979), with
 //! the taut-string rule that a route bends only round the obstacle.
 //!
-//! Edges are generated from geometry alone; the expensive test (the geometry crate's
+//! Candidate edges of corner `i` go only to the corners `i` sees in the map's
+//! [`VisibilityGraph`] (segment `P_iP_j` with zero inside length; see
+//! [`VisibilityGraph::visible_from`] for why no feasible tangent of any clearance is lost),
+//! and the start's and goal's candidates are found the same way once per query. The
+//! graph's lists are computed once per corner and shared by all levels. Within them, edges
+//! are generated from geometry alone; the expensive test (the geometry crate's
 //! `segment_collides` for `c = 0`, `segment_clearance_at_least(c)` otherwise, plus the
-//! arc's polyline and the map box) runs only when A* pops an edge, so most of the `O(n²)`
-//! candidate tangents are never tested. Every accepted edge was tested piece by piece, so
-//! the route returned is feasible by the geometry crate's own measure.
+//! arc's polyline and the map box) runs only when A* pops an edge, so most candidate
+//! tangents are never tested. Every accepted edge was tested piece by piece, so the route
+//! returned is feasible by the geometry crate's own measure.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -24,6 +29,7 @@ use super::inflate::{
     arc_bulge, arc_length, arc_vertices, cross, perp, tangent, turn, Obstacles, Vec2, TURN_EPS,
 };
 use super::ReferencePoint;
+use crate::roadmap::{segment_box_dist2, VisibilityGraph};
 
 /// The circle radius used for clearance `c`: a hair more, so that tangent segments pass
 /// the geometry crate's "clearance >= c" test despite rounding.
@@ -36,14 +42,20 @@ pub(crate) fn inflated_radius(c: f64) -> f64 {
     }
 }
 
-/// A map, its convex corners and a checked start and goal: what every level shares.
-pub(crate) struct Context<'m> {
+/// A map's visibility graph and a checked start and goal: what every level shares.
+pub(crate) struct Context<'g, 'm> {
     pub map: &'m ObstacleMap,
-    pub obstacles: Obstacles,
+    pub graph: &'g VisibilityGraph<'m>,
     pub start: Point,
     pub goal: Point,
     /// Length of the map box's diagonal: the cap on reported clearances.
     pub diagonal: f64,
+    /// The corners the start sees, by increasing index.
+    start_sees: Vec<usize>,
+    /// Per corner, whether it sees the goal.
+    goal_sees: Vec<bool>,
+    /// Whether the segment from start to goal has zero inside length.
+    direct: bool,
 }
 
 /// One outgoing candidate edge of a node, independent of how the node was reached.
@@ -57,35 +69,39 @@ struct Out {
     len: f64,
 }
 
+/// Edge state bits in [`Outs::state`].
+const TESTED: u8 = 1;
+const SEG_OK: u8 = 2;
+/// The edge's far node was reached (A*'s closed set: an edge fixes the arrival point).
+const CLOSED: u8 = 4;
+
+/// A node's outgoing candidate edges at one level, with the state of each.
+struct Outs {
+    list: Vec<Out>,
+    state: Vec<u8>,
+}
+
+impl Outs {
+    fn new(list: Vec<Out>) -> Self {
+        let state = vec![0; list.len()];
+        Outs { list, state }
+    }
+}
+
 /// A candidate edge pushed on the heap (lazily checked when popped).
 #[derive(Clone, Copy, Debug)]
 struct Cand {
     g: f64,
     parent: usize,
     from: usize,
+    /// The edge's index in `from`'s [`Outs`].
+    edge: usize,
     to: usize,
     t_out: Point,
     u_in: Vec2,
     t_in: Point,
     /// The turn on `from`'s circle, from its arrival to `u_out`.
     delta: f64,
-}
-
-/// A fixed-size bit set (the keys are dense: `from · (nodes + 2) + to`).
-struct Bits(Vec<u64>);
-
-impl Bits {
-    fn new(n: usize) -> Self {
-        Bits(vec![0; n.div_ceil(64)])
-    }
-    #[inline]
-    fn get(&self, i: usize) -> bool {
-        self.0[i / 64] >> (i % 64) & 1 == 1
-    }
-    #[inline]
-    fn set(&mut self, i: usize) {
-        self.0[i / 64] |= 1 << (i % 64);
-    }
 }
 
 #[derive(PartialEq)]
@@ -110,61 +126,49 @@ impl PartialOrd for Item {
 }
 
 /// One search at one clearance level.
-struct Search<'c, 'm> {
-    ctx: &'c Context<'m>,
+struct Search<'c, 'g, 'm> {
+    ctx: &'c Context<'g, 'm>,
+    obstacles: &'g Obstacles,
     c: f64,
     r: f64,
     n_nodes: usize,
     start_node: usize,
     goal_node: usize,
-    outs: Vec<Option<Vec<Out>>>,
-    /// Edges (by key) whose segment was tested, and those that passed.
-    seg_tested: Bits,
-    seg_ok: Bits,
-    /// Edges whose far node was reached (A*'s closed set: an edge fixes the arrival point).
-    closed: Bits,
+    /// Per node (corners in both orientations, then the start), its candidate edges once
+    /// it was expanded.
+    outs: Vec<Option<Outs>>,
     cands: Vec<Cand>,
     heap: BinaryHeap<Item>,
 }
 
-impl<'m> Context<'m> {
+impl<'g, 'm> Context<'g, 'm> {
     /// A context for a start and goal that the caller has checked (finite, in the box, not
-    /// inside an obstacle, distinct).
-    pub fn new(map: &'m ObstacleMap, start: Point, goal: Point) -> Self {
+    /// inside an obstacle, distinct). Finds the corners they see (`O(n)` segment tests).
+    pub fn new(graph: &'g VisibilityGraph<'m>, start: Point, goal: Point) -> Self {
+        let map = graph.map();
         let b = map.bounds();
+        let n = graph.corners().len();
+        let start_sees = graph.visible_from_point(start);
+        let mut goal_sees = vec![false; n];
+        for j in graph.visible_from_point(goal) {
+            goal_sees[j] = true;
+        }
+        let direct = graph.segment_clear(start, goal);
         Context {
             map,
-            obstacles: Obstacles::new(map),
+            graph,
             start,
             goal,
             diagonal: (b.max - b.min).norm(),
+            start_sees,
+            goal_sees,
+            direct,
         }
     }
 
     /// The shortest route with clearance at least `c` (see [`super::shortest_path`]).
     pub fn solve(&self, c: f64) -> Option<ReferencePoint> {
-        let r = inflated_radius(c);
-        let n_nodes = 2 * self.obstacles.corners.len();
-        let mut s = Search {
-            ctx: self,
-            c,
-            r,
-            n_nodes,
-            start_node: n_nodes,
-            goal_node: n_nodes + 1,
-            outs: vec![None; n_nodes],
-            seg_tested: Bits::new(0),
-            seg_ok: Bits::new(0),
-            closed: Bits::new(0),
-            cands: Vec::new(),
-            heap: BinaryHeap::new(),
-        };
-        let keys = (n_nodes + 2) * (n_nodes + 2);
-        s.seg_tested = Bits::new(keys);
-        s.seg_ok = Bits::new(keys);
-        s.closed = Bits::new(keys);
-        let goal_idx = s.run()?;
-        let waypoints = s.waypoints(goal_idx);
+        let waypoints = self.route(c)?;
         let length = waypoints.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
         let clearance = self
             .map
@@ -177,19 +181,34 @@ impl<'m> Context<'m> {
             waypoints: waypoints.iter().map(|p| [p.x, p.y]).collect(),
         })
     }
+
+    /// The waypoints of the shortest route with clearance at least `c`.
+    pub fn route(&self, c: f64) -> Option<Vec<Point>> {
+        let r = inflated_radius(c);
+        let n_nodes = 2 * self.graph.corners().len();
+        let mut s = Search {
+            ctx: self,
+            obstacles: self.graph.obstacles(),
+            c,
+            r,
+            n_nodes,
+            start_node: n_nodes,
+            goal_node: n_nodes + 1,
+            outs: (0..=n_nodes).map(|_| None).collect(),
+            cands: Vec::new(),
+            heap: BinaryHeap::new(),
+        };
+        let goal_idx = s.run()?;
+        Some(s.waypoints(goal_idx))
+    }
 }
 
-impl Search<'_, '_> {
-    #[inline]
-    fn key(&self, from: usize, to: usize) -> usize {
-        from * (self.n_nodes + 2) + to
-    }
-
+impl Search<'_, '_, '_> {
     /// Centre and orientation of a corner node.
     #[inline]
     fn node(&self, v: usize) -> (Point, f64) {
         let s = if v % 2 == 0 { 1.0 } else { -1.0 };
-        (self.ctx.obstacles.corners[v / 2].p, s)
+        (self.obstacles.corners[v / 2].p, s)
     }
 
     #[inline]
@@ -211,6 +230,7 @@ impl Search<'_, '_> {
             g: 0.0,
             parent: usize::MAX,
             from: usize::MAX,
+            edge: usize::MAX,
             to: self.start_node,
             t_out: start,
             u_in: Vec2::zeros(),
@@ -220,32 +240,43 @@ impl Search<'_, '_> {
         self.expand(0);
         while let Some(Item { idx, .. }) = self.heap.pop() {
             let cand = self.cands[idx];
-            let key = self.key(cand.from, cand.to);
-            if self.closed.get(key) || !self.edge_free(&cand, key) {
+            let state = self.state(&cand);
+            if state & CLOSED != 0 || !self.edge_free(&cand, state) {
                 continue;
             }
             if cand.to == self.goal_node {
                 return Some(idx);
             }
-            self.closed.set(key);
+            self.set_state(&cand, CLOSED);
             self.expand(idx);
         }
         None
     }
 
+    #[inline]
+    fn state(&self, cand: &Cand) -> u8 {
+        self.outs[cand.from]
+            .as_ref()
+            .map_or(0, |o| o.state[cand.edge])
+    }
+
+    #[inline]
+    fn set_state(&mut self, cand: &Cand, bits: u8) {
+        if let Some(o) = self.outs[cand.from].as_mut() {
+            o.state[cand.edge] |= bits;
+        }
+    }
+
     /// The lazy test of a popped edge: the arc on the parent's circle, then the segment.
-    fn edge_free(&mut self, cand: &Cand, key: usize) -> bool {
-        let seg = if self.seg_tested.get(key) {
-            self.seg_ok.get(key)
+    fn edge_free(&mut self, cand: &Cand, state: u8) -> bool {
+        let seg = if state & TESTED != 0 {
+            state & SEG_OK != 0
         } else {
-            let obstacles = &self.ctx.obstacles;
+            let obstacles = self.obstacles;
             let (a, b, c) = (cand.t_out, cand.t_in, self.c);
             let near = |v: usize| v < self.n_nodes && obstacles.locally_blocked(v / 2, a, b, c);
             let ok = !near(cand.from) && !near(cand.to) && self.segment_free(a, b);
-            self.seg_tested.set(key);
-            if ok {
-                self.seg_ok.set(key);
-            }
+            self.set_state(cand, if ok { TESTED | SEG_OK } else { TESTED });
             ok
         };
         if !seg {
@@ -263,20 +294,77 @@ impl Search<'_, '_> {
         if !pts.iter().all(|&p| map.point_in_box(p)) {
             return false;
         }
-        // One query for the whole arc when its chord is clear by the polyline's bulge.
+        // One query for the whole arc when its chord is clear by the polyline's bulge. The
+        // chord passes the corner itself (an obstacle point) at r·cos(δ/2), so the query
+        // is made only when that is not certainly too close.
         let margin = arc_bulge(self.r, cand.delta) * (1.0 + 1e-9) + 1e-12;
-        map.segment_clearance_at_least(parent.t_in, cand.t_out, self.c + margin)
-            || pts.windows(2).all(|w| self.segment_free(w[0], w[1]))
+        let reach = self.c + margin;
+        if self.r * (0.5 * cand.delta).cos() >= reach * (1.0 - 1e-10)
+            && map.segment_clearance_at_least(parent.t_in, cand.t_out, reach)
+        {
+            return true;
+        }
+        crate::roadmap::bump(0);
+        if let Some(ok) = self.arc_near_pixels(cand.from / 2, &pts) {
+            crate::roadmap::bump(if ok { 1 } else { 2 });
+            return ok;
+        }
+        crate::roadmap::bump(3);
+        pts.windows(2).all(|w| self.segment_free(w[0], w[1]))
+    }
+
+    /// The decision of "every piece of the arc polyline `pts` round corner `k` has
+    /// clearance at least `c`" from the obstacle pixels near the corner, when they settle
+    /// it: `None` on polygon maps, when the pixels listed do not reach far enough, or when
+    /// the nearest pixel is within a relative `10⁻⁹` of `c` (then the geometry crate's
+    /// own per-piece test decides, as it would anyway).
+    ///
+    /// The polyline stays within the corner's normal cone, at least `r > c` from the
+    /// corner, so the pixels in the corner's own wedge are at least `r` away from it;
+    /// pixels farther from the corner than the polyline's radius plus `c` cannot come
+    /// within `c`. The rest are measured. On a raster map the obstacle pieces are exactly
+    /// the obstacle pixels (`ObstacleMap::from_grid` decomposes them into rectangles), so
+    /// the verdict, being clear of the boundary by the relative margin, is the crate's.
+    fn arc_near_pixels(&self, k: usize, pts: &[Point]) -> Option<bool> {
+        let near = self.ctx.graph.near_pixels(k)?;
+        let p = self.obstacles.corners[k].p;
+        let radius = pts.iter().map(|&q| (q - p).norm()).fold(0.0f64, f64::max);
+        let need = (radius + self.c) * (1.0 + 1e-9);
+        if need >= near.reach {
+            return None;
+        }
+        let mut d2 = f64::INFINITY;
+        for &(_, lo, hi) in near.boxes.iter().take_while(|b| b.0 < need) {
+            for w in pts.windows(2) {
+                d2 = d2.min(segment_box_dist2(w[0], w[1], lo, hi));
+            }
+        }
+        let c2 = self.c * self.c;
+        if d2 >= c2 * (1.0 + 1e-9) {
+            Some(true)
+        } else if d2 < c2 * (1.0 - 1e-9) {
+            Some(false)
+        } else {
+            None
+        }
     }
 
     /// Tangents from a circle (centre `a`, signed radius `sr`; a point has `sr = 0`) to
-    /// every corner circle in both orientations and to the goal, with both ends in their
-    /// cones and tangent points in the map box. `own` is the source corner and orientation.
-    fn tangents_from(&self, a: Point, sr: f64, own: Option<(usize, f64)>) -> Vec<Out> {
+    /// the corner circles in both orientations of the corners in `targets` (by increasing
+    /// index) and to the goal when `to_goal`, with both ends in their cones and tangent
+    /// points in the map box. `own` is the source corner and orientation.
+    fn tangents_from(
+        &self,
+        a: Point,
+        sr: f64,
+        own: Option<(usize, f64)>,
+        targets: &[usize],
+        to_goal: bool,
+    ) -> Vec<Out> {
         let map = self.ctx.map;
         let r = self.r;
         let mut list = Vec::new();
-        let corners = &self.ctx.obstacles.corners;
+        let corners = &self.obstacles.corners;
         // The departure direction and point, if `d` leaves the source inside its cone
         // (checked first: it rejects most targets); the box test comes last.
         let source_cone = |d: Vec2| -> Option<Vec2> {
@@ -293,10 +381,11 @@ impl Search<'_, '_> {
             let t = a + u * r;
             map.point_in_box(t).then_some((u, t))
         };
-        for (k, corner) in corners.iter().enumerate() {
+        for &k in targets {
             if own.is_some_and(|(j, _)| j == k) {
                 continue;
             }
+            let corner = &corners[k];
             for (si, sk) in [(0, 1.0), (1, -1.0)] {
                 let Some((d, len)) = tangent(a, sr, corner.p, sk * r) else {
                     continue;
@@ -324,65 +413,109 @@ impl Search<'_, '_> {
             }
         }
         let goal = self.ctx.goal;
-        if let Some((d, len)) = tangent(a, sr, goal, 0.0) {
-            if let Some((u_out, t_out)) = source_ok(d) {
-                list.push(Out {
-                    to: self.goal_node,
-                    u_out,
-                    t_out,
-                    u_in: Vec2::zeros(),
-                    t_in: goal,
-                    len,
-                });
+        if to_goal {
+            if let Some((d, len)) = tangent(a, sr, goal, 0.0) {
+                if let Some((u_out, t_out)) = source_ok(d) {
+                    list.push(Out {
+                        to: self.goal_node,
+                        u_out,
+                        t_out,
+                        u_in: Vec2::zeros(),
+                        t_in: goal,
+                        len,
+                    });
+                }
             }
         }
         list
     }
 
-    fn push(&mut self, parent: usize, from: usize, o: &Out, delta: f64, g: f64) {
-        if self.closed.get(self.key(from, o.to)) {
+    #[allow(clippy::too_many_arguments)]
+    fn push(
+        cands: &mut Vec<Cand>,
+        heap: &mut BinaryHeap<Item>,
+        goal: Point,
+        parent: usize,
+        from: usize,
+        outs: &Outs,
+        edge: usize,
+        delta: f64,
+        g: f64,
+    ) {
+        if outs.state[edge] & CLOSED != 0 {
             return;
         }
-        let idx = self.cands.len();
-        self.cands.push(Cand {
+        let o = &outs.list[edge];
+        let idx = cands.len();
+        cands.push(Cand {
             g,
             parent,
             from,
+            edge,
             to: o.to,
             t_out: o.t_out,
             u_in: o.u_in,
             t_in: o.t_in,
             delta,
         });
-        let f = g + (self.ctx.goal - o.t_in).norm();
-        self.heap.push(Item { f, idx });
+        let f = g + (goal - o.t_in).norm();
+        heap.push(Item { f, idx });
     }
 
     fn expand(&mut self, idx: usize) {
         let cand = self.cands[idx];
         let v = cand.to;
-        if v == self.start_node {
-            let outs = self.tangents_from(self.ctx.start, 0.0, None);
-            for o in &outs {
-                self.push(idx, v, o, 0.0, o.len);
-            }
-            return;
-        }
-        let (a, s) = self.node(v);
-        let r = self.r;
-        let list = match self.outs[v].take() {
-            Some(list) => list,
-            None => self.tangents_from(a, s * r, Some((v / 2, s))),
+        let goal = self.ctx.goal;
+        let outs = match self.outs[v].take() {
+            Some(outs) => outs,
+            None => Outs::new(if v == self.start_node {
+                let ctx = self.ctx;
+                self.tangents_from(ctx.start, 0.0, None, &ctx.start_sees, ctx.direct)
+            } else {
+                let (a, s) = self.node(v);
+                let i = v / 2;
+                let targets = self.ctx.graph.visible_from(i);
+                let to_goal = self.ctx.goal_sees[i];
+                self.tangents_from(a, s * self.r, Some((i, s)), targets, to_goal)
+            }),
         };
-        for o in &list {
-            if s * cross(cand.u_in, o.u_out) < -TURN_EPS {
-                continue;
+        if v == self.start_node {
+            for (e, o) in outs.list.iter().enumerate() {
+                Self::push(
+                    &mut self.cands,
+                    &mut self.heap,
+                    goal,
+                    idx,
+                    v,
+                    &outs,
+                    e,
+                    0.0,
+                    o.len,
+                );
             }
-            let delta = turn(cand.u_in, o.u_out, s);
-            let g = cand.g + arc_length(r, delta) + o.len;
-            self.push(idx, v, o, delta, g);
+        } else {
+            let (_, s) = self.node(v);
+            let r = self.r;
+            for (e, o) in outs.list.iter().enumerate() {
+                if s * cross(cand.u_in, o.u_out) < -TURN_EPS {
+                    continue;
+                }
+                let delta = turn(cand.u_in, o.u_out, s);
+                let g = cand.g + arc_length(r, delta) + o.len;
+                Self::push(
+                    &mut self.cands,
+                    &mut self.heap,
+                    goal,
+                    idx,
+                    v,
+                    &outs,
+                    e,
+                    delta,
+                    g,
+                );
+            }
         }
-        self.outs[v] = Some(list);
+        self.outs[v] = Some(outs);
     }
 
     /// The route ending with candidate `goal_idx`: start, per corner the arrival tangent

@@ -26,7 +26,7 @@ pub enum MapError {
     },
     /// The file extension is not one this crate reads.
     #[error(
-        "unsupported map format for {}: expected .bmp, .png, .pgm, .yaml, .yml or .json",
+        "unsupported map format for {}: expected .bmp, .png, .pgm, .yaml, .yml, .json or .map",
         path.display()
     )]
     UnsupportedFormat {
@@ -99,6 +99,28 @@ pub enum MapError {
         value: f64,
         /// The valid range, in words.
         expected: &'static str,
+    },
+    /// A Moving AI `.map` file is malformed (bad header, wrong row length, unknown cell
+    /// character, too few rows, too many cells, ...).
+    #[error("invalid Moving AI map {}, line {line}: {reason}", path.display())]
+    MovingAi {
+        /// The file (`<memory>` for text).
+        path: PathBuf,
+        /// The 1-based line where the problem is.
+        line: usize,
+        /// What is wrong (naming the column for a bad character).
+        reason: String,
+    },
+    /// A Moving AI `.scen` scenario file is malformed (missing `version 1` header, a line
+    /// without 9 fields, a number that does not parse, a cell outside the map, ...).
+    #[error("invalid Moving AI scenario file {}, line {line}: {reason}", path.display())]
+    MovingAiScenario {
+        /// The file (`<memory>` for text).
+        path: PathBuf,
+        /// The 1-based line where the problem is.
+        line: usize,
+        /// What is wrong.
+        reason: String,
     },
     /// A polygon JSON file does not parse.
     #[error("invalid polygon JSON {}: {source}", path.display())]

@@ -1,6 +1,7 @@
 //! # imoabc-geometry
 //!
-//! Maps from images (BMP, PNG, PGM), ROS map_server YAML files or polygon JSON into an
+//! Maps from images (BMP, PNG, PGM), ROS map_server YAML files, Moving AI benchmark grids
+//! (`.map`, with `.scen` scenario lists: [`movingai`]) or polygon JSON into an
 //! obstacle world of convex parry2d pieces behind a BVH, with exact `f64` queries for path
 //! planning: point inside, segment collision, segment and polyline clearance, the length of
 //! a segment inside obstacles, and the map box.
@@ -41,6 +42,7 @@ mod decompose;
 mod error;
 mod grid;
 mod load;
+pub mod movingai;
 mod polygon;
 mod polygonize;
 mod prim;
@@ -56,6 +58,7 @@ pub type Point = nalgebra::Point2<f64>;
 pub use error::MapError;
 pub use grid::OccupancyGrid;
 pub use load::LoadOptions;
+pub use movingai::{load_scenarios, parse_movingai_map, parse_scenarios, Scenario};
 pub use polygon::{ring_area, MapJson, Polygon, PolygonJson};
 pub use query::Clearance;
 pub use ros::{parse_ros_yaml, RosMapMeta};

@@ -1,4 +1,5 @@
-//! Reading maps from files and bytes: images (BMP, PNG, PGM) into occupancy grids.
+//! Reading maps from files and bytes: images (BMP, PNG, PGM) into occupancy grids, and the
+//! choice of reader by file extension.
 
 use std::path::{Path, PathBuf};
 
@@ -37,6 +38,8 @@ pub(crate) enum MapKind {
     RosYaml,
     /// A polygon JSON file.
     PolygonJson,
+    /// A Moving AI octile `.map` file.
+    MovingAi,
 }
 
 /// Classifies a path by its (case-insensitive) extension.
@@ -49,6 +52,7 @@ pub(crate) fn map_kind(path: &Path) -> Result<MapKind, MapError> {
         Some("bmp" | "png" | "pgm" | "pbm" | "ppm" | "pnm") => Ok(MapKind::Image),
         Some("yaml" | "yml") => Ok(MapKind::RosYaml),
         Some("json") => Ok(MapKind::PolygonJson),
+        Some("map") => Ok(MapKind::MovingAi),
         _ => Err(MapError::UnsupportedFormat {
             path: path.to_path_buf(),
         }),

@@ -41,60 +41,113 @@ const OUT: [u8; 16] = {
 };
 
 /// The 4-bit code of every grid vertex, `(w + 1) × (h + 1)`, bottom-up, row-major.
+///
+/// Built row by row from two zero-padded cell rows (the border reads as free), without
+/// per-vertex bounds checks.
 fn vertex_codes(g: &OccupancyGrid) -> Vec<u8> {
     let (w, h) = (g.width(), g.height());
     let cells = g.cells();
-    // Bottom-up cell value, shifted by one so that the border reads as free.
-    let occ = |cx: usize, cy: usize| -> u8 {
-        if cx == 0 || cy == 0 || cx > w || cy > h {
-            0
-        } else {
-            u8::from(cells[(h - cy) * w + (cx - 1)])
-        }
-    };
     let mut codes = vec![0u8; (w + 1) * (h + 1)];
-    for y in 0..=h {
-        for x in 0..=w {
-            let ne = occ(x + 1, y + 1);
-            let nw = occ(x, y + 1);
-            let sw = occ(x, y);
-            let se = occ(x + 1, y);
-            codes[y * (w + 1) + x] = ne | nw << 1 | sw << 2 | se << 3;
+    // Bottom-up cell rows `y - 1` (below the vertex row) and `y` (above it); `pad[x + 1]` is cell x.
+    let mut below = vec![0u8; w + 2];
+    let mut above = vec![0u8; w + 2];
+    for (y, out) in codes.chunks_exact_mut(w + 1).enumerate() {
+        if y < h {
+            let row = &cells[(h - 1 - y) * w..(h - y) * w];
+            for (a, &c) in above[1..=w].iter_mut().zip(row) {
+                *a = u8::from(c);
+            }
+        } else {
+            above.fill(0);
         }
+        for (x, code) in out.iter_mut().enumerate() {
+            let (ne, nw, sw, se) = (above[x + 1], above[x], below[x], below[x + 1]);
+            *code = ne | nw << 1 | sw << 2 | se << 3;
+        }
+        std::mem::swap(&mut above, &mut below);
     }
     codes
 }
 
+/// Finds the root of run `i`, halving the path on the way.
+fn find(parent: &mut [u32], mut i: u32) -> u32 {
+    while parent[i as usize] != i {
+        let p = parent[parent[i as usize] as usize];
+        parent[i as usize] = p;
+        i = p;
+    }
+    i
+}
+
 /// Labels the 8-connected obstacle components; returns labels (bottom-up, `u32::MAX` = free)
 /// and the number of components.
+///
+/// Works on horizontal runs: a run joins every run of the row below that it touches, even
+/// diagonally, in a union-find whose root is always the run that comes first in the
+/// bottom-up, left-to-right scan. Components are numbered in the order of their first cell
+/// in that scan.
 fn label_components(g: &OccupancyGrid) -> (Vec<u32>, usize) {
-    let (w, h) = (g.width() as i64, g.height() as i64);
-    let mut labels = vec![u32::MAX; (w * h) as usize];
-    let mut stack: Vec<(i64, i64)> = Vec::new();
-    let mut count = 0u32;
+    let (w, h) = (g.width(), g.height());
+    let cells = g.cells();
+    // Runs `[x0, x1)` of obstacle cells, row by row bottom-up; `row_start[cy]` is row cy's first.
+    let mut runs: Vec<(u32, u32)> = Vec::new();
+    let mut row_start: Vec<usize> = Vec::with_capacity(h + 1);
+    let mut parent: Vec<u32> = Vec::new();
     for cy in 0..h {
-        for cx in 0..w {
-            let i = (cy * w + cx) as usize;
-            if labels[i] != u32::MAX || !g.cells()[((h - 1 - cy) * w + cx) as usize] {
-                continue;
+        row_start.push(runs.len());
+        let row = &cells[(h - 1 - cy) * w..(h - cy) * w];
+        let mut x = 0;
+        while x < w {
+            if row[x] {
+                let s = x;
+                while x < w && row[x] {
+                    x += 1;
+                }
+                parent.push(runs.len() as u32);
+                runs.push((s as u32, x as u32));
+            } else {
+                x += 1;
             }
-            labels[i] = count;
-            stack.push((cx, cy));
-            while let Some((x, y)) = stack.pop() {
-                for dy in -1..=1 {
-                    for dx in -1..=1 {
-                        let (nx, ny) = (x + dx, y + dy);
-                        if g.occ(nx, ny) {
-                            let j = (ny * w + nx) as usize;
-                            if labels[j] == u32::MAX {
-                                labels[j] = count;
-                                stack.push((nx, ny));
-                            }
-                        }
+        }
+        if cy > 0 {
+            // Runs [s, e) and [s', e') of neighbouring rows touch (8-connected) iff
+            // s' <= e and s <= e'.
+            let (mut i, below_end) = (row_start[cy - 1], row_start[cy]);
+            for j in row_start[cy]..runs.len() {
+                let (s, e) = runs[j];
+                while i < below_end && runs[i].1 < s {
+                    i += 1;
+                }
+                let mut k = i;
+                while k < below_end && runs[k].0 <= e {
+                    let (a, b) = (find(&mut parent, k as u32), find(&mut parent, j as u32));
+                    if a != b {
+                        let (lo, hi) = (a.min(b), a.max(b));
+                        parent[hi as usize] = lo;
                     }
+                    k += 1;
                 }
             }
+        }
+    }
+    row_start.push(runs.len());
+    // Roots come first in scan order, so one pass numbers the components.
+    let mut run_label = vec![0u32; runs.len()];
+    let mut count = 0u32;
+    for r in 0..runs.len() {
+        let root = find(&mut parent, r as u32) as usize;
+        run_label[r] = if root == r {
             count += 1;
+            count - 1
+        } else {
+            run_label[root]
+        };
+    }
+    let mut labels = vec![u32::MAX; w * h];
+    for cy in 0..h {
+        for r in row_start[cy]..row_start[cy + 1] {
+            let (x0, x1) = runs[r];
+            labels[cy * w + x0 as usize..cy * w + x1 as usize].fill(run_label[r]);
         }
     }
     (labels, count as usize)
@@ -172,4 +225,69 @@ pub(crate) fn trace(g: &OccupancyGrid) -> Traced {
         }
     }
     Traced { polygons, pinches }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The plain 8-neighbour flood fill, numbering components by their first cell in the
+    /// bottom-up, left-to-right scan: the reference for the run-based labelling.
+    fn flood_labels(g: &OccupancyGrid) -> (Vec<u32>, usize) {
+        let (w, h) = (g.width() as i64, g.height() as i64);
+        let mut labels = vec![u32::MAX; (w * h) as usize];
+        let mut count = 0u32;
+        for cy in 0..h {
+            for cx in 0..w {
+                if labels[(cy * w + cx) as usize] != u32::MAX || !g.occ(cx, cy) {
+                    continue;
+                }
+                labels[(cy * w + cx) as usize] = count;
+                let mut stack = vec![(cx, cy)];
+                while let Some((x, y)) = stack.pop() {
+                    for (dx, dy) in (-1..=1).flat_map(|dx| (-1..=1).map(move |dy| (dx, dy))) {
+                        let (nx, ny) = (x + dx, y + dy);
+                        if g.occ(nx, ny) && labels[(ny * w + nx) as usize] == u32::MAX {
+                            labels[(ny * w + nx) as usize] = count;
+                            stack.push((nx, ny));
+                        }
+                    }
+                }
+                count += 1;
+            }
+        }
+        (labels, count as usize)
+    }
+
+    /// The vertex codes from `OccupancyGrid::occ`, the reference for the row-wise version.
+    fn occ_codes(g: &OccupancyGrid) -> Vec<u8> {
+        let (w, h) = (g.width() as i64, g.height() as i64);
+        let mut codes = Vec::new();
+        for y in 0..=h {
+            for x in 0..=w {
+                let b = |cx, cy| u8::from(g.occ(cx, cy));
+                codes.push(b(x, y) | b(x - 1, y) << 1 | b(x - 1, y - 1) << 2 | b(x, y - 1) << 3);
+            }
+        }
+        codes
+    }
+
+    #[test]
+    fn run_labels_and_row_codes_match_the_plain_versions() {
+        let mut state = 0x1234_5678_9abc_def0u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for case in 0..300 {
+            let (w, h) = (1 + (next() % 23) as usize, 1 + (next() % 19) as usize);
+            let density = (case % 10) as u64;
+            let cells: Vec<bool> = (0..w * h).map(|_| next() % 10 < density).collect();
+            let g = OccupancyGrid::new(w, h, cells, 1.0, [0.0, 0.0]).unwrap();
+            assert_eq!(label_components(&g), flood_labels(&g), "case {case}");
+            assert_eq!(vertex_codes(&g), occ_codes(&g), "case {case}");
+        }
+    }
 }

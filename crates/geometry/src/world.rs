@@ -2,6 +2,7 @@
 //! constructors and accessors. The queries live in `query.rs`.
 
 use std::path::Path;
+use std::sync::OnceLock;
 
 use parry2d_f64::bounding_volume::Aabb;
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
@@ -72,7 +73,8 @@ pub struct ObstacleMap {
     pub(crate) grid: Option<OccupancyGrid>,
     pub(crate) polygons: Vec<Polygon>,
     pub(crate) pieces: Pieces,
-    pub(crate) parry_pieces: Vec<ConvexPolygon>,
+    /// The pieces as parry shapes, made on first use (`pieces()`).
+    pub(crate) parry_pieces: OnceLock<Vec<ConvexPolygon>>,
     pub(crate) piece_bvh: Bvh,
     pub(crate) seams: Vec<[Point; 2]>,
     pub(crate) seam_bvh: Bvh,
@@ -107,6 +109,27 @@ fn repeated_vertices(polygons: &[Polygon]) -> Vec<Point> {
     out
 }
 
+/// The convex pieces as parry shapes, in BVH leaf order.
+fn parry_pieces_of(pieces: &Pieces) -> Vec<ConvexPolygon> {
+    match pieces {
+        Pieces::Rects(r) => r
+            .iter()
+            .filter_map(|&(a, b)| {
+                ConvexPolygon::from_convex_polyline_unmodified(vec![
+                    a,
+                    Point::new(b.x, a.y),
+                    b,
+                    Point::new(a.x, b.y),
+                ])
+            })
+            .collect(),
+        Pieces::Convex(c) => c
+            .iter()
+            .filter_map(|p| ConvexPolygon::from_convex_polyline_unmodified(p.clone()))
+            .collect(),
+    }
+}
+
 fn bvh_of(aabbs: impl Iterator<Item = Aabb>) -> Bvh {
     Bvh::from_iter(BvhBuildStrategy::Binned, aabbs.enumerate())
 }
@@ -123,13 +146,14 @@ fn aabb_of(points: &[Point]) -> Aabb {
 
 impl ObstacleMap {
     /// Loads a map file, choosing the reader by extension: `.bmp`, `.png`, `.pgm` (image with
-    /// default [`LoadOptions`]), `.yaml`/`.yml` (ROS map_server), `.json` (polygons, see [`MapJson`]).
+    /// default [`LoadOptions`]), `.yaml`/`.yml` (ROS map_server), `.json` (polygons, see [`MapJson`]),
+    /// `.map` (Moving AI octile grid, see [`movingai`](crate::movingai)).
     pub fn load(path: impl AsRef<Path>) -> Result<Self, MapError> {
         Self::load_with(path, &LoadOptions::default())
     }
 
-    /// Like [`load`](Self::load), with options for images (ignored by YAML and JSON maps,
-    /// which carry their own).
+    /// Like [`load`](Self::load), with options for images (ignored by YAML, JSON and Moving AI
+    /// maps, which carry their own).
     pub fn load_with(path: impl AsRef<Path>, options: &LoadOptions) -> Result<Self, MapError> {
         let path = path.as_ref();
         match map_kind(path)? {
@@ -142,6 +166,7 @@ impl ObstacleMap {
                 )?))
             }
             MapKind::RosYaml => Ok(Self::from_grid(crate::ros::load_ros(path)?)),
+            MapKind::MovingAi => Ok(Self::from_grid(crate::movingai::load_movingai_map(path)?)),
             MapKind::PolygonJson => {
                 let bytes = read_file(path)?;
                 let json: MapJson =
@@ -204,17 +229,9 @@ impl ObstacleMap {
             min: grid.world(0, 0),
             max: grid.world(grid.width() as i64, grid.height() as i64),
         };
-        let parry_pieces = rects
-            .iter()
-            .filter_map(|&(a, b)| {
-                ConvexPolygon::from_convex_polyline_unmodified(vec![
-                    a,
-                    Point::new(b.x, a.y),
-                    b,
-                    Point::new(a.x, b.y),
-                ])
-            })
-            .collect();
+        // The parry shapes of the rectangles are made on first use (`pieces()`): the queries
+        // work on the rectangles themselves, and a big noisy map has hundreds of thousands.
+        let parry_pieces = OnceLock::new();
         let obstacle_cells = grid.obstacle_count();
         Self::assemble(
             grid.width() as f64,
@@ -274,11 +291,7 @@ impl ObstacleMap {
                 origin[1] + height * resolution,
             ),
         };
-        let parry_pieces = decomposed
-            .pieces
-            .iter()
-            .filter_map(|p| ConvexPolygon::from_convex_polyline_unmodified(p.clone()))
-            .collect();
+        let parry_pieces = OnceLock::new();
         let seams_horizontal = decomposed.seams.iter().all(|s| s[0].y == s[1].y);
         let pinches = repeated_vertices(&polygons);
         Ok(Self::assemble(
@@ -307,7 +320,7 @@ impl ObstacleMap {
         bounds: Bounds,
         polygons: Vec<Polygon>,
         pieces: Pieces,
-        parry_pieces: Vec<ConvexPolygon>,
+        parry_pieces: OnceLock<Vec<ConvexPolygon>>,
         seams: Vec<[Point; 2]>,
         seams_horizontal: bool,
         pinches: Vec<Point>,
@@ -403,8 +416,11 @@ impl ObstacleMap {
     }
 
     /// The convex pieces as parry2d shapes (world coordinates, identity pose), in BVH leaf order.
+    ///
+    /// They are made on the first call (the queries work on the pieces directly).
     pub fn pieces(&self) -> &[ConvexPolygon] {
-        &self.parry_pieces
+        self.parry_pieces
+            .get_or_init(|| parry_pieces_of(&self.pieces))
     }
 
     /// The parry2d BVH over the convex pieces (leaf `i` is `pieces()[i]`).

@@ -15,6 +15,7 @@ mod map;
 mod minimize;
 mod plan;
 mod problems;
+mod reference;
 mod run;
 
 /// The seed used when `seed=None`: the Rust `Planner`'s default (the `imoabc plan` CLI's
@@ -33,6 +34,7 @@ fn _pyimoabc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<plan::PlanResult>()?;
     m.add_class::<plan::Progress>()?;
     m.add_function(wrap_pyfunction!(plan::plan, m)?)?;
+    m.add_function(wrap_pyfunction!(reference::reference, m)?)?;
     m.add_class::<minimize::MinimizeResult>()?;
     m.add_function(wrap_pyfunction!(minimize::minimize, m)?)?;
     m.add_class::<problems::PyTestProblem>()?;

@@ -5,7 +5,7 @@ use crate::errors::{no_panic, plan_error};
 use crate::map::Map;
 use crate::run::{cancelled, interruptible};
 use imoabc::algorithm::AlgorithmKind;
-use imoabc::planner::{self, Encoding, Planner};
+use imoabc::planner::{self, Encoding, Planner, Preset};
 use numpy::ndarray::Array1;
 use numpy::{IntoPyArray, PyArray2};
 use pyo3::exceptions::PyValueError;
@@ -298,12 +298,15 @@ fn show(
 /// returns the Pareto set of (length, safety) routes, ranked by fuzzy membership.
 ///
 /// Defaults equal the Rust `Planner`'s: start at the map's bottom-left corner, goal at its
-/// top-right corner, IMOABC with colony 100 for 200 iterations, 6 waypoints, the "line"
-/// encoding, no safe-distance cap, seed 0 (`seed=None` means 0, not a random seed; the
-/// `imoabc plan` CLI's default seed is 1), all cores (`threads=None`).
+/// top-right corner, IMOABC with colony 100 for 200 iterations, the "guided" preset (at
+/// least 6 waypoints), no safe-distance cap, seed 0 (`seed=None` means 0, not a random
+/// seed; the `imoabc plan` CLI's default seed is 1), all cores (`threads=None`).
 ///
-/// `algorithm` is "imoabc", "moabc" or "abc" (length only, one route); `encoding` is
-/// "line" (lateral offsets across start->goal) or "free" (x, y per waypoint). The same
+/// `algorithm` is "imoabc", "moabc", "abc" (length only, one route), "nsga2", "mopso",
+/// "mogwo" or "mofa"; `preset` is "guided" (routes bend round guide paths, so they wind
+/// through doors and round blocks) or "paper" (the paper's line encoding, 6 waypoints);
+/// `encoding`, when given, overrides the preset's: "guided", "line" (lateral offsets
+/// across start->goal) or "free" (x, y per waypoint). The same
 /// seed gives the same routes for any thread count, and the same routes as the Rust API
 /// and the CLI. `progress=True` draws a progress line on stderr; a callable is called
 /// with a `Progress` after every cycle (from a worker thread, holding the GIL) and stops
@@ -315,13 +318,13 @@ fn show(
 #[pyfunction]
 #[pyo3(signature = (
     map, start = None, goal = None, algorithm = "imoabc", colony = 100, iterations = 200,
-    waypoints = 6, encoding = "line", safe_distance = None, seed = None, threads = None,
-    progress = None
+    waypoints = 6, encoding = None, safe_distance = None, seed = None, threads = None,
+    progress = None, preset = "guided"
 ))]
 #[pyo3(
     text_signature = "(map, start=None, goal=None, algorithm='imoabc', colony=100, iterations=200, \
-                      waypoints=6, encoding='line', safe_distance=None, seed=None, threads=None, \
-                      progress=False)"
+                      waypoints=6, encoding=None, safe_distance=None, seed=None, threads=None, \
+                      progress=False, preset='guided')"
 )]
 #[allow(clippy::too_many_arguments)]
 pub fn plan(
@@ -333,14 +336,19 @@ pub fn plan(
     colony: i64,
     iterations: i64,
     waypoints: i64,
-    encoding: &str,
+    encoding: Option<&str>,
     safe_distance: Option<f64>,
     seed: Option<&Bound<'_, PyAny>>,
     threads: Option<i64>,
     progress: Option<&Bound<'_, PyAny>>,
+    preset: &str,
 ) -> PyResult<PlanResult> {
     let kind: AlgorithmKind = algorithm.parse().map_err(PyValueError::new_err)?;
-    let encoding: Encoding = encoding.parse().map_err(PyValueError::new_err)?;
+    let preset: Preset = preset.parse().map_err(PyValueError::new_err)?;
+    let encoding: Encoding = match encoding {
+        Some(e) => e.parse().map_err(PyValueError::new_err)?,
+        None => preset.encoding(),
+    };
     let start = start
         .filter(|s| !s.is_none())
         .map(|s| arrays::point(s, "start"))
@@ -366,6 +374,7 @@ pub fn plan(
                 .algorithm(kind)
                 .colony(colony)
                 .iterations(iterations)
+                .preset(preset)
                 .waypoints(waypoints)
                 .encoding(encoding)
                 .safe_distance(safe_distance)

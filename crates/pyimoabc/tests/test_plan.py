@@ -33,7 +33,8 @@ def test_result_types_and_shapes(result1, map1):
     for i, route in enumerate(r.routes):
         assert isinstance(route, pyimoabc.Route)
         w = route.waypoints
-        assert w.dtype == np.float64 and w.shape == (pyimoabc.DEFAULT_WAYPOINTS + 2, 2)
+        assert w.dtype == np.float64 and w.shape[1] == 2
+        assert w.shape[0] >= pyimoabc.DEFAULT_WAYPOINTS + 2  # guided: one per bend, at least 6
         np.testing.assert_array_equal(w[0], [0.0, 0.0])
         np.testing.assert_array_equal(w[-1], [map1.width, map1.height])
         assert route.rank == i + 1

@@ -31,6 +31,7 @@ from ._pyimoabc import (
     igd,
     minimize,
     plan,
+    reference,
     spacing,
 )
 from . import plot, problems
@@ -53,5 +54,6 @@ __all__ = [
     "plan",
     "plot",
     "problems",
+    "reference",
     "spacing",
 ]

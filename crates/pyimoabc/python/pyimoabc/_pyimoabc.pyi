@@ -120,12 +120,22 @@ def plan(
     colony: int = 100,
     iterations: int = 200,
     waypoints: int = 6,
-    encoding: str = "line",
+    encoding: Optional[str] = None,
     safe_distance: Optional[float] = None,
     seed: Optional[int] = None,
     threads: Optional[int] = None,
     progress: Union[bool, None, Callable[[Progress], Optional[bool]]] = False,
+    preset: str = "guided",
 ) -> PlanResult: ...
+
+def reference(
+    map: Map,
+    start: Optional[_Floats] = None,
+    goal: Optional[_Floats] = None,
+    levels: int = 40,
+) -> dict:
+    """The exact reference front: {"front": (m, 2) length/clearance, "routes": [(k, 2)], "start", "goal"}."""
+    ...
 
 class MinimizeResult:
     """The feasible Pareto set of `minimize` (pymoo convention: X, F, CV)."""

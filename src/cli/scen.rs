@@ -1,0 +1,226 @@
+//! `imoabc scen`: run Moving AI scenarios and compare the planner with the octile optimum
+//! and the exact reference front, bucket by bucket (OMPL-style time-to-quality).
+
+use super::{progress_bar, write_json, CliError};
+use imoabc::algorithm::AlgorithmKind;
+use imoabc::geometry::{load_scenarios, ObstacleMap, Scenario};
+use imoabc::planner::{Planner, Preset};
+use imoabc::reference::{hypervolume_ratio, reference_front};
+use serde::Serialize;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Arguments of `imoabc scen`.
+#[derive(clap::Args, Debug)]
+pub struct ScenArgs {
+    /// The Moving AI scenario file (`.scen`); its map is looked up beside it.
+    pub file: PathBuf,
+    /// Buckets to run, "A..B" (inclusive) or one number; default: all.
+    #[arg(long, value_parser = parse_buckets)]
+    pub buckets: Option<(u32, u32)>,
+    /// Scenarios per bucket (spread evenly over the bucket's scenarios).
+    #[arg(long, default_value_t = 1)]
+    pub per_bucket: usize,
+    /// The optimizer.
+    #[arg(long, default_value = "imoabc")]
+    pub algorithm: AlgorithmKind,
+    /// Settings preset: guided or paper.
+    #[arg(long, default_value = "guided")]
+    pub preset: Preset,
+    /// Seed of every plan.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Clearance levels of each exact reference front.
+    #[arg(long, default_value_t = 40)]
+    pub reference_levels: usize,
+    /// Write every scenario's numbers as JSON.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+}
+
+/// Parses "A..B" or "A".
+fn parse_buckets(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("expected buckets as A..B or A, got '{s}'");
+    let (a, b) = match s.split_once("..") {
+        Some((a, b)) => (a.trim(), b.trim()),
+        None => (s.trim(), s.trim()),
+    };
+    let a: u32 = a.parse().map_err(|_| bad())?;
+    let b: u32 = b.parse().map_err(|_| bad())?;
+    if a > b {
+        return Err(bad());
+    }
+    Ok((a, b))
+}
+
+/// One scenario's outcome.
+#[derive(Clone, Debug, Serialize)]
+pub struct ScenRow {
+    /// The scenario's bucket.
+    pub bucket: u32,
+    /// Start and goal (world coordinates, cell centres).
+    pub start: [f64; 2],
+    /// The goal.
+    pub goal: [f64; 2],
+    /// The scenario's octile optimum.
+    pub octile: f64,
+    /// The exact shortest route (reference, clearance 0).
+    pub exact: f64,
+    /// Routes the planner reported.
+    pub routes: usize,
+    /// The planner's shortest route (NaN without routes).
+    pub shortest: f64,
+    /// Hypervolume of the planner's front over the reference's.
+    pub hypervolume_ratio: f64,
+    /// Plan time, one thread (s).
+    pub plan_seconds: f64,
+    /// Reference front time, one thread (s).
+    pub reference_seconds: f64,
+}
+
+/// Picks `per` scenarios spread evenly over each selected bucket, in file order.
+fn select(all: &[Scenario], buckets: Option<(u32, u32)>, per: usize) -> Vec<Scenario> {
+    let mut out = Vec::new();
+    let mut ids: Vec<u32> = all.iter().map(|s| s.bucket).collect();
+    ids.sort_unstable();
+    ids.dedup();
+    for b in ids {
+        if buckets.is_some_and(|(lo, hi)| b < lo || b > hi) {
+            continue;
+        }
+        let of: Vec<&Scenario> = all.iter().filter(|s| s.bucket == b).collect();
+        let n = per.min(of.len());
+        for k in 0..n {
+            out.push(of[k * of.len() / n].clone());
+        }
+    }
+    out
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.retain(|x| !x.is_nan());
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
+/// Runs `imoabc scen`.
+pub fn run(args: &ScenArgs) -> Result<(), CliError> {
+    if args.per_bucket == 0 {
+        return Err("--per-bucket must be at least 1".into());
+    }
+    let all = load_scenarios(&args.file)?;
+    let chosen = select(&all, args.buckets, args.per_bucket);
+    if chosen.is_empty() {
+        return Err(format!(
+            "no scenarios in the selected buckets of {}",
+            args.file.display()
+        )
+        .into());
+    }
+    let dir = args.file.parent().map(PathBuf::from).unwrap_or_default();
+    let map_path = dir.join(&chosen[0].map);
+    let map = ObstacleMap::load(&map_path)?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .map_err(|e| format!("cannot start a thread: {e}"))?;
+    let bar = progress_bar(chosen.len() as u64, "scenarios");
+    let mut rows = Vec::with_capacity(chosen.len());
+    for sc in &chosen {
+        let (s, g) = (sc.start_point(), sc.goal_point());
+        let (start, goal) = ([s.x, s.y], [g.x, g.y]);
+        let row = pool.install(|| -> Result<ScenRow, CliError> {
+            let t0 = Instant::now();
+            let result = Planner::new(&map)
+                .start(start)
+                .goal(goal)
+                .algorithm(args.algorithm)
+                .preset(args.preset)
+                .seed(args.seed)
+                .plan()?;
+            let plan_seconds = t0.elapsed().as_secs_f64();
+            let t1 = Instant::now();
+            let front = reference_front(&map, start, goal, args.reference_levels)?;
+            let reference_seconds = t1.elapsed().as_secs_f64();
+            let shortest = result
+                .routes
+                .iter()
+                .map(|r| r.length)
+                .fold(f64::NAN, f64::min);
+            Ok(ScenRow {
+                bucket: sc.bucket,
+                start,
+                goal,
+                octile: sc.optimal_length,
+                exact: front.points.first().map_or(f64::NAN, |p| p.length),
+                routes: result.routes.len(),
+                shortest,
+                hypervolume_ratio: hypervolume_ratio(&result.front(), &front),
+                plan_seconds,
+                reference_seconds,
+            })
+        })?;
+        rows.push(row);
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    println!(
+        "{} on {} ({} scenarios, seed {}, {} preset; times on one thread)",
+        args.algorithm,
+        map_path.display(),
+        rows.len(),
+        args.seed,
+        args.preset
+    );
+    println!("| bucket | scenarios | routes | shortest / octile | shortest / exact − 1 | hypervolume ratio | plan s | reference s |");
+    println!("|---|---|---|---|---|---|---|---|");
+    let mut buckets: Vec<u32> = rows.iter().map(|r| r.bucket).collect();
+    buckets.dedup();
+    for b in buckets {
+        let of: Vec<&ScenRow> = rows.iter().filter(|r| r.bucket == b).collect();
+        let m = |f: &dyn Fn(&ScenRow) -> f64| median(of.iter().map(|r| f(r)).collect());
+        println!(
+            "| {b} | {} | {:.0} | {:.4} | {:+.3} % | {:.3} | {:.3} | {:.3} |",
+            of.len(),
+            m(&|r| r.routes as f64),
+            m(&|r| r.shortest / r.octile),
+            100.0 * m(&|r| r.shortest / r.exact - 1.0),
+            m(&|r| r.hypervolume_ratio),
+            m(&|r| r.plan_seconds),
+            m(&|r| r.reference_seconds),
+        );
+    }
+    if let Some(path) = &args.json {
+        write_json(path, &rows)?;
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn buckets_parse() {
+        assert_eq!(parse_buckets("3..7"), Ok((3, 7)));
+        assert_eq!(parse_buckets("5"), Ok((5, 5)));
+        assert!(parse_buckets("7..3").is_err());
+        assert!(parse_buckets("a..b").is_err());
+    }
+
+    #[test]
+    fn median_ignores_nan() {
+        assert_eq!(median(vec![3.0, f64::NAN, 1.0, 2.0]), 2.0);
+        assert_eq!(median(vec![4.0, 1.0]), 2.5);
+        assert!(median(vec![f64::NAN]).is_nan());
+    }
+}

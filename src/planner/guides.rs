@@ -1,0 +1,538 @@
+//! Guide paths: cheap start→goal routes in distinct corridors, which the colony then bends.
+//!
+//! A straight start→goal line cut by perpendiculars cannot express a route that winds
+//! through doors or round a city block. The guided encoding therefore starts from
+//! *guides*, found by two cheap searches that never call the exact front solver:
+//!
+//! * the **shortest guide**: the shortest collision-free route at clearance 0, from the
+//!   reduced visibility graph of the obstacles' convex corners ([`VisibilityGraph`]); it
+//!   touches the obstacles, so its safety is 0;
+//! * **clearance guides**: on a lattice of clearances (an exact Euclidean distance
+//!   transform of the occupancy grid, min-pooled into blocks on large maps), the widest
+//!   (maximin) route gives the largest clearance `B` any lattice route has; then for
+//!   clearance thresholds `c_k = B·k/K` an 8-connected A* over the cells with clearance at
+//!   least `c_k` gives one route per threshold, string-pulled with exact segment tests
+//!   while keeping clearance `c_k`. Thresholds separate corridors by width, so the guides
+//!   lie in distinct homotopy classes where the map has them (a narrow short-cut, a wide
+//!   avenue).
+//!
+//! Guides that run within a few cells of an earlier one are dropped. The colony then does
+//! the multi-objective work: the guides are its starting points, not its answer.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use imoabc_geometry::{ObstacleMap, Point};
+
+use crate::roadmap::VisibilityGraph;
+
+/// Largest lattice side; larger grids are min-pooled into square blocks.
+const MAX_LATTICE_SIDE: usize = 512;
+
+/// Side of the lattice sampled on polygon maps (which have no occupancy grid).
+const POLYGON_LATTICE_SIDE: usize = 160;
+
+/// A lattice of cells over the map box, each with an estimate of the clearance of its
+/// centre (0 for cells that hold an obstacle): on raster maps the distance to the nearest
+/// obstacle cell's centre less half a cell, which is never below the exact clearance and
+/// at most 0.21 cells above it.
+pub(crate) struct ClearanceLattice {
+    w: usize,
+    h: usize,
+    /// World size of one lattice cell.
+    cell: f64,
+    origin: Point,
+    /// Clearance lower bound per cell, bottom-up rows (`cy * w + cx`).
+    clear: Vec<f64>,
+}
+
+/// Squared Euclidean distance transform in one dimension (Felzenszwalb & Huttenlocher,
+/// "Distance transforms of sampled functions", 2012): `d[q] = min_p (q − p)² + f[p]`.
+fn edt_1d(f: &[f64], d: &mut [f64], v: &mut [usize], z: &mut [f64]) {
+    let n = f.len();
+    if n == 0 {
+        return;
+    }
+    let mut k = 0usize;
+    v[0] = 0;
+    z[0] = f64::NEG_INFINITY;
+    z[1] = f64::INFINITY;
+    for q in 1..n {
+        if f[q] == f64::INFINITY && f[v[k]] == f64::INFINITY {
+            continue;
+        }
+        loop {
+            let p = v[k];
+            let s = if f[p] == f64::INFINITY {
+                f64::NEG_INFINITY
+            } else {
+                ((f[q] + (q * q) as f64) - (f[p] + (p * p) as f64)) / (2.0 * (q as f64 - p as f64))
+            };
+            if s <= z[k] && k > 0 {
+                k -= 1;
+                continue;
+            }
+            if s <= z[k] {
+                // k == 0 and the new parabola dominates the first one everywhere.
+                v[0] = q;
+                z[0] = f64::NEG_INFINITY;
+                z[1] = f64::INFINITY;
+                break;
+            }
+            k += 1;
+            v[k] = q;
+            z[k] = s;
+            z[k + 1] = f64::INFINITY;
+            break;
+        }
+    }
+    let mut k = 0usize;
+    for (q, dq) in d.iter_mut().enumerate().take(n) {
+        while z[k + 1] < q as f64 {
+            k += 1;
+        }
+        let p = v[k];
+        let dp = q as f64 - p as f64;
+        *dq = if f[p] == f64::INFINITY {
+            f64::INFINITY
+        } else {
+            dp * dp + f[p]
+        };
+    }
+}
+
+/// Squared distance (in cells) from every cell centre to the nearest blocked cell centre.
+fn edt_2d(w: usize, h: usize, blocked: &[bool]) -> Vec<f64> {
+    let mut grid: Vec<f64> = blocked
+        .iter()
+        .map(|&b| if b { 0.0 } else { f64::INFINITY })
+        .collect();
+    let n = w.max(h);
+    let (mut f, mut d) = (vec![0.0; n], vec![0.0; n]);
+    let (mut v, mut z) = (vec![0usize; n], vec![0.0; n + 1]);
+    for x in 0..w {
+        for y in 0..h {
+            f[y] = grid[y * w + x];
+        }
+        edt_1d(&f[..h], &mut d[..h], &mut v, &mut z);
+        for y in 0..h {
+            grid[y * w + x] = d[y];
+        }
+    }
+    for y in 0..h {
+        let row = &mut grid[y * w..(y + 1) * w];
+        f[..w].copy_from_slice(row);
+        edt_1d(&f[..w], &mut d[..w], &mut v, &mut z);
+        row.copy_from_slice(&d[..w]);
+    }
+    grid
+}
+
+impl ClearanceLattice {
+    /// The lattice of a map: its own cells for raster maps up to [`MAX_LATTICE_SIDE`],
+    /// min-pooled blocks of them above, a sampled lattice for polygon maps.
+    pub fn new(map: &ObstacleMap) -> Self {
+        let b = map.bounds();
+        let diagonal = (b.max - b.min).norm();
+        if let Some(g) = map.occupancy() {
+            let (w, h) = (g.width(), g.height());
+            // Bottom-up blocked mask.
+            let blocked: Vec<bool> = (0..h)
+                .flat_map(|cy| (0..w).map(move |cx| (cx, cy)))
+                .map(|(cx, cy)| g.occ(cx as i64, cy as i64))
+                .collect();
+            let d2 = edt_2d(w, h, &blocked);
+            let res = g.resolution();
+            let half_diag = 0.5;
+            let fine: Vec<f64> = d2
+                .iter()
+                .map(|&d| {
+                    if d == f64::INFINITY {
+                        diagonal
+                    } else {
+                        ((d.sqrt() - half_diag).max(0.0) * res).min(diagonal)
+                    }
+                })
+                .collect();
+            let block = w.max(h).div_ceil(MAX_LATTICE_SIDE).max(1);
+            if block == 1 {
+                return Self {
+                    w,
+                    h,
+                    cell: res,
+                    origin: b.min,
+                    clear: fine,
+                };
+            }
+            let (cw, ch) = (w.div_ceil(block), h.div_ceil(block));
+            let mut clear = vec![f64::INFINITY; cw * ch];
+            for cy in 0..h {
+                for cx in 0..w {
+                    let k = (cy / block) * cw + cx / block;
+                    clear[k] = clear[k].min(fine[cy * w + cx]);
+                }
+            }
+            // A block's clearance is that of its worst cell less the farthest that cell can
+            // be from the block centre (so, like the cells', at most 0.21 cells above exact).
+
+            let shrink = block as f64 * res * std::f64::consts::FRAC_1_SQRT_2;
+            for c in &mut clear {
+                *c = (*c - shrink).max(0.0);
+            }
+            return Self {
+                w: cw,
+                h: ch,
+                cell: block as f64 * res,
+                origin: b.min,
+                clear,
+            };
+        }
+        let side = POLYGON_LATTICE_SIDE;
+        let cell = (b.max.x - b.min.x).max(b.max.y - b.min.y) / side as f64;
+        let w = ((b.max.x - b.min.x) / cell).ceil().max(1.0) as usize;
+        let h = ((b.max.y - b.min.y) / cell).ceil().max(1.0) as usize;
+        let clear = (0..h)
+            .flat_map(|cy| (0..w).map(move |cx| (cx, cy)))
+            .map(|(cx, cy)| {
+                let p = Point::new(
+                    b.min.x + (cx as f64 + 0.5) * cell,
+                    b.min.y + (cy as f64 + 0.5) * cell,
+                );
+                if map.point_in_obstacle(p) {
+                    0.0
+                } else {
+                    map.segment_clearance(p, p).distance.min(diagonal)
+                }
+            })
+            .collect();
+        Self {
+            w,
+            h,
+            cell,
+            origin: b.min,
+            clear,
+        }
+    }
+
+    fn cell_of(&self, p: Point) -> usize {
+        let cx = (((p.x - self.origin.x) / self.cell).floor().max(0.0) as usize).min(self.w - 1);
+        let cy = (((p.y - self.origin.y) / self.cell).floor().max(0.0) as usize).min(self.h - 1);
+        cy * self.w + cx
+    }
+
+    fn centre(&self, k: usize) -> Point {
+        let (cx, cy) = (k % self.w, k / self.w);
+        Point::new(
+            self.origin.x + (cx as f64 + 0.5) * self.cell,
+            self.origin.y + (cy as f64 + 0.5) * self.cell,
+        )
+    }
+
+    /// The 8 neighbours of cell `k` with their step lengths (in cells); a diagonal step
+    /// needs both orthogonal cells passable too.
+    fn neighbours(&self, k: usize, ok: impl Fn(usize) -> bool, mut visit: impl FnMut(usize, f64)) {
+        let (cx, cy) = ((k % self.w) as i64, (k / self.w) as i64);
+        let at = |x: i64, y: i64| -> Option<usize> {
+            (x >= 0 && y >= 0 && x < self.w as i64 && y < self.h as i64)
+                .then(|| y as usize * self.w + x as usize)
+        };
+        for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
+            if let Some(n) = at(cx + dx, cy + dy) {
+                if ok(n) {
+                    visit(n, 1.0);
+                }
+            }
+        }
+        for (dx, dy) in [(1, 1), (1, -1), (-1, 1), (-1, -1)] {
+            let (Some(n), Some(a), Some(b)) =
+                (at(cx + dx, cy + dy), at(cx + dx, cy), at(cx, cy + dy))
+            else {
+                continue;
+            };
+            if ok(n) && ok(a) && ok(b) {
+                visit(n, std::f64::consts::SQRT_2);
+            }
+        }
+    }
+
+    /// The largest `c` such that some 8-connected lattice route from `s` to `g` keeps every
+    /// cell's clearance at least `c` (maximin Dijkstra); `None` when `s` and `g` are not
+    /// connected through cells of positive clearance.
+    fn bottleneck(&self, s: usize, g: usize) -> Option<f64> {
+        let mut best = vec![-1.0f64; self.clear.len()];
+        let mut heap = BinaryHeap::new();
+        best[s] = self.clear[s];
+        heap.push(Key(self.clear[s], s));
+        while let Some(Key(b, k)) = heap.pop() {
+            if b < best[k] {
+                continue;
+            }
+            if k == g {
+                return (b > 0.0).then_some(b);
+            }
+            let clear = &self.clear;
+            let mut push = Vec::new();
+            self.neighbours(
+                k,
+                |n| clear[n] > 0.0,
+                |n, _| {
+                    let nb = b.min(clear[n]);
+                    if nb > best[n] {
+                        push.push((nb, n));
+                    }
+                },
+            );
+            for (nb, n) in push {
+                if nb > best[n] {
+                    best[n] = nb;
+                    heap.push(Key(nb, n));
+                }
+            }
+        }
+        None
+    }
+
+    /// The shortest 8-connected lattice route from `s` to `g` through cells of clearance at
+    /// least `c` (A*, Euclidean heuristic), as cell indices.
+    fn route(&self, s: usize, g: usize, c: f64) -> Option<Vec<usize>> {
+        let n = self.clear.len();
+        let mut dist = vec![f64::INFINITY; n];
+        let mut parent = vec![usize::MAX; n];
+        let goal = self.centre(g);
+        let h = |k: usize| (self.centre(k) - goal).norm() / self.cell;
+        let mut heap = BinaryHeap::new();
+        dist[s] = 0.0;
+        heap.push(Key(-h(s), s));
+        let ok = |k: usize| self.clear[k] >= c || k == s || k == g;
+        while let Some(Key(negf, k)) = heap.pop() {
+            if k == g {
+                let mut path = vec![g];
+                let mut at = g;
+                while at != s {
+                    at = parent[at];
+                    path.push(at);
+                }
+                path.reverse();
+                return Some(path);
+            }
+            if -negf > dist[k] + h(k) + 1e-9 {
+                continue;
+            }
+            let dk = dist[k];
+            let mut relax = Vec::with_capacity(8);
+            self.neighbours(k, ok, |m, step| relax.push((m, dk + step)));
+            for (m, d) in relax {
+                if d < dist[m] {
+                    dist[m] = d;
+                    parent[m] = k;
+                    heap.push(Key(-(d + h(m)), m));
+                }
+            }
+        }
+        None
+    }
+}
+
+/// A max-heap key on an `f64` (total order) with a cell index as tie-break.
+#[derive(PartialEq)]
+struct Key(f64, usize);
+impl Eq for Key {}
+impl Ord for Key {
+    fn cmp(&self, o: &Self) -> Ordering {
+        self.0.total_cmp(&o.0).then_with(|| o.1.cmp(&self.1))
+    }
+}
+impl PartialOrd for Key {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+/// Whether the segment is usable by a guide that keeps clearance `c`: inside the box, not
+/// colliding, and (for `c > 0`) with clearance at least `c`.
+fn segment_ok(map: &ObstacleMap, a: Point, b: Point, c: f64) -> bool {
+    map.point_in_box(a)
+        && map.point_in_box(b)
+        && !map.segment_collides(a, b)
+        && (c <= 0.0 || map.segment_clearance_at_least(a, b, c))
+}
+
+/// Greedy string pulling: from each kept point, jump to the farthest later point the
+/// segment to which is usable at clearance `c` (found by doubling, then bisection), so
+/// the route keeps its corridor but loses the lattice's staircase.
+fn pull(map: &ObstacleMap, pts: &[Point], c: f64) -> Vec<Point> {
+    let mut out = vec![pts[0]];
+    let mut i = 0;
+    let last = pts.len() - 1;
+    while i < last {
+        // Doubling: the farthest j = i + 2^m with a usable segment.
+        let mut good = i + 1;
+        let mut step = 1;
+        while good < last {
+            let j = (i + 2 * step).min(last);
+            if segment_ok(map, pts[i], pts[j], c) {
+                good = j;
+                step *= 2;
+            } else {
+                break;
+            }
+        }
+        // Bisection between the last usable and the first unusable jump.
+        let mut bad = (i + 2 * step).min(last + 1);
+        while bad > good + 1 {
+            let mid = (good + bad) / 2;
+            if segment_ok(map, pts[i], pts[mid], c) {
+                good = mid;
+            } else {
+                bad = mid;
+            }
+        }
+        out.push(pts[good]);
+        i = good;
+    }
+    out
+}
+
+/// The largest distance from any vertex of `a` to the polyline `b` (one side of the
+/// Hausdorff distance, on vertices).
+fn vertex_distance(a: &[Point], b: &[Point]) -> f64 {
+    a.iter()
+        .map(|p| {
+            b.windows(2)
+                .map(|w| {
+                    let d = w[1] - w[0];
+                    let dd = d.norm_squared();
+                    let t = if dd > 0.0 {
+                        ((p - w[0]).dot(&d) / dd).clamp(0.0, 1.0)
+                    } else {
+                        0.0
+                    };
+                    (w[0] + d * t - p).norm()
+                })
+                .fold(f64::INFINITY, f64::min)
+        })
+        .fold(0.0, f64::max)
+}
+
+/// One guide: a polyline from start to goal and the clearance it was built for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Guide {
+    /// Start, bends, goal (world coordinates).
+    pub points: Vec<Point>,
+    /// The clearance the guide keeps (0 for the shortest guide).
+    pub clearance: f64,
+}
+
+/// The guides of a start–goal pair, and the largest clearance a lattice route has.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Guides {
+    /// The guides, shortest first; empty when no collision-free route was found.
+    pub guides: Vec<Guide>,
+    /// The lattice bottleneck clearance `B` (0 when only clearance-0 routes exist).
+    pub bottleneck: f64,
+}
+
+/// Finds up to `1 + levels` guides from `start` to `goal` (both checked by the caller):
+/// the shortest guide, then clearance guides at `levels` thresholds (see the module docs).
+pub fn find_guides(
+    graph: &VisibilityGraph<'_>,
+    start: Point,
+    goal: Point,
+    levels: usize,
+) -> Guides {
+    let map = graph.map();
+    let mut guides: Vec<Guide> = Vec::new();
+    if let Some(points) = graph.shortest_path(start, goal) {
+        guides.push(Guide {
+            points,
+            clearance: 0.0,
+        });
+    }
+    let lattice = ClearanceLattice::new(map);
+    let (s, g) = (lattice.cell_of(start), lattice.cell_of(goal));
+    let bottleneck = lattice.bottleneck(s, g).unwrap_or(0.0);
+    let tol = 0.5 * lattice.cell;
+    if bottleneck > 0.0 {
+        for k in (1..=levels).rev() {
+            let c = bottleneck * k as f64 / levels as f64;
+            let Some(cells) = lattice.route(s, g, c) else {
+                continue;
+            };
+            let mut pts: Vec<Point> = Vec::with_capacity(cells.len() + 2);
+            pts.push(start);
+            pts.extend(
+                cells
+                    .iter()
+                    .skip(1)
+                    .take(cells.len().saturating_sub(2))
+                    .map(|&k| lattice.centre(k)),
+            );
+            pts.push(goal);
+            // The lattice's cell clearances are lower bounds; ask a little less of the
+            // exact segments, and fall back to plain collision-freedom near start and goal.
+            let keep = [c, 0.9 * c, 0.5 * c, 0.0]
+                .into_iter()
+                .map(|cc| (cc, pull(map, &pts, cc)))
+                .find(|(cc, p)| p.windows(2).all(|w| segment_ok(map, w[0], w[1], *cc)));
+            let Some((cc, points)) = keep else {
+                continue;
+            };
+            if guides.iter().any(|o| {
+                vertex_distance(&points, &o.points).max(vertex_distance(&o.points, &points)) < tol
+            }) {
+                continue;
+            }
+            guides.push(Guide {
+                points,
+                clearance: cc,
+            });
+        }
+    }
+    // Shortest first, then by clearance.
+    guides.sort_by(|a, b| a.clearance.total_cmp(&b.clearance));
+    Guides { guides, bottleneck }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn edt_matches_brute_force() {
+        let (w, h) = (13, 9);
+        let blocked: Vec<bool> = (0..w * h).map(|i| (i * 7919) % 11 == 0).collect();
+        let d = edt_2d(w, h, &blocked);
+        for y in 0..h {
+            for x in 0..w {
+                let want = (0..w * h)
+                    .filter(|&k| blocked[k])
+                    .map(|k| {
+                        let (bx, by) = ((k % w) as f64, (k / w) as f64);
+                        (bx - x as f64).powi(2) + (by - y as f64).powi(2)
+                    })
+                    .fold(f64::INFINITY, f64::min);
+                assert_eq!(d[y * w + x], want, "cell ({x}, {y})");
+            }
+        }
+        assert!(edt_2d(3, 2, &[false; 6]).iter().all(|v| v.is_infinite()));
+    }
+
+    #[test]
+    fn lattice_clearance_is_within_a_fifth_of_a_cell_above_the_exact_one() {
+        let mask: Vec<bool> = (0..400)
+            .map(|i| (i % 20 == 7 && i / 20 < 14) || i == 255)
+            .collect();
+        let map = ObstacleMap::from_mask(20, 20, &mask, 0.5, [1.0, -2.0]).unwrap();
+        let lattice = ClearanceLattice::new(&map);
+        for k in 0..lattice.clear.len() {
+            let p = lattice.centre(k);
+            let exact = map.segment_clearance(p, p).distance;
+            let est = lattice.clear[k];
+            assert!(est >= exact - 1e-12, "cell {k}: {est} < {exact}");
+            assert!(
+                est <= exact + 0.21 * 0.5,
+                "cell {k}: {est} > {exact} + 0.21 cells"
+            );
+        }
+    }
+}

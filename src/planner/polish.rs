@@ -1,0 +1,127 @@
+//! A final tightening of each route at its own clearance (an "elastic band" step).
+//!
+//! The colony finds which corridor a route takes and how far from the obstacles it stays;
+//! what it does slowly is the last per cent of length, where every waypoint must slide
+//! round its corner at just the route's clearance. [`tighten`] does that part
+//! deterministically: it moves each waypoint towards the midpoint of its neighbours as
+//! far as both of its segments keep the route's clearance (bisection on the step), sweep
+//! after sweep. A move only shortens the route and never lowers its clearance, so the
+//! tightened route dominates (or equals) the one it came from; it stays collision-free.
+
+use imoabc_geometry::{ObstacleMap, Point};
+
+/// Sweeps over the waypoints.
+const SWEEPS: usize = 3;
+/// Bisection steps per move.
+const STEPS: usize = 4;
+
+/// Whether segment `ab` is inside the box, collision-free and (for `c > 0`) at least `c`
+/// from the obstacles.
+fn keeps(map: &ObstacleMap, a: Point, b: Point, c: f64) -> bool {
+    map.point_in_box(a)
+        && map.point_in_box(b)
+        && !map.segment_collides(a, b)
+        && (c <= 0.0 || map.segment_clearance_at_least(a, b, c))
+}
+
+/// Inserts the midpoint of every segment (the route itself does not change), so that
+/// [`tighten`] has vertices to wrap round corners with.
+pub fn subdivide(route: &[Point]) -> Vec<Point> {
+    let mut out = Vec::with_capacity(2 * route.len());
+    for w in route.windows(2) {
+        out.push(w[0]);
+        out.push(Point::new(0.5 * (w[0].x + w[1].x), 0.5 * (w[0].y + w[1].y)));
+    }
+    out.extend(route.last().copied());
+    out
+}
+
+/// Tightens `route` (start, waypoints, goal; the ends never move) while keeping its
+/// clearance at least `clearance` (0: collision-free). Returns the number of waypoint
+/// moves made.
+pub fn tighten(map: &ObstacleMap, route: &mut [Point], clearance: f64) -> usize {
+    let mut moves = 0;
+    if route.len() < 3 {
+        return 0;
+    }
+    for _ in 0..SWEEPS {
+        let before = moves;
+        for i in 1..route.len() - 1 {
+            let (prev, at, next) = (route[i - 1], route[i], route[i + 1]);
+            let target = Point::new(0.5 * (prev.x + next.x), 0.5 * (prev.y + next.y));
+            let ok = |t: f64| {
+                let p = at + (target - at) * t;
+                keeps(map, prev, p, clearance) && keeps(map, p, next, clearance)
+            };
+            let best = if ok(1.0) {
+                1.0
+            } else {
+                let (mut lo, mut hi) = (0.0, 1.0);
+                for _ in 0..STEPS {
+                    let mid = 0.5 * (lo + hi);
+                    if ok(mid) {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                lo
+            };
+            if best > 0.0 {
+                route[i] = at + (target - at) * best;
+                moves += 1;
+            }
+        }
+        if moves == before {
+            break;
+        }
+    }
+    moves
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_bent_route_in_free_space_becomes_nearly_straight() {
+        let map = ObstacleMap::from_mask(10, 10, &[false; 100], 1.0, [0.0, 0.0]).unwrap();
+        let mut r = [
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 8.0),
+            Point::new(9.0, 1.0),
+            Point::new(10.0, 10.0),
+        ];
+        let len = |r: &[Point]| r.windows(2).map(|w| (w[1] - w[0]).norm()).sum::<f64>();
+        let before = len(&r);
+        assert!(tighten(&map, &mut r, 0.0) > 0);
+        assert!(len(&r) < before);
+        assert!(len(&r) < 200f64.sqrt() * 1.05, "{}", len(&r));
+    }
+
+    #[test]
+    fn tightening_keeps_clearance_and_freedom() {
+        // A wall in the middle with a gap at the top.
+        let mask: Vec<bool> = (0..400).map(|i| i % 20 == 10 && i / 20 >= 4).collect();
+        let map = ObstacleMap::from_mask(20, 20, &mask, 1.0, [0.0, 0.0]).unwrap();
+        let mut r = vec![
+            Point::new(2.0, 2.0),
+            Point::new(2.0, 10.0),
+            Point::new(4.0, 19.0),
+            Point::new(10.0, 19.5),
+            Point::new(16.0, 19.0),
+            Point::new(18.0, 10.0),
+            Point::new(18.0, 2.0),
+        ];
+        let c = map.polyline_clearance(&r).distance;
+        assert!(c > 2.0, "{c}");
+        let before: f64 = r.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        tighten(&map, &mut r, c);
+        let after: f64 = r.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        assert!(after < before);
+        assert!(!map.polyline_collides(&r));
+        assert!(map.polyline_clearance(&r).distance >= c);
+        assert_eq!(r[0], Point::new(2.0, 2.0));
+        assert_eq!(r[6], Point::new(18.0, 2.0));
+    }
+}

@@ -1,0 +1,589 @@
+//! Roadmaps over a map's obstacles, shared by the exact reference front
+//! ([`crate::reference`]) and the planner.
+//!
+//! [`VisibilityGraph`] holds the convex corners of the obstacle polygons and, computed on
+//! first use per corner and then cached, the corners each one sees: the classic reduced
+//! visibility graph (Lozano-Pérez & Wesley 1979) of the zero-clearance problem, which also
+//! bounds the tangent graphs of every clearance `c > 0` (see [`VisibilityGraph::visible_from`]).
+//!
+//! ```
+//! use imoabc::geometry::{ObstacleMap, Point};
+//! use imoabc::roadmap::VisibilityGraph;
+//! // 20 x 20 map, one 4 x 4 block in the middle.
+//! let mask: Vec<bool> = (0..400).map(|i| (8..12).contains(&(i % 20)) && (8..12).contains(&(i / 20))).collect();
+//! let map = ObstacleMap::from_mask(20, 20, &mask, 1.0, [0.0, 0.0]).unwrap();
+//! let graph = VisibilityGraph::new(&map);
+//! assert_eq!(graph.corners().len(), 4);
+//! let route = graph.shortest_path(Point::new(0.0, 0.0), Point::new(20.0, 20.0)).unwrap();
+//! assert_eq!(route.len(), 3); // round one corner of the block
+//! ```
+
+use std::sync::OnceLock;
+
+use imoabc_geometry::{ObstacleMap, OccupancyGrid, Point};
+
+use crate::reference::inflate::{Corner, Obstacles};
+use crate::reference::visibility::Context;
+
+/// Parameter gap (of a segment `a + t·(b − a)`) below which the raster walk does not look
+/// at the piece between two grid-line crossings.
+const WALK_GAP: f64 = 1e-9;
+
+/// How far (in cells) a point must be inside a cell for the raster walk to trust that the
+/// segment crosses the cell's open interior despite rounding.
+const WALK_MARGIN: f64 = 1e-6;
+
+/// At most this many obstacle pixels are kept per corner in [`NearPixels`].
+const NEAR_PIXELS: usize = 12;
+
+/// The half-sizes (cells) of the windows searched for [`NearPixels`], smallest first.
+const NEAR_WINDOWS: [i64; 4] = [8, 16, 32, 64];
+
+/// The reduced visibility graph of a map's obstacles: convex corners, and for each corner
+/// the corners it sees (c = 0).
+///
+/// Building it is cheap (the corners only); each corner's visible list is computed on first
+/// use (`O(n)` segment tests, most rejected by cheap arithmetic and, on raster maps, a walk
+/// over the pixels) and cached in a [`OnceLock`], so one graph serves every clearance level
+/// and every start–goal query on the map, from any number of threads. The lists are a pure
+/// function of the map: which thread computed what first never changes them.
+pub struct VisibilityGraph<'m> {
+    map: &'m ObstacleMap,
+    obstacles: Obstacles,
+    points: Vec<Point>,
+    raster: Option<Raster<'m>>,
+    visible: Vec<OnceLock<Vec<usize>>>,
+    near: Vec<OnceLock<NearPixels>>,
+}
+
+/// The obstacle pixels near a corner of a raster map that lie outside the corner's own
+/// wedge (see [`Corner::in_wedge`]), nearest first: what can come close to an arc round the
+/// corner. Empty with `reach = 0` on polygon maps.
+pub(crate) struct NearPixels {
+    /// Every such pixel whose distance from the corner is below `reach` is listed.
+    pub reach: f64,
+    /// Per pixel: its distance from the corner, and its box (min, max), world coordinates.
+    pub boxes: Vec<(f64, Point, Point)>,
+}
+
+impl<'m> VisibilityGraph<'m> {
+    /// The graph of `map`'s obstacles: the convex corners of all polygon rings (exteriors
+    /// and holes; a pinch point, where an outline touches itself, gives a corner per pass).
+    /// No visibility is computed yet.
+    pub fn new(map: &'m ObstacleMap) -> Self {
+        let obstacles = Obstacles::new(map);
+        let points: Vec<Point> = obstacles.corners.iter().map(|c| c.p).collect();
+        let visible = (0..points.len()).map(|_| OnceLock::new()).collect();
+        let near = (0..points.len()).map(|_| OnceLock::new()).collect();
+        VisibilityGraph {
+            map,
+            obstacles,
+            points,
+            raster: map.occupancy().map(Raster::new),
+            visible,
+            near,
+        }
+    }
+
+    /// The map the graph was built on.
+    pub fn map(&self) -> &'m ObstacleMap {
+        self.map
+    }
+
+    /// The convex corners, world coordinates; a corner's index is its position here.
+    pub fn corners(&self) -> &[Point] {
+        &self.points
+    }
+
+    /// The corners with their normal cones and rings (for the tangent searches).
+    pub(crate) fn obstacles(&self) -> &Obstacles {
+        &self.obstacles
+    }
+
+    /// The corners `j` that corner `corner` sees, by increasing index: every `j` whose
+    /// point differs from `corner`'s and whose segment to it has zero length inside the
+    /// obstacles' interior (`ObstacleMap::segment_inside_length == 0`, the segment always
+    /// taken from the lower index to the higher). Running along an edge and touching
+    /// corners is allowed; so is passing a pinch point (such a segment collides at `c = 0`,
+    /// and the searches reject it there; a tangent beside it may be feasible for `c > 0`).
+    /// No bitangent filter is applied. The relation is symmetric. An index out of range
+    /// gets an empty list.
+    ///
+    /// Why this bounds every clearance level: if the common tangent `T` of the circles of
+    /// radius `c > 0` round corners `P_i` and `P_j` has clearance at least `c`, then every
+    /// point of the segment `P_iP_j` is within distance `c` of `T` (an outer tangent is
+    /// `P_iP_j` shifted sideways by `c`; along an inner tangent the distance from `P_iP_j`
+    /// varies linearly from `c` at one end through 0 to `c` at the other), while every
+    /// point `q` of an obstacle's open interior is more than `c` from `T` (a small disc
+    /// round `q` lies in the obstacle, and its point nearest `T` is closer to `T` than `q`).
+    /// So `P_iP_j` meets no interior point: it has zero inside length, and `j` is listed.
+    /// The same holds for a tangent from a point (start or goal) to a circle, with the
+    /// distance varying from 0 to `c`. The searches use circles a hair bigger than `c`
+    /// (radius `c·(1 + 10⁻⁹) + 10⁻⁹`, see `reference`); the argument is then exact for
+    /// obstacles that do not reach into that hair, which on raster maps (lattice corners)
+    /// is all of them.
+    pub fn visible_from(&self, corner: usize) -> &[usize] {
+        match self.visible.get(corner) {
+            Some(cell) => cell.get_or_init(|| self.compute_visible(corner)),
+            None => &[],
+        }
+    }
+
+    /// The corners that the point `p` sees, by increasing index: every corner `j` with
+    /// `P_j ≠ p` whose segment from `p` has zero length inside the obstacles' interior (as
+    /// for [`visible_from`](Self::visible_from); computed afresh, `O(n)`). A non-finite `p`
+    /// sees nothing.
+    pub fn visible_from_point(&self, p: Point) -> Vec<usize> {
+        if !(p.x.is_finite() && p.y.is_finite()) {
+            return Vec::new();
+        }
+        let mut blockers = self.raster.as_ref().map(|r| Blockers::new(r, p));
+        (0..self.points.len())
+            .filter(|&j| {
+                let q = self.points[j];
+                if q == p || self.obstacles.corners[j].enters(p - q) {
+                    return false;
+                }
+                if let (Some(r), Some(b)) = (self.raster.as_ref(), blockers.as_mut()) {
+                    if b.blocked(r, q) {
+                        return false;
+                    }
+                }
+                self.exact_clear(p, q)
+            })
+            .collect()
+    }
+
+    /// Whether the segment `ab` has zero length inside the obstacles' interior (on raster
+    /// maps, a pixel walk first rejects segments that certainly cross an obstacle pixel).
+    pub(crate) fn segment_clear(&self, a: Point, b: Point) -> bool {
+        if let Some(r) = &self.raster {
+            if r.first_blocker(r.cell(a), r.cell(b)).is_some() {
+                return false;
+            }
+        }
+        self.exact_clear(a, b)
+    }
+
+    /// Whether the segment `ab` has zero length inside the obstacles' interior, by the
+    /// geometry crate: a segment that does not collide has none; one that collides without
+    /// touching a pinch point has some (the crate's only zero-length collision is at a
+    /// pinch point); the rest are measured.
+    fn exact_clear(&self, a: Point, b: Point) -> bool {
+        let map = self.map;
+        !map.segment_collides(a, b)
+            || (map.segment_touches_pinch(a, b) && map.segment_inside_length(a, b) == 0.0)
+    }
+
+    fn compute_visible(&self, i: usize) -> Vec<usize> {
+        let corners = &self.obstacles.corners;
+        let pi = self.points[i];
+        let ci = &corners[i];
+        let mut blockers = self.raster.as_ref().map(|r| Blockers::new(r, pi));
+        let mut out = Vec::new();
+        for (j, cj) in corners.iter().enumerate() {
+            let pj = cj.p;
+            if j == i || pj == pi {
+                continue;
+            }
+            // Cheap arithmetic first: a segment that starts into the obstacle at either end.
+            let d = pj - pi;
+            if ci.enters(d) || cj.enters(-d) {
+                continue;
+            }
+            // A list already made answers for the pair (the test is a function of the
+            // unordered pair).
+            if let Some(list) = self.visible[j].get() {
+                if list.binary_search(&i).is_ok() {
+                    out.push(j);
+                }
+                continue;
+            }
+            if let (Some(r), Some(b)) = (self.raster.as_ref(), blockers.as_mut()) {
+                if b.blocked(r, pj) {
+                    continue;
+                }
+            }
+            let (a, b) = if i < j { (pi, pj) } else { (pj, pi) };
+            if self.exact_clear(a, b) {
+                out.push(j);
+            }
+        }
+        out
+    }
+
+    /// The obstacle pixels near corner `i` (see [`NearPixels`]), computed on first use.
+    pub(crate) fn near_pixels(&self, i: usize) -> Option<&NearPixels> {
+        let raster = self.raster.as_ref()?;
+        let corner = self.obstacles.corners.get(i)?;
+        Some(self.near[i].get_or_init(|| raster.near_pixels(corner)))
+    }
+
+    /// The shortest collision-free route from `start` to `goal` (touching obstacles
+    /// allowed, squeezing through a pinch point not; see DESIGN), as its polyline: start,
+    /// the convex corners it bends round, goal. `None` when there is none, or when `start`
+    /// or `goal` is not a finite point of the map box or lies inside an obstacle.
+    /// `start == goal` gives the one-point route.
+    ///
+    /// Its length equals that of [`crate::reference::shortest_path`] at clearance 0 (the
+    /// same search, here over this graph's cached lists).
+    pub fn shortest_path(&self, start: Point, goal: Point) -> Option<Vec<Point>> {
+        let ok = |p: Point| {
+            p.x.is_finite()
+                && p.y.is_finite()
+                && self.map.point_in_box(p)
+                && !self.map.point_in_obstacle(p)
+        };
+        if !(ok(start) && ok(goal)) {
+            return None;
+        }
+        if start == goal {
+            return Some(vec![start]);
+        }
+        Context::new(self, start, goal).route(0.0)
+    }
+}
+
+/// A raster map's pixels, bottom-up, for quick sound tests in cell units.
+struct Raster<'m> {
+    grid: &'m OccupancyGrid,
+    width: i64,
+    height: i64,
+    /// Obstacle flags, row `y` (from the bottom) at `y·width`.
+    occ: Vec<bool>,
+    origin: [f64; 2],
+    resolution: f64,
+}
+
+impl<'m> Raster<'m> {
+    fn new(grid: &'m OccupancyGrid) -> Self {
+        let (w, h) = (grid.width() as i64, grid.height() as i64);
+        let occ = (0..h)
+            .flat_map(|y| (0..w).map(move |x| (x, y)))
+            .map(|(x, y)| grid.occ(x, y))
+            .collect();
+        Raster {
+            grid,
+            width: w,
+            height: h,
+            occ,
+            origin: grid.origin(),
+            resolution: grid.resolution(),
+        }
+    }
+
+    /// Whether pixel `(x, y)` (from the bottom-left) is an obstacle; outside: no.
+    #[inline]
+    fn occ(&self, x: i64, y: i64) -> bool {
+        x >= 0
+            && y >= 0
+            && x < self.width
+            && y < self.height
+            && self.occ[(y * self.width + x) as usize]
+    }
+
+    #[inline]
+    fn cell(&self, p: Point) -> (f64, f64) {
+        (
+            (p.x - self.origin[0]) / self.resolution,
+            (p.y - self.origin[1]) / self.resolution,
+        )
+    }
+
+    /// The first obstacle pixel (column and row from the bottom-left) whose open interior
+    /// the segment from `(au, av)` to `(bu, bv)` (cell units) certainly crosses, walking
+    /// from the first point: then the segment has positive length inside the obstacles
+    /// (every obstacle pixel lies inside them). A pixel counts only when the midpoint of
+    /// the segment's piece in it is [`WALK_MARGIN`] inside it; `None` proves nothing.
+    fn first_blocker(&self, (au, av): (f64, f64), (bu, bv): (f64, f64)) -> Option<(i64, i64)> {
+        let (du, dv) = (bu - au, bv - av);
+        if !(du.is_finite() && dv.is_finite()) || (du == 0.0 && dv == 0.0) {
+            return None;
+        }
+        // Along a grid line the walk proves nothing.
+        if (du == 0.0 && au.fract() == 0.0) || (dv == 0.0 && av.fract() == 0.0) {
+            return None;
+        }
+        // Per axis: the next grid line, its parameter, the parameter step and the current
+        // column (or row).
+        let axis = |a: f64, d: f64| -> (f64, f64, f64, i64) {
+            if d > 0.0 {
+                let l = a.floor() + 1.0;
+                (l, (l - a) / d, 1.0 / d, l as i64 - 1)
+            } else if d < 0.0 {
+                let l = a.ceil() - 1.0;
+                (l, (l - a) / d, 1.0 / d, l as i64)
+            } else {
+                (0.0, f64::INFINITY, 0.0, a.floor() as i64)
+            }
+        };
+        let (mut lx, mut tx, ix, mut cx) = axis(au, du);
+        let (mut ly, mut ty, iy, mut cy) = axis(av, dv);
+        let (sx, sy) = (du.signum(), dv.signum());
+        let (kx, ky) = (sx as i64, sy as i64);
+        // Cell coordinates inside the box are >= 0, so truncation is the floor there (and a
+        // point a hair below 0 fails the margin test).
+        let inside = |m: f64, k: i64| {
+            m as i64 == k && m - k as f64 > WALK_MARGIN && k as f64 + 1.0 - m > WALK_MARGIN
+        };
+        let mut t = 0.0f64;
+        loop {
+            let next = tx.min(ty).min(1.0);
+            if self.occ(cx, cy) && next - t > WALK_GAP {
+                let tm = 0.5 * (t + next);
+                if inside(au + tm * du, cx) && inside(av + tm * dv, cy) {
+                    return Some((cx, cy));
+                }
+            }
+            if next >= 1.0 {
+                return None;
+            }
+            t = next;
+            if tx <= next {
+                lx += sx;
+                tx = (lx - au) * ix;
+                cx += kx;
+            }
+            if ty <= next {
+                ly += sy;
+                ty = (ly - av) * iy;
+                cy += ky;
+            }
+        }
+    }
+
+    /// The obstacle pixels near `corner` outside its wedge (see [`NearPixels`]); none
+    /// with `reach = 0` when the corner is not a grid vertex.
+    fn near_pixels(&self, corner: &Corner) -> NearPixels {
+        let none = NearPixels {
+            reach: 0.0,
+            boxes: Vec::new(),
+        };
+        let (u, v) = self.cell(corner.p);
+        let (x, y) = (u.round() as i64, v.round() as i64);
+        if self.grid.world(x, y) != corner.p {
+            return none;
+        }
+        let res = self.resolution;
+        let mut boxes = Vec::new();
+        for (k, &w) in NEAR_WINDOWS.iter().enumerate() {
+            boxes.clear();
+            for cy in (y - w).max(0)..(y + w).min(self.height) {
+                for cx in (x - w).max(0)..(x + w).min(self.width) {
+                    if !self.occ(cx, cy) {
+                        continue;
+                    }
+                    let (lo, hi) = self.grid.cell_box(cx, cy);
+                    let in_wedge = [lo, Point::new(hi.x, lo.y), hi, Point::new(lo.x, hi.y)]
+                        .iter()
+                        .all(|&q| corner.in_wedge(q));
+                    if in_wedge {
+                        continue;
+                    }
+                    let dx = (lo.x - corner.p.x).max(corner.p.x - hi.x).max(0.0);
+                    let dy = (lo.y - corner.p.y).max(corner.p.y - hi.y).max(0.0);
+                    boxes.push((dx.hypot(dy), lo, hi));
+                }
+            }
+            // A pixel nearer than the window's half-size lies inside the window.
+            let window = w as f64 * res * (1.0 - 1e-9);
+            boxes.retain(|b| b.0 < window);
+            boxes.sort_by(|a, b| a.0.total_cmp(&b.0));
+            if boxes.len() > NEAR_PIXELS {
+                let reach = boxes[NEAR_PIXELS].0;
+                boxes.retain(|b| b.0 < reach);
+                return NearPixels { reach, boxes };
+            }
+            if k + 1 == NEAR_WINDOWS.len() {
+                return NearPixels {
+                    reach: window,
+                    boxes,
+                };
+            }
+        }
+        none
+    }
+}
+
+/// Angular bins of [`Blockers`].
+const BINS: usize = 512;
+
+/// The pseudo-angle of `(dx, dy)` in `[0, 4]`, increasing with the angle from the +x axis.
+#[inline]
+fn pseudo_angle(dx: f64, dy: f64) -> f64 {
+    let p = dx / (dx.abs() + dy.abs());
+    if dy >= 0.0 {
+        1.0 - p
+    } else {
+        3.0 + p
+    }
+}
+
+#[inline]
+fn bin_of(a: f64) -> usize {
+    ((a * (BINS as f64 / 4.0)) as usize).min(BINS - 1)
+}
+
+/// The obstacle pixels found blocking segments from one point, by direction: per angular
+/// bin, the nearest pixel known to span (part of) it. A segment from the point that
+/// crosses its bin's pixel is blocked without a walk.
+struct Blockers {
+    /// The point, cell units.
+    o: (f64, f64),
+    /// Per bin: the pixel and its farthest corner's squared distance from `o`.
+    bins: Vec<Option<((i64, i64), f64)>>,
+}
+
+impl Blockers {
+    fn new(raster: &Raster<'_>, p: Point) -> Self {
+        Blockers {
+            o: raster.cell(p),
+            bins: vec![None; BINS],
+        }
+    }
+
+    /// Whether the segment from the point to `q` certainly crosses an obstacle pixel's
+    /// open interior: first against the pixel of its direction's bin, then by a walk (whose
+    /// blocking pixel is remembered).
+    fn blocked(&mut self, raster: &Raster<'_>, q: Point) -> bool {
+        let (ou, ov) = self.o;
+        let (qu, qv) = raster.cell(q);
+        let (du, dv) = (qu - ou, qv - ov);
+        let bin = bin_of(pseudo_angle(du, dv));
+        if let Some((px, _)) = self.bins[bin] {
+            if crosses_pixel(self.o, (du, dv), px) {
+                return true;
+            }
+        }
+        match raster.first_blocker(self.o, (qu, qv)) {
+            Some(px) => {
+                self.remember(px);
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Files pixel `px` under every bin its directions span, where it is nearer than the
+    /// pixel there.
+    fn remember(&mut self, (kx, ky): (i64, i64)) {
+        let (ou, ov) = self.o;
+        let mut angles = [0.0f64; 4];
+        let mut n = 0;
+        let mut far = 0.0f64;
+        for (x, y) in [(kx, ky), (kx + 1, ky), (kx, ky + 1), (kx + 1, ky + 1)] {
+            let (dx, dy) = (x as f64 - ou, y as f64 - ov);
+            far = far.max(dx * dx + dy * dy);
+            if dx != 0.0 || dy != 0.0 {
+                angles[n] = pseudo_angle(dx, dy);
+                n += 1;
+            }
+        }
+        let angles = &mut angles[..n];
+        let span = |a: &[f64]| {
+            a.iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
+                    (lo.min(x), hi.max(x))
+                })
+        };
+        let (mut lo, mut hi) = span(angles);
+        if hi - lo > 2.0 {
+            // The span wraps round the +x axis.
+            for a in angles.iter_mut() {
+                if *a < 2.0 {
+                    *a += 4.0;
+                }
+            }
+            (lo, hi) = span(angles);
+        }
+        let (b0, b1) = (bin_of(lo), (hi * (BINS as f64 / 4.0)) as usize);
+        for b in b0..=b1.max(b0) {
+            let slot = &mut self.bins[b % BINS];
+            if slot.is_none_or(|(_, f)| f > far) {
+                *slot = Some(((kx, ky), far));
+            }
+        }
+    }
+}
+
+/// Whether the segment `o + t·d`, `t ∈ [0, 1]` (cell units) certainly crosses the open
+/// interior of pixel `(kx, ky)`: it meets the pixel shrunk by [`WALK_MARGIN`] in a piece of
+/// positive length.
+#[inline]
+fn crosses_pixel((ou, ov): (f64, f64), (du, dv): (f64, f64), (kx, ky): (i64, i64)) -> bool {
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    for (o, d, k) in [(ou, du, kx as f64), (ov, dv, ky as f64)] {
+        let (min, max) = (k + WALK_MARGIN, k + 1.0 - WALK_MARGIN);
+        if d == 0.0 {
+            if !(min < o && o < max) {
+                return false;
+            }
+        } else {
+            let (t0, t1) = ((min - o) / d, (max - o) / d);
+            let (t0, t1) = if t0 < t1 { (t0, t1) } else { (t1, t0) };
+            lo = lo.max(t0);
+            hi = hi.min(t1);
+        }
+    }
+    hi - lo > WALK_GAP
+}
+
+/// Squared distance from the segment `ab` to the closed box `[lo, hi]` (0 when they meet).
+pub(crate) fn segment_box_dist2(a: Point, b: Point, lo: Point, hi: Point) -> f64 {
+    let d = b - a;
+    // Does the segment meet the box? (slab clip on the closed box)
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    let mut meets = true;
+    for (o, dd, mn, mx) in [(a.x, d.x, lo.x, hi.x), (a.y, d.y, lo.y, hi.y)] {
+        if dd == 0.0 {
+            if o < mn || o > mx {
+                meets = false;
+            }
+        } else {
+            let (u0, u1) = ((mn - o) / dd, (mx - o) / dd);
+            let (u0, u1) = if u0 < u1 { (u0, u1) } else { (u1, u0) };
+            t0 = t0.max(u0);
+            t1 = t1.min(u1);
+        }
+    }
+    if meets && t0 <= t1 {
+        return 0.0;
+    }
+    let point_box = |p: Point| {
+        let dx = (lo.x - p.x).max(p.x - hi.x).max(0.0);
+        let dy = (lo.y - p.y).max(p.y - hi.y).max(0.0);
+        dx * dx + dy * dy
+    };
+    let dd = d.norm_squared();
+    let point_seg = |q: Point| {
+        let t = if dd > 0.0 {
+            ((q - a).dot(&d) / dd).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        (a + d * t - q).norm_squared()
+    };
+    [
+        point_box(a),
+        point_box(b),
+        point_seg(lo),
+        point_seg(hi),
+        point_seg(Point::new(lo.x, hi.y)),
+        point_seg(Point::new(hi.x, lo.y)),
+    ]
+    .into_iter()
+    .fold(f64::INFINITY, f64::min)
+}
+
+pub static CNT: [std::sync::atomic::AtomicUsize; 16] =
+    [const { std::sync::atomic::AtomicUsize::new(0) }; 16];
+pub fn bump(i: usize) {
+    CNT[i].fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+}
+pub fn counts() -> String {
+    let v: Vec<usize> = CNT
+        .iter()
+        .map(|c| c.swap(0, std::sync::atomic::Ordering::Relaxed))
+        .collect();
+    format!("{v:?}")
+}
