@@ -94,6 +94,73 @@ fn reference_front_map1(c: &mut Criterion) {
     group.finish();
 }
 
+/// A 256 x 256 street map in the manner of Moving AI's Boston_0_256, generated so the
+/// bench needs no files: districts of city blocks on street grids turned by different
+/// angles (so block edges are pixel staircases, with thousands of convex corners), streets
+/// 3 to 9 pixels wide, and some blocks left out (squares). Row-major, row 0 the top.
+fn city_mask() -> Vec<bool> {
+    const N: usize = 256;
+    // A small integer hash: deterministic block sizes without a random number crate.
+    let hash = |a: i64, b: i64, k: u64| {
+        let mut h = (a as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+            ^ (b as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
+            ^ k.wrapping_mul(0x1656_67B1_9E37_79F9);
+        h ^= h >> 29;
+        h = h.wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        h ^= h >> 32;
+        h
+    };
+    // Districts: (angle in degrees, block period along u and v).
+    let districts = [
+        (33.0f64, 26.0, 19.0),
+        (-48.0, 23.0, 29.0),
+        (8.0, 31.0, 17.0),
+        (61.0, 21.0, 24.0),
+    ];
+    let mut mask = vec![false; N * N];
+    for row in 0..N {
+        for col in 0..N {
+            let (x, y) = (col as f64 + 0.5, (N - 1 - row) as f64 + 0.5);
+            // District by quadrant, with a wavy border.
+            let wave = 12.0 * (y / 37.0).sin();
+            let d = usize::from(x + wave > 128.0) + 2 * usize::from(y - wave > 120.0);
+            let (deg, pu, pv) = districts[d];
+            let (s, c) = deg.to_radians().sin_cos();
+            let (u, v) = (c * x + s * y, -s * x + c * y);
+            let (bu, bv) = ((u / pu).floor() as i64, (v / pv).floor() as i64);
+            let h = hash(bu, bv, d as u64);
+            if h % 11 == 0 {
+                continue; // a square
+            }
+            let (su, sv) = (3.0 + (h >> 8) as f64 % 7.0, 3.0 + (h >> 16) as f64 % 7.0);
+            let (fu, fv) = (u - bu as f64 * pu, v - bv as f64 * pv);
+            mask[row * N + col] = fu > su && fv > sv;
+        }
+    }
+    mask
+}
+
+/// The reference front on a Boston-sized street map (256 x 256, about 3,600 convex
+/// corners, 40 levels), from a corner square to the opposite corner: with a fresh
+/// visibility graph (as `imoabc reference` runs it) and with a graph whose visible lists
+/// are already cached (a second query on the same map).
+fn reference_front_city(c: &mut Criterion) {
+    let mask = city_mask();
+    let map = ObstacleMap::from_mask(256, 256, &mask, 1.0, [0.0, 0.0]).expect("city map");
+    let (start, goal) = ([4.5, 251.5], [251.5, 4.5]);
+    let mut group = c.benchmark_group("reference front (256 x 256 city, 40 levels)");
+    group.sample_size(10);
+    group.bench_function("fresh graph", |b| {
+        b.iter(|| imoabc::reference::reference_front(&map, start, goal, 40).unwrap())
+    });
+    let graph = imoabc::roadmap::VisibilityGraph::new(&map);
+    imoabc::reference::reference_front_with(&graph, start, goal, 40).unwrap();
+    group.bench_function("cached graph", |b| {
+        b.iter(|| imoabc::reference::reference_front_with(&graph, start, goal, 40).unwrap())
+    });
+    group.finish();
+}
+
 fn whole_uf_run_threads(c: &mut Criterion) {
     let problem = Uf::standard(1).unwrap();
     let mut group =
@@ -127,6 +194,7 @@ criterion_group!(
     imoabc_cycle,
     whole_plan,
     reference_front_map1,
+    reference_front_city,
     whole_uf_run_threads
 );
 criterion_main!(benches);

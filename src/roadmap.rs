@@ -165,14 +165,14 @@ impl<'m> VisibilityGraph<'m> {
         self.exact_clear(a, b)
     }
 
-    /// Whether the segment `ab` has zero length inside the obstacles' interior, by the
-    /// geometry crate: a segment that does not collide has none; one that collides without
-    /// touching a pinch point has some (the crate's only zero-length collision is at a
-    /// pinch point); the rest are measured.
+    /// Whether the segment `ab` has zero length inside the obstacles' interior by the
+    /// geometry crate, up to rounding: it does not collide, or its inside length is at most
+    /// [`inside_tolerance`]. (The crate's inside length of a segment that only touches an
+    /// obstacle can come out a few ulps above zero when the coordinates are not exact
+    /// binary fractions, e.g. a 0.05 m resolution.)
     fn exact_clear(&self, a: Point, b: Point) -> bool {
         let map = self.map;
-        !map.segment_collides(a, b)
-            || (map.segment_touches_pinch(a, b) && map.segment_inside_length(a, b) == 0.0)
+        !map.segment_collides(a, b) || map.segment_inside_length(a, b) <= inside_tolerance(a, b)
     }
 
     fn compute_visible(&self, i: usize) -> Vec<usize> {
@@ -244,6 +244,13 @@ impl<'m> VisibilityGraph<'m> {
     }
 }
 
+/// The inside length up to which a segment counts as not entering the obstacles:
+/// `10⁻⁹·(|ab| + |a|∞ + |b|∞)`, far above the rounding of the geometry crate's clipping and
+/// far below any real crossing of a pixel or polygon.
+pub(crate) fn inside_tolerance(a: Point, b: Point) -> f64 {
+    1e-9 * ((b - a).norm() + a.coords.amax() + b.coords.amax())
+}
+
 /// A raster map's pixels, bottom-up, for quick sound tests in cell units.
 struct Raster<'m> {
     grid: &'m OccupancyGrid,
@@ -300,9 +307,13 @@ impl<'m> Raster<'m> {
         if !(du.is_finite() && dv.is_finite()) || (du == 0.0 && dv == 0.0) {
             return None;
         }
-        // Along a grid line the walk proves nothing.
-        if (du == 0.0 && au.fract() == 0.0) || (dv == 0.0 && av.fract() == 0.0) {
-            return None;
+        // Along a grid line: blocked where the pixels on both sides are obstacles (their
+        // shared open edge is inside the obstacles).
+        if du == 0.0 && au.fract() == 0.0 {
+            return self.along_line(au as i64, av, bv, |k, y| (k - 1, y, k, y));
+        }
+        if dv == 0.0 && av.fract() == 0.0 {
+            return self.along_line(av as i64, au, bu, |k, x| (x, k - 1, x, k));
         }
         // Per axis: the next grid line, its parameter, the parameter step and the current
         // column (or row).
@@ -350,6 +361,27 @@ impl<'m> Raster<'m> {
                 cy += ky;
             }
         }
+    }
+
+    /// The walk of a segment along grid line `k` from coordinate `a` to `b` along the
+    /// line: the first pixel of a pair on both sides of the line (`pair(k, m)` for the
+    /// pixels along it) that are both obstacles, where the segment runs along their shared
+    /// edge for more than [`WALK_MARGIN`].
+    fn along_line(
+        &self,
+        k: i64,
+        a: f64,
+        b: f64,
+        pair: impl Fn(i64, i64) -> (i64, i64, i64, i64),
+    ) -> Option<(i64, i64)> {
+        let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+        let first = (lo.floor() as i64).max(0);
+        let last = (hi.ceil() as i64).min(self.width.max(self.height));
+        (first..last).find_map(|m| {
+            let overlap = (hi.min(m as f64 + 1.0) - lo.max(m as f64)).max(0.0);
+            let (x0, y0, x1, y1) = pair(k, m);
+            (overlap > WALK_MARGIN && self.occ(x0, y0) && self.occ(x1, y1)).then_some((x1, y1))
+        })
     }
 
     /// The obstacle pixels near `corner` outside its wedge (see [`NearPixels`]); none
@@ -573,17 +605,4 @@ pub(crate) fn segment_box_dist2(a: Point, b: Point, lo: Point, hi: Point) -> f64
     ]
     .into_iter()
     .fold(f64::INFINITY, f64::min)
-}
-
-pub static CNT: [std::sync::atomic::AtomicUsize; 16] =
-    [const { std::sync::atomic::AtomicUsize::new(0) }; 16];
-pub fn bump(i: usize) {
-    CNT[i].fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-}
-pub fn counts() -> String {
-    let v: Vec<usize> = CNT
-        .iter()
-        .map(|c| c.swap(0, std::sync::atomic::Ordering::Relaxed))
-        .collect();
-    format!("{v:?}")
 }

@@ -1,26 +1,304 @@
-use imoabc::geometry::ObstacleMap;
-use std::time::Instant;
+//! Tests of the shared roadmap (`imoabc::roadmap::VisibilityGraph`): its shortest path
+//! against the reference search and against a brute-force visibility graph, its visible
+//! lists against brute force (symmetric, exact, complete), reuse across levels and queries,
+//! and bad input.
+
+use imoabc::geometry::{ObstacleMap, Point};
+use imoabc::reference::{
+    max_clearance, max_clearance_with, reference_front, reference_front_with, shortest_path,
+    shortest_path_with,
+};
+use imoabc::roadmap::VisibilityGraph;
+use proptest::prelude::*;
+
+const CASES: [([f64; 2], [f64; 2]); 2] =
+    [([0.0, 0.0], [100.0, 100.0]), ([0.0, 100.0], [100.0, 0.0])];
+
+fn bundled(n: usize) -> ObstacleMap {
+    let path = format!("{}/maps/map{n}.bmp", env!("CARGO_MANIFEST_DIR"));
+    ObstacleMap::load(&path).expect("bundled map loads")
+}
+
+/// A raster map from a row-major mask (row 0 the top row).
+fn mask_map(w: usize, h: usize, mask: &[bool], resolution: f64, origin: [f64; 2]) -> ObstacleMap {
+    ObstacleMap::from_mask(w, h, mask, resolution, origin).unwrap()
+}
+
+fn pt(p: [f64; 2]) -> Point {
+    Point::new(p[0], p[1])
+}
+
+fn length(route: &[Point]) -> f64 {
+    route.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
+}
+
+/// The shortest route over the full visibility graph of the corners (every pair whose
+/// segment does not collide, by the geometry crate), by Dijkstra: an independent check of
+/// the bitangent search.
+fn brute_shortest(map: &ObstacleMap, corners: &[Point], s: Point, g: Point) -> Option<f64> {
+    let mut nodes = vec![s, g];
+    nodes.extend(corners.iter().copied().filter(|&c| c != s && c != g));
+    let n = nodes.len();
+    let mut dist = vec![f64::INFINITY; n];
+    let mut done = vec![false; n];
+    dist[0] = 0.0;
+    loop {
+        let u = (0..n)
+            .filter(|&i| !done[i] && dist[i].is_finite())
+            .min_by(|&a, &b| dist[a].total_cmp(&dist[b]))?;
+        if u == 1 {
+            return Some(dist[1]);
+        }
+        done[u] = true;
+        for v in 0..n {
+            if done[v] || map.segment_collides(nodes[u], nodes[v]) {
+                continue;
+            }
+            let d = dist[u] + (nodes[v] - nodes[u]).norm();
+            if d < dist[v] {
+                dist[v] = d;
+            }
+        }
+    }
+}
+
+/// The brute-force check of the visible lists: symmetric, every listed segment with zero
+/// inside length up to rounding, and every pair with zero inside length listed.
+fn check_lists(map: &ObstacleMap, graph: &VisibilityGraph<'_>, what: &str) {
+    let corners = graph.corners();
+    let n = corners.len();
+    for i in 0..n {
+        let list = graph.visible_from(i);
+        assert!(
+            list.windows(2).all(|w| w[0] < w[1]),
+            "{what}: {i} not sorted"
+        );
+        for j in 0..n {
+            let (a, b) = if i < j {
+                (corners[i], corners[j])
+            } else {
+                (corners[j], corners[i])
+            };
+            let listed = list.binary_search(&j).is_ok();
+            if i == j || a == b {
+                assert!(!listed, "{what}: {i} lists itself or its twin {j}");
+                continue;
+            }
+            assert_eq!(
+                listed,
+                graph.visible_from(j).binary_search(&i).is_ok(),
+                "{what}: {i} - {j} not symmetric"
+            );
+            let inside = map.segment_inside_length(a, b);
+            let tolerance = 1e-9 * ((b - a).norm() + a.coords.amax() + b.coords.amax());
+            if listed {
+                assert!(
+                    inside <= tolerance,
+                    "{what}: listed {a} -> {b} has inside length {inside}"
+                );
+            } else {
+                assert!(
+                    inside > 0.0,
+                    "{what}: {a} -> {b} has zero inside length but is not listed"
+                );
+            }
+        }
+    }
+}
 
 #[test]
-#[ignore]
-fn scratch_search() {
-    rayon::ThreadPoolBuilder::new().num_threads(1).build_global().unwrap();
-    let map = ObstacleMap::load("/tmp/mai/boston.pgm").unwrap();
-    let g = imoabc::roadmap::VisibilityGraph::new(&map);
-    let t = Instant::now();
-    for i in 0..g.corners().len() { g.visible_from(i); }
-    println!("all lists {:?}", t.elapsed());
-    let top = imoabc::reference::max_clearance_with(&g, [125.5, 254.5], [26.5, 22.5]);
-    imoabc::roadmap::counts();
-    let t = Instant::now();
-    let f = imoabc::reference::reference_front_with(&g, [125.5, 254.5], [26.5, 22.5], 40).unwrap();
-    println!("front {:?} {}", t.elapsed(), f.points.len());
-    imoabc::roadmap::counts();
-    for k in [1, 10, 20, 30, 39] {
-        let c = top * k as f64 / 39.0;
-        let t = Instant::now();
-        let p = imoabc::reference::shortest_path_with(&g, [125.5, 254.5], [26.5, 22.5], c).unwrap();
-        println!("{k}:{:.1}ms {}", t.elapsed().as_secs_f64()*1e3, imoabc::roadmap::counts());
-        let _ = p;
+fn graph_is_send_and_sync() {
+    fn assert_send_sync<T: Send + Sync>() {}
+    assert_send_sync::<VisibilityGraph<'static>>();
+}
+
+#[test]
+fn shortest_path_matches_the_reference_and_brute_force_on_the_bundled_maps() {
+    for n in 1..=4 {
+        let map = bundled(n);
+        let graph = VisibilityGraph::new(&map);
+        for (s, g) in CASES {
+            let what = format!("map{n} {s:?}->{g:?}");
+            let route = graph.shortest_path(pt(s), pt(g)).expect("a route");
+            assert_eq!(route.first(), Some(&pt(s)), "{what}");
+            assert_eq!(route.last(), Some(&pt(g)), "{what}");
+            assert!(!map.polyline_collides(&route), "{what}: collides");
+            let len = length(&route);
+            let reference = shortest_path(&map, s, g, 0.0).expect("a reference route");
+            assert!(
+                close(len, reference.length),
+                "{what}: {len} vs reference {}",
+                reference.length
+            );
+            let brute = brute_shortest(&map, graph.corners(), pt(s), pt(g)).unwrap();
+            assert!(close(len, brute), "{what}: {len} vs brute force {brute}");
+        }
+    }
+}
+
+#[test]
+fn visible_lists_are_symmetric_exact_and_complete_on_the_bundled_maps() {
+    for n in 1..=4 {
+        let map = bundled(n);
+        let graph = VisibilityGraph::new(&map);
+        check_lists(&map, &graph, &format!("map{n}"));
+        // The lists from a point agree with brute force as well.
+        for (s, _) in CASES {
+            let from = graph.visible_from_point(pt(s));
+            for (j, &q) in graph.corners().iter().enumerate() {
+                let inside = map.segment_inside_length(pt(s), q);
+                if from.binary_search(&j).is_ok() {
+                    assert!(inside <= 1e-6 && q != pt(s), "map{n}: {s:?} -> {q} listed");
+                } else {
+                    assert!(
+                        inside > 0.0 || q == pt(s),
+                        "map{n}: {s:?} -> {q} not listed"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn a_graph_reused_across_queries_gives_the_fronts_of_fresh_ones() {
+    let map = bundled(3);
+    let graph = VisibilityGraph::new(&map);
+    // Warm the cache with other queries first (and some lists out of order).
+    for i in (0..graph.corners().len()).rev().step_by(7) {
+        graph.visible_from(i);
+    }
+    let other = reference_front_with(&graph, [10.0, 50.0], [90.0, 50.0], 5);
+    assert_eq!(other, reference_front(&map, [10.0, 50.0], [90.0, 50.0], 5));
+    for (s, g) in CASES {
+        let fresh = reference_front(&map, s, g, 12).unwrap();
+        let reused = reference_front_with(&graph, s, g, 12).unwrap();
+        assert_eq!(fresh, reused, "{s:?}->{g:?}");
+        // And on one thread, with the cache now full.
+        let one = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap()
+            .install(|| reference_front_with(&graph, s, g, 12).unwrap());
+        assert_eq!(fresh, one);
+        assert_eq!(max_clearance(&map, s, g), max_clearance_with(&graph, s, g));
+        assert_eq!(
+            shortest_path(&map, s, g, 1.5),
+            shortest_path_with(&graph, s, g, 1.5)
+        );
+    }
+}
+
+#[test]
+fn bad_input_is_no_route_and_out_of_range_lists_are_empty() {
+    let map = bundled(1);
+    let graph = VisibilityGraph::new(&map);
+    assert!(std::ptr::eq(graph.map(), &map));
+    assert!(graph.visible_from(usize::MAX).is_empty());
+    assert!(graph.visible_from(graph.corners().len()).is_empty());
+    assert!(graph
+        .visible_from_point(Point::new(f64::NAN, 1.0))
+        .is_empty());
+    let ok = Point::new(0.0, 0.0);
+    for bad in [
+        Point::new(f64::NAN, 0.0),
+        Point::new(-1.0, 0.0),
+        Point::new(0.0, 100.5),
+        Point::new(f64::INFINITY, 3.0),
+    ] {
+        assert_eq!(graph.shortest_path(bad, ok), None);
+        assert_eq!(graph.shortest_path(ok, bad), None);
+    }
+    // Inside an obstacle: the centre of one (an obstacle pixel's centre).
+    let grid = map.occupancy().unwrap();
+    let (col, row) = (0..100)
+        .flat_map(|r| (0..100).map(move |c| (c, r)))
+        .find(|&(c, r)| grid.is_obstacle(c, r))
+        .unwrap();
+    let inside = Point::new(col as f64 + 0.5, 99.0 - row as f64 + 0.5);
+    assert!(map.point_in_obstacle(inside));
+    assert_eq!(graph.shortest_path(inside, ok), None);
+    assert_eq!(graph.shortest_path(ok, ok), Some(vec![ok]));
+    // A walled-in start has no route.
+    let mut mask = vec![false; 30 * 30];
+    for r in 10..=20 {
+        for c in 10..=20 {
+            mask[r * 30 + c] = r == 10 || r == 20 || c == 10 || c == 20;
+        }
+    }
+    let walled = mask_map(30, 30, &mask, 1.0, [0.0, 0.0]);
+    let g = VisibilityGraph::new(&walled);
+    assert_eq!(g.shortest_path(Point::new(15.0, 15.0), ok), None);
+    assert!(shortest_path(&walled, [15.0, 15.0], [0.0, 0.0], 0.0).is_none());
+}
+
+/// A random mask, start and goal, and a map scale (resolution, origin).
+fn random_case() -> impl Strategy<Value = (usize, usize, Vec<bool>, [f64; 4], bool)> {
+    (2usize..=12, 2usize..=12).prop_flat_map(|(w, h)| {
+        (
+            Just(w),
+            Just(h),
+            proptest::collection::vec(proptest::bool::weighted(0.35), w * h),
+            [0.0f64..1.0, 0.0..1.0, 0.0..1.0, 0.0..1.0],
+            proptest::bool::weighted(0.3),
+        )
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// On random masks up to 12 x 12 (unit pixels, or 0.05 m pixels shifted off the
+    /// origin), with random free start and goal (grid vertices or arbitrary points):
+    /// the graph's shortest path and the reference's are both absent or equally long, and
+    /// equal to the brute-force visibility graph's; the lists pass the brute-force check.
+    #[test]
+    fn random_maps_agree_with_the_reference((w, h, mut mask, u, scaled) in random_case()) {
+        let (res, origin) = if scaled { (0.05, [-1.3, 2.7]) } else { (1.0, [0.0, 0.0]) };
+        // Start and goal in cell units (grid vertices or arbitrary points), made free by
+        // clearing the pixels they touch.
+        let lattice = u[0] < 0.5;
+        let at = |fx: f64, fy: f64| {
+            let (x, y) = (fx * w as f64, fy * h as f64);
+            if lattice { (x.round(), y.round()) } else { (x, y) }
+        };
+        let (su, mut gu) = (at(u[0], u[1]), at(u[2], u[3]));
+        if su == gu {
+            gu = if su == (0.0, 0.0) { (w as f64, h as f64) } else { (0.0, 0.0) };
+        }
+        for (x, y) in [su, gu] {
+            for row in 0..h {
+                for col in 0..w {
+                    // Pixel (col, row) covers [col, col + 1] x [h - 1 - row, h - row].
+                    let (x0, y0) = (col as f64, (h - 1 - row) as f64);
+                    if (x0..=x0 + 1.0).contains(&x) && (y0..=y0 + 1.0).contains(&y) {
+                        mask[row * w + col] = false;
+                    }
+                }
+            }
+        }
+        let map = mask_map(w, h, &mask, res, origin);
+        let graph = VisibilityGraph::new(&map);
+        check_lists(&map, &graph, "random map");
+        let world = |(x, y): (f64, f64)| Point::new(origin[0] + x * res, origin[1] + y * res);
+        let (s, g) = (world(su), world(gu));
+        prop_assert!(!map.point_in_obstacle(s) && !map.point_in_obstacle(g));
+        let route = graph.shortest_path(s, g);
+        let reference = shortest_path(&map, [s.x, s.y], [g.x, g.y], 0.0);
+        let brute = brute_shortest(&map, graph.corners(), s, g);
+        match (&route, &reference, brute) {
+            (None, None, None) => {}
+            (Some(r), Some(p), Some(b)) => {
+                let len = length(r);
+                prop_assert!(close(len, p.length), "{} vs reference {}", len, p.length);
+                prop_assert!(close(len, b), "{} vs brute force {}", len, b);
+                prop_assert!(!map.polyline_collides(r));
+            }
+            _ => prop_assert!(false, "route {:?}, reference {:?}, brute force {:?}", route, reference, brute),
+        }
     }
 }

@@ -27,6 +27,12 @@ pub struct ScenArgs {
     /// Settings preset: guided or paper.
     #[arg(long, default_value = "guided")]
     pub preset: Preset,
+    /// Colony size (default: the preset's).
+    #[arg(long)]
+    pub colony: Option<usize>,
+    /// Iterations (default: the preset's).
+    #[arg(long)]
+    pub iterations: Option<usize>,
     /// Seed of every plan.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -139,13 +145,19 @@ pub fn run(args: &ScenArgs) -> Result<(), CliError> {
         let (start, goal) = ([s.x, s.y], [g.x, g.y]);
         let row = pool.install(|| -> Result<ScenRow, CliError> {
             let t0 = Instant::now();
-            let result = Planner::new(&map)
+            let mut planner = Planner::new(&map)
                 .start(start)
                 .goal(goal)
                 .algorithm(args.algorithm)
                 .preset(args.preset)
-                .seed(args.seed)
-                .plan()?;
+                .seed(args.seed);
+            if let Some(n) = args.colony {
+                planner = planner.colony(n);
+            }
+            if let Some(n) = args.iterations {
+                planner = planner.iterations(n);
+            }
+            let result = planner.plan()?;
             let plan_seconds = t0.elapsed().as_secs_f64();
             let t1 = Instant::now();
             let front = reference_front(&map, start, goal, args.reference_levels)?;

@@ -29,6 +29,9 @@ use crate::roadmap::VisibilityGraph;
 /// Largest lattice side; larger grids are min-pooled into square blocks.
 const MAX_LATTICE_SIDE: usize = 512;
 
+/// Clearance levels at which the shortest guide's corridor is inflated.
+const INFLATE_LEVELS: usize = 12;
+
 /// Side of the lattice sampled on polygon maps (which have no occupancy grid).
 const POLYGON_LATTICE_SIDE: usize = 160;
 
@@ -228,9 +231,15 @@ impl ClearanceLattice {
         )
     }
 
-    /// The 8 neighbours of cell `k` with their step lengths (in cells); a diagonal step
-    /// needs both orthogonal cells passable too.
-    fn neighbours(&self, k: usize, ok: impl Fn(usize) -> bool, mut visit: impl FnMut(usize, f64)) {
+    /// The 8 neighbours of cell `k` with their step lengths (in cells) and the smallest
+    /// clearance of the cells the step passes (the neighbour, and for a diagonal step both
+    /// orthogonal cells too); `ok` must hold for all of them.
+    fn neighbours(
+        &self,
+        k: usize,
+        ok: impl Fn(usize) -> bool,
+        mut visit: impl FnMut(usize, f64, f64),
+    ) {
         let (cx, cy) = ((k % self.w) as i64, (k / self.w) as i64);
         let at = |x: i64, y: i64| -> Option<usize> {
             (x >= 0 && y >= 0 && x < self.w as i64 && y < self.h as i64)
@@ -239,7 +248,7 @@ impl ClearanceLattice {
         for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
             if let Some(n) = at(cx + dx, cy + dy) {
                 if ok(n) {
-                    visit(n, 1.0);
+                    visit(n, 1.0, self.clear[n]);
                 }
             }
         }
@@ -250,7 +259,8 @@ impl ClearanceLattice {
                 continue;
             };
             if ok(n) && ok(a) && ok(b) {
-                visit(n, std::f64::consts::SQRT_2);
+                let gate = self.clear[n].min(self.clear[a]).min(self.clear[b]);
+                visit(n, std::f64::consts::SQRT_2, gate);
             }
         }
     }
@@ -275,8 +285,8 @@ impl ClearanceLattice {
             self.neighbours(
                 k,
                 |n| clear[n] > 0.0,
-                |n, _| {
-                    let nb = b.min(clear[n]);
+                |n, _, gate| {
+                    let nb = b.min(gate);
                     if nb > best[n] {
                         push.push((nb, n));
                     }
@@ -320,7 +330,7 @@ impl ClearanceLattice {
             }
             let dk = dist[k];
             let mut relax = Vec::with_capacity(8);
-            self.neighbours(k, ok, |m, step| relax.push((m, dk + step)));
+            self.neighbours(k, ok, |m, step, _| relax.push((m, dk + step)));
             for (m, d) in relax {
                 if d < dist[m] {
                     dist[m] = d;
@@ -451,6 +461,26 @@ pub fn find_guides(
     let lattice = ClearanceLattice::new(map);
     let (s, g) = (lattice.cell_of(start), lattice.cell_of(goal));
     let bottleneck = lattice.bottleneck(s, g).unwrap_or(0.0);
+    // The shortest guide's own corridor at rising clearances (see `polish::inflate`),
+    // spaced quadratically (dense near 0, where corridors are narrow): the shortest
+    // routes at small clearances, which the lattice's coarse thresholds miss.
+    let end_clearance = map
+        .segment_clearance(start, start)
+        .distance
+        .min(map.segment_clearance(goal, goal).distance);
+    if let Some(shortest) = guides.first().map(|g| g.points.clone()) {
+        let top = end_clearance.min(bottleneck);
+        for k in 1..=INFLATE_LEVELS {
+            let c = top * (k as f64 / INFLATE_LEVELS as f64).powi(2);
+            let Some(points) = super::polish::inflate(map, &shortest, c) else {
+                break;
+            };
+            guides.push(Guide {
+                points,
+                clearance: c,
+            });
+        }
+    }
     let tol = 0.5 * lattice.cell;
     if bottleneck > 0.0 {
         for k in (1..=levels).rev() {
@@ -485,6 +515,28 @@ pub fn find_guides(
             guides.push(Guide {
                 points,
                 clearance: cc,
+            });
+        }
+    }
+    // Above the lattice's bottleneck (which diagonal streets cost up to a cell): inflate the
+    // widest guide in steps of 4 % until its corridor is full.
+    if let Some(top) = guides
+        .iter()
+        .max_by(|a, b| a.clearance.total_cmp(&b.clearance))
+        .filter(|g| g.clearance > 0.0)
+        .cloned()
+    {
+        for j in 1..=INFLATE_LEVELS {
+            let c = top.clearance * (1.0 + 0.04 * j as f64);
+            if c >= end_clearance {
+                break;
+            }
+            let Some(points) = super::polish::inflate(map, &top.points, c) else {
+                break;
+            };
+            guides.push(Guide {
+                points,
+                clearance: c,
             });
         }
     }

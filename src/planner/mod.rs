@@ -165,6 +165,15 @@ impl Preset {
         }
     }
 
+    /// The preset's stagnation rule (see [`Planner::patience`]): 20 cycles for guided,
+    /// none for the paper (which always runs its 200 iterations).
+    pub fn patience(self) -> Option<usize> {
+        match self {
+            Preset::Guided => Some(DEFAULT_PATIENCE),
+            Preset::Paper => None,
+        }
+    }
+
     /// The preset's encoding.
     pub fn encoding(self) -> Encoding {
         match self {
@@ -190,6 +199,12 @@ impl std::str::FromStr for Preset {
     }
 }
 
+/// Cycles without a gain of the archive's hypervolume after which a guided plan stops.
+pub const DEFAULT_PATIENCE: usize = 20;
+
+/// Relative hypervolume gain that counts as progress for [`Planner::patience`].
+pub const PATIENCE_GAIN: f64 = 1e-4;
+
 /// Clearance thresholds of the guide search (see [`guides`]).
 pub const GUIDE_LEVELS: usize = 24;
 
@@ -208,6 +223,7 @@ pub struct Planner<'m, 'o> {
     waypoints: usize,
     encoding: Encoding,
     safe_distance: Option<f64>,
+    patience: Option<usize>,
     seed: u64,
     threads: Option<usize>,
     observer: Option<Box<ProgressFn<'o>>>,
@@ -229,6 +245,7 @@ impl<'m, 'o> Planner<'m, 'o> {
             waypoints: DEFAULT_WAYPOINTS,
             encoding: Preset::default().encoding(),
             safe_distance: None,
+            patience: Preset::default().patience(),
             seed: 0,
             threads: None,
             observer: None,
@@ -271,6 +288,16 @@ impl<'m, 'o> Planner<'m, 'o> {
     pub fn preset(mut self, preset: Preset) -> Self {
         self.encoding = preset.encoding();
         self.waypoints = DEFAULT_WAYPOINTS;
+        self.patience = preset.patience();
+        self
+    }
+
+    /// Stop early once the archive's hypervolume (of (length, −safety), reference point
+    /// twice the first feasible length found, safety 0) has not grown by more than
+    /// [`PATIENCE_GAIN`] (relative) for this many cycles; `None` always runs all
+    /// iterations. Default: the preset's ([`Preset::patience`]).
+    pub fn patience(mut self, cycles: Option<usize>) -> Self {
+        self.patience = cycles;
         self
     }
 
@@ -406,9 +433,13 @@ impl<'m, 'o> Planner<'m, 'o> {
         let iterations = self.iterations;
         let mut history = Vec::with_capacity(iterations + 1);
         let mut user = self.observer.take();
+        let mut stall = Stall::new(self.patience);
         let mut watch = |r: &CycleReport<'_>| {
             let point = history_point(r);
             history.push(point);
+            if stall.stagnant(r) {
+                return ControlFlow::Break(());
+            }
             match user.as_mut() {
                 Some(f) => f(&Progress {
                     cycle: r.cycle,
@@ -436,6 +467,52 @@ impl<'m, 'o> Planner<'m, 'o> {
             stop_reason: result.stop_reason,
             history,
         })
+    }
+}
+
+/// The stagnation rule of [`Planner::patience`].
+struct Stall {
+    patience: Option<usize>,
+    reference_length: Option<f64>,
+    best: f64,
+    since: usize,
+}
+
+impl Stall {
+    fn new(patience: Option<usize>) -> Self {
+        Self {
+            patience,
+            reference_length: None,
+            best: 0.0,
+            since: 0,
+        }
+    }
+
+    /// Whether the run has made no progress for `patience` cycles (after this report).
+    fn stagnant(&mut self, r: &CycleReport<'_>) -> bool {
+        let Some(patience) = self.patience else {
+            return false;
+        };
+        let points: Vec<[f64; 2]> = r
+            .front
+            .iter()
+            .filter(|s| s.is_feasible() && s.objectives.len() == 2)
+            .map(|s| [s.objectives[0], s.objectives[1]])
+            .collect();
+        if points.is_empty() {
+            return false;
+        }
+        let l = *self
+            .reference_length
+            .get_or_insert_with(|| 2.0 * points.iter().map(|p| p[0]).fold(f64::INFINITY, f64::min));
+        let hv = imoabc_core::indicators::hypervolume(&points, &[l, 0.0]).unwrap_or(0.0);
+        if hv > self.best * (1.0 + PATIENCE_GAIN) {
+            self.best = hv;
+            self.since = 0;
+        } else {
+            self.since += 1;
+        }
+        self.since >= patience
     }
 }
 

@@ -14,6 +14,8 @@ use imoabc_geometry::{ObstacleMap, Point};
 const SWEEPS: usize = 3;
 /// Bisection steps per move.
 const STEPS: usize = 4;
+/// Push rounds of [`inflate`].
+const INFLATE_ROUNDS: usize = 40;
 
 /// Whether segment `ab` is inside the box, collision-free and (for `c > 0`) at least `c`
 /// from the obstacles.
@@ -77,6 +79,85 @@ pub fn tighten(map: &ObstacleMap, route: &mut [Point], clearance: f64) -> usize 
         }
     }
     moves
+}
+
+/// For a segment `ab` that touches an obstacle at `at`: the unit normal pointing to the
+/// side where a point a little off `at` is farther from the obstacles.
+fn free_side(
+    map: &ObstacleMap,
+    a: Point,
+    b: Point,
+    at: Point,
+    scale: f64,
+) -> Option<nalgebra_vec::V> {
+    let d = (b - a).try_normalize(1e-12)?;
+    let left = nalgebra_vec::V::new(-d.y, d.x);
+    let eps = 1e-3 * scale + 1e-9;
+    let side = |s: f64| {
+        let p = at + left * (s * eps);
+        if map.point_in_obstacle(p) {
+            -1.0
+        } else {
+            map.segment_clearance(p, p).distance
+        }
+    };
+    let (l, r) = (side(1.0), side(-1.0));
+    if l <= 0.0 && r <= 0.0 {
+        return None;
+    }
+    Some(if l >= r { left } else { -left })
+}
+
+mod nalgebra_vec {
+    pub type V = imoabc_geometry::parry2d_f64::na::Vector2<f64>;
+}
+
+/// A route in the same corridor as `route` that keeps clearance at least `clearance`:
+/// every segment (after subdividing twice) closer than that to an obstacle pushes its
+/// ends away from its nearest obstacle point (to the free side when it touches one), for
+/// up to `INFLATE_ROUNDS` rounds, then the result is [`tighten`]ed at that clearance. `None` when the pushed
+/// route still comes closer than `clearance`, collides or leaves the box (the corridor
+/// is too narrow, or start or goal is too close to an obstacle).
+pub fn inflate(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec<Point>> {
+    if route.len() < 2 || clearance <= 0.0 {
+        return None;
+    }
+    let target = clearance * 1.05;
+    let mut r = subdivide(&subdivide(route));
+    let n = r.len();
+    let ok = |r: &[Point]| r.windows(2).all(|w| keeps(map, w[0], w[1], clearance));
+    let mut done = false;
+    for _ in 0..INFLATE_ROUNDS {
+        // Every segment closer than the target pushes its movable ends away from its
+        // nearest obstacle point (along the outward bisector when it touches one).
+        for i in 0..n - 1 {
+            let c = map.segment_clearance(r[i], r[i + 1]);
+            if c.distance >= target {
+                continue;
+            }
+            let away = if c.distance > 1e-9 {
+                Some((c.on_segment - c.on_obstacle) / c.distance)
+            } else {
+                free_side(map, r[i], r[i + 1], c.on_segment, target)
+            };
+            let Some(dir) = away else { continue };
+            let push = dir * (target - c.distance);
+            for j in [i, i + 1] {
+                if j > 0 && j < n - 1 {
+                    r[j] += push;
+                }
+            }
+        }
+        if ok(&r) {
+            done = true;
+            break;
+        }
+    }
+    if !done {
+        return None;
+    }
+    tighten(map, &mut r, clearance);
+    ok(&r).then_some(r)
 }
 
 #[cfg(test)]

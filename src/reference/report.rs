@@ -9,20 +9,24 @@ use super::ReferenceFront;
 /// compared with the top point (the top is a bracket's lower end, 10⁻⁴ below the truth).
 const TOP_SLACK: f64 = 1e-3;
 
-/// The straight-line distance from start to goal.
+/// The length scale of the hypervolume's reference point: the longer of the straight
+/// start–goal distance and the exact shortest route (on maps where routes wind, the
+/// shortest route can be many times the straight line).
 fn straight_length(reference: &ReferenceFront) -> f64 {
     let [sx, sy] = reference.start;
     let [gx, gy] = reference.goal;
-    (gx - sx).hypot(gy - sy)
+    let shortest = reference.points.first().map_or(0.0, |p| p.length);
+    (gx - sx).hypot(gy - sy).max(shortest)
 }
 
 /// The hypervolume of a planner run's front divided by that of the reference front.
 ///
 /// `front` holds the run's routes as `(length, safety)` pairs. Both fronts are taken in the
-/// minimised space `(length, −safety)` with the reference point
-/// `(2 × straight-line length, 0)` (twice the start–goal distance, zero clearance), and
-/// measured with [`imoabc_core::indicators::hypervolume`]. Routes longer than twice the
-/// straight line or with zero safety add nothing.
+/// minimised space `(length, −safety)` with the reference point `(2 × L, 0)`, where `L` is
+/// the longer of the straight start–goal distance and the exact shortest route (so a map
+/// where routes wind gets a reference point beyond its routes), and measured with
+/// [`imoabc_core::indicators::hypervolume`]. Routes longer than `2 L` or with zero safety
+/// add nothing.
 ///
 /// The reference front is the physical limit, so the ratio is at most 1 up to the
 /// reference's arc approximation (its lengths are within 0.03 % above exact) and clearance

@@ -304,12 +304,9 @@ impl Search<'_, '_, '_> {
         {
             return true;
         }
-        crate::roadmap::bump(0);
         if let Some(ok) = self.arc_near_pixels(cand.from / 2, &pts) {
-            crate::roadmap::bump(if ok { 1 } else { 2 });
             return ok;
         }
-        crate::roadmap::bump(3);
         pts.windows(2).all(|w| self.segment_free(w[0], w[1]))
     }
 
