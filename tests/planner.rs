@@ -240,3 +240,26 @@ fn a_route_through_a_pinch_corner_is_infeasible_to_the_optimizer() {
         "(10, 0.4) -> (10.6, 1.7) crosses cell (10, row 1): {beside}"
     );
 }
+
+/// Issue 10: sizes that cannot fit in memory are refused up front, not aborted on.
+#[test]
+fn huge_sizes_are_errors_not_aborts() {
+    let map = bundled(1);
+    let colony = Planner::new(&map).colony(1_000_000_000).plan();
+    let msg = colony.unwrap_err().to_string();
+    assert!(msg.contains("population of 1000000000"), "{msg}");
+    let waypoints = Planner::new(&map).waypoints(1 << 40).plan();
+    assert!(waypoints
+        .unwrap_err()
+        .to_string()
+        .contains("waypoints must be at most"));
+    // Just below the limits is accepted (and the limit is on values, not on the colony).
+    let ok = Planner::new(&map)
+        .colony(4)
+        .iterations(1)
+        .waypoints(imoabc::planner::MAX_WAYPOINTS)
+        .preset(imoabc::planner::Preset::Paper)
+        .waypoints(imoabc::planner::MAX_WAYPOINTS)
+        .plan();
+    assert!(ok.is_ok(), "{:?}", ok.err());
+}

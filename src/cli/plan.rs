@@ -43,6 +43,10 @@ pub struct PlanArgs {
     /// start→goal) or free (x, y per waypoint).
     #[arg(long)]
     pub encoding: Option<Encoding>,
+    /// Stop after this many cycles without a gain of the archive's hypervolume (0: run
+    /// every iteration; default: the preset's, 20 for guided, none for paper).
+    #[arg(long)]
+    pub patience: Option<usize>,
     /// Cap safety at this distance (the paper's safe distance).
     #[arg(long)]
     pub safe_distance: Option<f64>,
@@ -127,6 +131,11 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
         .preset(args.preset)
         .waypoints(args.waypoints)
         .encoding(args.encoding.unwrap_or(args.preset.encoding()))
+        .patience(match args.patience {
+            Some(0) => None,
+            Some(n) => Some(n),
+            None => args.preset.patience(),
+        })
         .safe_distance(args.safe_distance)
         .seed(args.seed)
         .threads(args.threads)

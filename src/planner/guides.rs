@@ -27,10 +27,13 @@ use imoabc_geometry::{ObstacleMap, Point};
 use crate::roadmap::VisibilityGraph;
 
 /// Largest lattice side; larger grids are min-pooled into square blocks.
-const MAX_LATTICE_SIDE: usize = 512;
+const MAX_LATTICE_SIDE: usize = 256;
 
 /// Clearance levels at which the shortest guide's corridor is inflated.
 const INFLATE_LEVELS: usize = 12;
+
+/// Bisection steps for the largest inflation of the widest guide.
+const INFLATE_BISECTIONS: usize = 6;
 
 /// Side of the lattice sampled on polygon maps (which have no occupancy grid).
 const POLYGON_LATTICE_SIDE: usize = 160;
@@ -518,25 +521,44 @@ pub fn find_guides(
             });
         }
     }
-    // Above the lattice's bottleneck (which diagonal streets cost up to a cell): inflate the
-    // widest guide in steps of 4 % until its corridor is full.
+    // Above the lattice's bottleneck (which diagonal streets and pooled blocks cost up to a
+    // cell): find by bisection how far the widest guide's corridor can be inflated (at
+    // most to the endpoints' clearance), then add guides evenly up to there.
     if let Some(top) = guides
         .iter()
         .max_by(|a, b| a.clearance.total_cmp(&b.clearance))
         .filter(|g| g.clearance > 0.0)
         .cloned()
     {
-        for j in 1..=INFLATE_LEVELS {
-            let c = top.clearance * (1.0 + 0.04 * j as f64);
-            if c >= end_clearance {
+        let (mut lo, mut hi) = (top.clearance, end_clearance);
+        let mut best: Option<(f64, Vec<Point>)> = None;
+        for _ in 0..INFLATE_BISECTIONS {
+            if hi <= lo * 1.01 {
                 break;
             }
-            let Some(points) = super::polish::inflate(map, &top.points, c) else {
-                break;
-            };
+            let mid = 0.5 * (lo + hi);
+            match super::polish::inflate(map, &top.points, mid) {
+                Some(points) => {
+                    lo = mid;
+                    best = Some((mid, points));
+                }
+                None => hi = mid,
+            }
+        }
+        if let Some((cmax, points)) = best {
+            for j in 1..INFLATE_LEVELS / 2 {
+                let c =
+                    top.clearance + (cmax - top.clearance) * j as f64 / (INFLATE_LEVELS / 2) as f64;
+                if let Some(points) = super::polish::inflate(map, &top.points, c) {
+                    guides.push(Guide {
+                        points,
+                        clearance: c,
+                    });
+                }
+            }
             guides.push(Guide {
                 points,
-                clearance: c,
+                clearance: cmax,
             });
         }
     }

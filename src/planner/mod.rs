@@ -229,6 +229,9 @@ pub struct Planner<'m, 'o> {
     observer: Option<Box<ProgressFn<'o>>>,
 }
 
+/// The largest number of intermediate waypoints a plan accepts.
+pub const MAX_WAYPOINTS: usize = 10_000;
+
 /// The default number of intermediate waypoints.
 pub const DEFAULT_WAYPOINTS: usize = 6;
 
@@ -374,6 +377,12 @@ impl<'m, 'o> Planner<'m, 'o> {
             return Err(PlanError::InvalidSetting(
                 "waypoints must be at least 1".into(),
             ));
+        }
+        if self.waypoints > MAX_WAYPOINTS {
+            return Err(PlanError::InvalidSetting(format!(
+                "waypoints must be at most {MAX_WAYPOINTS}, got {}",
+                self.waypoints
+            )));
         }
         if self.iterations == 0 {
             return Err(PlanError::InvalidSetting(

@@ -230,6 +230,10 @@ pub trait Algorithm {
     /// A short lowercase name ("imoabc", "nsga2", ...).
     fn name(&self) -> &'static str;
 
+    /// The number of solutions it keeps (colony, swarm, population), for the size check
+    /// of [`optimize`] ([`MAX_POPULATION_VALUES`]).
+    fn population(&self) -> usize;
+
     /// Checks the configuration (zero colony, NaN rates, ...) before any evaluation.
     fn validate(&self) -> Result<()>;
 
@@ -277,6 +281,24 @@ impl OptimizationResult {
     }
 }
 
+/// The largest number of decision values (population × dimension) a run may hold at once:
+/// 2²⁷ (one GiB of `f64`, and a run keeps a few copies). A larger run is refused with
+/// [`Error::InvalidConfig`] before anything is allocated, instead of aborting the process
+/// when the allocation fails.
+pub const MAX_POPULATION_VALUES: usize = 1 << 27;
+
+/// Refuses a population × dimension above [`MAX_POPULATION_VALUES`].
+fn check_size<P: Problem + ?Sized>(population: usize, problem: &P) -> Result<()> {
+    let values = population.checked_mul(problem.dimension().max(problem.n_objectives()));
+    match values {
+        Some(v) if v <= MAX_POPULATION_VALUES => Ok(()),
+        _ => Err(Error::InvalidConfig(format!(
+            "a population of {population} with {} variables needs more than {MAX_POPULATION_VALUES} values in memory; use a smaller population",
+            problem.dimension()
+        ))),
+    }
+}
+
 /// Runs `algorithm` on `problem` until the termination of `options`, showing every cycle
 /// to `observer`, and ranks the feasible non-dominated final set by fuzzy membership.
 pub fn optimize<A: Algorithm, P: Problem + ?Sized>(
@@ -287,6 +309,7 @@ pub fn optimize<A: Algorithm, P: Problem + ?Sized>(
 ) -> Result<OptimizationResult> {
     algorithm.validate()?;
     options.termination.validate()?;
+    check_size(algorithm.population(), problem)?;
     let mut ctx = Context::new(problem, options)?;
     let mut state = algorithm.initialize(&mut ctx)?;
     let mut cycles = 0usize;

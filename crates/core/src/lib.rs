@@ -20,7 +20,7 @@ pub mod solution;
 
 pub use driver::{
     optimize, Algorithm, Context, CycleReport, Observer, OptimizationResult, RunOptions,
-    StopReason, Termination,
+    StopReason, Termination, MAX_POPULATION_VALUES,
 };
 pub use error::{Error, ProblemError, Result};
 pub use problem::Problem;

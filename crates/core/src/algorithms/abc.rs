@@ -107,6 +107,10 @@ impl Algorithm for Abc {
         "abc"
     }
 
+    fn population(&self) -> usize {
+        self.config.colony
+    }
+
     fn validate(&self) -> Result<()> {
         if self.config.colony < 2 {
             return Err(Error::InvalidConfig(format!(

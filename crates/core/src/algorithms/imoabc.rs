@@ -121,6 +121,10 @@ impl Algorithm for Imoabc {
         "imoabc"
     }
 
+    fn population(&self) -> usize {
+        self.config.colony
+    }
+
     fn validate(&self) -> Result<()> {
         self.settings().validate()
     }

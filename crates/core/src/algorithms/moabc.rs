@@ -78,6 +78,10 @@ impl Algorithm for Moabc {
         "moabc"
     }
 
+    fn population(&self) -> usize {
+        self.config.colony
+    }
+
     fn validate(&self) -> Result<()> {
         self.settings().validate()
     }

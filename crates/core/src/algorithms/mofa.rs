@@ -131,6 +131,10 @@ impl Algorithm for Mofa {
         "mofa"
     }
 
+    fn population(&self) -> usize {
+        self.config.swarm
+    }
+
     fn validate(&self) -> Result<()> {
         self.config.validate()
     }

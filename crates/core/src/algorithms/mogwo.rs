@@ -106,6 +106,10 @@ impl Algorithm for Mogwo {
         "mogwo"
     }
 
+    fn population(&self) -> usize {
+        self.config.pack
+    }
+
     fn validate(&self) -> Result<()> {
         self.config.validate()
     }

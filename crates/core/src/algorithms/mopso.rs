@@ -160,6 +160,10 @@ impl Algorithm for Mopso {
         "mopso"
     }
 
+    fn population(&self) -> usize {
+        self.config.swarm
+    }
+
     fn validate(&self) -> Result<()> {
         self.config.validate()
     }

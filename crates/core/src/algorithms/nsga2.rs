@@ -187,6 +187,10 @@ impl Algorithm for Nsga2 {
         "nsga2"
     }
 
+    fn population(&self) -> usize {
+        self.config.population
+    }
+
     fn validate(&self) -> Result<()> {
         self.config.validate()
     }

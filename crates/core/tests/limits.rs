@@ -1,0 +1,34 @@
+//! Issue 10: a run too large for memory is refused before anything is allocated.
+
+use imoabc_core::algorithms::{Imoabc, ImoabcConfig, Nsga2, Nsga2Config};
+use imoabc_core::problems::Zdt;
+use imoabc_core::{optimize, Error, RunOptions, Termination, MAX_POPULATION_VALUES};
+
+#[test]
+fn a_population_beyond_the_limit_is_an_invalid_config() {
+    let problem = Zdt::new(1, 30).unwrap();
+    let options = RunOptions::new(1, Termination::cycles(1));
+    let too_many = MAX_POPULATION_VALUES / 30 + 1;
+    let imoabc = Imoabc::new(ImoabcConfig {
+        colony: too_many,
+        ..Default::default()
+    });
+    match optimize(&imoabc, &problem, &options, None) {
+        Err(Error::InvalidConfig(msg)) => assert!(msg.contains("population"), "{msg}"),
+        other => panic!("expected InvalidConfig, got {other:?}"),
+    }
+    let nsga2 = Nsga2::new(Nsga2Config {
+        population: usize::MAX,
+        ..Default::default()
+    });
+    assert!(matches!(
+        optimize(&nsga2, &problem, &options, None),
+        Err(Error::InvalidConfig(_))
+    ));
+    // A normal size runs.
+    let small = Imoabc::new(ImoabcConfig {
+        colony: 10,
+        ..Default::default()
+    });
+    assert!(optimize(&small, &problem, &options, None).is_ok());
+}
