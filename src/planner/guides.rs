@@ -475,7 +475,7 @@ pub fn find_guides(
         let top = end_clearance.min(bottleneck);
         for k in 1..=INFLATE_LEVELS {
             let c = top * (k as f64 / INFLATE_LEVELS as f64).powi(2);
-            let Some(points) = super::polish::inflate(map, &shortest, c) else {
+            let Some(points) = super::polish::inflate(map, &shortest, c).map(|p| pull(map, &p, c)) else {
                 break;
             };
             guides.push(Guide {
@@ -537,7 +537,7 @@ pub fn find_guides(
                 break;
             }
             let mid = 0.5 * (lo + hi);
-            match super::polish::inflate(map, &top.points, mid) {
+            match super::polish::inflate(map, &top.points, mid).map(|p| pull(map, &p, mid)) {
                 Some(points) => {
                     lo = mid;
                     best = Some((mid, points));
@@ -549,7 +549,7 @@ pub fn find_guides(
             for j in 1..INFLATE_LEVELS / 2 {
                 let c =
                     top.clearance + (cmax - top.clearance) * j as f64 / (INFLATE_LEVELS / 2) as f64;
-                if let Some(points) = super::polish::inflate(map, &top.points, c) {
+                if let Some(points) = super::polish::inflate(map, &top.points, c).map(|p| pull(map, &p, c)) {
                     guides.push(Guide {
                         points,
                         clearance: c,

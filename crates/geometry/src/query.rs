@@ -308,6 +308,12 @@ impl ObstacleMap {
         if d.x == 0.0 && d.y == 0.0 {
             return 0.0;
         }
+        if let Some(g) = &self.grid {
+            let res = g.resolution();
+            if (d.x.abs() + d.y.abs()) / res <= GRID_WALK_MAX_CELLS {
+                return grid_inside_length(g, self.bounds, a, b);
+            }
+        }
         let pieces = match &self.pieces {
             Pieces::Rects(r) => inside_length_with(self, r.as_slice(), a, d),
             Pieces::Convex(c) => inside_length_with(self, c.as_slice(), a, d),
@@ -450,6 +456,123 @@ impl ObstacleMap {
             None => len,
         }
     }
+}
+
+/// Segments spanning at most this many cells (|dx| + |dy| in cells) get their inside length
+/// from a walk over the grid's cells ([`grid_inside_length`]) rather than the BVH: the
+/// planner's short segments cost a few cell steps instead of a tree traversal.
+const GRID_WALK_MAX_CELLS: f64 = 96.0;
+
+/// Inside length of `ab` on a raster grid, by walking the cells it crosses (Amanatides &
+/// Woo, "A fast voxel traversal algorithm for ray tracing", 1987): the parameter intervals
+/// between consecutive grid-line crossings each lie in one cell, which counts when it is an
+/// obstacle. A segment lying on a grid line counts where both cells beside it are obstacles
+/// (the open edge they share is interior). Agrees with the BVH query (tested against the
+/// pixel reference).
+fn grid_inside_length(
+    g: &crate::grid::OccupancyGrid,
+    bounds: crate::world::Bounds,
+    a: Point,
+    b: Point,
+) -> f64 {
+    let d = b - a;
+    let Some((t0, t1)) = clip_box(a, d, bounds.min, bounds.max, false) else {
+        return 0.0;
+    };
+    let len = d.norm();
+    let (ox, oy, res) = (g.origin()[0], g.origin()[1], g.resolution());
+    let wx = |c: i64| g.world_x(c);
+    let wy = |c: i64| g.world_y(c);
+    // On a grid line: only shared edges count.
+    if d.y == 0.0 {
+        let (cy, on) = locate(a.y, oy, res, wy);
+        if on {
+            let (x0, x1) = (a.x.min(b.x), a.x.max(b.x));
+            let (c0, _) = locate(x0, ox, res, wx);
+            let mut sum = 0.0;
+            let mut c = c0;
+            while wx(c) < x1 {
+                if g.occ(c, cy) && g.occ(c, cy - 1) {
+                    sum += (x1.min(wx(c + 1)) - x0.max(wx(c))).max(0.0);
+                }
+                c += 1;
+            }
+            return sum;
+        }
+    }
+    if d.x == 0.0 {
+        let (cx, on) = locate(a.x, ox, res, wx);
+        if on {
+            let (y0, y1) = (a.y.min(b.y), a.y.max(b.y));
+            let (c0, _) = locate(y0, oy, res, wy);
+            let mut sum = 0.0;
+            let mut c = c0;
+            while wy(c) < y1 {
+                if g.occ(cx, c) && g.occ(cx - 1, c) {
+                    sum += (y1.min(wy(c + 1)) - y0.max(wy(c))).max(0.0);
+                }
+                c += 1;
+            }
+            return sum;
+        }
+    }
+    // The next crossing parameter of the vertical (x) and horizontal (y) grid lines.
+    let at = |t: f64| a + d * t;
+    let p0 = at(t0);
+    let (mut cx, _) = locate(p0.x, ox, res, wx);
+    let (mut cy, _) = locate(p0.y, oy, res, wy);
+    let step_x: i64 = if d.x > 0.0 { 1 } else { -1 };
+    let step_y: i64 = if d.y > 0.0 { 1 } else { -1 };
+    let next_x = |cx: i64| {
+        if d.x == 0.0 {
+            f64::INFINITY
+        } else {
+            let line = if d.x > 0.0 { wx(cx + 1) } else { wx(cx) };
+            (line - a.x) / d.x
+        }
+    };
+    let next_y = |cy: i64| {
+        if d.y == 0.0 {
+            f64::INFINITY
+        } else {
+            let line = if d.y > 0.0 { wy(cy + 1) } else { wy(cy) };
+            (line - a.y) / d.y
+        }
+    };
+    // A start exactly on a line the segment moves back across belongs to the cell behind it.
+    if d.x < 0.0 && wx(cx) == p0.x {
+        cx -= 1;
+    }
+    if d.y < 0.0 && wy(cy) == p0.y {
+        cy -= 1;
+    }
+    let (mut tx, mut ty) = (next_x(cx), next_y(cy));
+    let mut t = t0;
+    let mut inside = 0.0;
+    while t < t1 {
+        let te = tx.min(ty).min(t1);
+        if te > t && g.occ(cx, cy) {
+            inside += te - t;
+        }
+        t = te;
+        if t >= t1 {
+            break;
+        }
+        // The lines crossed at `t` (both at a grid vertex: a diagonal step).
+        let (sx, sy) = (tx <= t, ty <= t);
+        if sx {
+            cx += step_x;
+            tx = next_x(cx);
+        }
+        if sy {
+            cy += step_y;
+            ty = next_y(cy);
+        }
+        if !(sx || sy) {
+            break;
+        }
+    }
+    inside * len
 }
 
 /// Locates `v` between grid lines: returns the cell index `c` with `line(c) <= v < line(c+1)`
