@@ -33,6 +33,9 @@ const WALK_GAP: f64 = 1e-9;
 /// segment crosses the cell's open interior despite rounding.
 const WALK_MARGIN: f64 = 1e-6;
 
+/// The relative tolerance of [`inside_tolerance`].
+const INSIDE_TOLERANCE: f64 = 1e-12;
+
 /// At most this many obstacle pixels are kept per corner in [`NearPixels`].
 const NEAR_PIXELS: usize = 12;
 
@@ -79,7 +82,7 @@ impl<'m> VisibilityGraph<'m> {
             map,
             obstacles,
             points,
-            raster: map.occupancy().map(Raster::new),
+            raster: map.occupancy().map(Raster::new).filter(|r| r.trusted(map)),
             visible,
             near,
         }
@@ -101,27 +104,38 @@ impl<'m> VisibilityGraph<'m> {
     }
 
     /// The corners `j` that corner `corner` sees, by increasing index: every `j` whose
-    /// point differs from `corner`'s and whose segment to it has zero length inside the
-    /// obstacles' interior (`ObstacleMap::segment_inside_length == 0`, the segment always
-    /// taken from the lower index to the higher). Running along an edge and touching
-    /// corners is allowed; so is passing a pinch point (such a segment collides at `c = 0`,
-    /// and the searches reject it there; a tangent beside it may be feasible for `c > 0`).
-    /// No bitangent filter is applied. The relation is symmetric. An index out of range
-    /// gets an empty list.
+    /// point differs from `corner`'s and whose segment to it does not enter the obstacles'
+    /// interior, i.e. has zero inside length by the geometry crate. Exactly: `j` is listed
+    /// when, for the segment `ab` from the lower index to the higher,
+    /// `!map.segment_collides(a, b)` or `map.segment_inside_length(a, b) <= 10⁻¹²·(|ab| +
+    /// |a|∞ + |b|∞)` (the crate's inside length of a segment that merely touches a corner
+    /// can come out a few ulps above zero when coordinates are not exact binary fractions,
+    /// e.g. on a 0.05 m grid). So every pair with zero inside length is listed, and every
+    /// pair listed has zero inside length up to rounding. Running along an edge and
+    /// touching corners is allowed; so is passing a pinch point (such a segment collides at
+    /// `c = 0`, where the searches reject it; a tangent beside it may be feasible for
+    /// `c > 0`). No bitangent filter is applied. The relation is symmetric. An index out of
+    /// range gets an empty list.
     ///
-    /// Why this bounds every clearance level: if the common tangent `T` of the circles of
-    /// radius `c > 0` round corners `P_i` and `P_j` has clearance at least `c`, then every
-    /// point of the segment `P_iP_j` is within distance `c` of `T` (an outer tangent is
-    /// `P_iP_j` shifted sideways by `c`; along an inner tangent the distance from `P_iP_j`
-    /// varies linearly from `c` at one end through 0 to `c` at the other), while every
-    /// point `q` of an obstacle's open interior is more than `c` from `T` (a small disc
-    /// round `q` lies in the obstacle, and its point nearest `T` is closer to `T` than `q`).
-    /// So `P_iP_j` meets no interior point: it has zero inside length, and `j` is listed.
-    /// The same holds for a tangent from a point (start or goal) to a circle, with the
-    /// distance varying from 0 to `c`. The searches use circles a hair bigger than `c`
-    /// (radius `c·(1 + 10⁻⁹) + 10⁻⁹`, see `reference`); the argument is then exact for
-    /// obstacles that do not reach into that hair, which on raster maps (lattice corners)
-    /// is all of them.
+    /// # Why these are the only targets at every clearance level
+    /// Let the common tangent `T` of the circles of radius `c > 0` round corners `P_i` and
+    /// `P_j` have clearance at least `c`. Write the points of `P_iP_j` as
+    /// `P(λ) = P_i + λ(P_j − P_i)`, `λ ∈ [0, 1]`, and those of `T` as `T(λ)`, from the
+    /// tangent point on `P_i`'s circle to the one on `P_j`'s. For an outer tangent
+    /// `T(λ) = P(λ) + c·u` (one unit normal `u`), for an inner tangent
+    /// `T(λ) = P(λ) + c·(1 − 2λ)·u`, and for a tangent from a point (start or goal) to a
+    /// circle `T(λ) = P(λ) + λc·u`: in every case each point of `P_iP_j` is within `c` of
+    /// `T`. A point `q` of an obstacle's open interior, on the other hand, is more than `c`
+    /// from `T`: some disc `B(q, ε)` lies in the obstacle, and if `q` were within `c` of a
+    /// point `t` of `T`, the obstacle point `q + (ε/2)·(t − q)/|t − q|` would be closer
+    /// than `c` to `T`. So `P_iP_j` meets no interior point and has zero inside length.
+    ///
+    /// The searches use circles a hair bigger than the clearance they test
+    /// (`r = c·(1 + 10⁻⁹) + 10⁻⁹`): the same argument then shows that `P_iP_j` can only
+    /// enter the obstacles at points less than `r − c` deep (every point `ρ` deep gives an
+    /// obstacle point `ρ` closer to `T`). On a raster map a segment between grid vertices
+    /// that enters the obstacles has points at least `res / (2·max(W, H))` deep (`W × H`
+    /// cells of size `res`), far more than that hair.
     pub fn visible_from(&self, corner: usize) -> &[usize] {
         match self.visible.get(corner) {
             Some(cell) => cell.get_or_init(|| self.compute_visible(corner)),
@@ -130,9 +144,9 @@ impl<'m> VisibilityGraph<'m> {
     }
 
     /// The corners that the point `p` sees, by increasing index: every corner `j` with
-    /// `P_j ≠ p` whose segment from `p` has zero length inside the obstacles' interior (as
-    /// for [`visible_from`](Self::visible_from); computed afresh, `O(n)`). A non-finite `p`
-    /// sees nothing.
+    /// `P_j ≠ p` whose segment from `p` does not enter the obstacles' interior (the test of
+    /// [`visible_from`](Self::visible_from), on the segment from `p` to `P_j`). Computed
+    /// afresh, `O(n)`; a non-finite `p` sees nothing.
     pub fn visible_from_point(&self, p: Point) -> Vec<usize> {
         if !(p.x.is_finite() && p.y.is_finite()) {
             return Vec::new();
@@ -245,10 +259,10 @@ impl<'m> VisibilityGraph<'m> {
 }
 
 /// The inside length up to which a segment counts as not entering the obstacles:
-/// `10⁻⁹·(|ab| + |a|∞ + |b|∞)`, far above the rounding of the geometry crate's clipping and
-/// far below any real crossing of a pixel or polygon.
+/// `10⁻¹²·(|ab| + |a|∞ + |b|∞)`, thousands of times the rounding of the geometry crate's
+/// clipping and far below any real crossing of a pixel or polygon.
 pub(crate) fn inside_tolerance(a: Point, b: Point) -> f64 {
-    1e-9 * ((b - a).norm() + a.coords.amax() + b.coords.amax())
+    INSIDE_TOLERANCE * ((b - a).norm() + a.coords.amax() + b.coords.amax())
 }
 
 /// A raster map's pixels, bottom-up, for quick sound tests in cell units.
@@ -258,6 +272,9 @@ struct Raster<'m> {
     height: i64,
     /// Obstacle flags, row `y` (from the bottom) at `y·width`.
     occ: Vec<bool>,
+    /// Per obstacle pixel (same indexing): the first and one past the last column of its
+    /// horizontal run of obstacle pixels.
+    runs: Vec<(u32, u32)>,
     origin: [f64; 2],
     resolution: f64,
 }
@@ -265,18 +282,74 @@ struct Raster<'m> {
 impl<'m> Raster<'m> {
     fn new(grid: &'m OccupancyGrid) -> Self {
         let (w, h) = (grid.width() as i64, grid.height() as i64);
-        let occ = (0..h)
+        let occ: Vec<bool> = (0..h)
             .flat_map(|y| (0..w).map(move |x| (x, y)))
             .map(|(x, y)| grid.occ(x, y))
             .collect();
+        let mut runs = vec![(0u32, 0u32); occ.len()];
+        for y in 0..h {
+            let row = (y * w) as usize;
+            let mut x = 0;
+            while x < w {
+                if !occ[row + x as usize] {
+                    x += 1;
+                    continue;
+                }
+                let start = x;
+                while x < w && occ[row + x as usize] {
+                    x += 1;
+                }
+                for k in start..x {
+                    runs[row + k as usize] = (start as u32, x as u32);
+                }
+            }
+        }
         Raster {
             grid,
             width: w,
             height: h,
             occ,
+            runs,
             origin: grid.origin(),
             resolution: grid.resolution(),
         }
+    }
+
+    /// A block of obstacle pixels round obstacle pixel `(x, y)`: its horizontal run, grown
+    /// up and down (at most [`BLOCK_ROWS`] rows each way) while the rows' runs cover it.
+    /// Its open interior lies inside the obstacles.
+    fn block(&self, x: i64, y: i64) -> Block {
+        let run = |y: i64| self.runs[(y * self.width + x) as usize];
+        let (x0, x1) = run(y);
+        let covers = |yy: i64| {
+            yy >= 0 && yy < self.height && self.occ(x, yy) && {
+                let (a, b) = run(yy);
+                a <= x0 && b >= x1
+            }
+        };
+        let (mut y0, mut y1) = (y, y + 1);
+        while y - y0 < BLOCK_ROWS && covers(y0 - 1) {
+            y0 -= 1;
+        }
+        while y1 - y <= BLOCK_ROWS && covers(y1) {
+            y1 += 1;
+        }
+        Block {
+            x0: x0 as f64,
+            y0: y0 as f64,
+            x1: x1 as f64,
+            y1: y1 as f64,
+        }
+    }
+
+    /// Whether the walk's rejections are sound against [`inside_tolerance`] on this map: a
+    /// pixel crossing it reports has an inside length of at least `2·WALK_MARGIN·res`,
+    /// which must exceed the tolerance of any segment of the map box a hundredfold. (True
+    /// unless the coordinates, counted in cells, run into the millions.)
+    fn trusted(&self, map: &ObstacleMap) -> bool {
+        let b = map.bounds();
+        let scale = 2.0 * b.min.coords.amax().max(b.max.coords.amax()) + (b.max - b.min).norm();
+        100.0 * INSIDE_TOLERANCE * scale < 2.0 * WALK_MARGIN * self.resolution
     }
 
     /// Whether pixel `(x, y)` (from the bottom-left) is an obstacle; outside: no.
@@ -456,14 +529,26 @@ fn bin_of(a: f64) -> usize {
     ((a * (BINS as f64 / 4.0)) as usize).min(BINS - 1)
 }
 
-/// The obstacle pixels found blocking segments from one point, by direction: per angular
-/// bin, the nearest pixel known to span (part of) it. A segment from the point that
-/// crosses its bin's pixel is blocked without a walk.
+/// Rows a [`Block`] grows by, each way.
+const BLOCK_ROWS: i64 = 16;
+
+/// A rectangle of obstacle pixels, cell units: `[x0, x1] × [y0, y1]`.
+#[derive(Clone, Copy, Debug)]
+struct Block {
+    x0: f64,
+    y0: f64,
+    x1: f64,
+    y1: f64,
+}
+
+/// The obstacle blocks found blocking segments from one point, by direction: per angular
+/// bin, the nearest block known to span (part of) it. A segment from the point that
+/// crosses its bin's block is blocked without a walk.
 struct Blockers {
     /// The point, cell units.
     o: (f64, f64),
-    /// Per bin: the pixel and its farthest corner's squared distance from `o`.
-    bins: Vec<Option<((i64, i64), f64)>>,
+    /// Per bin: the block and its farthest corner's squared distance from `o`.
+    bins: Vec<Option<(Block, f64)>>,
 }
 
 impl Blockers {
@@ -474,37 +559,42 @@ impl Blockers {
         }
     }
 
-    /// Whether the segment from the point to `q` certainly crosses an obstacle pixel's
-    /// open interior: first against the pixel of its direction's bin, then by a walk (whose
-    /// blocking pixel is remembered).
+    /// Whether the segment from the point to `q` certainly crosses the open interior of
+    /// obstacle pixels: first against the block of its direction's bin, then by a walk
+    /// (whose blocking pixel's block is remembered).
     fn blocked(&mut self, raster: &Raster<'_>, q: Point) -> bool {
         let (ou, ov) = self.o;
         let (qu, qv) = raster.cell(q);
         let (du, dv) = (qu - ou, qv - ov);
         let bin = bin_of(pseudo_angle(du, dv));
-        if let Some((px, _)) = self.bins[bin] {
-            if crosses_pixel(self.o, (du, dv), px) {
+        if let Some((block, _)) = self.bins[bin] {
+            if crosses_block(self.o, (du, dv), &block) {
                 return true;
             }
         }
         match raster.first_blocker(self.o, (qu, qv)) {
-            Some(px) => {
-                self.remember(px);
+            Some((x, y)) => {
+                self.remember(raster.block(x, y));
                 true
             }
             None => false,
         }
     }
 
-    /// Files pixel `px` under every bin its directions span, where it is nearer than the
-    /// pixel there.
-    fn remember(&mut self, (kx, ky): (i64, i64)) {
+    /// Files `block` under every bin its directions span, where it is nearer than the
+    /// block there.
+    fn remember(&mut self, block: Block) {
         let (ou, ov) = self.o;
         let mut angles = [0.0f64; 4];
         let mut n = 0;
         let mut far = 0.0f64;
-        for (x, y) in [(kx, ky), (kx + 1, ky), (kx, ky + 1), (kx + 1, ky + 1)] {
-            let (dx, dy) = (x as f64 - ou, y as f64 - ov);
+        for (x, y) in [
+            (block.x0, block.y0),
+            (block.x1, block.y0),
+            (block.x0, block.y1),
+            (block.x1, block.y1),
+        ] {
+            let (dx, dy) = (x - ou, y - ov);
             far = far.max(dx * dx + dy * dy);
             if dx != 0.0 || dy != 0.0 {
                 angles[n] = pseudo_angle(dx, dy);
@@ -520,7 +610,8 @@ impl Blockers {
         };
         let (mut lo, mut hi) = span(angles);
         if hi - lo > 2.0 {
-            // The span wraps round the +x axis.
+            // The span wraps round the +x axis (or the point is on the block's boundary:
+            // then the span is at most a half turn and this is still a superset).
             for a in angles.iter_mut() {
                 if *a < 2.0 {
                     *a += 4.0;
@@ -529,23 +620,23 @@ impl Blockers {
             (lo, hi) = span(angles);
         }
         let (b0, b1) = (bin_of(lo), (hi * (BINS as f64 / 4.0)) as usize);
-        for b in b0..=b1.max(b0) {
+        for b in b0..=b1.max(b0).min(b0 + BINS - 1) {
             let slot = &mut self.bins[b % BINS];
             if slot.is_none_or(|(_, f)| f > far) {
-                *slot = Some(((kx, ky), far));
+                *slot = Some((block, far));
             }
         }
     }
 }
 
 /// Whether the segment `o + t·d`, `t ∈ [0, 1]` (cell units) certainly crosses the open
-/// interior of pixel `(kx, ky)`: it meets the pixel shrunk by [`WALK_MARGIN`] in a piece of
-/// positive length.
+/// interior of `block`: it meets the block shrunk by [`WALK_MARGIN`] in a piece of
+/// positive length (so at least `2·WALK_MARGIN` long inside the block).
 #[inline]
-fn crosses_pixel((ou, ov): (f64, f64), (du, dv): (f64, f64), (kx, ky): (i64, i64)) -> bool {
+fn crosses_block((ou, ov): (f64, f64), (du, dv): (f64, f64), block: &Block) -> bool {
     let (mut lo, mut hi) = (0.0f64, 1.0f64);
-    for (o, d, k) in [(ou, du, kx as f64), (ov, dv, ky as f64)] {
-        let (min, max) = (k + WALK_MARGIN, k + 1.0 - WALK_MARGIN);
+    for (o, d, a, b) in [(ou, du, block.x0, block.x1), (ov, dv, block.y0, block.y1)] {
+        let (min, max) = (a + WALK_MARGIN, b - WALK_MARGIN);
         if d == 0.0 {
             if !(min < o && o < max) {
                 return false;

@@ -93,21 +93,23 @@ fn check_lists(map: &ObstacleMap, graph: &VisibilityGraph<'_>, what: &str) {
                 graph.visible_from(j).binary_search(&i).is_ok(),
                 "{what}: {i} - {j} not symmetric"
             );
+            // The documented test, by brute force.
             let inside = map.segment_inside_length(a, b);
-            let tolerance = 1e-9 * ((b - a).norm() + a.coords.amax() + b.coords.amax());
-            if listed {
+            let clear = !map.segment_collides(a, b) || inside <= tolerance(a, b);
+            assert_eq!(listed, clear, "{what}: {a} -> {b} (inside length {inside})");
+            if inside == 0.0 {
                 assert!(
-                    inside <= tolerance,
-                    "{what}: listed {a} -> {b} has inside length {inside}"
-                );
-            } else {
-                assert!(
-                    inside > 0.0,
-                    "{what}: {a} -> {b} has zero inside length but is not listed"
+                    listed,
+                    "{what}: {a} -> {b} has zero inside length, not listed"
                 );
             }
         }
     }
+}
+
+/// The documented tolerance of the visible lists on the inside length.
+fn tolerance(a: Point, b: Point) -> f64 {
+    1e-12 * ((b - a).norm() + a.coords.amax() + b.coords.amax())
 }
 
 #[test]
@@ -150,15 +152,15 @@ fn visible_lists_are_symmetric_exact_and_complete_on_the_bundled_maps() {
         for (s, _) in CASES {
             let from = graph.visible_from_point(pt(s));
             for (j, &q) in graph.corners().iter().enumerate() {
-                let inside = map.segment_inside_length(pt(s), q);
-                if from.binary_search(&j).is_ok() {
-                    assert!(inside <= 1e-6 && q != pt(s), "map{n}: {s:?} -> {q} listed");
-                } else {
-                    assert!(
-                        inside > 0.0 || q == pt(s),
-                        "map{n}: {s:?} -> {q} not listed"
-                    );
-                }
+                let p = pt(s);
+                let clear = q != p
+                    && (!map.segment_collides(p, q)
+                        || map.segment_inside_length(p, q) <= tolerance(p, q));
+                assert_eq!(
+                    from.binary_search(&j).is_ok(),
+                    clear,
+                    "map{n}: {s:?} -> {q}"
+                );
             }
         }
     }
@@ -190,6 +192,61 @@ fn a_graph_reused_across_queries_gives_the_fronts_of_fresh_ones() {
             shortest_path(&map, s, g, 1.5),
             shortest_path_with(&graph, s, g, 1.5)
         );
+    }
+}
+
+/// Map `n` rebuilt from its pixels with `resolution` and `origin`.
+fn rescaled(n: usize, resolution: f64, origin: [f64; 2]) -> ObstacleMap {
+    let map = bundled(n);
+    let grid = map.occupancy().unwrap();
+    ObstacleMap::from_mask(
+        grid.width(),
+        grid.height(),
+        grid.cells(),
+        resolution,
+        origin,
+    )
+    .unwrap()
+}
+
+#[test]
+fn fronts_scale_with_the_map_and_stay_feasible() {
+    // The same pixels as 5 cm cells off the origin: the front is the unit map's, scaled
+    // (up to the absolute hairs of the searches), and every route is feasible.
+    let (res, origin) = (0.05, [-3.7, 12.1]);
+    for n in [2, 4] {
+        let unit = bundled(n);
+        let scaled = rescaled(n, res, origin);
+        for (s, g) in CASES {
+            let at = |p: [f64; 2]| [origin[0] + p[0] * res, origin[1] + p[1] * res];
+            let a = reference_front(&unit, s, g, 12).unwrap();
+            let b = reference_front(&scaled, at(s), at(g), 12).unwrap();
+            assert_eq!(a.points.len(), b.points.len(), "map{n} {s:?}");
+            for (p, q) in a.points.iter().zip(&b.points) {
+                let rel = |x: f64, y: f64| (x * res - y).abs() <= 1e-6 * y.max(1e-9);
+                assert!(
+                    rel(p.length, q.length),
+                    "map{n}: {} vs {}",
+                    p.length,
+                    q.length
+                );
+                assert!(
+                    rel(p.clearance, q.clearance),
+                    "map{n}: {} vs {}",
+                    p.clearance,
+                    q.clearance
+                );
+                let pts: Vec<Point> = q.waypoints.iter().map(|&w| pt(w)).collect();
+                assert!(!scaled.polyline_collides(&pts), "map{n}: collides");
+                for w in pts.windows(2) {
+                    assert!(scaled.segment_clearance_at_least(
+                        w[0],
+                        w[1],
+                        q.clearance * (1.0 - 1e-12)
+                    ));
+                }
+            }
+        }
     }
 }
 

@@ -35,6 +35,17 @@ const INFLATE_LEVELS: usize = 12;
 /// Bisection steps for the largest inflation of the widest guide.
 const INFLATE_BISECTIONS: usize = 6;
 
+/// Supersampling factor of small raster maps' lattices (odd, see `ClearanceLattice::new`).
+const MAX_SUPERSAMPLE: usize = 2;
+
+/// Raster maps whose side times [`MAX_SUPERSAMPLE`] is at most this are supersampled.
+const SUPERSAMPLED_SIDE: usize = 256;
+
+/// Most points a guide may have; a longer one is string-pulled at a slightly lower
+/// clearance, and dropped if it stays too long (every guide sets the encoding's
+/// dimension).
+const MAX_GUIDE_POINTS: usize = 256;
+
 /// Side of the lattice sampled on polygon maps (which have no occupancy grid).
 const POLYGON_LATTICE_SIDE: usize = 160;
 
@@ -137,18 +148,22 @@ fn edt_2d(w: usize, h: usize, blocked: &[bool]) -> Vec<f64> {
 impl ClearanceLattice {
     /// The lattice of a map: its own cells for raster maps up to [`MAX_LATTICE_SIDE`],
     /// min-pooled blocks of them above, a sampled lattice for polygon maps.
-    pub fn new(map: &ObstacleMap) -> Self {
+    pub fn new(map: &ObstacleMap, sub: usize) -> Self {
         let b = map.bounds();
         let diagonal = (b.max - b.min).norm();
         if let Some(g) = map.occupancy() {
-            let (w, h) = (g.width(), g.height());
+            let (gw, gh) = (g.width(), g.height());
+            // Small maps are supersampled (each cell split into `sub` x `sub`), so that
+            // the lattice resolves corridors to a fraction of a cell.
+            let sub = sub.max(1);
+            let (w, h) = (gw * sub, gh * sub);
             // Bottom-up blocked mask.
             let blocked: Vec<bool> = (0..h)
                 .flat_map(|cy| (0..w).map(move |cx| (cx, cy)))
-                .map(|(cx, cy)| g.occ(cx as i64, cy as i64))
+                .map(|(cx, cy)| g.occ((cx / sub) as i64, (cy / sub) as i64))
                 .collect();
             let d2 = edt_2d(w, h, &blocked);
-            let res = g.resolution();
+            let res = g.resolution() / sub as f64;
             let half_diag = 0.5;
             let fine: Vec<f64> = d2
                 .iter()
@@ -461,9 +476,23 @@ pub fn find_guides(
             clearance: 0.0,
         });
     }
-    let lattice = ClearanceLattice::new(map);
-    let (s, g) = (lattice.cell_of(start), lattice.cell_of(goal));
-    let bottleneck = lattice.bottleneck(s, g).unwrap_or(0.0);
+    // The map's own cells, and on small raster maps also a lattice of half cells, which
+    // resolves wide corridors finer (a one-cell corridor's middle is only on the first).
+    let side = map
+        .occupancy()
+        .map_or(usize::MAX, |g| g.width().max(g.height()));
+    let mut lattices = vec![ClearanceLattice::new(map, 1)];
+    if side * MAX_SUPERSAMPLE <= SUPERSAMPLED_SIDE {
+        lattices.push(ClearanceLattice::new(map, MAX_SUPERSAMPLE));
+    }
+    let bottlenecks: Vec<f64> = lattices
+        .iter()
+        .map(|l| {
+            l.bottleneck(l.cell_of(start), l.cell_of(goal))
+                .unwrap_or(0.0)
+        })
+        .collect();
+    let bottleneck = bottlenecks.iter().copied().fold(0.0, f64::max);
     // The shortest guide's own corridor at rising clearances (see `polish::inflate`),
     // spaced quadratically (dense near 0, where corridors are narrow): the shortest
     // routes at small clearances, which the lattice's coarse thresholds miss.
@@ -475,7 +504,8 @@ pub fn find_guides(
         let top = end_clearance.min(bottleneck);
         for k in 1..=INFLATE_LEVELS {
             let c = top * (k as f64 / INFLATE_LEVELS as f64).powi(2);
-            let Some(points) = super::polish::inflate(map, &shortest, c).map(|p| pull(map, &p, c)) else {
+            let Some(points) = super::polish::inflate(map, &shortest, c).map(|p| pull(map, &p, c))
+            else {
                 break;
             };
             guides.push(Guide {
@@ -484,8 +514,12 @@ pub fn find_guides(
             });
         }
     }
-    let tol = 0.5 * lattice.cell;
-    if bottleneck > 0.0 {
+    for (lattice, &bottleneck) in lattices.iter().zip(&bottlenecks) {
+        if bottleneck <= 0.0 {
+            continue;
+        }
+        let tol = 0.5 * lattice.cell;
+        let (s, g) = (lattice.cell_of(start), lattice.cell_of(goal));
         for k in (1..=levels).rev() {
             let c = bottleneck * k as f64 / levels as f64;
             let Some(cells) = lattice.route(s, g, c) else {
@@ -507,9 +541,17 @@ pub fn find_guides(
                 .into_iter()
                 .map(|cc| (cc, pull(map, &pts, cc)))
                 .find(|(cc, p)| p.windows(2).all(|w| segment_ok(map, w[0], w[1], *cc)));
-            let Some((cc, points)) = keep else {
+            let Some((mut cc, mut points)) = keep else {
                 continue;
             };
+            // A lattice route that only holds a lower clearance exactly is pushed back up
+            // to its threshold where its corridor allows.
+            if cc < c {
+                if let Some(p) = super::polish::inflate(map, &points, c) {
+                    points = pull(map, &p, c);
+                    cc = c;
+                }
+            }
             if guides.iter().any(|o| {
                 vertex_distance(&points, &o.points).max(vertex_distance(&o.points, &points)) < tol
             }) {
@@ -549,7 +591,9 @@ pub fn find_guides(
             for j in 1..INFLATE_LEVELS / 2 {
                 let c =
                     top.clearance + (cmax - top.clearance) * j as f64 / (INFLATE_LEVELS / 2) as f64;
-                if let Some(points) = super::polish::inflate(map, &top.points, c).map(|p| pull(map, &p, c)) {
+                if let Some(points) =
+                    super::polish::inflate(map, &top.points, c).map(|p| pull(map, &p, c))
+                {
                     guides.push(Guide {
                         points,
                         clearance: c,
@@ -562,6 +606,25 @@ pub fn find_guides(
             });
         }
     }
+    // Keep every guide short enough for the encoding (the shortest guide is never dropped).
+    let mut kept = Vec::with_capacity(guides.len());
+    for (i, g) in guides.into_iter().enumerate() {
+        if i == 0 || g.points.len() <= MAX_GUIDE_POINTS {
+            kept.push(g);
+            continue;
+        }
+        let relaxed = [0.97, 0.9]
+            .into_iter()
+            .map(|f| (f * g.clearance, pull(map, &g.points, f * g.clearance)))
+            .find(|(_, p)| p.len() <= MAX_GUIDE_POINTS);
+        if let Some((c, points)) = relaxed {
+            kept.push(Guide {
+                points,
+                clearance: c,
+            });
+        }
+    }
+    let mut guides = kept;
     // Shortest first, then by clearance.
     guides.sort_by(|a, b| a.clearance.total_cmp(&b.clearance));
     Guides { guides, bottleneck }
@@ -597,7 +660,7 @@ mod tests {
             .map(|i| (i % 20 == 7 && i / 20 < 14) || i == 255)
             .collect();
         let map = ObstacleMap::from_mask(20, 20, &mask, 0.5, [1.0, -2.0]).unwrap();
-        let lattice = ClearanceLattice::new(&map);
+        let lattice = ClearanceLattice::new(&map, 1);
         for k in 0..lattice.clear.len() {
             let p = lattice.centre(k);
             let exact = map.segment_clearance(p, p).distance;

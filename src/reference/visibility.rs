@@ -18,7 +18,15 @@
 //! `segment_collides` for `c = 0`, `segment_clearance_at_least(c)` otherwise, plus the
 //! arc's polyline and the map box) runs only when A* pops an edge, so most candidate
 //! tangents are never tested. Every accepted edge was tested piece by piece, so the route
-//! returned is feasible by the geometry crate's own measure.
+//! returned is feasible by the geometry crate's own measure. On raster maps an arc's pieces
+//! are first measured against the few obstacle pixels near its corner (cached per corner
+//! in the graph), which settles the crate's verdict unless a pixel is within a relative
+//! `10⁻⁹` of `c`; then the crate decides.
+//!
+//! Compared with A* over all `n` corners (every expansion generating `O(n)` tangents and
+//! a heap of `O(expansions · n)` candidates, as before), these restrictions only drop
+//! candidate edges that would fail their lazy test; the others keep their order (ties on
+//! the heap go by insertion), so the search pops, accepts and returns the same route.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;

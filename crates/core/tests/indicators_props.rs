@@ -166,8 +166,11 @@ proptest! {
     }
 
     #[test]
-    fn igd_and_gd_properties(front in set(2, 20), a in set(2, 10), b in set(2, 10)) {
-        prop_assume!(!front.is_empty());
+    fn igd_and_gd_properties(
+        front in prop::collection::vec(point(2), 1..20),
+        a in set(2, 10),
+        b in set(2, 10),
+    ) {
         if !a.is_empty() {
             let i = igd(&front, &a);
             prop_assert!(i >= 0.0);
