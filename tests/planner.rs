@@ -263,3 +263,44 @@ fn huge_sizes_are_errors_not_aborts() {
         .plan();
     assert!(ok.is_ok(), "{:?}", ok.err());
 }
+
+/// The guided encoding stops after `DEFAULT_PATIENCE` cycles without progress; the paper's
+/// line encoding always runs every iteration (its table must stay reproducible), whether
+/// chosen by preset or by encoding.
+#[test]
+fn patience_applies_to_the_guided_encoding_only() {
+    use imoabc::planner::{Preset, DEFAULT_PATIENCE};
+    let map = bundled(2);
+    let line = Planner::new(&map)
+        .encoding(Encoding::Line)
+        .colony(20)
+        .iterations(80)
+        .seed(3)
+        .plan()
+        .unwrap();
+    assert_eq!(line.cycles, 80);
+    let paper = Planner::new(&map)
+        .preset(Preset::Paper)
+        .colony(20)
+        .iterations(80)
+        .seed(3)
+        .plan()
+        .unwrap();
+    assert_eq!(paper, line);
+    let guided = Planner::new(&map)
+        .colony(20)
+        .iterations(400)
+        .seed(3)
+        .plan()
+        .unwrap();
+    assert!(guided.cycles < 400, "{} cycles", guided.cycles);
+    assert!(guided.cycles >= DEFAULT_PATIENCE);
+    let forced = Planner::new(&map)
+        .colony(20)
+        .iterations(60)
+        .patience(None)
+        .seed(3)
+        .plan()
+        .unwrap();
+    assert_eq!(forced.cycles, 60);
+}

@@ -134,7 +134,9 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
         .patience(match args.patience {
             Some(0) => None,
             Some(n) => Some(n),
-            None => args.preset.patience(),
+            None => {
+                imoabc::planner::default_patience(args.encoding.unwrap_or(args.preset.encoding()))
+            }
         })
         .safe_distance(args.safe_distance)
         .seed(args.seed)

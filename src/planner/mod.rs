@@ -168,10 +168,7 @@ impl Preset {
     /// The preset's stagnation rule (see [`Planner::patience`]): 20 cycles for guided,
     /// none for the paper (which always runs its 200 iterations).
     pub fn patience(self) -> Option<usize> {
-        match self {
-            Preset::Guided => Some(DEFAULT_PATIENCE),
-            Preset::Paper => None,
-        }
+        default_patience(self.encoding())
     }
 
     /// The preset's encoding.
@@ -202,6 +199,13 @@ impl std::str::FromStr for Preset {
 /// Cycles without a gain of the archive's hypervolume after which a guided plan stops.
 pub const DEFAULT_PATIENCE: usize = 20;
 
+/// The stagnation rule an encoding gets unless [`Planner::patience`] sets one: 20 cycles
+/// for the guided encoding, none for the paper's line and free encodings (which run every
+/// iteration, as printed).
+pub fn default_patience(encoding: Encoding) -> Option<usize> {
+    (encoding == Encoding::Guided).then_some(DEFAULT_PATIENCE)
+}
+
 /// Relative hypervolume gain that counts as progress for [`Planner::patience`].
 pub const PATIENCE_GAIN: f64 = 1e-4;
 
@@ -223,7 +227,8 @@ pub struct Planner<'m, 'o> {
     waypoints: usize,
     encoding: Encoding,
     safe_distance: Option<f64>,
-    patience: Option<usize>,
+    /// `None`: the encoding's default ([`default_patience`]).
+    patience: Option<Option<usize>>,
     seed: u64,
     threads: Option<usize>,
     observer: Option<Box<ProgressFn<'o>>>,
@@ -248,7 +253,7 @@ impl<'m, 'o> Planner<'m, 'o> {
             waypoints: DEFAULT_WAYPOINTS,
             encoding: Preset::default().encoding(),
             safe_distance: None,
-            patience: Preset::default().patience(),
+            patience: None,
             seed: 0,
             threads: None,
             observer: None,
@@ -291,16 +296,17 @@ impl<'m, 'o> Planner<'m, 'o> {
     pub fn preset(mut self, preset: Preset) -> Self {
         self.encoding = preset.encoding();
         self.waypoints = DEFAULT_WAYPOINTS;
-        self.patience = preset.patience();
+        self.patience = None;
         self
     }
 
     /// Stop early once the archive's hypervolume (of (length, −safety), reference point
     /// twice the first feasible length found, safety 0) has not grown by more than
     /// [`PATIENCE_GAIN`] (relative) for this many cycles; `None` always runs all
-    /// iterations. Default: the preset's ([`Preset::patience`]).
+    /// iterations. Default: the encoding's ([`default_patience`]: 20 cycles for guided,
+    /// none for line and free).
     pub fn patience(mut self, cycles: Option<usize>) -> Self {
-        self.patience = cycles;
+        self.patience = Some(cycles);
         self
     }
 
@@ -442,7 +448,10 @@ impl<'m, 'o> Planner<'m, 'o> {
         let iterations = self.iterations;
         let mut history = Vec::with_capacity(iterations + 1);
         let mut user = self.observer.take();
-        let mut stall = Stall::new(self.patience);
+        let mut stall = Stall::new(
+            self.patience
+                .unwrap_or_else(|| default_patience(self.encoding)),
+        );
         let mut watch = |r: &CycleReport<'_>| {
             let point = history_point(r);
             history.push(point);
