@@ -216,6 +216,7 @@ fn config() -> ProptestConfig {
     if std::env::var_os("PROPTEST_CASES").is_none() {
         c.cases = 12;
     }
+    c.max_global_rejects = c.cases.max(1024);
     c
 }
 
@@ -230,11 +231,18 @@ proptest! {
         u in (0.0f64..1.0, 0.0f64..1.0, 0.0f64..1.0, 0.0f64..1.0),
         seed in 0u64..1000,
     ) {
+        // Start and goal at cell centres whose cells are made free (no rejection).
+        let cell = |fx: f64, fy: f64| {
+            let (cx, cy) = (((fx * w as f64) as usize).min(w - 1), ((fy * h as f64) as usize).min(h - 1));
+            (cx, cy, [cx as f64 + 0.5, cy as f64 + 0.5])
+        };
+        let (sx, sy, start) = cell(u.0, u.1);
+        let (gx, gy, goal) = cell(u.2, u.3);
+        prop_assume!(start != goal);
+        let mut mask = mask;
+        mask[(h - 1 - sy) * w + sx] = false;
+        mask[(h - 1 - gy) * w + gx] = false;
         let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
-        let start = [u.0 * w as f64, u.1 * h as f64];
-        let goal = [u.2 * w as f64, u.3 * h as f64];
-        let free = |p: [f64; 2]| !map.point_in_obstacle(Point::new(p[0], p[1]));
-        prop_assume!(free(start) && free(goal) && start != goal);
         let exact = shortest_path(&map, start, goal, 0.0);
         let result = Planner::new(&map)
             .start(start)

@@ -78,9 +78,9 @@ pub struct ScenRow {
     pub shortest: f64,
     /// Hypervolume of the planner's front over the reference's.
     pub hypervolume_ratio: f64,
-    /// Plan time, one thread (s).
+    /// Plan CPU time, one thread (s; wall time where the OS does not report thread CPU).
     pub plan_seconds: f64,
-    /// Reference front time, one thread (s).
+    /// Reference front CPU time, one thread (s).
     pub reference_seconds: f64,
 }
 
@@ -101,6 +101,17 @@ fn select(all: &[Scenario], buckets: Option<(u32, u32)>, per: usize) -> Vec<Scen
         }
     }
     out
+}
+
+/// CPU seconds the calling thread has run (Linux `/proc/thread-self/schedstat`, in ns),
+/// or wall seconds since the first call where that file is missing.
+fn thread_seconds() -> f64 {
+    static START: std::sync::OnceLock<Instant> = std::sync::OnceLock::new();
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
+        .map(|ns| ns * 1e-9)
+        .unwrap_or_else(|| START.get_or_init(Instant::now).elapsed().as_secs_f64())
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -144,7 +155,7 @@ pub fn run(args: &ScenArgs) -> Result<(), CliError> {
         let (s, g) = (sc.start_point(), sc.goal_point());
         let (start, goal) = ([s.x, s.y], [g.x, g.y]);
         let row = pool.install(|| -> Result<ScenRow, CliError> {
-            let t0 = Instant::now();
+            let t0 = thread_seconds();
             let mut planner = Planner::new(&map)
                 .start(start)
                 .goal(goal)
@@ -158,10 +169,10 @@ pub fn run(args: &ScenArgs) -> Result<(), CliError> {
                 planner = planner.iterations(n);
             }
             let result = planner.plan()?;
-            let plan_seconds = t0.elapsed().as_secs_f64();
-            let t1 = Instant::now();
+            let plan_seconds = thread_seconds() - t0;
+            let t1 = thread_seconds();
             let front = reference_front(&map, start, goal, args.reference_levels)?;
-            let reference_seconds = t1.elapsed().as_secs_f64();
+            let reference_seconds = thread_seconds() - t1;
             let shortest = result
                 .routes
                 .iter()
@@ -185,14 +196,14 @@ pub fn run(args: &ScenArgs) -> Result<(), CliError> {
     }
     bar.finish_and_clear();
     println!(
-        "{} on {} ({} scenarios, seed {}, {} preset; times on one thread)",
+        "{} on {} ({} scenarios, seed {}, {} preset; CPU seconds on one thread)",
         args.algorithm,
         map_path.display(),
         rows.len(),
         args.seed,
         args.preset
     );
-    println!("| bucket | scenarios | routes | shortest / octile | shortest / exact − 1 | hypervolume ratio | plan s | reference s |");
+    println!("| bucket | scenarios | routes | shortest / octile | shortest / exact − 1 | hypervolume ratio | plan CPU s | reference CPU s |");
     println!("|---|---|---|---|---|---|---|---|");
     let mut buckets: Vec<u32> = rows.iter().map(|r| r.bucket).collect();
     buckets.dedup();
