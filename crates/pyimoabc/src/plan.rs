@@ -306,7 +306,9 @@ fn show(
 /// "mogwo" or "mofa"; `preset` is "guided" (routes bend round guide paths, so they wind
 /// through doors and round blocks) or "paper" (the paper's line encoding, 6 waypoints);
 /// `encoding`, when given, overrides the preset's: "guided", "line" (lateral offsets
-/// across start->goal) or "free" (x, y per waypoint). The same
+/// across start->goal) or "free" (x, y per waypoint). `patience` stops a run after that
+/// many cycles without a gain of the archive's hypervolume (`None`: 20 for the guided
+/// encoding, never for line and free; 0: never). The same
 /// seed gives the same routes for any thread count, and the same routes as the Rust API
 /// and the CLI. `progress=True` draws a progress line on stderr; a callable is called
 /// with a `Progress` after every cycle (from a worker thread, holding the GIL) and stops
@@ -319,12 +321,12 @@ fn show(
 #[pyo3(signature = (
     map, start = None, goal = None, algorithm = "imoabc", colony = 100, iterations = 200,
     waypoints = 6, encoding = None, safe_distance = None, seed = None, threads = None,
-    progress = None, preset = "guided"
+    progress = None, preset = "guided", patience = None
 ))]
 #[pyo3(
     text_signature = "(map, start=None, goal=None, algorithm='imoabc', colony=100, iterations=200, \
                       waypoints=6, encoding=None, safe_distance=None, seed=None, threads=None, \
-                      progress=False, preset='guided')"
+                      progress=False, preset='guided', patience=None)"
 )]
 #[allow(clippy::too_many_arguments)]
 pub fn plan(
@@ -342,6 +344,7 @@ pub fn plan(
     threads: Option<i64>,
     progress: Option<&Bound<'_, PyAny>>,
     preset: &str,
+    patience: Option<i64>,
 ) -> PyResult<PlanResult> {
     let kind: AlgorithmKind = algorithm.parse().map_err(PyValueError::new_err)?;
     let preset: Preset = preset.parse().map_err(PyValueError::new_err)?;
@@ -357,6 +360,11 @@ pub fn plan(
         .filter(|g| !g.is_none())
         .map(|g| arrays::point(g, "goal"))
         .transpose()?;
+    let patience = match patience {
+        None => planner::default_patience(encoding),
+        Some(0) => None,
+        Some(n) => Some(count("patience", n)?),
+    };
     let colony = count("colony", colony)?;
     let iterations = count("iterations", iterations)?;
     let waypoints = count("waypoints", waypoints)?;
@@ -377,6 +385,7 @@ pub fn plan(
                 .preset(preset)
                 .waypoints(waypoints)
                 .encoding(encoding)
+                .patience(patience)
                 .safe_distance(safe_distance)
                 .seed(seed)
                 .threads(threads);

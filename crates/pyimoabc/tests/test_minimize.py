@@ -204,7 +204,9 @@ def test_ctrl_c_interrupts_a_long_run(which):
                 pyimoabc.minimize(zdt1, BOUNDS, 2, cycles=10**7, vectorized=True)
             else:
                 m = pyimoabc.Map.from_array(np.zeros((50, 50), bool))
-                pyimoabc.plan(m, iterations=10**7)
+                # the paper preset runs every iteration (a guided plan would stop early
+                # once its archive stops improving)
+                pyimoabc.plan(m, iterations=10**7, preset="paper")
     finally:
         timer.cancel()
     assert time.perf_counter() - started < 10

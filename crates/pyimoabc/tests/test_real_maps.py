@@ -60,3 +60,15 @@ def test_reference_errors_are_value_errors():
         pyimoabc.reference(m, start=(-5, 0))
     with pytest.raises(ValueError):
         pyimoabc.reference(m, levels=0)
+
+
+def test_patience_stops_a_guided_plan_early_and_zero_runs_every_iteration():
+    m = Map.load(ROOT / "maps" / "map2.bmp")
+    guided = pyimoabc.plan(m, colony=20, iterations=400, seed=3)
+    assert 20 <= guided.cycles < 400
+    full = pyimoabc.plan(m, colony=20, iterations=60, seed=3, patience=0)
+    assert full.cycles == 60
+    paper = pyimoabc.plan(m, colony=20, iterations=60, seed=3, preset="paper")
+    assert paper.cycles == 60
+    with pytest.raises(ValueError):
+        pyimoabc.plan(m, patience=-1)

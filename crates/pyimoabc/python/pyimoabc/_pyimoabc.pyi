@@ -126,6 +126,7 @@ def plan(
     threads: Optional[int] = None,
     progress: Union[bool, None, Callable[[Progress], Optional[bool]]] = False,
     preset: str = "guided",
+    patience: Optional[int] = None,
 ) -> PlanResult: ...
 
 def reference(
