@@ -22,7 +22,7 @@ pub struct PlanArgs {
     /// Goal point "X,Y" (default: the top-right corner).
     #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
     pub goal: Option<[f64; 2]>,
-    /// The optimizer: imoabc, moabc or abc.
+    /// The optimizer: imoabc, moabc, abc (length only, one route), nsga2, mopso, mogwo or mofa.
     #[arg(long, default_value = "imoabc")]
     pub algorithm: AlgorithmKind,
     /// Colony size SN.

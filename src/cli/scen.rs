@@ -21,7 +21,7 @@ pub struct ScenArgs {
     /// Scenarios per bucket (spread evenly over the bucket's scenarios).
     #[arg(long, default_value_t = 1)]
     pub per_bucket: usize,
-    /// The optimizer.
+    /// The optimizer: imoabc, moabc, abc, nsga2, mopso, mogwo or mofa.
     #[arg(long, default_value = "imoabc")]
     pub algorithm: AlgorithmKind,
     /// Settings preset: guided or paper.
