@@ -247,7 +247,7 @@ fn huge_sizes_are_errors_not_aborts() {
     let map = bundled(1);
     let colony = Planner::new(&map).colony(1_000_000_000).plan();
     let msg = colony.unwrap_err().to_string();
-    assert!(msg.contains("population of 1000000000"), "{msg}");
+    assert!(msg.contains("colony 1000000000 is too large"), "{msg}");
     let waypoints = Planner::new(&map).waypoints(1 << 40).plan();
     assert!(waypoints
         .unwrap_err()

@@ -440,6 +440,18 @@ impl<'m, 'o> Planner<'m, 'o> {
     /// Runs the plan.
     pub fn plan(mut self) -> Result<PlanResult, PlanError> {
         let problem = self.problem()?;
+        let limit = imoabc_core::MAX_POPULATION_VALUES;
+        if self
+            .colony
+            .checked_mul(imoabc_core::Problem::dimension(&problem))
+            .is_none_or(|v| v > limit)
+        {
+            return Err(PlanError::InvalidSetting(format!(
+                "colony {} is too large: with {} decision variables a run would hold more than {limit} values",
+                self.colony,
+                imoabc_core::Problem::dimension(&problem)
+            )));
+        }
         let settings = AlgorithmSettings {
             colony: self.colony,
             ..AlgorithmSettings::new(self.algorithm)
