@@ -82,8 +82,8 @@ pub enum MapError {
         /// The value given.
         value: f64,
     },
-    /// The map origin is not finite.
-    #[error("map origin [{x}, {y}] is not a finite point")]
+    /// The map origin is not finite, or lies beyond ±[`MAX_COORDINATE`](crate::MAX_COORDINATE).
+    #[error("map origin [{x}, {y}] is not a finite point within ±1e15")]
     BadOrigin {
         /// x of the origin.
         x: f64,
@@ -159,11 +159,39 @@ pub enum MapError {
         /// Number of cells given.
         got: usize,
     },
-    /// A polygon could not be decomposed into convex pieces (self-intersecting or degenerate).
+    /// A polygon passed validation but could not be decomposed into convex pieces that
+    /// cover it exactly (an internal limitation: the map is refused rather than built with
+    /// a part of the obstacle missing).
     #[error("obstacle polygon {index} could not be decomposed into convex pieces; is it self-intersecting?")]
     Decomposition {
         /// Index of the obstacle in the input list.
         index: usize,
+    },
+    /// An input is larger than one of the documented limits ([`MAX_CELLS`](crate::MAX_CELLS),
+    /// [`MAX_POLYGONS`](crate::MAX_POLYGONS), [`MAX_POLYGON_VERTICES`](crate::MAX_POLYGON_VERTICES)).
+    /// It is checked before anything of that size is allocated.
+    #[error("{subject} has {got} {unit}, more than the limit of {limit}")]
+    TooLarge {
+        /// What is too large, e.g. `image big.png (20000 x 20000)`.
+        subject: String,
+        /// How many there are.
+        got: u64,
+        /// Of what: `pixels`, `cells`, `polygons`, `vertices`.
+        unit: &'static str,
+        /// The limit.
+        limit: u64,
+    },
+    /// Two obstacle polygons overlap: their boundaries cross or share a piece of an edge,
+    /// or one lies inside the other. Obstacles must be disjoint (they may touch at a vertex
+    /// they both have); merge overlapping obstacles into one polygon.
+    #[error("obstacle polygons {first} and {second} overlap: {reason}")]
+    PolygonsOverlap {
+        /// Index of the first obstacle in the input list.
+        first: usize,
+        /// Index of the second obstacle (greater than `first`).
+        second: usize,
+        /// Where and how.
+        reason: String,
     },
 }
 

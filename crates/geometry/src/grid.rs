@@ -3,8 +3,11 @@
 use crate::error::MapError;
 use crate::Point;
 
-/// Largest number of cells accepted (guards against absurd allocations).
-pub(crate) const MAX_CELLS: usize = 1 << 28;
+/// The largest map accepted, in cells (`width × height`): 2^28 = 268,435,456, e.g.
+/// 16384 × 16384 pixels. Images, ROS maps, Moving AI maps and masks over this are refused
+/// with [`MapError::TooLarge`] before any buffer of that size is allocated (for images,
+/// from the header alone, before decoding).
+pub const MAX_CELLS: usize = 1 << 28;
 
 /// A boolean occupancy grid with its placement in the world.
 ///
@@ -36,13 +39,9 @@ impl OccupancyGrid {
                 reason: "a map needs at least one cell",
             });
         }
-        if width.checked_mul(height).is_none_or(|n| n > MAX_CELLS) {
-            return Err(MapError::BadSize {
-                width: width as f64,
-                height: height as f64,
-                reason: "the map has too many cells",
-            });
-        }
+        check_cells(width as u64, height as u64, || {
+            format!("map ({width} x {height})")
+        })?;
         if cells.len() != width * height {
             return Err(MapError::MaskSize {
                 width,
@@ -52,6 +51,15 @@ impl OccupancyGrid {
         }
         check_resolution(resolution)?;
         check_origin(origin)?;
+        let far =
+            |o: f64, n: usize| (o + n as f64 * resolution).abs() > crate::polygon::MAX_COORDINATE;
+        if far(origin[0], width) || far(origin[1], height) {
+            return Err(MapError::BadSize {
+                width: width as f64,
+                height: height as f64,
+                reason: "the map box must lie within ±1e15 world units",
+            });
+        }
         Ok(Self {
             width,
             height,
@@ -151,9 +159,29 @@ pub(crate) fn check_resolution(resolution: f64) -> Result<(), MapError> {
     }
 }
 
-/// Checks that an origin is finite.
+/// Checks that `width × height` cells are within [`MAX_CELLS`]; `subject` names the map in
+/// the error (made only on failure).
+pub(crate) fn check_cells(
+    width: u64,
+    height: u64,
+    subject: impl FnOnce() -> String,
+) -> Result<(), MapError> {
+    let cells = width.saturating_mul(height);
+    if cells > MAX_CELLS as u64 {
+        return Err(MapError::TooLarge {
+            subject: subject(),
+            got: cells,
+            unit: "cells",
+            limit: MAX_CELLS as u64,
+        });
+    }
+    Ok(())
+}
+
+/// Checks that an origin is finite and within [`MAX_COORDINATE`](crate::MAX_COORDINATE).
 pub(crate) fn check_origin(origin: [f64; 2]) -> Result<(), MapError> {
-    if origin[0].is_finite() && origin[1].is_finite() {
+    let ok = |v: f64| v.is_finite() && v.abs() <= crate::polygon::MAX_COORDINATE;
+    if ok(origin[0]) && ok(origin[1]) {
         Ok(())
     } else {
         Err(MapError::BadOrigin {

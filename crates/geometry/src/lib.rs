@@ -56,10 +56,13 @@ mod world;
 pub type Point = nalgebra::Point2<f64>;
 
 pub use error::MapError;
-pub use grid::OccupancyGrid;
+pub use grid::{OccupancyGrid, MAX_CELLS};
 pub use load::LoadOptions;
 pub use movingai::{load_scenarios, parse_movingai_map, parse_scenarios, Scenario};
-pub use polygon::{ring_area, MapJson, Polygon, PolygonJson};
+pub use polygon::{
+    ring_area, MapJson, Polygon, PolygonJson, EXTENT_MARGIN, MAX_COORDINATE, MAX_POLYGONS,
+    MAX_POLYGON_VERTICES,
+};
 pub use query::Clearance;
 pub use ros::{parse_ros_yaml, RosMapMeta};
 pub use world::{Bounds, MapStats, ObstacleMap};

@@ -76,16 +76,31 @@ pub(crate) fn read_file(path: &Path) -> Result<Vec<u8>, MapError> {
 }
 
 /// Decodes image bytes (format guessed from the content).
+///
+/// The dimensions are read from the header first: an empty image is
+/// [`MapError::EmptyImage`] and one over [`MAX_CELLS`] pixels is [`MapError::TooLarge`],
+/// both before the pixel buffer is allocated. Decoding then runs under the `image` crate's
+/// default memory limit (512 MiB), so a huge 16-bit colour image is an error, not an abort.
 pub(crate) fn decode_image(bytes: &[u8], path: &Path) -> Result<DynamicImage, MapError> {
     let err = |source| MapError::Image {
         path: path.to_path_buf(),
         source,
     };
-    let reader = image::ImageReader::new(std::io::Cursor::new(bytes))
-        .with_guessed_format()
-        .map_err(|e| err(image::ImageError::IoError(e)))?;
-    let img = reader.decode().map_err(err)?;
+    let reader = || {
+        image::ImageReader::new(std::io::Cursor::new(bytes))
+            .with_guessed_format()
+            .map_err(|e| err(image::ImageError::IoError(e)))
+    };
+    let (w, h) = reader()?.into_dimensions().map_err(err)?;
+    check_dimensions(w, h, path)?;
+    let img = reader()?.decode().map_err(err)?;
     let (w, h) = img.dimensions();
+    check_dimensions(w, h, path)?;
+    Ok(img)
+}
+
+/// An image of `w × h` pixels is neither empty nor over [`MAX_CELLS`].
+fn check_dimensions(w: u32, h: u32, path: &Path) -> Result<(), MapError> {
     if w == 0 || h == 0 {
         return Err(MapError::EmptyImage {
             path: path.to_path_buf(),
@@ -93,14 +108,16 @@ pub(crate) fn decode_image(bytes: &[u8], path: &Path) -> Result<DynamicImage, Ma
             height: h,
         });
     }
-    if (w as usize).saturating_mul(h as usize) > MAX_CELLS {
-        return Err(MapError::BadSize {
-            width: w as f64,
-            height: h as f64,
-            reason: "the image has too many pixels",
+    let pixels = u64::from(w) * u64::from(h);
+    if pixels > MAX_CELLS as u64 {
+        return Err(MapError::TooLarge {
+            subject: format!("image {} ({w} x {h})", path.display()),
+            got: pixels,
+            unit: "pixels",
+            limit: MAX_CELLS as u64,
         });
     }
-    Ok(img)
+    Ok(())
 }
 
 /// Turns a decoded image into an obstacle mask (row-major, row 0 = top): a pixel is an

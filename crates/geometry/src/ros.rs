@@ -7,6 +7,12 @@
 //! `negate`, `occ = (255 − m) / 255`; `occ > occupied_thresh` is occupied, `occ < free_thresh`
 //! free, anything else unknown. Occupied and unknown cells are obstacles. The bottom-left
 //! corner of the image sits at `origin`, and each pixel is `resolution` wide.
+//!
+//! Checked, each with its own error: `resolution` in [1e-9, 1e6] ([`MapError::BadResolution`]);
+//! `origin` a list of 2 or 3 finite numbers within ±1e15 ([`MapError::BadOrigin`]), yaw 0;
+//! both thresholds in [0, 1] and `free_thresh < occupied_thresh` ([`MapError::BadThreshold`]);
+//! `image` present, not empty, not the YAML file itself nor another YAML file, nor a folder
+//! ([`MapError::Yaml`]), and existing ([`MapError::MissingRosImage`]).
 
 use std::path::{Path, PathBuf};
 
@@ -57,11 +63,29 @@ pub fn parse_ros_yaml(text: &str, path: &Path) -> Result<RosMapMeta, MapError> {
     let get = |key: &str| doc.get(key);
     let need = |key: &str| get(key).ok_or_else(|| yaml_err(path, format!("missing `{key}`")));
 
-    let image = need("image")?
+    let image_name = need("image")?
         .as_str()
         .ok_or_else(|| yaml_err(path, "`image` must be a file name"))?;
+    if image_name.trim().is_empty() {
+        return Err(yaml_err(
+            path,
+            "`image` is empty; it must name the map image",
+        ));
+    }
     let dir = path.parent().unwrap_or_else(|| Path::new(""));
-    let image = dir.join(image);
+    let image = dir.join(image_name);
+    if image == path {
+        return Err(yaml_err(
+            path,
+            format!("`image: {image_name}` names this YAML file itself; it must name the map image (.pgm, .png or .bmp)"),
+        ));
+    }
+    if crate::load::map_kind(&image).is_ok_and(|k| k == crate::load::MapKind::RosYaml) {
+        return Err(yaml_err(
+            path,
+            format!("`image: {image_name}` names a YAML file; it must name the map image (.pgm, .png or .bmp)"),
+        ));
+    }
 
     let resolution = number(need("resolution")?, "resolution", path)?;
     crate::grid::check_resolution(resolution)?;
@@ -77,6 +101,12 @@ pub fn parse_ros_yaml(text: &str, path: &Path) -> Result<RosMapMeta, MapError> {
         *o = number(v, "origin", path)?;
     }
     crate::grid::check_origin([origin[0], origin[1]])?;
+    if !origin[2].is_finite() {
+        return Err(yaml_err(
+            path,
+            format!("`origin` yaw {} is not a finite number", origin[2]),
+        ));
+    }
     if origin[2] != 0.0 {
         return Err(MapError::UnsupportedRos {
             path: path.to_path_buf(),
@@ -116,11 +146,11 @@ pub fn parse_ros_yaml(text: &str, path: &Path) -> Result<RosMapMeta, MapError> {
             });
         }
     }
-    if free_thresh > occupied_thresh {
+    if free_thresh >= occupied_thresh {
         return Err(MapError::BadThreshold {
             name: "free_thresh",
             value: free_thresh,
-            expected: "it must not exceed occupied_thresh",
+            expected: "it must be less than occupied_thresh",
         });
     }
     let trinary = match get("mode").map(|m| m.as_str()) {
@@ -194,12 +224,57 @@ pub(crate) fn ros_mask(img: &DynamicImage, meta: &RosMapMeta) -> Vec<bool> {
     }
 }
 
+/// Builds a grid from a ROS map's parsed YAML and its image bytes.
+fn grid_from_meta(
+    meta: &RosMapMeta,
+    image_bytes: &[u8],
+    image_path: &Path,
+) -> Result<OccupancyGrid, MapError> {
+    let img = decode_image(image_bytes, image_path)?;
+    let mask = ros_mask(&img, meta);
+    OccupancyGrid::new(
+        img.width() as usize,
+        img.height() as usize,
+        mask,
+        meta.resolution,
+        [meta.origin[0], meta.origin[1]],
+    )
+}
+
+/// Builds a grid from ROS map YAML text and the bytes of its image, without touching the
+/// file system (the YAML's `image` field must be present but is not opened).
+pub(crate) fn grid_from_ros_bytes(yaml: &str, image: &[u8]) -> Result<OccupancyGrid, MapError> {
+    let path = crate::error::memory_path();
+    let meta = parse_ros_yaml(yaml, &path)?;
+    grid_from_meta(&meta, image, &path)
+}
+
 /// Loads a ROS map YAML file and its image into a grid.
 pub(crate) fn load_ros(path: &Path) -> Result<OccupancyGrid, MapError> {
     let bytes = read_file(path)?;
     let text =
         String::from_utf8(bytes).map_err(|_| yaml_err(path, "the file is not UTF-8 text"))?;
     let meta = parse_ros_yaml(&text, path)?;
+    if let (Ok(a), Ok(b)) = (meta.image.canonicalize(), path.canonicalize()) {
+        if a == b {
+            return Err(yaml_err(
+                path,
+                format!(
+                    "`image: {}` is this YAML file itself; it must name the map image (.pgm, .png or .bmp)",
+                    meta.image.display()
+                ),
+            ));
+        }
+    }
+    if meta.image.is_dir() {
+        return Err(yaml_err(
+            path,
+            format!(
+                "`image: {}` is a folder; it must name the map image (.pgm, .png or .bmp)",
+                meta.image.display()
+            ),
+        ));
+    }
     let image_bytes = match read_file(&meta.image) {
         Err(MapError::NotFound { .. }) => {
             return Err(MapError::MissingRosImage {
@@ -209,13 +284,5 @@ pub(crate) fn load_ros(path: &Path) -> Result<OccupancyGrid, MapError> {
         }
         other => other?,
     };
-    let img = decode_image(&image_bytes, &meta.image)?;
-    let mask = ros_mask(&img, &meta);
-    OccupancyGrid::new(
-        img.width() as usize,
-        img.height() as usize,
-        mask,
-        meta.resolution,
-        [meta.origin[0], meta.origin[1]],
-    )
+    grid_from_meta(&meta, &image_bytes, &meta.image)
 }

@@ -12,7 +12,7 @@ use crate::decompose::{polygon_pieces, raster_rects};
 use crate::error::{memory_path, MapError};
 use crate::grid::{check_origin, check_resolution, OccupancyGrid};
 use crate::load::{grid_from_image_bytes, map_kind, read_file, LoadOptions, MapKind};
-use crate::polygon::{MapJson, Polygon, PolygonJson};
+use crate::polygon::{MapJson, Polygon, PolygonJson, MAX_COORDINATE};
 use crate::polygonize::trace;
 use crate::Point;
 
@@ -251,8 +251,17 @@ impl ObstacleMap {
     }
 
     /// Builds a map of `width × height` world units (origin `[0, 0]`, resolution 1) whose
-    /// obstacles are the given polygons. Polygons should be simple and pairwise disjoint;
-    /// ring orientation does not matter.
+    /// obstacles are the given polygons.
+    ///
+    /// The polygons are validated by the rules of [`Polygon`]'s module: rings with at least
+    /// 3 distinct vertices, not all on one line; finite coordinates within ±1e15 and within
+    /// [`EXTENT_MARGIN`](crate::EXTENT_MARGIN) map sizes of the box; edges that meet only at
+    /// shared vertices (no bow-ties); holes inside the exterior (even-odd rule; ring
+    /// orientation does not matter); pairwise disjoint polygons; at most
+    /// [`MAX_POLYGONS`](crate::MAX_POLYGONS) polygons and
+    /// [`MAX_POLYGON_VERTICES`](crate::MAX_POLYGON_VERTICES) vertices. A polygon that breaks
+    /// one is an error naming it ([`MapError::BadPolygon`], [`MapError::PolygonsOverlap`],
+    /// [`MapError::TooLarge`]).
     pub fn from_polygons(
         width: f64,
         height: f64,
@@ -261,8 +270,28 @@ impl ObstacleMap {
         Self::from_polygons_placed(width, height, 1.0, [0.0, 0.0], polygons)
     }
 
+    /// Builds a map from a ROS map_server YAML text and the bytes of its image (PGM, PNG or
+    /// BMP), without the file system: the YAML's `image` field must be present but is not
+    /// opened. The same checks as [`load`](Self::load) of a `.yaml` file apply.
+    pub fn from_ros_yaml_bytes(yaml: &str, image: &[u8]) -> Result<Self, MapError> {
+        Ok(Self::from_grid(crate::ros::grid_from_ros_bytes(
+            yaml, image,
+        )?))
+    }
+
     /// Builds a polygon map from the JSON format.
+    ///
+    /// The polygons are validated by the rules on [`Polygon`]: a bad polygon is an error
+    /// naming it, never a map without it.
     pub fn from_map_json(json: &MapJson) -> Result<Self, MapError> {
+        let vertices = json.obstacles.iter().fold(0usize, |n, p| {
+            n.saturating_add(p.exterior.len()).saturating_add(
+                p.holes
+                    .iter()
+                    .fold(0usize, |m, h| m.saturating_add(h.len())),
+            )
+        });
+        crate::polygon::check_counts(json.obstacles.len(), vertices)?;
         let polys = json.obstacles.iter().map(Polygon::from).collect();
         Self::from_polygons_placed(json.width, json.height, json.resolution, json.origin, polys)
     }
@@ -283,7 +312,6 @@ impl ObstacleMap {
         }
         check_resolution(resolution)?;
         check_origin(origin)?;
-        let decomposed = polygon_pieces(&polygons)?;
         let bounds = Bounds {
             min: Point::new(origin[0], origin[1]),
             max: Point::new(
@@ -291,6 +319,14 @@ impl ObstacleMap {
                 origin[1] + height * resolution,
             ),
         };
+        if !(bounds.max.x.abs() <= MAX_COORDINATE && bounds.max.y.abs() <= MAX_COORDINATE) {
+            return Err(MapError::BadSize {
+                width,
+                height,
+                reason: "the map box must lie within ±1e15 world units",
+            });
+        }
+        let decomposed = polygon_pieces(&polygons, bounds.min, bounds.max)?;
         let parry_pieces = OnceLock::new();
         let seams_horizontal = decomposed.seams.iter().all(|s| s[0].y == s[1].y);
         let pinches = repeated_vertices(&polygons);

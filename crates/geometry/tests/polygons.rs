@@ -280,3 +280,37 @@ fn svg_and_summary() {
     let text = map.summary();
     assert!(text.contains("regions") && text.contains("convex pieces"));
 }
+
+/// 256 cases unless `PROPTEST_CASES` asks for more (the long campaign).
+fn round_trip_config() -> proptest::test_runner::Config {
+    let mut c = proptest::test_runner::Config::default();
+    if std::env::var_os("PROPTEST_CASES").is_none() {
+        c.cases = 256;
+    }
+    c
+}
+
+proptest::proptest! {
+    #![proptest_config(round_trip_config())]
+
+    /// Random masks survive the JSON round trip with every obstacle (issue 10: an island
+    /// touching its hole's outline at a pinch used to be dropped).
+    #[test]
+    fn random_masks_survive_the_json_round_trip(
+        w in 1usize..9,
+        h in 1usize..9,
+        bits in proptest::collection::vec(proptest::bool::ANY, 64),
+    ) {
+        let mask: Vec<bool> = bits[..w * h].to_vec();
+        let raster = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
+        let back = ObstacleMap::from_json_str(&raster.to_json_string()).unwrap();
+        let area: f64 = back.pieces().iter().map(|p| ring_area(p.points())).sum();
+        proptest::prop_assert!((area - raster.stats().obstacle_cells as f64).abs() < 1e-9);
+        for row in 0..h {
+            for col in 0..w {
+                let c = Point::new(col as f64 + 0.5, (h - 1 - row) as f64 + 0.5);
+                proptest::prop_assert_eq!(back.point_in_obstacle(c), mask[row * w + col]);
+            }
+        }
+    }
+}

@@ -1,0 +1,2 @@
+#![no_main]
+libfuzzer_sys::fuzz_target!(|data: &[u8]| imoabc_fuzz::geometry_inputs::movingai(data));

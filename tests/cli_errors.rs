@@ -1,0 +1,227 @@
+//! What a user of the `imoabc` CLI sees on bad input: one line `imoabc: error: ...` on
+//! stderr and exit status 1, never a panic or an abort. One test per CLI row of
+//! `docs/bad-input.md`.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn imoabc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_imoabc"))
+        .args(args)
+        .output()
+        .expect("the imoabc binary runs")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("imoabc-cli-errors-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn write(name: &str, contents: &[u8]) -> String {
+    let path = tmp(name);
+    std::fs::write(&path, contents).unwrap();
+    path.display().to_string()
+}
+
+/// Exit status 1 and exactly one stderr line that starts with `imoabc: error: ` and
+/// contains `words`; returns that line.
+fn assert_fails(out: &Output, words: &str) -> String {
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "stderr: {stderr}");
+    let lines: Vec<&str> = stderr.lines().collect();
+    assert_eq!(lines.len(), 1, "one line expected: {stderr}");
+    assert!(lines[0].starts_with("imoabc: error: "), "{stderr}");
+    assert!(lines[0].contains(words), "{stderr}");
+    lines[0].to_string()
+}
+
+#[test]
+fn missing_map_file() {
+    let out = imoabc(&["map", "no/such/map.png"]);
+    assert_fails(&out, "map file not found: no/such/map.png");
+}
+
+#[test]
+fn unsupported_map_format() {
+    let path = write("map.gif", b"GIF89a");
+    assert_fails(&imoabc(&["map", &path]), "unsupported map format");
+}
+
+#[test]
+fn corrupt_image() {
+    let path = write("corrupt.png", b"\x89PNG\r\n\x1a\nthis is not a png");
+    assert_fails(&imoabc(&["map", &path]), "cannot decode image");
+}
+
+#[test]
+fn image_too_large() {
+    let path = write("huge.pgm", b"P5\n20000 20000\n255\n");
+    assert_fails(
+        &imoabc(&["map", &path]),
+        "(20000 x 20000) has 400000000 pixels, more than the limit of 268435456",
+    );
+}
+
+#[test]
+fn bow_tie_polygon() {
+    let path = write(
+        "bowtie.json",
+        br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[5,5],[5,1],[1,5]]}]}"#,
+    );
+    assert_fails(
+        &imoabc(&["map", &path]),
+        "obstacle polygon 0 is invalid: its exterior crosses or touches itself at (3, 3)",
+    );
+}
+
+#[test]
+fn degenerate_polygon() {
+    let path = write(
+        "degenerate.json",
+        br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[5,5],[1,1]]}]}"#,
+    );
+    assert_fails(
+        &imoabc(&["map", &path]),
+        "obstacle polygon 0 is invalid: its exterior has 2 distinct vertices",
+    );
+    let path = write(
+        "collinear.json",
+        br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[2,2],[3,3]]}]}"#,
+    );
+    assert_fails(&imoabc(&["map", &path]), "zero area");
+}
+
+#[test]
+fn huge_polygon_coordinates() {
+    let path = write(
+        "huge.json",
+        br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1e308,1e308],[-1e308,1e308],[-1e308,-1e308]]}]}"#,
+    );
+    assert_fails(&imoabc(&["map", &path]), "beyond ±1e15");
+    let path = write(
+        "far.json",
+        br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[1e9,1],[1,3]]}]}"#,
+    );
+    assert_fails(&imoabc(&["map", &path]), "more than 10 map sizes outside");
+}
+
+#[test]
+fn overlapping_polygons() {
+    let path = write(
+        "overlap.json",
+        br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[3,1],[3,3],[1,3]]}, {"exterior": [[2,2],[4,2],[4,4],[2,4]]}]}"#,
+    );
+    assert_fails(
+        &imoabc(&["map", &path]),
+        "obstacle polygons 0 and 1 overlap",
+    );
+}
+
+#[test]
+fn hole_outside_its_exterior() {
+    let path = write(
+        "hole.json",
+        br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[3,1],[3,3],[1,3]], "holes": [[[5,5],[6,5],[6,6]]]}]}"#,
+    );
+    assert_fails(
+        &imoabc(&["map", &path]),
+        "hole 0 is not inside its exterior",
+    );
+}
+
+#[test]
+fn ros_yaml_bad_fields() {
+    write("ros.pgm", b"P5\n2 1\n255\n\x00\xff");
+    let cases: [(&str, &str, &str); 6] = [
+        ("neg.yaml", "image: ros.pgm\nresolution: -0.05\norigin: [0, 0, 0]\n", "absurd map resolution -0.05"),
+        ("nan.yaml", "image: ros.pgm\nresolution: .nan\norigin: [0, 0, 0]\n", "absurd map resolution NaN"),
+        ("thresh.yaml", "image: ros.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 1.5\n", "invalid threshold occupied_thresh = 1.5"),
+        ("order.yaml", "image: ros.pgm\nresolution: 1\norigin: [0, 0, 0]\nfree_thresh: 0.7\noccupied_thresh: 0.6\n", "must be less than occupied_thresh"),
+        ("self.yaml", "image: self.yaml\nresolution: 1\norigin: [0, 0, 0]\n", "names this YAML file itself"),
+        ("origin.yaml", "image: ros.pgm\nresolution: 1\norigin: [.nan, 0, 0]\n", "map origin [NaN, 0] is not a finite point"),
+    ];
+    for (name, yaml, words) in cases {
+        let path = write(name, yaml.as_bytes());
+        assert_fails(&imoabc(&["map", &path]), words);
+    }
+    let path = write(
+        "gone.yaml",
+        b"image: gone.pgm\nresolution: 1\norigin: [0, 0, 0]\n",
+    );
+    assert_fails(&imoabc(&["map", &path]), "gone.pgm, which does not exist");
+}
+
+#[test]
+fn start_inside_an_obstacle_or_outside_the_map() {
+    let map = format!("{}/maps/map1.bmp", env!("CARGO_MANIFEST_DIR"));
+    assert_fails(
+        &imoabc(&["plan", &map, "--start", "50,50"]),
+        "the start (50, 50) is inside an obstacle",
+    );
+    assert_fails(
+        &imoabc(&["plan", &map, "--goal", "500,50"]),
+        "the goal (500, 50) is outside the map [0, 100] x [0, 100]",
+    );
+}
+
+#[test]
+fn zero_colony() {
+    assert_fails(&imoabc(&["plan", "--colony", "0"]), "colony");
+}
+
+/// Issue 10: `--colony 1000000000` aborted on a failed allocation (exit 134). It must be a
+/// clear error (the planner's size check, `PlanError::InvalidSetting`).
+// Waiting for that check (another change of issue 10): remove the `ignore` when it lands.
+#[test]
+#[ignore = "the planner's colony size check has not landed yet"]
+fn huge_colony_is_an_error_not_an_abort() {
+    let out = imoabc(&["plan", "--colony", "1000000000", "--iterations", "1"]);
+    assert_fails(&out, "colony");
+}
+
+#[test]
+fn no_feasible_route_is_reported() {
+    // The goal's cell (6, 1) of a 9 x 9 map is walled in on all eight sides. (A wall across
+    // the whole map is not enough: the map border is free, so a route may run along it.)
+    let mut pgm = b"P5\n9 9\n255\n".to_vec();
+    for row in 0..9 {
+        for col in 0..9 {
+            let ring = (5..=7).contains(&col) && row <= 2 && (col, row) != (6, 1);
+            pgm.push(if ring { 0 } else { 255 });
+        }
+    }
+    let path = write("walled.pgm", &pgm);
+    let out = imoabc(&[
+        "plan",
+        &path,
+        "--start",
+        "1,1",
+        "--goal",
+        "6.5,7.5",
+        "--colony",
+        "10",
+        "--iterations",
+        "3",
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(stdout.contains("no feasible route found"), "{stdout}");
+}
+
+#[test]
+fn negative_colony_is_a_usage_error() {
+    // clap's own usage errors exit with status 2.
+    let out = imoabc(&["plan", "--colony=-1"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("invalid value '-1' for '--colony <COLONY>'"),
+        "{stderr}"
+    );
+}
