@@ -172,9 +172,7 @@ fn zero_colony() {
 
 /// Issue 10: `--colony 1000000000` aborted on a failed allocation (exit 134). It must be a
 /// clear error (the planner's size check, `PlanError::InvalidSetting`).
-// Waiting for that check (another change of issue 10): remove the `ignore` when it lands.
 #[test]
-#[ignore = "the planner's colony size check has not landed yet"]
 fn huge_colony_is_an_error_not_an_abort() {
     let out = imoabc(&["plan", "--colony", "1000000000", "--iterations", "1"]);
     assert_fails(&out, "colony");
@@ -224,4 +222,10 @@ fn negative_colony_is_a_usage_error() {
         stderr.contains("invalid value '-1' for '--colony <COLONY>'"),
         "{stderr}"
     );
+}
+
+#[test]
+fn huge_waypoints() {
+    let out = imoabc(&["plan", "--waypoints", "1000000000000", "--iterations", "1"]);
+    assert_fails(&out, "waypoints must be at most 10000, got 1000000000000");
 }

@@ -154,10 +154,8 @@ def test_plan_bad_settings(map1, kwargs, error, match):
 
 
 # Issue 10: colony=10**9 killed the interpreter (a failed allocation). The planner's size
-# check (PlanError::InvalidSetting for colony x dimension over a documented limit) is being
-# added in Rust by another change; until it lands this case aborts, hence the subprocess and
-# the non-strict xfail.
-@pytest.mark.xfail(strict=False, reason="the planner's colony size check is not in yet")
+# check (PlanError::InvalidSetting for colony x dimension over a documented limit) refuses
+# it; the subprocess turns a regression into a failed test instead of a dead test run.
 @pytest.mark.parametrize("colony", [10**9, 10**12])
 def test_plan_huge_colony_raises_instead_of_aborting(colony):
     out = in_subprocess(
@@ -166,9 +164,7 @@ def test_plan_huge_colony_raises_instead_of_aborting(colony):
     assert out.startswith("raised ValueError"), out
 
 
-# Same for waypoints=10**12 (the planner's waypoint limit, another change): today it runs
-# for minutes before failing.
-@pytest.mark.xfail(strict=False, reason="the planner's waypoint size check is not in yet")
+# Same for waypoints=10**12 (the planner's waypoint limit).
 def test_plan_huge_waypoints_raises():
     out = in_subprocess(
         RAISES.format(call=f"pyimoabc.plan(Map.load({str(MAPS / 'map1.bmp')!r}), waypoints=10**12, colony=10, iterations=1)"),
@@ -226,8 +222,9 @@ def test_minimize_objective_exception_comes_back_unchanged():
         pyimoabc.minimize(boom, B3, 2, colony=10, cycles=2)
 
 
-# Like plan: a colony of 10**9 must be refused, not abort (the core's size check).
-@pytest.mark.xfail(strict=False, reason="the colony size check is not in yet")
+# Like plan: a colony of 10**9 must be refused, not abort. The planner's check does not
+# cover minimize (imoabc-core / pyimoabc need the same check): non-strict xfail until then.
+@pytest.mark.xfail(strict=False, reason="minimize has no colony size check yet")
 def test_minimize_huge_colony_raises_instead_of_aborting():
     out = in_subprocess(RAISES.format(call="pyimoabc.minimize(lambda x: x[:2], np.array([[0.0, 1.0]] * 3), 2, colony=10**9, cycles=1)"))
     assert out.startswith("raised ValueError"), out
