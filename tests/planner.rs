@@ -253,6 +253,13 @@ fn huge_sizes_are_errors_not_aborts() {
         .unwrap_err()
         .to_string()
         .contains("waypoints must be at most"));
+    // A huge iteration count reserves nothing up front (the guided plan stops by patience).
+    let long = Planner::new(&map)
+        .colony(10)
+        .iterations(1 << 40)
+        .seed(1)
+        .plan();
+    assert!(long.is_ok_and(|r| r.cycles < 1000));
     // Just below the limits is accepted (and the limit is on values, not on the colony).
     let ok = Planner::new(&map)
         .colony(4)

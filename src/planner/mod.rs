@@ -458,7 +458,9 @@ impl<'m, 'o> Planner<'m, 'o> {
         };
         let options = RunOptions::new(self.seed, Termination::cycles(self.iterations));
         let iterations = self.iterations;
-        let mut history = Vec::with_capacity(iterations + 1);
+        // Reserve for a typical run only: `iterations` may be huge (a run stopped by an
+        // observer or the patience rule), and the history grows as cycles complete.
+        let mut history = Vec::with_capacity(iterations.saturating_add(1).min(4096));
         let mut user = self.observer.take();
         let mut stall = Stall::new(
             self.patience

@@ -222,9 +222,7 @@ def test_minimize_objective_exception_comes_back_unchanged():
         pyimoabc.minimize(boom, B3, 2, colony=10, cycles=2)
 
 
-# Like plan: a colony of 10**9 must be refused, not abort. The planner's check does not
-# cover minimize (imoabc-core / pyimoabc need the same check): non-strict xfail until then.
-@pytest.mark.xfail(strict=False, reason="minimize has no colony size check yet")
+# Like plan: a colony of 10**9 must be refused, not abort.
 def test_minimize_huge_colony_raises_instead_of_aborting():
     out = in_subprocess(RAISES.format(call="pyimoabc.minimize(lambda x: x[:2], np.array([[0.0, 1.0]] * 3), 2, colony=10**9, cycles=1)"))
     assert out.startswith("raised ValueError"), out
