@@ -3,6 +3,7 @@
 
 use super::{progress_bar, write_json, CliError};
 use imoabc::algorithm::AlgorithmKind;
+use imoabc::experiments::paths::median;
 use imoabc::geometry::{load_scenarios, ObstacleMap, Scenario};
 use imoabc::planner::{Planner, Preset};
 use imoabc::reference::{hypervolume_ratio, reference_front};
@@ -114,19 +115,6 @@ fn thread_seconds() -> f64 {
         .unwrap_or_else(|| START.get_or_init(Instant::now).elapsed().as_secs_f64())
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.retain(|x| !x.is_nan());
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
-}
 
 /// Runs `imoabc scen`.
 pub fn run(args: &ScenArgs) -> Result<(), CliError> {
@@ -209,7 +197,7 @@ pub fn run(args: &ScenArgs) -> Result<(), CliError> {
     buckets.dedup();
     for b in buckets {
         let of: Vec<&ScenRow> = rows.iter().filter(|r| r.bucket == b).collect();
-        let m = |f: &dyn Fn(&ScenRow) -> f64| median(of.iter().map(|r| f(r)).collect());
+        let m = |f: &dyn Fn(&ScenRow) -> f64| median(of.iter().map(|r| f(r)));
         println!(
             "| {b} | {} | {:.0} | {:.4} | {:+.3} % | {:.3} | {:.3} | {:.3} |",
             of.len(),
