@@ -115,7 +115,6 @@ fn thread_seconds() -> f64 {
         .unwrap_or_else(|| START.get_or_init(Instant::now).elapsed().as_secs_f64())
 }
 
-
 /// Runs `imoabc scen`.
 pub fn run(args: &ScenArgs) -> Result<(), CliError> {
     if args.per_bucket == 0 {
