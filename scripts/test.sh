@@ -21,4 +21,4 @@ python3 -m venv --clear "$venv"
 
 echo "== Python: pytest (the CLI comparison uses the release binary built here)"
 cargo build --release --locked --bin imoabc
-IMOABC_CLI="$PWD/target/release/imoabc" "$venv/bin/python" -m pytest -q crates/pyimoabc/tests
+IMOABC_CLI="$(cd "${CARGO_TARGET_DIR:-target}" && pwd)/release/imoabc" "$venv/bin/python" -m pytest -q crates/pyimoabc/tests
