@@ -8,7 +8,13 @@ mod cli;
 
 /// Multi-objective bee-colony path planning (IMOABC) for mobile robots.
 #[derive(Parser, Debug)]
-#[command(name = "imoabc", version, about, long_about = None)]
+#[command(
+    name = "imoabc",
+    version,
+    about,
+    long_about = None,
+    after_help = cli::limits::ENV_HELP
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -33,14 +39,14 @@ enum Command {
 
 fn main() {
     let cli = Cli::parse();
-    let outcome = match &cli.command {
+    let outcome = cli::limits::from_env().and_then(|()| match &cli.command {
         Command::Plan(args) => cli::plan::run(args),
         Command::Reference(args) => cli::reference::run(args),
         Command::Scen(args) => cli::scen::run(args),
         Command::Reproduce(args) => cli::reproduce::run(args),
         Command::Uf(args) => cli::uf::run(args),
         Command::Map(args) => cli::map::run(args),
-    };
+    });
     if let Err(error) = outcome {
         eprintln!("imoabc: error: {error}");
         std::process::exit(1);

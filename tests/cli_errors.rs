@@ -229,3 +229,39 @@ fn huge_waypoints() {
     let out = imoabc(&["plan", "--waypoints", "1000000000000", "--iterations", "1"]);
     assert_fails(&out, "waypoints must be at most 10000, got 1000000000000");
 }
+
+#[test]
+fn limits_come_from_the_environment() {
+    let run = |vars: &[(&str, &str)], args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_imoabc"))
+            .envs(vars.iter().copied())
+            .args(args)
+            .output()
+            .expect("the imoabc binary runs")
+    };
+    let map = concat!(env!("CARGO_MANIFEST_DIR"), "/maps/map1.bmp");
+    // Lowered: the bundled 100 x 100 map is refused, then accepted at exactly its size.
+    assert_fails(
+        &run(&[("IMOABC_MAX_CELLS", "9999")], &["map", map]),
+        "has 10000 pixels, more than the limit of 9999",
+    );
+    assert!(run(&[("IMOABC_MAX_CELLS", "10000")], &["map", map])
+        .status
+        .success());
+    // A value that is not a positive integer names the variable.
+    assert_fails(
+        &run(&[("IMOABC_MAX_POPULATION_VALUES", "lots")], &["map", map]),
+        "IMOABC_MAX_POPULATION_VALUES must be a positive integer, got \"lots\"",
+    );
+    // The colony check reads the population limit.
+    assert_fails(
+        &run(
+            &[("IMOABC_MAX_POPULATION_VALUES", "100")],
+            &["plan", "--colony", "10", "--iterations", "1"],
+        ),
+        "more than 100 values",
+    );
+    // `--help` lists the variables.
+    let help = String::from_utf8_lossy(&run(&[], &["--help"]).stdout).to_string();
+    assert!(help.contains("IMOABC_MAX_CELLS"), "{help}");
+}

@@ -440,7 +440,7 @@ impl<'m, 'o> Planner<'m, 'o> {
     /// Runs the plan.
     pub fn plan(mut self) -> Result<PlanResult, PlanError> {
         let problem = self.problem()?;
-        let limit = imoabc_core::MAX_POPULATION_VALUES;
+        let limit = imoabc_core::max_population_values();
         if self
             .colony
             .checked_mul(imoabc_core::Problem::dimension(&problem))

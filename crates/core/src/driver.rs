@@ -10,6 +10,7 @@ use rand::SeedableRng;
 use rand_pcg::Pcg64;
 use serde::{Deserialize, Serialize};
 use std::ops::ControlFlow;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The random number generator of every run: PCG-64, seeded from the run's seed.
 pub type Rng = Pcg64;
@@ -231,7 +232,7 @@ pub trait Algorithm {
     fn name(&self) -> &'static str;
 
     /// The number of solutions it keeps (colony, swarm, population), for the size check
-    /// of [`optimize`] ([`MAX_POPULATION_VALUES`]).
+    /// of [`optimize`] ([`max_population_values`]).
     fn population(&self) -> usize;
 
     /// Checks the configuration (zero colony, NaN rates, ...) before any evaluation.
@@ -281,19 +282,34 @@ impl OptimizationResult {
     }
 }
 
-/// The largest number of decision values (population × dimension) a run may hold at once:
-/// 2²⁷ (one GiB of `f64`, and a run keeps a few copies). A larger run is refused with
-/// [`Error::InvalidConfig`] before anything is allocated, instead of aborting the process
-/// when the allocation fails.
+/// The default largest number of decision values (population × dimension) a run may hold
+/// at once: 2²⁷ (one GiB of `f64`, and a run keeps a few copies). A larger run is refused
+/// with [`Error::InvalidConfig`] before anything is allocated, instead of aborting the
+/// process when the allocation fails. [`set_max_population_values`] raises it.
 pub const MAX_POPULATION_VALUES: usize = 1 << 27;
 
-/// Refuses a population × dimension above [`MAX_POPULATION_VALUES`].
+static POPULATION_VALUES_LIMIT: AtomicUsize = AtomicUsize::new(MAX_POPULATION_VALUES);
+
+/// The population × dimension limit in force ([`MAX_POPULATION_VALUES`] unless raised).
+pub fn max_population_values() -> usize {
+    POPULATION_VALUES_LIMIT.load(Ordering::Relaxed)
+}
+
+/// Sets the population × dimension limit for the whole process (for a machine with the
+/// memory for a bigger run; the command line reads `IMOABC_MAX_POPULATION_VALUES`, Python
+/// has `pyimoabc.set_limits`).
+pub fn set_max_population_values(limit: usize) {
+    POPULATION_VALUES_LIMIT.store(limit, Ordering::Relaxed);
+}
+
+/// Refuses a population × dimension above [`max_population_values`].
 fn check_size<P: Problem + ?Sized>(population: usize, problem: &P) -> Result<()> {
     let values = population.checked_mul(problem.dimension().max(problem.n_objectives()));
+    let limit = max_population_values();
     match values {
-        Some(v) if v <= MAX_POPULATION_VALUES => Ok(()),
+        Some(v) if v <= limit => Ok(()),
         _ => Err(Error::InvalidConfig(format!(
-            "a population of {population} with {} variables needs more than {MAX_POPULATION_VALUES} values in memory; use a smaller population",
+            "a population of {population} with {} variables needs more than {limit} values in memory; use a smaller population",
             problem.dimension()
         ))),
     }

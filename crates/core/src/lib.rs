@@ -19,8 +19,8 @@ pub mod problems;
 pub mod solution;
 
 pub use driver::{
-    optimize, Algorithm, Context, CycleReport, Observer, OptimizationResult, RunOptions,
-    StopReason, Termination, MAX_POPULATION_VALUES,
+    max_population_values, optimize, set_max_population_values, Algorithm, Context, CycleReport,
+    Observer, OptimizationResult, RunOptions, StopReason, Termination, MAX_POPULATION_VALUES,
 };
 pub use error::{Error, ProblemError, Result};
 pub use problem::Problem;

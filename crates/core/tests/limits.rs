@@ -31,4 +31,17 @@ fn a_population_beyond_the_limit_is_an_invalid_config() {
         ..Default::default()
     });
     assert!(optimize(&small, &problem, &options, None).is_ok());
+
+    // The limit is the one in force, not the constant: lowered just under 10 × 30 values,
+    // the same colony of 10 is refused; restored, it runs again. (One test function: the
+    // limit is process-wide.)
+    assert_eq!(imoabc_core::max_population_values(), MAX_POPULATION_VALUES);
+    imoabc_core::set_max_population_values(10 * 30 - 1);
+    match optimize(&small, &problem, &options, None) {
+        Err(Error::InvalidConfig(msg)) => assert!(msg.contains("more than 299 values"), "{msg}"),
+        other => panic!("expected InvalidConfig, got {other:?}"),
+    }
+    imoabc_core::set_max_population_values(10 * 30);
+    assert!(optimize(&small, &problem, &options, None).is_ok());
+    imoabc_core::set_max_population_values(MAX_POPULATION_VALUES);
 }

@@ -6,7 +6,8 @@ use crate::Point;
 /// The largest map accepted, in cells (`width × height`): 2^28 = 268,435,456, e.g.
 /// 16384 × 16384 pixels. Images, ROS maps, Moving AI maps and masks over this are refused
 /// with [`MapError::TooLarge`] before any buffer of that size is allocated (for images,
-/// from the header alone, before decoding).
+/// from the header alone, before decoding). A default: [`limits::set`](crate::limits::set)
+/// changes it.
 pub const MAX_CELLS: usize = 1 << 28;
 
 /// A boolean occupancy grid with its placement in the world.
@@ -159,7 +160,8 @@ pub(crate) fn check_resolution(resolution: f64) -> Result<(), MapError> {
     }
 }
 
-/// Checks that `width × height` cells are within [`MAX_CELLS`]; `subject` names the map in
+/// Checks that `width × height` cells are within the cell limit ([`MAX_CELLS`] unless
+/// [raised](crate::limits)); `subject` names the map in
 /// the error (made only on failure).
 pub(crate) fn check_cells(
     width: u64,
@@ -167,12 +169,13 @@ pub(crate) fn check_cells(
     subject: impl FnOnce() -> String,
 ) -> Result<(), MapError> {
     let cells = width.saturating_mul(height);
-    if cells > MAX_CELLS as u64 {
+    let limit = crate::limits::current().max_cells as u64;
+    if cells > limit {
         return Err(MapError::TooLarge {
             subject: subject(),
             got: cells,
             unit: "cells",
-            limit: MAX_CELLS as u64,
+            limit,
         });
     }
     Ok(())

@@ -41,6 +41,7 @@
 mod decompose;
 mod error;
 mod grid;
+pub mod limits;
 mod load;
 pub mod movingai;
 mod polygon;
@@ -57,6 +58,7 @@ pub type Point = nalgebra::Point2<f64>;
 
 pub use error::MapError;
 pub use grid::{OccupancyGrid, MAX_CELLS};
+pub use limits::{current as limits, Limits};
 pub use load::LoadOptions;
 pub use movingai::{load_scenarios, parse_movingai_map, parse_scenarios, Scenario};
 pub use polygon::{

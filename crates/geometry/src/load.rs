@@ -6,7 +6,9 @@ use std::path::{Path, PathBuf};
 use image::{DynamicImage, GenericImageView};
 
 use crate::error::{memory_path, MapError};
-use crate::grid::{OccupancyGrid, MAX_CELLS};
+use crate::grid::OccupancyGrid;
+#[cfg(doc)]
+use crate::grid::MAX_CELLS;
 
 /// How an image is turned into an occupancy grid.
 #[derive(Clone, Debug, PartialEq)]
@@ -78,18 +80,26 @@ pub(crate) fn read_file(path: &Path) -> Result<Vec<u8>, MapError> {
 /// Decodes image bytes (format guessed from the content).
 ///
 /// The dimensions are read from the header first: an empty image is
-/// [`MapError::EmptyImage`] and one over [`MAX_CELLS`] pixels is [`MapError::TooLarge`],
-/// both before the pixel buffer is allocated. Decoding then runs under the `image` crate's
-/// default memory limit (512 MiB), so a huge 16-bit colour image is an error, not an abort.
+/// [`MapError::EmptyImage`] and one over the cell limit ([`MAX_CELLS`] by default) pixels
+/// is [`MapError::TooLarge`], both before the pixel buffer is allocated. Decoding then runs
+/// under a memory limit (the `image` crate's 512 MiB, grown with a raised cell limit), so a
+/// huge 16-bit colour image is an error, not an abort.
 pub(crate) fn decode_image(bytes: &[u8], path: &Path) -> Result<DynamicImage, MapError> {
     let err = |source| MapError::Image {
         path: path.to_path_buf(),
         source,
     };
+    // The decoder's own allocation limit: the image crate's default of 512 MiB, which is
+    // 2 bytes a cell of the default cell limit, grown in proportion to a raised limit.
+    let mut decoder_limits = image::Limits::default();
+    let by_cells = (crate::limits::current().max_cells as u64).saturating_mul(2);
+    decoder_limits.max_alloc = Some(decoder_limits.max_alloc.unwrap_or(0).max(by_cells));
     let reader = || {
-        image::ImageReader::new(std::io::Cursor::new(bytes))
+        let mut r = image::ImageReader::new(std::io::Cursor::new(bytes))
             .with_guessed_format()
-            .map_err(|e| err(image::ImageError::IoError(e)))
+            .map_err(|e| err(image::ImageError::IoError(e)))?;
+        r.limits(decoder_limits.clone());
+        Ok(r)
     };
     let (w, h) = reader()?.into_dimensions().map_err(err)?;
     check_dimensions(w, h, path)?;
@@ -99,7 +109,8 @@ pub(crate) fn decode_image(bytes: &[u8], path: &Path) -> Result<DynamicImage, Ma
     Ok(img)
 }
 
-/// An image of `w × h` pixels is neither empty nor over [`MAX_CELLS`].
+/// An image of `w × h` pixels is neither empty nor over the cell limit ([`MAX_CELLS`] by
+/// default).
 fn check_dimensions(w: u32, h: u32, path: &Path) -> Result<(), MapError> {
     if w == 0 || h == 0 {
         return Err(MapError::EmptyImage {
@@ -109,12 +120,13 @@ fn check_dimensions(w: u32, h: u32, path: &Path) -> Result<(), MapError> {
         });
     }
     let pixels = u64::from(w) * u64::from(h);
-    if pixels > MAX_CELLS as u64 {
+    let limit = crate::limits::current().max_cells as u64;
+    if pixels > limit {
         return Err(MapError::TooLarge {
             subject: format!("image {} ({w} x {h})", path.display()),
             got: pixels,
             unit: "pixels",
-            limit: MAX_CELLS as u64,
+            limit,
         });
     }
     Ok(())

@@ -18,7 +18,8 @@
 //! image pixel: the grid is the one an image of the same cells would give, and
 //! [`OccupancyGrid::is_obstacle`]`(x, y)` answers for cell `(x, y)`.
 //!
-//! A map of more than [`MAX_MOVINGAI_CELLS`] cells (2^28, the image loader's limit) is
+//! A map of more than the cell limit ([`MAX_MOVINGAI_CELLS`] = 2^28 by default, the image
+//! loader's limit; see [`limits`](crate::limits)) is
 //! refused from its header, before anything is allocated.
 //!
 //! ## `.scen`
@@ -52,8 +53,8 @@ use crate::load::read_file;
 use crate::world::ObstacleMap;
 use crate::Point;
 
-/// The largest Moving AI map accepted, in cells (`width * height`): 2^28, the same limit
-/// as for images.
+/// The largest Moving AI map accepted by default, in cells (`width * height`): 2^28, the
+/// same limit as for images ([`limits::set`](crate::limits::set) changes both).
 pub const MAX_MOVINGAI_CELLS: usize = MAX_CELLS;
 
 fn map_err(path: &Path, line: usize, reason: impl Into<String>) -> MapError {
@@ -167,13 +168,12 @@ pub(crate) fn parse_map_at(text: &str, path: &Path) -> Result<OccupancyGrid, Map
             format!("the header has no `{missing}` line before `map`"),
         ));
     };
-    if w.checked_mul(h).is_none_or(|c| c > MAX_MOVINGAI_CELLS) {
+    let limit = crate::limits::current().max_cells;
+    if w.checked_mul(h).is_none_or(|c| c > limit) {
         return Err(map_err(
             path,
             map_line,
-            format!(
-                "the map is {w} x {h} cells, more than the limit of {MAX_MOVINGAI_CELLS} (2^28) cells"
-            ),
+            format!("the map is {w} x {h} cells, more than the limit of {limit} cells"),
         ));
     }
     // Grow with the rows actually present: a short file claiming a huge size allocates little.

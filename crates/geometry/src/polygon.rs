@@ -144,23 +144,25 @@ impl From<&PolygonJson> for Polygon {
     }
 }
 
-/// Checks the polygon and vertex counts against [`MAX_POLYGONS`] and
-/// [`MAX_POLYGON_VERTICES`]; `vertices` is the total over all rings.
+/// Checks the polygon and vertex counts against the [limits](crate::limits) in force
+/// ([`MAX_POLYGONS`] and [`MAX_POLYGON_VERTICES`] by default); `vertices` is the total over
+/// all rings.
 pub(crate) fn check_counts(polygons: usize, vertices: usize) -> Result<(), MapError> {
-    if polygons > MAX_POLYGONS {
+    let limits = crate::limits::current();
+    if polygons > limits.max_polygons {
         return Err(MapError::TooLarge {
             subject: "polygon map".to_string(),
             got: polygons as u64,
             unit: "polygons",
-            limit: MAX_POLYGONS as u64,
+            limit: limits.max_polygons as u64,
         });
     }
-    if vertices > MAX_POLYGON_VERTICES {
+    if vertices > limits.max_polygon_vertices {
         return Err(MapError::TooLarge {
             subject: "polygon map".to_string(),
             got: vertices as u64,
             unit: "vertices",
-            limit: MAX_POLYGON_VERTICES as u64,
+            limit: limits.max_polygon_vertices as u64,
         });
     }
     Ok(())

@@ -94,17 +94,24 @@ pub fn mask(obj: &Bound<'_, PyAny>) -> PyResult<(usize, usize, Vec<bool>)> {
             "mask must be a bool or integer array (True / non-zero = obstacle), got dtype {name}"
         )));
     }
-    let arr = arr.call_method1("astype", ("bool",))?;
-    let arr: PyReadonlyArrayDyn<'_, bool> = arr.extract()?;
-    let view = arr.as_array();
-    if view.ndim() != 2 {
+    // Shape and size first, from the array's header: a huge (e.g. broadcast) array is
+    // refused before `astype` copies it.
+    let shape: Vec<usize> = arr.getattr("shape")?.extract()?;
+    let [h, w] = shape[..] else {
         return Err(PyValueError::new_err(format!(
-            "mask must be 2-D (rows, columns), got shape {:?}",
-            view.shape()
+            "mask must be 2-D (rows, columns), got shape {shape:?}"
+        )));
+    };
+    let limit = imoabc_geometry::limits().max_cells;
+    if w.checked_mul(h).is_none_or(|cells| cells > limit) {
+        return Err(PyValueError::new_err(format!(
+            "map ({w} x {h}) has {} cells, more than the limit of {limit}",
+            (w as u128) * (h as u128)
         )));
     }
-    let (h, w) = (view.shape()[0], view.shape()[1]);
-    Ok((w, h, view.iter().copied().collect()))
+    let arr = arr.call_method1("astype", ("bool",))?;
+    let arr: PyReadonlyArrayDyn<'_, bool> = arr.extract()?;
+    Ok((w, h, arr.as_array().iter().copied().collect()))
 }
 
 /// Splits an array of shape `(..., k)` into its leading shape and its rows of `k`.

@@ -11,6 +11,7 @@ use pyo3::prelude::*;
 mod arrays;
 mod errors;
 mod indicators;
+mod limits;
 mod map;
 mod minimize;
 mod plan;
@@ -48,5 +49,7 @@ fn _pyimoabc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(indicators::gd, m)?)?;
     m.add_function(wrap_pyfunction!(indicators::hypervolume, m)?)?;
     m.add_function(wrap_pyfunction!(indicators::spacing, m)?)?;
+    m.add_function(wrap_pyfunction!(limits::limits, m)?)?;
+    m.add_function(wrap_pyfunction!(limits::set_limits, m)?)?;
     Ok(())
 }

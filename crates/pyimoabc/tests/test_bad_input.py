@@ -120,13 +120,49 @@ def test_from_array_too_many_cells_is_a_value_error():
         Map.from_array(np.broadcast_to(np.False_, (2**13 + 1, 2**15)))
 
 
-# Needs a change in crates/pyimoabc/src/arrays.rs (`mask`): check rows x columns against
-# MAX_CELLS before `astype("bool")` copies the array; today numpy's MemoryError comes first
-# (and a 10**5 x 10**5 integer view is copied for minutes before that).
-@pytest.mark.xfail(strict=False, reason="pyimoabc copies the mask before checking its size")
 def test_from_array_huge_declared_size_is_a_value_error():
+    # A 10**6 x 10**6 broadcast view: refused from its shape, before any copy.
     out = in_subprocess(RAISES.format(call="Map.from_array(np.broadcast_to(np.False_, (10**6, 10**6)))"))
-    assert out.startswith("raised ValueError"), out
+    assert out.strip() == (
+        "raised ValueError map (1000000 x 1000000) has 1000000000000 cells, "
+        "more than the limit of 268435456"
+    ), out
+
+
+def test_limits_are_readable_and_overridable():
+    # In a fresh interpreter: the limits are process-wide.
+    out = in_subprocess(
+        """
+        print(pyimoabc.limits())
+        pyimoabc.set_limits(max_cells=99, max_population_values=10)
+        print(pyimoabc.limits())
+        for call in (lambda: Map.from_array(np.zeros((10, 10), bool)),
+                     lambda: pyimoabc.plan(Map.from_array(np.zeros((9, 11), bool)), start=(1, 1), goal=(8, 8), colony=10),
+                     lambda: pyimoabc.set_limits(max_cells=0)):
+            try:
+                call()
+                print("returned")
+            except BaseException as e:
+                print("raised", type(e).__name__, e)
+        pyimoabc.set_limits(max_cells=10**9)
+        m = Map.from_array(np.zeros((10, 10), bool))
+        print((m.width, m.height))
+        """
+    )
+    lines = out.splitlines()
+    assert lines[0] == (
+        "{'max_cells': 268435456, 'max_polygons': 1048576, 'max_polygon_vertices': 16777216, "
+        "'max_population_values': 134217728}"
+    )
+    assert lines[1] == (
+        "{'max_cells': 99, 'max_polygons': 1048576, 'max_polygon_vertices': 16777216, "
+        "'max_population_values': 10}"
+    )
+    assert lines[2] == "raised ValueError map (10 x 10) has 100 cells, more than the limit of 99"
+    assert lines[3].startswith("raised ValueError invalid planner setting: colony 10 is too large"), lines[3]
+    assert lines[3].endswith("more than 10 values"), lines[3]
+    assert lines[4] == "raised ValueError max_cells must be a positive integer, got 0"
+    assert lines[5] == "(10.0, 10.0)", lines[5]
 
 
 # ---- plan -------------------------------------------------------------------------------
@@ -173,10 +209,8 @@ def test_plan_huge_waypoints_raises():
     assert out.startswith("raised ValueError"), out
 
 
-# Iterations are time, not memory: 10**12 should be accepted and a progress callback stop
-# it. Today src/planner/mod.rs reserves the history up front
-# (`Vec::with_capacity(iterations + 1)`, 48 bytes a cycle) and the allocation aborts.
-@pytest.mark.xfail(strict=False, reason="the planner reserves the history for every iteration up front")
+# Iterations are time, not memory: 10**12 is accepted (the history is not reserved up
+# front) and a progress callback stops it.
 def test_plan_huge_iterations_can_be_stopped():
     out = in_subprocess(
         RAISES.format(

@@ -29,9 +29,11 @@ from ._pyimoabc import (
     gd,
     hypervolume,
     igd,
+    limits,
     minimize,
     plan,
     reference,
+    set_limits,
     spacing,
 )
 from . import plot, problems
@@ -50,10 +52,12 @@ __all__ = [
     "gd",
     "hypervolume",
     "igd",
+    "limits",
     "minimize",
     "plan",
     "plot",
     "problems",
     "reference",
+    "set_limits",
     "spacing",
 ]
