@@ -311,3 +311,61 @@ fn patience_applies_to_the_guided_encoding_only() {
         .unwrap();
     assert_eq!(forced.cycles, 60);
 }
+
+/// A map with two corridors from (5, 20) to (55, 20) through two walls: a short one
+/// through two offset 6-wide gaps, and a long one over the top of the first wall and under
+/// the second. The guides must reach the top of the short corridor (its safest route, by
+/// the exact reference front), not only the threshold the lattice search found there.
+#[test]
+fn guides_reach_the_top_of_a_narrow_corridor_before_the_front_switches_corridor() {
+    use imoabc::geometry::Point;
+    let (w, h) = (60usize, 40usize);
+    let wall_a = |x: usize, y: usize| (20..24).contains(&x) && !(8..14).contains(&y) && y < 30;
+    let wall_b = |x: usize, y: usize| (36..40).contains(&x) && !(26..32).contains(&y) && y >= 10;
+    // Row 0 is the top row: cell (x, row) covers y in [h-1-row, h-row].
+    let mask: Vec<bool> = (0..w * h)
+        .map(|i| {
+            let (x, y) = (i % w, h - 1 - i / w);
+            wall_a(x, y) || wall_b(x, y)
+        })
+        .collect();
+    let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
+    let (start, goal) = ([5.0, 20.0], [55.0, 20.0]);
+    let front = imoabc::reference::reference_front(&map, start, goal, 40).unwrap();
+    // The two corridors: lengths split where the front jumps.
+    let lengths: Vec<f64> = front.points.iter().map(|p| p.length).collect();
+    let split = lengths
+        .windows(2)
+        .find(|w| w[1] > w[0] * 1.05)
+        .map(|w| 0.5 * (w[0] + w[1]))
+        .expect("the front switches corridor");
+    let top = front
+        .points
+        .iter()
+        .filter(|p| p.length < split)
+        .map(|p| p.clearance)
+        .fold(0.0, f64::max);
+    let graph = imoabc::roadmap::VisibilityGraph::new(&map);
+    let guides = imoabc::planner::find_guides(
+        &graph,
+        Point::new(start[0], start[1]),
+        Point::new(goal[0], goal[1]),
+        imoabc::planner::GUIDE_LEVELS,
+    );
+    let best = guides
+        .guides
+        .iter()
+        .filter(|g| {
+            g.points
+                .windows(2)
+                .map(|s| (s[1] - s[0]).norm())
+                .sum::<f64>()
+                < split
+        })
+        .map(|g| map.polyline_clearance(&g.points).distance)
+        .fold(0.0, f64::max);
+    assert!(
+        best >= 0.98 * top,
+        "safest guide of the short corridor has clearance {best}, the corridor's top is {top}"
+    );
+}

@@ -46,6 +46,13 @@ const SUPERSAMPLED_SIDE: usize = 256;
 /// dimension).
 const MAX_GUIDE_POINTS: usize = 256;
 
+/// A guide is the top of its corridor when the next safer guide is this much longer
+/// (relative): the front's knee, where routes switch to a longer corridor.
+const KNEE_LENGTH_JUMP: f64 = 0.01;
+
+/// At most this many corridor tops are inflated (those with the largest length jumps).
+const MAX_KNEES: usize = 4;
+
 /// Side of the lattice sampled on polygon maps (which have no occupancy grid).
 const POLYGON_LATTICE_SIDE: usize = 160;
 
@@ -283,6 +290,27 @@ impl ClearanceLattice {
         }
     }
 
+    /// The lattice clearance of a route of [`route`](Self::route): the least clearance of
+    /// its cells and of the orthogonal cells its diagonal steps pass, not counting its
+    /// first and last cells (which `route` admits at any clearance).
+    fn route_clearance(&self, cells: &[usize]) -> f64 {
+        let inner = cells.len().saturating_sub(1);
+        let mut least = f64::INFINITY;
+        for (i, w) in cells.windows(2).enumerate() {
+            let (a, b) = (w[0], w[1]);
+            if i + 1 < inner {
+                least = least.min(self.clear[b]);
+            }
+            let (ax, ay, bx, by) = (a % self.w, a / self.w, b % self.w, b / self.w);
+            if ax != bx && ay != by {
+                least = least
+                    .min(self.clear[ay * self.w + bx])
+                    .min(self.clear[by * self.w + ax]);
+            }
+        }
+        least
+    }
+
     /// The largest `c` such that some 8-connected lattice route from `s` to `g` keeps every
     /// cell's clearance at least `c` (maximin Dijkstra); `None` when `s` and `g` are not
     /// connected through cells of positive clearance.
@@ -291,6 +319,7 @@ impl ClearanceLattice {
         let mut heap = BinaryHeap::new();
         best[s] = self.clear[s];
         heap.push(Key(self.clear[s], s));
+        let clear = &self.clear;
         while let Some(Key(b, k)) = heap.pop() {
             if b < best[k] {
                 continue;
@@ -298,41 +327,43 @@ impl ClearanceLattice {
             if k == g {
                 return (b > 0.0).then_some(b);
             }
-            let clear = &self.clear;
-            let mut push = Vec::new();
             self.neighbours(
                 k,
                 |n| clear[n] > 0.0,
                 |n, _, gate| {
                     let nb = b.min(gate);
                     if nb > best[n] {
-                        push.push((nb, n));
+                        best[n] = nb;
+                        heap.push(Key(nb, n));
                     }
                 },
             );
-            for (nb, n) in push {
-                if nb > best[n] {
-                    best[n] = nb;
-                    heap.push(Key(nb, n));
-                }
-            }
         }
         None
     }
 
     /// The shortest 8-connected lattice route from `s` to `g` through cells of clearance at
-    /// least `c` (A*, Euclidean heuristic), as cell indices.
+    /// least `c` (A* with the octile distance, exact for 8-connected steps, as heuristic;
+    /// ties go to the deeper node), as cell indices.
     fn route(&self, s: usize, g: usize, c: f64) -> Option<Vec<usize>> {
         let n = self.clear.len();
         let mut dist = vec![f64::INFINITY; n];
         let mut parent = vec![usize::MAX; n];
-        let goal = self.centre(g);
-        let h = |k: usize| (self.centre(k) - goal).norm() / self.cell;
+        let (gx, gy) = ((g % self.w) as f64, (g / self.w) as f64);
+        let h = |k: usize| {
+            let dx = ((k % self.w) as f64 - gx).abs();
+            let dy = ((k / self.w) as f64 - gy).abs();
+            dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
+        };
         let mut heap = BinaryHeap::new();
         dist[s] = 0.0;
-        heap.push(Key(-h(s), s));
+        heap.push(AStarKey {
+            f: h(s),
+            g: 0.0,
+            cell: s,
+        });
         let ok = |k: usize| self.clear[k] >= c || k == s || k == g;
-        while let Some(Key(negf, k)) = heap.pop() {
+        while let Some(AStarKey { f, cell: k, .. }) = heap.pop() {
             if k == g {
                 let mut path = vec![g];
                 let mut at = g;
@@ -343,21 +374,46 @@ impl ClearanceLattice {
                 path.reverse();
                 return Some(path);
             }
-            if -negf > dist[k] + h(k) + 1e-9 {
+            let dk = dist[k];
+            if f > dk + h(k) + 1e-9 {
                 continue;
             }
-            let dk = dist[k];
-            let mut relax = Vec::with_capacity(8);
-            self.neighbours(k, ok, |m, step, _| relax.push((m, dk + step)));
-            for (m, d) in relax {
+            self.neighbours(k, ok, |m, step, _| {
+                let d = dk + step;
                 if d < dist[m] {
                     dist[m] = d;
                     parent[m] = k;
-                    heap.push(Key(-(d + h(m)), m));
+                    heap.push(AStarKey {
+                        f: d + h(m),
+                        g: d,
+                        cell: m,
+                    });
                 }
-            }
+            });
         }
         None
+    }
+}
+
+/// An A* open-list entry: the smallest `f` first, then the largest `g` (the deeper node),
+/// then the smaller cell index, so the search is deterministic.
+#[derive(PartialEq)]
+struct AStarKey {
+    f: f64,
+    g: f64,
+    cell: usize,
+}
+impl Eq for AStarKey {}
+impl Ord for AStarKey {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.f.total_cmp(&self.f)
+            .then_with(|| self.g.total_cmp(&o.g))
+            .then_with(|| o.cell.cmp(&self.cell))
+    }
+}
+impl PartialOrd for AStarKey {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
     }
 }
 
@@ -520,9 +576,27 @@ pub fn find_guides(
         }
         let tol = 0.5 * lattice.cell;
         let (s, g) = (lattice.cell_of(start), lattice.cell_of(goal));
+        // The lattice route of each threshold, searched from the lowest up: the shortest
+        // route at threshold `c` is also the shortest at every threshold up to its own
+        // lattice clearance (the feasible sets only shrink, and it stays feasible), so those
+        // levels share it without a search of their own.
+        let mut routes: Vec<Option<std::rc::Rc<Vec<usize>>>> = Vec::with_capacity(levels);
+        let mut covered = f64::NEG_INFINITY;
+        for k in 1..=levels {
+            let c = bottleneck * k as f64 / levels as f64;
+            let shared = routes.last().cloned().flatten().filter(|_| c <= covered);
+            let route = shared.or_else(|| {
+                let cells = lattice.route(s, g, c)?;
+                covered = lattice.route_clearance(&cells);
+                Some(std::rc::Rc::new(cells))
+            });
+            routes.push(route);
+        }
+        // Then the guides from the highest threshold down (each is string-pulled at its own
+        // clearance, so levels that share a lattice route still give distinct guides).
         for k in (1..=levels).rev() {
             let c = bottleneck * k as f64 / levels as f64;
-            let Some(cells) = lattice.route(s, g, c) else {
+            let Some(cells) = routes[k - 1].as_deref() else {
                 continue;
             };
             let mut pts: Vec<Point> = Vec::with_capacity(cells.len() + 2);
@@ -564,47 +638,56 @@ pub fn find_guides(
         }
     }
     // Above the lattice's bottleneck (which diagonal streets and pooled blocks cost up to a
-    // cell): find by bisection how far the widest guide's corridor can be inflated (at
-    // most to the endpoints' clearance), then add guides evenly up to there.
+    // cell): inflate the widest guide's corridor as far as it goes (at most to the
+    // endpoints' clearance), with guides evenly up to there.
     if let Some(top) = guides
         .iter()
         .max_by(|a, b| a.clearance.total_cmp(&b.clearance))
         .filter(|g| g.clearance > 0.0)
         .cloned()
     {
-        let (mut lo, mut hi) = (top.clearance, end_clearance);
-        let mut best: Option<(f64, Vec<Point>)> = None;
-        for _ in 0..INFLATE_BISECTIONS {
-            if hi <= lo * 1.01 {
-                break;
-            }
-            let mid = 0.5 * (lo + hi);
-            match super::polish::inflate(map, &top.points, mid).map(|p| pull(map, &p, mid)) {
-                Some(points) => {
-                    lo = mid;
-                    best = Some((mid, points));
-                }
-                None => hi = mid,
-            }
+        guides.extend(inflate_to_top(map, &top, end_clearance, INFLATE_LEVELS / 2));
+    }
+    // The same for the top of every other corridor: sorted by clearance, a guide whose
+    // next safer guide is much longer is the safest of its corridor that the lattice
+    // found; the corridor's own widest route usually lies a little above it (the front's
+    // knees, where a route leaves one corridor for a longer one).
+    let mut by_clearance: Vec<(f64, f64, usize)> = guides
+        .iter()
+        .enumerate()
+        .map(|(i, g)| (g.clearance, polyline_length(&g.points), i))
+        .collect();
+    by_clearance.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.1.total_cmp(&a.1)));
+    // Only the guides' own non-dominated set: from the safest down, each shorter than
+    // every safer one.
+    let mut front: Vec<(f64, f64, usize)> = Vec::new();
+    for &(c, len, i) in by_clearance.iter().rev() {
+        if front.last().is_none_or(|&(_, shortest, _)| len < shortest) {
+            front.push((c, len, i));
         }
-        if let Some((cmax, points)) = best {
-            for j in 1..INFLATE_LEVELS / 2 {
-                let c =
-                    top.clearance + (cmax - top.clearance) * j as f64 / (INFLATE_LEVELS / 2) as f64;
-                if let Some(points) =
-                    super::polish::inflate(map, &top.points, c).map(|p| pull(map, &p, c))
-                {
-                    guides.push(Guide {
-                        points,
-                        clearance: c,
-                    });
-                }
-            }
-            guides.push(Guide {
-                points,
-                clearance: cmax,
-            });
+    }
+    front.reverse();
+    let mut knees: Vec<(f64, usize, f64)> = front
+        .windows(2)
+        .filter(|w| w[0].0 > 0.0 && w[1].1 > w[0].1 * (1.0 + KNEE_LENGTH_JUMP))
+        .map(|w| (w[1].1 / w[0].1, w[0].2, w[1].0))
+        .collect();
+    // The largest jumps first, at most MAX_KNEES of them.
+    knees.sort_by(|a, b| b.0.total_cmp(&a.0));
+    knees.truncate(MAX_KNEES);
+    // The bisection first looks below the next guide's clearance plus a lattice cell (the
+    // top is usually there: else the lattice search at that threshold, whose cells are
+    // less than a cell off, would have taken the shorter corridor); when the top reaches
+    // that bound (pooled lattices are further off), it goes on up to the endpoints'.
+    let coarsest = lattices.iter().map(|l| l.cell).fold(0.0, f64::max);
+    for (_, i, next) in knees {
+        let knee = guides[i].clone();
+        let bound = end_clearance.min(next + coarsest);
+        let mut tops = inflate_to_top(map, &knee, bound, 2);
+        if let Some(reached) = tops.last().filter(|t| t.clearance > 0.95 * bound).cloned() {
+            tops.extend(inflate_to_top(map, &reached, end_clearance, 2));
         }
+        guides.extend(tops);
     }
     // Keep every guide short enough for the encoding (the shortest guide is never dropped).
     let mut kept = Vec::with_capacity(guides.len());
@@ -628,6 +711,50 @@ pub fn find_guides(
     // Shortest first, then by clearance.
     guides.sort_by(|a, b| a.clearance.total_cmp(&b.clearance));
     Guides { guides, bottleneck }
+}
+
+/// The length of a polyline.
+fn polyline_length(points: &[Point]) -> f64 {
+    points.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
+}
+
+/// Guides in `guide`'s corridor above its clearance: the largest clearance (at most `hi`)
+/// to which [`polish::inflate`](super::polish::inflate) can push it, found by bisection,
+/// and `levels − 1` more evenly between; empty when it cannot be raised at all.
+fn inflate_to_top(map: &ObstacleMap, guide: &Guide, hi: f64, levels: usize) -> Vec<Guide> {
+    let (mut lo, mut hi) = (guide.clearance, hi);
+    let mut best: Option<(f64, Vec<Point>)> = None;
+    for _ in 0..INFLATE_BISECTIONS {
+        if hi <= lo * 1.01 {
+            break;
+        }
+        let mid = 0.5 * (lo + hi);
+        match super::polish::inflate(map, &guide.points, mid).map(|p| pull(map, &p, mid)) {
+            Some(points) => {
+                lo = mid;
+                best = Some((mid, points));
+            }
+            None => hi = mid,
+        }
+    }
+    let Some((cmax, points)) = best else {
+        return Vec::new();
+    };
+    let mut out: Vec<Guide> = (1..levels)
+        .filter_map(|j| {
+            let c = guide.clearance + (cmax - guide.clearance) * j as f64 / levels as f64;
+            let points = super::polish::inflate(map, &guide.points, c).map(|p| pull(map, &p, c))?;
+            Some(Guide {
+                points,
+                clearance: c,
+            })
+        })
+        .collect();
+    out.push(Guide {
+        points,
+        clearance: cmax,
+    });
+    out
 }
 
 #[cfg(test)]

@@ -165,7 +165,7 @@ impl Preset {
         }
     }
 
-    /// The preset's stagnation rule (see [`Planner::patience`]): 20 cycles for guided,
+    /// The preset's stagnation rule (see [`Planner::patience`]): 10 cycles for guided,
     /// none for the paper (which always runs its 200 iterations).
     pub fn patience(self) -> Option<usize> {
         default_patience(self.encoding())
@@ -197,9 +197,9 @@ impl std::str::FromStr for Preset {
 }
 
 /// Cycles without a gain of the archive's hypervolume after which a guided plan stops.
-pub const DEFAULT_PATIENCE: usize = 20;
+pub const DEFAULT_PATIENCE: usize = 10;
 
-/// The stagnation rule an encoding gets unless [`Planner::patience`] sets one: 20 cycles
+/// The stagnation rule an encoding gets unless [`Planner::patience`] sets one: 10 cycles
 /// for the guided encoding, none for the paper's line and free encodings (which run every
 /// iteration, as printed).
 pub fn default_patience(encoding: Encoding) -> Option<usize> {
@@ -303,7 +303,7 @@ impl<'m, 'o> Planner<'m, 'o> {
     /// Stop early once the archive's hypervolume (of (length, −safety), reference point
     /// twice the first feasible length found, safety 0) has not grown by more than
     /// [`PATIENCE_GAIN`] (relative) for this many cycles; `None` always runs all
-    /// iterations. Default: the encoding's ([`default_patience`]: 20 cycles for guided,
+    /// iterations. Default: the encoding's ([`default_patience`]: 10 cycles for guided,
     /// none for line and free).
     pub fn patience(mut self, cycles: Option<usize>) -> Self {
         self.patience = Some(cycles);
