@@ -9,6 +9,8 @@
 //! on the driver's thread, the colony is evaluated in parallel with rayon, and selection
 //! is sequential, so the result is bit-identical for any number of threads.
 
+#![warn(missing_docs)]
+
 pub mod algorithms;
 pub mod driver;
 pub mod error;

@@ -3,8 +3,7 @@
 //! Every loader checks the declared size of its input against these limits before it
 //! allocates anything of that size, so a hostile or mistaken file is a
 //! [`MapError::TooLarge`](crate::MapError::TooLarge) instead of an aborted process. The
-//! defaults ([`MAX_CELLS`](crate::MAX_CELLS), [`MAX_POLYGONS`](crate::MAX_POLYGONS),
-//! [`MAX_POLYGON_VERTICES`](crate::MAX_POLYGON_VERTICES)) fit a 16384 × 16384 map in a few
+//! defaults ([`MAX_CELLS`], [`MAX_POLYGONS`], [`MAX_POLYGON_VERTICES`]) fit a 16384 × 16384 map in a few
 //! GiB. A user with a bigger map raises them for the whole process, the way Pillow's
 //! `Image.MAX_IMAGE_PIXELS` works:
 //!

@@ -19,7 +19,7 @@
 //! [`OccupancyGrid::is_obstacle`]`(x, y)` answers for cell `(x, y)`.
 //!
 //! A map of more than the cell limit ([`MAX_MOVINGAI_CELLS`] = 2^28 by default, the image
-//! loader's limit; see [`limits`](crate::limits)) is
+//! loader's limit; see [`limits`](mod@crate::limits)) is
 //! refused from its header, before anything is allocated.
 //!
 //! ## `.scen`

@@ -6,7 +6,8 @@ use crate::solution::Solution;
 /// Sorts `set` into fronts under constrained dominance: front 0 holds the members no
 /// other member dominates, front 1 those dominated only by front 0, and so on. Returns
 /// the indices of each front in increasing index order. O(M N²) in general; when every
-/// member is feasible with two finite objectives, O(N log N) (see [`sort_two_objectives`]).
+/// member is feasible with two finite objectives, O(N log N) (Jensen 2003: in lexicographic
+/// order, each point joins the first front whose latest member does not dominate it).
 pub fn fast_non_dominated_sort(set: &[Solution]) -> Vec<Vec<usize>> {
     let eligible = |s: &Solution| {
         s.is_feasible() && s.objectives.len() == 2 && s.objectives.iter().all(|v| v.is_finite())
