@@ -37,6 +37,7 @@ fn _pyimoabc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(plan::plan, m)?)?;
     m.add_function(wrap_pyfunction!(reference::reference, m)?)?;
     m.add_class::<minimize::MinimizeResult>()?;
+    m.add_class::<minimize::MinimizeProgress>()?;
     m.add_function(wrap_pyfunction!(minimize::minimize, m)?)?;
     m.add_class::<problems::PyTestProblem>()?;
     m.add_function(wrap_pyfunction!(problems::uf, m)?)?;

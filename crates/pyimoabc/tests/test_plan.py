@@ -11,7 +11,8 @@ from pyimoabc import Map
 
 from conftest import MAPS, ROOT, read_bmp_mask, route_collides_with_mask, ticks_during
 
-FAST = dict(colony=30, iterations=25)
+# patience=0: every iteration runs, so `cycles` and the stop reason are known.
+FAST = dict(colony=30, iterations=25, patience=0)
 
 
 @pytest.fixture(scope="module")

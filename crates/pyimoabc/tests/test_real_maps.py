@@ -65,7 +65,7 @@ def test_reference_errors_are_value_errors():
 def test_patience_stops_a_guided_plan_early_and_zero_runs_every_iteration():
     m = Map.load(ROOT / "maps" / "map2.bmp")
     guided = pyimoabc.plan(m, colony=20, iterations=400, seed=3)
-    assert 20 <= guided.cycles < 400
+    assert 10 <= guided.cycles < 400  # patience: 10 cycles without progress
     full = pyimoabc.plan(m, colony=20, iterations=60, seed=3, patience=0)
     assert full.cycles == 60
     paper = pyimoabc.plan(m, colony=20, iterations=60, seed=3, preset="paper")

@@ -5,11 +5,15 @@ Numpy in, numpy out:
 - :class:`Map` -- obstacle maps from images (BMP/PNG/PGM), ROS map YAML, polygon JSON,
   polygons or a numpy mask, with vectorised clearance and collision queries;
 - :func:`plan` -- ranked, collision-free (length, safety) Pareto routes on a map;
-- :func:`minimize` -- a bee colony on your own Python objective (or a Rust test problem),
-  returning pymoo-style ``X``, ``F``, ``CV`` arrays;
+- :func:`minimize` -- a bee colony on your own Python objective, a Rust test problem or a
+  pymoo ``Problem``, returning pymoo-style ``X``, ``F``, ``CV`` arrays (``to_pymoo()`` for
+  pymoo's own ``Result``), a per-cycle ``history`` and an optional per-cycle ``callback``;
 - :mod:`pyimoabc.problems` -- the CEC 2009 UF and ZDT test problems; :func:`igd`,
   :func:`gd`, :func:`hypervolume`, :func:`spacing` -- quality indicators;
-- :mod:`pyimoabc.plot` -- matplotlib pictures of routes and fronts (imported on use).
+- :mod:`pyimoabc.plot` -- matplotlib pictures of routes and fronts (imported on use);
+- :mod:`pyimoabc.sweep` -- experiment grids (UF runs, plans) run locally or on a Ray
+  cluster, ``python -m pyimoabc.sweep GRID.json --backend ray --out FILE.jsonl``
+  (imported on use; Ray only for ``backend="ray"``: ``pip install "pyimoabc[ray]"``).
 
 Defaults equal the Rust API's: ``seed=None`` means seed :data:`DEFAULT_SEED` (0), never a
 random seed; ``threads=None`` means all cores.
@@ -20,6 +24,7 @@ from ._pyimoabc import (
     DEFAULT_SEED,
     DEFAULT_WAYPOINTS,
     Map,
+    MinimizeProgress,
     MinimizeResult,
     PlanResult,
     Progress,
@@ -43,6 +48,7 @@ __all__ = [
     "DEFAULT_SEED",
     "DEFAULT_WAYPOINTS",
     "Map",
+    "MinimizeProgress",
     "MinimizeResult",
     "PlanResult",
     "Progress",
@@ -60,4 +66,15 @@ __all__ = [
     "reference",
     "set_limits",
     "spacing",
+    "sweep",
 ]
+
+
+def __getattr__(name: str):
+    """Imports :mod:`pyimoabc.sweep` on first use (``pyimoabc.sweep.run(...)``), so that
+    ``python -m pyimoabc.sweep`` does not find it imported already."""
+    if name == "sweep":
+        import importlib
+
+        return importlib.import_module(".sweep", __name__)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
