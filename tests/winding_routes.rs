@@ -153,6 +153,34 @@ fn boston_scenarios_are_never_longer_than_the_octile_optimum() {
     }
 }
 
+/// A front the colony leaves sparse (Boston bucket 90, start (0.5, 44.5), goal
+/// (164.5, 241.5): 7 routes before filling with seed 3) is filled to `FILL_ROUTES`
+/// non-dominated, collision-free routes in its safety gaps.
+#[test]
+fn a_sparse_front_is_filled_to_the_minimum_number_of_routes() {
+    let map = ObstacleMap::load(repo("maps/movingai/Boston_0_256.map")).unwrap();
+    let result = Planner::new(&map)
+        .start([0.5, 44.5])
+        .goal([164.5, 241.5])
+        .seed(3)
+        .plan()
+        .unwrap();
+    assert!(
+        result.routes.len() >= imoabc::planner::FILL_ROUTES,
+        "{} routes",
+        result.routes.len()
+    );
+    assert_routes_free(&map, &result, "bucket 90");
+    for a in &result.routes {
+        for b in &result.routes {
+            let dominates = b.length <= a.length
+                && b.safety >= a.safety
+                && (b.length < a.length || b.safety > a.safety);
+            assert!(!dominates, "({}, {}) dominated", a.length, a.safety);
+        }
+    }
+}
+
 #[test]
 fn guided_plans_are_the_same_on_one_and_two_threads() {
     let map = ObstacleMap::load(repo("maps/map3.bmp")).unwrap();

@@ -714,7 +714,7 @@ pub fn find_guides(
 }
 
 /// The length of a polyline.
-fn polyline_length(points: &[Point]) -> f64 {
+pub(crate) fn polyline_length(points: &[Point]) -> f64 {
     points.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
 }
 

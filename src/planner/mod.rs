@@ -566,11 +566,61 @@ fn history_point(r: &CycleReport<'_>) -> HistoryPoint {
     }
 }
 
+/// A guided front is filled up to this many routes (where the corridors allow) by
+/// [`fill_front`].
+pub const FILL_ROUTES: usize = 20;
+
+/// Fills the largest safety gaps of a guided front: while it has fewer than
+/// [`FILL_ROUTES`] non-dominated routes, the route below the widest remaining gap is
+/// [`polish::inflate`]d to the gap's middle clearance (same corridor, tightened); a result
+/// shorter than the route above the gap is a new Pareto route, else the gap is left. Each
+/// gap is tried once, so this ends after at most `2 · FILL_ROUTES` inflations.
+fn fill_front(problem: &PathProblem<'_>, routes: &mut Vec<(Vec<Point>, f64, f64)>) {
+    let map = problem.map();
+    let mut tried: Vec<(f64, f64)> = Vec::new();
+    for _ in 0..2 * FILL_ROUTES {
+        // The non-dominated routes by rising safety (and length).
+        let objective = |i: usize| [routes[i].1, -routes[i].2];
+        let mut front: Vec<usize> = (0..routes.len())
+            .filter(|&i| {
+                !(0..routes.len())
+                    .any(|j| imoabc_core::pareto::pareto_dominates(&objective(j), &objective(i)))
+            })
+            .collect();
+        front.sort_by(|&a, &b| routes[a].2.total_cmp(&routes[b].2));
+        front.dedup_by(|a, b| routes[*a].1 == routes[*b].1 && routes[*a].2 == routes[*b].2);
+        if front.len() >= FILL_ROUTES {
+            return;
+        }
+        let gap = front
+            .windows(2)
+            .map(|w| (w[0], w[1]))
+            .filter(|&(lo, hi)| !tried.contains(&(routes[lo].2, routes[hi].2)))
+            .max_by(|a, b| {
+                (routes[a.1].2 - routes[a.0].2).total_cmp(&(routes[b.1].2 - routes[b.0].2))
+            });
+        let Some((lo, hi)) = gap else {
+            return;
+        };
+        tried.push((routes[lo].2, routes[hi].2));
+        let target = 0.5 * (routes[lo].2 + routes[hi].2);
+        let Some(points) = polish::inflate(map, &routes[lo].0, target) else {
+            continue;
+        };
+        let safety = problem.safety_of(&points);
+        let length = guides::polyline_length(&points);
+        if safety > routes[lo].2 && length < routes[hi].1 && !map.polyline_collides(&points) {
+            routes.push((points, length, safety));
+        }
+    }
+}
+
 /// Turns the optimizer's feasible set into routes: recomputes length and safety from the
 /// decoded waypoints (after [`polish::tighten`]ing each at its own safety when `tighten`
 /// is set), drops any route that an exact segment test finds colliding (none should),
-/// merges routes with the same rounded (length, safety), keeps the non-dominated ones and
-/// ranks them by fuzzy membership over (length, −safety).
+/// fills the largest safety gaps of a guided front ([`fill_front`]), merges routes with
+/// the same rounded (length, safety), keeps the non-dominated ones and ranks them by fuzzy
+/// membership over (length, −safety).
 fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution], tighten: bool) -> Vec<Route> {
     use rayon::prelude::*;
     let map = problem.map();
@@ -590,12 +640,16 @@ fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution], tighten: bool) -
                 }
                 safety = problem.safety_of(&points);
             }
-            let length: f64 = points.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+            let length = guides::polyline_length(&points);
             Some((points, length, safety))
         })
         .collect();
+    let mut measured: Vec<(Vec<Point>, f64, f64)> = measured.into_iter().flatten().collect();
+    if tighten {
+        fill_front(problem, &mut measured);
+    }
     let mut routes: Vec<Route> = Vec::new();
-    for (points, length, safety) in measured.into_iter().flatten() {
+    for (points, length, safety) in measured {
         let key = |l: f64, f: f64| ((l * 1e9).round(), (f * 1e9).round());
         if routes
             .iter()
