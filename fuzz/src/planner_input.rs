@@ -62,16 +62,7 @@ pub fn planner(data: &[u8]) {
         b.coordinate(w as f64, flags & 2 != 0),
         b.coordinate(h as f64, flags & 2 != 0),
     ];
-    let algorithms = [
-        AlgorithmKind::Imoabc,
-        AlgorithmKind::Moabc,
-        AlgorithmKind::Abc,
-        AlgorithmKind::Nsga2,
-        AlgorithmKind::Mopso,
-        AlgorithmKind::Mogwo,
-        AlgorithmKind::Mofa,
-    ];
-    let algorithm = algorithms[usize::from(b.u8()) % algorithms.len()];
+    let algorithm = AlgorithmKind::EVERY[usize::from(b.u8()) % AlgorithmKind::EVERY.len()];
     let encoding = [Encoding::Line, Encoding::Free, Encoding::Guided][usize::from(b.u8() % 3)];
     let colony = usize::from(b.u8() % 11);
     let iterations = usize::from(b.u8() % 6);

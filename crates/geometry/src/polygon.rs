@@ -149,21 +149,18 @@ impl From<&PolygonJson> for Polygon {
 /// all rings.
 pub(crate) fn check_counts(polygons: usize, vertices: usize) -> Result<(), MapError> {
     let limits = crate::limits::current();
-    if polygons > limits.max_polygons {
-        return Err(MapError::TooLarge {
-            subject: "polygon map".to_string(),
-            got: polygons as u64,
-            unit: "polygons",
-            limit: limits.max_polygons as u64,
-        });
-    }
-    if vertices > limits.max_polygon_vertices {
-        return Err(MapError::TooLarge {
-            subject: "polygon map".to_string(),
-            got: vertices as u64,
-            unit: "vertices",
-            limit: limits.max_polygon_vertices as u64,
-        });
+    for (got, limit, unit) in [
+        (polygons, limits.max_polygons, "polygons"),
+        (vertices, limits.max_polygon_vertices, "vertices"),
+    ] {
+        if got > limit {
+            return Err(MapError::TooLarge {
+                subject: "polygon map".to_string(),
+                got: got as u64,
+                unit,
+                limit: limit as u64,
+            });
+        }
     }
     Ok(())
 }
