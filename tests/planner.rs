@@ -369,3 +369,36 @@ fn guides_reach_the_top_of_a_narrow_corridor_before_the_front_switches_corridor(
         "safest guide of the short corridor has clearance {best}, the corridor's top is {top}"
     );
 }
+
+/// A 140 × 140 map (too big for the half-cell lattice) split by a wall with two doors: a
+/// near one 3 cells wide (clearance 1.5) and a far one 4 cells wide (clearance 2). The cell
+/// lattice rates both doors 1.5 (a 4-wide door's middle is on a cell corner), so without
+/// the corner lattice no guide uses the far door and the front's top (the exact front's
+/// largest clearance) is missed.
+#[test]
+fn guides_find_the_widest_door_when_its_width_is_even() {
+    use imoabc::geometry::Point;
+    let n = 140usize;
+    let wall = |x: usize, y: usize| {
+        (68..72).contains(&x) && !(60..63).contains(&y) && !(120..124).contains(&y)
+    };
+    let mask: Vec<bool> = (0..n * n).map(|i| wall(i % n, n - 1 - i / n)).collect();
+    let map = ObstacleMap::from_mask(n, n, &mask, 1.0, [0.0, 0.0]).unwrap();
+    let (start, goal) = ([30.0, 61.5], [110.0, 61.5]);
+    let front = imoabc::reference::reference_front(&map, start, goal, 40).unwrap();
+    let top = front.points.iter().map(|p| p.clearance).fold(0.0, f64::max);
+    assert!((top - 2.0).abs() < 1e-2, "the far door's clearance: {top}");
+    let graph = imoabc::roadmap::VisibilityGraph::new(&map);
+    let guides = imoabc::planner::find_guides(
+        &graph,
+        Point::new(start[0], start[1]),
+        Point::new(goal[0], goal[1]),
+        imoabc::planner::GUIDE_LEVELS,
+    );
+    let best = guides
+        .guides
+        .iter()
+        .map(|g| map.polyline_clearance(&g.points).distance)
+        .fold(0.0, f64::max);
+    assert!(best >= 0.98 * top, "safest guide {best}, exact top {top}");
+}

@@ -242,6 +242,35 @@ impl ClearanceLattice {
         }
     }
 
+    /// The lattice of a raster map's cell *corners* (`(w + 1) × (h + 1)` points, one cell
+    /// apart): a corridor an even number of cells wide has its middle on a corner, not on
+    /// a cell centre, so this lattice sees the clearance of such doors that the cell
+    /// lattice underestimates by half a cell. A corner's clearance is exact: the nearest
+    /// point of an obstacle cell to a corner is a corner of that cell, so it is the
+    /// distance to the nearest corner of an obstacle cell. `None` for polygon maps.
+    pub fn corners(map: &ObstacleMap) -> Option<Self> {
+        let g = map.occupancy()?;
+        let (w, h) = (g.width() + 1, g.height() + 1);
+        let blocked: Vec<bool> = (0..h)
+            .flat_map(|y| (0..w).map(move |x| (x as i64, y as i64)))
+            .map(|(x, y)| g.occ(x - 1, y - 1) || g.occ(x, y - 1) || g.occ(x - 1, y) || g.occ(x, y))
+            .collect();
+        let b = map.bounds();
+        let diagonal = (b.max - b.min).norm();
+        let res = g.resolution();
+        let clear = edt_2d(w, h, &blocked)
+            .into_iter()
+            .map(|d| (d.sqrt() * res).min(diagonal))
+            .collect();
+        Some(Self {
+            w,
+            h,
+            cell: res,
+            origin: Point::new(b.min.x - 0.5 * res, b.min.y - 0.5 * res),
+            clear,
+        })
+    }
+
     fn cell_of(&self, p: Point) -> usize {
         let cx = (((p.x - self.origin.x) / self.cell).floor().max(0.0) as usize).min(self.w - 1);
         let cy = (((p.y - self.origin.y) / self.cell).floor().max(0.0) as usize).min(self.h - 1);
@@ -540,6 +569,10 @@ pub fn find_guides(
     let mut lattices = vec![ClearanceLattice::new(map, 1)];
     if side * MAX_SUPERSAMPLE <= SUPERSAMPLED_SIDE {
         lattices.push(ClearanceLattice::new(map, MAX_SUPERSAMPLE));
+    } else if side <= MAX_LATTICE_SIDE {
+        // Too big to supersample, small enough for unpooled cells: the corner lattice
+        // resolves the even-width corridors at a quarter of the half-cell lattice's size.
+        lattices.extend(ClearanceLattice::corners(map));
     }
     let bottlenecks: Vec<f64> = lattices
         .iter()
@@ -779,6 +812,23 @@ mod tests {
             }
         }
         assert!(edt_2d(3, 2, &[false; 6]).iter().all(|v| v.is_infinite()));
+    }
+
+    #[test]
+    fn corner_lattice_clearance_is_exact() {
+        let mask: Vec<bool> = (0..19 * 13).map(|i| (i * 7919) % 13 == 0).collect();
+        let map = ObstacleMap::from_mask(19, 13, &mask, 0.5, [1.0, -2.0]).unwrap();
+        let lattice = ClearanceLattice::corners(&map).unwrap();
+        assert_eq!((lattice.w, lattice.h), (20, 14));
+        for k in 0..lattice.clear.len() {
+            let p = lattice.centre(k);
+            let exact = map.segment_clearance(p, p).distance;
+            assert!(
+                (lattice.clear[k] - exact).abs() < 1e-12,
+                "corner {p}: {} vs {exact}",
+                lattice.clear[k]
+            );
+        }
     }
 
     #[test]
