@@ -265,3 +265,43 @@ fn limits_come_from_the_environment() {
     let help = String::from_utf8_lossy(&run(&[], &["--help"]).stdout).to_string();
     assert!(help.contains("IMOABC_MAX_CELLS"), "{help}");
 }
+
+#[test]
+fn a_reference_front_without_area_is_reported_as_such_not_nan() {
+    // 10 x 10, one obstacle pixel covering [4, 5] x [4, 5]; the start touches its corner,
+    // so every route has safety 0 and the exact front has no area.
+    let mut pixels = vec![255u8; 100];
+    pixels[5 * 10 + 4] = 0;
+    let pgm = [b"P5\n10 10\n255\n".as_slice(), &pixels].concat();
+    let path = write("corner-start.pgm", &pgm);
+    let out = imoabc(&[
+        "plan",
+        &path,
+        "--start",
+        "4,4",
+        "--goal",
+        "9,9",
+        "--iterations",
+        "3",
+        "--reference",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let line = stdout
+        .lines()
+        .find(|l| l.starts_with("reference:"))
+        .unwrap();
+    assert!(
+        line.contains("hypervolume ratio n/a (the exact front has no area")
+            && !line.contains("NaN"),
+        "{line}"
+    );
+    assert!(
+        line.contains("(ours 5.657, +0.00 %)") || line.contains("+0.00 %"),
+        "{line}"
+    );
+}

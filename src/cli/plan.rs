@@ -177,8 +177,13 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
             .iter()
             .map(|r| r.length)
             .fold(f64::INFINITY, f64::min);
+        let ratio = if ratio.is_nan() {
+            "n/a (the exact front has no area: no route keeps a clearance above 0)".to_string()
+        } else {
+            format!("{ratio:.4}")
+        };
         println!(
-            "reference: shortest {shortest:.3} (ours {:.3}, +{:.2} %), hypervolume ratio {ratio:.4}, length gap at equal safety median {:.2} % max {:.2} % over {} routes",
+            "reference: shortest {shortest:.3} (ours {:.3}, {:+.2} %), hypervolume ratio {ratio}, length gap at equal safety median {:.2} % max {:.2} % over {} routes",
             ours,
             100.0 * (ours / shortest - 1.0),
             100.0 * gaps.median,
