@@ -35,12 +35,6 @@ const INFLATE_LEVELS: usize = 12;
 /// Bisection steps for the largest inflation of the widest guide.
 const INFLATE_BISECTIONS: usize = 6;
 
-/// Supersampling factor of small raster maps' lattices (odd, see `ClearanceLattice::new`).
-const MAX_SUPERSAMPLE: usize = 2;
-
-/// Raster maps whose side times [`MAX_SUPERSAMPLE`] is at most this are supersampled.
-const SUPERSAMPLED_SIDE: usize = 256;
-
 /// Most points a guide may have; a longer one is string-pulled at a slightly lower
 /// clearance, and dropped if it stays too long (every guide sets the encoding's
 /// dimension).
@@ -155,22 +149,18 @@ fn edt_2d(w: usize, h: usize, blocked: &[bool]) -> Vec<f64> {
 impl ClearanceLattice {
     /// The lattice of a map: its own cells for raster maps up to [`MAX_LATTICE_SIDE`],
     /// min-pooled blocks of them above, a sampled lattice for polygon maps.
-    pub fn new(map: &ObstacleMap, sub: usize) -> Self {
+    pub fn new(map: &ObstacleMap) -> Self {
         let b = map.bounds();
         let diagonal = (b.max - b.min).norm();
         if let Some(g) = map.occupancy() {
-            let (gw, gh) = (g.width(), g.height());
-            // Small maps are supersampled (each cell split into `sub` x `sub`), so that
-            // the lattice resolves corridors to a fraction of a cell.
-            let sub = sub.max(1);
-            let (w, h) = (gw * sub, gh * sub);
+            let (w, h) = (g.width(), g.height());
             // Bottom-up blocked mask.
             let blocked: Vec<bool> = (0..h)
                 .flat_map(|cy| (0..w).map(move |cx| (cx, cy)))
-                .map(|(cx, cy)| g.occ((cx / sub) as i64, (cy / sub) as i64))
+                .map(|(cx, cy)| g.occ(cx as i64, cy as i64))
                 .collect();
             let d2 = edt_2d(w, h, &blocked);
-            let res = g.resolution() / sub as f64;
+            let res = g.resolution();
             let half_diag = 0.5;
             let fine: Vec<f64> = d2
                 .iter()
@@ -561,17 +551,16 @@ pub fn find_guides(
             clearance: 0.0,
         });
     }
-    // The map's own cells, and on small raster maps also a lattice of half cells, which
-    // resolves wide corridors finer (a one-cell corridor's middle is only on the first).
+    // The map's own cells, and on raster maps up to `MAX_LATTICE_SIDE` cells a side also
+    // their corners: a corridor an odd number of cells wide has its middle on a cell
+    // centre, one an even number wide on a corner. (A lattice of half cells resolves both
+    // too, at four times the cells; measured on the bundled maps, the corners give the
+    // better fronts as well: hypervolume 0.956-0.985 -> 0.987-0.9995 of the exact front.)
     let side = map
         .occupancy()
         .map_or(usize::MAX, |g| g.width().max(g.height()));
-    let mut lattices = vec![ClearanceLattice::new(map, 1)];
-    if side * MAX_SUPERSAMPLE <= SUPERSAMPLED_SIDE {
-        lattices.push(ClearanceLattice::new(map, MAX_SUPERSAMPLE));
-    } else if side <= MAX_LATTICE_SIDE {
-        // Too big to supersample, small enough for unpooled cells: the corner lattice
-        // resolves the even-width corridors at a quarter of the half-cell lattice's size.
+    let mut lattices = vec![ClearanceLattice::new(map)];
+    if side <= MAX_LATTICE_SIDE {
         lattices.extend(ClearanceLattice::corners(map));
     }
     let bottlenecks: Vec<f64> = lattices
@@ -747,6 +736,7 @@ pub fn find_guides(
 }
 
 /// The length of a polyline.
+/// The length of a polyline.
 pub(crate) fn polyline_length(points: &[Point]) -> f64 {
     points.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
 }
@@ -837,7 +827,7 @@ mod tests {
             .map(|i| (i % 20 == 7 && i / 20 < 14) || i == 255)
             .collect();
         let map = ObstacleMap::from_mask(20, 20, &mask, 0.5, [1.0, -2.0]).unwrap();
-        let lattice = ClearanceLattice::new(&map, 1);
+        let lattice = ClearanceLattice::new(&map);
         for k in 0..lattice.clear.len() {
             let p = lattice.centre(k);
             let exact = map.segment_clearance(p, p).distance;

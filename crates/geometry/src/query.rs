@@ -351,6 +351,20 @@ impl ObstacleMap {
     /// farther than `limit` are never visited). For the minimum over a polyline, pass the
     /// best distance found so far.
     pub fn segment_distance_below(&self, a: Point, b: Point, limit: f64) -> Option<f64> {
+        self.segment_clearance_within(a, b, limit)
+            .map(|c| c.distance)
+    }
+
+    /// Whether the closed segment `ab` passes through, starts at or ends at a pinch point
+    /// (the one way a segment can collide with zero inside length).
+    pub fn segment_touches_pinch(&self, a: Point, b: Point) -> bool {
+        self.touches_pinch(a, b)
+    }
+
+    /// The clearance of `ab`, with its nearest points, when it is below `limit`, else `None`
+    /// (the same answer as [`ObstacleMap::segment_clearance`] for segments closer than
+    /// `limit`, faster: pieces farther than `limit` are never visited).
+    pub fn segment_clearance_within(&self, a: Point, b: Point, limit: f64) -> Option<Clearance> {
         if limit.is_nan() || limit <= 0.0 {
             return None;
         }
@@ -360,13 +374,6 @@ impl ObstacleMap {
             f64::MAX
         };
         self.segment_clearance_below(a, b, limit2)
-            .map(|c| c.distance)
-    }
-
-    /// Whether the closed segment `ab` passes through, starts at or ends at a pinch point
-    /// (the one way a segment can collide with zero inside length).
-    pub fn segment_touches_pinch(&self, a: Point, b: Point) -> bool {
-        self.touches_pinch(a, b)
     }
 
     /// Whether the segment's clearance is at least `c` (faster than computing it: stops at

@@ -224,6 +224,26 @@ proptest! {
     }
 
     #[test]
+    fn bounded_clearance_is_the_clearance_below_its_limit((w, h, mask, segs) in random_mask().prop_flat_map(|(w, h, mask)| {
+        let seg = ((coord(w), coord(h)), (coord(w), coord(h)), 0.0f64..6.0);
+        (Just(w), Just(h), Just(mask), proptest::collection::vec(seg, 20))
+    })) {
+        let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
+        for ((ax, ay), (bx, by), limit) in segs {
+            let (a, b) = (Point::new(ax, ay), Point::new(bx, by));
+            let full = map.segment_clearance(a, b);
+            match map.segment_clearance_within(a, b, limit) {
+                Some(c) => {
+                    prop_assert!(c.distance < limit, "{} not below {}", c.distance, limit);
+                    prop_assert!((c.distance - full.distance).abs() <= 1e-12 * (1.0 + full.distance));
+                    prop_assert!(((c.on_segment - c.on_obstacle).norm() - c.distance).abs() <= 1e-9);
+                }
+                None => prop_assert!(full.distance >= limit * (1.0 - 1e-12), "{} below {}", full.distance, limit),
+            }
+        }
+    }
+
+    #[test]
     fn scaled_and_shifted_maps_match_reference(
         (w, h, mask) in random_mask(),
         res in prop_oneof![Just(0.05), Just(0.5), Just(2.0), 0.01f64..3.0],
