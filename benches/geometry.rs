@@ -2,6 +2,11 @@
 //! maps (and the brute-force pixel reference, for the ratio), and polygonization time (up to
 //! 2048 x 2048 cells, and the Moving AI Boston and made-up office maps).
 //!
+//! The `clearance_vs_naive/naive_compound` rows are the baseline of issue 11: the obvious
+//! parry2d construction (one `Compound` of the row-merged obstacle rectangles, queried with
+//! `parry2d::query::distance` against a `Segment`), on the same segments in the same run,
+//! so the ratio to `bvh` (our query) is measured side by side.
+//!
 //! `cargo bench --bench geometry`. Each query bench runs a fixed batch of random segments
 //! per iteration; divide the reported time by the batch size (or read the element
 //! throughput) for the time per query.
@@ -10,6 +15,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use imoabc_geometry::parry2d_f64;
 use imoabc_geometry::raster_reference::PixelReference;
 use imoabc_geometry::{ObstacleMap, Point};
 
@@ -43,6 +49,22 @@ fn segments(n: usize, seed: u64) -> Vec<(Point, Point)> {
         .collect()
 }
 
+/// Segments of one length from uniform starts in random directions, clipped to the map.
+fn fixed_segments(n: usize, len: f64, seed: u64) -> Vec<(Point, Point)> {
+    let mut rng = Rng(seed);
+    (0..n)
+        .map(|_| {
+            let a = Point::new(100.0 * rng.unit(), 100.0 * rng.unit());
+            let ang = std::f64::consts::TAU * rng.unit();
+            let b = Point::new(
+                (a.x + len * ang.cos()).clamp(0.0, 100.0),
+                (a.y + len * ang.sin()).clamp(0.0, 100.0),
+            );
+            (a, b)
+        })
+        .collect()
+}
+
 fn maps() -> Vec<(String, ObstacleMap)> {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/maps");
     (1..=4)
@@ -54,6 +76,60 @@ fn maps() -> Vec<(String, ObstacleMap)> {
             )
         })
         .collect()
+}
+
+/// The naive parry2d baseline: a `Compound` of the obstacle cells merged along rows into
+/// rectangles (parry builds the compound's own BVH), no pruning of ours.
+struct NaiveCompound {
+    compound: parry2d_f64::shape::Compound,
+}
+
+impl NaiveCompound {
+    /// Distance from segment `pq` to the obstacles (0 when they meet).
+    fn clearance(&self, p: Point, q: Point) -> f64 {
+        use parry2d_f64::math::Isometry;
+        let segment = parry2d_f64::shape::Segment::new(p, q);
+        parry2d_f64::query::distance(
+            &Isometry::identity(),
+            &segment,
+            &Isometry::identity(),
+            &self.compound,
+        )
+        .expect("segment-compound distance is supported")
+    }
+}
+
+fn naive_compound(map: &ObstacleMap) -> NaiveCompound {
+    use parry2d_f64::math::{Isometry, Vector};
+    use parry2d_f64::shape::SharedShape;
+    let grid = map.occupancy().expect("raster map");
+    let (res, origin) = (grid.resolution(), map.bounds().min);
+    let mut shapes = Vec::new();
+    for y in 0..grid.height() as i64 {
+        let mut x = 0;
+        while x < grid.width() as i64 {
+            if !grid.occ(x, y) {
+                x += 1;
+                continue;
+            }
+            let x0 = x;
+            while x < grid.width() as i64 && grid.occ(x, y) {
+                x += 1;
+            }
+            let (hx, hy) = (0.5 * (x - x0) as f64 * res, 0.5 * res);
+            let centre = Vector::new(
+                origin.x + x0 as f64 * res + hx,
+                origin.y + y as f64 * res + hy,
+            );
+            shapes.push((
+                Isometry::translation(centre.x, centre.y),
+                SharedShape::cuboid(hx, hy),
+            ));
+        }
+    }
+    NaiveCompound {
+        compound: parry2d_f64::shape::Compound::new(shapes),
+    }
 }
 
 const BATCH: usize = 1000;
@@ -71,6 +147,42 @@ fn queries(c: &mut Criterion) {
                 let mut s = 0.0;
                 for &(p, q) in &segs {
                     s += m.segment_clearance(black_box(p), black_box(q)).distance;
+                }
+                s
+            })
+        });
+    }
+    g.finish();
+
+    // Issue 11's anchor: our clearance against the naive parry2d compound, on segments of
+    // length 15 (clipped to the map), both in this group.
+    let segs15 = fixed_segments(BATCH, 15.0, 3);
+    let mut g = c.benchmark_group("clearance_vs_naive");
+    g.throughput(Throughput::Elements(BATCH as u64));
+    for (name, map) in &maps {
+        let naive = naive_compound(map);
+        // The baseline must answer the same question: check it on the batch once.
+        for &(p, q) in &segs15 {
+            let (ours, theirs) = (map.segment_clearance(p, q).distance, naive.clearance(p, q));
+            assert!(
+                (ours - theirs).abs() <= 1e-9 * (1.0 + ours),
+                "{name}: {ours} vs {theirs} for {p} -> {q}"
+            );
+        }
+        g.bench_with_input(BenchmarkId::new("bvh", name), map, |b, m| {
+            b.iter(|| {
+                let mut s = 0.0;
+                for &(p, q) in &segs15 {
+                    s += m.segment_clearance(black_box(p), black_box(q)).distance;
+                }
+                s
+            })
+        });
+        g.bench_with_input(BenchmarkId::new("naive_compound", name), &naive, |b, n| {
+            b.iter(|| {
+                let mut s = 0.0;
+                for &(p, q) in &segs15 {
+                    s += n.clearance(black_box(p), black_box(q));
                 }
                 s
             })

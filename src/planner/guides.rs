@@ -580,16 +580,26 @@ pub fn find_guides(
         .min(map.segment_clearance(goal, goal).distance);
     if let Some(shortest) = guides.first().map(|g| g.points.clone()) {
         let top = end_clearance.min(bottleneck);
+        let mut reached_top = true;
         for k in 1..=INFLATE_LEVELS {
             let c = top * (k as f64 / INFLATE_LEVELS as f64).powi(2);
             let Some(points) = super::polish::inflate(map, &shortest, c).map(|p| pull(map, &p, c))
             else {
+                reached_top = false;
                 break;
             };
             guides.push(Guide {
                 points,
                 clearance: c,
             });
+        }
+        // The lattice's bottleneck is a lower bound (pooled blocks lose up to a block's
+        // half-diagonal): when the shortest corridor still holds there, its own top may lie
+        // above, up to the endpoints' clearance.
+        if reached_top && top < end_clearance {
+            if let Some(last) = guides.last().filter(|g| g.clearance > 0.0).cloned() {
+                guides.extend(inflate_to_top(map, &last, end_clearance, 4));
+            }
         }
     }
     for (lattice, &bottleneck) in lattices.iter().zip(&bottlenecks) {
