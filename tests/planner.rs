@@ -402,3 +402,79 @@ fn guides_find_the_widest_door_when_its_width_is_even() {
         .fold(0.0, f64::max);
     assert!(best >= 0.98 * top, "safest guide {best}, exact top {top}");
 }
+
+/// The optimizer's own view of a route, against the brute-force pixel reference on random
+/// maps and random decision vectors: its safety objective is the route's clearance (the
+/// bounded searches of `PathProblem::safety` find the same minimum), a route that meets an
+/// obstacle's interior has violation > 0, and a violation-free route inside the box meets
+/// none.
+#[test]
+fn the_path_problem_agrees_with_the_pixel_reference_on_random_maps() {
+    use imoabc::core::Problem;
+    use imoabc::geometry::raster_reference::PixelReference;
+    use imoabc::planner::{Decoder, Objectives, PathProblem};
+    let mut state = 11u64;
+    let mut unit = || {
+        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut feasible, mut colliding, mut safe) = (0, 0, 0);
+    for _ in 0..12 {
+        let (w, h) = (24, 18);
+        let cover = 0.01 + 0.04 * unit();
+        let cells: Vec<bool> = (0..w * h).map(|_| unit() < cover).collect();
+        let map = mask_map(w, h, |c, r| cells[r * w + c]);
+        let reference = PixelReference::new(map.occupancy().unwrap());
+        let (start, goal) = (Point::new(0.0, 0.0), Point::new(w as f64, h as f64));
+        for encoding in [Encoding::Free, Encoding::Line] {
+            let decoder = Decoder::new(encoding, start, goal, 2, map.bounds());
+            let problem = PathProblem::new(&map, decoder, None, Objectives::LengthAndSafety);
+            let bounds = problem.bounds();
+            for _ in 0..60 {
+                let x: Vec<f64> = bounds
+                    .iter()
+                    .map(|&(lo, hi)| lo + (hi - lo) * unit())
+                    .collect();
+                let mut f = [0.0; 2];
+                let violation = problem.evaluate(&x, &mut f);
+                let route = problem.route(&x);
+                let meets = route
+                    .windows(2)
+                    .any(|s| reference.segment_meets_interior(s[0], s[1]));
+                let clearance = route
+                    .windows(2)
+                    .map(|s| reference.segment_distance(s[0], s[1]))
+                    .fold(f64::INFINITY, f64::min);
+                let inside_box = route.iter().all(|&p| map.point_in_box(p));
+                if meets {
+                    colliding += 1;
+                    assert!(violation > 0.0, "{route:?} meets an obstacle, violation 0");
+                } else if inside_box {
+                    assert_eq!(violation, 0.0, "{route:?} is free, violation {violation}");
+                }
+                if violation == 0.0 {
+                    feasible += 1;
+                    safe += usize::from(clearance > 0.0);
+                    assert!(
+                        (-f[1] - clearance).abs() <= 1e-9,
+                        "{route:?}: safety {} against the pixels' {clearance}",
+                        -f[1]
+                    );
+                    assert!((problem.safety(&x) - clearance).abs() <= 1e-9);
+                } else {
+                    assert_eq!(f[1], 0.0);
+                }
+                let length: f64 = route.windows(2).map(|s| (s[1] - s[0]).norm()).sum();
+                assert!((f[0] - length).abs() <= 1e-9 * length);
+            }
+        }
+    }
+    // The sample must exercise every branch.
+    assert!(
+        feasible > 20 && colliding > 20 && safe > 10,
+        "{feasible} {colliding} {safe}"
+    );
+}

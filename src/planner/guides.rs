@@ -120,7 +120,7 @@ fn edt_1d(f: &[f64], d: &mut [f64], v: &mut [usize], z: &mut [f64]) {
 }
 
 /// Squared distance (in cells) from every cell centre to the nearest blocked cell centre.
-fn edt_2d(w: usize, h: usize, blocked: &[bool]) -> Vec<f64> {
+pub(crate) fn edt_2d(w: usize, h: usize, blocked: &[bool]) -> Vec<f64> {
     let mut grid: Vec<f64> = blocked
         .iter()
         .map(|&b| if b { 0.0 } else { f64::INFINITY })

@@ -10,6 +10,7 @@
 //! assert!(best.length < 20.0 * 2f64.sqrt() * 1.01);
 //! ```
 
+mod bound;
 mod encoding;
 pub mod guides;
 pub mod polish;

@@ -1,6 +1,7 @@
 //! The path-planning problem (paper §2.2): length × safety, with the length of the
 //! route inside obstacles or outside the map as its constraint violation.
 
+use super::bound::ClearanceBound;
 use super::encoding::Decoder;
 use imoabc_core::Problem;
 use imoabc_geometry::{ObstacleMap, Point};
@@ -33,6 +34,8 @@ pub struct PathProblem<'m> {
     decoder: Decoder,
     safety_cap: f64,
     objectives: Objectives,
+    /// Clearance upper bounds of raster maps, which start each safety search bounded.
+    bound: Option<ClearanceBound>,
 }
 
 impl<'m> PathProblem<'m> {
@@ -51,6 +54,7 @@ impl<'m> PathProblem<'m> {
             decoder,
             safety_cap,
             objectives,
+            bound: ClearanceBound::new(map),
         }
     }
 
@@ -64,63 +68,83 @@ impl<'m> PathProblem<'m> {
         self.map
     }
 
-    /// Length (eq. 8) and violation of the route `x`, without the clearance.
-    #[inline]
-    fn length_and_violation(&self, x: &[f64]) -> (f64, f64) {
-        let n = self.decoder.waypoints();
+    /// Length (eq. 8) and violation of the route through `points`, without the clearance.
+    fn length_and_violation(&self, points: &[Point]) -> (f64, f64) {
         let (mut length, mut violation) = (0.0, 0.0);
-        let mut a = self.decoder.point(x, 0);
-        for k in 1..=n + 1 {
-            let b = self.decoder.point(x, k);
-            length += (b - a).norm();
-            violation +=
-                self.map.segment_inside_length(a, b) + self.map.segment_outside_box_length(a, b);
-            a = b;
+        for w in points.windows(2) {
+            length += (w[1] - w[0]).norm();
+            violation += self.map.segment_inside_length(w[0], w[1])
+                + self.map.segment_outside_box_length(w[0], w[1]);
         }
-        if violation == 0.0 && self.touches_pinch(x) {
+        if violation == 0.0
+            && points
+                .windows(2)
+                .any(|w| self.map.segment_touches_pinch(w[0], w[1]))
+        {
             violation = PINCH_VIOLATION;
         }
         (length, violation)
     }
 
-    /// `true` when any segment of route `x` meets an obstacle's interior.
-    pub fn collides(&self, x: &[f64]) -> bool {
-        let mut a = self.decoder.point(x, 0);
-        (1..=self.decoder.waypoints() + 1).any(|k| {
-            let b = self.decoder.point(x, k);
-            let hit = self.map.segment_collides(a, b);
-            a = b;
-            hit
-        })
+    /// Length (eq. 8) of the route through `points` and its length outside the map box.
+    fn length_and_outside(&self, points: &[Point]) -> (f64, f64) {
+        let (mut length, mut outside) = (0.0, 0.0);
+        for w in points.windows(2) {
+            length += (w[1] - w[0]).norm();
+            outside += self.map.segment_outside_box_length(w[0], w[1]);
+        }
+        (length, outside)
     }
 
-    /// `true` when a segment of route `x` passes through a pinch point.
-    fn touches_pinch(&self, x: &[f64]) -> bool {
-        let mut a = self.decoder.point(x, 0);
-        (1..=self.decoder.waypoints() + 1).any(|k| {
-            let b = self.decoder.point(x, k);
-            let hit = self.map.segment_touches_pinch(a, b);
-            a = b;
-            hit
-        })
+    /// `true` when any segment of route `x` meets an obstacle's interior.
+    pub fn collides(&self, x: &[f64]) -> bool {
+        self.map.polyline_collides(&self.decoder.route(x))
     }
 
     /// Safety (eq. 6–7) of route `x`: its clearance (the minimum over every segment),
     /// capped. Each segment only searches for obstacles closer than the best so far.
     pub fn safety(&self, x: &[f64]) -> f64 {
-        let mut a = self.decoder.point(x, 0);
-        let mut clearance = self.safety_cap;
-        for k in 1..=self.decoder.waypoints() + 1 {
-            let b = self.decoder.point(x, k);
-            if let Some(d) = self.map.segment_distance_below(a, b, clearance) {
-                clearance = d;
+        self.safety_of_points(&self.decoder.route(x))
+    }
+
+    /// [`safety`](Self::safety) of the route through `points`.
+    ///
+    /// On raster maps the first limit is the least [`ClearanceBound`] of the route's points
+    /// (a little raised against rounding): a segment through that point is closer than it,
+    /// so the minimum is found below it, and no search looks farther.
+    fn safety_of_points(&self, points: &[Point]) -> f64 {
+        if let Some(bound) = &self.bound {
+            let least = points
+                .iter()
+                .map(|&p| bound.at(p))
+                .fold(f64::INFINITY, f64::min);
+            let limit = least * (1.0 + 1e-9) + 1e-12;
+            if limit < self.safety_cap {
+                if let Some(d) = self.clearance_below(points, limit) {
+                    return d;
+                }
+            }
+        }
+        self.clearance_below(points, self.safety_cap)
+            .unwrap_or(self.safety_cap)
+    }
+
+    /// The clearance of the route through `points` when it is below `limit`, else `None`.
+    /// Each segment only searches for obstacles closer than the best so far.
+    fn clearance_below(&self, points: &[Point], limit: f64) -> Option<f64> {
+        let mut best: Option<f64> = None;
+        for w in points.windows(2) {
+            if let Some(d) = self
+                .map
+                .segment_distance_below(w[0], w[1], best.unwrap_or(limit))
+            {
+                best = Some(d);
                 if d == 0.0 {
                     break;
                 }
             }
-            a = b;
         }
-        clearance
+        best
     }
 
     /// Safety of a route given by its points (start and goal included), capped like
@@ -162,16 +186,26 @@ impl Problem for PathProblem<'_> {
             .collect()
     }
 
+    /// Safety first: a route at a positive distance from every obstacle has no length
+    /// inside one and passes no pinch point, so its violation is only its length outside
+    /// the box, and the costlier inside-length walk runs only for routes of safety 0.
     fn evaluate(&self, x: &[f64], objectives: &mut [f64]) -> f64 {
-        let (length, violation) = self.length_and_violation(x);
+        let points = self.decoder.route(x);
+        let mut safety = 0.0;
+        if self.objectives == Objectives::LengthAndSafety {
+            safety = self.safety_of_points(&points);
+            if safety > 0.0 {
+                let (length, outside) = self.length_and_outside(&points);
+                objectives[0] = length;
+                objectives[1] = if outside > 0.0 { 0.0 } else { -safety };
+                return outside;
+            }
+        }
+        let (length, violation) = self.length_and_violation(&points);
         objectives[0] = length;
         if self.objectives == Objectives::LengthAndSafety {
             // Infeasible routes need no clearance: Deb's rules compare their violations.
-            objectives[1] = if violation > 0.0 {
-                0.0
-            } else {
-                -self.safety(x)
-            };
+            objectives[1] = if violation > 0.0 { 0.0 } else { -safety };
         }
         violation
     }
