@@ -22,6 +22,7 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
+use imoabc_geometry::distance::squared_edt;
 use imoabc_geometry::{ObstacleMap, Point};
 
 use crate::roadmap::VisibilityGraph;
@@ -64,88 +65,6 @@ pub(crate) struct ClearanceLattice {
     clear: Vec<f64>,
 }
 
-/// Squared Euclidean distance transform in one dimension (Felzenszwalb & Huttenlocher,
-/// "Distance transforms of sampled functions", 2012): `d[q] = min_p (q − p)² + f[p]`.
-fn edt_1d(f: &[f64], d: &mut [f64], v: &mut [usize], z: &mut [f64]) {
-    let n = f.len();
-    if n == 0 {
-        return;
-    }
-    let mut k = 0usize;
-    v[0] = 0;
-    z[0] = f64::NEG_INFINITY;
-    z[1] = f64::INFINITY;
-    for q in 1..n {
-        if f[q] == f64::INFINITY && f[v[k]] == f64::INFINITY {
-            continue;
-        }
-        loop {
-            let p = v[k];
-            let s = if f[p] == f64::INFINITY {
-                f64::NEG_INFINITY
-            } else {
-                ((f[q] + (q * q) as f64) - (f[p] + (p * p) as f64)) / (2.0 * (q as f64 - p as f64))
-            };
-            if s <= z[k] && k > 0 {
-                k -= 1;
-                continue;
-            }
-            if s <= z[k] {
-                // k == 0 and the new parabola dominates the first one everywhere.
-                v[0] = q;
-                z[0] = f64::NEG_INFINITY;
-                z[1] = f64::INFINITY;
-                break;
-            }
-            k += 1;
-            v[k] = q;
-            z[k] = s;
-            z[k + 1] = f64::INFINITY;
-            break;
-        }
-    }
-    let mut k = 0usize;
-    for (q, dq) in d.iter_mut().enumerate().take(n) {
-        while z[k + 1] < q as f64 {
-            k += 1;
-        }
-        let p = v[k];
-        let dp = q as f64 - p as f64;
-        *dq = if f[p] == f64::INFINITY {
-            f64::INFINITY
-        } else {
-            dp * dp + f[p]
-        };
-    }
-}
-
-/// Squared distance (in cells) from every cell centre to the nearest blocked cell centre.
-pub(crate) fn edt_2d(w: usize, h: usize, blocked: &[bool]) -> Vec<f64> {
-    let mut grid: Vec<f64> = blocked
-        .iter()
-        .map(|&b| if b { 0.0 } else { f64::INFINITY })
-        .collect();
-    let n = w.max(h);
-    let (mut f, mut d) = (vec![0.0; n], vec![0.0; n]);
-    let (mut v, mut z) = (vec![0usize; n], vec![0.0; n + 1]);
-    for x in 0..w {
-        for y in 0..h {
-            f[y] = grid[y * w + x];
-        }
-        edt_1d(&f[..h], &mut d[..h], &mut v, &mut z);
-        for y in 0..h {
-            grid[y * w + x] = d[y];
-        }
-    }
-    for y in 0..h {
-        let row = &mut grid[y * w..(y + 1) * w];
-        f[..w].copy_from_slice(row);
-        edt_1d(&f[..w], &mut d[..w], &mut v, &mut z);
-        row.copy_from_slice(&d[..w]);
-    }
-    grid
-}
-
 impl ClearanceLattice {
     /// The lattice of a map: its own cells for raster maps up to [`MAX_LATTICE_SIDE`],
     /// min-pooled blocks of them above, a sampled lattice for polygon maps.
@@ -159,7 +78,7 @@ impl ClearanceLattice {
                 .flat_map(|cy| (0..w).map(move |cx| (cx, cy)))
                 .map(|(cx, cy)| g.occ(cx as i64, cy as i64))
                 .collect();
-            let d2 = edt_2d(w, h, &blocked);
+            let d2 = squared_edt(w, h, &blocked);
             let res = g.resolution();
             let half_diag = 0.5;
             let fine: Vec<f64> = d2
@@ -248,7 +167,7 @@ impl ClearanceLattice {
         let b = map.bounds();
         let diagonal = (b.max - b.min).norm();
         let res = g.resolution();
-        let clear = edt_2d(w, h, &blocked)
+        let clear = squared_edt(w, h, &blocked)
             .into_iter()
             .map(|d| (d.sqrt() * res).min(diagonal))
             .collect();
@@ -793,26 +712,6 @@ fn inflate_to_top(map: &ObstacleMap, guide: &Guide, hi: f64, levels: usize) -> V
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn edt_matches_brute_force() {
-        let (w, h) = (13, 9);
-        let blocked: Vec<bool> = (0..w * h).map(|i| (i * 7919) % 11 == 0).collect();
-        let d = edt_2d(w, h, &blocked);
-        for y in 0..h {
-            for x in 0..w {
-                let want = (0..w * h)
-                    .filter(|&k| blocked[k])
-                    .map(|k| {
-                        let (bx, by) = ((k % w) as f64, (k / w) as f64);
-                        (bx - x as f64).powi(2) + (by - y as f64).powi(2)
-                    })
-                    .fold(f64::INFINITY, f64::min);
-                assert_eq!(d[y * w + x], want, "cell ({x}, {y})");
-            }
-        }
-        assert!(edt_2d(3, 2, &[false; 6]).iter().all(|v| v.is_infinite()));
-    }
 
     #[test]
     fn corner_lattice_clearance_is_exact() {

@@ -10,7 +10,6 @@
 //! assert!(best.length < 20.0 * 2f64.sqrt() * 1.01);
 //! ```
 
-mod bound;
 mod encoding;
 pub mod guides;
 pub mod polish;

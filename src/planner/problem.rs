@@ -1,7 +1,6 @@
 //! The path-planning problem (paper §2.2): length × safety, with the length of the
 //! route inside obstacles or outside the map as its constraint violation.
 
-use super::bound::ClearanceBound;
 use super::encoding::Decoder;
 use imoabc_core::Problem;
 use imoabc_geometry::{ObstacleMap, Point};
@@ -34,8 +33,6 @@ pub struct PathProblem<'m> {
     decoder: Decoder,
     safety_cap: f64,
     objectives: Objectives,
-    /// Clearance upper bounds of raster maps, which start each safety search bounded.
-    bound: Option<ClearanceBound>,
 }
 
 impl<'m> PathProblem<'m> {
@@ -54,7 +51,6 @@ impl<'m> PathProblem<'m> {
             decoder,
             safety_cap,
             objectives,
-            bound: ClearanceBound::new(map),
         }
     }
 
@@ -109,20 +105,19 @@ impl<'m> PathProblem<'m> {
 
     /// [`safety`](Self::safety) of the route through `points`.
     ///
-    /// On raster maps the first limit is the least [`ClearanceBound`] of the route's points
-    /// (a little raised against rounding): a segment through that point is closer than it,
-    /// so the minimum is found below it, and no search looks farther.
+    /// On raster maps the first limit is the least
+    /// [`ObstacleMap::clearance_upper_bound`] of the route's points (a little raised against
+    /// rounding): a segment through that point is closer than it, so the minimum is found
+    /// below it, and no search looks farther.
     fn safety_of_points(&self, points: &[Point]) -> f64 {
-        if let Some(bound) = &self.bound {
-            let least = points
-                .iter()
-                .map(|&p| bound.at(p))
-                .fold(f64::INFINITY, f64::min);
-            let limit = least * (1.0 + 1e-9) + 1e-12;
-            if limit < self.safety_cap {
-                if let Some(d) = self.clearance_below(points, limit) {
-                    return d;
-                }
+        let least = points
+            .iter()
+            .map(|&p| self.map.clearance_upper_bound(p))
+            .fold(f64::INFINITY, f64::min);
+        let limit = least * (1.0 + 1e-9) + 1e-12;
+        if limit < self.safety_cap {
+            if let Some(d) = self.clearance_below(points, limit) {
+                return d;
             }
         }
         self.clearance_below(points, self.safety_cap)

@@ -39,6 +39,7 @@
 #![warn(missing_docs)]
 
 mod decompose;
+pub mod distance;
 mod error;
 mod grid;
 pub mod limits;

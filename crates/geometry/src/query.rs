@@ -8,6 +8,12 @@ use crate::prim::{
     segment_convex, Vector,
 };
 use crate::world::{ObstacleMap, Pieces};
+
+/// Where (as fractions of the way from `a` to `b`) an unbounded segment clearance query
+/// looks up the distance-transform bound before its search: the least of them is its
+/// first limit. On the bundled maps, ends and middle made the query 1.0–1.3× faster than
+/// the ends alone; five points were no faster than three.
+const SEGMENT_BOUND_SAMPLES: [f64; 3] = [0.0, 0.5, 1.0];
 use crate::Point;
 
 /// The distance from a segment (or polyline) to the nearest obstacle, with the two nearest points.
@@ -332,8 +338,64 @@ impl ObstacleMap {
             })
     }
 
+    /// An upper bound of the clearance of `p` (its distance to the nearest obstacle), from
+    /// the occupancy grid's distance transform ([`distance::ClearanceBound`], made on the
+    /// first call): at most about two cells above the exact clearance inside the map box,
+    /// valid everywhere. `f64::INFINITY` for polygon maps and maps without obstacles.
+    ///
+    /// [`distance::ClearanceBound`]: crate::distance::ClearanceBound
+    pub fn clearance_upper_bound(&self, p: Point) -> f64 {
+        self.clearance_bound()
+            .map_or(f64::INFINITY, |bound| bound.at(p))
+    }
+
+    fn clearance_bound(&self) -> Option<&crate::distance::ClearanceBound> {
+        self.clearance_bound
+            .get_or_init(|| {
+                let g = self.grid.as_ref()?;
+                crate::distance::ClearanceBound::new(g, self.bounds.min)
+            })
+            .as_ref()
+    }
+
     /// The clearance of `ab` if it is below `limit` (squared internally), else `None`.
+    ///
+    /// Unbounded on a raster map (`limit2` = `f64::MAX`), the search first looks only
+    /// below the least clearance bound of a few of the segment's points
+    /// ([`SEGMENT_BOUND_SAMPLES`]; a little raised against rounding): the segment is no
+    /// farther from the obstacles than any of its points, so the nearest piece
+    /// lies within it, and the pieces farther away are never visited. (A caller with a
+    /// finite limit usually has a tighter one already: the best over a route so far.)
     fn segment_clearance_below(&self, a: Point, b: Point, limit2: f64) -> Option<Clearance> {
+        if limit2 == f64::MAX {
+            self.segment_clearance_bounded(a, b)
+        } else {
+            self.segment_clearance_search(a, b, limit2)
+        }
+    }
+
+    /// [`segment_clearance_below`](Self::segment_clearance_below) without a limit.
+    fn segment_clearance_bounded(&self, a: Point, b: Point) -> Option<Clearance> {
+        let limit2 = f64::MAX;
+        if let Some(bound) = self.clearance_bound() {
+            let u = SEGMENT_BOUND_SAMPLES
+                .iter()
+                .map(|&t| bound.at(a + (b - a) * t))
+                .fold(f64::INFINITY, f64::min)
+                * (1.0 + 1e-9)
+                + 1e-12;
+            let u2 = u * u;
+            if u2 < limit2 {
+                if let Some(found) = self.segment_clearance_search(a, b, u2) {
+                    return Some(found);
+                }
+            }
+        }
+        self.segment_clearance_search(a, b, limit2)
+    }
+
+    /// The nearest piece of the obstacles to `ab` closer than `limit2` (squared).
+    fn segment_clearance_search(&self, a: Point, b: Point, limit2: f64) -> Option<Clearance> {
         let d = b - a;
         let found = match &self.pieces {
             Pieces::Rects(r) => clearance_with(self, r.as_slice(), a, d, limit2),
@@ -381,6 +443,13 @@ impl ObstacleMap {
     pub fn segment_clearance_at_least(&self, a: Point, b: Point, c: f64) -> bool {
         if c <= 0.0 || c.is_nan() {
             return true;
+        }
+        // The segment is no farther from the obstacles than either end (the bound raised a
+        // little against rounding, so that it never falls below the exact clearance).
+        if let Some(bound) = self.clearance_bound() {
+            if bound.at(a).min(bound.at(b)) * (1.0 + 1e-9) + 1e-12 < c {
+                return false;
+            }
         }
         let d = b - a;
         let c2 = c * c;

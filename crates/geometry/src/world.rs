@@ -82,6 +82,8 @@ pub struct ObstacleMap {
     pub(crate) pinches: Vec<Point>,
     pub(crate) pinch_bvh: Bvh,
     pub(crate) stats: MapStats,
+    /// Clearance upper bounds from the grid's distance transform, made on first use.
+    pub(crate) clearance_bound: OnceLock<Option<crate::distance::ClearanceBound>>,
 }
 
 /// Vertices that occur more than once over all rings: where a weakly simple outline touches
@@ -408,6 +410,7 @@ impl ObstacleMap {
             pinches,
             pinch_bvh,
             stats,
+            clearance_bound: OnceLock::new(),
         }
     }
 

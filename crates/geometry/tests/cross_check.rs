@@ -31,6 +31,18 @@ fn compare(
             c.distance
         ));
     }
+    // The threshold query agrees with the distance just below and above it (its
+    // distance-transform shortcut must never refuse a segment that keeps the clearance).
+    if ref_d.is_finite() && ref_d > 1e-6 {
+        for (c_asked, want) in [(ref_d * (1.0 - 1e-6), true), (ref_d * (1.0 + 1e-6), false)] {
+            if map.segment_clearance_at_least(a, b, c_asked) != want {
+                return Err(format!(
+                    "clearance_at_least({c_asked}) is {} for distance {ref_d}, {a} -> {b}",
+                    !want
+                ));
+            }
+        }
+    }
     if c.distance.is_finite() {
         // The reported points realise the distance and lie on the segment.
         let realised = (c.on_segment - c.on_obstacle).norm();
