@@ -1,8 +1,8 @@
 //! Choosing an optimizer by name, and running any of them on any problem.
 
 use imoabc_core::algorithms::{
-    Abc, AbcConfig, GridArchiveConfig, Imoabc, ImoabcConfig, Moabc, MoabcConfig, Mofa, MofaConfig,
-    Mogwo, MogwoConfig, Mopso, MopsoConfig, Nsga2, Nsga2Config,
+    Abc, AbcConfig, GridArchiveConfig, Imoabc, ImoabcConfig, ImoabcReading, Moabc, MoabcConfig,
+    Mofa, MofaConfig, Mogwo, MogwoConfig, Mopso, MopsoConfig, Nsga2, Nsga2Config,
 };
 use imoabc_core::{optimize, Observer, OptimizationResult, Problem, Result, RunOptions};
 use serde::{Deserialize, Serialize};
@@ -110,15 +110,26 @@ pub struct AlgorithmSettings {
     pub colony: usize,
     /// Capacity of the external archive (multi-objective algorithms).
     pub archive_capacity: usize,
+    /// Which IMOABC reading runs (IMOABC only; its colony is `colony`).
+    #[serde(default = "one_coordinate")]
+    pub imoabc_reading: ImoabcReading,
+}
+
+fn one_coordinate() -> ImoabcReading {
+    ImoabcReading::OneCoordinate
 }
 
 impl AlgorithmSettings {
-    /// The paper's settings for `kind`: colony 100, archive 100.
+    /// The paper's settings for `kind`: colony 100, archive 100, and for IMOABC the
+    /// one-coordinate reading ([`ImoabcReading::OneCoordinate`], the planner's and the
+    /// paper tables' reading, pinned by their tests). `imoabc uf` picks the anytime
+    /// reading (`ImoabcConfig::default()`) with its own `--reading`.
     pub fn new(kind: AlgorithmKind) -> Self {
         Self {
             kind,
             colony: 100,
             archive_capacity: 100,
+            imoabc_reading: ImoabcReading::OneCoordinate,
         }
     }
 
@@ -134,7 +145,7 @@ impl AlgorithmSettings {
             AlgorithmKind::Imoabc => {
                 let mut config = ImoabcConfig {
                     colony: self.colony,
-                    ..Default::default()
+                    ..self.imoabc_reading.config()
                 };
                 config.archive.capacity = self.archive_capacity;
                 optimize(&Imoabc::new(config), problem, options, observer)

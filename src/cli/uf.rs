@@ -3,6 +3,7 @@
 use super::{progress_bar, write_json, CliError};
 use imoabc::algorithm::{AlgorithmKind, AlgorithmSettings};
 use imoabc::experiments::uf::{run_many, Stats};
+use imoabc_core::algorithms::ImoabcReading;
 use imoabc_core::problems::by_name;
 use imoabc_core::Termination;
 use std::path::PathBuf;
@@ -22,9 +23,13 @@ pub struct UfArgs {
     /// Seed of the first run.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Colony size SN.
-    #[arg(long, default_value_t = 100)]
-    pub colony: usize,
+    /// Colony size SN (default: 100, or the IMOABC reading's: 20 for `anytime`).
+    #[arg(long)]
+    pub colony: Option<usize>,
+    /// The IMOABC reading: anytime (the default), one-coordinate (the previous default)
+    /// or paper (the paper read literally).
+    #[arg(long, default_value = "anytime")]
+    pub reading: ImoabcReading,
     /// Cycles per run (the paper's maxCycle), unless --evaluations is given.
     #[arg(long, default_value_t = 5000)]
     pub cycles: usize,
@@ -53,9 +58,17 @@ pub fn run(args: &UfArgs) -> Result<(), CliError> {
         Some(n) => Termination::evaluations(n),
         None => Termination::cycles(args.cycles),
     };
-    let settings = AlgorithmSettings {
-        colony: args.colony,
+    let defaults = AlgorithmSettings {
+        imoabc_reading: args.reading,
         ..AlgorithmSettings::new(args.algorithm)
+    };
+    let default_colony = match args.algorithm {
+        AlgorithmKind::Imoabc => args.reading.config().colony,
+        _ => defaults.colony,
+    };
+    let settings = AlgorithmSettings {
+        colony: args.colony.unwrap_or(default_colony),
+        ..defaults
     };
     let bar = progress_bar(args.runs as u64, "runs");
     let started = std::time::Instant::now();

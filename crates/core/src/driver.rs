@@ -125,6 +125,8 @@ pub struct Context<'p, P: Problem + ?Sized> {
     pub rng: Rng,
     evaluations: u64,
     budget: Option<u64>,
+    cycles: usize,
+    max_cycles: Option<usize>,
     parallel: bool,
     /// The problem's initial solutions not handed out yet, last first.
     seeds: Vec<Vec<f64>>,
@@ -153,6 +155,8 @@ impl<'p, P: Problem + ?Sized> Context<'p, P> {
             rng: Rng::seed_from_u64(options.seed),
             evaluations: 0,
             budget: options.termination.max_evaluations,
+            cycles: 0,
+            max_cycles: options.termination.max_cycles,
             parallel: options.parallel,
         })
     }
@@ -186,6 +190,25 @@ impl<'p, P: Problem + ?Sized> Context<'p, P> {
     pub fn remaining(&self) -> u64 {
         self.budget
             .map_or(u64::MAX, |b| b.saturating_sub(self.evaluations))
+    }
+
+    /// Cycles completed so far (counted by [`optimize`]).
+    pub fn cycles(&self) -> usize {
+        self.cycles
+    }
+
+    /// How far the run is through its budget, in `[0, 1]`: the larger of
+    /// evaluations / `max_evaluations` and cycles / `max_cycles` (each when set). Budget
+    /// dependent schedules (IMOABC's decaying modification rate) read it; a run stopped
+    /// early by an observer simply ends before reaching 1.
+    pub fn progress(&self) -> f64 {
+        let by_evaluations = self
+            .budget
+            .map_or(0.0, |b| self.evaluations as f64 / b.max(1) as f64);
+        let by_cycles = self
+            .max_cycles
+            .map_or(0.0, |m| self.cycles as f64 / m.max(1) as f64);
+        by_evaluations.max(by_cycles).clamp(0.0, 1.0)
     }
 
     /// `true` when the evaluation budget is spent.
@@ -351,6 +374,7 @@ pub fn optimize<A: Algorithm, P: Problem + ?Sized>(
             }
             algorithm.cycle(&mut state, &mut ctx)?;
             cycles += 1;
+            ctx.cycles = cycles;
             if notify(cycles, &ctx, &state) {
                 break StopReason::Observer;
             }

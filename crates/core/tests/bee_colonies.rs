@@ -283,9 +283,20 @@ impl Problem for Halfplane {
 
 #[test]
 fn constrained_front_is_found_feasible() {
+    // Equal budgets: 20,000 evaluations (100 cycles of a colony of 100).
     for r in [
-        run(&Imoabc::default(), &Halfplane, 2, Termination::cycles(100)),
-        run(&Moabc::default(), &Halfplane, 2, Termination::cycles(100)),
+        run(
+            &Imoabc::default(),
+            &Halfplane,
+            2,
+            Termination::evaluations(20_000),
+        ),
+        run(
+            &Moabc::default(),
+            &Halfplane,
+            2,
+            Termination::evaluations(20_000),
+        ),
     ] {
         assert!(r.solutions.len() > 20);
         for s in &r.solutions {
@@ -356,3 +367,47 @@ fn moabc_converges_on_zdt1() {
 /// --seed 11 --evaluations 50000`).
 const IMOABC_ZDT1_IGD: f64 = 0.02;
 const MOABC_ZDT1_IGD: f64 = 0.025;
+
+#[test]
+fn imoabc_readings_are_selectable_by_name_and_the_paper_one_runs() {
+    use imoabc_core::algorithms::ImoabcReading;
+    for r in ImoabcReading::ALL {
+        assert_eq!(r.name().parse::<ImoabcReading>().unwrap(), r);
+        let a = Imoabc::new(r.config());
+        let p = Zdt::standard(1).unwrap();
+        let out = run(&a, &p, 3, Termination::evaluations(3000));
+        assert!(out.evaluations <= 3000 && !out.solutions.is_empty(), "{r}");
+    }
+    assert_eq!(ImoabcConfig::default(), ImoabcReading::Anytime.config());
+    assert_eq!(ImoabcReading::OneCoordinate.config().colony, 100);
+    assert!("nonsense".parse::<ImoabcReading>().is_err());
+}
+
+#[test]
+fn the_anytime_default_beats_the_one_coordinate_reading_on_a_small_budget() {
+    use imoabc_core::algorithms::ImoabcReading;
+    let p = Zdt::standard(1).unwrap();
+    let front = p.pareto_front(500);
+    let score = |r: ImoabcReading| {
+        (0..3)
+            .map(|s| {
+                let out = run(
+                    &Imoabc::new(r.config()),
+                    &p,
+                    21 + s,
+                    Termination::evaluations(30_000),
+                );
+                igd(&front, &out.objectives())
+            })
+            .sum::<f64>()
+            / 3.0
+    };
+    let (anytime, one) = (
+        score(ImoabcReading::Anytime),
+        score(ImoabcReading::OneCoordinate),
+    );
+    assert!(
+        anytime < 0.5 * one,
+        "anytime {anytime} vs one-coordinate {one}"
+    );
+}

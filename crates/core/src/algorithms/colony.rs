@@ -22,6 +22,11 @@ pub enum IncomparableRule {
     /// Move with probability 1/2 (drawn from the run's generator). MOABC's default.
     #[default]
     Random,
+    /// Move when the candidate entered the external archive (no archive member dominates
+    /// it), keep the source otherwise: a source follows its candidate to a new
+    /// non-dominated point. Only the multi-objective colonies have an archive; without
+    /// one (single-objective ABC) this is [`IncomparableRule::KeepSource`].
+    AcceptIfArchived,
 }
 
 /// The food sources of a colony, one trial counter each.
@@ -77,7 +82,7 @@ impl FoodSources {
             Dominance::Neither => {
                 self.trials[i] += 1;
                 let accept = match rule {
-                    IncomparableRule::KeepSource => false,
+                    IncomparableRule::KeepSource | IncomparableRule::AcceptIfArchived => false,
                     IncomparableRule::AcceptCandidate => true,
                     IncomparableRule::Random => rng.random::<bool>(),
                 };

@@ -7,8 +7,8 @@
 
 use super::colony::IncomparableRule;
 use super::mo_colony::{
-    self, ColonySettings, ColonyState, EmployedMove, GlobalForm, GuideSelection, OnlookerNeighbour,
-    OnlookerSelection,
+    self, ColonySettings, ColonyState, EmployedMove, GlobalForm, GuideSelection, OnlookerBase,
+    OnlookerNeighbour, OnlookerSelection, RateSchedule,
 };
 use crate::driver::{Algorithm, Context};
 use crate::error::Result;
@@ -17,10 +17,19 @@ use crate::problem::Problem;
 use crate::solution::Solution;
 use serde::{Deserialize, Serialize};
 
-/// Configuration of [`Imoabc`]. `Default` is the paper's (colony 100, limit 100;
-/// Table 1) with these readings of the places where the paper is loose (measured on
-/// UF1–UF6, 30 variables; `docs/uf-results.md` has the numbers):
+/// Configuration of [`Imoabc`]. `Default` is the **anytime** reading
+/// ([`ImoabcReading::Anytime`]), measured on ZDT1–4, 6 at 30,000 evaluations and UF1–UF6 at
+/// 100,000 and 500,000 (`docs/uf-results.md` has the numbers):
 ///
+/// - colony SN = 20 food sources (the paper's Table 1 has 100, kept by
+///   [`ImoabcConfig::one_coordinate`] and [`ImoabcConfig::paper`]): a small colony runs
+///   five times as many cycles on the same budget, which a one-coordinate search in many
+///   dimensions needs; the archive keeps 100 members, so the front is as large as before;
+/// - limit 200 (trials before a scout, step 6);
+/// - the onlookers' eq.-2 move changes one random coordinate plus each other with a
+///   decaying modification rate ([`RateSchedule`], Akay & Karaboga 2012): 0.3 at the
+///   start, falling linearly to 0 (one coordinate, eq. 2 as printed) when the budget is
+///   spent or after 1,000 evaluations per decision variable, whichever comes first;
 /// - archive of 100, neighbourhood radius R_n = 0.002 in objective space normalised by
 ///   the archive's extremes (§3.1.1), then crowding truncation (§3.1.2);
 /// - x_gbest of eq. 13: binary tournament on crowding distance among the archive
@@ -60,10 +69,44 @@ pub struct ImoabcConfig {
     /// Where the onlookers' eq.-2 neighbour comes from.
     #[serde(default)]
     pub onlooker_neighbour: OnlookerNeighbour,
+    /// Where the onlookers' eq.-2 move starts.
+    #[serde(default)]
+    pub onlooker_base: OnlookerBase,
+    /// A decaying modification rate for eq. 13, replacing `global_rate`.
+    #[serde(default)]
+    pub employed_schedule: Option<RateSchedule>,
+    /// A decaying modification rate for the onlookers' eq. 2, replacing `dims_per_move`.
+    #[serde(default)]
+    pub onlooker_schedule: Option<RateSchedule>,
 }
 
 impl Default for ImoabcConfig {
     fn default() -> Self {
+        Self::anytime()
+    }
+}
+
+impl ImoabcConfig {
+    /// The anytime reading, `Default` (see [`ImoabcConfig`]): colony 20, limit 200 and a
+    /// decaying modification rate for the onlookers on top of [`ImoabcConfig::one_coordinate`].
+    pub fn anytime() -> Self {
+        Self {
+            colony: 20,
+            limit: 200,
+            onlooker_schedule: Some(RateSchedule {
+                start: 0.3,
+                end: 0.0,
+                power: 1.0,
+                horizon: 1.0,
+                per_dimension: Some(1000.0),
+            }),
+            ..Self::one_coordinate()
+        }
+    }
+
+    /// The previous default, tuned at 500,000 evaluations on UF1–UF6: colony 100, limit
+    /// 100, one coordinate per move in both phases, otherwise as [`ImoabcConfig::anytime`].
+    pub fn one_coordinate() -> Self {
         Self {
             colony: 100,
             limit: 100,
@@ -78,7 +121,84 @@ impl Default for ImoabcConfig {
             incomparable: IncomparableRule::KeepSource,
             onlooker_selection: OnlookerSelection::RankCrowding,
             onlooker_neighbour: OnlookerNeighbour::Colony,
+            onlooker_base: OnlookerBase::Source,
+            employed_schedule: None,
+            onlooker_schedule: None,
         }
+    }
+
+    /// The paper read literally (§3.1, steps 1–9, Table 1): colony 100, limit 100, eq. 13
+    /// as printed (`r1 x_i + r2 x_gbest + r3 (x_a − x_b)`) on every coordinate, x_gbest
+    /// drawn uniformly from the archive, onlookers by eq. 3's roulette (step 4), random
+    /// acceptance of incomparable candidates (as MOABC, §2.1), archive of 100 with
+    /// R_n = 0.002 and crowding truncation.
+    pub fn paper() -> Self {
+        Self {
+            guide: GuideSelection::Uniform,
+            global_form: GlobalForm::AsPrinted,
+            global_rate: 1.0,
+            incomparable: IncomparableRule::Random,
+            onlooker_selection: OnlookerSelection::DominanceCount,
+            ..Self::one_coordinate()
+        }
+    }
+}
+
+/// The named IMOABC readings (the command line's `--reading`, experiment tables).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ImoabcReading {
+    /// [`ImoabcConfig::anytime`], the default.
+    #[default]
+    Anytime,
+    /// [`ImoabcConfig::one_coordinate`], the default before the anytime reading.
+    OneCoordinate,
+    /// [`ImoabcConfig::paper`], the paper read literally.
+    Paper,
+}
+
+impl ImoabcReading {
+    /// Every reading.
+    pub const ALL: [ImoabcReading; 3] = [
+        ImoabcReading::Anytime,
+        ImoabcReading::OneCoordinate,
+        ImoabcReading::Paper,
+    ];
+
+    /// The name: `anytime`, `one-coordinate` or `paper`.
+    pub fn name(self) -> &'static str {
+        match self {
+            ImoabcReading::Anytime => "anytime",
+            ImoabcReading::OneCoordinate => "one-coordinate",
+            ImoabcReading::Paper => "paper",
+        }
+    }
+
+    /// The configuration of this reading.
+    pub fn config(self) -> ImoabcConfig {
+        match self {
+            ImoabcReading::Anytime => ImoabcConfig::anytime(),
+            ImoabcReading::OneCoordinate => ImoabcConfig::one_coordinate(),
+            ImoabcReading::Paper => ImoabcConfig::paper(),
+        }
+    }
+}
+
+impl std::fmt::Display for ImoabcReading {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl std::str::FromStr for ImoabcReading {
+    type Err = String;
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|r| r.name().eq_ignore_ascii_case(s.trim()))
+            .ok_or_else(|| {
+                format!("unknown IMOABC reading '{s}' (expected anytime, one-coordinate or paper)")
+            })
     }
 }
 
@@ -110,6 +230,9 @@ impl Imoabc {
             incomparable: c.incomparable,
             onlooker_selection: c.onlooker_selection,
             onlooker_neighbour: c.onlooker_neighbour,
+            onlooker_base: c.onlooker_base,
+            employed_schedule: c.employed_schedule,
+            onlooker_schedule: c.onlooker_schedule,
         }
     }
 }

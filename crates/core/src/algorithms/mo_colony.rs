@@ -3,11 +3,13 @@
 //! algorithms differ only in the [`ColonySettings`] they run it with.
 
 use super::colony::{FoodSources, IncomparableRule};
-use super::operators::{abc_move, clamp_to_bounds, index_other_than, roulette, simplex3};
+use super::operators::{
+    abc_move, abc_move_rate, clamp_to_bounds, index_other_than, roulette, simplex3,
+};
 use crate::driver::Context;
 use crate::error::{Error, Result};
 use crate::pareto::archive::{Archive, ArchiveConfig};
-use crate::pareto::crowding::crowding_distance;
+use crate::pareto::crowding::{crowding_distance, crowding_distance_sorted2};
 use crate::pareto::dominance::domination_counts;
 use crate::pareto::sorting::fast_non_dominated_sort;
 use crate::problem::Problem;
@@ -85,6 +87,97 @@ pub enum OnlookerNeighbour {
     Archive,
 }
 
+/// Where an onlooker's move starts (the x_i of its eq.-2 move).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum OnlookerBase {
+    /// The food source it chose (eq. 2 as printed).
+    #[default]
+    Source,
+    /// An archive member drawn like the employed bees' guide (archive-guided onlookers,
+    /// in the spirit of "ABC/best" moves): the onlookers search around the best points
+    /// found so far, and the candidate replaces the chosen food source when it dominates
+    /// it (greedy selection as usual).
+    Archive,
+}
+
+/// A modification rate that changes over the run (the "modification rate" MR of Akay &
+/// Karaboga 2012, made to decay with the budget spent): the probability that a move
+/// changes a coordinate besides the one it always changes. Early in a run a move changes
+/// many coordinates (fast progress in many dimensions), late in the run one (eq. 2's
+/// fine one-coordinate steps):
+///
+/// `rate(u) = end + (start − end) · (1 − u)^power` for `u < 1`, and `end` after, where
+/// `u = max(t / horizon, e / (per_dimension · D))`: `t` in `[0, 1]` is the fraction of the
+/// budget spent ([`Context::progress`]), `e` the evaluations spent and `D` the number of
+/// decision variables. The second term (when `per_dimension` is set) ends the
+/// multi-coordinate phase after a number of evaluations proportional to the dimension,
+/// whatever the budget: a long run spends only its start there.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RateSchedule {
+    /// The rate at the start of the run, in `[0, 1]`.
+    pub start: f64,
+    /// The rate from `horizon` on, in `[0, 1]` (0: one coordinate per move).
+    pub end: f64,
+    /// The shape of the decay (1 linear, larger decays faster at first); positive.
+    pub power: f64,
+    /// The fraction of the budget, in `(0, 1]`, at which the rate reaches `end`.
+    pub horizon: f64,
+    /// Evaluations per decision variable after which the rate is `end` at the latest
+    /// (`None`: only `horizon` counts).
+    #[serde(default)]
+    pub per_dimension: Option<f64>,
+}
+
+impl RateSchedule {
+    /// The rate after the fraction `t` of the budget and `evaluations` evaluations, on a
+    /// problem of `dimension` variables.
+    #[inline]
+    pub fn rate(&self, t: f64, evaluations: u64, dimension: usize) -> f64 {
+        let mut u = t / self.horizon;
+        if let Some(k) = self.per_dimension {
+            u = u.max(evaluations as f64 / (k * dimension.max(1) as f64));
+        }
+        if u >= 1.0 {
+            return self.end;
+        }
+        self.end + (self.start - self.end) * (1.0 - u).powf(self.power)
+    }
+
+    /// Checks that the rates lie in `[0, 1]`, the power is positive and the horizon in
+    /// `(0, 1]`.
+    pub fn validate(&self) -> Result<()> {
+        let unit = |v: f64| (0.0..=1.0).contains(&v);
+        if !unit(self.start) || !unit(self.end) {
+            return Err(Error::InvalidConfig(format!(
+                "rate schedule: start and end must be in [0, 1], got {} and {}",
+                self.start, self.end
+            )));
+        }
+        if !(self.power.is_finite() && self.power > 0.0) {
+            return Err(Error::InvalidConfig(format!(
+                "rate schedule: power must be positive, got {}",
+                self.power
+            )));
+        }
+        if self
+            .per_dimension
+            .is_some_and(|k| !(k.is_finite() && k > 0.0))
+        {
+            return Err(Error::InvalidConfig(
+                "rate schedule: per_dimension must be positive".into(),
+            ));
+        }
+        if !(self.horizon > 0.0 && self.horizon <= 1.0) {
+            return Err(Error::InvalidConfig(format!(
+                "rate schedule: horizon must be in (0, 1], got {}",
+                self.horizon
+            )));
+        }
+        Ok(())
+    }
+}
+
 /// Everything that distinguishes one multi-objective bee colony from another.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ColonySettings {
@@ -106,6 +199,15 @@ pub struct ColonySettings {
     pub onlooker_selection: OnlookerSelection,
     /// Where the onlookers' neighbour comes from.
     pub onlooker_neighbour: OnlookerNeighbour,
+    /// Where the onlookers' move starts.
+    pub onlooker_base: OnlookerBase,
+    /// A decaying rate for the employed bees' eq.-13 move, replacing its fixed `rate`
+    /// (`None`: the fixed rate).
+    pub employed_schedule: Option<RateSchedule>,
+    /// A decaying rate for the onlookers' eq.-2 move, replacing `dims_per_move`: the
+    /// move changes one random coordinate and each other with the scheduled probability,
+    /// each with its own φ (`None`: `dims_per_move` coordinates).
+    pub onlooker_schedule: Option<RateSchedule>,
 }
 
 impl ColonySettings {
@@ -123,6 +225,12 @@ impl ColonySettings {
                     "eq. 13 rate must be in [0, 1], got {rate}"
                 )));
             }
+        }
+        for schedule in [self.employed_schedule, self.onlooker_schedule]
+            .into_iter()
+            .flatten()
+        {
+            schedule.validate()?;
         }
         if self.dims_per_move == 0 {
             return Err(Error::InvalidConfig(
@@ -190,6 +298,7 @@ pub fn cycle<P: Problem + ?Sized>(
         return Ok(());
     }
     let bounds = ctx.bounds().to_vec();
+    let (progress, spent, dimension) = (ctx.progress(), ctx.evaluations(), ctx.dimension());
     refresh_guide_crowding(s, st);
 
     // Employed bees (step 3).
@@ -208,6 +317,9 @@ pub fn cycle<P: Problem + ?Sized>(
                 abc_move(v, x, guide, s.dims_per_move, &bounds, &mut ctx.rng)
             }
             EmployedMove::GlobalNeighbourhood { form, rate } => {
+                let rate = s
+                    .employed_schedule
+                    .map_or(rate, |r| r.rate(progress, spent, dimension));
                 let a = index_other_than(sn, i, &mut ctx.rng);
                 let mut b = index_other_than(sn, i, &mut ctx.rng);
                 while b == a {
@@ -258,14 +370,24 @@ pub fn cycle<P: Problem + ?Sized>(
             }
         }
     }
-    if s.onlooker_neighbour == OnlookerNeighbour::Archive {
+    if s.onlooker_neighbour == OnlookerNeighbour::Archive
+        || s.onlooker_base == OnlookerBase::Archive
+    {
         refresh_guide_crowding(s, st);
     }
+    let onlooker_rate = s
+        .onlooker_schedule
+        .map(|r| r.rate(progress, spent, dimension));
     prepare_candidates(st);
     for c in 0..sn {
         let i = st.chosen[c];
         let v = &mut st.candidates[c].x;
-        let x = &st.food.sources[i].x;
+        let x = match s.onlooker_base {
+            OnlookerBase::Source => &st.food.sources[i].x,
+            OnlookerBase::Archive => {
+                &st.archive.members()[pick_guide(s.guide, &st.guide_crowding, &mut ctx.rng)].x
+            }
+        };
         v.copy_from_slice(x);
         let neighbour = match s.onlooker_neighbour {
             OnlookerNeighbour::Colony => &st.food.sources[index_other_than(sn, i, &mut ctx.rng)].x,
@@ -273,7 +395,12 @@ pub fn cycle<P: Problem + ?Sized>(
                 &st.archive.members()[pick_guide(s.guide, &st.guide_crowding, &mut ctx.rng)].x
             }
         };
-        abc_move(v, x, neighbour, s.dims_per_move, &bounds, &mut ctx.rng);
+        match onlooker_rate {
+            None => abc_move(v, x, neighbour, s.dims_per_move, &bounds, &mut ctx.rng),
+            Some(rate) => {
+                abc_move_rate(v, x, neighbour, rate, &bounds, &mut ctx.rng);
+            }
+        }
     }
     evaluate_and_select(s, st, ctx)?;
 
@@ -302,6 +429,17 @@ fn evaluate_and_select<P: Problem + ?Sized>(
     let count = st.chosen.len();
     let n = ctx.evaluate(&mut st.candidates[..count])?;
     for c in 0..n {
+        if s.incomparable == IncomparableRule::AcceptIfArchived {
+            let entered = st.archive.offer(&st.candidates[c]);
+            let rule = if entered {
+                IncomparableRule::AcceptCandidate
+            } else {
+                IncomparableRule::KeepSource
+            };
+            st.food
+                .greedy(st.chosen[c], &st.candidates[c], rule, &mut ctx.rng);
+            continue;
+        }
         st.food.greedy(
             st.chosen[c],
             &st.candidates[c],
@@ -347,6 +485,14 @@ fn refresh_guide_crowding(s: &ColonySettings, st: &mut ColonyState) {
     st.guide_crowding.clear();
     match s.guide {
         GuideSelection::Uniform => st.guide_crowding.resize(st.archive.len(), 0.0),
+        GuideSelection::CrowdingTournament if st.archive.is_sorted_two_objective() => {
+            let members = st.archive.members();
+            crowding_distance_sorted2(
+                |i| (members[i].objectives[0], members[i].objectives[1]),
+                members.len(),
+                &mut st.guide_crowding,
+            );
+        }
         GuideSelection::CrowdingTournament => {
             let points: Vec<&[f64]> = st
                 .archive
@@ -372,5 +518,67 @@ fn pick_guide(rule: GuideSelection, crowding: &[f64], rng: &mut crate::driver::R
                 a
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algorithms::operators::abc_move_rate;
+    use crate::driver::Rng;
+    use rand::SeedableRng;
+
+    fn anytime() -> RateSchedule {
+        crate::algorithms::ImoabcConfig::anytime()
+            .onlooker_schedule
+            .expect("the anytime reading has an onlooker schedule")
+    }
+
+    /// Mean number of coordinates an onlooker move changes at rate `rate` in 30 dimensions.
+    fn mean_changed(rate: f64) -> f64 {
+        let mut rng = Rng::seed_from_u64(9);
+        let bounds = vec![(-10.0, 10.0); 30];
+        let x: Vec<f64> = (0..30).map(|j| j as f64 * 0.1).collect();
+        let k: Vec<f64> = (0..30).map(|j| -(j as f64) * 0.1 - 1.0).collect();
+        let mut total = 0;
+        for _ in 0..2000 {
+            let mut v = x.clone();
+            let n = abc_move_rate(&mut v, &x, &k, rate, &bounds, &mut rng);
+            assert_eq!(n, v.iter().zip(&x).filter(|(a, b)| a != b).count());
+            total += n;
+        }
+        total as f64 / 2000.0
+    }
+
+    #[test]
+    fn the_default_schedule_moves_many_coordinates_early_and_one_late() {
+        let s = anytime();
+        // 30 variables, 30,000 evaluations.
+        let early = s.rate(0.0, 0, 30);
+        let middle = s.rate(0.5, 15_000, 30);
+        let late = s.rate(0.99, 29_700, 30);
+        assert!(early > middle && middle > late, "{early} {middle} {late}");
+        assert!(
+            mean_changed(early) > 8.0,
+            "early moves change ~1 + 0.3 * 29 coordinates"
+        );
+        assert!((mean_changed(s.rate(1.0, 30_000, 30)) - 1.0).abs() < 1e-12);
+        // A long run leaves the multi-coordinate phase after 1,000 evaluations per variable.
+        assert_eq!(s.rate(0.06, 30_000, 30), 0.0);
+        assert!(s.rate(0.03, 15_000, 30) > 0.1);
+    }
+
+    #[test]
+    fn schedules_are_validated() {
+        let mut s = anytime();
+        assert!(s.validate().is_ok());
+        s.start = 1.5;
+        assert!(s.validate().is_err());
+        s = anytime();
+        s.horizon = 0.0;
+        assert!(s.validate().is_err());
+        s = anytime();
+        s.per_dimension = Some(-1.0);
+        assert!(s.validate().is_err());
     }
 }

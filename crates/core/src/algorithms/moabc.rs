@@ -4,8 +4,8 @@
 
 use super::colony::IncomparableRule;
 use super::mo_colony::{
-    self, ColonySettings, ColonyState, EmployedMove, GuideSelection, OnlookerNeighbour,
-    OnlookerSelection,
+    self, ColonySettings, ColonyState, EmployedMove, GuideSelection, OnlookerBase,
+    OnlookerNeighbour, OnlookerSelection,
 };
 use crate::driver::{Algorithm, Context};
 use crate::error::Result;
@@ -67,6 +67,9 @@ impl Moabc {
             incomparable: c.incomparable,
             onlooker_selection: OnlookerSelection::DominanceCount,
             onlooker_neighbour: OnlookerNeighbour::Colony,
+            onlooker_base: OnlookerBase::Source,
+            employed_schedule: None,
+            onlooker_schedule: None,
         }
     }
 }

@@ -82,6 +82,32 @@ pub fn abc_move(
     }
 }
 
+/// Eq. 2 with a modification rate (Akay & Karaboga 2012): one random coordinate always
+/// changes and every other with probability `rate`, each changed coordinate by
+/// `v_j = x_j + φ_j (x_j − k_j)` with its own `φ_j ~ U(−1, 1)`, clamped into the box.
+/// `v` must start as a copy of `x`. Returns how many coordinates were changed.
+pub fn abc_move_rate(
+    v: &mut [f64],
+    x: &[f64],
+    neighbour: &[f64],
+    rate: f64,
+    bounds: &[(f64, f64)],
+    rng: &mut Rng,
+) -> usize {
+    let d = x.len();
+    let forced = rng.random_range(0..d);
+    let mut changed = 0;
+    for j in 0..d {
+        if j != forced && (rate <= 0.0 || rng.random::<f64>() >= rate) {
+            continue;
+        }
+        let phi: f64 = rng.random_range(-1.0..=1.0);
+        v[j] = (x[j] + phi * (x[j] - neighbour[j])).clamp(bounds[j].0, bounds[j].1);
+        changed += 1;
+    }
+    changed
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -33,9 +33,65 @@ pub fn crowding_distance(points: &[&[f64]]) -> Vec<f64> {
     distance
 }
 
+/// [`crowding_distance`] of a two-objective front given in its sorted order: the first
+/// objective strictly increasing, the second strictly decreasing (a deduplicated
+/// non-dominated set sorted by f1, as [`crate::pareto::archive::Archive::members`] keeps
+/// it). O(n), no sorting and no allocation beyond `distance`; the same values, bit for
+/// bit, as the general function (the per-objective orders are the identity and its
+/// reverse, and the sums are taken in the same order).
+#[allow(clippy::needless_range_loop)] // `i ± 1` index the neighbours
+pub fn crowding_distance_sorted2(
+    f: impl Fn(usize) -> (f64, f64),
+    n: usize,
+    distance: &mut Vec<f64>,
+) {
+    distance.clear();
+    if n <= 2 {
+        distance.resize(n, f64::INFINITY);
+        return;
+    }
+    distance.resize(n, 0.0);
+    distance[0] = f64::INFINITY;
+    distance[n - 1] = f64::INFINITY;
+    let span0 = f(n - 1).0 - f(0).0;
+    let span1 = f(0).1 - f(n - 1).1;
+    if span0.is_finite() && span0 > 0.0 {
+        for i in 1..n - 1 {
+            distance[i] += (f(i + 1).0 - f(i - 1).0) / span0;
+        }
+    }
+    if span1.is_finite() && span1 > 0.0 {
+        for i in 1..n - 1 {
+            distance[i] += (f(i - 1).1 - f(i + 1).1) / span1;
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #[test]
+        fn sorted_two_objective_crowding_equals_general(
+            mut xs in prop::collection::btree_set(0u32..10_000, 0..60),
+            gaps in prop::collection::vec(1u32..1000, 60),
+        ) {
+            let xs: Vec<u32> = std::mem::take(&mut xs).into_iter().collect();
+            let mut y = 1.0e6;
+            let pts: Vec<Vec<f64>> = xs.iter().zip(&gaps).map(|(&x, &g)| {
+                y -= g as f64 * 0.37;
+                vec![x as f64 * 0.013, y]
+            }).collect();
+            let refs: Vec<&[f64]> = pts.iter().map(|p| p.as_slice()).collect();
+            let mut fast = Vec::new();
+            crowding_distance_sorted2(|i| (pts[i][0], pts[i][1]), pts.len(), &mut fast);
+            let general = crowding_distance(&refs);
+            let bits = |v: &[f64]| v.iter().map(|d| d.to_bits()).collect::<Vec<_>>();
+            prop_assert_eq!(bits(&fast), bits(&general));
+        }
+    }
 
     #[test]
     fn hand_computed() {
