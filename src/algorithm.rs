@@ -72,6 +72,17 @@ impl AlgorithmKind {
         }
     }
 
+    /// The names of `kinds`, comma separated (`"imoabc, moabc, abc"`): the one list that
+    /// help texts, error messages and documentation checks print, so that they cannot drift
+    /// from [`EVERY`](Self::EVERY) and [`MULTI_OBJECTIVE`](Self::MULTI_OBJECTIVE).
+    pub fn names(kinds: &[AlgorithmKind]) -> String {
+        kinds
+            .iter()
+            .map(|k| k.name())
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
     /// `true` for algorithms that optimise several objectives at once.
     pub fn is_multi_objective(self) -> bool {
         !matches!(self, AlgorithmKind::Abc)
@@ -91,10 +102,9 @@ impl FromStr for AlgorithmKind {
             .into_iter()
             .find(|k| k.name().eq_ignore_ascii_case(s))
             .ok_or_else(|| {
-                let names: Vec<_> = Self::EVERY.iter().map(|k| k.name()).collect();
                 format!(
                     "unknown algorithm '{s}' (expected one of: {})",
-                    names.join(", ")
+                    Self::names(&Self::EVERY)
                 )
             })
     }

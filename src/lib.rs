@@ -48,3 +48,4 @@ pub mod reference;
 #[cfg_attr(docsrs, doc(cfg(feature = "render")))]
 pub mod render;
 pub mod roadmap;
+pub mod route_set;

@@ -2,7 +2,7 @@
 //! reproduce the paper's experiments. Every subcommand lives in its own module under
 //! `src/cli/`; this file only parses arguments and reports errors as one clear line.
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 mod cli;
 
@@ -37,8 +37,14 @@ enum Command {
     Map(cli::map::MapArgs),
 }
 
+/// Parses the command line (clap's usage errors: a few lines on stderr, exit 2).
+fn parse() -> Cli {
+    let matches = cli::allow_negative_numbers(Cli::command()).get_matches();
+    Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit())
+}
+
 fn main() {
-    let cli = Cli::parse();
+    let cli = parse();
     let outcome = cli::limits::from_env().and_then(|()| match &cli.command {
         Command::Plan(args) => cli::plan::run(args),
         Command::Reference(args) => cli::reference::run(args),

@@ -305,3 +305,85 @@ fn a_reference_front_without_area_is_reported_as_such_not_nan() {
         "{line}"
     );
 }
+
+/// A negative number reaches the option's own check (issue 14: clap used to say
+/// "unexpected argument '-1'").
+#[test]
+fn negative_safe_distance_gets_the_planners_message() {
+    let line = assert_fails(
+        &imoabc(&["plan", "--safe-distance", "-1"]),
+        "safe distance must be positive, got -1",
+    );
+    assert!(!line.contains("unexpected argument"), "{line}");
+}
+
+/// Negative counts are refused as not numbers of their kind, not as unknown arguments.
+#[test]
+fn negative_counts_are_invalid_values() {
+    for args in [
+        &["plan", "--colony", "-3"][..],
+        &["uf", "--runs", "-1"][..],
+        &["reference", "--levels", "-2"][..],
+        &["reproduce", "paths", "--runs", "-1"][..],
+    ] {
+        let out = imoabc(args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(
+            stderr.starts_with("error: invalid value '-"),
+            "{args:?}: {stderr}"
+        );
+    }
+}
+
+/// `uf` refuses a single-objective problem instead of printing a meaningless IGD.
+#[test]
+fn uf_single_objective_problem() {
+    let line = assert_fails(
+        &imoabc(&["uf", "--problem", "sphere", "--runs", "1", "--cycles", "2"]),
+        "sphere is a single-objective problem",
+    );
+    assert!(line.contains("uf1..uf10"), "{line}");
+}
+
+/// `uf --algorithm abc` names all six algorithms that would do.
+#[test]
+fn uf_single_objective_algorithm_lists_the_six() {
+    let out = imoabc(&["uf", "--algorithm", "abc"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    let names =
+        imoabc::algorithm::AlgorithmKind::names(&imoabc::algorithm::AlgorithmKind::MULTI_OBJECTIVE);
+    assert!(
+        stderr.contains(&format!("[possible values: {names}]")),
+        "{stderr}"
+    );
+    // `reproduce uf --algorithms` uses the same parser; its error lists the six too.
+    let out = imoabc(&["reproduce", "uf", "--algorithms", "imoabc,abc"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains(&names), "{stderr}");
+}
+
+/// Usage errors are clap's own, as the README says: `error: ...` first, at most a tip (or
+/// the possible values) and a usage line between, the hint
+/// `For more information, try '--help'.` last, exit status 2.
+#[test]
+fn usage_errors_are_claps_few_lines() {
+    for args in [
+        &["plan", "--colour", "red"][..],
+        &["plan", "--colony", "many"][..],
+    ] {
+        let out = imoabc(args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{stderr}");
+        let lines: Vec<&str> = stderr.lines().filter(|l| !l.trim().is_empty()).collect();
+        assert!(lines[0].starts_with("error: "), "{stderr}");
+        assert_eq!(
+            lines.last(),
+            Some(&"For more information, try '--help'."),
+            "{stderr}"
+        );
+        assert!(lines.len() <= 4, "{stderr}");
+    }
+}

@@ -8,11 +8,39 @@ pub mod reproduce;
 pub mod scen;
 pub mod uf;
 
+use clap::builder::{PossibleValuesParser, TypedValueParser};
+use imoabc::algorithm::AlgorithmKind;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::Path;
 
 /// The error every subcommand returns: printed by `main` as one line.
 pub type CliError = Box<dyn std::error::Error + Send + Sync>;
+
+/// The value parser of every `--algorithm` option: exactly the names of `kinds` (from
+/// [`AlgorithmKind::EVERY`] or [`AlgorithmKind::MULTI_OBJECTIVE`]), which clap prints as
+/// `[possible values: ...]` in `--help` and in the error for any other name. Help text,
+/// validation and the README check (`tests/docs_promises.rs`) thus share one list.
+pub fn algorithm_parser(
+    kinds: &'static [AlgorithmKind],
+) -> impl TypedValueParser<Value = AlgorithmKind> {
+    PossibleValuesParser::new(kinds.iter().map(|k| k.name()))
+        .try_map(|name| name.parse::<AlgorithmKind>())
+}
+
+/// Lets every option that takes a value accept a leading `-` followed by a number, in
+/// every subcommand, so that `--safe-distance -1` reaches the option's own validation (one
+/// line, exit 1) instead of clap's "unexpected argument '-1'".
+pub fn allow_negative_numbers(command: clap::Command) -> clap::Command {
+    command
+        .mut_args(|arg| {
+            if arg.get_action().takes_values() {
+                arg.allow_negative_numbers(true)
+            } else {
+                arg
+            }
+        })
+        .mut_subcommands(allow_negative_numbers)
+}
 
 /// A progress bar on stderr (drawn only when stderr is a terminal).
 pub fn progress_bar(total: u64, unit: &str) -> ProgressBar {

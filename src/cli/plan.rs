@@ -1,10 +1,10 @@
 //! `imoabc plan`: plan routes on a map and print, save and draw them. The README's main job.
 
-use super::{progress_bar, write_json, write_text, CliError};
+use super::{progress_bar, write_text, CliError};
 use imoabc::algorithm::AlgorithmKind;
 use imoabc::geometry::{LoadOptions, ObstacleMap};
 use imoabc::planner::{Encoding, PlanResult, Planner, Preset, DEFAULT_WAYPOINTS};
-use serde::Serialize;
+use imoabc::route_set::RouteSet;
 use std::ops::ControlFlow;
 use std::path::PathBuf;
 
@@ -22,8 +22,9 @@ pub struct PlanArgs {
     /// Goal point "X,Y" (default: the top-right corner).
     #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
     pub goal: Option<[f64; 2]>,
-    /// The optimizer: imoabc, moabc, abc (length only, one route), nsga2, mopso, mogwo or mofa.
-    #[arg(long, default_value = "imoabc")]
+    /// The optimizer (abc optimises length alone and returns one route).
+    #[arg(long, default_value = "imoabc", ignore_case = true,
+          value_parser = super::algorithm_parser(&AlgorithmKind::EVERY))]
     pub algorithm: AlgorithmKind,
     /// Colony size SN.
     #[arg(long, default_value_t = 100)]
@@ -100,26 +101,12 @@ pub fn load_map(path: Option<&PathBuf>) -> Result<(ObstacleMap, String), CliErro
     })
 }
 
-/// `imoabc plan --json` output.
-#[derive(Serialize)]
-struct PlanJson<'a> {
-    map: &'a str,
-    width: f64,
-    height: f64,
-    start: [f64; 2],
-    goal: [f64; 2],
-    algorithm: &'a str,
-    seed: u64,
-    evaluations: u64,
-    routes: &'a [imoabc::planner::Route],
-}
-
 /// Runs `imoabc plan`.
 pub fn run(args: &PlanArgs) -> Result<(), CliError> {
     let (map, name) = load_map(args.map.as_ref())?;
-    let b = map.bounds();
-    let start = args.start.unwrap_or([b.min.x, b.min.y]);
-    let goal = args.goal.unwrap_or([b.max.x, b.max.y]);
+    let (default_start, default_goal) = RouteSet::default_endpoints(&map);
+    let start = args.start.unwrap_or(default_start);
+    let goal = args.goal.unwrap_or(default_goal);
     let bar = progress_bar(args.iterations as u64, "iterations");
     let started = std::time::Instant::now();
     let result = Planner::new(&map)
@@ -201,18 +188,17 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
         None
     };
     if let Some(path) = &args.json {
-        let json = PlanJson {
-            map: &name,
-            width: map.width(),
-            height: map.height(),
+        let set = RouteSet::new(
+            &name,
+            &map,
             start,
             goal,
-            algorithm: args.algorithm.name(),
-            seed: args.seed,
-            evaluations: result.evaluations,
-            routes: &result.routes,
-        };
-        write_json(path, &json)?;
+            args.algorithm,
+            args.seed,
+            &result,
+            false,
+        );
+        write_text(path, &set.to_json())?;
         println!("wrote {}", path.display());
     }
     draw(

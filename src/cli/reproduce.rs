@@ -76,8 +76,9 @@ pub struct ReproduceUfArgs {
     /// Problems, comma separated.
     #[arg(long, default_value = "uf1,uf2,uf3,uf4,uf5,uf6", value_delimiter = ',')]
     pub problems: Vec<String>,
-    /// Algorithms, comma separated (default: imoabc, moabc, nsga2, mopso, mogwo, mofa).
-    #[arg(long, value_delimiter = ',')]
+    /// Algorithms, comma separated (default: every multi-objective one).
+    #[arg(long, value_delimiter = ',', ignore_case = true,
+          value_parser = super::algorithm_parser(&AlgorithmKind::MULTI_OBJECTIVE))]
     pub algorithms: Vec<AlgorithmKind>,
     /// Output folder.
     #[arg(long, default_value = "out/uf")]
@@ -190,12 +191,21 @@ fn run_paths_with(
                 goal[0],
                 goal[1]
             );
+            let stem = out.join(format!("map{}-case{}", mi + 1, ci + 1));
             let svg = imoabc::render::compare_svg(map, &panels, start, goal, &title)?;
-            write_text(&out.join(format!("map{}-case{}.svg", mi + 1, ci + 1)), &svg)?;
+            write_text(&stem.with_extension("svg"), &svg)?;
+            imoabc::render::compare_png(
+                map,
+                &panels,
+                start,
+                goal,
+                &title,
+                &stem.with_extension("png"),
+            )?;
         }
     }
     println!(
-        "wrote {}/paths.md, paths.csv, paths-runs.json and map*-case*.svg",
+        "wrote {}/paths.md, paths.csv, paths-runs.json and map*-case*.svg / .png",
         out.display()
     );
     Ok(())
@@ -210,14 +220,17 @@ fn run_uf(args: &ReproduceUfArgs) -> Result<(), CliError> {
     } else {
         args.algorithms.clone()
     };
-    if let Some(a) = algorithms.iter().find(|a| !a.is_multi_objective()) {
-        return Err(format!("'{a}' is single-objective").into());
+    for &a in &algorithms {
+        super::uf::check_multi_objective(a)?;
     }
     let problems = args
         .problems
         .iter()
         .map(|p| by_name(p))
         .collect::<Result<Vec<_>, _>>()?;
+    for p in &problems {
+        super::uf::check_problem(p.as_ref())?;
+    }
     let bar = progress_bar(
         (problems.len() * algorithms.len() * args.runs) as u64,
         "runs",
@@ -252,7 +265,7 @@ fn run_uf(args: &ReproduceUfArgs) -> Result<(), CliError> {
     write_json(&args.out.join("uf-runs.json"), &reports)?;
     write_uf_figures(&args.out, &reports, &problems, &algorithms)?;
     println!(
-        "wrote {}/uf.md, uf.csv, uf-runs.json, boxplot-*.svg and fronts-*.svg",
+        "wrote {}/uf.md, uf.csv, uf-runs.json, boxplot-*.svg / .png and fronts-*.svg / .png",
         args.out.display()
     );
     Ok(())
@@ -392,7 +405,14 @@ fn write_uf_figures(
         let title = format!("{}: IGD over runs", name.to_uppercase());
         write_text(
             &out.join(format!("boxplot-{name}.svg")),
-            &imoabc::render::boxplot_svg(&title, "IGD", &groups, true)?,
+            &imoabc::render::boxplot_svg(&title, "IGD (eq. 14)", &groups, true)?,
+        )?;
+        imoabc::render::boxplot_png(
+            &title,
+            "IGD (eq. 14)",
+            &groups,
+            true,
+            &out.join(format!("boxplot-{name}.png")),
         )?;
         if p.n_objectives() != 2 {
             continue;
@@ -412,6 +432,12 @@ fn write_uf_figures(
         write_text(
             &out.join(format!("fronts-{name}.svg")),
             &imoabc::render::fronts_svg(&title, Some(&front), &series)?,
+        )?;
+        imoabc::render::fronts_png(
+            &title,
+            Some(&front),
+            &series,
+            &out.join(format!("fronts-{name}.png")),
         )?;
     }
     Ok(())

@@ -22,8 +22,9 @@ pub struct ScenArgs {
     /// Scenarios per bucket (spread evenly over the bucket's scenarios).
     #[arg(long, default_value_t = 1)]
     pub per_bucket: usize,
-    /// The optimizer: imoabc, moabc, abc, nsga2, mopso, mogwo or mofa.
-    #[arg(long, default_value = "imoabc")]
+    /// The optimizer.
+    #[arg(long, default_value = "imoabc", ignore_case = true,
+          value_parser = super::algorithm_parser(&AlgorithmKind::EVERY))]
     pub algorithm: AlgorithmKind,
     /// Settings preset: guided or paper.
     #[arg(long, default_value = "guided")]

@@ -3,18 +3,20 @@
 use super::{progress_bar, write_json, CliError};
 use imoabc::algorithm::{AlgorithmKind, AlgorithmSettings};
 use imoabc::experiments::uf::{run_many, Stats};
-use imoabc_core::problems::by_name;
+use imoabc_core::problems::{by_name, TestProblem};
 use imoabc_core::Termination;
 use std::path::PathBuf;
 
 /// Arguments of `imoabc uf`.
 #[derive(clap::Args, Debug)]
 pub struct UfArgs {
-    /// The problem: uf1 ... uf10 (or zdt1, zdt2, zdt3, zdt4, zdt6).
+    /// The problem: uf1 ... uf10 (or zdt1, zdt2, zdt3, zdt4, zdt6); IGD and hypervolume
+    /// need two or more objectives.
     #[arg(long, default_value = "uf1")]
     pub problem: String,
-    /// The optimizer.
-    #[arg(long, default_value = "imoabc")]
+    /// The optimizer (a multi-objective one).
+    #[arg(long, default_value = "imoabc", ignore_case = true,
+          value_parser = super::algorithm_parser(&AlgorithmKind::MULTI_OBJECTIVE))]
     pub algorithm: AlgorithmKind,
     /// Independent runs (seeds SEED, SEED+1, ...), executed in parallel.
     #[arg(long, default_value_t = 20)]
@@ -36,19 +38,39 @@ pub struct UfArgs {
     pub json: Option<PathBuf>,
 }
 
+/// Refuses a single-objective optimizer, naming the ones that would do.
+pub fn check_multi_objective(algorithm: AlgorithmKind) -> Result<(), CliError> {
+    if algorithm.is_multi_objective() {
+        return Ok(());
+    }
+    Err(format!(
+        "'{algorithm}' is single-objective; IGD and hypervolume need a multi-objective optimizer: {}",
+        AlgorithmKind::names(&AlgorithmKind::MULTI_OBJECTIVE)
+    )
+    .into())
+}
+
+/// Refuses a problem with fewer than two objectives: its IGD and hypervolume mean nothing.
+pub fn check_problem(problem: &dyn TestProblem) -> Result<(), CliError> {
+    let m = problem.n_objectives();
+    if m >= 2 {
+        return Ok(());
+    }
+    Err(format!(
+        "{} is a single-objective problem ({m} objective); IGD and hypervolume need two or more: use uf1..uf10 or zdt1, zdt2, zdt3, zdt4, zdt6",
+        problem.name()
+    )
+    .into())
+}
+
 /// Runs `imoabc uf`.
 pub fn run(args: &UfArgs) -> Result<(), CliError> {
     if args.runs == 0 {
         return Err("--runs must be at least 1".into());
     }
-    if !args.algorithm.is_multi_objective() {
-        return Err(format!(
-            "'{}' is single-objective; use imoabc or moabc",
-            args.algorithm
-        )
-        .into());
-    }
+    check_multi_objective(args.algorithm)?;
     let problem = by_name(&args.problem)?;
+    check_problem(problem.as_ref())?;
     let termination = match args.evaluations {
         Some(n) => Termination::evaluations(n),
         None => Termination::cycles(args.cycles),

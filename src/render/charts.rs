@@ -493,7 +493,7 @@ impl Figure for BoxFigure {
                 .axis_desc_style(text(DESC_PX))
                 .light_line_style(RGBColor(240, 240, 240))
                 .bold_line_style(RGBColor(215, 215, 215))
-                .y_desc(self.y_label.as_str())
+                .y_desc(format!("{} (log scale)", self.y_label))
                 .draw()?;
             self.draw_boxes(&mut chart)?;
             if empty {
@@ -612,7 +612,8 @@ fn box_figure(
 /// Each box spans the quartiles with a thick line at the median; whiskers reach the most
 /// extreme values within 1.5 IQR of the box; values beyond are drawn as outlier circles
 /// (see [`BoxStats`]). Non-finite values are ignored; a group with no value leaves an
-/// empty slot. With `log_scale`, every value must be positive.
+/// empty slot. With `log_scale`, every value must be positive, and the y axis says
+/// "(log scale)" after `y_label`.
 pub fn boxplot_svg(
     title: &str,
     y_label: &str,

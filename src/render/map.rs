@@ -13,6 +13,11 @@ use super::style::{
 use super::RenderError;
 use crate::planner::Route;
 
+/// The map axes' descriptions (world units: pixels for an image, metres for a ROS map).
+pub(crate) const X_MAP_DESC: &str = "x (world units)";
+/// See [`X_MAP_DESC`].
+pub(crate) const Y_MAP_DESC: &str = "y (world units)";
+
 /// Margins around a panel's chart, pixels.
 pub(crate) const MARGIN_TOP: u32 = 6;
 pub(crate) const MARGIN_BOTTOM: u32 = 6;
@@ -22,6 +27,16 @@ pub(crate) const MARGIN_RIGHT: u32 = 22;
 pub(crate) const X_LABEL_AREA: u32 = 46;
 /// Room for the y tick labels and description.
 pub(crate) const Y_LABEL_AREA: u32 = 66;
+
+/// Height of the legend strip under a map panel.
+pub(crate) const LEGEND_H: u32 = 26;
+
+/// Width and height in pixels of a map panel (with its legend strip) whose plotting area
+/// is `plot`.
+pub(crate) fn map_panel_size(plot: (u32, u32)) -> (u32, u32) {
+    let (w, h) = panel_size(plot);
+    (w, h + LEGEND_H)
+}
 
 /// Width and height in pixels of a panel whose plotting area is `plot`.
 pub(crate) fn panel_size(plot: (u32, u32)) -> (u32, u32) {
@@ -67,6 +82,8 @@ pub(crate) struct MapPanel<'a> {
     pub(crate) goal: [f64; 2],
     pub(crate) caption: String,
     pub(crate) caption_color: RGBColor,
+    /// The legend row under the map (route styles, start, goal).
+    pub(crate) legend: Vec<(LegendKey, String)>,
 }
 
 /// A route's waypoints as chart points, or `None` if any is not finite or there are fewer
@@ -151,13 +168,16 @@ pub(crate) fn obstacle_rects(grid: &OccupancyGrid) -> Vec<((f64, f64), (f64, f64
 }
 
 impl MapPanel<'_> {
-    /// Draws the panel on `area` (of [`panel_size`] for `plot`).
+    /// Draws the panel on `area` (of [`map_panel_size`] for `plot`).
     pub(crate) fn draw<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, Shift>,
         plot: (u32, u32),
     ) -> Result<(), RenderError> {
         let area = caption_strip(area, &self.caption, self.caption_color)?;
+        let (_, h) = area.dim_in_pixel();
+        let (area, legend) = area.split_vertically(h.saturating_sub(LEGEND_H));
+        draw_legend(&legend, &self.legend)?;
         let ((x0, x1), (y0, y1)) = equal_aspect_ranges(self.map, plot);
         let mut chart = ChartBuilder::on(&area)
             .margin_top(MARGIN_TOP)
@@ -232,58 +252,6 @@ impl MapPanel<'_> {
             }
         }
 
-        // Start and goal, labelled on the side facing the map's centre, on a white halo.
-        let mid = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
-        let finite = |p: [f64; 2]| p[0].is_finite() && p[1].is_finite();
-        let label = |p: [f64; 2], name: &'static str| {
-            let right = p[0] <= mid.0;
-            let above = p[1] <= mid.1;
-            let h = if right { HPos::Left } else { HPos::Right };
-            let v = if above { VPos::Bottom } else { VPos::Top };
-            let dx = if right { 10 } else { -12 };
-            let dy = if above { -8 } else { 8 };
-            let style = text(DESC_PX).pos(Pos::new(h, v));
-            let halo = style.color(&WHITE);
-            [
-                (-1, -1),
-                (-1, 1),
-                (1, -1),
-                (1, 1),
-                (-1, 0),
-                (1, 0),
-                (0, -1),
-                (0, 1),
-                (0, 0),
-            ]
-            .into_iter()
-            .map(move |(ox, oy)| {
-                let st = if (ox, oy) == (0, 0) {
-                    style.clone()
-                } else {
-                    halo.clone()
-                };
-                EmptyElement::at((p[0], p[1])) + Text::new(name, (dx + ox, dy + oy), st)
-            })
-        };
-        if finite(self.start) {
-            let (x, y) = (self.start[0], self.start[1]);
-            chart.draw_series(std::iter::once(
-                EmptyElement::at((x, y))
-                    + Circle::new((0, 0), 7, START.filled())
-                    + Circle::new((0, 0), 7, BLACK.stroke_width(2)),
-            ))?;
-            chart.draw_series(label(self.start, "start"))?;
-        }
-        if finite(self.goal) {
-            let (x, y) = (self.goal[0], self.goal[1]);
-            chart.draw_series(std::iter::once(
-                EmptyElement::at((x, y))
-                    + Rectangle::new([(-6, -6), (6, 6)], GOAL.filled())
-                    + Rectangle::new([(-6, -6), (6, 6)], WHITE.stroke_width(1)),
-            ))?;
-            chart.draw_series(label(self.goal, "goal"))?;
-        }
-
         let fmt = |v: &f64| fmt_num(*v);
         chart
             .configure_mesh()
@@ -294,16 +262,124 @@ impl MapPanel<'_> {
             .y_label_formatter(&fmt)
             .label_style(text(TICK_PX))
             .axis_desc_style(text(DESC_PX))
-            .x_desc("x")
-            .y_desc("y")
+            .x_desc(X_MAP_DESC)
+            .y_desc(Y_MAP_DESC)
             .draw()?;
-        // The map border on top of everything.
+        // The map border over the routes.
         chart.draw_series(std::iter::once(Rectangle::new(
             [(b.min.x, b.min.y), (b.max.x, b.max.y)],
             BLACK.stroke_width(1),
         )))?;
+
+        // Start and goal last, over everything, each labelled on a white box on the side
+        // facing the map's centre (so the label stays inside the frame).
+        let mid = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+        let finite = |p: [f64; 2]| p[0].is_finite() && p[1].is_finite();
+        for (p, name) in [(self.start, "start"), (self.goal, "goal")] {
+            if !finite(p) {
+                continue;
+            }
+            let marker = EmptyElement::at((p[0], p[1]));
+            if name == "start" {
+                chart.draw_series(std::iter::once(
+                    marker
+                        + Circle::new((0, 0), 7, START.filled())
+                        + Circle::new((0, 0), 7, BLACK.stroke_width(2)),
+                ))?;
+            } else {
+                chart.draw_series(std::iter::once(
+                    marker
+                        + Rectangle::new([(-6, -6), (6, 6)], GOAL.filled())
+                        + Rectangle::new([(-7, -7), (7, 7)], WHITE.stroke_width(1)),
+                ))?;
+            }
+            let right = p[0] <= mid.0;
+            let above = p[1] <= mid.1;
+            let style = text(DESC_PX).pos(Pos::new(
+                if right { HPos::Left } else { HPos::Right },
+                if above { VPos::Bottom } else { VPos::Top },
+            ));
+            let (tw, th) = area.estimate_text_size(name, &style)?;
+            let (tw, th) = (tw as i32, th as i32);
+            let dx = if right { 11 } else { -11 };
+            let dy = if above { -9 } else { 9 };
+            let (bx0, bx1) = if right { (dx, dx + tw) } else { (dx - tw, dx) };
+            let (by0, by1) = if above { (dy - th, dy) } else { (dy, dy + th) };
+            chart.draw_series(std::iter::once(
+                EmptyElement::at((p[0], p[1]))
+                    + Rectangle::new(
+                        [(bx0 - 3, by0 - 2), (bx1 + 3, by1 + 2)],
+                        WHITE.mix(0.9).filled(),
+                    )
+                    + Rectangle::new(
+                        [(bx0 - 3, by0 - 2), (bx1 + 3, by1 + 2)],
+                        RGBColor(150, 150, 150).stroke_width(1),
+                    )
+                    + Text::new(name, (dx, dy), style),
+            ))?;
+        }
         Ok(())
     }
+}
+
+/// One entry of a map panel's legend.
+pub(crate) enum LegendKey {
+    /// A route line of this colour and width.
+    Line(RGBColor, u32),
+    /// The start marker.
+    Start,
+    /// The goal marker.
+    Goal,
+}
+
+/// Draws a legend row centred in `area`: a sample of each key, then its label.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[(LegendKey, String)],
+) -> Result<(), RenderError> {
+    const SAMPLE: i32 = 22;
+    const GAP: i32 = 5;
+    const SPACE: i32 = 16;
+    let style = text(TICK_PX).pos(Pos::new(HPos::Left, VPos::Center));
+    let mut widths = Vec::with_capacity(entries.len());
+    for (_, label) in entries {
+        widths.push(area.estimate_text_size(label, &style)?.0 as i32);
+    }
+    let total: i32 =
+        widths.iter().map(|w| SAMPLE + GAP + w).sum::<i32>() + SPACE * (entries.len() as i32 - 1);
+    let (w, h) = area.dim_in_pixel();
+    let mut x = (w as i32 - total).max(0) / 2;
+    let y = h as i32 / 2;
+    for ((key, label), tw) in entries.iter().zip(widths) {
+        let c = (x + SAMPLE / 2, y);
+        match key {
+            LegendKey::Line(color, width) => {
+                // A bar, not a path: the routes are the only polylines of a picture.
+                let half = (*width as i32).max(1);
+                area.draw(&Rectangle::new(
+                    [(x, y - half / 2), (x + SAMPLE, y - half / 2 + half)],
+                    color.filled(),
+                ))?;
+            }
+            LegendKey::Start => {
+                area.draw(&Circle::new(c, 6, START.filled()))?;
+                area.draw(&Circle::new(c, 6, BLACK.stroke_width(2)))?;
+            }
+            LegendKey::Goal => {
+                area.draw(&Rectangle::new(
+                    [(c.0 - 5, c.1 - 5), (c.0 + 5, c.1 + 5)],
+                    GOAL.filled(),
+                ))?;
+            }
+        }
+        area.draw(&Text::new(
+            label.clone(),
+            (x + SAMPLE + GAP, y),
+            style.clone(),
+        ))?;
+        x += SAMPLE + GAP + tw + SPACE;
+    }
+    Ok(())
 }
 
 /// Default style for routes other than the highlighted one.

@@ -9,7 +9,9 @@ use plotters::prelude::*;
 use imoabc_geometry::ObstacleMap;
 
 use super::charts::{LineSpec, PointSpec, ScatterPanel};
-use super::map::{map_plot_size, muted_line, panel_size, MapPanel, RouteLine};
+use super::map::{
+    map_panel_size, map_plot_size, muted_line, panel_size, LegendKey, MapPanel, RouteLine,
+};
 use super::style::{
     fmt_num, series_color, series_marker, title_strip, Marker, BEST, MUTED, NOTE, TITLE_H,
 };
@@ -47,7 +49,7 @@ fn front_plot(map_plot: (u32, u32)) -> (u32, u32) {
 
 /// The panels are as tall as the taller of the two.
 fn row_height(map_plot: (u32, u32)) -> u32 {
-    panel_size(map_plot)
+    map_panel_size(map_plot)
         .1
         .max(panel_size(front_plot(map_plot)).1)
 }
@@ -57,7 +59,7 @@ fn centred_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     map_plot: (u32, u32),
 ) -> DrawingArea<DB, Shift> {
-    let map_h = panel_size(map_plot).1;
+    let map_h = map_panel_size(map_plot).1;
     let (_, h) = area.dim_in_pixel();
     let top = h.saturating_sub(map_h) / 2;
     let (_, rest) = area.split_vertically(top);
@@ -96,8 +98,25 @@ fn unbounded_note(routes: &[&Route]) -> Option<String> {
     })
 }
 
-const X_DESC: &str = "path length";
-const Y_DESC: &str = "safety (clearance)";
+const X_DESC: &str = "path length (world units)";
+const Y_DESC: &str = "safety: clearance (world units)";
+
+/// The legend row of a map panel: the best route in `best`, the others, start and goal.
+fn map_legend(best: RGBColor, routes: usize) -> Vec<(LegendKey, String)> {
+    let mut legend = Vec::new();
+    if routes > 0 {
+        legend.push((LegendKey::Line(best, 3), "best compromise".to_string()));
+    }
+    if routes > 1 {
+        legend.push((
+            LegendKey::Line(MUTED, 1),
+            format!("other Pareto routes ({})", routes - 1),
+        ));
+    }
+    legend.push((LegendKey::Start, "start".to_string()));
+    legend.push((LegendKey::Goal, "goal".to_string()));
+    legend
+}
 
 struct PlanDrawing<'a> {
     fig: &'a PlanFigure<'a>,
@@ -138,7 +157,7 @@ impl PlanDrawing<'_> {
         if let Some(best) = routes.first() {
             points.push(PointSpec {
                 name: Some(format!(
-                    "best compromise (membership {})",
+                    "best compromise: fuzzy membership (eq. 12) {}",
                     fmt_num(best.membership)
                 )),
                 points: objective_point(best).into_iter().collect(),
@@ -196,13 +215,14 @@ impl PlanDrawing<'_> {
             goal: self.fig.goal,
             caption,
             caption_color,
+            legend: map_legend(BEST, routes.len()),
         }
     }
 }
 
 impl Figure for PlanDrawing<'_> {
     fn size(&self) -> (u32, u32) {
-        let w = panel_size(self.map_plot).0 + panel_size(front_plot(self.map_plot)).0;
+        let w = map_panel_size(self.map_plot).0 + panel_size(front_plot(self.map_plot)).0;
         let h = row_height(self.map_plot)
             + if self.fig.title.is_empty() {
                 0
@@ -337,29 +357,58 @@ impl CompareDrawing<'_> {
             goal: self.goal,
             caption,
             caption_color,
+            legend: map_legend(series_color(i), routes.len()),
         }
+    }
+}
+
+impl CompareDrawing<'_> {
+    /// Columns of the grid of panels (the maps, then the front): two from three panels
+    /// on, so that the figure stays near its README width and its text readable.
+    fn columns(&self) -> u32 {
+        let cells = self.panels.len() as u32 + 1;
+        if cells >= 3 {
+            2
+        } else {
+            cells
+        }
+    }
+
+    /// Width and height of one grid cell.
+    fn cell(&self) -> (u32, u32) {
+        let w = map_panel_size(self.map_plot)
+            .0
+            .max(panel_size(front_plot(self.map_plot)).0);
+        (w, row_height(self.map_plot))
     }
 }
 
 impl Figure for CompareDrawing<'_> {
     fn size(&self) -> (u32, u32) {
-        let w = panel_size(self.map_plot).0 * self.panels.len() as u32
-            + panel_size(front_plot(self.map_plot)).0;
-        let h = row_height(self.map_plot) + if self.title.is_empty() { 0 } else { TITLE_H };
-        (w, h)
+        let cols = self.columns();
+        let rows = (self.panels.len() as u32 + 1).div_ceil(cols);
+        let (cw, ch) = self.cell();
+        let h = ch * rows + if self.title.is_empty() { 0 } else { TITLE_H };
+        (cw * cols, h)
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), RenderError> {
-        let mut rest = title_strip(root, self.title)?;
-        let map_w = panel_size(self.map_plot).0;
+        let area = title_strip(root, self.title)?;
+        let cols = self.columns() as usize;
+        let (cw, ch) = self.cell();
+        let (map_w, _) = map_panel_size(self.map_plot);
+        let cell = |k: usize| {
+            let (x, y) = ((k % cols) as u32 * cw, (k / cols) as u32 * ch);
+            area.clone().shrink((x, y), (cw, ch))
+        };
         for (i, (name, result)) in self.panels.iter().enumerate() {
-            let (panel, r) = rest.split_horizontally(map_w);
-            rest = r;
+            let c = cell(i);
+            let panel = c.shrink(((cw - map_w) / 2, 0), (map_w, ch));
             let panel = centred_panel(&panel, self.map_plot);
             self.map_panel(i, name, result)
                 .draw(&panel, self.map_plot)?;
         }
-        self.front_panel().draw(&rest)
+        self.front_panel().draw(&cell(self.panels.len()))
     }
 }
 
@@ -386,8 +435,9 @@ fn compare_drawing<'a>(
 }
 
 /// Several algorithms' plans on one map as SVG: one map panel per algorithm (its best
-/// route thick in the algorithm's colour, the others thin), then one shared front panel
-/// with a series per algorithm (legend; each algorithm's best route outlined). Used by
+/// route thick in the algorithm's colour, the others thin, a legend row under each), then
+/// one shared front panel with a series per algorithm (legend; each algorithm's best
+/// route outlined). From three panels on they are laid out two to a row. Used by
 /// `imoabc reproduce paths`, one picture per map and case.
 pub fn compare_svg(
     map: &ObstacleMap,

@@ -168,6 +168,55 @@ fn plan_svg_tolerates_bad_numbers() {
     assert_eq!(polylines(&svg, style::MUTED), 0);
 }
 
+/// Issue 14: the map panel has its own legend and axis units, the membership is
+/// explained, and start and goal are drawn after every route.
+#[test]
+fn plan_svg_legend_units_and_endpoints_last() {
+    let map = small_map();
+    let res = three_routes();
+    let svg = plan_svg(&figure(&map, &res)).unwrap();
+    for text in [
+        "best compromise",
+        "other Pareto routes (2)",
+        "x (world units)",
+        "y (world units)",
+        "path length (world units)",
+        "fuzzy membership (eq. 12)",
+    ] {
+        assert!(svg.contains(text), "{text}");
+    }
+    let stroke =
+        |c: plotters::style::RGBColor| format!("stroke=\"#{:02X}{:02X}{:02X}\"", c.0, c.1, c.2);
+    let (best, muted) = (stroke(style::BEST), stroke(style::MUTED));
+    let mut at = 0;
+    let mut last_route = 0;
+    for line in svg.split_inclusive('\n') {
+        if line.contains("<polyline") && (line.contains(&best) || line.contains(&muted)) {
+            last_route = at;
+        }
+        at += line.len();
+    }
+    assert!(last_route > 0, "no route drawn");
+    for label in ["\nstart\n", "\ngoal\n"] {
+        assert!(
+            svg.rfind(label).unwrap() > last_route,
+            "{label} under a route"
+        );
+    }
+}
+
+/// Issue 14: a logarithmic box plot says so on its axis.
+#[test]
+fn log_boxplot_says_log_scale() {
+    let groups = vec![("a", vec![0.1, 0.2, 0.3]), ("b", vec![0.2, 0.4, 0.5])];
+    assert!(boxplot_svg("t", "IGD", &groups, true)
+        .unwrap()
+        .contains("IGD (log scale)"));
+    assert!(!boxplot_svg("t", "IGD", &groups, false)
+        .unwrap()
+        .contains("log scale"));
+}
+
 #[test]
 fn plan_png_decodes() {
     let map = small_map();
@@ -275,8 +324,15 @@ fn compare_svg_one_panel_per_algorithm() {
         &path,
     )
     .unwrap();
+    // Three maps and the front, two to a row: about as wide as high, not a strip.
     let img = image::open(&path).unwrap();
-    assert!(img.width() > img.height() * 2);
+    let aspect = f64::from(img.width()) / f64::from(img.height());
+    assert!(
+        (0.8..1.6).contains(&aspect),
+        "{} x {}",
+        img.width(),
+        img.height()
+    );
     assert!(matches!(
         compare_svg(&map, &[], [1.0, 1.0], [19.0, 19.0], ""),
         Err(RenderError::InvalidInput(_))

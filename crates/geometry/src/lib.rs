@@ -59,7 +59,7 @@ pub type Point = nalgebra::Point2<f64>;
 pub use error::MapError;
 pub use grid::{OccupancyGrid, MAX_CELLS};
 pub use limits::{current as limits, Limits};
-pub use load::LoadOptions;
+pub use load::{map_kind, LoadOptions, MapKind};
 pub use movingai::{load_scenarios, parse_movingai_map, parse_scenarios, Scenario};
 pub use polygon::{
     ring_area, MapJson, Polygon, PolygonJson, EXTENT_MARGIN, MAX_COORDINATE, MAX_POLYGONS,

@@ -31,9 +31,9 @@ impl Default for LoadOptions {
     }
 }
 
-/// The kind of map file, from its extension.
+/// The kind of map file, from its extension ([`map_kind`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum MapKind {
+pub enum MapKind {
     /// A raster image.
     Image,
     /// A ROS map_server YAML file.
@@ -44,8 +44,10 @@ pub(crate) enum MapKind {
     MovingAi,
 }
 
-/// Classifies a path by its (case-insensitive) extension.
-pub(crate) fn map_kind(path: &Path) -> Result<MapKind, MapError> {
+/// Classifies a path by its (case-insensitive) extension, as
+/// [`ObstacleMap::load`](crate::ObstacleMap::load) does; only [`MapKind::Image`] takes
+/// [`LoadOptions`].
+pub fn map_kind(path: &Path) -> Result<MapKind, MapError> {
     let ext = path
         .extension()
         .and_then(|e| e.to_str())

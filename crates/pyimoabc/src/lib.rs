@@ -30,6 +30,13 @@ fn _pyimoabc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("DEFAULT_SEED", DEFAULT_SEED)?;
     m.add("DEFAULT_WAYPOINTS", imoabc::planner::DEFAULT_WAYPOINTS)?;
     m.add("DEFAULT_CYCLES", minimize::DEFAULT_CYCLES)?;
+    // The names `plan(algorithm=...)` and `minimize(algorithm=...)` accept, from the same
+    // list as the CLI's `--algorithm` (`AlgorithmKind::EVERY`).
+    let names: Vec<&str> = imoabc::algorithm::AlgorithmKind::EVERY
+        .iter()
+        .map(|k| k.name())
+        .collect();
+    m.add("ALGORITHMS", pyo3::types::PyTuple::new(m.py(), names)?)?;
     m.add_class::<map::Map>()?;
     m.add_class::<plan::Route>()?;
     m.add_class::<plan::PlanResult>()?;

@@ -3,7 +3,7 @@
 
 use crate::arrays::{self, rows_of, shaped};
 use crate::errors::map_error;
-use imoabc_geometry::{LoadOptions, MapJson, ObstacleMap, Point, PolygonJson};
+use imoabc_geometry::{map_kind, LoadOptions, MapJson, MapKind, ObstacleMap, Point, PolygonJson};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2, PyArrayDyn};
 use pyo3::exceptions::PyValueError;
@@ -22,6 +22,9 @@ use std::sync::Arc;
 #[pyclass(module = "pyimoabc._pyimoabc", name = "Map", frozen)]
 pub struct Map {
     pub(crate) inner: Arc<ObstacleMap>,
+    /// Where the map came from (its path, "array", "polygons" or "json"): the `map` of a
+    /// plan's route-set JSON.
+    pub(crate) source: String,
 }
 
 fn to_point(xy: &[f64]) -> Point {
@@ -61,9 +64,10 @@ fn polygon_of(i: usize, obj: &Bound<'_, PyAny>) -> PyResult<PolygonJson> {
 }
 
 impl Map {
-    fn wrap(inner: ObstacleMap) -> Self {
+    fn wrap(inner: ObstacleMap, source: impl Into<String>) -> Self {
         Self {
             inner: Arc::new(inner),
+            source: source.into(),
         }
     }
 
@@ -89,34 +93,65 @@ impl Map {
 #[pymethods]
 impl Map {
     /// Loads a map file, choosing the reader by extension: .bmp, .png, .pgm (a pixel is an
-    /// obstacle when its luminance is below `threshold`), .yaml / .yml (ROS map_server, with
-    /// its own resolution, origin and thresholds) or .json (polygons). `resolution` (world
-    /// units per pixel) and `origin` (the world position of the image's bottom-left corner)
-    /// apply to images only.
+    /// obstacle when its luminance is below `threshold`, default 128), .yaml / .yml (ROS
+    /// map_server, with its own resolution, origin and thresholds), .json (polygons, with
+    /// their own resolution and origin) or .map (Moving AI). `resolution` (world units per
+    /// pixel, default 1) and `origin` (the world position of the image's bottom-left
+    /// corner, default (0, 0)) apply to images only: passing `threshold`, `resolution` or
+    /// `origin` for any other kind raises ValueError rather than being ignored.
     ///
     /// Raises FileNotFoundError for a missing file and ValueError for an unreadable one.
     #[staticmethod]
-    #[pyo3(signature = (path, *, threshold = 128, resolution = 1.0, origin = None))]
+    #[pyo3(signature = (path, *, threshold = None, resolution = None, origin = None))]
     fn load(
         path: PathBuf,
-        threshold: i64,
-        resolution: f64,
+        threshold: Option<i64>,
+        resolution: Option<f64>,
         origin: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
+        let given: Vec<&str> = [
+            threshold.map(|_| "threshold="),
+            resolution.map(|_| "resolution="),
+            origin.filter(|o| !o.is_none()).map(|_| "origin="),
+        ]
+        .into_iter()
+        .flatten()
+        .collect();
+        if let (Some(&first), Ok(kind)) = (given.first(), map_kind(&path)) {
+            let what = match kind {
+                MapKind::Image => None,
+                MapKind::RosYaml => {
+                    Some("a ROS map YAML, which sets its own resolution, origin and thresholds")
+                }
+                MapKind::PolygonJson => Some(
+                    "a polygon JSON map, which sets its own resolution and origin and has no pixels to threshold",
+                ),
+                MapKind::MovingAi => Some(
+                    "a Moving AI map, whose cells are one world unit from (0, 0) and have no luminance to threshold",
+                ),
+            };
+            if let Some(what) = what {
+                return Err(PyValueError::new_err(format!(
+                    "Map.load: {first} applies to images (.bmp, .png, .pgm) only; {} is {what}",
+                    path.display()
+                )));
+            }
+        }
+        let threshold = threshold.unwrap_or(i64::from(LoadOptions::default().threshold));
         let threshold = u8::try_from(threshold).map_err(|_| {
             PyValueError::new_err(format!("threshold must be in 0..=255, got {threshold}"))
         })?;
-        let origin = match origin {
+        let origin = match origin.filter(|o| !o.is_none()) {
             Some(o) => arrays::point(o, "origin")?,
             None => [0.0, 0.0],
         };
         let options = LoadOptions {
             threshold,
-            resolution,
+            resolution: resolution.unwrap_or(1.0),
             origin,
         };
         ObstacleMap::load_with(&path, &options)
-            .map(Self::wrap)
+            .map(|m| Self::wrap(m, path.display().to_string()))
             .map_err(map_error)
     }
 
@@ -136,14 +171,17 @@ impl Map {
             None => [0.0, 0.0],
         };
         ObstacleMap::from_mask(w, h, &cells, resolution, origin)
-            .map(Self::wrap)
+            .map(|m| Self::wrap(m, "array"))
             .map_err(map_error)
     }
 
-    /// A polygon map `width` x `height` cells large (world size = cells x resolution,
-    /// starting at `origin`). Each obstacle is an (n, 2) array of its exterior ring in world
-    /// coordinates, or a dict `{"exterior": ring, "holes": [ring, ...]}`. Polygons should be
-    /// simple and pairwise disjoint; ring orientation does not matter.
+    /// A polygon map whose box is `width` x `height` world units, its bottom-left corner
+    /// at `origin`: the same units as the obstacles' vertices and as the map's `width` and
+    /// `height` properties. `resolution` (world units per cell, default 1) is the cell size
+    /// of the polygon JSON (`to_json()` writes `width / resolution` cells); it does not
+    /// change the box. Each obstacle is an (n, 2) array of its exterior ring in world
+    /// coordinates, or a dict `{"exterior": ring, "holes": [ring, ...]}`. Polygons should
+    /// be simple and pairwise disjoint; ring orientation does not matter.
     #[staticmethod]
     #[pyo3(signature = (obstacles, width, height, resolution = 1.0, origin = None))]
     fn from_polygons(
@@ -153,6 +191,11 @@ impl Map {
         resolution: f64,
         origin: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
+        if !(width.is_finite() && height.is_finite() && width > 0.0 && height > 0.0) {
+            return Err(PyValueError::new_err(format!(
+                "width and height are the map box's size in world units and must be finite and positive, got {width} x {height}"
+            )));
+        }
         let origin = match origin {
             Some(o) => arrays::point(o, "origin")?,
             None => [0.0, 0.0],
@@ -161,24 +204,32 @@ impl Map {
         for (i, o) in obstacles.try_iter()?.enumerate() {
             polys.push(polygon_of(i, &o?)?);
         }
+        // The polygon JSON counts cells; a bad resolution is reported by the map itself.
+        let (w, h) = if resolution.is_finite() && resolution > 0.0 {
+            (width / resolution, height / resolution)
+        } else {
+            (width, height)
+        };
         let json = MapJson {
-            width,
-            height,
+            width: w,
+            height: h,
             resolution,
             origin,
             obstacles: polys,
         };
         ObstacleMap::from_map_json(&json)
-            .map(Self::wrap)
+            .map(|m| Self::wrap(m, "polygons"))
             .map_err(map_error)
     }
 
     /// A polygon map from JSON text in the format of `Map.to_json()` / `imoabc map --json`:
-    /// `{"width", "height", "resolution", "origin", "obstacles": [{"exterior", "holes"}]}`.
+    /// `{"width", "height", "resolution", "origin", "obstacles": [{"exterior", "holes"}]}`
+    /// (in that file format `width` and `height` count cells of `resolution` world units;
+    /// the vertices are world coordinates).
     #[staticmethod]
     fn from_json(text: &str) -> PyResult<Self> {
         ObstacleMap::from_json_str(text)
-            .map(Self::wrap)
+            .map(|m| Self::wrap(m, "json"))
             .map_err(map_error)
     }
 

@@ -647,8 +647,9 @@ fn is_pymoo_problem(obj: &Bound<'_, PyAny>) -> PyResult<bool> {
 /// before exceeding `evaluations` evaluations, whichever comes first; with neither, after
 /// 5000 cycles (the paper's maxCycle, `imoabc uf`'s default); `evaluations` alone
 /// replaces the cycle limit. `seed=None` means seed 0 (not random); the same seed gives
-/// the same result. `algorithm` is "imoabc", "moabc" or "abc" (single-objective). Ctrl-C
-/// stops the run and raises KeyboardInterrupt.
+/// the same result. `algorithm` is one of `pyimoabc.ALGORITHMS`: "imoabc", "moabc", "abc"
+/// (single-objective), "nsga2", "mopso", "mogwo" or "mofa". Ctrl-C stops the run and
+/// raises KeyboardInterrupt.
 ///
 /// `callback`, when given, is called after initialisation (cycle 0) and after every cycle
 /// with a `MinimizeProgress` (cycle, evaluations, the current feasible non-dominated `X`

@@ -6,12 +6,14 @@ use crate::map::Map;
 use crate::run::{cancelled, interruptible};
 use imoabc::algorithm::AlgorithmKind;
 use imoabc::planner::{self, Encoding, Planner, Preset};
+use imoabc::route_set::RouteSet;
 use numpy::ndarray::Array1;
 use numpy::{IntoPyArray, PyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::ops::ControlFlow;
+use std::sync::Arc;
 
 /// One route of a plan: start, the intermediate waypoints and goal.
 #[pyclass(module = "pyimoabc._pyimoabc", name = "Route", frozen)]
@@ -89,6 +91,19 @@ impl Route {
 #[pyclass(module = "pyimoabc._pyimoabc", name = "PlanResult", frozen)]
 pub struct PlanResult {
     inner: planner::PlanResult,
+    /// What `to_json()` writes beside the routes: map name and size, start, goal,
+    /// algorithm, seed (the route-set schema, `docs/route-set.schema.json`).
+    meta: Meta,
+}
+
+/// The plan's inputs that the route-set JSON records.
+struct Meta {
+    map: Arc<imoabc_geometry::ObstacleMap>,
+    source: String,
+    start: [f64; 2],
+    goal: [f64; 2],
+    algorithm: AlgorithmKind,
+    seed: u64,
 }
 
 fn route(r: &planner::Route) -> Route {
@@ -161,10 +176,23 @@ impl PlanResult {
         Ok(d)
     }
 
-    /// The whole result as JSON text (routes, evaluations, cycles, stop_reason, history),
-    /// the serialisation of the Rust `PlanResult`.
-    fn to_json(&self) -> PyResult<String> {
-        serde_json::to_string_pretty(&self.inner).map_err(|e| PyValueError::new_err(e.to_string()))
+    /// The whole result as route-set JSON text, the schema `imoabc plan --json` writes
+    /// (`docs/route-set.schema.json`): map (its path, or "array", "polygons", "json"),
+    /// width, height, start, goal, algorithm, seed, evaluations, cycles, stop_reason and
+    /// routes, plus the optional per-cycle `history`.
+    fn to_json(&self) -> String {
+        let m = &self.meta;
+        RouteSet::new(
+            &m.source,
+            &m.map,
+            m.start,
+            m.goal,
+            m.algorithm,
+            m.seed,
+            &self.inner,
+            true,
+        )
+        .to_json()
     }
 
     fn __len__(&self) -> usize {
@@ -302,8 +330,8 @@ fn show(
 /// least 6 waypoints), no safe-distance cap, seed 0 (`seed=None` means 0, not a random
 /// seed; the `imoabc plan` CLI's default seed is 1), all cores (`threads=None`).
 ///
-/// `algorithm` is "imoabc", "moabc", "abc" (length only, one route), "nsga2", "mopso",
-/// "mogwo" or "mofa"; `preset` is "guided" (routes bend round guide paths, so they wind
+/// `algorithm` is one of `pyimoabc.ALGORITHMS`: "imoabc", "moabc", "abc" (length only, one
+/// route), "nsga2", "mopso", "mogwo" or "mofa"; `preset` is "guided" (routes bend round guide paths, so they wind
 /// through doors and round blocks) or "paper" (the paper's line encoding, 6 waypoints);
 /// `encoding`, when given, overrides the preset's: "guided", "line" (lateral offsets
 /// across start->goal) or "free" (x, y per waypoint). `patience` stops a run after that
@@ -374,7 +402,17 @@ pub fn plan(
         Some(p) => report_of(p)?,
         None => Report::None,
     };
+    let source = map.source.clone();
     let map = map.inner.clone();
+    let (default_start, default_goal) = RouteSet::default_endpoints(&map);
+    let meta = Meta {
+        map: map.clone(),
+        source,
+        start: start.unwrap_or(default_start),
+        goal: goal.unwrap_or(default_goal),
+        algorithm: kind,
+        seed,
+    };
     let result = interruptible(py, |cancel| {
         no_panic(|| {
             let mut failure: Option<PyErr> = None;
@@ -414,5 +452,8 @@ pub fn plan(
             }
         })
     })??;
-    Ok(PlanResult { inner: result })
+    Ok(PlanResult {
+        inner: result,
+        meta,
+    })
 }

@@ -155,3 +155,33 @@ def test_from_polygons_and_json_round_trip():
 def test_load_polygon_json():
     m = Map.load(MAPS / "polygons.json")
     assert m.mask is None and len(m.obstacles) >= 1
+
+
+def test_load_options_for_non_images_are_refused():
+    """Issue 14: Map.load(yaml, resolution=2.0) used to ignore the option silently."""
+    for path in ["map1.yaml", "polygons.json", "movingai/random-32-32-20.map"]:
+        for kwargs in [dict(resolution=2.0), dict(threshold=50), dict(origin=(1.0, 2.0))]:
+            key = next(iter(kwargs))
+            with pytest.raises(ValueError, match=f"{key}= applies to images"):
+                Map.load(MAPS / path, **kwargs)
+    # Without options they load; the YAML keeps its own resolution.
+    assert Map.load(MAPS / "map1.yaml").resolution == 1.0
+    # For an image every option applies.
+    m = Map.load(MAPS / "map1.bmp", resolution=2.0, origin=(10.0, -5.0), threshold=100)
+    assert m.resolution == 2.0
+    assert m.bounds == (10.0, -5.0, 210.0, 195.0)
+
+
+def test_from_polygons_sizes_are_world_units():
+    """Issue 14: width and height are in the vertices' units (world), whatever the
+    resolution; to_json() writes cells."""
+    square = np.array([[2.0, 2.0], [4.0, 2.0], [4.0, 4.0], [2.0, 4.0]])
+    m = Map.from_polygons([square], 10.0, 5.0, resolution=0.5, origin=(1.0, 1.0))
+    assert (m.width, m.height) == (10.0, 5.0)
+    assert m.bounds == (1.0, 1.0, 11.0, 6.0)
+    assert m.contains([3.0, 3.0]) and not m.contains([8.0, 3.0])
+    data = json.loads(m.to_json())
+    assert (data["width"], data["height"], data["resolution"]) == (20.0, 10.0, 0.5)
+    assert Map.from_json(m.to_json()).bounds == m.bounds
+    with pytest.raises(ValueError, match="world units"):
+        Map.from_polygons([square], -1.0, 5.0)

@@ -76,6 +76,58 @@ def test_plan_on_a_numpy_mask_is_collision_free():
         assert not route_collides_with_mask(route.waypoints, mask.astype(bool))
 
 
+SCHEMA = ROOT / "docs" / "route-set.schema.json"
+
+
+def schema_errors(doc):
+    jsonschema = pytest.importorskip("jsonschema")
+    schema = json.loads(SCHEMA.read_text())
+    jsonschema.Draft202012Validator.check_schema(schema)
+    validator = jsonschema.Draft202012Validator(schema)
+    return [f"{list(e.path)}: {e.message}" for e in validator.iter_errors(doc)]
+
+
+def test_to_json_is_a_route_set(result1, map1):
+    """Issue 14: one route-set schema for Python and the CLI."""
+    data = json.loads(result1.to_json())
+    assert schema_errors(data) == []
+    assert data["map"].endswith("map1.bmp")
+    assert (data["width"], data["height"]) == (map1.width, map1.height)
+    assert data["start"] == [0.0, 0.0] and data["goal"] == [100.0, 100.0]
+    assert (data["algorithm"], data["seed"]) == ("imoabc", 3)
+    # What the schema forbids is caught (the check is not vacuous).
+    for spoil in [lambda d: d.pop("routes"), lambda d: d.update(algorithm="ga"),
+                  lambda d: d.update(colour="red"), lambda d: d["routes"][0].update(rank=0)]:
+        bad = json.loads(result1.to_json())
+        spoil(bad)
+        assert schema_errors(bad), spoil
+    other = pyimoabc.plan(Map.from_array(np.zeros((10, 20), bool)), start=(1, 1), goal=(19, 9),
+                          algorithm="abc", seed=None, colony=10, iterations=3)
+    data = json.loads(other.to_json())
+    assert schema_errors(data) == []
+    assert (data["map"], data["start"], data["seed"], data["algorithm"]) == ("array", [1.0, 1.0], 0, "abc")
+
+
+def test_cli_json_is_the_same_route_set(tmp_path, result1):
+    cli = cli_json(tmp_path)
+    assert schema_errors(cli) == []
+    py = json.loads(result1.to_json())
+    assert set(py) - set(cli) == {"history"}  # the one optional key
+    assert set(cli) <= set(py)
+
+
+def test_algorithms_are_documented():
+    """Every algorithm the module accepts is named in the docstrings and the schema."""
+    schema = json.loads(SCHEMA.read_text())
+    assert list(pyimoabc.ALGORITHMS) == schema["properties"]["algorithm"]["enum"]
+    for fn in (pyimoabc.plan, pyimoabc.minimize):
+        for name in pyimoabc.ALGORITHMS:
+            assert f'"{name}"' in fn.__doc__, (fn.__name__, name)
+    m = Map.from_array(np.zeros((10, 10), bool))
+    for name in pyimoabc.ALGORITHMS:
+        assert pyimoabc.plan(m, algorithm=name, colony=10, iterations=2, seed=1).routes
+
+
 def test_to_json_round_trips(result1):
     data = json.loads(result1.to_json())
     assert data["evaluations"] == result1.evaluations

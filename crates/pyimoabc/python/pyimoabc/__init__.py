@@ -20,6 +20,7 @@ random seed; ``threads=None`` means all cores.
 """
 
 from ._pyimoabc import (
+    ALGORITHMS,
     DEFAULT_CYCLES,
     DEFAULT_SEED,
     DEFAULT_WAYPOINTS,
@@ -44,6 +45,7 @@ from ._pyimoabc import (
 from . import plot, problems
 
 __all__ = [
+    "ALGORITHMS",
     "DEFAULT_CYCLES",
     "DEFAULT_SEED",
     "DEFAULT_WAYPOINTS",

@@ -11,6 +11,7 @@ __version__: str
 DEFAULT_SEED: int
 DEFAULT_WAYPOINTS: int
 DEFAULT_CYCLES: int
+ALGORITHMS: Tuple[str, ...]
 
 _Floats = npt.ArrayLike
 _F64 = npt.NDArray[np.float64]
@@ -23,8 +24,8 @@ class Map:
     def load(
         path: Union[str, os.PathLike[str]],
         *,
-        threshold: int = 128,
-        resolution: float = 1.0,
+        threshold: Optional[int] = None,
+        resolution: Optional[float] = None,
         origin: Optional[_Floats] = None,
     ) -> Map: ...
     @staticmethod

@@ -56,24 +56,36 @@ def obstacles(map: Any, ax: Any = None) -> Any:
     return ax
 
 
+def _endpoint(ax: Any, xy: Any, marker: str, color: str, label: str, size: float) -> None:
+    """A start or goal marker above every route (zorder), never clipped by the axes."""
+    ax.plot([xy[0]], [xy[1]], marker, color=color, markeredgecolor="black", markersize=size,
+            label=label, zorder=10, clip_on=False, linestyle="none")
+
+
 def routes(result: Any, map: Any, ax: Any = None, best_only: bool = False) -> Any:
-    """Draws ``map`` and the routes of ``result`` (a :class:`pyimoabc.PlanResult`), the
-    best-membership route thick and on top; returns the axes."""
+    """Draws ``map`` and the routes of ``result`` (a :class:`pyimoabc.PlanResult`): the
+    other Pareto routes thin, the best-membership route thick, then the start and goal
+    markers over everything (never hidden under the routes nor clipped at the map's
+    border). The axes are labelled in world units and the legend names each style;
+    returns the axes."""
     ax = _axes(ax)
     obstacles(map, ax=ax)
     rs = list(result.routes)
     if best_only:
         rs = rs[:1]
-    for r in reversed(rs[1:]):
+    for i, r in enumerate(reversed(rs[1:])):
         w = r.waypoints
-        ax.plot(w[:, 0], w[:, 1], "-", color="tab:blue", alpha=0.4, linewidth=1)
+        ax.plot(w[:, 0], w[:, 1], "-", color="tab:blue", alpha=0.4, linewidth=1, zorder=2,
+                label=f"other Pareto routes ({len(rs) - 1})" if i == 0 else None)
     if rs:
         w = rs[0].waypoints
-        ax.plot(w[:, 0], w[:, 1], "-o", color="tab:red", linewidth=2, markersize=3,
-                label=f"best: length {rs[0].length:.2f}, safety {rs[0].safety:.2f}")
-        ax.plot([w[0, 0]], [w[0, 1]], "s", color="tab:green", label="start")
-        ax.plot([w[-1, 0]], [w[-1, 1]], "*", color="tab:orange", markersize=10, label="goal")
-        ax.legend(loc="best", fontsize="small")
+        ax.plot(w[:, 0], w[:, 1], "-o", color="tab:red", linewidth=2, markersize=3, zorder=3,
+                label=f"best compromise: length {rs[0].length:.2f}, safety {rs[0].safety:.2f}")
+        _endpoint(ax, w[0], "o", "tab:green", "start", 9)
+        _endpoint(ax, w[-1], "s", "tab:orange", "goal", 9)
+        ax.legend(loc="best", fontsize="small", framealpha=0.9)
+    ax.set_xlabel("x (world units)")
+    ax.set_ylabel("y (world units)")
     return ax
 
 
@@ -88,9 +100,10 @@ def front(result: Any, ax: Any = None, label: Optional[str] = None) -> Any:
         f = np.asarray(result.front)
         ax.plot(f[:, 0], f[:, 1], "o", label=label or "routes")
         if len(f):
-            ax.plot([f[0, 0]], [f[0, 1]], "*", color="tab:red", markersize=12, label="best")
-        ax.set_xlabel("length")
-        ax.set_ylabel("safety")
+            ax.plot([f[0, 0]], [f[0, 1]], "*", color="tab:red", markersize=12, zorder=5,
+                    label="best compromise (highest fuzzy membership, eq. 12)")
+        ax.set_xlabel("path length (world units)")
+        ax.set_ylabel("safety: clearance (world units)")
     else:
         f = np.asarray(result.F if hasattr(result, "F") else result)
         if f.ndim != 2 or f.shape[1] < 2:
