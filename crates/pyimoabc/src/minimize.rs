@@ -20,6 +20,7 @@ use crate::plan::stop_reason;
 use crate::problems::PyTestProblem;
 use crate::run::{cancelled, interruptible};
 use imoabc::algorithm::{AlgorithmKind, AlgorithmSettings};
+use imoabc::core::algorithms::ImoabcReading;
 use imoabc_core::driver::ranked_feasible_front;
 use imoabc_core::indicators;
 use imoabc_core::pareto::dominance::pareto_dominates;
@@ -647,8 +648,15 @@ fn is_pymoo_problem(obj: &Bound<'_, PyAny>) -> PyResult<bool> {
 /// before exceeding `evaluations` evaluations, whichever comes first; with neither, after
 /// 5000 cycles (the paper's maxCycle, `imoabc uf`'s default); `evaluations` alone
 /// replaces the cycle limit. `seed=None` means seed 0 (not random); the same seed gives
-/// the same result. `algorithm` is "imoabc", "moabc" or "abc" (single-objective). Ctrl-C
-/// stops the run and raises KeyboardInterrupt.
+/// the same result. `algorithm` is one of `pyimoabc.ALGORITHMS`: "imoabc", "moabc", "abc"
+/// (single-objective), "nsga2", "mopso", "mogwo" or "mofa". Ctrl-C stops the run and
+/// raises KeyboardInterrupt.
+///
+/// `reading` picks IMOABC's reading by name: "anytime" (the default: 20 food sources and a
+/// modification rate that decays over the budget, good at every budget), "one-coordinate"
+/// (the previous default, one coordinate per move, colony 100) or "paper" (the paper read
+/// literally); see docs/uf-results.md. `colony=None` means the reading's colony for IMOABC
+/// and 100 for the other algorithms.
 ///
 /// `callback`, when given, is called after initialisation (cycle 0) and after every cycle
 /// with a `MinimizeProgress` (cycle, evaluations, the current feasible non-dominated `X`
@@ -667,9 +675,9 @@ fn is_pymoo_problem(obj: &Bound<'_, PyAny>) -> PyResult<bool> {
 /// Raises ValueError for bad bounds, shapes or settings.
 #[pyfunction]
 #[pyo3(signature = (
-    fun, bounds = None, n_objectives = None, algorithm = "imoabc", colony = 100, cycles = None,
+    fun, bounds = None, n_objectives = None, algorithm = "imoabc", colony = None, cycles = None,
     evaluations = None, seed = None, vectorized = false, threads = None, archive_capacity = 100,
-    callback = None, reference_point = None
+    callback = None, reference_point = None, reading = "anytime"
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn minimize(
@@ -678,7 +686,7 @@ pub fn minimize(
     bounds: Option<&Bound<'_, PyAny>>,
     n_objectives: Option<i64>,
     algorithm: &str,
-    colony: i64,
+    colony: Option<i64>,
     cycles: Option<i64>,
     evaluations: Option<i64>,
     seed: Option<&Bound<'_, PyAny>>,
@@ -687,12 +695,21 @@ pub fn minimize(
     archive_capacity: i64,
     callback: Option<&Bound<'_, PyAny>>,
     reference_point: Option<&Bound<'_, PyAny>>,
+    reading: &str,
 ) -> PyResult<MinimizeResult> {
     let started = Instant::now();
     let kind: AlgorithmKind = algorithm.parse().map_err(PyValueError::new_err)?;
+    let reading: ImoabcReading = reading.parse().map_err(PyValueError::new_err)?;
+    // IMOABC's colony defaults to its reading's (20 for "anytime"), the others' to 100.
+    let colony = match (colony, kind) {
+        (Some(c), _) => count("colony", c)?,
+        (None, AlgorithmKind::Imoabc) => reading.config().colony,
+        (None, _) => AlgorithmSettings::new(kind).colony,
+    };
     let settings = AlgorithmSettings {
-        colony: count("colony", colony)?,
+        colony,
         archive_capacity: count("archive_capacity", archive_capacity)?,
+        imoabc_reading: reading,
         ..AlgorithmSettings::new(kind)
     };
     let cycles = cycles.map(|c| count("cycles", c)).transpose()?;

@@ -98,7 +98,11 @@ def test_constraints_through_a_violation_return():
     def f(X):
         return X, np.maximum(0.0, 1.0 - X.sum(axis=1))
 
-    res = pyimoabc.minimize(f, [[0, 1], [0, 1]], 2, cycles=60, seed=1, vectorized=True)
+    # (constraint handling, not a reading's convergence, is tested: the one-coordinate
+    # reading gets within 0.01 of the front here, the anytime default within 0.045)
+    res = pyimoabc.minimize(
+        f, [[0, 1], [0, 1]], 2, cycles=60, seed=1, vectorized=True, reading="one-coordinate"
+    )
     assert len(res) > 5
     assert (res.X.sum(axis=1) >= 1.0 - 1e-12).all()
     assert np.abs(res.X.sum(axis=1) - 1.0).max() < 0.05
@@ -210,3 +214,20 @@ def test_ctrl_c_interrupts_a_long_run(which):
     finally:
         timer.cancel()
     assert time.perf_counter() - started < 10
+
+
+def test_the_anytime_reading_is_the_default_and_readings_are_chosen_by_name():
+    runs = {
+        r: pyimoabc.minimize(problems.zdt(1), evaluations=30000, seed=21, reading=r)
+        for r in ("anytime", "one-coordinate", "paper")
+    }
+    default = pyimoabc.minimize(problems.zdt(1), evaluations=30000, seed=21)
+    np.testing.assert_array_equal(default.F, runs["anytime"].F)
+    assert all(res.evaluations <= 30000 for res in runs.values())
+    ref = problems.zdt(1).pareto_front(1000)
+    igd = {r: pyimoabc.igd(ref, res.F) for r, res in runs.items()}
+    # docs/uf-results.md, 5-seed means at 30k: anytime 3.9e-3, one-coordinate 6.1e-2
+    assert igd["anytime"] < 0.5 * igd["one-coordinate"], igd
+    assert igd["anytime"] < 0.01, igd
+    with pytest.raises(ValueError, match="reading"):
+        pyimoabc.minimize(problems.zdt(1), evaluations=1000, reading="bogus")

@@ -56,7 +56,9 @@ def test_stop_at_cycle_zero():
 
 def test_history_is_consistent_with_the_fronts_shown():
     seen, cb = collect()
-    res = pyimoabc.minimize(problems.zdt(1), cycles=60, seed=2, callback=cb)
+    res = pyimoabc.minimize(
+        problems.zdt(1), cycles=60, seed=2, callback=cb, reading="one-coordinate"
+    )
     h = res.history
     assert res.stop_reason == "cycles" and len(seen) == res.cycles + 1 == len(h["cycle"]) == 61
     ev = h["evaluations"]

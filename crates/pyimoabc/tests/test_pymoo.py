@@ -75,7 +75,7 @@ class ConstrainedElementwise(ElementwiseProblem):
 @pytest.mark.parametrize("cls", [Constrained, ConstrainedElementwise])
 def test_constrained_problem_every_solution_feasible(cls):
     problem = cls()
-    res = pyimoabc.minimize(problem, cycles=100, seed=2)
+    res = pyimoabc.minimize(problem, cycles=100, seed=2, reading="one-coordinate")
     assert len(res) > 10 and res.success
     assert (res.CV == 0).all()
     assert res.G.shape == (len(res), 2) and (res.G <= 0).all()

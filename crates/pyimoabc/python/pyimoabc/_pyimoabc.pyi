@@ -11,6 +11,7 @@ __version__: str
 DEFAULT_SEED: int
 DEFAULT_WAYPOINTS: int
 DEFAULT_CYCLES: int
+ALGORITHMS: Tuple[str, ...]
 
 _Floats = npt.ArrayLike
 _F64 = npt.NDArray[np.float64]
@@ -23,8 +24,8 @@ class Map:
     def load(
         path: Union[str, os.PathLike[str]],
         *,
-        threshold: int = 128,
-        resolution: float = 1.0,
+        threshold: Optional[int] = None,
+        resolution: Optional[float] = None,
         origin: Optional[_Floats] = None,
     ) -> Map: ...
     @staticmethod
@@ -214,7 +215,7 @@ def minimize(
     bounds: Optional[_Floats] = None,
     n_objectives: Optional[int] = None,
     algorithm: str = "imoabc",
-    colony: int = 100,
+    colony: Optional[int] = None,
     cycles: Optional[int] = None,
     evaluations: Optional[int] = None,
     seed: Optional[int] = None,
@@ -223,6 +224,7 @@ def minimize(
     archive_capacity: int = 100,
     callback: Optional[Callable[[MinimizeProgress], Optional[bool]]] = None,
     reference_point: Optional[_Floats] = None,
+    reading: str = "anytime",
 ) -> MinimizeResult: ...
 def uf(k: int, dim: int = 30) -> TestProblem: ...
 def zdt(k: int, dim: Optional[int] = None) -> TestProblem: ...
