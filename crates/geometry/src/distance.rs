@@ -7,8 +7,9 @@
 use crate::{OccupancyGrid, Point};
 
 /// Squared Euclidean distance transform in one dimension (Felzenszwalb & Huttenlocher,
-/// "Distance transforms of sampled functions", 2012): `d[q] = min_p (q − p)² + f[p]`.
-fn edt_1d(f: &[f64], d: &mut [f64], v: &mut [usize], z: &mut [f64]) {
+/// "Distance transforms of sampled functions", 2012): `d[q] = min_p (q − p)² + f[p]`, and
+/// `site[q]` the minimising `p`.
+fn edt_1d(f: &[f64], d: &mut [f64], site: &mut [usize], v: &mut [usize], z: &mut [f64]) {
     let n = f.len();
     if n == 0 {
         return;
@@ -52,6 +53,7 @@ fn edt_1d(f: &[f64], d: &mut [f64], v: &mut [usize], z: &mut [f64]) {
             k += 1;
         }
         let p = v[k];
+        site[q] = p;
         let dp = q as f64 - p as f64;
         *dq = if f[p] == f64::INFINITY {
             f64::INFINITY
@@ -66,29 +68,43 @@ fn edt_1d(f: &[f64], d: &mut [f64], v: &mut [usize], z: &mut [f64]) {
 /// `blocked` holds `w × h` cells, row by row; the result has the same layout, `f64::INFINITY`
 /// everywhere when no cell is blocked. Linear time (one pass per column, one per row).
 pub fn squared_edt(w: usize, h: usize, blocked: &[bool]) -> Vec<f64> {
+    nearest_blocked(w, h, blocked).0
+}
+
+/// [`squared_edt`], and for every cell the index (`y * w + x`) of a blocked cell whose
+/// centre is that near (meaningless where the distance is infinite).
+pub fn nearest_blocked(w: usize, h: usize, blocked: &[bool]) -> (Vec<f64>, Vec<usize>) {
     let mut grid: Vec<f64> = blocked
         .iter()
         .map(|&b| if b { 0.0 } else { f64::INFINITY })
         .collect();
+    // The row of the nearest blocked cell in the same column, per cell.
+    let mut column_site = vec![0usize; w * h];
+    let mut nearest = vec![0usize; w * h];
     let n = w.max(h);
-    let (mut f, mut d) = (vec![0.0; n], vec![0.0; n]);
+    let (mut f, mut d, mut site) = (vec![0.0; n], vec![0.0; n], vec![0usize; n]);
     let (mut v, mut z) = (vec![0usize; n], vec![0.0; n + 1]);
     for x in 0..w {
         for y in 0..h {
             f[y] = grid[y * w + x];
         }
-        edt_1d(&f[..h], &mut d[..h], &mut v, &mut z);
+        edt_1d(&f[..h], &mut d[..h], &mut site[..h], &mut v, &mut z);
         for y in 0..h {
             grid[y * w + x] = d[y];
+            column_site[y * w + x] = site[y];
         }
     }
     for y in 0..h {
         let row = &mut grid[y * w..(y + 1) * w];
         f[..w].copy_from_slice(row);
-        edt_1d(&f[..w], &mut d[..w], &mut v, &mut z);
+        edt_1d(&f[..w], &mut d[..w], &mut site[..w], &mut v, &mut z);
         row.copy_from_slice(&d[..w]);
+        for x in 0..w {
+            let col = site[x];
+            nearest[y * w + x] = column_site[y * w + col] * w + col;
+        }
     }
-    grid
+    (grid, nearest)
 }
 
 /// Grids larger than this many cells a side are pooled into square blocks.
@@ -96,14 +112,15 @@ const MAX_SIDE: usize = 1024;
 
 /// Per-cell clearance upper bounds of a raster map.
 ///
-/// For a point `p` in bound cell `k` with centre `c_k`,
-/// `clearance(p) ≤ upper[k] + |p − c_k|`, where
-/// `upper[k] = min over grid cells q of block k of (d_q + |c_q − c_k|)` and `d_q` is the
-/// distance from cell `q`'s centre to the nearest obstacle cell's centre (the distance
-/// transform), which is at least the distance to that obstacle cell itself. By the
-/// triangle inequality the bound holds for every point, inside the map box or not; on
-/// unpooled grids it is at most three half cell diagonals above the exact clearance
-/// inside the box.
+/// Up to [`MAX_SIDE`] cells a side, each cell keeps the obstacle cell nearest to its centre
+/// (the distance transform's feature), and the bound of a point `p` is the exact distance
+/// from `p` to that obstacle cell: a distance to one obstacle, so never below the
+/// clearance, and at most three half cell diagonals above it (2.2 cells; usually far
+/// less). Larger grids are pooled: for a point `p` in block `k`
+/// with centre `c_k`, the bound is `upper[k] + |p − c_k|`, where
+/// `upper[k] = min over cells q of block k of (d_q + |c_q − c_k|)` and `d_q` is the
+/// distance from `q`'s centre to the nearest obstacle cell's centre. Both hold for every
+/// point, inside the map box or not (triangle inequality).
 #[derive(Clone, Debug)]
 pub struct ClearanceBound {
     w: usize,
@@ -112,7 +129,19 @@ pub struct ClearanceBound {
     /// `1 / cell`.
     inv_cell: f64,
     origin: Point,
-    upper: Vec<f64>,
+    bounds: Bounds,
+}
+
+#[derive(Clone, Debug)]
+enum Bounds {
+    /// Per cell, the index of the obstacle cell nearest to its centre.
+    Nearest {
+        grid_w: usize,
+        res: f64,
+        nearest: Vec<u32>,
+    },
+    /// Per block, `upper[k]` (see [`ClearanceBound`]).
+    Pooled(Vec<f64>),
 }
 
 impl ClearanceBound {
@@ -127,38 +156,49 @@ impl ClearanceBound {
         if !blocked.contains(&true) {
             return None;
         }
-        let d2 = squared_edt(gw, gh, &blocked);
+        let (d2, nearest) = nearest_blocked(gw, gh, &blocked);
         let res = g.resolution();
         let block = gw.max(gh).div_ceil(MAX_SIDE).max(1);
+        if block == 1 {
+            return Some(Self {
+                w: gw,
+                h: gh,
+                cell: res,
+                inv_cell: 1.0 / res,
+                origin,
+                bounds: Bounds::Nearest {
+                    grid_w: gw,
+                    res,
+                    nearest: nearest.into_iter().map(|k| k as u32).collect(),
+                },
+            });
+        }
         let (w, h) = (gw.div_ceil(block), gh.div_ceil(block));
-        let mut bound = Self {
-            w,
-            h,
-            cell: block as f64 * res,
-            inv_cell: 1.0 / (block as f64 * res),
-            origin,
-            upper: vec![f64::INFINITY; w * h],
+        let cell = block as f64 * res;
+        let centre = |cx: usize, cy: usize, size: f64| {
+            Point::new(
+                origin.x + (cx as f64 + 0.5) * size,
+                origin.y + (cy as f64 + 0.5) * size,
+            )
         };
+        let mut upper = vec![f64::INFINITY; w * h];
         for cy in 0..gh {
             for cx in 0..gw {
-                let k = (cy / block) * w + cx / block;
-                let centre = Point::new(
-                    bound.origin.x + (cx as f64 + 0.5) * res,
-                    bound.origin.y + (cy as f64 + 0.5) * res,
-                );
-                let v = d2[cy * gw + cx].sqrt() * res + (centre - bound.centre(k)).norm();
-                bound.upper[k] = bound.upper[k].min(v);
+                let (bx, by) = (cx / block, cy / block);
+                let v = d2[cy * gw + cx].sqrt() * res
+                    + (centre(cx, cy, res) - centre(bx, by, cell)).norm();
+                let k = by * w + bx;
+                upper[k] = upper[k].min(v);
             }
         }
-        Some(bound)
-    }
-
-    fn centre(&self, k: usize) -> Point {
-        let (cx, cy) = (k % self.w, k / self.w);
-        Point::new(
-            self.origin.x + (cx as f64 + 0.5) * self.cell,
-            self.origin.y + (cy as f64 + 0.5) * self.cell,
-        )
+        Some(Self {
+            w,
+            h,
+            cell,
+            inv_cell: 1.0 / cell,
+            origin,
+            bounds: Bounds::Pooled(upper),
+        })
     }
 
     /// An upper bound of the clearance of `p` (its distance to the nearest obstacle).
@@ -169,9 +209,25 @@ impl ClearanceBound {
         let u = ((p.x - self.origin.x) * self.inv_cell).max(0.0);
         let v = ((p.y - self.origin.y) * self.inv_cell).max(0.0);
         let (cx, cy) = ((u as usize).min(self.w - 1), (v as usize).min(self.h - 1));
-        let dx = p.x - (self.origin.x + (cx as f64 + 0.5) * self.cell);
-        let dy = p.y - (self.origin.y + (cy as f64 + 0.5) * self.cell);
-        self.upper[cy * self.w + cx] + (dx * dx + dy * dy).sqrt()
+        match &self.bounds {
+            Bounds::Nearest {
+                grid_w,
+                res,
+                nearest,
+            } => {
+                let n = nearest[cy * self.w + cx] as usize;
+                let lo_x = self.origin.x + (n % grid_w) as f64 * res;
+                let lo_y = self.origin.y + (n / grid_w) as f64 * res;
+                let dx = (lo_x - p.x).max(p.x - (lo_x + res)).max(0.0);
+                let dy = (lo_y - p.y).max(p.y - (lo_y + res)).max(0.0);
+                (dx * dx + dy * dy).sqrt()
+            }
+            Bounds::Pooled(upper) => {
+                let dx = p.x - (self.origin.x + (cx as f64 + 0.5) * self.cell);
+                let dy = p.y - (self.origin.y + (cy as f64 + 0.5) * self.cell);
+                upper[cy * self.w + cx] + (dx * dx + dy * dy).sqrt()
+            }
+        }
     }
 }
 
@@ -189,17 +245,23 @@ mod tests {
     fn edt_matches_brute_force() {
         let (w, h) = (13, 9);
         let blocked: Vec<bool> = (0..w * h).map(|i| (i * 7919) % 11 == 0).collect();
-        let d = squared_edt(w, h, &blocked);
+        let (d, nearest) = nearest_blocked(w, h, &blocked);
+        assert_eq!(d, squared_edt(w, h, &blocked));
+        let dist2 = |k: usize, x: usize, y: usize| {
+            let (bx, by) = ((k % w) as f64, (k / w) as f64);
+            (bx - x as f64).powi(2) + (by - y as f64).powi(2)
+        };
         for y in 0..h {
             for x in 0..w {
                 let want = (0..w * h)
                     .filter(|&k| blocked[k])
-                    .map(|k| {
-                        let (bx, by) = ((k % w) as f64, (k / w) as f64);
-                        (bx - x as f64).powi(2) + (by - y as f64).powi(2)
-                    })
+                    .map(|k| dist2(k, x, y))
                     .fold(f64::INFINITY, f64::min);
                 assert_eq!(d[y * w + x], want, "cell ({x}, {y})");
+                // The feature is a blocked cell at that distance.
+                let n = nearest[y * w + x];
+                assert!(blocked[n], "cell ({x}, {y}): feature {n} is free");
+                assert_eq!(dist2(n, x, y), want, "cell ({x}, {y}): feature {n}");
             }
         }
         assert!(squared_edt(3, 2, &[false; 6])
@@ -233,8 +295,9 @@ mod tests {
                 let exact = map.segment_clearance(p, p).distance;
                 let upper = bound.at(p);
                 assert!(upper >= exact - 1e-12, "{p}: bound {upper} below {exact}");
-                // d_c exceeds the centre's clearance by at most half a cell diagonal, which
-                // |p - c| and the centre's distance to p add twice more.
+                // dist(p, Q) <= dist(c, Q) + |p - c|, dist(c, Q) is at most half a cell
+                // diagonal above c's clearance, which is at most |p - c| above p's: three
+                // half diagonals in all.
                 if map.point_in_box(p) {
                     let slack = 1.5 * std::f64::consts::SQRT_2 * res + 1e-9;
                     assert!(
