@@ -22,6 +22,8 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
+use rayon::prelude::*;
+
 use imoabc_geometry::distance::squared_edt;
 use imoabc_geometry::{ObstacleMap, Point};
 
@@ -483,109 +485,48 @@ pub fn find_guides(
         lattices.extend(ClearanceLattice::corners(map));
     }
     let bottlenecks: Vec<f64> = lattices
-        .iter()
+        .par_iter()
         .map(|l| {
             l.bottleneck(l.cell_of(start), l.cell_of(goal))
                 .unwrap_or(0.0)
         })
         .collect();
     let bottleneck = bottlenecks.iter().copied().fold(0.0, f64::max);
-    // The shortest guide's own corridor at rising clearances (see `polish::inflate`),
-    // spaced quadratically (dense near 0, where corridors are narrow): the shortest
-    // routes at small clearances, which the lattice's coarse thresholds miss.
     let end_clearance = map
         .segment_clearance(start, start)
         .distance
         .min(map.segment_clearance(goal, goal).distance);
-    if let Some(shortest) = guides.first().map(|g| g.points.clone()) {
-        let top = end_clearance.min(bottleneck);
-        let mut reached_top = true;
-        for k in 1..=INFLATE_LEVELS {
-            let c = top * (k as f64 / INFLATE_LEVELS as f64).powi(2);
-            let Some(points) = super::polish::inflate(map, &shortest, c).map(|p| pull(map, &p, c))
-            else {
-                reached_top = false;
-                break;
-            };
-            guides.push(Guide {
-                points,
-                clearance: c,
-            });
-        }
-        // The lattice's bottleneck is a lower bound (pooled blocks lose up to a block's
-        // half-diagonal): when the shortest corridor still holds there, its own top may lie
-        // above, up to the endpoints' clearance.
-        if reached_top && top < end_clearance {
-            if let Some(last) = guides.last().filter(|g| g.clearance > 0.0).cloned() {
-                guides.extend(inflate_to_top(map, &last, end_clearance, 4));
-            }
-        }
-    }
-    for (lattice, &bottleneck) in lattices.iter().zip(&bottlenecks) {
-        if bottleneck <= 0.0 {
-            continue;
-        }
+    // The shortest guide's corridor and each lattice's candidates are independent work
+    // (only the dropping of near-duplicates below depends on the guides before), so they
+    // run in parallel and are then taken in the fixed order: the same guides on any
+    // number of threads.
+    let shortest = guides.first().map(|g| g.points.clone());
+    let (corridor, per_lattice) = rayon::join(
+        || {
+            shortest.map_or_else(Vec::new, |s| {
+                shortest_corridor(map, &s, end_clearance.min(bottleneck), end_clearance)
+            })
+        },
+        || {
+            lattices
+                .par_iter()
+                .zip(&bottlenecks)
+                .map(|(lattice, &b)| lattice_candidates(map, lattice, b, start, goal, levels))
+                .collect::<Vec<_>>()
+        },
+    );
+    guides.extend(corridor);
+    for (lattice, candidates) in lattices.iter().zip(per_lattice) {
         let tol = 0.5 * lattice.cell;
-        let (s, g) = (lattice.cell_of(start), lattice.cell_of(goal));
-        // The lattice route of each threshold, searched from the lowest up: the shortest
-        // route at threshold `c` is also the shortest at every threshold up to its own
-        // lattice clearance (the feasible sets only shrink, and it stays feasible), so those
-        // levels share it without a search of their own.
-        let mut routes: Vec<Option<std::rc::Rc<Vec<usize>>>> = Vec::with_capacity(levels);
-        let mut covered = f64::NEG_INFINITY;
-        for k in 1..=levels {
-            let c = bottleneck * k as f64 / levels as f64;
-            let shared = routes.last().cloned().flatten().filter(|_| c <= covered);
-            let route = shared.or_else(|| {
-                let cells = lattice.route(s, g, c)?;
-                covered = lattice.route_clearance(&cells);
-                Some(std::rc::Rc::new(cells))
-            });
-            routes.push(route);
-        }
-        // Then the guides from the highest threshold down (each is string-pulled at its own
-        // clearance, so levels that share a lattice route still give distinct guides).
-        for k in (1..=levels).rev() {
-            let c = bottleneck * k as f64 / levels as f64;
-            let Some(cells) = routes[k - 1].as_deref() else {
-                continue;
-            };
-            let mut pts: Vec<Point> = Vec::with_capacity(cells.len() + 2);
-            pts.push(start);
-            pts.extend(
-                cells
-                    .iter()
-                    .skip(1)
-                    .take(cells.len().saturating_sub(2))
-                    .map(|&k| lattice.centre(k)),
-            );
-            pts.push(goal);
-            // The lattice's cell clearances are lower bounds; ask a little less of the
-            // exact segments, and fall back to plain collision-freedom near start and goal.
-            let keep = [c, 0.9 * c, 0.5 * c, 0.0]
-                .into_iter()
-                .map(|cc| (cc, pull(map, &pts, cc)))
-                .find(|(cc, p)| p.windows(2).all(|w| segment_ok(map, w[0], w[1], *cc)));
-            let Some((mut cc, mut points)) = keep else {
-                continue;
-            };
-            // A lattice route that only holds a lower clearance exactly is pushed back up
-            // to its threshold where its corridor allows.
-            if cc < c {
-                if let Some(p) = super::polish::inflate(map, &points, c) {
-                    points = pull(map, &p, c);
-                    cc = c;
-                }
-            }
+        for candidate in candidates {
             if guides.iter().any(|o| {
-                vertex_distance(&points, &o.points).max(vertex_distance(&o.points, &points)) < tol
+                vertex_distance(&candidate.points, &o.points)
+                    .max(vertex_distance(&o.points, &candidate.points))
+                    < tol
             }) {
                 continue;
             }
-            guides.push(Guide {
-                points,
-                clearance: cc,
-            });
+            guides.push(candidate);
         }
     }
     // Above the lattice's bottleneck (which diagonal streets and pooled blocks cost up to a
@@ -631,15 +572,19 @@ pub fn find_guides(
     // less than a cell off, would have taken the shorter corridor); when the top reaches
     // that bound (pooled lattices are further off), it goes on up to the endpoints'.
     let coarsest = lattices.iter().map(|l| l.cell).fold(0.0, f64::max);
-    for (_, i, next) in knees {
-        let knee = guides[i].clone();
-        let bound = end_clearance.min(next + coarsest);
-        let mut tops = inflate_to_top(map, &knee, bound, 2);
-        if let Some(reached) = tops.last().filter(|t| t.clearance > 0.95 * bound).cloned() {
-            tops.extend(inflate_to_top(map, &reached, end_clearance, 2));
-        }
-        guides.extend(tops);
-    }
+    let tops: Vec<Vec<Guide>> = knees
+        .par_iter()
+        .map(|&(_, i, next)| {
+            let knee = &guides[i];
+            let bound = end_clearance.min(next + coarsest);
+            let mut tops = inflate_to_top(map, knee, bound, 2);
+            if let Some(reached) = tops.last().filter(|t| t.clearance > 0.95 * bound).cloned() {
+                tops.extend(inflate_to_top(map, &reached, end_clearance, 2));
+            }
+            tops
+        })
+        .collect();
+    guides.extend(tops.into_iter().flatten());
     // Keep every guide short enough for the encoding (the shortest guide is never dropped).
     let mut kept = Vec::with_capacity(guides.len());
     for (i, g) in guides.into_iter().enumerate() {
@@ -665,6 +610,111 @@ pub fn find_guides(
 }
 
 /// The length of a polyline.
+/// The shortest guide's own corridor at rising clearances (see `polish::inflate`), spaced
+/// quadratically up to `top` (dense near 0, where corridors are narrow): the shortest routes
+/// at small clearances, which the lattice's coarse thresholds miss. When the corridor holds
+/// at `top` (the lattice's bottleneck, a lower bound: pooled blocks lose up to a block's
+/// half-diagonal), its own top may lie above, up to `end_clearance`, the endpoints'.
+fn shortest_corridor(
+    map: &ObstacleMap,
+    shortest: &[Point],
+    top: f64,
+    end_clearance: f64,
+) -> Vec<Guide> {
+    let mut out: Vec<Guide> = Vec::new();
+    for k in 1..=INFLATE_LEVELS {
+        let c = top * (k as f64 / INFLATE_LEVELS as f64).powi(2);
+        let Some(points) = super::polish::inflate(map, shortest, c).map(|p| pull(map, &p, c))
+        else {
+            return out;
+        };
+        out.push(Guide {
+            points,
+            clearance: c,
+        });
+    }
+    if top < end_clearance {
+        if let Some(last) = out.last().filter(|g| g.clearance > 0.0).cloned() {
+            out.extend(inflate_to_top(map, &last, end_clearance, 4));
+        }
+    }
+    out
+}
+
+/// One lattice's candidate guides, from its highest threshold down (before near-duplicates
+/// of other guides are dropped): the lattice route of each threshold `c_k = B·k/K`,
+/// string-pulled at its threshold (or a little less, see below).
+fn lattice_candidates(
+    map: &ObstacleMap,
+    lattice: &ClearanceLattice,
+    bottleneck: f64,
+    start: Point,
+    goal: Point,
+    levels: usize,
+) -> Vec<Guide> {
+    let mut out = Vec::new();
+    if bottleneck <= 0.0 {
+        return out;
+    }
+    let (s, g) = (lattice.cell_of(start), lattice.cell_of(goal));
+    // The lattice route of each threshold, searched from the lowest up: the shortest
+    // route at threshold `c` is also the shortest at every threshold up to its own
+    // lattice clearance (the feasible sets only shrink, and it stays feasible), so those
+    // levels share it without a search of their own.
+    let mut routes: Vec<Option<std::rc::Rc<Vec<usize>>>> = Vec::with_capacity(levels);
+    let mut covered = f64::NEG_INFINITY;
+    for k in 1..=levels {
+        let c = bottleneck * k as f64 / levels as f64;
+        let shared = routes.last().cloned().flatten().filter(|_| c <= covered);
+        let route = shared.or_else(|| {
+            let cells = lattice.route(s, g, c)?;
+            covered = lattice.route_clearance(&cells);
+            Some(std::rc::Rc::new(cells))
+        });
+        routes.push(route);
+    }
+    // Then the guides from the highest threshold down (each is string-pulled at its own
+    // clearance, so levels that share a lattice route still give distinct guides).
+    for k in (1..=levels).rev() {
+        let c = bottleneck * k as f64 / levels as f64;
+        let Some(cells) = routes[k - 1].as_deref() else {
+            continue;
+        };
+        let mut pts: Vec<Point> = Vec::with_capacity(cells.len() + 2);
+        pts.push(start);
+        pts.extend(
+            cells
+                .iter()
+                .skip(1)
+                .take(cells.len().saturating_sub(2))
+                .map(|&k| lattice.centre(k)),
+        );
+        pts.push(goal);
+        // The lattice's cell clearances are lower bounds; ask a little less of the
+        // exact segments, and fall back to plain collision-freedom near start and goal.
+        let keep = [c, 0.9 * c, 0.5 * c, 0.0]
+            .into_iter()
+            .map(|cc| (cc, pull(map, &pts, cc)))
+            .find(|(cc, p)| p.windows(2).all(|w| segment_ok(map, w[0], w[1], *cc)));
+        let Some((mut cc, mut points)) = keep else {
+            continue;
+        };
+        // A lattice route that only holds a lower clearance exactly is pushed back up
+        // to its threshold where its corridor allows.
+        if cc < c {
+            if let Some(p) = super::polish::inflate(map, &points, c) {
+                points = pull(map, &p, c);
+                cc = c;
+            }
+        }
+        out.push(Guide {
+            points,
+            clearance: cc,
+        });
+    }
+    out
+}
+
 /// The length of a polyline.
 pub(crate) fn polyline_length(points: &[Point]) -> f64 {
     points.windows(2).map(|w| (w[1] - w[0]).norm()).sum()

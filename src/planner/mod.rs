@@ -437,8 +437,24 @@ impl<'m, 'o> Planner<'m, 'o> {
         ))
     }
 
-    /// Runs the plan.
-    pub fn plan(mut self) -> Result<PlanResult, PlanError> {
+    /// Runs the plan: guides, colony and tightening all on `threads` threads (default:
+    /// rayon's global pool, all cores).
+    pub fn plan(self) -> Result<PlanResult, PlanError> {
+        match self.threads {
+            None => self.plan_here(),
+            Some(0) => Err(PlanError::InvalidSetting(
+                "threads must be at least 1".into(),
+            )),
+            Some(n) => rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| PlanError::InvalidSetting(format!("cannot start {n} threads: {e}")))?
+                .install(|| self.plan_here()),
+        }
+    }
+
+    /// [`plan`](Self::plan) on the current rayon pool.
+    fn plan_here(mut self) -> Result<PlanResult, PlanError> {
         let problem = self.problem()?;
         let limit = imoabc_core::max_population_values();
         if self
@@ -481,15 +497,7 @@ impl<'m, 'o> Planner<'m, 'o> {
                 None => ControlFlow::Continue(()),
             }
         };
-        let mut run = || settings.run(&problem, &options, Some(&mut watch));
-        let result = match self.threads {
-            None => run(),
-            Some(n) => rayon::ThreadPoolBuilder::new()
-                .num_threads(n)
-                .build()
-                .map_err(|e| PlanError::InvalidSetting(format!("cannot start {n} threads: {e}")))?
-                .install(run),
-        }?;
+        let result = settings.run(&problem, &options, Some(&mut watch))?;
         let tighten = problem.decoder().encoding() == Encoding::Guided;
         let routes = routes_of(&problem, &result.solutions, tighten);
         Ok(PlanResult {
