@@ -41,6 +41,7 @@ fn assert_route_free(map: &ObstacleMap, waypoints: &[[f64; 2]], what: &str) {
 
 #[test]
 fn every_reported_route_is_collision_free_on_the_bundled_maps() {
+    let (mut runs, mut with_routes) = (0, 0);
     for n in 1..=4 {
         let map = bundled(n);
         for (start, goal) in [([0.0, 0.0], [100.0, 100.0]), ([0.0, 100.0], [100.0, 0.0])] {
@@ -65,10 +66,22 @@ fn every_reported_route_is_collision_free_on_the_bundled_maps() {
                     if algorithm == AlgorithmKind::Abc {
                         assert!(result.routes.len() <= 1, "{what}: ABC returns one route");
                     }
+                    // The guided encoding starts from the shortest guide, a feasible route:
+                    // it always reports one. The others must report routes on most runs.
+                    if encoding == Encoding::Guided {
+                        assert!(!result.routes.is_empty(), "{what}: no route");
+                    }
+                    runs += 1;
+                    with_routes += usize::from(!result.routes.is_empty());
                 }
             }
         }
     }
+    eprintln!("{with_routes} of {runs} runs reported routes");
+    assert!(
+        with_routes * 10 >= runs * 9,
+        "{with_routes} of {runs} runs reported routes"
+    );
 }
 
 #[test]

@@ -72,18 +72,31 @@ fn uf_values_match_pygmo() {
 
 /// The repo's copy must stay identical to `shared/testdata/` when that is present
 /// (CI clones the repo next to `shared/`); skipped otherwise.
+/// FNV-1a (64 bit) of a file's bytes.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+/// The repo copy is pinned to the bytes copied from `../shared/testdata/` (its FNV-1a
+/// hash, taken when it was copied), so it cannot drift on a clone without the shared data;
+/// where the shared data is present, the copy must also equal it byte for byte.
 #[test]
 fn repo_copy_matches_shared_testdata() {
+    let copy = std::fs::read(data_path()).unwrap();
+    assert_eq!(
+        fnv1a(&copy),
+        0xaebc_e7a7_fb59_9b0e,
+        "tests/data/uf_cec2009_vectors.json is not the copied pygmo data"
+    );
     let shared = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../../../shared/testdata/uf_cec2009_vectors.json");
-    let Ok(original) = std::fs::read(&shared) else {
-        eprintln!("{} not found: skipped", shared.display());
-        return;
-    };
-    let copy = std::fs::read(data_path()).unwrap();
-    assert!(
-        original == copy,
-        "tests/data copy differs from {}",
-        shared.display()
-    );
+    if let Ok(original) = std::fs::read(&shared) {
+        assert!(
+            original == copy,
+            "tests/data copy differs from {}",
+            shared.display()
+        );
+    }
 }

@@ -379,35 +379,39 @@ fn shared_movingai() -> Option<PathBuf> {
     .find(|p| p.is_dir())
 }
 
-/// The repo copy in `maps/movingai/` is the source of truth for the tests. When the shared
-/// test data is present, the copy must be byte-identical to it; when it is absent (a fresh
-/// clone elsewhere), this test passes after saying so on stderr.
+/// FNV-1a (64 bit) of a file's bytes.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
+
+/// The repo copy in `maps/movingai/` is the source of truth for the tests. It is pinned to
+/// the bytes copied from the shared test data (their FNV-1a hashes), so it cannot drift on
+/// a clone without that data; where the shared data is present, each file must also equal
+/// it byte for byte.
 #[test]
-fn repo_copy_matches_shared_testdata_or_passes_when_shared_is_absent() {
-    let Some(shared) = shared_movingai() else {
-        eprintln!("shared testdata/movingai not found: only the repo copy is checked");
-        for name in [
-            "Boston_0_256.map",
-            "Boston_0_256.map.scen",
-            "random-32-32-20.map",
-            "README.md",
-        ] {
-            assert!(movingai_dir().join(name).is_file(), "{name}");
-        }
-        return;
-    };
-    for name in [
-        "Boston_0_256.map",
-        "Boston_0_256.map.scen",
-        "random-32-32-20.map",
-        "README.md",
+fn repo_copy_matches_shared_testdata() {
+    let shared = shared_movingai();
+    for (name, hash) in [
+        ("Boston_0_256.map", 0xeb18_304b_291d_15ce_u64),
+        ("Boston_0_256.map.scen", 0xfad7_bd4e_0916_4742),
+        ("random-32-32-20.map", 0xe504_63ef_2eda_10ea),
+        ("README.md", 0x95e3_c0d5_2f2e_75ca),
     ] {
-        let a = std::fs::read(movingai_dir().join(name)).unwrap();
-        let b = std::fs::read(shared.join(name)).unwrap();
-        assert!(
-            a == b,
-            "maps/movingai/{name} differs from {}",
-            shared.display()
+        let copy = std::fs::read(movingai_dir().join(name)).unwrap();
+        assert_eq!(
+            fnv1a(&copy),
+            hash,
+            "maps/movingai/{name} is not the copied file"
         );
+        if let Some(shared) = &shared {
+            let original = std::fs::read(shared.join(name)).unwrap();
+            assert!(
+                copy == original,
+                "maps/movingai/{name} differs from {}",
+                shared.display()
+            );
+        }
     }
 }

@@ -4,6 +4,13 @@ import pyimoabc
 
 
 def test_version_is_the_crate_version():
+    # the workspace's [workspace.package] version, which the pyimoabc crate inherits
+    import pathlib
+    import tomllib
+
+    root = pathlib.Path(__file__).resolve().parents[3]
+    manifest = tomllib.loads((root / "Cargo.toml").read_text())
+    assert pyimoabc.__version__ == manifest["workspace"]["package"]["version"]
     assert re.fullmatch(r"\d+\.\d+\.\d+", pyimoabc.__version__)
 
 

@@ -155,7 +155,9 @@ def test_other_algorithms_and_options(map1):
     abc = pyimoabc.plan(map1, algorithm="abc", seed=1, **FAST)
     assert len(abc.routes) == 1
     moabc = pyimoabc.plan(map1, algorithm="MOABC", seed=1, safe_distance=2.0, **FAST)
+    assert len(moabc.routes) >= 2  # the cap is checked on a real front, not an empty one
     assert all(r.safety <= 2.0 for r in moabc.routes)
+    assert max(r.safety for r in moabc.routes) == pytest.approx(2.0)  # map 1 allows more
 
 
 def test_progress_callback_sees_every_cycle_and_can_stop(map1):
