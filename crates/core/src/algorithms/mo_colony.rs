@@ -528,6 +528,40 @@ mod tests {
     use crate::driver::Rng;
     use rand::SeedableRng;
 
+    /// Issue 15: the x_gbest tournament must prefer the less crowded member (larger
+    /// crowding distance). With distinct distances, a binary tournament picks the member of
+    /// rank r (0 = most crowded) with probability (2r + 1) / n², so the least crowded of 4
+    /// wins 7/16 of the draws and the most crowded 1/16; uniform picking gives 1/4 each.
+    #[test]
+    fn the_guide_tournament_prefers_the_least_crowded() {
+        let crowding = [0.5, f64::INFINITY, 0.1, 2.0];
+        let draws = 16_000;
+        let count = |rule: GuideSelection| {
+            let mut rng = Rng::seed_from_u64(5);
+            let mut hits = [0usize; 4];
+            for _ in 0..draws {
+                hits[pick_guide(rule, &crowding, &mut rng)] += 1;
+            }
+            hits.map(|h| h as f64 / draws as f64)
+        };
+        let t = count(GuideSelection::CrowdingTournament);
+        // Ranks by crowding: index 2 (0.1) < 0 (0.5) < 3 (2.0) < 1 (inf, an extreme).
+        for (i, want) in [
+            (2, 1.0 / 16.0),
+            (0, 3.0 / 16.0),
+            (3, 5.0 / 16.0),
+            (1, 7.0 / 16.0),
+        ] {
+            assert!(
+                (t[i] - want).abs() < 0.015,
+                "member {i}: {} against {want}",
+                t[i]
+            );
+        }
+        let u = count(GuideSelection::Uniform);
+        assert!(u.iter().all(|&p| (p - 0.25).abs() < 0.015), "{u:?}");
+    }
+
     fn anytime() -> RateSchedule {
         crate::algorithms::ImoabcConfig::anytime()
             .onlooker_schedule
