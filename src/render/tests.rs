@@ -581,3 +581,54 @@ fn log_ticks_are_readable() {
     let (bold, _) = log_ticks(2.0, 2.5);
     assert!(!bold.is_empty() || log_ticks(2.0, 2.5).1.is_empty());
 }
+
+/// Issue 15: where a route lands on the picture. The best route's polyline must be the
+/// world route under one axis-aligned map with y flipped (SVG rows grow downwards): start
+/// (1, 1) bottom-left, goal (19, 19) top-right, the bend (6, 14) where the same scale puts
+/// it, and equal scales on both axes (square cells).
+#[test]
+fn plan_svg_puts_the_route_where_the_map_is() {
+    let map = small_map();
+    let res = result(vec![route(
+        1,
+        vec![[1.0, 1.0], [6.0, 14.0], [19.0, 19.0]],
+        1.0,
+        1.0,
+    )]);
+    let svg = plan_svg(&figure(&map, &res)).unwrap();
+    let stroke = format!(
+        "stroke=\"#{:02X}{:02X}{:02X}\"",
+        style::BEST.0,
+        style::BEST.1,
+        style::BEST.2
+    );
+    let line = svg
+        .lines()
+        .find(|l| l.contains("<polyline") && l.contains(&stroke))
+        .expect("the best route's polyline");
+    let points: Vec<(f64, f64)> = line
+        .split("points=\"")
+        .nth(1)
+        .and_then(|rest| rest.split('"').next())
+        .expect("a points attribute")
+        .split_whitespace()
+        .map(|p| {
+            let (x, y) = p.split_once(',').expect("x,y");
+            (x.parse().unwrap(), y.parse().unwrap())
+        })
+        .collect();
+    assert_eq!(points.len(), 3, "{line}");
+    let (s, bend, g) = (points[0], points[1], points[2]);
+    let sx = (g.0 - s.0) / 18.0;
+    let sy = (s.1 - g.1) / 18.0;
+    assert!(
+        sx > 1.0 && sy > 1.0,
+        "x grows right, y grows up: {points:?}"
+    );
+    assert!((sx - sy).abs() <= 0.02 * sx, "square cells: {sx} vs {sy}");
+    let want = (s.0 + 5.0 * sx, s.1 - 13.0 * sy);
+    assert!(
+        (bend.0 - want.0).abs() <= 1.5 && (bend.1 - want.1).abs() <= 1.5,
+        "bend at {bend:?}, expected {want:?}"
+    );
+}
