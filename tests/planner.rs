@@ -434,7 +434,7 @@ fn the_path_problem_agrees_with_the_pixel_reference_on_random_maps() {
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
         ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
     };
-    let (mut feasible, mut colliding, mut safe) = (0, 0, 0);
+    let (mut feasible, mut colliding, mut safe, mut outside) = (0, 0, 0, 0);
     for _ in 0..12 {
         let (w, h) = (24, 18);
         let cover = 0.01 + 0.04 * unit();
@@ -467,6 +467,10 @@ fn the_path_problem_agrees_with_the_pixel_reference_on_random_maps() {
                     assert!(violation > 0.0, "{route:?} meets an obstacle, violation 0");
                 } else if inside_box {
                     assert_eq!(violation, 0.0, "{route:?} is free, violation {violation}");
+                }
+                if !inside_box {
+                    outside += 1;
+                    assert!(violation > 0.0, "{route:?} leaves the box, violation 0");
                 }
                 if violation == 0.0 {
                     feasible += 1;
