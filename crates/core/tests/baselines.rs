@@ -428,14 +428,17 @@ fn mofa_converges_on_zdt1() {
     assert!(igd < MOFA_SLOW_ZDT1, "MOFA (alpha_damp 0.995) IGD {igd}");
 }
 
-// Thresholds: the measured medians with a wide margin (debug and release give the same
-// numbers: runs are deterministic). Measured: NSGA-II 5.5e-3, MOPSO 7.8e-3,
-// MOGWO 2.0e-2, MOFA 1.85 (random start 2.08), MOFA with alpha_damp 0.995 0.32.
-const NSGA2_ZDT1: f64 = 0.015;
-const MOPSO_ZDT1: f64 = 0.02;
-const MOGWO_ZDT1: f64 = 0.05;
+// Thresholds: the measured medians of 3 seeds (debug and release give the same numbers:
+// runs are deterministic) plus about a third, so that a change that costs an algorithm a
+// third of its quality fails (they were 2-3x the medians before issue 15). Measured
+// (seeds 0-2, 20,000 evaluations): NSGA-II 5.52e-3, MOPSO 7.79e-3, MOGWO 2.04e-2, MOFA
+// 1.95 (random start 2.08: with Table 1's damping MOFA barely moves, so its own test is
+// the slow-damping run), MOFA with alpha_damp 0.995 0.333.
+const NSGA2_ZDT1: f64 = 0.0075;
+const MOPSO_ZDT1: f64 = 0.0105;
+const MOGWO_ZDT1: f64 = 0.028;
 const MOFA_ZDT1: f64 = 2.0;
-const MOFA_SLOW_ZDT1: f64 = 0.6;
+const MOFA_SLOW_ZDT1: f64 = 0.44;
 
 /// The paper's comparison setting on UF1: 500,000 evaluations, 3 seeds. Measured mean
 /// IGD: NSGA-II 5.68e-2, MOPSO 5.92e-2, MOGWO 1.21e-1, MOFA 3.54e-1 (pygmo's NSGA-II:
