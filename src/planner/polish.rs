@@ -22,6 +22,13 @@ const INFLATE_ROUNDS: usize = 40;
 /// maze map this ends failed inflations after 23 rounds on average instead of 40; no
 /// inflation that succeeds within 40 rounds stalled that long.
 const INFLATE_STALL: usize = 6;
+/// The pushes of [`inflate`] aim 5 % beyond the clearance at first, then less and less
+/// (the overshoot shrinks by this factor every round): a fixed overshoot made a route in a
+/// corridor just twice the clearance wide bounce between the walls, never settling in
+/// the middle. On the office map (doors about 1 m wide, 0.05 m cells) the front's top went
+/// from clearance 0.444 to 0.495 (the exact front's: 0.5), its hypervolume ratio from
+/// 0.887 to 0.987.
+const INFLATE_DECAY: f64 = 0.8;
 
 /// Whether segment `ab` is inside the box, collision-free and (for `c > 0`) at least `c`
 /// from the obstacles.
@@ -128,14 +135,14 @@ pub fn inflate(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec
     if route.len() < 2 || clearance <= 0.0 {
         return None;
     }
-    let target = clearance * 1.05;
     let mut r = subdivide(&subdivide(route));
     let n = r.len();
     let ok = |r: &[Point]| r.windows(2).all(|w| keeps(map, w[0], w[1], clearance));
     let mut done = false;
     // Progress: the fewest segments below `clearance` and the largest least distance seen.
     let (mut least_bad, mut most_worst, mut stalled) = (usize::MAX, f64::NEG_INFINITY, 0);
-    for _ in 0..INFLATE_ROUNDS {
+    for round in 0..INFLATE_ROUNDS {
+        let target = clearance * (1.0 + 0.05 * INFLATE_DECAY.powi(round as i32));
         let mut worst = f64::INFINITY;
         let mut bad = 0;
         // Every segment closer than the target pushes its movable ends away from its
