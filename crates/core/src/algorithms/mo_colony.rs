@@ -11,7 +11,7 @@ use crate::error::{Error, Result};
 use crate::pareto::archive::{Archive, ArchiveConfig};
 use crate::pareto::crowding::{crowding_distance, crowding_distance_sorted2};
 use crate::pareto::dominance::domination_counts;
-use crate::pareto::sorting::fast_non_dominated_sort;
+use crate::pareto::sorting::RankCrowding;
 use crate::problem::Problem;
 use crate::solution::Solution;
 use rand::RngExt;
@@ -250,8 +250,10 @@ pub struct ColonyState {
     chosen: Vec<usize>,
     weights: Vec<f64>,
     guide_crowding: Vec<f64>,
-    rank: Vec<usize>,
-    crowding: Vec<f64>,
+    /// The colony's ranks and crowding distances (onlookers' rank-crowding tournament).
+    ranking: RankCrowding,
+    /// Domination counts of the colony (eq. 3's roulette).
+    counts: Vec<usize>,
 }
 
 impl ColonyState {
@@ -281,8 +283,8 @@ pub fn initialize<P: Problem + ?Sized>(
         chosen: Vec::with_capacity(s.colony),
         weights: Vec::with_capacity(s.colony),
         guide_crowding: Vec::new(),
-        rank: Vec::new(),
-        crowding: Vec::new(),
+        ranking: RankCrowding::new(),
+        counts: Vec::with_capacity(s.colony),
     })
 }
 
@@ -328,18 +330,22 @@ pub fn cycle<P: Problem + ?Sized>(
                 let [r1, r2, r3] = simplex3(&mut ctx.rng);
                 let (xa, xb) = (&st.food.sources[a].x, &st.food.sources[b].x);
                 let forced = ctx.rng.random_range(0..v.len());
-                for j in 0..v.len() {
-                    if j != forced
-                        && (rate <= 0.0 || (rate < 1.0 && ctx.rng.random::<f64>() >= rate))
-                    {
-                        continue;
+                let eq13 = |j: usize| match form {
+                    GlobalForm::AsPrinted => r1 * x[j] + r2 * guide[j] + r3 * (xa[j] - xb[j]),
+                    GlobalForm::ShiftInvariant => {
+                        x[j] + r2 * (guide[j] - x[j]) + r3 * (xa[j] - xb[j])
                     }
-                    v[j] = match form {
-                        GlobalForm::AsPrinted => r1 * x[j] + r2 * guide[j] + r3 * (xa[j] - xb[j]),
-                        GlobalForm::ShiftInvariant => {
-                            x[j] + r2 * (guide[j] - x[j]) + r3 * (xa[j] - xb[j])
+                };
+                if rate <= 0.0 {
+                    // Only the forced coordinate changes, and no draw is made per coordinate.
+                    v[forced] = eq13(forced);
+                } else {
+                    for (j, vj) in v.iter_mut().enumerate() {
+                        if j != forced && rate < 1.0 && ctx.rng.random::<f64>() >= rate {
+                            continue;
                         }
-                    };
+                        *vj = eq13(j);
+                    }
                 }
                 clamp_to_bounds(v, &bounds);
             }
@@ -352,7 +358,7 @@ pub fn cycle<P: Problem + ?Sized>(
     st.chosen.clear();
     match s.onlooker_selection {
         OnlookerSelection::DominanceCount => {
-            onlooker_weights(&st.food.sources, &mut st.weights);
+            weights_from_counts(&st.food.sources, &mut st.counts, &mut st.weights);
             let total: f64 = st.weights.iter().sum();
             for _ in 0..sn {
                 let i = roulette(&st.weights, total, &mut ctx.rng);
@@ -360,12 +366,12 @@ pub fn cycle<P: Problem + ?Sized>(
             }
         }
         OnlookerSelection::RankCrowding => {
-            rank_and_crowding(&st.food.sources, &mut st.rank, &mut st.crowding);
+            st.ranking.compute(&st.food.sources);
+            let (rank, crowding) = (st.ranking.rank(), st.ranking.crowding());
             for _ in 0..sn {
                 let a = ctx.rng.random_range(0..sn);
                 let b = ctx.rng.random_range(0..sn);
-                let better = st.rank[b] < st.rank[a]
-                    || (st.rank[b] == st.rank[a] && st.crowding[b] > st.crowding[a]);
+                let better = rank[b] < rank[a] || (rank[b] == rank[a] && crowding[b] > crowding[a]);
                 st.chosen.push(if better { b } else { a });
             }
         }
@@ -456,29 +462,14 @@ fn evaluate_and_select<P: Problem + ?Sized>(
 /// Probabilities are `fit_i / Σ fit`; `roulette` normalises, so the weights are dom(i)+1.
 /// The counts come from [`domination_counts`] (O(n log n) for two feasible objectives).
 pub fn onlooker_weights(sources: &[Solution], weights: &mut Vec<f64>) {
-    let mut counts = Vec::with_capacity(sources.len());
-    domination_counts(sources, &mut counts);
-    weights.clear();
-    weights.extend(counts.iter().map(|&c| 1.0 + c as f64));
+    weights_from_counts(sources, &mut Vec::with_capacity(sources.len()), weights);
 }
 
-/// The non-dominated rank (0 = first front) and the crowding distance within its front of
-/// every source (§3.1.2).
-fn rank_and_crowding(sources: &[Solution], rank: &mut Vec<usize>, crowding: &mut Vec<f64>) {
-    rank.clear();
-    rank.resize(sources.len(), 0);
-    crowding.clear();
-    crowding.resize(sources.len(), 0.0);
-    for (r, front) in fast_non_dominated_sort(sources).iter().enumerate() {
-        let points: Vec<&[f64]> = front
-            .iter()
-            .map(|&i| sources[i].objectives.as_slice())
-            .collect();
-        for (&i, d) in front.iter().zip(crowding_distance(&points)) {
-            rank[i] = r;
-            crowding[i] = d;
-        }
-    }
+/// [`onlooker_weights`] with the counts' buffer supplied (kept across cycles).
+fn weights_from_counts(sources: &[Solution], counts: &mut Vec<usize>, weights: &mut Vec<f64>) {
+    domination_counts(sources, counts);
+    weights.clear();
+    weights.extend(counts.iter().map(|&c| 1.0 + c as f64));
 }
 
 fn refresh_guide_crowding(s: &ColonySettings, st: &mut ColonyState) {
@@ -486,10 +477,10 @@ fn refresh_guide_crowding(s: &ColonySettings, st: &mut ColonyState) {
     match s.guide {
         GuideSelection::Uniform => st.guide_crowding.resize(st.archive.len(), 0.0),
         GuideSelection::CrowdingTournament if st.archive.is_sorted_two_objective() => {
-            let members = st.archive.members();
+            let points = st.archive.sorted_objectives().unwrap_or(&[]);
             crowding_distance_sorted2(
-                |i| (members[i].objectives[0], members[i].objectives[1]),
-                members.len(),
+                |i| (points[i][0], points[i][1]),
+                points.len(),
                 &mut st.guide_crowding,
             );
         }

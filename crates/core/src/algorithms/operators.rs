@@ -18,11 +18,20 @@ pub fn randomize(x: &mut [f64], bounds: &[(f64, f64)], rng: &mut Rng) {
     }
 }
 
-/// Clamps every coordinate of `x` into its bound.
+/// Clamps every coordinate of `x` into its bound (`lo <= hi`, as validated bounds are).
+/// The same values as `f64::clamp` (NaN stays NaN), written without its check of the
+/// bounds so that the loop vectorises.
 #[inline]
 pub fn clamp_to_bounds(x: &mut [f64], bounds: &[(f64, f64)]) {
     for (v, &(lo, hi)) in x.iter_mut().zip(bounds) {
-        *v = v.clamp(lo, hi);
+        let mut c = *v;
+        if c < lo {
+            c = lo;
+        }
+        if c > hi {
+            c = hi;
+        }
+        *v = c;
     }
 }
 
@@ -96,9 +105,16 @@ pub fn abc_move_rate(
 ) -> usize {
     let d = x.len();
     let forced = rng.random_range(0..d);
+    if rate <= 0.0 {
+        // One coordinate, and no draw per coordinate (the loop below would skip the rest).
+        let phi: f64 = rng.random_range(-1.0..=1.0);
+        let j = forced;
+        v[j] = (x[j] + phi * (x[j] - neighbour[j])).clamp(bounds[j].0, bounds[j].1);
+        return 1;
+    }
     let mut changed = 0;
     for j in 0..d {
-        if j != forced && (rate <= 0.0 || rng.random::<f64>() >= rate) {
+        if j != forced && rng.random::<f64>() >= rate {
             continue;
         }
         let phi: f64 = rng.random_range(-1.0..=1.0);

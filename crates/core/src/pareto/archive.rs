@@ -67,8 +67,13 @@ pub struct Archive {
     /// `true` when every member is feasible with exactly two finite objectives; the
     /// members are then sorted by the first objective, ascending.
     sorted2: bool,
+    /// While `sorted2`: the members' two objectives, in the members' order (a flat copy,
+    /// so the binary searches of [`Archive::offer`] read one contiguous array).
+    keys: Vec<[f64; 2]>,
     /// Evicted members kept for their allocations.
     spare: Vec<Solution>,
+    /// The buffers of crowding truncation.
+    scratch: PruneScratch,
 }
 
 impl Archive {
@@ -78,7 +83,9 @@ impl Archive {
             config,
             members: Vec::with_capacity(config.capacity + 1),
             sorted2: true,
+            keys: Vec::with_capacity(config.capacity + 1),
             spare: Vec::new(),
+            scratch: PruneScratch::default(),
         }
     }
 
@@ -107,6 +114,13 @@ impl Archive {
     /// fast path is in use.
     pub fn is_sorted_two_objective(&self) -> bool {
         self.sorted2
+    }
+
+    /// While the two-objective fast path is in use ([`Archive::is_sorted_two_objective`]),
+    /// the members' objective pairs in the members' order, as one contiguous slice;
+    /// `None` otherwise.
+    pub fn sorted_objectives(&self) -> Option<&[[f64; 2]]> {
+        self.sorted2.then_some(self.keys.as_slice())
     }
 
     /// Offers one candidate without pruning: it enters when no member dominates it and no
@@ -148,23 +162,28 @@ impl Archive {
     /// shift of the members behind the insertion point.
     fn offer_sorted2(&mut self, c: &Solution) -> bool {
         let (c1, c2) = (c.objectives[0], c.objectives[1]);
+        let keys = &self.keys;
+        debug_assert_eq!(keys.len(), self.members.len());
         // Members with f1 <= c1 form a prefix; its last member has the smallest f2 of it.
-        let p = self.members.partition_point(|m| m.objectives[0] <= c1);
-        if p > 0 && self.members[p - 1].objectives[1] <= c2 {
+        let p = keys.partition_point(|m| m[0] <= c1);
+        if p > 0 && keys[p - 1][1] <= c2 {
             return false; // dominated by, or equal to, members[p - 1]
         }
-        // Members with f1 >= c1 form a suffix from q; those of it with f2 >= c2 (all
-        // dominated by c, none equal to it) are a run at its start.
-        let q = self.members.partition_point(|m| m.objectives[0] < c1);
-        let r = q + self.members[q..].partition_point(|m| m.objectives[1] >= c2);
+        // Members with f1 >= c1 form a suffix from q (q <= p); those of it with f2 >= c2
+        // (all dominated by c, none equal to it) are a run at its start.
+        let q = keys[..p].partition_point(|m| m[0] < c1);
+        let r = q + keys[q..].partition_point(|m| m[1] >= c2);
         if r > q {
             self.members[q].copy_from(c);
+            self.keys[q] = [c1, c2];
             let evicted = self.members.drain(q + 1..r);
             self.spare.extend(evicted);
             self.spare.truncate(self.config.capacity);
+            self.keys.drain(q + 1..r);
         } else {
             let entry = self.fresh(c);
             self.members.insert(q, entry);
+            self.keys.insert(q, [c1, c2]);
         }
         true
     }
@@ -187,6 +206,19 @@ impl Archive {
             self.members
                 .sort_by(|a, b| a.objectives[0].total_cmp(&b.objectives[0]));
         }
+        self.sync_keys();
+    }
+
+    /// Rebuilds `keys` from the members (emptied when not `sorted2`).
+    fn sync_keys(&mut self) {
+        self.keys.clear();
+        if self.sorted2 {
+            self.keys.extend(
+                self.members
+                    .iter()
+                    .map(|m| [m.objectives[0], m.objectives[1]]),
+            );
+        }
     }
 
     /// Offers every candidate, then prunes (radius, then crowding truncation). Returns
@@ -201,23 +233,59 @@ impl Archive {
 
     /// Applies radius pruning and then crowding truncation down to the capacity.
     pub fn prune(&mut self) {
+        let before = self.members.len();
         if self.config.neighbourhood_radius > 0.0 && self.members.len() > 2 {
             if self.is_sorted_two_objective() {
-                prune_by_radius_sorted2(&mut self.members, self.config.neighbourhood_radius);
+                prune_by_radius_sorted2_with(
+                    &mut self.members,
+                    &self.keys,
+                    self.config.neighbourhood_radius,
+                    &mut self.scratch,
+                    &mut self.spare,
+                    self.config.capacity,
+                );
+                if self.members.len() != self.keys.len() {
+                    self.sync_keys();
+                }
             } else {
                 prune_by_radius(&mut self.members, self.config.neighbourhood_radius);
             }
         }
         if self.members.len() > self.config.capacity {
             if self.is_sorted_two_objective() && self.config.capacity >= 2 {
-                truncate_two_objectives(&mut self.members, self.config.capacity, true);
+                truncate_two_objectives(
+                    &mut self.members,
+                    self.config.capacity,
+                    true,
+                    &mut self.scratch,
+                    &mut self.spare,
+                    self.config.capacity,
+                );
             } else {
                 truncate_by_crowding(&mut self.members, self.config.capacity);
             }
         }
         if !self.sorted2 {
             self.restore_order();
+        } else if self.members.len() != before {
+            self.sync_keys();
         }
+    }
+}
+
+#[cfg(test)]
+impl Archive {
+    /// `keys` mirrors the members' objectives while sorted, and is empty otherwise.
+    fn keys_in_sync(&self) -> bool {
+        if !self.sorted2 {
+            return self.keys.is_empty();
+        }
+        self.keys.len() == self.members.len()
+            && self
+                .keys
+                .iter()
+                .zip(&self.members)
+                .all(|(k, m)| k[..] == m.objectives[..])
     }
 }
 
@@ -233,6 +301,27 @@ fn retain_flagged(members: &mut Vec<Solution>, keep: &[bool]) {
         idx += 1;
         keep[idx - 1]
     });
+}
+
+/// [`retain_flagged`], moving the removed members to `spare` (for their allocations;
+/// `spare` holds at most `spare_cap`) instead of dropping them.
+fn retain_flagged_into(
+    members: &mut Vec<Solution>,
+    keep: &[bool],
+    spare: &mut Vec<Solution>,
+    spare_cap: usize,
+) {
+    let mut kept = 0;
+    for (i, &flag) in keep.iter().enumerate().take(members.len()) {
+        if flag {
+            if kept != i {
+                members.swap(kept, i);
+            }
+            kept += 1;
+        }
+    }
+    spare.extend(members.drain(kept..));
+    spare.truncate(spare_cap);
 }
 
 /// Neighbourhood-radius pruning (§3.1.1), the general version: in objective space
@@ -307,23 +396,42 @@ fn squared_distance(a: &[f64], b: &[f64]) -> f64 {
 /// w is the number of kept members within `radius` along the normalised first objective.
 /// The two extremes are the first and the last member; the others are scanned in f1
 /// order, so the kept ones closer than `radius` in f1 are the most recent kept.
+#[cfg(test)]
 fn prune_by_radius_sorted2(members: &mut Vec<Solution>, radius: f64) {
+    let keys: Vec<[f64; 2]> = members
+        .iter()
+        .map(|m| [m.objectives[0], m.objectives[1]])
+        .collect();
+    let mut scratch = PruneScratch::default();
+    prune_by_radius_sorted2_with(members, &keys, radius, &mut scratch, &mut Vec::new(), 0);
+}
+
+/// Radius pruning of a sorted two-objective front, as `prune_by_radius_sorted2` describes,
+/// on the members' objectives given flat in `keys` (in the members' order), with reused
+/// buffers; removed members go to `spare` (at most `spare_cap` kept).
+fn prune_by_radius_sorted2_with(
+    members: &mut Vec<Solution>,
+    keys: &[[f64; 2]],
+    radius: f64,
+    scratch: &mut PruneScratch,
+    spare: &mut Vec<Solution>,
+    spare_cap: usize,
+) {
     let n = members.len();
-    let (lo0, hi0) = (members[0].objectives[0], members[n - 1].objectives[0]);
-    let (lo1, hi1) = (members[n - 1].objectives[1], members[0].objectives[1]);
-    let point = |s: &Solution| {
-        [
-            normalise(s.objectives[0], lo0, hi0),
-            normalise(s.objectives[1], lo1, hi1),
-        ]
-    };
-    let first = point(&members[0]);
-    let last = point(&members[n - 1]);
+    debug_assert_eq!(keys.len(), n);
+    let (lo0, hi0) = (keys[0][0], keys[n - 1][0]);
+    let (lo1, hi1) = (keys[n - 1][1], keys[0][1]);
+    let point = |s: &[f64; 2]| [normalise(s[0], lo0, hi0), normalise(s[1], lo1, hi1)];
+    let first = point(&keys[0]);
+    let last = point(&keys[n - 1]);
     let r2 = radius * radius;
-    let mut kept: Vec<[f64; 2]> = Vec::with_capacity(n);
-    let mut keep = vec![true; n];
+    let kept = &mut scratch.radius_kept;
+    kept.clear();
+    let keep = &mut scratch.keep;
+    keep.clear();
+    keep.resize(n, true);
     for i in 1..n - 1 {
-        let p = point(&members[i]);
+        let p = point(&keys[i]);
         let mut close = squared_distance(&p, &first) < r2 || squared_distance(&p, &last) < r2;
         if !close {
             for q in kept.iter().rev() {
@@ -345,7 +453,7 @@ fn prune_by_radius_sorted2(members: &mut Vec<Solution>, radius: f64) {
         }
     }
     if kept.len() + 2 < n {
-        retain_flagged(members, &keep);
+        retain_flagged_into(members, keep, spare, spare_cap);
     }
 }
 
@@ -380,7 +488,15 @@ pub fn truncate_by_crowding(members: &mut Vec<Solution>, capacity: usize) {
         return;
     }
     if members[0].objectives.len() == 2 && capacity >= 2 {
-        truncate_two_objectives(members, capacity, false);
+        let mut spare = Vec::new();
+        truncate_two_objectives(
+            members,
+            capacity,
+            false,
+            &mut PruneScratch::default(),
+            &mut spare,
+            0,
+        );
         return;
     }
     while members.len() > capacity {
@@ -401,16 +517,56 @@ fn argmin_last(d: &[f64]) -> usize {
     best
 }
 
+/// Buffers of the two-objective pruning ([`prune_by_radius_sorted2_with`] and
+/// [`truncate_two_objectives`]), kept by the archive across cycles.
+#[derive(Clone, Debug, Default)]
+struct PruneScratch {
+    radius_kept: Vec<[f64; 2]>,
+    order: Vec<usize>,
+    points: Vec<[f64; 2]>,
+    prev: Vec<usize>,
+    next: Vec<usize>,
+    alive: Vec<bool>,
+    d: Vec<f64>,
+    keep: Vec<bool>,
+}
+
 /// Iterative crowding truncation for two objectives: along the front sorted by the first
 /// objective, removing a member only changes the distances of its two neighbours.
-/// With `presorted`, the members are already in lexicographic order.
-fn truncate_two_objectives(members: &mut Vec<Solution>, capacity: usize, presorted: bool) {
+/// With `presorted`, the members are already in lexicographic order. The removed members
+/// go to `spare` (for their allocations), at most `spare_cap` of them kept.
+fn truncate_two_objectives(
+    members: &mut Vec<Solution>,
+    capacity: usize,
+    presorted: bool,
+    scratch: &mut PruneScratch,
+    spare: &mut Vec<Solution>,
+    spare_cap: usize,
+) {
     let n = members.len();
-    let mut order: Vec<usize> = (0..n).collect();
+    let PruneScratch {
+        order,
+        points,
+        prev,
+        next,
+        alive,
+        d,
+        keep,
+        ..
+    } = scratch;
+    order.clear();
+    order.extend(0..n);
     if !presorted {
         order.sort_by(|&a, &b| lexicographic(&members[a], &members[b]).then(a.cmp(&b)));
     }
-    let f = |i: usize, k: usize| members[order[i]].objectives[k];
+    // The objectives in sorted position order, in one flat array.
+    points.clear();
+    points.extend(
+        order
+            .iter()
+            .map(|&i| [members[i].objectives[0], members[i].objectives[1]]),
+    );
+    let f = |i: usize, k: usize| points[i][k];
     let (lo0, hi0) = (f(0, 0), f(n - 1, 0));
     let (mut lo1, mut hi1) = (f64::INFINITY, f64::NEG_INFINITY);
     for i in 0..n {
@@ -426,9 +582,12 @@ fn truncate_two_objectives(members: &mut Vec<Solution>, capacity: usize, presort
         }
     };
     // Doubly linked list over sorted positions.
-    let mut prev: Vec<usize> = (0..n).map(|i| i.wrapping_sub(1)).collect();
-    let mut next: Vec<usize> = (1..=n).collect();
-    let mut alive = vec![true; n];
+    prev.clear();
+    prev.extend((0..n).map(|i| i.wrapping_sub(1)));
+    next.clear();
+    next.extend(1..=n);
+    alive.clear();
+    alive.resize(n, true);
     let distance = |i: usize, prev: &[usize], next: &[usize]| -> f64 {
         if i == 0 || i == n - 1 {
             return f64::INFINITY;
@@ -436,7 +595,8 @@ fn truncate_two_objectives(members: &mut Vec<Solution>, capacity: usize, presort
         let (p, q) = (prev[i], next[i]);
         gap(f(p, 0), f(q, 0), span0) + gap(f(p, 1), f(q, 1), span1)
     };
-    let mut d: Vec<f64> = (0..n).map(|i| distance(i, &prev, &next)).collect();
+    d.clear();
+    d.extend((0..n).map(|i| distance(i, prev, next)));
     let mut count = n;
     while count > capacity {
         let mut worst = usize::MAX;
@@ -460,21 +620,18 @@ fn truncate_two_objectives(members: &mut Vec<Solution>, capacity: usize, presort
         }
         for i in [p, q] {
             if i < n && alive[i] {
-                d[i] = distance(i, &prev, &next);
+                d[i] = distance(i, prev, next);
             }
         }
     }
-    let mut keep = vec![false; n];
+    keep.clear();
+    keep.resize(n, false);
     for i in 0..n {
         if alive[i] {
             keep[order[i]] = true;
         }
     }
-    let mut idx = 0;
-    members.retain(|_| {
-        idx += 1;
-        keep[idx - 1]
-    });
+    retain_flagged_into(members, keep, spare, spare_cap);
 }
 
 #[cfg(test)]
@@ -615,8 +772,10 @@ mod tests {
                         prop_assert!(fast.members().windows(2).all(|w| w[0].objectives[0] < w[1].objectives[0]
                             && w[0].objectives[1] > w[1].objectives[1]));
                     }
+                    prop_assert!(fast.keys_in_sync());
                 }
                 fast.prune();
+                prop_assert!(fast.keys_in_sync());
                 slow = fast.members().to_vec();
             }
         }

@@ -11,4 +11,4 @@ pub use archive::{Archive, ArchiveConfig};
 pub use crowding::crowding_distance;
 pub use dominance::{constrained_dominance, pareto_dominates, Dominance};
 pub use fuzzy::fuzzy_membership;
-pub use sorting::fast_non_dominated_sort;
+pub use sorting::{fast_non_dominated_sort, RankCrowding};

@@ -1,5 +1,6 @@
 //! Fast non-dominated sorting (Deb, Pratap, Agarwal & Meyarivan 2002).
 
+use super::crowding::crowding_distance;
 use super::dominance::{constrained_dominance, Dominance};
 use crate::solution::Solution;
 
@@ -97,6 +98,194 @@ pub fn ranks(set: &[Solution]) -> Vec<usize> {
     rank
 }
 
+/// Reusable buffers for the non-dominated rank and the crowding distance within its front
+/// of every member of a set (NSGA-II's crowded comparison, paper §3.1.2), computed by
+/// [`RankCrowding::compute`] once per cycle without allocating after the first call.
+///
+/// When every member is feasible with two finite objectives, `compute` takes
+/// O(n log n): one lexicographic sort and Jensen's sweep give the ranks, and each front's
+/// per-objective orders are its subsequences of that sort, so crowding needs no sort per
+/// front. Otherwise it runs the general [`fast_non_dominated_sort`] and
+/// [`crowding_distance`] per front. Both give the same ranks and the same distances, bit
+/// for bit (proptest `rank_crowding_fast_path_equals_general`).
+#[derive(Clone, Debug, Default)]
+pub struct RankCrowding {
+    rank: Vec<usize>,
+    crowding: Vec<f64>,
+    /// The members' two objectives.
+    points: Vec<(f64, f64)>,
+    /// The lexicographic sort keys (see `compute_two_objectives`).
+    keys: Vec<(i64, i64, i64, usize)>,
+    /// The members in lexicographic objective order.
+    order: Vec<usize>,
+    /// The latest member of every front so far (Jensen's sweep).
+    tails: Vec<(f64, f64)>,
+    /// Where each front starts in `by_front` (one more entry than there are fronts).
+    starts: Vec<usize>,
+    /// The next free position of every front in `by_front`.
+    cursor: Vec<usize>,
+    /// The members grouped by front, each front in lexicographic order.
+    by_front: Vec<usize>,
+    /// One front in increasing second objective.
+    order1: Vec<usize>,
+}
+
+impl RankCrowding {
+    /// Empty buffers.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The front index (0 = first front) of every member of the last computed set.
+    pub fn rank(&self) -> &[usize] {
+        &self.rank
+    }
+
+    /// The crowding distance of every member of the last computed set within its front,
+    /// as [`crowding_distance`] gives it for the front's objective vectors in increasing
+    /// member order.
+    pub fn crowding(&self) -> &[f64] {
+        &self.crowding
+    }
+
+    /// Computes the rank and the crowding distance of every member of `set` under
+    /// constrained dominance.
+    pub fn compute(&mut self, set: &[Solution]) {
+        let eligible = |s: &Solution| {
+            s.is_feasible() && s.objectives.len() == 2 && s.objectives.iter().all(|v| v.is_finite())
+        };
+        if set.iter().all(eligible) {
+            self.compute_two_objectives(set);
+        } else {
+            self.compute_general(set);
+        }
+    }
+
+    /// The general path: fronts by [`fast_non_dominated_sort`], distances by
+    /// [`crowding_distance`] on each front's points in increasing member order.
+    fn compute_general(&mut self, set: &[Solution]) {
+        self.rank.clear();
+        self.rank.resize(set.len(), 0);
+        self.crowding.clear();
+        self.crowding.resize(set.len(), 0.0);
+        for (r, front) in fast_non_dominated_sort(set).iter().enumerate() {
+            let points: Vec<&[f64]> = front
+                .iter()
+                .map(|&i| set[i].objectives.as_slice())
+                .collect();
+            for (&i, d) in front.iter().zip(crowding_distance(&points)) {
+                self.rank[i] = r;
+                self.crowding[i] = d;
+            }
+        }
+    }
+
+    /// The two-objective path (feasible, finite). The lexicographic order breaks ties of
+    /// equal objective values by `total_cmp` of the first objective and then by index, so
+    /// that within a front (where equal first objectives mean equal points) it is exactly
+    /// the order [`crowding_distance`] sorts the front into for the first objective. For
+    /// the second objective the front's reversed order is re-sorted with that function's
+    /// comparator, which costs O(n) on the almost sorted input.
+    fn compute_two_objectives(&mut self, set: &[Solution]) {
+        let n = set.len();
+        self.points.clear();
+        self.points
+            .extend(set.iter().map(|s| (s.objectives[0], s.objectives[1])));
+        // Sort keys: both objectives with -0.0 made +0.0 (so the integer order is the
+        // numeric one of finite values), then the first objective's `total_cmp` order,
+        // then the index.
+        self.keys.clear();
+        self.keys.extend(
+            self.points
+                .iter()
+                .enumerate()
+                .map(|(i, &(a, b))| (total_key(a + 0.0), total_key(b + 0.0), total_key(a), i)),
+        );
+        self.keys.sort_unstable();
+        self.order.clear();
+        self.order.extend(self.keys.iter().map(|k| k.3));
+        let points = &self.points;
+        let f = |i: usize| points[i];
+        // Jensen's sweep (as `sort_two_objectives`).
+        self.rank.clear();
+        self.rank.resize(n, 0);
+        self.tails.clear();
+        for &i in &self.order {
+            let p = f(i);
+            let dominates = |t: &(f64, f64)| t.0 <= p.0 && t.1 <= p.1 && (t.0 < p.0 || t.1 < p.1);
+            let k = self.tails.partition_point(dominates);
+            if k == self.tails.len() {
+                self.tails.push(p);
+            }
+            self.tails[k] = p;
+            self.rank[i] = k;
+        }
+        // Group by front, keeping the lexicographic order inside each (counting sort).
+        let fronts = self.tails.len();
+        self.starts.clear();
+        self.starts.resize(fronts + 1, 0);
+        for &r in &self.rank {
+            self.starts[r + 1] += 1;
+        }
+        for r in 0..fronts {
+            self.starts[r + 1] += self.starts[r];
+        }
+        self.by_front.clear();
+        self.by_front.resize(n, 0);
+        self.cursor.clear();
+        self.cursor.extend_from_slice(&self.starts[..fronts]);
+        for &i in &self.order {
+            let r = self.rank[i];
+            self.by_front[self.cursor[r]] = i;
+            self.cursor[r] += 1;
+        }
+        self.crowding.clear();
+        self.crowding.resize(n, 0.0);
+        for r in 0..fronts {
+            let front = &self.by_front[self.starts[r]..self.starts[r + 1]];
+            let m = front.len();
+            if m <= 2 {
+                for &i in front {
+                    self.crowding[i] = f64::INFINITY;
+                }
+                continue;
+            }
+            accumulate_crowding(&mut self.crowding, front, |i| f(i).0);
+            self.order1.clear();
+            self.order1.extend(front.iter().rev());
+            self.order1
+                .sort_by(|&a, &b| f(a).1.total_cmp(&f(b).1).then(a.cmp(&b)));
+            accumulate_crowding(&mut self.crowding, &self.order1, |i| f(i).1);
+        }
+    }
+}
+
+/// An integer whose order is `f64::total_cmp`'s (the transformation `total_cmp` makes).
+#[inline]
+fn total_key(v: f64) -> i64 {
+    let bits = v.to_bits() as i64;
+    bits ^ ((((bits >> 63) as u64) >> 1) as i64)
+}
+
+/// One objective's term of [`crowding_distance`] over a front given in that objective's
+/// sorted order, with the same operations in the same order (so the same bits).
+fn accumulate_crowding(distance: &mut [f64], order: &[usize], value: impl Fn(usize) -> f64) {
+    let n = order.len();
+    let (lo, hi) = (value(order[0]), value(order[n - 1]));
+    distance[order[0]] = f64::INFINITY;
+    distance[order[n - 1]] = f64::INFINITY;
+    let span = hi - lo;
+    if !span.is_finite() || span <= 0.0 {
+        return;
+    }
+    for w in 1..n - 1 {
+        let i = order[w];
+        if distance[i].is_finite() {
+            distance[i] += (value(order[w + 1]) - value(order[w - 1])) / span;
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -154,6 +343,52 @@ mod tests {
             (0u8..6, 0u8..6, prop_oneof![Just(0.0), 0.0f64..2.0]), 0..40)) {
             let set = set_from(&points.iter().map(|&(a, b, cv)| (a as f64, b as f64, cv)).collect::<Vec<_>>());
             prop_assert_eq!(fast_non_dominated_sort(&set), brute_force_fronts(&set));
+        }
+
+        #[test]
+        fn rank_crowding_fast_path_equals_general(
+            points in prop::collection::vec((0u8..9, 0u8..9, any::<bool>(), any::<bool>()), 0..70),
+            scale in prop_oneof![Just(1.0), 0.001f64..1000.0],
+        ) {
+            // A small grid gives ties in one objective, duplicates and many fronts; a
+            // zero coordinate is sometimes -0.0 (equal to 0.0, ordered before it by
+            // total_cmp).
+            let value = |v: u8, negative_zero: bool| {
+                if v == 0 && negative_zero { -0.0 } else { v as f64 * scale * 0.37 }
+            };
+            let set = set_from(&points.iter()
+                .map(|&(a, b, za, zb)| (value(a, za), value(b, zb), 0.0))
+                .collect::<Vec<_>>());
+            let mut fast = RankCrowding::new();
+            fast.compute(&set);
+            let mut general = RankCrowding::new();
+            general.compute_general(&set);
+            let bits = |v: &[f64]| v.iter().map(|d| d.to_bits()).collect::<Vec<_>>();
+            prop_assert_eq!(fast.rank(), general.rank());
+            prop_assert_eq!(bits(fast.crowding()), bits(general.crowding()));
+            prop_assert_eq!(fast.rank().to_vec(), ranks(&set));
+            // Reusing the buffers on another set gives the same as fresh ones.
+            let half = &set[..set.len() / 2];
+            fast.compute(half);
+            general.compute_general(half);
+            prop_assert_eq!(fast.rank(), general.rank());
+            prop_assert_eq!(bits(fast.crowding()), bits(general.crowding()));
+        }
+
+        #[test]
+        fn rank_crowding_with_infeasible_members_uses_the_general_path(points in prop::collection::vec(
+            (0u8..6, 0u8..6, prop_oneof![3 => Just(0.0), 1 => 0.0f64..2.0]), 0..40)) {
+            let set = set_from(&points.iter().map(|&(a, b, cv)| (a as f64, b as f64, cv)).collect::<Vec<_>>());
+            let mut rc = RankCrowding::new();
+            rc.compute(&set);
+            prop_assert_eq!(rc.rank().to_vec(), ranks(&set));
+            for (r, front) in brute_force_fronts(&set).iter().enumerate() {
+                let pts: Vec<&[f64]> = front.iter().map(|&i| set[i].objectives.as_slice()).collect();
+                for (&i, d) in front.iter().zip(crowding_distance(&pts)) {
+                    prop_assert_eq!(rc.rank()[i], r);
+                    prop_assert_eq!(rc.crowding()[i].to_bits(), d.to_bits());
+                }
+            }
         }
 
         #[test]
