@@ -446,11 +446,19 @@ fn the_path_problem_agrees_with_the_pixel_reference_on_random_maps() {
             let decoder = Decoder::new(encoding, start, goal, 2, map.bounds());
             let problem = PathProblem::new(&map, decoder, None, Objectives::LengthAndSafety);
             let bounds = problem.bounds();
-            for _ in 0..60 {
-                let x: Vec<f64> = bounds
+            for sample in 0..60 {
+                let mut x: Vec<f64> = bounds
                     .iter()
                     .map(|&(lo, hi)| lo + (hi - lo) * unit())
                     .collect();
+                // Every fourth free route has a waypoint moved out of the box.
+                if encoding == Encoding::Free && sample % 4 == 0 {
+                    x[0] = if unit() < 0.5 {
+                        -1.0 - 3.0 * unit()
+                    } else {
+                        w as f64 + 1.0 + 3.0 * unit()
+                    };
+                }
                 let mut f = [0.0; 2];
                 let violation = problem.evaluate(&x, &mut f);
                 let route = problem.route(&x);
@@ -491,7 +499,7 @@ fn the_path_problem_agrees_with_the_pixel_reference_on_random_maps() {
     }
     // The sample must exercise every branch.
     assert!(
-        feasible > 20 && colliding > 20 && safe > 10,
-        "{feasible} {colliding} {safe}"
+        feasible > 20 && colliding > 20 && safe > 10 && outside > 10,
+        "{feasible} {colliding} {safe} {outside}"
     );
 }

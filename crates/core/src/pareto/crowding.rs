@@ -16,21 +16,34 @@ pub fn crowding_distance(points: &[&[f64]]) -> Vec<f64> {
     let mut order: Vec<usize> = (0..n).collect();
     for k in 0..m {
         order.sort_by(|&a, &b| points[a][k].total_cmp(&points[b][k]).then(a.cmp(&b)));
-        let (lo, hi) = (points[order[0]][k], points[order[n - 1]][k]);
-        distance[order[0]] = f64::INFINITY;
-        distance[order[n - 1]] = f64::INFINITY;
-        let span = hi - lo;
-        if !span.is_finite() || span <= 0.0 {
-            continue;
-        }
-        for w in 1..n - 1 {
-            let i = order[w];
-            if distance[i].is_finite() {
-                distance[i] += (points[order[w + 1]][k] - points[order[w - 1]][k]) / span;
-            }
-        }
+        accumulate_crowding(&mut distance, &order, |i| points[i][k]);
     }
     distance
+}
+
+/// One objective's term of [`crowding_distance`] over a front (of at least three points)
+/// given in that objective's sorted `order`: its two ends become infinite, every other
+/// finite point gains its neighbours' normalised gap. Shared by the fast paths, so that
+/// they take the same operations in the same order (the same bits).
+pub(crate) fn accumulate_crowding(
+    distance: &mut [f64],
+    order: &[usize],
+    value: impl Fn(usize) -> f64,
+) {
+    let n = order.len();
+    let (lo, hi) = (value(order[0]), value(order[n - 1]));
+    distance[order[0]] = f64::INFINITY;
+    distance[order[n - 1]] = f64::INFINITY;
+    let span = hi - lo;
+    if !span.is_finite() || span <= 0.0 {
+        return;
+    }
+    for w in 1..n - 1 {
+        let i = order[w];
+        if distance[i].is_finite() {
+            distance[i] += (value(order[w + 1]) - value(order[w - 1])) / span;
+        }
+    }
 }
 
 /// [`crowding_distance`] of a two-objective front given in its sorted order: the first

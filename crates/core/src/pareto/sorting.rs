@@ -1,6 +1,6 @@
 //! Fast non-dominated sorting (Deb, Pratap, Agarwal & Meyarivan 2002).
 
-use super::crowding::crowding_distance;
+use super::crowding::{accumulate_crowding, crowding_distance};
 use super::dominance::{constrained_dominance, Dominance};
 use crate::solution::Solution;
 
@@ -265,25 +265,6 @@ impl RankCrowding {
 fn total_key(v: f64) -> i64 {
     let bits = v.to_bits() as i64;
     bits ^ ((((bits >> 63) as u64) >> 1) as i64)
-}
-
-/// One objective's term of [`crowding_distance`] over a front given in that objective's
-/// sorted order, with the same operations in the same order (so the same bits).
-fn accumulate_crowding(distance: &mut [f64], order: &[usize], value: impl Fn(usize) -> f64) {
-    let n = order.len();
-    let (lo, hi) = (value(order[0]), value(order[n - 1]));
-    distance[order[0]] = f64::INFINITY;
-    distance[order[n - 1]] = f64::INFINITY;
-    let span = hi - lo;
-    if !span.is_finite() || span <= 0.0 {
-        return;
-    }
-    for w in 1..n - 1 {
-        let i = order[w];
-        if distance[i].is_finite() {
-            distance[i] += (value(order[w + 1]) - value(order[w - 1])) / span;
-        }
-    }
 }
 
 #[cfg(test)]
