@@ -11,7 +11,7 @@ use std::path::PathBuf;
 /// Arguments of `imoabc uf`.
 #[derive(clap::Args, Debug)]
 pub struct UfArgs {
-    /// The problem: uf1 ... uf10 (or zdt1, zdt2, zdt3, zdt4, zdt6); IGD and hypervolume
+    /// The problem: uf1 ... uf10 (or zdt1, zdt2, zdt3, zdt4, zdt6, dtlz2); IGD and hypervolume
     /// need two or more objectives.
     #[arg(long, default_value = "uf1")]
     pub problem: String,
@@ -62,7 +62,7 @@ pub fn check_problem(problem: &dyn TestProblem) -> Result<(), CliError> {
         return Ok(());
     }
     Err(format!(
-        "{} is a single-objective problem ({m} objective); IGD and hypervolume need two or more: use uf1..uf10 or zdt1, zdt2, zdt3, zdt4, zdt6",
+        "{} is a single-objective problem ({m} objective); IGD and hypervolume need two or more: use uf1..uf10, zdt1, zdt2, zdt3, zdt4, zdt6 or dtlz2",
         problem.name()
     )
     .into())

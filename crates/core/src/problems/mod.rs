@@ -15,11 +15,13 @@
 //! assert_eq!(front.len(), 1000);
 //! ```
 
+pub mod dtlz;
 pub mod front;
 pub mod single;
 pub mod uf;
 pub mod zdt;
 
+pub use dtlz::Dtlz2;
 pub use single::{Rastrigin, Rosenbrock, Sphere};
 pub use uf::Uf;
 pub use zdt::Zdt;
@@ -38,7 +40,7 @@ pub const DEFAULT_SINGLE_DIMENSION: usize = 30;
 ///
 /// Object safe: `Box<dyn TestProblem>` implements [`Problem`] and [`TestProblem`].
 pub trait TestProblem: Problem {
-    /// The short lower-case name: `"uf1"`…`"uf10"`, `"zdt1"`…`"zdt6"`, `"sphere"`,
+    /// The short lower-case name: `"uf1"`…`"uf10"`, `"zdt1"`…`"zdt6"`, `"dtlz2"`, `"sphere"`,
     /// `"rastrigin"`, `"rosenbrock"` (accepted back by [`by_name`]).
     fn name(&self) -> String;
 
@@ -125,13 +127,14 @@ pub fn by_name(name: &str) -> Result<Box<dyn TestProblem>> {
     let unknown = || {
         Error::InvalidProblem(format!(
             "unknown test problem {name:?}: expected uf1..uf10, zdt1, zdt2, zdt3, zdt4, zdt6, \
-             sphere, rastrigin or rosenbrock"
+             dtlz2, sphere, rastrigin or rosenbrock"
         ))
     };
     match key.as_str() {
         "sphere" => return Ok(Box::new(Sphere::new(DEFAULT_SINGLE_DIMENSION)?)),
         "rastrigin" => return Ok(Box::new(Rastrigin::new(DEFAULT_SINGLE_DIMENSION)?)),
         "rosenbrock" => return Ok(Box::new(Rosenbrock::new(DEFAULT_SINGLE_DIMENSION)?)),
+        "dtlz2" => return Ok(Box::new(Dtlz2::standard())),
         _ => {}
     }
     if let Some(k) = number("uf") {
