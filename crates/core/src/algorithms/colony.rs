@@ -128,3 +128,86 @@ impl FoodSources {
         Ok(abandoned)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    fn solution(f: [f64; 2], violation: f64) -> Solution {
+        Solution {
+            x: vec![f[0], f[1]],
+            objectives: f.to_vec(),
+            violation,
+        }
+    }
+
+    fn one_source(f: [f64; 2]) -> FoodSources {
+        FoodSources {
+            sources: vec![solution(f, 0.0)],
+            trials: vec![3],
+        }
+    }
+
+    /// Issue 15: each branch of greedy selection has its known consequence.
+    #[test]
+    fn greedy_selection_follows_dominance_then_the_rule() {
+        let mut rng = crate::driver::Rng::seed_from_u64(1);
+        let rules = [
+            IncomparableRule::KeepSource,
+            IncomparableRule::AcceptCandidate,
+            IncomparableRule::Random,
+            IncomparableRule::AcceptIfArchived,
+        ];
+        for rule in rules {
+            // A dominating candidate replaces the source and resets its counter.
+            let mut food = one_source([1.0, 1.0]);
+            assert!(food.greedy(0, &solution([0.5, 1.0], 0.0), rule, &mut rng));
+            assert_eq!(
+                (food.sources[0].objectives.clone(), food.trials[0]),
+                (vec![0.5, 1.0], 0)
+            );
+            // A dominated one (also: any infeasible one against a feasible source) does not,
+            // and the counter grows.
+            let mut food = one_source([1.0, 1.0]);
+            assert!(!food.greedy(0, &solution([1.0, 2.0], 0.0), rule, &mut rng));
+            assert!(!food.greedy(0, &solution([0.0, 0.0], 0.5), rule, &mut rng));
+            assert_eq!(
+                (food.sources[0].objectives.clone(), food.trials[0]),
+                (vec![1.0, 1.0], 5)
+            );
+        }
+        // Neither dominates: the rule decides, and the counter grows either way.
+        let incomparable = solution([0.5, 2.0], 0.0);
+        let mut keep = one_source([1.0, 1.0]);
+        assert!(!keep.greedy(0, &incomparable, IncomparableRule::KeepSource, &mut rng));
+        assert_eq!((keep.sources[0].objectives[0], keep.trials[0]), (1.0, 4));
+        let mut archived = one_source([1.0, 1.0]);
+        assert!(!archived.greedy(
+            0,
+            &incomparable,
+            IncomparableRule::AcceptIfArchived,
+            &mut rng
+        ));
+        let mut accept = one_source([1.0, 1.0]);
+        assert!(accept.greedy(
+            0,
+            &incomparable,
+            IncomparableRule::AcceptCandidate,
+            &mut rng
+        ));
+        assert_eq!(
+            (accept.sources[0].objectives[0], accept.trials[0]),
+            (0.5, 4)
+        );
+        let moved = (0..4000)
+            .filter(|_| {
+                one_source([1.0, 1.0]).greedy(0, &incomparable, IncomparableRule::Random, &mut rng)
+            })
+            .count();
+        assert!(
+            (1800..=2200).contains(&moved),
+            "a fair coin moved {moved} of 4000"
+        );
+    }
+}
