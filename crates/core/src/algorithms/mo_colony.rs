@@ -330,21 +330,16 @@ pub fn cycle<P: Problem + ?Sized>(
                 let [r1, r2, r3] = simplex3(&mut ctx.rng);
                 let (xa, xb) = (&st.food.sources[a].x, &st.food.sources[b].x);
                 let forced = ctx.rng.random_range(0..v.len());
-                let eq13 = |j: usize| match form {
-                    GlobalForm::AsPrinted => r1 * x[j] + r2 * guide[j] + r3 * (xa[j] - xb[j]),
-                    GlobalForm::ShiftInvariant => {
-                        x[j] + r2 * (guide[j] - x[j]) + r3 * (xa[j] - xb[j])
-                    }
-                };
+                let moved = |j: usize| eq13(form, [r1, r2, r3], x[j], guide[j], xa[j], xb[j]);
                 if rate <= 0.0 {
                     // Only the forced coordinate changes, and no draw is made per coordinate.
-                    v[forced] = eq13(forced);
+                    v[forced] = moved(forced);
                 } else {
                     for (j, vj) in v.iter_mut().enumerate() {
                         if j != forced && rate < 1.0 && ctx.rng.random::<f64>() >= rate {
                             continue;
                         }
-                        *vj = eq13(j);
+                        *vj = moved(j);
                     }
                 }
                 clamp_to_bounds(v, &bounds);
@@ -496,6 +491,19 @@ fn refresh_guide_crowding(s: &ColonySettings, st: &mut ColonyState) {
     }
 }
 
+/// Eq. 13, the global neighbourhood search, on one coordinate: the source's value `x`, the
+/// guide's `gbest` and two other sources' `xa`, `xb`, with weights `r` (uniform on the
+/// simplex). As printed, `r1 x + r2 x_gbest + r3 (x_a − x_b)`; shift-invariant,
+/// `x + r2 (x_gbest − x) + r3 (x_a − x_b)`.
+#[inline]
+fn eq13(form: GlobalForm, r: [f64; 3], x: f64, gbest: f64, xa: f64, xb: f64) -> f64 {
+    let [r1, r2, r3] = r;
+    match form {
+        GlobalForm::AsPrinted => r1 * x + r2 * gbest + r3 * (xa - xb),
+        GlobalForm::ShiftInvariant => x + r2 * (gbest - x) + r3 * (xa - xb),
+    }
+}
+
 fn pick_guide(rule: GuideSelection, crowding: &[f64], rng: &mut crate::driver::Rng) -> usize {
     let n = crowding.len();
     let a = rng.random_range(0..n);
@@ -518,6 +526,25 @@ mod tests {
     use crate::algorithms::operators::abc_move_rate;
     use crate::driver::Rng;
     use rand::SeedableRng;
+
+    /// Issue 15: what each eq.-13 form does. Both move towards the guide by r2 and along
+    /// the difference of two sources by r3; only the shift-invariant form commutes with a
+    /// translation of the search space (as printed, r1 + r2 < 1 pulls every coordinate
+    /// towards 0, which is why it failed on UF1).
+    #[test]
+    fn eq13_forms_have_their_known_consequences() {
+        let r = [0.2, 0.5, 0.3];
+        let (x, g, xa, xb) = (1.0, 3.0, 2.0, 1.5);
+        // x + 0.5 (3 - 1) + 0.3 (2 - 1.5) = 2.15; 0.2 + 1.5 + 0.15 = 1.85.
+        assert!((eq13(GlobalForm::ShiftInvariant, r, x, g, xa, xb) - 2.15).abs() < 1e-12);
+        assert!((eq13(GlobalForm::AsPrinted, r, x, g, xa, xb) - 1.85).abs() < 1e-12);
+        let t = 100.0;
+        let shifted = |form| eq13(form, r, x + t, g + t, xa + t, xb + t) - t;
+        assert!((shifted(GlobalForm::ShiftInvariant) - 2.15).abs() < 1e-9);
+        assert!((shifted(GlobalForm::AsPrinted) - 1.85).abs() > 10.0);
+        // At the guide with equal sources, the shift-invariant move stays put.
+        assert_eq!(eq13(GlobalForm::ShiftInvariant, r, g, g, xa, xa), g);
+    }
 
     /// Issue 15: the x_gbest tournament must prefer the less crowded member (larger
     /// crowding distance). With distinct distances, a binary tournament picks the member of
