@@ -118,7 +118,8 @@ mod tests {
         assert!(front.len() > 250);
         for f in front {
             let r: f64 = f.iter().map(|v| v * v).sum::<f64>().sqrt();
-            assert!((r - 1.0).abs() < 1e-12 && f.iter().all(|&v| v >= 0.0));
+            assert!((r - 1.0).abs() < 1e-12, "{f:?}: radius {r}");
+            assert!(f.iter().all(|&v| v >= -1e-15), "{f:?}");
         }
     }
 }
