@@ -122,6 +122,38 @@ mod tests {
         assert!((d[2] - 1.25).abs() < 1e-12);
     }
 
+    /// An objective with no spread (or an infinite one) adds nothing: no 0/0 or ∞/∞.
+    #[test]
+    fn objectives_without_a_finite_spread_add_nothing() {
+        let pts: Vec<Vec<f64>> = vec![vec![0.0, 1.0], vec![1.0, 1.0], vec![3.0, 1.0]];
+        let refs: Vec<&[f64]> = pts.iter().map(|p| p.as_slice()).collect();
+        let d = crowding_distance(&refs);
+        // Only f1's term: (3 - 0) / 3.
+        assert_eq!(d[1], 1.0);
+        let pts: Vec<Vec<f64>> = vec![vec![0.0, 0.0], vec![1.0, 2.0], vec![3.0, f64::INFINITY]];
+        let refs: Vec<&[f64]> = pts.iter().map(|p| p.as_slice()).collect();
+        let d = crowding_distance(&refs);
+        assert_eq!(d[1], 1.0, "f2 spans infinity: f1's term only");
+    }
+
+    /// The sorted fast path agrees with the general one when an end is infinite (its span
+    /// is then skipped, not divided by).
+    #[test]
+    fn sorted_two_objective_crowding_with_an_infinite_end() {
+        let pts = [
+            [0.0, f64::INFINITY],
+            [1.0, 2.0],
+            [2.0, 1.0],
+            [f64::INFINITY, 0.0],
+        ];
+        let refs: Vec<&[f64]> = pts.iter().map(|p| p.as_slice()).collect();
+        let general = crowding_distance(&refs);
+        let mut fast = Vec::new();
+        crowding_distance_sorted2(|i| (pts[i][0], pts[i][1]), pts.len(), &mut fast);
+        assert_eq!(fast, general);
+        assert_eq!(fast[1], 0.0, "both spans are infinite: nothing to add");
+    }
+
     #[test]
     fn small_fronts_are_infinite() {
         let p = [1.0, 2.0];

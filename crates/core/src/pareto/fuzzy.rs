@@ -65,6 +65,22 @@ mod tests {
         assert!((mu.iter().sum::<f64>() - 1.0).abs() < 1e-12);
     }
 
+    /// Eq. 11 with extremes away from 0: η = (f_max − f) / (f_max − f_min).
+    #[test]
+    fn memberships_with_offset_extremes() {
+        // f1 in [1, 3]: η1 = 1, 0.5, 0; f2 in [1, 4]: η2 = 0, 1/3, 1.
+        let pts = [[1.0, 4.0], [2.0, 3.0], [3.0, 1.0]];
+        let refs: Vec<&[f64]> = pts.iter().map(|p| p.as_slice()).collect();
+        let m = fuzzy_membership(&refs);
+        let total = 1.0 + (0.5 + 1.0 / 3.0) + 1.0;
+        for (got, want) in m
+            .iter()
+            .zip([1.0 / total, (0.5 + 1.0 / 3.0) / total, 1.0 / total])
+        {
+            assert!((got - want).abs() < 1e-12, "{m:?}");
+        }
+    }
+
     #[test]
     fn single_point_and_empty() {
         assert_eq!(fuzzy_membership(&[&[3.0, 4.0]]), vec![1.0]);
