@@ -331,7 +331,6 @@ fn patience_applies_to_the_guided_encoding_only() {
 /// the exact reference front), not only the threshold the lattice search found there.
 #[test]
 fn guides_reach_the_top_of_a_narrow_corridor_before_the_front_switches_corridor() {
-    use imoabc::geometry::Point;
     let (w, h) = (60usize, 40usize);
     let wall_a = |x: usize, y: usize| (20..24).contains(&x) && !(8..14).contains(&y) && y < 30;
     let wall_b = |x: usize, y: usize| (36..40).contains(&x) && !(26..32).contains(&y) && y >= 10;
@@ -358,13 +357,7 @@ fn guides_reach_the_top_of_a_narrow_corridor_before_the_front_switches_corridor(
         .filter(|p| p.length < split)
         .map(|p| p.clearance)
         .fold(0.0, f64::max);
-    let graph = imoabc::roadmap::VisibilityGraph::new(&map);
-    let guides = imoabc::planner::find_guides(
-        &graph,
-        Point::new(start[0], start[1]),
-        Point::new(goal[0], goal[1]),
-        imoabc::planner::GUIDE_LEVELS,
-    );
+    let guides = guides_between(&map, start, goal);
     let best = guides
         .guides
         .iter()
@@ -383,6 +376,17 @@ fn guides_reach_the_top_of_a_narrow_corridor_before_the_front_switches_corridor(
     );
 }
 
+/// The planner's guides from `start` to `goal` on `map`, at its default levels.
+fn guides_between(map: &ObstacleMap, start: [f64; 2], goal: [f64; 2]) -> imoabc::planner::Guides {
+    let graph = imoabc::roadmap::VisibilityGraph::new(map);
+    imoabc::planner::find_guides(
+        &graph,
+        Point::new(start[0], start[1]),
+        Point::new(goal[0], goal[1]),
+        imoabc::planner::GUIDE_LEVELS,
+    )
+}
+
 /// A 140 × 140 map (too big for the half-cell lattice) split by a wall with two doors: a
 /// near one 3 cells wide (clearance 1.5) and a far one 4 cells wide (clearance 2). The cell
 /// lattice rates both doors 1.5 (a 4-wide door's middle is on a cell corner), so without
@@ -390,7 +394,6 @@ fn guides_reach_the_top_of_a_narrow_corridor_before_the_front_switches_corridor(
 /// largest clearance) is missed.
 #[test]
 fn guides_find_the_widest_door_when_its_width_is_even() {
-    use imoabc::geometry::Point;
     let n = 140usize;
     let wall = |x: usize, y: usize| {
         (68..72).contains(&x) && !(60..63).contains(&y) && !(120..124).contains(&y)
@@ -401,13 +404,7 @@ fn guides_find_the_widest_door_when_its_width_is_even() {
     let front = imoabc::reference::reference_front(&map, start, goal, 40).unwrap();
     let top = front.points.iter().map(|p| p.clearance).fold(0.0, f64::max);
     assert!((top - 2.0).abs() < 1e-2, "the far door's clearance: {top}");
-    let graph = imoabc::roadmap::VisibilityGraph::new(&map);
-    let guides = imoabc::planner::find_guides(
-        &graph,
-        Point::new(start[0], start[1]),
-        Point::new(goal[0], goal[1]),
-        imoabc::planner::GUIDE_LEVELS,
-    );
+    let guides = guides_between(&map, start, goal);
     let best = guides
         .guides
         .iter()

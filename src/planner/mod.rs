@@ -635,11 +635,11 @@ fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution], tighten: bool) -
     let measured: Vec<Option<(Vec<Point>, f64, f64)>> = solutions
         .par_iter()
         .map(|s| {
-            if problem.collides(&s.x) {
+            let mut points = problem.route(&s.x);
+            if map.polyline_collides(&points) {
                 return None;
             }
-            let mut points = problem.route(&s.x);
-            let mut safety = problem.safety(&s.x);
+            let mut safety = problem.safety_of_points(&points);
             if tighten {
                 points = polish::subdivide(&points);
                 polish::tighten(map, &mut points, safety);

@@ -109,7 +109,7 @@ impl<'m> PathProblem<'m> {
     /// [`ObstacleMap::clearance_upper_bound`] of the route's points (a little raised against
     /// rounding): a segment through that point is closer than it, so the minimum is found
     /// below it, and no search looks farther.
-    fn safety_of_points(&self, points: &[Point]) -> f64 {
+    pub(crate) fn safety_of_points(&self, points: &[Point]) -> f64 {
         let least = points
             .iter()
             .map(|&p| self.map.clearance_upper_bound(p))

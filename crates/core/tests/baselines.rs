@@ -2,6 +2,9 @@
 //! counts, the evaluation budget, mutual non-dominance of the front, configuration
 //! errors, constraint handling and convergence on ZDT1.
 
+mod common;
+use common::in_pool;
+
 use imoabc_core::algorithms::{
     Mofa, MofaConfig, Mogwo, MogwoConfig, Mopso, MopsoConfig, Nsga2, Nsga2Config,
 };
@@ -21,38 +24,15 @@ fn run<A: Algorithm, P: Problem>(
     optimize(alg, problem, &RunOptions::new(seed, termination), None).expect("run succeeds")
 }
 
-fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .expect("pool")
-        .install(f)
-}
-
 fn front_igd<P: TestProblem>(problem: &P, result: &OptimizationResult) -> f64 {
     igd(&problem.pareto_front(500), &result.objectives())
 }
 
 /// Calls `$body` with every baseline algorithm bound to `$alg` (its default config).
 macro_rules! for_each_baseline {
-    ($alg:ident => $body:expr) => {{
-        {
-            let $alg = Nsga2::default();
-            $body;
-        }
-        {
-            let $alg = Mopso::default();
-            $body;
-        }
-        {
-            let $alg = Mogwo::default();
-            $body;
-        }
-        {
-            let $alg = Mofa::default();
-            $body;
-        }
-    }};
+    ($alg:ident => $body:expr) => {
+        for_each_default!($alg in [Nsga2, Mopso, Mogwo, Mofa] => $body)
+    };
 }
 
 fn check_deterministic<A: Algorithm + Sync>(alg: &A) {

@@ -10,13 +10,8 @@ use imoabc_core::{
 };
 use std::ops::ControlFlow;
 
-fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .unwrap()
-        .install(f)
-}
+mod common;
+use common::in_pool;
 
 fn run<A: Algorithm + Sync, P: Problem>(
     a: &A,

@@ -2,6 +2,9 @@
 //! DTLZ2): fronts and archives mutually non-dominated in 3-D, within capacity, inside the
 //! bounds, deterministic across thread counts, and converging on DTLZ2.
 
+mod common;
+use common::in_pool;
+
 use imoabc_core::algorithms::{Imoabc, Moabc, Mofa, Mogwo, Mopso, Nsga2};
 use imoabc_core::indicators::igd;
 use imoabc_core::pareto::dominance::constrained_dominates;
@@ -23,43 +26,12 @@ fn run<A: Algorithm, P: Problem>(
     .expect("run succeeds")
 }
 
-fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .expect("pool")
-        .install(f)
-}
-
 /// Calls `$body` with every multi-objective optimizer (default configuration) bound to
 /// `$alg`.
 macro_rules! for_each_optimizer {
-    ($alg:ident => $body:expr) => {{
-        {
-            let $alg = Imoabc::default();
-            $body;
-        }
-        {
-            let $alg = Moabc::default();
-            $body;
-        }
-        {
-            let $alg = Nsga2::default();
-            $body;
-        }
-        {
-            let $alg = Mopso::default();
-            $body;
-        }
-        {
-            let $alg = Mogwo::default();
-            $body;
-        }
-        {
-            let $alg = Mofa::default();
-            $body;
-        }
-    }};
+    ($alg:ident => $body:expr) => {
+        for_each_default!($alg in [Imoabc, Moabc, Nsga2, Mopso, Mogwo, Mofa] => $body)
+    };
 }
 
 fn check_front<P: Problem>(name: &str, problem: &P, result: &OptimizationResult) {
