@@ -44,6 +44,12 @@ pub struct RouteSet {
     pub algorithm: String,
     /// The seed of the run.
     pub seed: u64,
+    /// The objectives the routes were optimised for, in order ("length", "safety",
+    /// "smoothness").
+    pub objectives: Vec<String>,
+    /// The minimum turn radius the routes were filleted with (0: none; then routes carry
+    /// no `fillet`).
+    pub min_turn_radius: f64,
     /// Objective evaluations spent.
     pub evaluations: u64,
     /// Cycles (iterations) completed.
@@ -80,6 +86,13 @@ impl RouteSet {
             goal,
             algorithm: algorithm.name().to_string(),
             seed,
+            objectives: result
+                .objectives
+                .names()
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
+            min_turn_radius: result.min_turn_radius,
             evaluations: result.evaluations,
             cycles: result.cycles,
             stop_reason: result.stop_reason,

@@ -504,10 +504,22 @@ fn plan_json(extra: &[&str]) -> Value {
 #[test]
 fn plan_json_matches_the_route_set_schema() {
     let schema = schema();
-    for extra in [&[][..], &["--algorithm", "abc", "--safe-distance", "3"][..]] {
+    for extra in [
+        &[][..],
+        &["--algorithm", "abc", "--safe-distance", "3"][..],
+        &[
+            "--objectives",
+            "length,safety,smoothness",
+            "--min-turn-radius",
+            "2",
+        ][..],
+    ] {
         let doc = plan_json(extra);
         validate(&schema, &schema, &doc, "$").unwrap_or_else(|e| panic!("{extra:?}: {e}"));
-        assert!(!doc["routes"].as_array().unwrap().is_empty());
+        let routes = doc["routes"].as_array().unwrap();
+        assert!(!routes.is_empty());
+        let filleted = extra.contains(&"--min-turn-radius");
+        assert!(routes.iter().all(|r| r.get("fillet").is_some() == filleted));
     }
 }
 
@@ -516,7 +528,13 @@ fn the_schema_check_rejects_what_the_schema_forbids() {
     let schema = schema();
     let good = plan_json(&[]);
     type Spoil = fn(&mut Value);
-    let broken: [(&str, Spoil); 6] = [
+    let broken: [(&str, Spoil); 8] = [
+        ("unknown objectives", |d| {
+            d["objectives"] = serde_json::json!(["safety", "length"])
+        }),
+        ("a route without smoothness", |d| {
+            d["routes"][0].as_object_mut().unwrap().remove("smoothness");
+        }),
         ("no routes", |d| {
             d.as_object_mut().unwrap().remove("routes");
         }),

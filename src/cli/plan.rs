@@ -3,7 +3,7 @@
 use super::{progress_bar, write_text, CliError};
 use imoabc::algorithm::AlgorithmKind;
 use imoabc::geometry::{LoadOptions, ObstacleMap};
-use imoabc::planner::{Encoding, PlanResult, Planner, Preset, DEFAULT_WAYPOINTS};
+use imoabc::planner::{Encoding, Objectives, PlanResult, Planner, Preset, DEFAULT_WAYPOINTS};
 use imoabc::route_set::RouteSet;
 use std::ops::ControlFlow;
 use std::path::PathBuf;
@@ -51,6 +51,15 @@ pub struct PlanArgs {
     /// Cap safety at this distance (the paper's safe distance).
     #[arg(long)]
     pub safe_distance: Option<f64>,
+    /// Objectives, comma separated: length,safety or length,safety,smoothness (adds the
+    /// total turning); abc optimises length alone.
+    #[arg(long)]
+    pub objectives: Option<Objectives>,
+    /// The robot's minimum turn radius (world units): every corner is filleted by an arc of
+    /// at least this radius and only routes whose filleted path is collision-free are
+    /// kept (0: routes are polylines).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub min_turn_radius: f64,
     /// Seed; the same seed gives the same routes for any thread count.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -109,7 +118,11 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
     let goal = args.goal.unwrap_or(default_goal);
     let bar = progress_bar(args.iterations as u64, "iterations");
     let started = std::time::Instant::now();
-    let result = Planner::new(&map)
+    let mut planner = Planner::new(&map);
+    if let Some(o) = args.objectives {
+        planner = planner.objectives(o);
+    }
+    let result = planner
         .start(start)
         .goal(goal)
         .algorithm(args.algorithm)
@@ -126,6 +139,7 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
             }
         })
         .safe_distance(args.safe_distance)
+        .min_turn_radius(args.min_turn_radius)
         .seed(args.seed)
         .threads(args.threads)
         .observer(|p| {
@@ -215,13 +229,13 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
 
 fn print_routes(result: &PlanResult) {
     println!(
-        "{:>4} {:>10} {:>10} {:>11}",
-        "rank", "length", "safety", "membership"
+        "{:>4} {:>10} {:>10} {:>10} {:>11}",
+        "rank", "length", "safety", "smoothness", "membership"
     );
     for r in &result.routes {
         println!(
-            "{:>4} {:>10.3} {:>10.4} {:>11.4}",
-            r.rank, r.length, r.safety, r.membership
+            "{:>4} {:>10.3} {:>10.4} {:>10.4} {:>11.4}",
+            r.rank, r.length, r.safety, r.smoothness, r.membership
         );
     }
 }

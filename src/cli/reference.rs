@@ -49,7 +49,14 @@ pub fn as_plan_result(front: &ReferenceFront) -> PlanResult {
             waypoints: p.waypoints.clone(),
             length: p.length,
             safety: p.clearance,
+            smoothness: imoabc::planner::turning(
+                &p.waypoints
+                    .iter()
+                    .map(|w| imoabc::geometry::Point::new(w[0], w[1]))
+                    .collect::<Vec<_>>(),
+            ),
             membership,
+            fillet: None,
         })
         .collect();
     routes.sort_by(|a, b| b.membership.total_cmp(&a.membership));
@@ -58,6 +65,8 @@ pub fn as_plan_result(front: &ReferenceFront) -> PlanResult {
     }
     let history: Vec<HistoryPoint> = Vec::new();
     PlanResult {
+        objectives: imoabc::planner::Objectives::LengthAndSafety,
+        min_turn_radius: 0.0,
         routes,
         evaluations: 0,
         cycles: 0,

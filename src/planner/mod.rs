@@ -14,10 +14,12 @@ mod encoding;
 pub mod guides;
 pub mod polish;
 mod problem;
+pub mod smooth;
 
 pub use encoding::{Decoder, Encoding};
 pub use guides::{find_guides, Guide, Guides};
 pub use problem::{Objectives, PathProblem, PINCH_VIOLATION};
+pub use smooth::{turning, Arc, FilletedPath};
 
 use crate::algorithm::{AlgorithmKind, AlgorithmSettings};
 use imoabc_core::pareto::fuzzy_membership;
@@ -80,9 +82,17 @@ pub struct Route {
     pub length: f64,
     /// Safety: the clearance of the whole route (eq. 6–7), capped as configured.
     pub safety: f64,
-    /// Fuzzy membership (eq. 11–12) over (length, −safety); the memberships of a result
-    /// sum to 1.
+    /// Smoothness: the total turning of the route in radians ([`turning`]; an objective
+    /// only when [`Planner::objectives`] selects it, reported always).
+    #[serde(default)]
+    pub smoothness: f64,
+    /// Fuzzy membership (eq. 11–12) over the plan's objectives (length, −safety and,
+    /// when selected, smoothness); the memberships of a result sum to 1.
     pub membership: f64,
+    /// With a minimum turn radius ([`Planner::min_turn_radius`]): the curvature-bounded
+    /// path the robot drives, whose length and safety `length` and `safety` are.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fillet: Option<FilletedPath>,
 }
 
 /// The archive's best length and best safety after one cycle.
@@ -101,6 +111,12 @@ pub struct HistoryPoint {
 /// What [`Planner::plan`] returns.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PlanResult {
+    /// The objectives the routes were optimised for.
+    #[serde(default)]
+    pub objectives: Objectives,
+    /// The minimum turn radius the routes were filleted with (0: none).
+    #[serde(default)]
+    pub min_turn_radius: f64,
     /// The feasible Pareto routes, deduplicated, ordered by membership (best first);
     /// empty when no feasible route was found.
     pub routes: Vec<Route>,
@@ -123,6 +139,14 @@ impl PlanResult {
     /// The routes' (length, safety) pairs, in route order.
     pub fn front(&self) -> Vec<[f64; 2]> {
         self.routes.iter().map(|r| [r.length, r.safety]).collect()
+    }
+
+    /// The routes' (length, safety, smoothness) triples, in route order.
+    pub fn front3(&self) -> Vec<[f64; 3]> {
+        self.routes
+            .iter()
+            .map(|r| [r.length, r.safety, r.smoothness])
+            .collect()
     }
 }
 
@@ -231,6 +255,9 @@ pub struct Planner<'m, 'o> {
     patience: Option<Option<usize>>,
     seed: u64,
     threads: Option<usize>,
+    objectives: Option<Objectives>,
+    min_turn_radius: f64,
+    max_evaluations: Option<u64>,
     observer: Option<Box<ProgressFn<'o>>>,
 }
 
@@ -256,6 +283,9 @@ impl<'m, 'o> Planner<'m, 'o> {
             patience: None,
             seed: 0,
             threads: None,
+            objectives: None,
+            min_turn_radius: 0.0,
+            max_evaluations: None,
             observer: None,
         }
     }
@@ -338,6 +368,31 @@ impl<'m, 'o> Planner<'m, 'o> {
     /// Threads for evaluating the colony (default: the current rayon pool).
     pub fn threads(mut self, n: Option<usize>) -> Self {
         self.threads = n;
+        self
+    }
+
+    /// What the routes are optimised for (default: (length, safety) for the
+    /// multi-objective algorithms, length for ABC). [`Objectives::LengthSafetyAndSmoothness`]
+    /// adds the total turning as a third objective; ABC takes only
+    /// [`Objectives::LengthOnly`].
+    pub fn objectives(mut self, objectives: Objectives) -> Self {
+        self.objectives = Some(objectives);
+        self
+    }
+
+    /// The robot's minimum turn radius R (world units; default 0: routes are polylines).
+    /// With R > 0 every corner of a route is filleted by the largest arc of radius ≥ R
+    /// that fits ([`smooth::fillet`]); a route counts as feasible only if that path is
+    /// collision-free, and its length and safety are the path's.
+    pub fn min_turn_radius(mut self, radius: f64) -> Self {
+        self.min_turn_radius = radius;
+        self
+    }
+
+    /// Stop after this many objective evaluations as well (default: none, only the
+    /// iterations and patience stop a run); for comparisons at equal evaluations.
+    pub fn max_evaluations(mut self, budget: Option<u64>) -> Self {
+        self.max_evaluations = budget;
         self
     }
 
@@ -424,17 +479,32 @@ impl<'m, 'o> Planner<'m, 'o> {
                 self.map.bounds(),
             )
         };
-        let objectives = if self.algorithm.is_multi_objective() {
-            Objectives::LengthAndSafety
-        } else {
-            Objectives::LengthOnly
+        if !(self.min_turn_radius >= 0.0 && self.min_turn_radius.is_finite()) {
+            return Err(PlanError::InvalidSetting(format!(
+                "minimum turn radius must be finite and at least 0, got {}",
+                self.min_turn_radius
+            )));
+        }
+        if self.max_evaluations == Some(0) {
+            return Err(PlanError::InvalidSetting(
+                "max evaluations must be at least 1".into(),
+            ));
+        }
+        let objectives = match (self.objectives, self.algorithm.is_multi_objective()) {
+            (None, true) => Objectives::LengthAndSafety,
+            (None, false) | (Some(Objectives::LengthOnly), false) => Objectives::LengthOnly,
+            (Some(o), true) => o,
+            (Some(o), false) => {
+                return Err(PlanError::InvalidSetting(format!(
+                    "{} optimises length alone: objectives '{o}' need a multi-objective algorithm",
+                    self.algorithm
+                )))
+            }
         };
-        Ok(PathProblem::new(
-            self.map,
-            decoder,
-            self.safe_distance,
-            objectives,
-        ))
+        Ok(
+            PathProblem::new(self.map, decoder, self.safe_distance, objectives)
+                .with_min_turn_radius(self.min_turn_radius),
+        )
     }
 
     /// Runs the plan: guides, colony and tightening all on `threads` threads (default:
@@ -472,7 +542,9 @@ impl<'m, 'o> Planner<'m, 'o> {
             colony: self.colony,
             ..AlgorithmSettings::new(self.algorithm)
         };
-        let options = RunOptions::new(self.seed, Termination::cycles(self.iterations));
+        let mut termination = Termination::cycles(self.iterations);
+        termination.max_evaluations = self.max_evaluations;
+        let options = RunOptions::new(self.seed, termination);
         let iterations = self.iterations;
         // Reserve for a typical run only: `iterations` may be huge (a run stopped by an
         // observer or the patience rule), and the history grows as cycles complete.
@@ -481,6 +553,7 @@ impl<'m, 'o> Planner<'m, 'o> {
         let mut stall = Stall::new(
             self.patience
                 .unwrap_or_else(|| default_patience(self.encoding)),
+            std::f64::consts::PI * problem.decoder().waypoints() as f64,
         );
         let mut watch = |r: &CycleReport<'_>| {
             let point = history_point(r);
@@ -501,6 +574,8 @@ impl<'m, 'o> Planner<'m, 'o> {
         let tighten = problem.decoder().encoding() == Encoding::Guided;
         let routes = routes_of(&problem, &result.solutions, tighten);
         Ok(PlanResult {
+            objectives: problem.objectives(),
+            min_turn_radius: problem.min_turn_radius(),
             routes,
             evaluations: result.evaluations,
             cycles: result.cycles,
@@ -514,15 +589,18 @@ impl<'m, 'o> Planner<'m, 'o> {
 struct Stall {
     patience: Option<usize>,
     reference_length: Option<f64>,
+    /// The reference smoothness of three-objective fronts (π per interior waypoint).
+    reference_turning: f64,
     best: f64,
     since: usize,
 }
 
 impl Stall {
-    fn new(patience: Option<usize>) -> Self {
+    fn new(patience: Option<usize>, reference_turning: f64) -> Self {
         Self {
             patience,
             reference_length: None,
+            reference_turning,
             best: 0.0,
             since: 0,
         }
@@ -533,11 +611,11 @@ impl Stall {
         let Some(patience) = self.patience else {
             return false;
         };
-        let points: Vec<[f64; 2]> = r
+        let points: Vec<&[f64]> = r
             .front
             .iter()
-            .filter(|s| s.is_feasible() && s.objectives.len() == 2)
-            .map(|s| [s.objectives[0], s.objectives[1]])
+            .filter(|s| s.is_feasible() && matches!(s.objectives.len(), 2 | 3))
+            .map(|s| s.objectives.as_slice())
             .collect();
         if points.is_empty() {
             return false;
@@ -545,7 +623,9 @@ impl Stall {
         let l = *self
             .reference_length
             .get_or_insert_with(|| 2.0 * points.iter().map(|p| p[0]).fold(f64::INFINITY, f64::min));
-        let hv = imoabc_core::indicators::hypervolume(&points, &[l, 0.0]).unwrap_or(0.0);
+        let reference = [l, 0.0, self.reference_turning];
+        let hv = imoabc_core::indicators::hypervolume(&points, &reference[..points[0].len()])
+            .unwrap_or(0.0);
         if hv > self.best * (1.0 + PATIENCE_GAIN) {
             self.best = hv;
             self.since = 0;
@@ -578,122 +658,190 @@ fn history_point(r: &CycleReport<'_>) -> HistoryPoint {
 /// [`fill_front`].
 pub const FILL_ROUTES: usize = 20;
 
+/// A route measured for the result: its polyline, length, safety and smoothness (of the
+/// filleted path when there is one).
+struct Measured {
+    points: Vec<Point>,
+    length: f64,
+    safety: f64,
+    smoothness: f64,
+    fillet: Option<FilletedPath>,
+}
+
+/// Measures a collision-free polyline of clearance `safety`: as it is, or through its
+/// filleted path when the problem has a minimum turn radius (`None` when that path cannot
+/// be made or collides, see [`PathProblem`]).
+fn measure(problem: &PathProblem<'_>, points: Vec<Point>, safety: f64) -> Option<Measured> {
+    let smoothness = turning(&points);
+    match problem.fillet(&points) {
+        None => Some(Measured {
+            length: guides::polyline_length(&points),
+            points,
+            safety,
+            smoothness,
+            fillet: None,
+        }),
+        Some(Err(_)) => None,
+        Some(Ok(path)) => {
+            let safety = problem.safety_of(&path.points());
+            (safety > path.tolerance).then_some(Measured {
+                length: path.length,
+                points,
+                safety,
+                smoothness,
+                fillet: Some(path),
+            })
+        }
+    }
+}
+
 /// Fills the largest safety gaps of a guided front: while it has fewer than
 /// [`FILL_ROUTES`] non-dominated routes, the route below the widest remaining gap is
 /// [`polish::inflate`]d to the gap's middle clearance (same corridor, tightened); a result
 /// shorter than the route above the gap is a new Pareto route, else the gap is left. Each
-/// gap is tried once, so this ends after at most `2 · FILL_ROUTES` inflations.
-fn fill_front(problem: &PathProblem<'_>, routes: &mut Vec<(Vec<Point>, f64, f64)>) {
+/// gap is tried once, so this ends after at most `2 · FILL_ROUTES` inflations. Gaps are
+/// those of the (length, safety) projection, whatever the objectives.
+fn fill_front(problem: &PathProblem<'_>, routes: &mut Vec<Measured>) {
     let map = problem.map();
     let mut tried: Vec<(f64, f64)> = Vec::new();
     for _ in 0..2 * FILL_ROUTES {
         // The non-dominated routes by rising safety (and length).
-        let objective = |i: usize| [routes[i].1, -routes[i].2];
+        let objective = |i: usize| [routes[i].length, -routes[i].safety];
         let mut front: Vec<usize> = (0..routes.len())
             .filter(|&i| {
                 !(0..routes.len())
                     .any(|j| imoabc_core::pareto::pareto_dominates(&objective(j), &objective(i)))
             })
             .collect();
-        front.sort_by(|&a, &b| routes[a].2.total_cmp(&routes[b].2));
-        front.dedup_by(|a, b| routes[*a].1 == routes[*b].1 && routes[*a].2 == routes[*b].2);
+        front.sort_by(|&a, &b| routes[a].safety.total_cmp(&routes[b].safety));
+        front.dedup_by(|a, b| {
+            routes[*a].length == routes[*b].length && routes[*a].safety == routes[*b].safety
+        });
         if front.len() >= FILL_ROUTES {
             return;
         }
         let gap = front
             .windows(2)
             .map(|w| (w[0], w[1]))
-            .filter(|&(lo, hi)| !tried.contains(&(routes[lo].2, routes[hi].2)))
+            .filter(|&(lo, hi)| !tried.contains(&(routes[lo].safety, routes[hi].safety)))
             .max_by(|a, b| {
-                (routes[a.1].2 - routes[a.0].2).total_cmp(&(routes[b.1].2 - routes[b.0].2))
+                (routes[a.1].safety - routes[a.0].safety)
+                    .total_cmp(&(routes[b.1].safety - routes[b.0].safety))
             });
         let Some((lo, hi)) = gap else {
             return;
         };
-        tried.push((routes[lo].2, routes[hi].2));
-        let target = 0.5 * (routes[lo].2 + routes[hi].2);
-        let Some(points) = polish::inflate(map, &routes[lo].0, target) else {
+        tried.push((routes[lo].safety, routes[hi].safety));
+        let target = 0.5 * (routes[lo].safety + routes[hi].safety);
+        let Some(points) = polish::inflate(map, &routes[lo].points, target) else {
             continue;
         };
+        if map.polyline_collides(&points) {
+            continue;
+        }
         let safety = problem.safety_of(&points);
-        let length = guides::polyline_length(&points);
-        if safety > routes[lo].2 && length < routes[hi].1 && !map.polyline_collides(&points) {
-            routes.push((points, length, safety));
+        let Some(m) = measure(problem, points, safety) else {
+            continue;
+        };
+        if m.safety > routes[lo].safety && m.length < routes[hi].length {
+            routes.push(m);
         }
     }
 }
 
 /// Turns the optimizer's feasible set into routes: recomputes length and safety from the
 /// decoded waypoints (after [`polish::tighten`]ing each at its own safety when `tighten`
-/// is set), drops any route that an exact segment test finds colliding (none should),
-/// fills the largest safety gaps of a guided front ([`fill_front`]), merges routes with
-/// the same rounded (length, safety), keeps the non-dominated ones and ranks them by fuzzy
-/// membership over (length, −safety).
+/// is set; with smoothness as an objective or a minimum turn radius the untightened route
+/// is offered too, since tightening may turn more or leave no room for fillets), drops any
+/// route that an exact segment test finds colliding (none should) or whose fillets fail,
+/// fills the largest safety gaps of a guided front ([`fill_front`]), merges routes with the
+/// same rounded objectives, keeps the non-dominated ones and ranks them by fuzzy
+/// membership over the plan's objectives (length, −safety, and smoothness when selected).
 fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution], tighten: bool) -> Vec<Route> {
     use rayon::prelude::*;
     let map = problem.map();
-    let measured: Vec<Option<(Vec<Point>, f64, f64)>> = solutions
+    let keep_raw =
+        !tighten || problem.objectives().has_smoothness() || problem.min_turn_radius() > 0.0;
+    let measured: Vec<Vec<Measured>> = solutions
         .par_iter()
         .map(|s| {
-            let mut points = problem.route(&s.x);
-            if map.polyline_collides(&points) {
-                return None;
+            let mut out = Vec::new();
+            let raw = problem.route(&s.x);
+            if map.polyline_collides(&raw) {
+                return out;
             }
-            let mut safety = problem.safety_of_points(&points);
+            let raw_safety = problem.safety_of_points(&raw);
             if tighten {
-                points = polish::subdivide(&points);
-                polish::tighten(map, &mut points, safety);
-                if map.polyline_collides(&points) {
-                    return None;
+                let mut points = polish::subdivide(&raw);
+                polish::tighten(map, &mut points, raw_safety);
+                if !map.polyline_collides(&points) {
+                    let safety = problem.safety_of(&points);
+                    out.extend(measure(problem, points, safety));
                 }
-                safety = problem.safety_of(&points);
             }
-            let length = guides::polyline_length(&points);
-            Some((points, length, safety))
+            if keep_raw {
+                out.extend(measure(problem, raw, raw_safety));
+            }
+            out
         })
         .collect();
-    let mut measured: Vec<(Vec<Point>, f64, f64)> = measured.into_iter().flatten().collect();
+    let mut measured: Vec<Measured> = measured.into_iter().flatten().collect();
     if tighten {
         fill_front(problem, &mut measured);
     }
-    let mut routes: Vec<Route> = Vec::new();
-    for (points, length, safety) in measured {
-        let key = |l: f64, f: f64| ((l * 1e9).round(), (f * 1e9).round());
-        if routes
-            .iter()
-            .any(|r| key(r.length, r.safety) == key(length, safety))
-        {
+    let three = problem.objectives().has_smoothness();
+    let objective_vector = |m: &Measured| {
+        let mut v = vec![m.length, -m.safety];
+        if three {
+            v.push(m.smoothness);
+        }
+        v
+    };
+    let mut routes: Vec<(Route, Vec<f64>)> = Vec::new();
+    for m in measured {
+        let v = objective_vector(&m);
+        let key = |v: &[f64]| v.iter().map(|x| (x * 1e9).round()).collect::<Vec<f64>>();
+        if routes.iter().any(|(_, w)| key(w) == key(&v)) {
             continue;
         }
-        routes.push(Route {
-            rank: 0,
-            waypoints: points.iter().map(|p| [p.x, p.y]).collect(),
-            length,
-            safety,
-            membership: 0.0,
-        });
+        routes.push((
+            Route {
+                rank: 0,
+                waypoints: m.points.iter().map(|p| [p.x, p.y]).collect(),
+                length: m.length,
+                safety: m.safety,
+                smoothness: m.smoothness,
+                membership: 0.0,
+                fillet: m.fillet,
+            },
+            v,
+        ));
     }
-    // Keep only the non-dominated routes in (length, −safety).
-    let objectives: Vec<[f64; 2]> = routes.iter().map(|r| [r.length, -r.safety]).collect();
-    let keep: Vec<bool> = objectives
+    // Keep only the non-dominated routes.
+    let keep: Vec<bool> = routes
         .iter()
-        .map(|a| {
-            !objectives
+        .map(|(_, a)| {
+            !routes
                 .iter()
-                .any(|b| imoabc_core::pareto::pareto_dominates(b, a))
+                .any(|(_, b)| imoabc_core::pareto::pareto_dominates(b, a))
         })
         .collect();
-    let mut kept: Vec<Route> = routes
+    let kept: Vec<(Route, Vec<f64>)> = routes
         .into_iter()
         .zip(keep)
         .filter(|(_, k)| *k)
         .map(|(r, _)| r)
         .collect();
-    let points: Vec<[f64; 2]> = kept.iter().map(|r| [r.length, -r.safety]).collect();
-    let refs: Vec<&[f64]> = points.iter().map(|p| p.as_slice()).collect();
-    for (r, m) in kept.iter_mut().zip(fuzzy_membership(&refs)) {
-        r.membership = m;
-    }
+    let refs: Vec<&[f64]> = kept.iter().map(|(_, v)| v.as_slice()).collect();
+    let memberships = fuzzy_membership(&refs);
+    let mut kept: Vec<Route> = kept
+        .into_iter()
+        .zip(memberships)
+        .map(|((mut r, _), m)| {
+            r.membership = m;
+            r
+        })
+        .collect();
     kept.sort_by(|a, b| {
         b.membership
             .total_cmp(&a.membership)

@@ -2,16 +2,92 @@
 //! route inside obstacles or outside the map as its constraint violation.
 
 use super::encoding::Decoder;
+use super::smooth::{fillet, fillet_tolerance, turning, FilletFailure, FilletedPath};
 use imoabc_core::Problem;
 use imoabc_geometry::{ObstacleMap, Point};
+use serde::{Deserialize, Serialize};
 
 /// What a route is optimised for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Objectives {
-    /// Two objectives, both minimised: (length, −safety) (eq. 4).
+    /// Two objectives, both minimised: (length, −safety) (eq. 4). The default.
+    #[default]
     LengthAndSafety,
+    /// Three objectives, all minimised: (length, −safety, smoothness), smoothness being
+    /// the total turning ([`turning`]).
+    LengthSafetyAndSmoothness,
     /// One objective: the length (the paper's single-objective ABC baseline).
     LengthOnly,
+}
+
+impl Objectives {
+    /// Every objective set, as named by [`Objectives::name`].
+    pub const ALL: [Objectives; 3] = [
+        Objectives::LengthAndSafety,
+        Objectives::LengthSafetyAndSmoothness,
+        Objectives::LengthOnly,
+    ];
+
+    /// The objectives' names in order: "length", "safety", "smoothness".
+    pub fn names(self) -> &'static [&'static str] {
+        match self {
+            Objectives::LengthAndSafety => &["length", "safety"],
+            Objectives::LengthSafetyAndSmoothness => &["length", "safety", "smoothness"],
+            Objectives::LengthOnly => &["length"],
+        }
+    }
+
+    /// The names joined by commas, as the CLI's `--objectives` takes them.
+    pub fn name(self) -> String {
+        self.names().join(",")
+    }
+
+    /// Number of objectives.
+    pub fn count(self) -> usize {
+        self.names().len()
+    }
+
+    /// Whether smoothness is one of them.
+    pub fn has_smoothness(self) -> bool {
+        self == Objectives::LengthSafetyAndSmoothness
+    }
+
+    /// The set named by `names` ("length", "safety", "smoothness", in this order).
+    pub fn from_names<S: AsRef<str>>(names: &[S]) -> Result<Self, String> {
+        let wanted: Vec<String> = names
+            .iter()
+            .map(|s| s.as_ref().trim().to_ascii_lowercase())
+            .collect();
+        Self::ALL
+            .into_iter()
+            .find(|o| {
+                o.names()
+                    .iter()
+                    .copied()
+                    .eq(wanted.iter().map(String::as_str))
+            })
+            .ok_or_else(|| {
+                format!(
+                    "unknown objectives '{}' (expected {})",
+                    wanted.join(","),
+                    Self::ALL.map(Self::name).join(" or ")
+                )
+            })
+    }
+}
+
+impl std::str::FromStr for Objectives {
+    type Err = String;
+    /// Parses "length,safety", "length,safety,smoothness" or "length".
+    fn from_str(s: &str) -> Result<Self, String> {
+        Self::from_names(&s.split(',').collect::<Vec<_>>())
+    }
+}
+
+impl std::fmt::Display for Objectives {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.name())
+    }
 }
 
 /// Violation charged to a route whose only contact with the obstacles is passing through
@@ -28,11 +104,18 @@ pub const PINCH_VIOLATION: f64 = 1e-6;
 ///   finite value).
 /// * Violation: the length of the route inside obstacles plus the length outside the
 ///   map box, plus [`PINCH_VIOLATION`] when it passes through a pinch point only.
+/// * Smoothness (third objective when selected): the total turning ([`turning`]).
+/// * With a minimum turn radius R > 0 ([`PathProblem::with_min_turn_radius`]): length
+///   and safety are those of the filleted path ([`fillet`]), and a route whose corners
+///   cannot all be filleted collision-free with radius ≥ R is infeasible, its violation
+///   being [`FilletFailure::violation`].
 pub struct PathProblem<'m> {
     map: &'m ObstacleMap,
     decoder: Decoder,
     safety_cap: f64,
     objectives: Objectives,
+    min_turn_radius: f64,
+    tolerance: f64,
 }
 
 impl<'m> PathProblem<'m> {
@@ -51,7 +134,33 @@ impl<'m> PathProblem<'m> {
             decoder,
             safety_cap,
             objectives,
+            min_turn_radius: 0.0,
+            tolerance: fillet_tolerance(map),
         }
+    }
+
+    /// The same problem for a robot of minimum turn radius `radius` (0: no fillets, the
+    /// routes as polylines). `radius` must be finite and non-negative.
+    pub fn with_min_turn_radius(mut self, radius: f64) -> Self {
+        self.min_turn_radius = radius;
+        self
+    }
+
+    /// The minimum turn radius (0: none).
+    pub fn min_turn_radius(&self) -> f64 {
+        self.min_turn_radius
+    }
+
+    /// The objectives.
+    pub fn objectives(&self) -> Objectives {
+        self.objectives
+    }
+
+    /// The filleted path of the route through `points` for this problem's minimum turn
+    /// radius (`None` when there is none).
+    pub fn fillet(&self, points: &[Point]) -> Option<Result<FilletedPath, FilletFailure>> {
+        (self.min_turn_radius > 0.0)
+            .then(|| fillet(self.map, points, self.min_turn_radius, self.tolerance))
     }
 
     /// The decoder.
@@ -163,10 +272,7 @@ impl Problem for PathProblem<'_> {
     }
 
     fn n_objectives(&self) -> usize {
-        match self.objectives {
-            Objectives::LengthAndSafety => 2,
-            Objectives::LengthOnly => 1,
-        }
+        self.objectives.count()
     }
 
     fn bounds(&self) -> Vec<(f64, f64)> {
@@ -186,8 +292,15 @@ impl Problem for PathProblem<'_> {
     /// the box, and the costlier inside-length walk runs only for routes of safety 0.
     fn evaluate(&self, x: &[f64], objectives: &mut [f64]) -> f64 {
         let points = self.decoder.route(x);
+        if self.objectives.has_smoothness() {
+            objectives[2] = turning(&points);
+        }
+        if self.min_turn_radius > 0.0 {
+            return self.evaluate_filleted(&points, objectives);
+        }
+        let with_safety = self.objectives != Objectives::LengthOnly;
         let mut safety = 0.0;
-        if self.objectives == Objectives::LengthAndSafety {
+        if with_safety {
             safety = self.safety_of_points(&points);
             if safety > 0.0 {
                 let (length, outside) = self.length_and_outside(&points);
@@ -198,10 +311,41 @@ impl Problem for PathProblem<'_> {
         }
         let (length, violation) = self.length_and_violation(&points);
         objectives[0] = length;
-        if self.objectives == Objectives::LengthAndSafety {
+        if with_safety {
             // Infeasible routes need no clearance: Deb's rules compare their violations.
             objectives[1] = if violation > 0.0 { 0.0 } else { -safety };
         }
         violation
+    }
+}
+
+impl PathProblem<'_> {
+    /// [`Problem::evaluate`]'s length, safety and violation with fillets: those of the
+    /// polyline while it collides, else those of its filleted path, the fillet's failure
+    /// being the violation. A filleted path counts as colliding unless its samples keep a
+    /// clearance above the sampling tolerance (so the exact arcs are collision-free).
+    fn evaluate_filleted(&self, points: &[Point], objectives: &mut [f64]) -> f64 {
+        let with_safety = self.objectives != Objectives::LengthOnly;
+        let (length, violation) = self.length_and_violation(points);
+        objectives[0] = length;
+        if with_safety {
+            objectives[1] = 0.0;
+        }
+        if violation > 0.0 {
+            return violation;
+        }
+        let path = match fillet(self.map, points, self.min_turn_radius, self.tolerance) {
+            Ok(path) => path,
+            Err(failure) => return failure.violation(),
+        };
+        objectives[0] = path.length;
+        if with_safety {
+            let safety = self.safety_of_points(&path.points());
+            if safety <= self.tolerance {
+                return PINCH_VIOLATION;
+            }
+            objectives[1] = -safety;
+        }
+        0.0
     }
 }

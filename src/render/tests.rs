@@ -31,12 +31,16 @@ fn route(rank: usize, waypoints: Vec<[f64; 2]>, safety: f64, membership: f64) ->
         waypoints,
         length,
         safety,
+        smoothness: 0.0,
         membership,
+        fillet: None,
     }
 }
 
 fn result(routes: Vec<Route>) -> PlanResult {
     PlanResult {
+        objectives: Default::default(),
+        min_turn_radius: 0.0,
         routes,
         evaluations: 100,
         cycles: 10,

@@ -11,7 +11,7 @@ use numpy::ndarray::Array1;
 use numpy::{IntoPyArray, PyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
+use pyo3::types::{PyDict, PyList, PyTuple};
 use std::ops::ControlFlow;
 use std::sync::Arc;
 
@@ -49,14 +49,48 @@ impl Route {
         self.inner.safety
     }
 
-    /// Fuzzy membership (eq. 11-12) over (length, -safety); a result's memberships sum to 1.
+    /// Smoothness: the total turning of the route in radians (the sum of the absolute
+    /// heading changes at its interior waypoints; 0 for a straight line).
+    #[getter]
+    fn smoothness(&self) -> f64 {
+        self.inner.smoothness
+    }
+
+    /// Fuzzy membership (eq. 11-12) over the plan's objectives; a result's memberships sum
+    /// to 1.
     #[getter]
     fn membership(&self) -> f64 {
         self.inner.membership
     }
 
-    /// The route as a dict (rank, waypoints as a list of [x, y], length, safety, membership),
-    /// the shape of one route in the CLI's JSON.
+    /// With `min_turn_radius > 0`: the curvature-bounded path as a dict, "arcs" (a list of
+    /// dicts with "centre", "radius", "start_angle", "end_angle"), "polyline" (an (n, 2)
+    /// float64 array sampling the path densely), "length" and "tolerance"; else None.
+    #[getter]
+    fn fillet<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        let Some(f) = &self.inner.fillet else {
+            return Ok(None);
+        };
+        let d = PyDict::new(py);
+        let arcs = PyList::empty(py);
+        for a in &f.arcs {
+            let arc = PyDict::new(py);
+            arc.set_item("centre", a.centre.to_vec())?;
+            arc.set_item("radius", a.radius)?;
+            arc.set_item("start_angle", a.start_angle)?;
+            arc.set_item("end_angle", a.end_angle)?;
+            arcs.append(arc)?;
+        }
+        d.set_item("arcs", arcs)?;
+        d.set_item("polyline", arrays::matrix(&f.polyline, 2).into_pyarray(py))?;
+        d.set_item("length", f.length)?;
+        d.set_item("tolerance", f.tolerance)?;
+        Ok(Some(d))
+    }
+
+    /// The route as a dict (rank, waypoints as a list of [x, y], length, safety,
+    /// smoothness, membership, and fillet when there is one), the shape of one route in
+    /// the CLI's JSON.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
         d.set_item("rank", self.inner.rank)?;
@@ -70,16 +104,24 @@ impl Route {
         )?;
         d.set_item("length", self.inner.length)?;
         d.set_item("safety", self.inner.safety)?;
+        d.set_item("smoothness", self.inner.smoothness)?;
         d.set_item("membership", self.inner.membership)?;
+        if let Some(f) = &self.inner.fillet {
+            // The JSON's shape: plain lists, as serde writes them.
+            let json = serde_json::to_string(f).unwrap_or_default();
+            let value = py.import("json")?.call_method1("loads", (json,))?;
+            d.set_item("fillet", value)?;
+        }
         Ok(d)
     }
 
     fn __repr__(&self) -> String {
         format!(
-            "Route(rank={}, length={:.4}, safety={:.4}, membership={:.4}, {} points)",
+            "Route(rank={}, length={:.4}, safety={:.4}, smoothness={:.4}, membership={:.4}, {} points)",
             self.inner.rank,
             self.inner.length,
             self.inner.safety,
+            self.inner.smoothness,
             self.inner.membership,
             self.inner.waypoints.len()
         )
@@ -124,10 +166,27 @@ impl PlanResult {
         self.inner.best().map(route)
     }
 
-    /// The Pareto front as an (m, 2) float64 array of (length, safety), in route order.
+    /// The Pareto front in route order: an (m, 2) float64 array of (length, safety), or
+    /// (m, 3) of (length, safety, smoothness) when smoothness is an objective.
     #[getter]
     fn front<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        arrays::matrix(self.inner.front(), 2).into_pyarray(py)
+        if self.inner.objectives.has_smoothness() {
+            arrays::matrix(self.inner.front3(), 3).into_pyarray(py)
+        } else {
+            arrays::matrix(self.inner.front(), 2).into_pyarray(py)
+        }
+    }
+
+    /// The objectives the routes were optimised for, e.g. ("length", "safety").
+    #[getter]
+    fn objectives<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        PyTuple::new(py, self.inner.objectives.names())
+    }
+
+    /// The minimum turn radius the routes were filleted with (0: none).
+    #[getter]
+    fn min_turn_radius(&self) -> f64 {
+        self.inner.min_turn_radius
     }
 
     /// Objective evaluations spent.
@@ -335,8 +394,13 @@ fn show(
 /// through doors and round blocks) or "paper" (the paper's line encoding, 6 waypoints);
 /// `encoding`, when given, overrides the preset's: "guided", "line" (lateral offsets
 /// across start->goal) or "free" (x, y per waypoint). `patience` stops a run after that
-/// many cycles without a gain of the archive's hypervolume (`None`: 20 for the guided
-/// encoding, never for line and free; 0: never). The same
+/// many cycles without a gain of the archive's hypervolume (`None`: 10 for the guided
+/// encoding, never for line and free; 0: never). `objectives` is ("length", "safety")
+/// by default; ("length", "safety", "smoothness") (or the string
+/// "length,safety,smoothness") adds the total turning as a third objective.
+/// `min_turn_radius` > 0 fillets every corner with an arc of at least that radius and
+/// keeps only routes whose filleted path is collision-free (their length and safety are
+/// the path's; `Route.fillet` has the arcs). The same
 /// seed gives the same routes for any thread count, and the same routes as the Rust API
 /// and the CLI. `progress=True` draws a progress line on stderr; a callable is called
 /// with a `Progress` after every cycle (from a worker thread, holding the GIL) and stops
@@ -349,12 +413,14 @@ fn show(
 #[pyo3(signature = (
     map, start = None, goal = None, algorithm = "imoabc", colony = 100, iterations = 200,
     waypoints = 6, encoding = None, safe_distance = None, seed = None, threads = None,
-    progress = None, preset = "guided", patience = None
+    progress = None, preset = "guided", patience = None, objectives = None,
+    min_turn_radius = 0.0
 ))]
 #[pyo3(
     text_signature = "(map, start=None, goal=None, algorithm='imoabc', colony=100, iterations=200, \
                       waypoints=6, encoding=None, safe_distance=None, seed=None, threads=None, \
-                      progress=False, preset='guided', patience=None)"
+                      progress=False, preset='guided', patience=None, objectives=None, \
+                      min_turn_radius=0.0)"
 )]
 #[allow(clippy::too_many_arguments)]
 pub fn plan(
@@ -373,8 +439,14 @@ pub fn plan(
     progress: Option<&Bound<'_, PyAny>>,
     preset: &str,
     patience: Option<i64>,
+    objectives: Option<&Bound<'_, PyAny>>,
+    min_turn_radius: f64,
 ) -> PyResult<PlanResult> {
     let kind: AlgorithmKind = algorithm.parse().map_err(PyValueError::new_err)?;
+    let objectives = objectives
+        .filter(|o| !o.is_none())
+        .map(objectives_of)
+        .transpose()?;
     let preset: Preset = preset.parse().map_err(PyValueError::new_err)?;
     let encoding: Encoding = match encoding {
         Some(e) => e.parse().map_err(PyValueError::new_err)?,
@@ -425,8 +497,12 @@ pub fn plan(
                 .encoding(encoding)
                 .patience(patience)
                 .safe_distance(safe_distance)
+                .min_turn_radius(min_turn_radius)
                 .seed(seed)
                 .threads(threads);
+            if let Some(o) = objectives {
+                planner = planner.objectives(o);
+            }
             if let Some(s) = start {
                 planner = planner.start(s);
             }
@@ -456,4 +532,17 @@ pub fn plan(
         inner: result,
         meta,
     })
+}
+
+/// `objectives=`: a comma-separated string or a sequence of names.
+fn objectives_of(o: &Bound<'_, PyAny>) -> PyResult<planner::Objectives> {
+    if let Ok(s) = o.extract::<String>() {
+        return s.parse().map_err(PyValueError::new_err);
+    }
+    let names: Vec<String> = o.extract().map_err(|_| {
+        PyValueError::new_err(format!(
+            "objectives must be a string or a sequence of strings, got {o}"
+        ))
+    })?;
+    planner::Objectives::from_names(&names).map_err(PyValueError::new_err)
 }

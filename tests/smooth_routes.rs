@@ -1,0 +1,276 @@
+//! Issue 13: smoothness as a third objective, and curvature-bounded (filleted) routes,
+//! checked against independent references: the raw pixels for collisions and clearance,
+//! hand-computed turning, Pareto dominance by brute force.
+
+use imoabc::algorithm::AlgorithmKind;
+use imoabc::core::Problem;
+use imoabc::geometry::raster_reference::PixelReference;
+use imoabc::geometry::{ObstacleMap, Point};
+use imoabc::planner::{
+    turning, Decoder, Encoding, Objectives, PathProblem, PlanResult, Planner, Route,
+};
+
+fn bundled(n: usize) -> ObstacleMap {
+    let path = format!("{}/maps/map{n}.bmp", env!("CARGO_MANIFEST_DIR"));
+    ObstacleMap::load(&path).expect("bundled map loads")
+}
+
+fn points(w: &[[f64; 2]]) -> Vec<Point> {
+    w.iter().map(|p| Point::new(p[0], p[1])).collect()
+}
+
+fn plan(map: &ObstacleMap, objectives: Objectives, radius: f64, threads: usize) -> PlanResult {
+    Planner::new(map)
+        .start([0.0, 0.0])
+        .goal([100.0, 100.0])
+        .objectives(objectives)
+        .min_turn_radius(radius)
+        .iterations(40)
+        .colony(30)
+        .seed(3)
+        .threads(Some(threads))
+        .plan()
+        .unwrap()
+}
+
+/// The least distance from the polyline to an obstacle pixel, by the pixel reference.
+fn pixel_clearance(pixels: &PixelReference, line: &[Point]) -> f64 {
+    line.windows(2)
+        .map(|w| pixels.segment_distance(w[0], w[1]))
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn objectives_are_named_as_the_cli_takes_them() {
+    for o in Objectives::ALL {
+        assert_eq!(o.name().parse::<Objectives>(), Ok(o));
+        assert_eq!(o.count(), o.names().len());
+    }
+    assert_eq!(
+        "Length, Safety ,smoothness".parse::<Objectives>(),
+        Ok(Objectives::LengthSafetyAndSmoothness)
+    );
+    let err = "safety,length".parse::<Objectives>().unwrap_err();
+    assert!(err.contains("length,safety,smoothness"), "{err}");
+    assert!("length,smoothness".parse::<Objectives>().is_err());
+}
+
+#[test]
+fn a_zero_turn_radius_gives_back_the_polyline_routes() {
+    let map = bundled(2);
+    let plain = Planner::new(&map).iterations(30).seed(5).plan().unwrap();
+    let zero = Planner::new(&map)
+        .iterations(30)
+        .seed(5)
+        .min_turn_radius(0.0)
+        .plan()
+        .unwrap();
+    assert_eq!(plain, zero);
+    assert!(!plain.routes.is_empty());
+    assert!(plain.routes.iter().all(|r| r.fillet.is_none()));
+    // Smoothness is reported for every route, and is its waypoints' total turning.
+    for r in &plain.routes {
+        assert!((r.smoothness - turning(&points(&r.waypoints))).abs() < 1e-12);
+    }
+}
+
+/// Every filleted route: arcs of radius ≥ R, a collision-free sampled path on the raw
+/// pixels, the route's length and safety those of the path.
+fn assert_drivable(map: &ObstacleMap, routes: &[Route], radius: f64) {
+    let pixels = PixelReference::new(map.occupancy().unwrap());
+    assert!(!routes.is_empty(), "no route to check");
+    for r in routes {
+        let path = r.fillet.as_ref().expect("every route is filleted");
+        assert!(path.arcs.iter().all(|a| a.radius >= radius));
+        let line = points(&path.polyline);
+        assert_eq!(line.first(), points(&r.waypoints).first());
+        assert_eq!(line.last(), points(&r.waypoints).last());
+        for w in line.windows(2) {
+            assert!(
+                !pixels.segment_meets_interior(w[0], w[1]),
+                "{} -> {} meets an obstacle pixel",
+                w[0],
+                w[1]
+            );
+        }
+        let clearance = pixel_clearance(&pixels, &line);
+        assert!(
+            clearance > path.tolerance,
+            "clearance {clearance} within the tolerance"
+        );
+        assert!(
+            (clearance - r.safety).abs() < 1e-6,
+            "safety {} is not the path's clearance {clearance}",
+            r.safety
+        );
+        assert_eq!(r.length, path.length);
+        // The exact path is longer than its chords and no longer than the waypoints.
+        let chords: f64 = line.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        let polyline: f64 = points(&r.waypoints)
+            .windows(2)
+            .map(|w| (w[1] - w[0]).norm())
+            .sum();
+        assert!(chords <= path.length + 1e-9 && path.length <= polyline + 1e-9);
+    }
+}
+
+#[test]
+fn filleted_routes_are_drivable_on_the_raw_pixels() {
+    for (m, radius) in [(1, 3.0), (3, 1.5)] {
+        let map = bundled(m);
+        let result = plan(&map, Objectives::LengthAndSafety, radius, 2);
+        assert_eq!(result.min_turn_radius, radius);
+        assert_drivable(&map, &result.routes, radius);
+    }
+}
+
+#[test]
+fn the_optimizers_constraint_sees_fillets_that_fail() {
+    // On map 1 with the free encoding: random routes, evaluated with and without a turn
+    // radius. A route feasible with fillets is feasible without, and its filleted path is
+    // collision-free on the pixels; a collision-free route whose fillet fails is
+    // infeasible with the radius.
+    let map = bundled(1);
+    let pixels = PixelReference::new(map.occupancy().unwrap());
+    let (start, goal) = (Point::new(0.0, 0.0), Point::new(100.0, 100.0));
+    let decoder = || Decoder::new(Encoding::Free, start, goal, 3, map.bounds());
+    let plain = PathProblem::new(&map, decoder(), None, Objectives::LengthAndSafety);
+    let radius = 4.0;
+    let filleted = PathProblem::new(&map, decoder(), None, Objectives::LengthAndSafety)
+        .with_min_turn_radius(radius);
+    let mut rng = 0x2545F4914F6CDD1Du64;
+    let mut next = || {
+        rng ^= rng << 13;
+        rng ^= rng >> 7;
+        rng ^= rng << 17;
+        (rng >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (mut feasible, mut refused) = (0, 0);
+    for _ in 0..3000 {
+        let x: Vec<f64> = (0..6).map(|_| 100.0 * next()).collect();
+        let (mut a, mut b) = ([0.0; 2], [0.0; 2]);
+        let v_plain = plain.evaluate(&x, &mut a);
+        let v_fillet = filleted.evaluate(&x, &mut b);
+        let route = plain.route(&x);
+        match filleted.fillet(&route).unwrap() {
+            Ok(path) if v_plain == 0.0 => {
+                let line = path.points();
+                let free = line
+                    .windows(2)
+                    .all(|w| !pixels.segment_meets_interior(w[0], w[1]));
+                let clear = free && pixel_clearance(&pixels, &line) > path.tolerance;
+                assert_eq!(v_fillet == 0.0, clear, "route {x:?}");
+                if clear {
+                    feasible += 1;
+                    assert_eq!(b[0], path.length);
+                    assert!(b[0] <= a[0] + 1e-9);
+                }
+            }
+            Ok(_) => assert!(v_fillet > 0.0),
+            Err(failure) => {
+                assert!(v_fillet > 0.0, "route {x:?}: {failure:?}");
+                if v_plain == 0.0 {
+                    refused += 1;
+                    assert_eq!(v_fillet, failure.violation());
+                }
+            }
+        }
+    }
+    assert!(
+        feasible > 20 && refused > 20,
+        "feasible {feasible}, refused {refused}"
+    );
+}
+
+fn dominates(a: &[f64], b: &[f64]) -> bool {
+    a.iter().zip(b).all(|(x, y)| x <= y) && a.iter().zip(b).any(|(x, y)| x < y)
+}
+
+#[test]
+fn three_objective_fronts_are_non_dominated_and_ranked() {
+    let map = bundled(1);
+    for algorithm in [
+        AlgorithmKind::Imoabc,
+        AlgorithmKind::Moabc,
+        AlgorithmKind::Nsga2,
+        AlgorithmKind::Mopso,
+        AlgorithmKind::Mogwo,
+        AlgorithmKind::Mofa,
+    ] {
+        let result = Planner::new(&map)
+            .algorithm(algorithm)
+            .objectives(Objectives::LengthSafetyAndSmoothness)
+            .iterations(30)
+            .colony(30)
+            .seed(2)
+            .plan()
+            .unwrap();
+        assert_eq!(result.objectives, Objectives::LengthSafetyAndSmoothness);
+        let v: Vec<[f64; 3]> = result
+            .routes
+            .iter()
+            .map(|r| [r.length, -r.safety, r.smoothness])
+            .collect();
+        assert!(v.len() >= 5, "{algorithm}: {} routes", v.len());
+        for (i, a) in v.iter().enumerate() {
+            for b in &v {
+                assert!(!dominates(b, a), "{algorithm}: route {i} is dominated");
+            }
+        }
+        for r in &result.routes {
+            assert!((r.smoothness - turning(&points(&r.waypoints))).abs() < 1e-12);
+        }
+        let total: f64 = result.routes.iter().map(|r| r.membership).sum();
+        assert!((total - 1.0).abs() < 1e-9);
+        assert!(result
+            .routes
+            .windows(2)
+            .all(|w| w[0].membership >= w[1].membership));
+        // A third objective keeps routes the (length, safety) front would drop.
+        let dominated_in_2d = v
+            .iter()
+            .filter(|a| v.iter().any(|b| dominates(&b[..2], &a[..2])))
+            .count();
+        assert!(
+            dominated_in_2d > 0,
+            "{algorithm}: no route trades smoothness"
+        );
+    }
+}
+
+#[test]
+fn smooth_plans_are_the_same_on_one_and_two_threads() {
+    let map = bundled(4);
+    let a = plan(&map, Objectives::LengthSafetyAndSmoothness, 2.0, 1);
+    let b = plan(&map, Objectives::LengthSafetyAndSmoothness, 2.0, 2);
+    assert_eq!(a, b);
+    assert!(!a.routes.is_empty());
+    assert_drivable(&map, &a.routes, 2.0);
+}
+
+#[test]
+fn bad_smoothness_settings_are_clear_errors() {
+    let map = bundled(1);
+    let abc = Planner::new(&map)
+        .algorithm(AlgorithmKind::Abc)
+        .objectives(Objectives::LengthSafetyAndSmoothness)
+        .plan()
+        .unwrap_err()
+        .to_string();
+    assert!(abc.contains("abc optimises length alone"), "{abc}");
+    for r in [-1.0, f64::NAN, f64::INFINITY] {
+        let msg = Planner::new(&map)
+            .min_turn_radius(r)
+            .plan()
+            .unwrap_err()
+            .to_string();
+        assert!(msg.contains("minimum turn radius"), "{msg}");
+    }
+    // A radius no corner of the map can take leaves no route, which is not an error.
+    let none = Planner::new(&map)
+        .min_turn_radius(1e6)
+        .iterations(5)
+        .plan()
+        .unwrap();
+    assert!(none.routes.is_empty());
+}
