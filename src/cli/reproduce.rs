@@ -35,7 +35,51 @@ pub enum Experiment {
     Paths(PathsArgs),
     /// Table 2, Figures 4 and 5: IGD on UF1–UF6 for every multi-objective algorithm.
     Uf(ReproduceUfArgs),
+    /// Issue 13: IMOABC, MOABC and NSGA-II on (length, safety, smoothness) at equal
+    /// evaluations: 3-D hypervolume, Wilcoxon p-values, projection against the exact front.
+    Smooth(SmoothArgs),
 }
+
+/// Arguments of `imoabc reproduce smooth`.
+#[derive(clap::Args, Debug)]
+pub struct SmoothArgs {
+    /// Runs per case and algorithm (seeds 1..=RUNS).
+    #[arg(long, default_value_t = 10)]
+    pub runs: usize,
+    /// Evaluations per run, the same for every algorithm.
+    #[arg(long, default_value_t = 20_000)]
+    pub evaluations: u64,
+    /// Colony (population) size.
+    #[arg(long, default_value_t = 100)]
+    pub colony: usize,
+    /// Also the real maps of the README's "Routes on real maps" (read from maps/).
+    #[arg(long)]
+    pub real: bool,
+    /// Clearance levels of each exact 2-D reference front (0: skip the projection column).
+    #[arg(long, default_value_t = 40)]
+    pub reference_levels: usize,
+    /// Output folder.
+    #[arg(long, default_value = "out/smooth")]
+    pub out: PathBuf,
+}
+
+/// The real-map cases of the README's "Routes on real maps" table: file, start, goal.
+pub const REAL_CASES: [(&str, [f64; 2], [f64; 2]); 6] = [
+    ("maps/real/rooms.png", [6.5, 6.5], [113.5, 113.5]),
+    ("maps/real/warehouse.png", [6.5, 6.5], [153.5, 93.5]),
+    ("maps/real/maze.png", [4.5, 4.5], [95.5, 95.5]),
+    ("maps/real/office.yaml", [-7.975, -2.975], [47.025, 42.025]),
+    (
+        "maps/movingai/random-32-32-20.map",
+        [2.5, 1.5],
+        [31.5, 31.5],
+    ),
+    (
+        "maps/movingai/Boston_0_256.map",
+        [125.5, 254.5],
+        [26.5, 22.5],
+    ),
+];
 
 /// Arguments of `imoabc reproduce paths`.
 #[derive(clap::Args, Debug)]
@@ -90,7 +134,69 @@ pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
     match &args.experiment {
         Experiment::Paths(a) => run_paths(a),
         Experiment::Uf(a) => run_uf(a),
+        Experiment::Smooth(a) => run_smooth(a),
     }
+}
+
+fn run_smooth(args: &SmoothArgs) -> Result<(), CliError> {
+    use imoabc::experiments::smooth::{self, SmoothCase, SmoothExperiment, ALGORITHMS};
+    if args.runs == 0 {
+        return Err("--runs must be at least 1".into());
+    }
+    let mut cases = Vec::new();
+    for (mi, bytes) in BUNDLED_MAPS.iter().enumerate() {
+        let map = ObstacleMap::from_image_bytes(bytes, &LoadOptions::default())?;
+        for (ci, &(start, goal)) in CASES.iter().enumerate() {
+            cases.push(SmoothCase {
+                name: format!("map {}, case {}", mi + 1, ci + 1),
+                map: map.clone(),
+                start,
+                goal,
+            });
+        }
+    }
+    if args.real {
+        for (path, start, goal) in REAL_CASES {
+            cases.push(SmoothCase {
+                name: format!("`{path}`"),
+                map: ObstacleMap::load(path)?,
+                start,
+                goal,
+            });
+        }
+    }
+    let experiment = SmoothExperiment {
+        cases,
+        runs: args.runs,
+        evaluations: args.evaluations,
+        colony: args.colony,
+        reference_levels: args.reference_levels,
+    };
+    let total = experiment.cases.len() * ALGORITHMS.len() * args.runs;
+    let bar = progress_bar(total as u64, "plans");
+    let started = std::time::Instant::now();
+    let runs = smooth::run_smooth(&experiment, &|| bar.inc(1))?;
+    bar.finish_and_clear();
+    let cells = smooth::smooth_cells(&runs, experiment.cases.len());
+    let names: Vec<String> = experiment.cases.iter().map(|c| c.name.clone()).collect();
+    let mut md = format!(
+        "# Smooth routes (issue 13): (length, safety, smoothness)\n\nIMOABC, MOABC and NSGA-II, guided encoding, colony {}, {} evaluations per run (patience off), {} runs per cell (seeds 1..={}), medians over runs. HV: 3-D hypervolume of (length, −safety, smoothness), reference point (2 × straight length, 0, π × interior waypoints); p: two-sided Wilcoxon rank-sum of IMOABC's hypervolumes against the other's; (length, safety) / exact: hypervolume of the front's (length, safety) projection over the exact 2-D front's ({} levels).\nCommand: `imoabc reproduce smooth --runs {} --evaluations {}{}`. Wall time {:.1} s.\n\n",
+        args.colony,
+        args.evaluations,
+        args.runs,
+        args.runs,
+        args.reference_levels,
+        args.runs,
+        args.evaluations,
+        if args.real { " --real" } else { "" },
+        started.elapsed().as_secs_f64()
+    );
+    md.push_str(&smooth::smooth_markdown(&cells, &names));
+    println!("{md}");
+    write_text(&args.out.join("smooth.md"), &md)?;
+    write_json(&args.out.join("smooth-runs.json"), &runs)?;
+    write_json(&args.out.join("smooth-cells.json"), &cells)?;
+    Ok(())
 }
 
 fn run_paths(args: &PathsArgs) -> Result<(), CliError> {

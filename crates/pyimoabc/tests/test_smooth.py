@@ -29,6 +29,14 @@ def turning(points):
     return total
 
 
+def distance_to_polyline(p, line):
+    """Least distance from point p to the segments of line."""
+    a, b = line[:-1], line[1:]
+    d = b - a
+    t = np.clip(np.einsum("ij,ij->i", p - a, d) / np.maximum(np.einsum("ij,ij->i", d, d), 1e-300), 0, 1)
+    return float(np.min(np.hypot(*(a + t[:, None] * d - p).T)))
+
+
 def test_three_objectives_give_a_three_column_front(map1):
     r = pyimoabc.plan(map1, objectives=("length", "safety", "smoothness"), **FAST)
     assert r.objectives == ("length", "safety", "smoothness")
@@ -71,11 +79,11 @@ def test_filleted_routes_are_drivable_and_in_the_json(map1, tmp_path):
         assert not route_collides_with_mask(line, mask)
         assert np.array_equal(np.asarray(jroute["fillet"]["polyline"]), line)
         assert route.to_dict()["fillet"]["arcs"] == jroute["fillet"]["arcs"]
-        # Every arc point is at its radius from its centre (the arcs are circles).
+        # The middle of every arc is within the tolerance of the sampled polyline.
         for a in f["arcs"]:
             mid = 0.5 * (a["start_angle"] + a["end_angle"])
             p = np.asarray(a["centre"]) + a["radius"] * np.array([math.cos(mid), math.sin(mid)])
-            assert np.min(np.hypot(*(line - p).T)) <= f["tolerance"] + 1e-9
+            assert distance_to_polyline(p, line) <= f["tolerance"] * (1 + 1e-6)
 
 
 @pytest.mark.parametrize(
