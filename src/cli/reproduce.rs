@@ -52,6 +52,12 @@ pub struct SmoothArgs {
     /// Colony (population) size.
     #[arg(long, default_value_t = 100)]
     pub colony: usize,
+    /// IMOABC's reading.
+    #[arg(long, default_value = "one-coordinate")]
+    pub reading: imoabc_core::algorithms::ImoabcReading,
+    /// IMOABC's colony (default: --colony).
+    #[arg(long)]
+    pub imoabc_colony: Option<usize>,
     /// Also the real maps of the README's "Routes on real maps" (read from maps/).
     #[arg(long)]
     pub real: bool,
@@ -171,6 +177,8 @@ fn run_smooth(args: &SmoothArgs) -> Result<(), CliError> {
         evaluations: args.evaluations,
         colony: args.colony,
         reference_levels: args.reference_levels,
+        reading: args.reading,
+        imoabc_colony: args.imoabc_colony.unwrap_or(args.colony),
     };
     let total = experiment.cases.len() * ALGORITHMS.len() * args.runs;
     let bar = progress_bar(total as u64, "plans");

@@ -9,6 +9,7 @@ use crate::algorithm::AlgorithmKind;
 use crate::geometry::ObstacleMap;
 use crate::planner::{Objectives, PlanError, PlanResult, Planner};
 use crate::reference::{hypervolume_ratio, ReferenceFront};
+use imoabc_core::algorithms::ImoabcReading;
 use imoabc_core::indicators::hypervolume;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -48,6 +49,10 @@ pub struct SmoothExperiment {
     pub colony: usize,
     /// Clearance levels of the exact 2-D reference front of each case (0: none).
     pub reference_levels: usize,
+    /// IMOABC's reading.
+    pub reading: ImoabcReading,
+    /// IMOABC's colony (the others use `colony`).
+    pub imoabc_colony: usize,
 }
 
 /// One run's summary.
@@ -134,8 +139,15 @@ pub fn run_smooth(
         .collect();
     jobs.par_iter()
         .map(|&(c, algorithm, seed)| {
+            let colony = if algorithm == AlgorithmKind::Imoabc {
+                e.imoabc_colony
+            } else {
+                e.colony
+            };
             let result = planner(&e.cases[c], e)
                 .algorithm(algorithm)
+                .colony(colony)
+                .imoabc_reading(e.reading)
                 .seed(seed)
                 .plan()?;
             on_done();

@@ -22,6 +22,7 @@ pub use problem::{Objectives, PathProblem, PINCH_VIOLATION};
 pub use smooth::{turning, Arc, FilletedPath};
 
 use crate::algorithm::{AlgorithmKind, AlgorithmSettings};
+use imoabc_core::algorithms::ImoabcReading;
 use imoabc_core::pareto::fuzzy_membership;
 use imoabc_core::{CycleReport, RunOptions, Solution, StopReason, Termination};
 use imoabc_geometry::{ObstacleMap, Point};
@@ -258,6 +259,7 @@ pub struct Planner<'m, 'o> {
     objectives: Option<Objectives>,
     min_turn_radius: f64,
     max_evaluations: Option<u64>,
+    imoabc_reading: ImoabcReading,
     observer: Option<Box<ProgressFn<'o>>>,
 }
 
@@ -286,6 +288,7 @@ impl<'m, 'o> Planner<'m, 'o> {
             objectives: None,
             min_turn_radius: 0.0,
             max_evaluations: None,
+            imoabc_reading: ImoabcReading::OneCoordinate,
             observer: None,
         }
     }
@@ -393,6 +396,13 @@ impl<'m, 'o> Planner<'m, 'o> {
     /// iterations and patience stop a run); for comparisons at equal evaluations.
     pub fn max_evaluations(mut self, budget: Option<u64>) -> Self {
         self.max_evaluations = budget;
+        self
+    }
+
+    /// Which IMOABC reading plans (IMOABC only; default the one-coordinate reading, which
+    /// the pinned path tables use; the colony stays [`colony`](Self::colony)).
+    pub fn imoabc_reading(mut self, reading: ImoabcReading) -> Self {
+        self.imoabc_reading = reading;
         self
     }
 
@@ -540,6 +550,7 @@ impl<'m, 'o> Planner<'m, 'o> {
         }
         let settings = AlgorithmSettings {
             colony: self.colony,
+            imoabc_reading: self.imoabc_reading,
             ..AlgorithmSettings::new(self.algorithm)
         };
         let mut termination = Termination::cycles(self.iterations);

@@ -86,13 +86,18 @@ pub(crate) struct MapPanel<'a> {
     pub(crate) legend: Vec<(LegendKey, String)>,
 }
 
-/// A route's waypoints as chart points, or `None` if any is not finite or there are fewer
+/// The path a route's line follows as chart points: its filleted path (arcs sampled) when
+/// it has one, else its waypoints; `None` if any point is not finite or there are fewer
 /// than two.
 fn route_points(route: &Route) -> Option<Vec<(f64, f64)>> {
-    if route.waypoints.len() < 2 || route.waypoints.iter().flatten().any(|v| !v.is_finite()) {
+    let line = route
+        .fillet
+        .as_ref()
+        .map_or(&route.waypoints, |f| &f.polyline);
+    if line.len() < 2 || line.iter().flatten().any(|v| !v.is_finite()) {
         return None;
     }
-    Some(route.waypoints.iter().map(|p| (p[0], p[1])).collect())
+    Some(line.iter().map(|p| (p[0], p[1])).collect())
 }
 
 /// World ranges showing the map box, padded on one axis so that the world aspect equals
@@ -239,8 +244,13 @@ impl MapPanel<'_> {
             } else {
                 line.color.stroke_width(line.width)
             };
-            if line.waypoints && points.len() > 2 {
-                let inner = points[1..points.len() - 1].to_vec();
+            let corners = &line.route.waypoints;
+            if line.waypoints && corners.len() > 2 {
+                // Dots on the waypoints (the corners a filleted path rounds).
+                let inner: Vec<(f64, f64)> = corners[1..corners.len() - 1]
+                    .iter()
+                    .map(|p| (p[0], p[1]))
+                    .collect();
                 chart.draw_series(std::iter::once(PathElement::new(points, style)))?;
                 chart.draw_series(
                     inner

@@ -100,6 +100,52 @@ fn unbounded_note(routes: &[&Route]) -> Option<String> {
 
 const X_DESC: &str = "path length (world units)";
 const Y_DESC: &str = "safety: clearance (world units)";
+const S_DESC: &str = "smoothness: total turning (rad)";
+
+/// Colours of the least and the most turning route when routes are coloured by
+/// smoothness (Okabe–Ito blue and reddish purple; the best route stays orange).
+pub(crate) const SMOOTHEST_COLOR: RGBColor = RGBColor(0, 114, 178);
+pub(crate) const MOST_TURNING_COLOR: RGBColor = RGBColor(204, 121, 167);
+
+/// The colour of smoothness `s` on the ramp from `lo` (blue) to `hi` (purple).
+fn smoothness_color(s: f64, lo: f64, hi: f64) -> RGBColor {
+    let t = if hi > lo {
+        ((s - lo) / (hi - lo)).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let mix = |a: u8, b: u8| (a as f64 + t * (b as f64 - a as f64)).round() as u8;
+    RGBColor(
+        mix(SMOOTHEST_COLOR.0, MOST_TURNING_COLOR.0),
+        mix(SMOOTHEST_COLOR.1, MOST_TURNING_COLOR.1),
+        mix(SMOOTHEST_COLOR.2, MOST_TURNING_COLOR.2),
+    )
+}
+
+/// Objective `k` of a route as drawn: 0 length, 1 safety, 2 smoothness.
+fn objective_value(r: &Route, k: usize) -> f64 {
+    match k {
+        0 => r.length,
+        1 => r.safety,
+        _ => r.smoothness,
+    }
+}
+
+/// The axis description of objective `k`.
+fn objective_desc(k: usize) -> &'static str {
+    [X_DESC, Y_DESC, S_DESC][k.min(2)]
+}
+
+/// The smallest and largest smoothness of `routes`.
+fn smoothness_range(routes: &[Route]) -> (f64, f64) {
+    routes
+        .iter()
+        .map(|r| r.smoothness)
+        .filter(|s| s.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| {
+            (lo.min(s), hi.max(s))
+        })
+}
 
 /// The legend row of a map panel: the best route in `best`, the others, start and goal.
 fn map_legend(best: RGBColor, routes: usize) -> Vec<(LegendKey, String)> {
@@ -185,9 +231,96 @@ impl PlanDrawing<'_> {
         }
     }
 
+    /// Whether the plan has smoothness as its third objective.
+    fn three(&self) -> bool {
+        self.fig.result.objectives.has_smoothness()
+    }
+
+    /// The (length, safety, smoothness) front as three 2-D projections: objective `x`
+    /// against objective `y`, the best compromise marked.
+    fn projection_panel(&self, x: usize, y: usize) -> ScatterPanel {
+        let routes = &self.fig.result.routes;
+        let point = |r: &Route| {
+            let (a, b) = (objective_value(r, x), objective_value(r, y));
+            (a.is_finite() && b.is_finite()).then_some((a, b))
+        };
+        let mut lines = Vec::new();
+        if let (Some(reference), (0, 1)) = (self.fig.reference_front, (x, y)) {
+            let mut pts: Vec<(f64, f64)> = reference
+                .iter()
+                .filter(|p| p[0].is_finite() && p[1].is_finite())
+                .map(|p| (p[0], p[1]))
+                .collect();
+            pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+            if !pts.is_empty() {
+                lines.push(LineSpec {
+                    name: "exact 2-D front".into(),
+                    pieces: vec![pts],
+                    color: BLACK,
+                    width: 2,
+                });
+            }
+        }
+        let mut points = Vec::new();
+        if routes.len() > 1 {
+            points.push(PointSpec {
+                name: Some(format!("other Pareto routes ({})", routes.len() - 1)),
+                points: routes[1..].iter().filter_map(point).collect(),
+                color: MUTED,
+                marker: Marker::Circle,
+                size: 4,
+                outline: false,
+            });
+        }
+        if let Some(best) = routes.first() {
+            points.push(PointSpec {
+                name: Some(format!(
+                    "best compromise: membership (eq. 12) {}",
+                    fmt_num(best.membership)
+                )),
+                points: point(best).into_iter().collect(),
+                color: BEST,
+                marker: Marker::Circle,
+                size: 7,
+                outline: true,
+            });
+        }
+        let names = ["length", "safety", "smoothness"];
+        ScatterPanel {
+            caption: Some((
+                format!("Pareto front: {} against {}", names[y], names[x]),
+                BLACK,
+            )),
+            x_desc: objective_desc(x).into(),
+            y_desc: objective_desc(y).into(),
+            lines,
+            points,
+            legend: if y == 1 {
+                SeriesLabelPosition::LowerRight
+            } else {
+                SeriesLabelPosition::UpperRight
+            },
+            note: routes
+                .is_empty()
+                .then(|| "no feasible route found".to_string()),
+        }
+    }
+
     fn map_panel(&self) -> MapPanel<'_> {
         let routes = &self.fig.result.routes;
-        let mut lines: Vec<RouteLine> = routes.iter().skip(1).map(muted_line).collect();
+        let (lo, hi) = smoothness_range(routes);
+        let three = self.three();
+        let mut lines: Vec<RouteLine> = routes
+            .iter()
+            .skip(1)
+            .map(|r| {
+                let mut line = muted_line(r);
+                if three {
+                    line.color = smoothness_color(r.smoothness, lo, hi);
+                }
+                line
+            })
+            .collect();
         let (caption, caption_color) = match routes.first() {
             Some(best) => {
                 lines.push(RouteLine {
@@ -208,6 +341,25 @@ impl PlanDrawing<'_> {
             }
             None => ("no feasible route found".to_string(), NOTE),
         };
+        let mut legend = map_legend(BEST, routes.len());
+        if three && routes.len() > 1 {
+            // The other routes are coloured by smoothness: name the ramp's ends instead.
+            legend.retain(|(k, _)| !matches!(k, LegendKey::Line(c, 1) if *c == MUTED));
+            legend.insert(
+                1,
+                (
+                    LegendKey::Line(SMOOTHEST_COLOR, 2),
+                    format!("smoothest ({} rad)", fmt_num(lo)),
+                ),
+            );
+            legend.insert(
+                2,
+                (
+                    LegendKey::Line(MOST_TURNING_COLOR, 2),
+                    format!("most turning ({} rad)", fmt_num(hi)),
+                ),
+            );
+        }
         MapPanel {
             map: self.fig.map,
             routes: lines,
@@ -215,29 +367,51 @@ impl PlanDrawing<'_> {
             goal: self.fig.goal,
             caption,
             caption_color,
-            legend: map_legend(BEST, routes.len()),
+            legend,
         }
     }
 }
 
 impl Figure for PlanDrawing<'_> {
+    /// Two objectives: the map beside the front. Three: the map beside the (length,
+    /// safety) projection, the (length, smoothness) and (smoothness, safety) projections
+    /// in a second row.
     fn size(&self) -> (u32, u32) {
-        let w = map_panel_size(self.map_plot).0 + panel_size(front_plot(self.map_plot)).0;
-        let h = row_height(self.map_plot)
+        let front = panel_size(front_plot(self.map_plot));
+        let mut w = map_panel_size(self.map_plot).0 + front.0;
+        let mut h = row_height(self.map_plot)
             + if self.fig.title.is_empty() {
                 0
             } else {
                 TITLE_H
             };
+        if self.three() {
+            w = w.max(2 * front.0);
+            h += front.1;
+        }
         (w, h)
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), RenderError> {
         let area = title_strip(root, &self.fig.title)?;
-        let (left, right) = area.split_horizontally(panel_size(self.map_plot).0);
+        let (top, bottom) = if self.three() {
+            let split = area.split_vertically(row_height(self.map_plot));
+            (split.0, Some(split.1))
+        } else {
+            (area, None)
+        };
+        let (left, right) = top.split_horizontally(panel_size(self.map_plot).0);
         let left = centred_panel(&left, self.map_plot);
         self.map_panel().draw(&left, self.map_plot)?;
-        self.front_panel().draw(&right)
+        let Some(bottom) = bottom else {
+            return self.front_panel().draw(&right);
+        };
+        self.projection_panel(0, 1).draw(&right)?;
+        let front_w = panel_size(front_plot(self.map_plot)).0;
+        let (a, b) = bottom.split_horizontally(front_w);
+        self.projection_panel(0, 2).draw(&a)?;
+        self.projection_panel(2, 1)
+            .draw(&b.split_horizontally(front_w).0)
     }
 }
 

@@ -636,3 +636,77 @@ fn plan_svg_puts_the_route_where_the_map_is() {
         "bend at {bend:?}, expected {want:?}"
     );
 }
+
+/// Issue 13: a three-objective plan draws the (length, safety) front and the two other
+/// projections, colours the other routes by smoothness (ramp ends in the legend) and
+/// draws a filleted route along its arcs, not its corners.
+#[test]
+fn three_objective_plans_draw_three_projections_and_routes_by_smoothness() {
+    use crate::planner::{Arc, FilletedPath, Objectives};
+    let map = small_map();
+    let mut plan = three_routes();
+    plan.objectives = Objectives::LengthSafetyAndSmoothness;
+    for (r, s) in plan.routes.iter_mut().zip([0.5, 0.2, 1.4]) {
+        r.smoothness = s;
+    }
+    // Route 3 (the most turning) as a filleted path: a polyline of 7 points.
+    let arc_line: Vec<[f64; 2]> = (0..=6)
+        .map(|k| {
+            let a = std::f64::consts::PI * (1.0 - k as f64 / 12.0);
+            [10.0 + 6.0 * a.cos(), 12.0 + 6.0 * a.sin()]
+        })
+        .collect();
+    plan.routes[2].fillet = Some(FilletedPath {
+        arcs: vec![Arc {
+            centre: [10.0, 12.0],
+            radius: 6.0,
+            start_angle: std::f64::consts::PI,
+            end_angle: std::f64::consts::FRAC_PI_2,
+        }],
+        polyline: arc_line.clone(),
+        length: 6.0 * std::f64::consts::FRAC_PI_2,
+        tolerance: 0.01,
+    });
+    let svg = plan_svg(&figure(&map, &plan)).unwrap();
+    check_svg(&svg);
+    for caption in [
+        "Pareto front: safety against length",
+        "Pareto front: smoothness against length",
+        "Pareto front: safety against smoothness",
+    ] {
+        assert_eq!(count(&svg, caption), 1, "{caption}");
+    }
+    assert!(svg.contains("smoothness: total turning (rad)"));
+    assert!(svg.contains("smoothest (0.2 rad)") && svg.contains("most turning (1.4 rad)"));
+    // Routes 2 and 3 are the ramp's ends (legend samples are rectangles, not lines);
+    // none is drawn muted.
+    assert_eq!(polylines(&svg, super::plan::SMOOTHEST_COLOR), 1);
+    assert_eq!(polylines(&svg, super::plan::MOST_TURNING_COLOR), 1);
+    assert_eq!(polylines(&svg, style::MUTED), 0);
+    // The filleted route's line has the arc's 7 points, not its 4 waypoints.
+    let line = svg
+        .lines()
+        .find(|l| {
+            l.contains("<polyline")
+                && l.contains(&format!(
+                    "stroke=\"#{:02X}{:02X}{:02X}\"",
+                    super::plan::MOST_TURNING_COLOR.0,
+                    super::plan::MOST_TURNING_COLOR.1,
+                    super::plan::MOST_TURNING_COLOR.2
+                ))
+                && !l.contains("stroke-width=\"2\"")
+        })
+        .expect("the filleted route's line");
+    let points = line
+        .split("points=\"")
+        .nth(1)
+        .unwrap()
+        .split('"')
+        .next()
+        .unwrap();
+    assert_eq!(points.split_whitespace().count(), arc_line.len(), "{line}");
+    // Two objectives keep the one front panel.
+    let two = plan_svg(&figure(&map, &three_routes())).unwrap();
+    assert_eq!(count(&two, "Pareto front: smoothness against length"), 0);
+    assert!(!two.contains("smoothest ("));
+}
