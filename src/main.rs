@@ -44,6 +44,13 @@ fn parse() -> Cli {
 }
 
 fn main() {
+    // Rust ignores SIGPIPE, so printing to a closed pipe (`imoabc plan | head`) panics;
+    // restore the default, ending quietly like other Unix tools.
+    #[cfg(unix)]
+    // SAFETY: setting a signal's disposition to its default before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = parse();
     let outcome = cli::limits::from_env().and_then(|()| match &cli.command {
         Command::Plan(args) => cli::plan::run(args),

@@ -52,9 +52,9 @@ pub struct SmoothArgs {
     /// Colony (population) size.
     #[arg(long, default_value_t = 100)]
     pub colony: usize,
-    /// IMOABC's reading.
-    #[arg(long, default_value = "one-coordinate")]
-    pub reading: imoabc_core::algorithms::ImoabcReading,
+    /// IMOABC's reading (default: the planner's for three objectives, anytime).
+    #[arg(long)]
+    pub reading: Option<imoabc_core::algorithms::ImoabcReading>,
     /// IMOABC's colony (default: --colony).
     #[arg(long)]
     pub imoabc_colony: Option<usize>,
@@ -187,16 +187,27 @@ fn run_smooth(args: &SmoothArgs) -> Result<(), CliError> {
     bar.finish_and_clear();
     let cells = smooth::smooth_cells(&runs, experiment.cases.len());
     let names: Vec<String> = experiment.cases.iter().map(|c| c.name.clone()).collect();
+    let flags = format!(
+        "{}{}{}",
+        args.reading
+            .map_or(String::new(), |r| format!(" --reading {r}")),
+        args.imoabc_colony
+            .map_or(String::new(), |c| format!(" --imoabc-colony {c}")),
+        if args.real { " --real" } else { "" }
+    );
     let mut md = format!(
-        "# Smooth routes (issue 13): (length, safety, smoothness)\n\nIMOABC, MOABC and NSGA-II, guided encoding, colony {}, {} evaluations per run (patience off), {} runs per cell (seeds 1..={}), medians over runs. HV: 3-D hypervolume of (length, −safety, smoothness), reference point (2 × straight length, 0, π × interior waypoints); p: two-sided Wilcoxon rank-sum of IMOABC's hypervolumes against the other's; (length, safety) / exact: hypervolume of the front's (length, safety) projection over the exact 2-D front's ({} levels).\nCommand: `imoabc reproduce smooth --runs {} --evaluations {}{}`. Wall time {:.1} s.\n\n",
+        "# Smooth routes (issue 13): (length, safety, smoothness)\n\nIMOABC, MOABC and NSGA-II, guided encoding, colony {}, {} evaluations per run (patience off), {} runs per cell (seeds 1..={}), medians over runs. HV: 3-D hypervolume of (length, −safety, smoothness), reference point (2 × straight length (2 × the exact shortest where that is longer than twice the straight line), 0, π × interior waypoints); IMOABC: {} reading, colony {}; p: two-sided Wilcoxon rank-sum of IMOABC's hypervolumes against the other's; (length, safety) / exact: hypervolume of the front's (length, safety) projection over the exact 2-D front's ({} levels).\nCommand: `imoabc reproduce smooth --runs {} --evaluations {}{}`. Wall time {:.1} s.\n\n",
         args.colony,
         args.evaluations,
         args.runs,
         args.runs,
+        args.reading
+            .map_or("anytime (the planner's)".to_string(), |r| r.to_string()),
+        experiment.imoabc_colony,
         args.reference_levels,
         args.runs,
         args.evaluations,
-        if args.real { " --real" } else { "" },
+        flags,
         started.elapsed().as_secs_f64()
     );
     md.push_str(&smooth::smooth_markdown(&cells, &names));

@@ -49,8 +49,8 @@ pub struct SmoothExperiment {
     pub colony: usize,
     /// Clearance levels of the exact 2-D reference front of each case (0: none).
     pub reference_levels: usize,
-    /// IMOABC's reading.
-    pub reading: ImoabcReading,
+    /// IMOABC's reading (`None`: the planner's default for three objectives, anytime).
+    pub reading: Option<ImoabcReading>,
     /// IMOABC's colony (the others use `colony`).
     pub imoabc_colony: usize,
 }
@@ -78,11 +78,20 @@ pub struct SmoothRun {
 }
 
 /// The issue's reference point for (length, −safety, smoothness): twice the straight
-/// start–goal length, safety 0, and π times the number of interior waypoints.
-pub fn reference_point(start: [f64; 2], goal: [f64; 2], interior_waypoints: usize) -> [f64; 3] {
+/// start–goal length, safety 0, and π times the number of interior waypoints. Where the
+/// shortest collision-free route (`shortest`, from the exact front) is longer than the
+/// straight line, twice that: on a maze or a warehouse every route is longer than twice
+/// the straight line, and the issue's point would give every front a hypervolume of 0.
+pub fn reference_point(
+    start: [f64; 2],
+    goal: [f64; 2],
+    shortest: Option<f64>,
+    interior_waypoints: usize,
+) -> [f64; 3] {
     let straight = ((goal[0] - start[0]).powi(2) + (goal[1] - start[1]).powi(2)).sqrt();
+    let length = shortest.filter(|s| *s > 2.0 * straight).unwrap_or(straight);
     [
-        2.0 * straight,
+        2.0 * length,
         0.0,
         std::f64::consts::PI * interior_waypoints as f64,
     ]
@@ -126,7 +135,12 @@ pub fn run_smooth(
                 })
                 .flatten();
             let problem = planner(c, e).problem()?;
-            let reference = reference_point(c.start, c.goal, problem.decoder().waypoints());
+            let shortest = front
+                .as_ref()
+                .and_then(|f| f.points.first())
+                .map(|p| p.length);
+            let reference =
+                reference_point(c.start, c.goal, shortest, problem.decoder().waypoints());
             Ok((front, reference))
         })
         .collect::<Result<_, PlanError>>()?;
@@ -144,12 +158,11 @@ pub fn run_smooth(
             } else {
                 e.colony
             };
-            let result = planner(&e.cases[c], e)
-                .algorithm(algorithm)
-                .colony(colony)
-                .imoabc_reading(e.reading)
-                .seed(seed)
-                .plan()?;
+            let mut p = planner(&e.cases[c], e);
+            if let Some(r) = e.reading {
+                p = p.imoabc_reading(r);
+            }
+            let result = p.algorithm(algorithm).colony(colony).seed(seed).plan()?;
             on_done();
             let (front, reference) = &prepared[c];
             Ok(SmoothRun {
@@ -280,10 +293,16 @@ mod tests {
 
     #[test]
     fn the_reference_point_is_the_issues() {
-        let r = reference_point([0.0, 0.0], [30.0, 40.0], 6);
+        let r = reference_point([0.0, 0.0], [30.0, 40.0], Some(70.0), 6);
         assert_eq!(r[0], 100.0);
         assert_eq!(r[1], 0.0);
         assert!((r[2] - 6.0 * std::f64::consts::PI).abs() < 1e-12);
+        // A shortest route longer than twice the straight line sets the length.
+        assert_eq!(
+            reference_point([0.0, 0.0], [30.0, 40.0], Some(120.0), 6)[0],
+            240.0
+        );
+        assert_eq!(reference_point([0.0, 0.0], [30.0, 40.0], None, 6)[0], 100.0);
     }
 
     fn run(case: usize, algorithm: AlgorithmKind, seed: u64, hv: f64) -> SmoothRun {

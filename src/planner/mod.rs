@@ -259,7 +259,7 @@ pub struct Planner<'m, 'o> {
     objectives: Option<Objectives>,
     min_turn_radius: f64,
     max_evaluations: Option<u64>,
-    imoabc_reading: ImoabcReading,
+    imoabc_reading: Option<ImoabcReading>,
     observer: Option<Box<ProgressFn<'o>>>,
 }
 
@@ -288,7 +288,7 @@ impl<'m, 'o> Planner<'m, 'o> {
             objectives: None,
             min_turn_radius: 0.0,
             max_evaluations: None,
-            imoabc_reading: ImoabcReading::OneCoordinate,
+            imoabc_reading: None,
             observer: None,
         }
     }
@@ -399,10 +399,13 @@ impl<'m, 'o> Planner<'m, 'o> {
         self
     }
 
-    /// Which IMOABC reading plans (IMOABC only; default the one-coordinate reading, which
-    /// the pinned path tables use; the colony stays [`colony`](Self::colony)).
+    /// Which IMOABC reading plans (IMOABC only; the colony stays
+    /// [`colony`](Self::colony)). Default: the one-coordinate reading for (length,
+    /// safety), which the pinned path tables use, and the anytime reading when smoothness
+    /// is an objective (3-D hypervolume above the one-coordinate reading's on 6 of the 8
+    /// bundled map-cases, README "Smooth routes").
     pub fn imoabc_reading(mut self, reading: ImoabcReading) -> Self {
-        self.imoabc_reading = reading;
+        self.imoabc_reading = Some(reading);
         self
     }
 
@@ -548,9 +551,16 @@ impl<'m, 'o> Planner<'m, 'o> {
                 imoabc_core::Problem::dimension(&problem)
             )));
         }
+        let reading =
+            self.imoabc_reading
+                .unwrap_or(if imoabc_core::Problem::n_objectives(&problem) == 3 {
+                    ImoabcReading::Anytime
+                } else {
+                    ImoabcReading::OneCoordinate
+                });
         let settings = AlgorithmSettings {
             colony: self.colony,
-            imoabc_reading: self.imoabc_reading,
+            imoabc_reading: reading,
             ..AlgorithmSettings::new(self.algorithm)
         };
         let mut termination = Termination::cycles(self.iterations);
