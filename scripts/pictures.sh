@@ -22,6 +22,7 @@ trap 'rm -rf "$out"' EXIT
 
 # The README's first command, as printed there.
 "$bin" plan --json "$out/plan.json" --svg "$out/plan.svg" --png docs/plan-map1.png
+"$bin" plan --objectives length,safety,smoothness --min-turn-radius 3 --png docs/plan-map1-smooth.png
 # Boston_0_256, the first scenario of bucket 93, against the exact reference front.
 "$bin" plan maps/movingai/Boston_0_256.map --start 21.5,27.5 --goal 240.5,247.5 \
     --reference --png docs/plan-boston.png
@@ -33,4 +34,4 @@ cp "$out/paths/paper/map4-case2.png" docs/paths-map4-case2.png
 "$bin" reproduce uf --problems uf3 --runs "$runs" --evaluations "$evaluations" --out "$out/uf"
 cp "$out/uf/boxplot-uf3.png" docs/uf-boxplot-uf3.png
 cp "$out/uf/fronts-uf3.png" docs/uf-fronts-uf3.png
-echo "wrote docs/plan-map1.png, docs/plan-boston.png, docs/paths-map4-case2.png, docs/uf-boxplot-uf3.png, docs/uf-fronts-uf3.png"
+echo "wrote docs/plan-map1.png, docs/plan-map1-smooth.png, docs/plan-boston.png, docs/paths-map4-case2.png, docs/uf-boxplot-uf3.png, docs/uf-fronts-uf3.png"
