@@ -79,6 +79,51 @@ mod tests {
         assert!((p - 0.012_185_4).abs() < 1e-5, "{p}");
     }
 
+    /// Ties within and across the samples (values shared by `a` and `b`, i.e. zero
+    /// differences a_i - b_j): the tie-corrected variance decides the p-value. Expected
+    /// values computed independently in python3 (no scipy on this machine) from the
+    /// formula scipy's `mannwhitneyu(a, b, method="asymptotic")` uses, by a different
+    /// route than the code: U by counting pairs (1 for a_i > b_j, 1/2 for a_i = b_j),
+    /// T = sum(t^3 - t) over the tie groups of the pooled sample,
+    /// var = n1 n2 / 12 ((N + 1) - T / (N (N - 1))), z = (|U - n1 n2 / 2| - 1/2) / sqrt(var),
+    /// p = erfc(z / sqrt 2) with `math.erfc`:
+    /// - a = [1, 2, 2, 3, 3, 3, 5, 7], b = [2, 3, 4, 4, 5, 6, 7, 8]: U = 16.5, T = 102,
+    ///   var = 88.4, z = 1.595384, p = 0.1106265 (0.1151837 without the tie correction,
+    ///   0.0992372 without the continuity correction);
+    /// - a = [0.5 x4, 1.0 x2], b = [1.0 x2, 1.5 x4]: U = 2, T = 180, var = 34.90909,
+    ///   p = 0.0087060 (0.0130652 without the tie correction);
+    /// - a = [1, 1, 1, 2, 2], b = [1, 2, 2, 2, 3]: U = 6.5, T = 180, var = 18.75,
+    ///   p = 0.2040239 (0.2505921 without the tie correction).
+    #[test]
+    fn ties_and_zero_differences_match_the_tie_corrected_formula() {
+        let cases: [(&[f64], &[f64], f64); 3] = [
+            (
+                &[1.0, 2.0, 2.0, 3.0, 3.0, 3.0, 5.0, 7.0],
+                &[2.0, 3.0, 4.0, 4.0, 5.0, 6.0, 7.0, 8.0],
+                0.110_626_48,
+            ),
+            (
+                &[0.5, 0.5, 0.5, 0.5, 1.0, 1.0],
+                &[1.0, 1.0, 1.5, 1.5, 1.5, 1.5],
+                0.008_706_02,
+            ),
+            (
+                &[1.0, 1.0, 1.0, 2.0, 2.0],
+                &[1.0, 2.0, 2.0, 2.0, 3.0],
+                0.204_023_87,
+            ),
+        ];
+        for (a, b, expected) in cases {
+            for p in [rank_sum_p_value(a, b), rank_sum_p_value(b, a)] {
+                // erfc's fit is good to 1.2e-7 relative; the corrections move p by > 4e-3.
+                assert!(
+                    (p - expected).abs() < 1e-6,
+                    "{a:?} {b:?}: {p} != {expected}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn identical_samples_are_not_significant() {
         let a = [1.0, 2.0, 3.0, 4.0];

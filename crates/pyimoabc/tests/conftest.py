@@ -77,31 +77,53 @@ def route_collides_with_mask(waypoints, mask, resolution=1.0, origin=(0.0, 0.0))
     return any(segment_hits_open_squares(w[i], w[i + 1], x0, y0, x1, y1).any() for i in range(len(w) - 1))
 
 
-def ticks_during(run) -> int:
-    """How many times another Python thread ran during ``run()``: zero when ``run`` holds
-    the GIL throughout (a thread blocked on the GIL cannot tick)."""
+def ticks_during(run, at_least: float = 0.3) -> int:
+    """How many times another Python thread ran while ``run()`` was running (``run`` is
+    repeated until ``at_least`` seconds have passed).
+
+    No wall-clock threshold decides the answer: during the measurement the interpreter's
+    switch interval is raised far beyond the run, so a thread that holds the GIL is never
+    made to hand it over. The count is therefore exactly 0 when ``run`` holds the GIL
+    throughout (the ticker, blocked on the GIL, cannot run; see
+    ``test_the_gil_probe_tells_held_from_released``), and positive when ``run`` releases
+    it for any stretch the OS scheduler gets to the ticker in, however slow the machine."""
+    import sys
     import threading
     import time
 
     stamps = []
     stop = threading.Event()
+    ticking = threading.Event()
 
     def tick():
+        ticking.set()
         while not stop.is_set():
             stamps.append(time.perf_counter())
             time.sleep(0.0005)
 
+    old = sys.getswitchinterval()
     t = threading.Thread(target=tick)
     t.start()
-    time.sleep(0.01)
+    ticking.wait()
+    windows = []
     try:
-        started = time.perf_counter()
-        run()
-        ended = time.perf_counter()
+        sys.setswitchinterval(1000.0)
+        # Let the ticker take the GIL once more, so that it waits with the new interval
+        # (a wait begun under the old one could still force one switch).
+        time.sleep(0.01)
+        first = time.perf_counter()
+        while True:
+            started = time.perf_counter()
+            run()
+            ended = time.perf_counter()
+            windows.append((started, ended))
+            if ended - first >= at_least:
+                break
     finally:
+        sys.setswitchinterval(old)
         stop.set()
         t.join()
-    return sum(started < s < ended for s in stamps)
+    return sum(any(a < s < b for a, b in windows) for s in stamps)
 
 
 @pytest.fixture(scope="session")

@@ -183,9 +183,23 @@ def test_bad_input_is_a_value_error(fun, kwargs, match):
         pyimoabc.minimize(fun, **kwargs)
 
 
+def test_the_gil_probe_tells_held_from_released():
+    """The instrument of the GIL tests: a pure-Python loop (GIL held) gives no tick at all,
+    sleeping (GIL released) gives ticks."""
+
+    def busy():
+        deadline = time.perf_counter() + 0.05
+        while time.perf_counter() < deadline:
+            pass
+
+    assert ticks_during(busy) == 0
+    assert ticks_during(lambda: time.sleep(0.05)) > 0
+
+
 def test_the_gil_is_released_for_rust_problems():
-    assert ticks_during(lambda: pyimoabc.minimize(problems.uf(1), cycles=800, seed=1)) > 10
-    assert ticks_during(lambda: problems.uf(1).evaluate(np.random.default_rng(0).random((100000, 30)))) > 0
+    assert ticks_during(lambda: pyimoabc.minimize(problems.uf(1), cycles=200, seed=1)) > 0
+    X = np.random.default_rng(0).random((20000, 30))
+    assert ticks_during(lambda: problems.uf(1).evaluate(X)) > 0
 
 
 def test_python_objective_may_use_threads_itself():
@@ -194,26 +208,50 @@ def test_python_objective_may_use_threads_itself():
     assert res.evaluations > 0
 
 
+def _long_run(which, cycles):
+    if which == "rust":
+        pyimoabc.minimize(problems.uf(1), cycles=cycles)
+    elif which == "python":
+        pyimoabc.minimize(zdt1, BOUNDS, 2, cycles=cycles, vectorized=True)
+    else:
+        m = pyimoabc.Map.from_array(np.zeros((50, 50), bool))
+        # the paper preset runs every iteration (a guided plan would stop early once its
+        # archive stops improving)
+        pyimoabc.plan(m, iterations=cycles, preset="paper")
+
+
 @pytest.mark.skipif(sys.platform == "win32", reason="SIGINT delivery differs on Windows")
 @pytest.mark.parametrize("which", ["rust", "python", "plan"])
 def test_ctrl_c_interrupts_a_long_run(which):
-    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    """SIGINT sent while a run of 10^7 cycles is under way ends it with KeyboardInterrupt.
+    No tight timer: the signal goes out only once the run has started (an event set just
+    before the call, then a pause), and the wait for the interrupt is bounded by a
+    baseline measured here, 20 cycles of the same run, with a wide margin."""
     started = time.perf_counter()
-    timer.start()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            if which == "rust":
-                pyimoabc.minimize(problems.uf(1), cycles=10**7)
-            elif which == "python":
-                pyimoabc.minimize(zdt1, BOUNDS, 2, cycles=10**7, vectorized=True)
-            else:
-                m = pyimoabc.Map.from_array(np.zeros((50, 50), bool))
-                # the paper preset runs every iteration (a guided plan would stop early
-                # once its archive stops improving)
-                pyimoabc.plan(m, iterations=10**7, preset="paper")
-    finally:
-        timer.cancel()
-    assert time.perf_counter() - started < 10
+    _long_run(which, 20)
+    baseline = time.perf_counter() - started
+    entered = threading.Event()
+    sent = []
+
+    def interrupt():
+        entered.wait()
+        time.sleep(0.2)
+        sent.append(time.perf_counter())
+        os.kill(os.getpid(), signal.SIGINT)
+
+    signaller = threading.Thread(target=interrupt, daemon=True)
+    signaller.start()
+    with pytest.raises(KeyboardInterrupt):
+        entered.set()
+        _long_run(which, 10**7)
+        pytest.fail("a run of 10^7 cycles finished")  # pragma: no cover
+    caught = time.perf_counter()
+    signaller.join()
+    # The interrupt came from our signal, sent while the run was under way ...
+    assert len(sent) == 1 and sent[0] <= caught
+    # ... and ended it within a few cycles, not at the end of 10^7: a bound of 50 times
+    # the 20-cycle baseline (1,000 cycles) plus 5 s for a loaded machine.
+    assert caught - sent[0] < 50 * baseline + 5.0
 
 
 def test_the_anytime_reading_is_the_default_and_readings_are_chosen_by_name():

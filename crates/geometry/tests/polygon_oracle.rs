@@ -1,0 +1,309 @@
+//! Polygon-JSON maps against an independent oracle written here: random star-shaped
+//! obstacles (some with a hole) are written as polygon JSON and loaded; then
+//! point-in-obstacle by even-odd ray casting, segment collision and inside length by
+//! splitting the segment at every ring crossing and ray-casting each piece's midpoint, and
+//! clearance as the least segment-to-edge distance. The oracle never sees the library's
+//! polygons, convex pieces or BVH: only the rings it wrote into the JSON.
+
+mod common;
+
+use common::Rng;
+use imoabc_geometry::{ObstacleMap, Point};
+
+type Ring = Vec<[f64; 2]>;
+
+/// One obstacle: an exterior ring and its holes (even-odd rule).
+struct Region {
+    exterior: Ring,
+    holes: Vec<Ring>,
+}
+
+const SIZE: f64 = 100.0;
+
+/// Up to nine star-shaped polygons, each in its own cell of a 3 x 3 grid (so they are
+/// disjoint), about half of them with a small square hole around their centre.
+fn random_regions(rng: &mut Rng) -> Vec<Region> {
+    let cell = SIZE / 3.0;
+    let mut regions = Vec::new();
+    for gx in 0..3 {
+        for gy in 0..3 {
+            if rng.unit() < 0.2 {
+                continue;
+            }
+            let c = [
+                (gx as f64 + 0.5) * cell + rng.range(-2.0, 2.0),
+                (gy as f64 + 0.5) * cell + rng.range(-2.0, 2.0),
+            ];
+            // 4..=9 vertices at sorted angles (gaps below 180 degrees: the centre is in
+            // the kernel) and radii in [3, 14] (inside the cell).
+            let n = 4 + (rng.next_u64() % 6) as usize;
+            let phase = rng.range(0.0, std::f64::consts::TAU);
+            let exterior: Ring = (0..n)
+                .map(|k| {
+                    let a =
+                        phase + (k as f64 + rng.range(0.0, 0.8)) * std::f64::consts::TAU / n as f64;
+                    let r = rng.range(3.0, 14.0);
+                    [c[0] + r * a.cos(), c[1] + r * a.sin()]
+                })
+                .collect();
+            let mut holes = Vec::new();
+            if rng.unit() < 0.5 {
+                // Every edge is at least `d` from the centre, so the disc of radius d is
+                // inside; a square of half-diagonal d / 2 fits.
+                let d = edges(&exterior)
+                    .map(|(p, q)| point_segment_distance(c, p, q))
+                    .fold(f64::INFINITY, f64::min);
+                let h = 0.5 * d;
+                let t = rng.range(0.0, 1.0);
+                holes.push(
+                    (0..4)
+                        .map(|k| {
+                            let a = t + k as f64 * std::f64::consts::FRAC_PI_2;
+                            [c[0] + h * a.cos(), c[1] + h * a.sin()]
+                        })
+                        .collect(),
+                );
+            }
+            regions.push(Region { exterior, holes });
+        }
+    }
+    regions
+}
+
+fn to_json(regions: &[Region]) -> String {
+    let ring = |r: &Ring| {
+        let pts: Vec<String> = r
+            .iter()
+            .map(|p| format!("[{:?}, {:?}]", p[0], p[1]))
+            .collect();
+        format!("[{}]", pts.join(", "))
+    };
+    let obstacles: Vec<String> = regions
+        .iter()
+        .map(|g| {
+            let holes: Vec<String> = g.holes.iter().map(ring).collect();
+            format!(
+                r#"{{"exterior": {}, "holes": [{}]}}"#,
+                ring(&g.exterior),
+                holes.join(", ")
+            )
+        })
+        .collect();
+    format!(
+        r#"{{"width": {SIZE:?}, "height": {SIZE:?}, "obstacles": [{}]}}"#,
+        obstacles.join(", ")
+    )
+}
+
+// ------------------------------------------------------------------ the oracle
+
+fn edges(ring: &Ring) -> impl Iterator<Item = ([f64; 2], [f64; 2])> + '_ {
+    (0..ring.len()).map(move |i| (ring[i], ring[(i + 1) % ring.len()]))
+}
+
+fn all_edges(regions: &[Region]) -> Vec<([f64; 2], [f64; 2])> {
+    regions
+        .iter()
+        .flat_map(|g| std::iter::once(&g.exterior).chain(&g.holes))
+        .flat_map(edges)
+        .collect()
+}
+
+/// Even-odd ray casting (a horizontal ray to +x) over every ring of every region.
+fn oracle_inside(regions: &[Region], p: [f64; 2]) -> bool {
+    let mut inside = false;
+    for (a, b) in regions
+        .iter()
+        .flat_map(|g| std::iter::once(&g.exterior).chain(&g.holes))
+        .flat_map(edges)
+    {
+        if (a[1] > p[1]) != (b[1] > p[1]) {
+            let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+            if x > p[0] {
+                inside = !inside;
+            }
+        }
+    }
+    inside
+}
+
+fn cross(u: [f64; 2], v: [f64; 2]) -> f64 {
+    u[0] * v[1] - u[1] * v[0]
+}
+
+fn sub(u: [f64; 2], v: [f64; 2]) -> [f64; 2] {
+    [u[0] - v[0], u[1] - v[1]]
+}
+
+fn point_segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let d = sub(b, a);
+    let len2 = d[0] * d[0] + d[1] * d[1];
+    let t = if len2 == 0.0 {
+        0.0
+    } else {
+        (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / len2).clamp(0.0, 1.0)
+    };
+    let q = [a[0] + t * d[0], a[1] + t * d[1]];
+    ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).sqrt()
+}
+
+/// The parameter `t` on `a + t (b - a)` where it crosses `pq`, if it does.
+fn crossing(a: [f64; 2], b: [f64; 2], p: [f64; 2], q: [f64; 2]) -> Option<f64> {
+    let (d, e) = (sub(b, a), sub(q, p));
+    let den = cross(d, e);
+    if den == 0.0 {
+        return None;
+    }
+    let w = sub(p, a);
+    let t = cross(w, e) / den;
+    let s = cross(w, d) / den;
+    ((0.0..=1.0).contains(&t) && (0.0..=1.0).contains(&s)).then_some(t)
+}
+
+/// (collides, inside length, clearance) of segment `ab` by the oracle.
+fn oracle_segment(regions: &[Region], a: [f64; 2], b: [f64; 2]) -> (bool, f64, f64) {
+    let edges = all_edges(regions);
+    let mut ts = vec![0.0, 1.0];
+    ts.extend(edges.iter().filter_map(|&(p, q)| crossing(a, b, p, q)));
+    ts.sort_by(f64::total_cmp);
+    let d = sub(b, a);
+    let len = (d[0] * d[0] + d[1] * d[1]).sqrt();
+    let mut inside = 0.0;
+    for w in ts.windows(2) {
+        let mid = 0.5 * (w[0] + w[1]);
+        if w[1] > w[0] && oracle_inside(regions, [a[0] + mid * d[0], a[1] + mid * d[1]]) {
+            inside += (w[1] - w[0]) * len;
+        }
+    }
+    let touches = ts.len() > 2;
+    let clearance = if touches || inside > 0.0 {
+        0.0
+    } else {
+        edges
+            .iter()
+            .map(|&(p, q)| {
+                point_segment_distance(a, p, q)
+                    .min(point_segment_distance(b, p, q))
+                    .min(point_segment_distance(p, a, b))
+                    .min(point_segment_distance(q, a, b))
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    (inside > 0.0, inside, clearance)
+}
+
+// ------------------------------------------------------------------ the checks
+
+/// A point near the obstacles: a vertex, or a point of an edge, pushed a little off it.
+fn near_edge(rng: &mut Rng, regions: &[Region]) -> [f64; 2] {
+    let edges = all_edges(regions);
+    let (p, q) = edges[(rng.next_u64() % edges.len() as u64) as usize];
+    let t = if rng.unit() < 0.3 { 0.0 } else { rng.unit() };
+    let e = sub(q, p);
+    let n = (e[0] * e[0] + e[1] * e[1]).sqrt();
+    // Off an edge along its normal; off a vertex in a random direction (along the normal
+    // it could land on the next edge: a square hole's edges are perpendicular).
+    let off = if t == 0.0 {
+        let a = rng.range(0.0, std::f64::consts::TAU);
+        [a.cos(), a.sin()]
+    } else {
+        [-e[1] / n, e[0] / n]
+    };
+    let s = [1e-6, -1e-6, 0.05, -0.05, 1.0, -1.0][(rng.next_u64() % 6) as usize];
+    [p[0] + t * e[0] + s * off[0], p[1] + t * e[1] + s * off[1]]
+}
+
+fn pt(p: [f64; 2]) -> Point {
+    Point::new(p[0], p[1])
+}
+
+fn check_map(seed: u64) -> usize {
+    let mut rng = Rng(seed);
+    let regions = random_regions(&mut rng);
+    if regions.is_empty() {
+        return 0;
+    }
+    let json = to_json(&regions);
+    let map =
+        ObstacleMap::from_json_str(&json).unwrap_or_else(|e| panic!("seed {seed}: {e}\n{json}"));
+    assert_eq!((map.width(), map.height()), (SIZE, SIZE));
+    assert!(map.occupancy().is_none(), "a polygon map has no pixels");
+    // Points: uniform in the box and just off edges and vertices.
+    for _ in 0..400 {
+        let p = if rng.unit() < 0.5 {
+            [rng.range(0.0, SIZE), rng.range(0.0, SIZE)]
+        } else {
+            near_edge(&mut rng, &regions)
+        };
+        assert_eq!(
+            map.point_in_obstacle(pt(p)),
+            oracle_inside(&regions, p),
+            "seed {seed}: point {p:?}"
+        );
+    }
+    // Segments: long ones across the map, short ones near the edges.
+    let mut hits = 0;
+    for k in 0..300 {
+        let (a, b) = if k % 2 == 0 {
+            (
+                [rng.range(0.0, SIZE), rng.range(0.0, SIZE)],
+                [rng.range(0.0, SIZE), rng.range(0.0, SIZE)],
+            )
+        } else {
+            let a = near_edge(&mut rng, &regions);
+            (
+                a,
+                [a[0] + rng.range(-3.0, 3.0), a[1] + rng.range(-3.0, 3.0)],
+            )
+        };
+        let (collides, inside, clearance) = oracle_segment(&regions, a, b);
+        hits += usize::from(collides);
+        let what = format!("seed {seed}: segment {a:?} -> {b:?}");
+        assert_eq!(map.segment_collides(pt(a), pt(b)), collides, "{what}");
+        let len = map.segment_inside_length(pt(a), pt(b));
+        assert!(
+            (len - inside).abs() <= 1e-9,
+            "{what}: inside {len} vs {inside}"
+        );
+        let c = map.segment_clearance(pt(a), pt(b)).distance;
+        assert!(
+            (c - clearance).abs() <= 1e-9,
+            "{what}: clearance {c} vs {clearance}"
+        );
+    }
+    hits
+}
+
+#[test]
+fn random_polygon_maps_match_the_ray_casting_oracle() {
+    let mut hits = 0;
+    for seed in 1..=25 {
+        hits += check_map(seed);
+    }
+    // The segments do meet obstacles (and miss them): the comparison is not vacuous.
+    assert!(
+        hits > 500 && hits < 25 * 300 - 500,
+        "{hits} colliding segments"
+    );
+}
+
+/// The same map read from a file gives the same answers (the `.json` loader path).
+#[test]
+fn a_polygon_json_file_loads_like_the_string() {
+    let mut rng = Rng(99);
+    let regions = random_regions(&mut rng);
+    let dir = std::env::temp_dir().join(format!("imoabc-polygon-oracle-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("random.json");
+    std::fs::write(&path, to_json(&regions)).unwrap();
+    let map = ObstacleMap::load(&path).unwrap();
+    for _ in 0..200 {
+        let p = near_edge(&mut rng, &regions);
+        assert_eq!(
+            map.point_in_obstacle(pt(p)),
+            oracle_inside(&regions, p),
+            "{p:?}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

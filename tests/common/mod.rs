@@ -1,0 +1,131 @@
+//! Helpers shared by the facade's integration tests (`mod common;` in each).
+#![allow(dead_code)]
+
+use serde_json::Value;
+
+/// Checks `value` against `schema` (the JSON Schema keywords the route-set schema uses;
+/// any other keyword fails the test, so the schema cannot silently say more than is
+/// checked). Returns the first violation.
+pub fn validate(root: &Value, schema: &Value, value: &Value, at: &str) -> Result<(), String> {
+    let Some(obj) = schema.as_object() else {
+        return Err(format!("{at}: a schema must be an object"));
+    };
+    let fail = |m: String| Err(format!("{at}: {m}"));
+    for (key, rule) in obj {
+        match key.as_str() {
+            "$schema" | "$id" | "title" | "description" | "$defs" => {}
+            "$ref" => {
+                let name = rule
+                    .as_str()
+                    .and_then(|r| r.strip_prefix("#/$defs/"))
+                    .unwrap();
+                validate(root, &root["$defs"][name], value, at)?;
+            }
+            "type" => {
+                let types: Vec<&str> = match rule {
+                    Value::String(s) => vec![s.as_str()],
+                    Value::Array(a) => a.iter().filter_map(Value::as_str).collect(),
+                    _ => return fail("bad type keyword".into()),
+                };
+                let ok = types.iter().any(|t| match *t {
+                    "object" => value.is_object(),
+                    "array" => value.is_array(),
+                    "string" => value.is_string(),
+                    "number" => value.is_number(),
+                    "integer" => value.is_u64() || value.is_i64(),
+                    "null" => value.is_null(),
+                    "boolean" => value.is_boolean(),
+                    other => panic!("unknown type {other}"),
+                });
+                if !ok {
+                    return fail(format!("{value} is not of type {types:?}"));
+                }
+            }
+            "enum" => {
+                if !rule.as_array().unwrap().contains(value) {
+                    return fail(format!("{value} is not one of {rule}"));
+                }
+            }
+            "required" => {
+                for k in rule.as_array().unwrap() {
+                    if value.get(k.as_str().unwrap()).is_none() {
+                        return fail(format!("missing {k}"));
+                    }
+                }
+            }
+            "properties" => {
+                if let Some(map) = value.as_object() {
+                    for (k, v) in map {
+                        if let Some(s) = rule.get(k) {
+                            validate(root, s, v, &format!("{at}.{k}"))?;
+                        }
+                    }
+                }
+            }
+            "additionalProperties" => {
+                assert_eq!(
+                    rule,
+                    &Value::Bool(false),
+                    "only additionalProperties: false"
+                );
+                if let Some(map) = value.as_object() {
+                    for k in map.keys() {
+                        if obj["properties"].get(k).is_none() {
+                            return fail(format!("unexpected key {k:?}"));
+                        }
+                    }
+                }
+            }
+            "items" | "prefixItems" | "minItems" | "maxItems" => {
+                let Some(items) = value.as_array() else {
+                    continue;
+                };
+                let n = items.len() as u64;
+                match key.as_str() {
+                    "items" => {
+                        let skip = obj
+                            .get("prefixItems")
+                            .and_then(Value::as_array)
+                            .map_or(0, Vec::len);
+                        for (i, v) in items.iter().enumerate().skip(skip) {
+                            validate(root, rule, v, &format!("{at}[{i}]"))?;
+                        }
+                    }
+                    "prefixItems" => {
+                        for (i, (s, v)) in rule.as_array().unwrap().iter().zip(items).enumerate() {
+                            validate(root, s, v, &format!("{at}[{i}]"))?;
+                        }
+                    }
+                    "minItems" if n < rule.as_u64().unwrap() => {
+                        return fail(format!("{n} items, fewer than {rule}"))
+                    }
+                    "maxItems" if n > rule.as_u64().unwrap() => {
+                        return fail(format!("{n} items, more than {rule}"))
+                    }
+                    _ => {}
+                }
+            }
+            "minimum" | "maximum" | "exclusiveMinimum" => {
+                let Some(v) = value.as_f64() else { continue };
+                let r = rule.as_f64().unwrap();
+                let ok = match key.as_str() {
+                    "minimum" => v >= r,
+                    "maximum" => v <= r,
+                    _ => v > r,
+                };
+                if !ok {
+                    return fail(format!("{v} breaks {key} {r}"));
+                }
+            }
+            other => panic!("the schema uses {other}, which this check does not know"),
+        }
+    }
+    Ok(())
+}
+
+/// The route-set schema, `docs/route-set.schema.json`.
+pub fn route_set_schema() -> Value {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(imoabc::route_set::SCHEMA_PATH);
+    serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap()
+}
