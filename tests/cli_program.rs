@@ -140,7 +140,7 @@ fn plan_writes_schema_valid_json_and_pictures() {
         assert!(stdout.contains(&format!("wrote {path}")), "{stdout}");
     }
     assert!(
-        stdout.starts_with("rank     length     safety  membership"),
+        stdout.starts_with("rank     length     safety smoothness  membership"),
         "{stdout}"
     );
 
@@ -157,6 +157,8 @@ fn plan_writes_schema_valid_json_and_pictures() {
             "goal",
             "algorithm",
             "seed",
+            "objectives",
+            "min_turn_radius",
             "evaluations",
             "cycles",
             "stop_reason",
@@ -181,7 +183,14 @@ fn plan_writes_schema_valid_json_and_pictures() {
     for (i, r) in routes.iter().enumerate() {
         assert_eq!(
             keys(r),
-            set(&["rank", "waypoints", "length", "safety", "membership"])
+            set(&[
+                "rank",
+                "waypoints",
+                "length",
+                "safety",
+                "smoothness",
+                "membership"
+            ])
         );
         assert_eq!(r["rank"].as_u64(), Some(i as u64 + 1));
         let w = r["waypoints"].as_array().unwrap();
@@ -595,6 +604,13 @@ fn bad_point_syntax_is_a_usage_error() {
             ["--goal", "1,inf"],
             ["'1,inf' for '--goal <GOAL>'", "not a finite point"],
         ),
+        (
+            ["--objectives", "length,smoothness"],
+            [
+                "unknown objectives 'length,smoothness'",
+                "length,safety,smoothness",
+            ],
+        ),
     ] {
         let what = format!("{args:?}");
         assert_usage_error(&o.plan(&args), &words, &what);
@@ -709,6 +725,19 @@ fn out_of_range_settings() {
         (
             &["--safe-distance", "0"][..],
             "safe distance must be positive, got 0",
+        ),
+        (
+            &["--min-turn-radius", "-1"][..],
+            "minimum turn radius must be finite and at least 0, got -1",
+        ),
+        (
+            &[
+                "--algorithm",
+                "abc",
+                "--objectives",
+                "length,safety,smoothness",
+            ][..],
+            "abc optimises length alone",
         ),
     ] {
         let what = format!("{args:?}");

@@ -137,6 +137,7 @@ fn clearance_with<P: PieceSet + ?Sized>(
     let b = a + d;
     let smin = a.inf(&b);
     let smax = a.sup(&b);
+    let line = LineBound::new(a, d);
     m.piece_bvh
         .find_best(
             max_d2,
@@ -145,10 +146,11 @@ fn clearance_with<P: PieceSet + ?Sized>(
                     return f64::MAX;
                 }
                 let (min, max) = node_box(node);
-                // Cheap lower bound first (box to box); the exact one only if it may beat `best`.
+                // Cheap lower bounds first (box to box, then box to the segment's line); the
+                // exact one only if the node may beat `best`.
                 let gx = (min.x - smax.x).max(smin.x - max.x).max(0.0);
                 let gy = (min.y - smax.y).max(smin.y - max.y).max(0.0);
-                let lb = gx * gx + gy * gy;
+                let lb = (gx * gx + gy * gy).max(line.dist2(min, max));
                 if lb >= best {
                     return lb;
                 }
@@ -162,6 +164,41 @@ fn clearance_with<P: PieceSet + ?Sized>(
         .map(|(_, (d2, (ps, po)))| (d2, ps, po))
 }
 
+/// A lower bound of the squared distance from a segment to a box: the box's distance to
+/// the segment's supporting line (0 when the line meets the box, or the segment is a
+/// point). A little lowered, so that rounding never lifts it above the true distance.
+struct LineBound {
+    origin: Point,
+    normal: Vector,
+}
+
+impl LineBound {
+    #[inline]
+    fn new(a: Point, d: Vector) -> Self {
+        let len = d.norm();
+        let normal = if len > 0.0 {
+            Vector::new(-d.y / len, d.x / len)
+        } else {
+            Vector::zeros()
+        };
+        Self { origin: a, normal }
+    }
+
+    #[inline]
+    fn dist2(&self, min: Point, max: Point) -> f64 {
+        let n = self.normal;
+        let (cx, cy) = (0.5 * (min.x + max.x), 0.5 * (min.y + max.y));
+        let (hx, hy) = (0.5 * (max.x - min.x), 0.5 * (max.y - min.y));
+        let gap = (n.x * (cx - self.origin.x) + n.y * (cy - self.origin.y)).abs()
+            - (n.x.abs() * hx + n.y.abs() * hy);
+        if gap > 0.0 {
+            gap * gap * (1.0 - 1e-9)
+        } else {
+            0.0
+        }
+    }
+}
+
 fn clearance_at_least_with<P: PieceSet + ?Sized>(
     m: &ObstacleMap,
     pieces: &P,
@@ -170,6 +207,7 @@ fn clearance_at_least_with<P: PieceSet + ?Sized>(
     c2: f64,
 ) -> bool {
     let mut close = false;
+    let line = LineBound::new(a, d);
     m.piece_bvh.traverse(|node| {
         if let Some(i) = node.leaf_data() {
             if pieces.dist2(i as usize, a, d).0 < c2 {
@@ -179,7 +217,7 @@ fn clearance_at_least_with<P: PieceSet + ?Sized>(
             return TraversalAction::Prune;
         }
         let (min, max) = node_box(node);
-        if segment_box_dist2(a, d, min, max) < c2 {
+        if line.dist2(min, max) < c2 && segment_box_dist2(a, d, min, max) < c2 {
             TraversalAction::Continue
         } else {
             TraversalAction::Prune
