@@ -25,15 +25,27 @@ use serde::{Deserialize, Serialize};
 ///   [`ImoabcConfig::one_coordinate`] and [`ImoabcConfig::paper`]): a small colony runs
 ///   five times as many cycles on the same budget, which a one-coordinate search in many
 ///   dimensions needs; the archive keeps 100 members, so the front is as large as before;
-/// - limit 200 (trials before a scout, step 6);
+/// - limit 150 (trials before a scout, step 6);
 /// - the onlookers' eq.-2 move changes one random coordinate plus each other with a
 ///   decaying modification rate ([`RateSchedule`], Akay & Karaboga 2012): 0.3 at the
 ///   start, falling linearly to 0 (one coordinate, eq. 2 as printed) when the budget is
 ///   spent or after 1,000 evaluations per decision variable, whichever comes first;
+/// - x_gbest of eq. 13 is, with a probability rising linearly from 0 to 0.8 on the same
+///   clock (budget spent or 1,000 evaluations per variable), the archive member nearest to
+///   the source in objective space ([`ImoabcConfig::employed_near_schedule`]), otherwise
+///   the crowding tournament below: late in a run a source copies coordinates from the
+///   converged point next to it on the front instead of from a far one, which matters
+///   when the Pareto set is curved (each coordinate's optimum depends on where on the
+///   front the source is; UF3 at 500,000 evaluations: 0.105 → 0.056);
+/// - scouts restart with probability 0.7 on the archive's front
+///   ([`ImoabcConfig::scout_line`]): at `x_g + φ (x_g − x_h)` for an archive member x_g
+///   drawn like x_gbest, its neighbour x_h along the front and one `φ ~ U(−1, 1)`
+///   (restarts that keep what the archive has learnt), otherwise by eq. 1;
 /// - archive of 100, neighbourhood radius R_n = 0.002 in objective space normalised by
 ///   the archive's extremes (§3.1.1), then crowding truncation (§3.1.2);
-/// - x_gbest of eq. 13: binary tournament on crowding distance among the archive
-///   members (the first front), the less crowded wins ([`GuideSelection::CrowdingTournament`]);
+/// - otherwise x_gbest of eq. 13: binary tournament on crowding distance among the
+///   archive members (the first front), the less crowded wins
+///   ([`GuideSelection::CrowdingTournament`]);
 /// - eq. 13 read shift-invariantly ([`GlobalForm::ShiftInvariant`]) and applied to one
 ///   random coordinate (`global_rate = 0`; as printed, every coordinate, IGD rises
 ///   10× on UF1);
@@ -42,8 +54,7 @@ use serde::{Deserialize, Serialize};
 ///   chance to survive", §3.1.4); every candidate is still offered to the archive;
 /// - onlookers choose by binary tournament on (rank, crowding distance) of the colony
 ///   ([`OnlookerSelection::RankCrowding`], §3.1.2) and move by eq. 2 with a colony
-///   neighbour;
-/// - scouts restart by eq. 1 (step 6).
+///   neighbour.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ImoabcConfig {
     /// Number of food sources SN.
@@ -78,6 +89,17 @@ pub struct ImoabcConfig {
     /// A decaying modification rate for the onlookers' eq. 2, replacing `dims_per_move`.
     #[serde(default)]
     pub onlooker_schedule: Option<RateSchedule>,
+    /// Probability that a scout restarts on the archive's front instead of by eq. 1 (see
+    /// [`ColonySettings::scout_line`]; 0: always eq. 1).
+    #[serde(default)]
+    pub scout_line: f64,
+    /// Probability that x_gbest of eq. 13 is the archive member nearest to the source in
+    /// objective space (see [`ColonySettings::employed_near`]; 0: always `guide`).
+    #[serde(default)]
+    pub employed_near: f64,
+    /// A schedule for that probability, replacing `employed_near` (`None`: fixed).
+    #[serde(default)]
+    pub employed_near_schedule: Option<RateSchedule>,
 }
 
 impl Default for ImoabcConfig {
@@ -87,15 +109,25 @@ impl Default for ImoabcConfig {
 }
 
 impl ImoabcConfig {
-    /// The anytime reading, `Default` (see [`ImoabcConfig`]): colony 20, limit 200 and a
-    /// decaying modification rate for the onlookers on top of [`ImoabcConfig::one_coordinate`].
+    /// The anytime reading, `Default` (see [`ImoabcConfig`]): colony 20, limit 150, a
+    /// decaying modification rate for the onlookers, a growing share of nearest-member
+    /// guides for eq. 13 and scouts that mostly restart on the archive's front, on top of
+    /// [`ImoabcConfig::one_coordinate`].
     pub fn anytime() -> Self {
         Self {
             colony: 20,
-            limit: 200,
+            limit: 150,
             onlooker_schedule: Some(RateSchedule {
                 start: 0.3,
                 end: 0.0,
+                power: 1.0,
+                horizon: 1.0,
+                per_dimension: Some(1000.0),
+            }),
+            scout_line: 0.7,
+            employed_near_schedule: Some(RateSchedule {
+                start: 0.0,
+                end: 0.8,
                 power: 1.0,
                 horizon: 1.0,
                 per_dimension: Some(1000.0),
@@ -124,6 +156,9 @@ impl ImoabcConfig {
             onlooker_base: OnlookerBase::Source,
             employed_schedule: None,
             onlooker_schedule: None,
+            scout_line: 0.0,
+            employed_near: 0.0,
+            employed_near_schedule: None,
         }
     }
 
@@ -233,6 +268,9 @@ impl Imoabc {
             onlooker_base: c.onlooker_base,
             employed_schedule: c.employed_schedule,
             onlooker_schedule: c.onlooker_schedule,
+            scout_line: c.scout_line,
+            employed_near: c.employed_near,
+            employed_near_schedule: c.employed_near_schedule,
         }
     }
 }

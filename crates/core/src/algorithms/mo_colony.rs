@@ -208,6 +208,15 @@ pub struct ColonySettings {
     /// move changes one random coordinate and each other with the scheduled probability,
     /// each with its own φ (`None`: `dims_per_move` coordinates).
     pub onlooker_schedule: Option<RateSchedule>,
+    /// Probability that a scout restarts on the archive's front instead of by eq. 1: at
+    /// `x_g + φ (x_g − x_h)` for an archive member x_g (drawn like the guides), its
+    /// nearest archive neighbour x_h and one `φ ~ U(−1, 1)` (0: always eq. 1).
+    pub scout_line: f64,
+    /// Probability that the employed bees' x_gbest is the archive member nearest to the
+    /// source in objective space (other than itself) instead of a tournament's (0: never).
+    pub employed_near: f64,
+    /// A schedule for `employed_near` (the probability follows it; `None`: fixed).
+    pub employed_near_schedule: Option<RateSchedule>,
 }
 
 impl ColonySettings {
@@ -226,11 +235,25 @@ impl ColonySettings {
                 )));
             }
         }
-        for schedule in [self.employed_schedule, self.onlooker_schedule]
-            .into_iter()
-            .flatten()
+        for schedule in [
+            self.employed_schedule,
+            self.onlooker_schedule,
+            self.employed_near_schedule,
+        ]
+        .into_iter()
+        .flatten()
         {
             schedule.validate()?;
+        }
+        for (name, p) in [
+            ("scout_line", self.scout_line),
+            ("employed_near", self.employed_near),
+        ] {
+            if !(0.0..=1.0).contains(&p) {
+                return Err(Error::InvalidConfig(format!(
+                    "{name} must be in [0, 1], got {p}"
+                )));
+            }
         }
         if self.dims_per_move == 0 {
             return Err(Error::InvalidConfig(
@@ -303,13 +326,19 @@ pub fn cycle<P: Problem + ?Sized>(
     let (progress, spent, dimension) = (ctx.progress(), ctx.evaluations(), ctx.dimension());
     refresh_guide_crowding(s, st);
 
+    let near_p = s
+        .employed_near_schedule
+        .map_or(s.employed_near, |r| r.rate(progress, spent, dimension));
     // Employed bees (step 3).
     st.chosen.clear();
     st.chosen.extend(0..sn);
     prepare_candidates(st);
     for c in 0..sn {
         let i = c;
-        let g = pick_guide(s.guide, &st.guide_crowding, &mut ctx.rng);
+        let mut g = pick_guide(s.guide, &st.guide_crowding, &mut ctx.rng);
+        if near_p > 0.0 && ctx.rng.random::<f64>() < near_p {
+            g = nearest_to(&st.archive, &st.food.sources[i].objectives).unwrap_or(g);
+        }
         let guide = &st.archive.members()[g].x;
         let x = &st.food.sources[i].x;
         let v = &mut st.candidates[c].x;
@@ -406,12 +435,54 @@ pub fn cycle<P: Problem + ?Sized>(
     evaluate_and_select(s, st, ctx)?;
 
     // Scouts (step 6), then the archive is pruned (steps 5 and 7).
-    let fresh = st.food.scouts(s.limit, false, ctx)?;
+    let fresh = if s.scout_line > 0.0 {
+        line_scouts(s, st, ctx, &bounds)?
+    } else {
+        st.food.scouts(s.limit, false, ctx)?
+    };
     for i in fresh {
         st.archive.offer(&st.food.sources[i]);
     }
     st.archive.prune();
     Ok(())
+}
+
+/// Scouts (step 6) that restart with probability `s.scout_line` on a line through two
+/// neighbouring archive members and by eq. 1 otherwise. Returns the restarted sources.
+fn line_scouts<P: Problem + ?Sized>(
+    s: &ColonySettings,
+    st: &mut ColonyState,
+    ctx: &mut Context<'_, P>,
+    bounds: &[(f64, f64)],
+) -> Result<Vec<usize>> {
+    let mut abandoned: Vec<usize> = (0..st.food.len())
+        .filter(|&i| st.food.trials[i] > s.limit)
+        .collect();
+    if abandoned.is_empty() {
+        return Ok(abandoned);
+    }
+    refresh_guide_crowding(s, st);
+    let mut fresh = Vec::with_capacity(abandoned.len());
+    for _ in 0..abandoned.len() {
+        if st.archive.len() > 1 && ctx.rng.random::<f64>() < s.scout_line {
+            let g = pick_guide(s.guide, &st.guide_crowding, &mut ctx.rng);
+            let h = nearest_member(&st.archive, g, &mut ctx.rng);
+            let (xg, xh) = (&st.archive.members()[g].x, &st.archive.members()[h].x);
+            let phi: f64 = ctx.rng.random_range(-1.0..=1.0);
+            let mut x: Vec<f64> = xg.iter().zip(xh).map(|(a, b)| a + phi * (a - b)).collect();
+            clamp_to_bounds(&mut x, bounds);
+            fresh.push(Solution::unevaluated(x, ctx.n_objectives()));
+        } else {
+            fresh.push(ctx.random_solution());
+        }
+    }
+    let evaluated = ctx.evaluate(&mut fresh)?;
+    abandoned.truncate(evaluated);
+    for (&i, sol) in abandoned.iter().zip(fresh) {
+        st.food.sources[i] = sol;
+        st.food.trials[i] = 0;
+    }
+    Ok(abandoned)
 }
 
 fn prepare_candidates(st: &mut ColonyState) {
@@ -502,6 +573,58 @@ fn eq13(form: GlobalForm, r: [f64; 3], x: f64, gbest: f64, xa: f64, xb: f64) -> 
         GlobalForm::AsPrinted => r1 * x + r2 * gbest + r3 * (xa - xb),
         GlobalForm::ShiftInvariant => x + r2 * (gbest - x) + r3 * (xa - xb),
     }
+}
+
+/// The archive member nearest to member `g` in objective space (other than `g`; the
+/// archive holds at least two). On the sorted two-objective archive, a neighbour along
+/// the front (either side at random when both exist).
+fn nearest_member(archive: &Archive, g: usize, rng: &mut crate::driver::Rng) -> usize {
+    let n = archive.len();
+    if archive.is_sorted_two_objective() {
+        return if g == 0 {
+            1
+        } else if g + 1 == n || rng.random::<bool>() {
+            g - 1
+        } else {
+            g + 1
+        };
+    }
+    let members = archive.members();
+    let fg = &members[g].objectives;
+    let mut best = (f64::INFINITY, if g == 0 { 1 } else { 0 });
+    for (h, m) in members.iter().enumerate() {
+        if h == g {
+            continue;
+        }
+        let d: f64 = m
+            .objectives
+            .iter()
+            .zip(fg)
+            .map(|(a, b)| (a - b) * (a - b))
+            .sum();
+        if d < best.0 {
+            best = (d, h);
+        }
+    }
+    best.1
+}
+
+/// The archive member nearest to the objective vector `f` (Euclidean), ignoring members
+/// with exactly these objectives; `None` if there is none.
+fn nearest_to(archive: &Archive, f: &[f64]) -> Option<usize> {
+    let mut best: Option<(f64, usize)> = None;
+    for (h, m) in archive.members().iter().enumerate() {
+        let d: f64 = m
+            .objectives
+            .iter()
+            .zip(f)
+            .map(|(a, b)| (a - b) * (a - b))
+            .sum();
+        if d > 0.0 && best.is_none_or(|(bd, _)| d < bd) {
+            best = Some((d, h));
+        }
+    }
+    best.map(|(_, h)| h)
 }
 
 fn pick_guide(rule: GuideSelection, crowding: &[f64], rng: &mut crate::driver::Rng) -> usize {

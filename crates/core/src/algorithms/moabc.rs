@@ -70,6 +70,9 @@ impl Moabc {
             onlooker_base: OnlookerBase::Source,
             employed_schedule: None,
             onlooker_schedule: None,
+            scout_line: 0.0,
+            employed_near: 0.0,
+            employed_near_schedule: None,
         }
     }
 }
