@@ -612,6 +612,9 @@ fn nearest_member(archive: &Archive, g: usize, rng: &mut crate::driver::Rng) -> 
 /// The archive member nearest to the objective vector `f` (Euclidean), ignoring members
 /// with exactly these objectives; `None` if there is none.
 fn nearest_to(archive: &Archive, f: &[f64]) -> Option<usize> {
+    if let (Some(keys), [f0, f1]) = (archive.sorted_objectives(), f) {
+        return nearest_in_sorted(keys, [*f0, *f1]);
+    }
     let mut best: Option<(f64, usize)> = None;
     for (h, m) in archive.members().iter().enumerate() {
         let d: f64 = m
@@ -623,6 +626,39 @@ fn nearest_to(archive: &Archive, f: &[f64]) -> Option<usize> {
         if d > 0.0 && best.is_none_or(|(bd, _)| d < bd) {
             best = Some((d, h));
         }
+    }
+    best.map(|(_, h)| h)
+}
+
+/// [`nearest_to`] on a two-objective archive sorted by the first objective: a binary
+/// search for `f`'s place, then outwards on both sides until the first objective alone is
+/// farther than the best so far — O(log n) for a front, where the scan is O(n). Same
+/// answer, ties included (the lowest index among equally near members).
+fn nearest_in_sorted(keys: &[[f64; 2]], f: [f64; 2]) -> Option<usize> {
+    let consider = |h: usize, best: &mut Option<(f64, usize)>| {
+        let k = keys[h];
+        let d = 0.0 + (k[0] - f[0]) * (k[0] - f[0]) + (k[1] - f[1]) * (k[1] - f[1]);
+        if d > 0.0 && best.is_none_or(|(bd, bh)| d < bd || (d == bd && h < bh)) {
+            *best = Some((d, h));
+        }
+    };
+    let far = |h: usize, best: &Option<(f64, usize)>| {
+        let gap = keys[h][0] - f[0];
+        best.is_some_and(|(bd, _)| gap * gap > bd)
+    };
+    let mut best: Option<(f64, usize)> = None;
+    let start = keys.partition_point(|k| k[0] < f[0]);
+    for h in start..keys.len() {
+        if far(h, &best) {
+            break;
+        }
+        consider(h, &mut best);
+    }
+    for h in (0..start).rev() {
+        if far(h, &best) {
+            break;
+        }
+        consider(h, &mut best);
     }
     best.map(|(_, h)| h)
 }
@@ -646,6 +682,41 @@ fn pick_guide(rule: GuideSelection, crowding: &[f64], rng: &mut crate::driver::R
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The sorted fast path of `nearest_to` gives the linear scan's answer, ties and
+    /// exact matches (ignored) included.
+    #[test]
+    fn nearest_in_sorted_equals_the_scan() {
+        let scan = |keys: &[[f64; 2]], f: [f64; 2]| {
+            let mut best: Option<(f64, usize)> = None;
+            for (h, k) in keys.iter().enumerate() {
+                let d: f64 = k.iter().zip(&f).map(|(a, b)| (a - b) * (a - b)).sum();
+                if d > 0.0 && best.is_none_or(|(bd, _)| d < bd) {
+                    best = Some((d, h));
+                }
+            }
+            best.map(|(_, h)| h)
+        };
+        let mut rng = Rng::seed_from_u64(7);
+        for n in [1usize, 2, 3, 10, 100] {
+            for _ in 0..200 {
+                // A front on a coarse grid, so that ties and exact matches happen.
+                let mut xs: Vec<f64> = (0..n).map(|_| rng.random_range(0..20) as f64).collect();
+                xs.sort_by(f64::total_cmp);
+                xs.dedup();
+                let keys: Vec<[f64; 2]> = xs.iter().map(|&x| [x, 20.0 - x]).collect();
+                let f = [
+                    rng.random_range(-2..22) as f64 * 0.5,
+                    rng.random_range(-2..42) as f64 * 0.5,
+                ];
+                assert_eq!(
+                    nearest_in_sorted(&keys, f),
+                    scan(&keys, f),
+                    "{keys:?} {f:?}"
+                );
+            }
+        }
+    }
     use crate::algorithms::operators::abc_move_rate;
     use crate::driver::Rng;
     use rand::SeedableRng;
