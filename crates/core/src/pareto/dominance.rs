@@ -190,6 +190,18 @@ mod tests {
             let slow: Vec<usize> = feasible.iter().map(|a| feasible.iter().filter(|b| constrained_dominates(a, b)).count()).collect();
             proptest::prop_assert_eq!(fast, slow);
         }
+
+        /// Three objectives never take the two-objective sweep (which would ignore the
+        /// third): counts equal the brute force on sets large enough for the fast path.
+        #[test]
+        fn three_objective_domination_counts_match_brute_force(points in proptest::collection::vec(
+            (0u8..4, 0u8..4, 0u8..4), 9..40)) {
+            let set: Vec<Solution> = points.iter().map(|&(a, b, c)| sol(&[a as f64, b as f64, c as f64], 0.0)).collect();
+            let mut fast = Vec::new();
+            domination_counts(&set, &mut fast);
+            let slow: Vec<usize> = set.iter().map(|a| set.iter().filter(|b| constrained_dominates(a, b)).count()).collect();
+            proptest::prop_assert_eq!(fast, slow);
+        }
     }
 
     #[test]
