@@ -402,7 +402,7 @@ impl<'m, 'o> Planner<'m, 'o> {
     /// Which IMOABC reading plans (IMOABC only; the colony stays
     /// [`colony`](Self::colony)). Default: the one-coordinate reading for (length,
     /// safety), which the pinned path tables use, and the anytime reading when smoothness
-    /// is an objective (3-D hypervolume above the one-coordinate reading's on 6 of the 8
+    /// is an objective (3-D hypervolume above the one-coordinate reading's on all 8
     /// bundled map-cases, README "Smooth routes").
     pub fn imoabc_reading(mut self, reading: ImoabcReading) -> Self {
         self.imoabc_reading = Some(reading);
