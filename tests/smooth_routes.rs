@@ -189,14 +189,7 @@ fn dominates(a: &[f64], b: &[f64]) -> bool {
 #[test]
 fn three_objective_fronts_are_non_dominated_and_ranked() {
     let map = bundled(1);
-    for algorithm in [
-        AlgorithmKind::Imoabc,
-        AlgorithmKind::Moabc,
-        AlgorithmKind::Nsga2,
-        AlgorithmKind::Mopso,
-        AlgorithmKind::Mogwo,
-        AlgorithmKind::Mofa,
-    ] {
+    for algorithm in AlgorithmKind::MULTI_OBJECTIVE {
         let result = Planner::new(&map)
             .algorithm(algorithm)
             .objectives(Objectives::LengthSafetyAndSmoothness)

@@ -170,11 +170,18 @@ struct PlanDrawing<'a> {
 }
 
 impl PlanDrawing<'_> {
-    fn front_panel(&self) -> ScatterPanel {
+    /// The front's series: the reference front as a line (when `reference` names it), the
+    /// other routes' points and the best route's, each at `point(route)`.
+    fn front_series(
+        &self,
+        point: impl Fn(&Route) -> Option<(f64, f64)>,
+        reference: Option<&str>,
+        best_label: &str,
+    ) -> (Vec<LineSpec>, Vec<PointSpec>) {
         let routes = &self.fig.result.routes;
         let mut lines = Vec::new();
-        if let Some(reference) = self.fig.reference_front {
-            let mut pts: Vec<(f64, f64)> = reference
+        if let (Some(front), Some(name)) = (self.fig.reference_front, reference) {
+            let mut pts: Vec<(f64, f64)> = front
                 .iter()
                 .filter(|p| p[0].is_finite() && p[1].is_finite())
                 .map(|p| (p[0], p[1]))
@@ -182,7 +189,7 @@ impl PlanDrawing<'_> {
             pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
             if !pts.is_empty() {
                 lines.push(LineSpec {
-                    name: "reference front".into(),
+                    name: name.into(),
                     pieces: vec![pts],
                     color: BLACK,
                     width: 2,
@@ -193,7 +200,7 @@ impl PlanDrawing<'_> {
         if routes.len() > 1 {
             points.push(PointSpec {
                 name: Some(format!("other Pareto routes ({})", routes.len() - 1)),
-                points: routes[1..].iter().filter_map(objective_point).collect(),
+                points: routes[1..].iter().filter_map(&point).collect(),
                 color: MUTED,
                 marker: Marker::Circle,
                 size: 4,
@@ -202,17 +209,24 @@ impl PlanDrawing<'_> {
         }
         if let Some(best) = routes.first() {
             points.push(PointSpec {
-                name: Some(format!(
-                    "best compromise: fuzzy membership (eq. 12) {}",
-                    fmt_num(best.membership)
-                )),
-                points: objective_point(best).into_iter().collect(),
+                name: Some(format!("{best_label} {}", fmt_num(best.membership))),
+                points: point(best).into_iter().collect(),
                 color: BEST,
                 marker: Marker::Circle,
                 size: 7,
                 outline: true,
             });
         }
+        (lines, points)
+    }
+
+    fn front_panel(&self) -> ScatterPanel {
+        let routes = &self.fig.result.routes;
+        let (lines, points) = self.front_series(
+            objective_point,
+            Some("reference front"),
+            "best compromise: fuzzy membership (eq. 12)",
+        );
         let all: Vec<&Route> = routes.iter().collect();
         let (caption, color) = match unbounded_note(&all) {
             Some(n) => (format!("Pareto front ({n})"), NOTE),
@@ -244,47 +258,11 @@ impl PlanDrawing<'_> {
             let (a, b) = (objective_value(r, x), objective_value(r, y));
             (a.is_finite() && b.is_finite()).then_some((a, b))
         };
-        let mut lines = Vec::new();
-        if let (Some(reference), (0, 1)) = (self.fig.reference_front, (x, y)) {
-            let mut pts: Vec<(f64, f64)> = reference
-                .iter()
-                .filter(|p| p[0].is_finite() && p[1].is_finite())
-                .map(|p| (p[0], p[1]))
-                .collect();
-            pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
-            if !pts.is_empty() {
-                lines.push(LineSpec {
-                    name: "exact 2-D front".into(),
-                    pieces: vec![pts],
-                    color: BLACK,
-                    width: 2,
-                });
-            }
-        }
-        let mut points = Vec::new();
-        if routes.len() > 1 {
-            points.push(PointSpec {
-                name: Some(format!("other Pareto routes ({})", routes.len() - 1)),
-                points: routes[1..].iter().filter_map(point).collect(),
-                color: MUTED,
-                marker: Marker::Circle,
-                size: 4,
-                outline: false,
-            });
-        }
-        if let Some(best) = routes.first() {
-            points.push(PointSpec {
-                name: Some(format!(
-                    "best compromise: membership (eq. 12) {}",
-                    fmt_num(best.membership)
-                )),
-                points: point(best).into_iter().collect(),
-                color: BEST,
-                marker: Marker::Circle,
-                size: 7,
-                outline: true,
-            });
-        }
+        let (lines, points) = self.front_series(
+            point,
+            ((x, y) == (0, 1)).then_some("exact 2-D front"),
+            "best compromise: membership (eq. 12)",
+        );
         let names = ["length", "safety", "smoothness"];
         ScatterPanel {
             caption: Some((

@@ -7,8 +7,8 @@
 
 mod common;
 
-use common::Rng;
-use imoabc_geometry::{ObstacleMap, Point};
+use common::{pt, Rng};
+use imoabc_geometry::ObstacleMap;
 
 type Ring = Vec<[f64; 2]>;
 
@@ -213,10 +213,6 @@ fn near_edge(rng: &mut Rng, regions: &[Region]) -> [f64; 2] {
     [p[0] + t * e[0] + s * off[0], p[1] + t * e[1] + s * off[1]]
 }
 
-fn pt(p: [f64; 2]) -> Point {
-    Point::new(p[0], p[1])
-}
-
 fn check_map(seed: u64) -> usize {
     let mut rng = Rng(seed);
     let regions = random_regions(&mut rng);
@@ -259,17 +255,7 @@ fn check_map(seed: u64) -> usize {
         let (collides, inside, clearance) = oracle_segment(&regions, a, b);
         hits += usize::from(collides);
         let what = format!("seed {seed}: segment {a:?} -> {b:?}");
-        assert_eq!(map.segment_collides(pt(a), pt(b)), collides, "{what}");
-        let len = map.segment_inside_length(pt(a), pt(b));
-        assert!(
-            (len - inside).abs() <= 1e-9,
-            "{what}: inside {len} vs {inside}"
-        );
-        let c = map.segment_clearance(pt(a), pt(b)).distance;
-        assert!(
-            (c - clearance).abs() <= 1e-9,
-            "{what}: clearance {c} vs {clearance}"
-        );
+        common::assert_segment_matches(&map, a, b, (collides, inside, clearance), &what);
     }
     hits
 }

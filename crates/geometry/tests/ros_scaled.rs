@@ -8,7 +8,7 @@
 
 mod common;
 
-use common::Rng;
+use common::{pt, Rng};
 use imoabc_geometry::{ObstacleMap, Point};
 use std::path::PathBuf;
 
@@ -138,10 +138,6 @@ fn oracle_segment(boxes: &[([f64; 2], [f64; 2])], a: [f64; 2], b: [f64; 2]) -> (
     (inside > 1e-12, inside, clearance)
 }
 
-fn pt(p: [f64; 2]) -> Point {
-    Point::new(p[0], p[1])
-}
-
 #[test]
 fn cells_sit_at_their_world_coordinates() {
     let m = mask(5);
@@ -223,17 +219,7 @@ fn segment_queries_at_world_points_match_the_pixels() {
         let (collides, inside, clearance) = oracle_segment(&boxes, a, b);
         hits += usize::from(collides);
         let what = format!("segment {a:?} -> {b:?}");
-        assert_eq!(map.segment_collides(pt(a), pt(b)), collides, "{what}");
-        let len = map.segment_inside_length(pt(a), pt(b));
-        assert!(
-            (len - inside).abs() <= 1e-9,
-            "{what}: inside {len} vs {inside}"
-        );
-        let c = map.segment_clearance(pt(a), pt(b)).distance;
-        assert!(
-            (c - clearance).abs() <= 1e-9,
-            "{what}: clearance {c} vs {clearance}"
-        );
+        common::assert_segment_matches(&map, a, b, (collides, inside, clearance), &what);
     }
     assert!(hits > 300 && hits < 1200, "{hits} colliding segments");
 }

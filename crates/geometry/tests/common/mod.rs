@@ -51,3 +51,31 @@ impl Rng {
         }
     }
 }
+
+/// The point `[x, y]`.
+pub fn pt(p: [f64; 2]) -> Point {
+    Point::new(p[0], p[1])
+}
+
+/// Asserts that the map's segment queries on `a → b` give an oracle's answers
+/// `(collides, inside length, clearance)` (lengths within 1e-9).
+pub fn assert_segment_matches(
+    map: &ObstacleMap,
+    a: [f64; 2],
+    b: [f64; 2],
+    oracle: (bool, f64, f64),
+    what: &str,
+) {
+    let (collides, inside, clearance) = oracle;
+    assert_eq!(map.segment_collides(pt(a), pt(b)), collides, "{what}");
+    let len = map.segment_inside_length(pt(a), pt(b));
+    assert!(
+        (len - inside).abs() <= 1e-9,
+        "{what}: inside {len} vs {inside}"
+    );
+    let c = map.segment_clearance(pt(a), pt(b)).distance;
+    assert!(
+        (c - clearance).abs() <= 1e-9,
+        "{what}: clearance {c} vs {clearance}"
+    );
+}
