@@ -267,3 +267,43 @@ fn bad_smoothness_settings_are_clear_errors() {
         .unwrap();
     assert!(none.routes.is_empty());
 }
+
+#[test]
+fn three_objective_plans_use_the_coupled_reading() {
+    use imoabc::core::algorithms::{ImoabcConfig, ImoabcReading};
+    let map = bundled(2);
+    let run = |reading: Option<ImoabcReading>| {
+        let mut p = Planner::new(&map)
+            .objectives(Objectives::LengthSafetyAndSmoothness)
+            .iterations(20)
+            .colony(20)
+            .seed(4);
+        if let Some(r) = reading {
+            p = p.imoabc_reading(r);
+        }
+        p.plan().unwrap()
+    };
+    let default = run(None);
+    assert_eq!(default, run(Some(ImoabcReading::Coupled)));
+    assert_ne!(default, run(Some(ImoabcReading::Anytime)));
+    // Two objectives keep the one-coordinate reading (the pinned path tables).
+    let two = |reading: Option<ImoabcReading>| {
+        let mut p = Planner::new(&map).iterations(20).colony(20).seed(4);
+        if let Some(r) = reading {
+            p = p.imoabc_reading(r);
+        }
+        p.plan().unwrap()
+    };
+    assert_eq!(two(None), two(Some(ImoabcReading::OneCoordinate)));
+    // The coupled reading is the anytime reading with a decaying eq.-13 rate.
+    let (coupled, anytime) = (ImoabcConfig::coupled(), ImoabcConfig::anytime());
+    let schedule = coupled.employed_schedule.expect("a schedule");
+    assert_eq!((schedule.start, schedule.end), (0.8, 0.0));
+    assert_eq!(
+        ImoabcConfig {
+            employed_schedule: None,
+            ..coupled
+        },
+        anytime
+    );
+}

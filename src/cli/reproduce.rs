@@ -52,7 +52,7 @@ pub struct SmoothArgs {
     /// Colony (population) size.
     #[arg(long, default_value_t = 100)]
     pub colony: usize,
-    /// IMOABC's reading (default: the planner's for three objectives, anytime).
+    /// IMOABC's reading (default: the planner's for three objectives, coupled).
     #[arg(long)]
     pub reading: Option<imoabc_core::algorithms::ImoabcReading>,
     /// IMOABC's colony (default: --colony).
@@ -202,7 +202,7 @@ fn run_smooth(args: &SmoothArgs) -> Result<(), CliError> {
         args.runs,
         args.runs,
         args.reading
-            .map_or("anytime (the planner's)".to_string(), |r| r.to_string()),
+            .map_or("coupled (the planner's)".to_string(), |r| r.to_string()),
         experiment.imoabc_colony,
         args.reference_levels,
         args.runs,

@@ -28,8 +28,9 @@ pub struct UfArgs {
     /// Colony size SN (default: 100, or the IMOABC reading's: 20 for `anytime`).
     #[arg(long)]
     pub colony: Option<usize>,
-    /// The IMOABC reading: anytime (the default), one-coordinate (the previous default)
-    /// or paper (the paper read literally).
+    /// The IMOABC reading: anytime (the default), one-coordinate (the previous default),
+    /// paper (the paper read literally) or coupled (many-coordinate eq.-13 moves early, the
+    /// planner's for three objectives).
     #[arg(long, default_value = "anytime")]
     pub reading: ImoabcReading,
     /// Cycles per run (the paper's maxCycle), unless --evaluations is given.

@@ -49,7 +49,7 @@ pub struct SmoothExperiment {
     pub colony: usize,
     /// Clearance levels of the exact 2-D reference front of each case (0: none).
     pub reference_levels: usize,
-    /// IMOABC's reading (`None`: the planner's default for three objectives, anytime).
+    /// IMOABC's reading (`None`: the planner's default for three objectives, coupled).
     pub reading: Option<ImoabcReading>,
     /// IMOABC's colony (the others use `colony`).
     pub imoabc_colony: usize,

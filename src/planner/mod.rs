@@ -401,9 +401,11 @@ impl<'m, 'o> Planner<'m, 'o> {
 
     /// Which IMOABC reading plans (IMOABC only; the colony stays
     /// [`colony`](Self::colony)). Default: the one-coordinate reading for (length,
-    /// safety), which the pinned path tables use, and the anytime reading when smoothness
-    /// is an objective (3-D hypervolume above the one-coordinate reading's on all 8
-    /// bundled map-cases, README "Smooth routes").
+    /// safety), which the pinned path tables use, and the coupled reading
+    /// ([`ImoabcConfig::coupled`](imoabc_core::algorithms::ImoabcConfig::coupled)) when
+    /// smoothness is an objective (README "Smooth routes": at 20,000 evaluations its
+    /// median 3-D hypervolume is above the anytime reading's on 7 of the 8 bundled
+    /// map-cases and above the one-coordinate reading's on 8 of 8).
     pub fn imoabc_reading(mut self, reading: ImoabcReading) -> Self {
         self.imoabc_reading = Some(reading);
         self
@@ -554,7 +556,7 @@ impl<'m, 'o> Planner<'m, 'o> {
         let reading =
             self.imoabc_reading
                 .unwrap_or(if imoabc_core::Problem::n_objectives(&problem) == 3 {
-                    ImoabcReading::Anytime
+                    ImoabcReading::Coupled
                 } else {
                     ImoabcReading::OneCoordinate
                 });

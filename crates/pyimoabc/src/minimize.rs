@@ -654,8 +654,9 @@ fn is_pymoo_problem(obj: &Bound<'_, PyAny>) -> PyResult<bool> {
 ///
 /// `reading` picks IMOABC's reading by name: "anytime" (the default: 20 food sources and a
 /// modification rate that decays over the budget, good at every budget), "one-coordinate"
-/// (the previous default, one coordinate per move, colony 100) or "paper" (the paper read
-/// literally); see docs/uf-results.md. `colony=None` means the reading's colony for IMOABC
+/// (the previous default, one coordinate per move, colony 100), "paper" (the paper read
+/// literally) or "coupled" (the anytime reading whose eq.-13 moves change many coordinates
+/// early, the path planner's for three objectives); see docs/uf-results.md. `colony=None` means the reading's colony for IMOABC
 /// and 100 for the other algorithms.
 ///
 /// `callback`, when given, is called after initialisation (cycle 0) and after every cycle

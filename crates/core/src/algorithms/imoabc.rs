@@ -136,6 +136,26 @@ impl ImoabcConfig {
         }
     }
 
+    /// The anytime reading for problems whose coordinates act together, such as a route's
+    /// waypoints (the planner's reading for three objectives): eq. 13 also changes each
+    /// other coordinate with a modification rate decaying from 0.8 to 0 on the onlookers'
+    /// clock (every coordinate, as printed, is close to the start; one, like eq. 2, at the
+    /// end). On the bundled maps at 20,000 evaluations it raised IMOABC's median 3-D
+    /// hypervolume of (length, safety, smoothness) above the anytime reading's (README
+    /// "Smooth routes"); on UF1–UF6 such moves cost convergence (`docs/uf-results.md`).
+    pub fn coupled() -> Self {
+        Self {
+            employed_schedule: Some(RateSchedule {
+                start: 0.8,
+                end: 0.0,
+                power: 1.0,
+                horizon: 1.0,
+                per_dimension: Some(1000.0),
+            }),
+            ..Self::anytime()
+        }
+    }
+
     /// The previous default, tuned at 500,000 evaluations on UF1–UF6: colony 100, limit
     /// 100, one coordinate per move in both phases, otherwise as [`ImoabcConfig::anytime`].
     pub fn one_coordinate() -> Self {
@@ -190,22 +210,27 @@ pub enum ImoabcReading {
     OneCoordinate,
     /// [`ImoabcConfig::paper`], the paper read literally.
     Paper,
+    /// [`ImoabcConfig::coupled`], the anytime reading with many-coordinate eq.-13 moves
+    /// early: the planner's for three objectives.
+    Coupled,
 }
 
 impl ImoabcReading {
     /// Every reading.
-    pub const ALL: [ImoabcReading; 3] = [
+    pub const ALL: [ImoabcReading; 4] = [
         ImoabcReading::Anytime,
         ImoabcReading::OneCoordinate,
         ImoabcReading::Paper,
+        ImoabcReading::Coupled,
     ];
 
-    /// The name: `anytime`, `one-coordinate` or `paper`.
+    /// The name: `anytime`, `one-coordinate`, `paper` or `coupled`.
     pub fn name(self) -> &'static str {
         match self {
             ImoabcReading::Anytime => "anytime",
             ImoabcReading::OneCoordinate => "one-coordinate",
             ImoabcReading::Paper => "paper",
+            ImoabcReading::Coupled => "coupled",
         }
     }
 
@@ -215,6 +240,7 @@ impl ImoabcReading {
             ImoabcReading::Anytime => ImoabcConfig::anytime(),
             ImoabcReading::OneCoordinate => ImoabcConfig::one_coordinate(),
             ImoabcReading::Paper => ImoabcConfig::paper(),
+            ImoabcReading::Coupled => ImoabcConfig::coupled(),
         }
     }
 }
@@ -232,7 +258,9 @@ impl std::str::FromStr for ImoabcReading {
             .into_iter()
             .find(|r| r.name().eq_ignore_ascii_case(s.trim()))
             .ok_or_else(|| {
-                format!("unknown IMOABC reading '{s}' (expected anytime, one-coordinate or paper)")
+                format!(
+                    "unknown IMOABC reading '{s}' (expected anytime, one-coordinate, paper or coupled)"
+                )
             })
     }
 }
