@@ -93,10 +93,22 @@ impl Arc {
     /// Points on the arc, both ends included, such that no chord strays more than
     /// `tolerance` (its sagitta) from the arc.
     pub fn samples(&self, tolerance: f64) -> Vec<Point> {
+        self.samples_from(self.at(self.start_angle), tolerance)
+    }
+
+    /// [`samples`](Self::samples) measured from `first`, the arc's first point: each
+    /// point is `first` plus its chord from there, `2r·sin(Δ/2)` long, so that a huge
+    /// radius (a nearly straight corner) loses no precision to its far-away centre.
+    fn samples_from(&self, first: Point, tolerance: f64) -> Vec<Point> {
         let sweep = self.end_angle - self.start_angle;
         let chords = chords_for(self.radius, sweep.abs(), tolerance);
         (0..=chords)
-            .map(|k| self.at(self.start_angle + sweep * k as f64 / chords as f64))
+            .map(|k| {
+                let delta = sweep * k as f64 / chords as f64;
+                let mid = self.start_angle + 0.5 * delta;
+                let chord = 2.0 * self.radius * (0.5 * delta).sin();
+                Point::new(first.x - chord * mid.sin(), first.y + chord * mid.cos())
+            })
             .collect()
     }
 }
@@ -265,22 +277,24 @@ pub fn fillet(
         }
         radii.push(min_radius);
         let mut chosen = None;
+        let din_unit = din.normalize();
         for &r in &radii {
             let (arc, t) = arc_at(c[k - 1], c[k], c[k + 1], r);
-            let samples = arc.samples(tolerance);
+            let samples = arc.samples_from(c[k] - din_unit * t, tolerance);
             if !map.polyline_collides(&samples) {
                 chosen = Some((arc, t, samples));
                 break;
             }
         }
         let Some((arc, t, samples)) = chosen else {
-            let (arc, _) = arc_at(c[k - 1], c[k], c[k + 1], min_radius);
+            let (arc, t) = arc_at(c[k - 1], c[k], c[k + 1], min_radius);
+            let samples = arc.samples_from(c[k] - din_unit * t, tolerance);
             return Err(FilletFailure::Collides {
                 corner: k,
-                inside: map.polyline_inside_length(&arc.samples(tolerance)),
+                inside: map.polyline_inside_length(&samples),
             });
         };
-        let entry = c[k] - din.normalize() * t;
+        let entry = c[k] - din_unit * t;
         length += (entry - at).norm() + arc.length();
         for p in &samples {
             if polyline.last() != Some(&[p.x, p.y]) {
@@ -490,6 +504,28 @@ mod tests {
             for p in &s {
                 assert!((p.coords.norm() - r).abs() < 1e-9);
             }
+        }
+    }
+
+    #[test]
+    fn a_nearly_straight_corner_keeps_its_samples_on_the_route() {
+        // A turn of 1e-7 rad: the largest arc has a radius near 1e8, its centre far away.
+        // Samples measured from the tangent point stay within 1e-9 of the segments, so an
+        // obstacle 0.01 beside the route does not make the corner collide.
+        let map = with_blocks(30, &[(10, 11)]);
+        let bend = 1e-7f64;
+        let r = pts(&[
+            [1.0, 10.99],
+            [15.0, 10.99],
+            [29.0, 10.99 + 14.0 * bend.tan()],
+        ]);
+        assert!(!map.polyline_collides(&r));
+        let path = fillet(&map, &r, 1.0, 0.01).unwrap();
+        assert_eq!(path.arcs.len(), 1);
+        assert!(path.arcs[0].radius > 1e7, "{}", path.arcs[0].radius);
+        for p in path.points() {
+            let along = (p.x - 15.0).max(0.0) * bend.tan();
+            assert!((p.y - 10.99 - along).abs() < 1e-9, "{p}");
         }
     }
 
