@@ -372,6 +372,27 @@ mod tests {
             }
         }
 
+        /// Three objectives take the general path (the two-objective sweep would ignore
+        /// the third): ranks and crowding equal the brute force's.
+        #[test]
+        fn rank_crowding_of_three_objectives_is_the_general_one(points in prop::collection::vec(
+            (0u8..4, 0u8..4, 0u8..4), 0..40)) {
+            let set: Vec<Solution> = points.iter().map(|&(a, b, c)| Solution {
+                x: vec![],
+                objectives: vec![a as f64, b as f64, c as f64],
+                violation: 0.0,
+            }).collect();
+            let mut rc = RankCrowding::new();
+            rc.compute(&set);
+            for (r, front) in brute_force_fronts(&set).iter().enumerate() {
+                let pts: Vec<&[f64]> = front.iter().map(|&i| set[i].objectives.as_slice()).collect();
+                for (&i, d) in front.iter().zip(crowding_distance(&pts)) {
+                    prop_assert_eq!(rc.rank()[i], r);
+                    prop_assert_eq!(rc.crowding()[i].to_bits(), d.to_bits());
+                }
+            }
+        }
+
         #[test]
         fn two_objective_fast_path_equals_general(points in prop::collection::vec((0u8..10, 0u8..10), 0..120)) {
             let set = set_from(&points.iter().map(|&(a, b)| (a as f64, b as f64, 0.0)).collect::<Vec<_>>());
