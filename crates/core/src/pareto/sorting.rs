@@ -330,12 +330,14 @@ mod tests {
         fn rank_crowding_fast_path_equals_general(
             points in prop::collection::vec((0u8..9, 0u8..9, any::<bool>(), any::<bool>()), 0..70),
             scale in prop_oneof![Just(1.0), 0.001f64..1000.0],
+            shift in prop_oneof![Just(0.0), Just(-4.0)],
         ) {
             // A small grid gives ties in one objective, duplicates and many fronts; a
             // zero coordinate is sometimes -0.0 (equal to 0.0, ordered before it by
-            // total_cmp).
+            // total_cmp); the shift makes values negative too (the planner's −safety).
             let value = |v: u8, negative_zero: bool| {
-                if v == 0 && negative_zero { -0.0 } else { v as f64 * scale * 0.37 }
+                let x = (v as f64 + shift) * scale * 0.37;
+                if x == 0.0 && negative_zero { -0.0 } else { x }
             };
             let set = set_from(&points.iter()
                 .map(|&(a, b, za, zb)| (value(a, za), value(b, zb), 0.0))
