@@ -223,35 +223,55 @@ def _long_run(which, cycles):
 @pytest.mark.skipif(sys.platform == "win32", reason="SIGINT delivery differs on Windows")
 @pytest.mark.parametrize("which", ["rust", "python", "plan"])
 def test_ctrl_c_interrupts_a_long_run(which):
-    """SIGINT sent while a run of 10^7 cycles is under way ends it with KeyboardInterrupt.
-    No tight timer: the signal goes out only once the run has started (an event set just
-    before the call, then a pause), and the wait for the interrupt is bounded by a
-    baseline measured here, 20 cycles of the same run, with a wide margin."""
+    """SIGINT sent while a long run is under way ends it with KeyboardInterrupt.
+
+    No tight timer and no way to hang: the signal goes out only once the run has started
+    (an event set just before the call, then a pause) and is repeated every half second
+    until the run has stopped, so a signal that lands before the run listens cannot leave
+    it running; the run itself is sized from a measured 20-cycle baseline to last about a
+    minute uninterrupted, so a run that ignores Ctrl-C fails the test instead of hanging
+    CI. Stopping must follow the last signal sent within 50 times the baseline plus 5 s."""
     started = time.perf_counter()
     _long_run(which, 20)
-    baseline = time.perf_counter() - started
-    entered = threading.Event()
+    baseline = max(time.perf_counter() - started, 1e-4)
+    cycles = min(10**7, max(1000, int(20 * 60.0 / baseline)))
+    entered, stopped = threading.Event(), threading.Event()
     sent = []
 
     def interrupt():
         entered.wait()
         time.sleep(0.2)
-        sent.append(time.perf_counter())
-        os.kill(os.getpid(), signal.SIGINT)
+        while not stopped.is_set() and len(sent) < 240:
+            sent.append(time.perf_counter())
+            os.kill(os.getpid(), signal.SIGINT)
+            stopped.wait(0.5)
 
     signaller = threading.Thread(target=interrupt, daemon=True)
     signaller.start()
-    with pytest.raises(KeyboardInterrupt):
+    finished = False
+    try:
         entered.set()
-        _long_run(which, 10**7)
-        pytest.fail("a run of 10^7 cycles finished")  # pragma: no cover
+        _long_run(which, cycles)
+        finished = True
+    except KeyboardInterrupt:
+        pass
     caught = time.perf_counter()
-    signaller.join()
-    # The interrupt came from our signal, sent while the run was under way ...
-    assert len(sent) == 1 and sent[0] <= caught
-    # ... and ended it within a few cycles, not at the end of 10^7: a bound of 50 times
-    # the 20-cycle baseline (1,000 cycles) plus 5 s for a loaded machine.
-    assert caught - sent[0] < 50 * baseline + 5.0
+    stopped.set()
+    # A signal sent just as the run stopped may still arrive: take it here, not in pytest.
+    while True:
+        try:
+            signaller.join()
+            time.sleep(0.05)
+            break
+        except KeyboardInterrupt:
+            continue
+    assert not finished, f"a run of {cycles} cycles ignored Ctrl-C ({len(sent)} signals)"
+    # The interrupt came from our signals, sent while the run was under way ...
+    assert sent and sent[0] <= caught
+    last = max(t for t in sent if t <= caught)
+    # ... and ended it within a few cycles of the last one: a bound of 50 times the
+    # 20-cycle baseline (1,000 cycles) plus 5 s for a loaded machine.
+    assert caught - last < 50 * baseline + 5.0
 
 
 def test_the_anytime_reading_is_the_default_and_readings_are_chosen_by_name():
