@@ -246,25 +246,34 @@ def test_ctrl_c_interrupts_a_long_run(which):
             os.kill(os.getpid(), signal.SIGINT)
             stopped.wait(0.5)
 
+    # Python raises KeyboardInterrupt only where SIGINT has its default handler, which it
+    # does not install when it starts with SIGINT ignored (a job run in the background by
+    # a non-interactive shell, as CI may do): install it for this test.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     signaller = threading.Thread(target=interrupt, daemon=True)
     signaller.start()
     finished = False
     try:
-        entered.set()
-        _long_run(which, cycles)
-        finished = True
-    except KeyboardInterrupt:
-        pass
-    caught = time.perf_counter()
-    stopped.set()
-    # A signal sent just as the run stopped may still arrive: take it here, not in pytest.
-    while True:
         try:
-            signaller.join()
-            time.sleep(0.05)
-            break
+            entered.set()
+            _long_run(which, cycles)
+            finished = True
         except KeyboardInterrupt:
-            continue
+            pass
+        caught = time.perf_counter()
+        stopped.set()
+        # A signal sent just as the run stopped may still arrive: take it here, not in
+        # pytest.
+        while True:
+            try:
+                signaller.join()
+                time.sleep(0.05)
+                break
+            except KeyboardInterrupt:
+                continue
+    finally:
+        stopped.set()
+        signal.signal(signal.SIGINT, previous)
     assert not finished, f"a run of {cycles} cycles ignored Ctrl-C ({len(sent)} signals)"
     # The interrupt came from our signals, sent while the run was under way ...
     assert sent and sent[0] <= caught
