@@ -648,6 +648,44 @@ mod tests {
         }
     }
 
+    /// The accessors the colonies read: emptiness, the fast path's flag and its flat
+    /// objectives, which mirror the members in order (cargo mutants found these
+    /// unguarded: `mo_colony`'s nearest-member search reads the flat objectives).
+    #[test]
+    fn accessors_report_the_members_and_the_fast_path() {
+        let mut a = Archive::new(ArchiveConfig::with_capacity(10));
+        assert!(a.is_empty());
+        for f in [[3.0, 1.0], [1.0, 3.0], [2.0, 2.0]] {
+            assert!(a.offer(&sol(f.to_vec(), 0.0)));
+        }
+        assert!(!a.is_empty() && a.len() == 3);
+        assert!(a.is_sorted_two_objective());
+        let flat = a.sorted_objectives().expect("two feasible objectives");
+        assert_eq!(flat, &[[1.0, 3.0], [2.0, 2.0], [3.0, 1.0]]);
+        let members: Vec<[f64; 2]> = a
+            .members()
+            .iter()
+            .map(|m| [m.objectives[0], m.objectives[1]])
+            .collect();
+        assert_eq!(flat, members.as_slice());
+        // Three objectives leave the fast path.
+        let mut b = Archive::new(ArchiveConfig::with_capacity(10));
+        assert!(b.offer(&sol(vec![1.0, 2.0, 3.0], 0.0)));
+        assert!(!b.is_sorted_two_objective() && b.sorted_objectives().is_none());
+    }
+
+    /// An exact duplicate (same objectives and violation) never enters the general
+    /// archive (three objectives, or an infeasible member), as in the fast path.
+    #[test]
+    fn duplicates_do_not_enter_the_general_archive() {
+        for (f, cv) in [(vec![1.0, 2.0, 3.0], 0.0), (vec![1.0, 2.0], 0.5)] {
+            let mut a = Archive::new(ArchiveConfig::with_capacity(10));
+            assert!(a.offer(&sol(f.clone(), cv)));
+            assert!(!a.offer(&sol(f.clone(), cv)), "{f:?} {cv}");
+            assert_eq!(a.len(), 1);
+        }
+    }
+
     /// The plain O(n) offer, for comparison with the fast path.
     fn reference_offer(members: &mut Vec<Solution>, c: &Solution) -> bool {
         for m in members.iter() {
