@@ -73,6 +73,7 @@ fn sorting_and_archive(c: &mut Criterion) {
         let config = ArchiveConfig {
             capacity: 100,
             neighbourhood_radius: 0.002,
+            truncation: Default::default(),
         };
         let mut seeded = Archive::new(config);
         seeded.update(uf1_set(100, 99).iter());

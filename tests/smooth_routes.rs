@@ -271,6 +271,7 @@ fn bad_smoothness_settings_are_clear_errors() {
 #[test]
 fn three_objective_plans_use_the_coupled_reading() {
     use imoabc::core::algorithms::{ImoabcConfig, ImoabcReading};
+    use imoabc::core::pareto::archive::Truncation;
     let map = bundled(2);
     let run = |reading: Option<ImoabcReading>| {
         let mut p = Planner::new(&map)
@@ -295,13 +296,17 @@ fn three_objective_plans_use_the_coupled_reading() {
         p.plan().unwrap()
     };
     assert_eq!(two(None), two(Some(ImoabcReading::OneCoordinate)));
-    // The coupled reading is the anytime reading with a decaying eq.-13 rate.
+    // The coupled reading is the anytime reading with a decaying eq.-13 rate and an
+    // archive truncated by hypervolume contributions.
     let (coupled, anytime) = (ImoabcConfig::coupled(), ImoabcConfig::anytime());
     let schedule = coupled.employed_schedule.expect("a schedule");
     assert_eq!((schedule.start, schedule.end), (0.8, 0.0));
+    assert_eq!(coupled.archive.truncation, Truncation::Hypervolume);
+    assert_eq!(anytime.archive.truncation, Truncation::Crowding);
     assert_eq!(
         ImoabcConfig {
             employed_schedule: None,
+            archive: anytime.archive,
             ..coupled
         },
         anytime

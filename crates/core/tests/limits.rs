@@ -45,3 +45,31 @@ fn a_population_beyond_the_limit_is_an_invalid_config() {
     assert!(optimize(&small, &problem, &options, None).is_ok());
     imoabc_core::set_max_population_values(MAX_POPULATION_VALUES);
 }
+
+/// The bee colonies refuse fewer than 4 food sources: 4 runs, 3 is an invalid config.
+#[test]
+fn the_smallest_bee_colony_is_four() {
+    use imoabc_core::algorithms::{Moabc, MoabcConfig};
+    let problem = Zdt::new(1, 5).unwrap();
+    let options = RunOptions::new(1, Termination::cycles(3));
+    for colony in [3, 4] {
+        let imoabc = Imoabc::new(ImoabcConfig {
+            colony,
+            ..Default::default()
+        });
+        let moabc = Moabc::new(MoabcConfig {
+            colony,
+            ..Default::default()
+        });
+        for result in [
+            optimize(&imoabc, &problem, &options, None),
+            optimize(&moabc, &problem, &options, None),
+        ] {
+            match colony {
+                3 => assert!(matches!(result, Err(Error::InvalidConfig(_)))),
+                // Three cycles of employed and onlooker bees after the 4 initial sources.
+                _ => assert!(result.unwrap().evaluations >= 4 + 3 * 8),
+            }
+        }
+    }
+}

@@ -12,7 +12,7 @@ use super::mo_colony::{
 };
 use crate::driver::{Algorithm, Context};
 use crate::error::Result;
-use crate::pareto::archive::ArchiveConfig;
+use crate::pareto::archive::{ArchiveConfig, Truncation};
 use crate::problem::Problem;
 use crate::solution::Solution;
 use serde::{Deserialize, Serialize};
@@ -140,7 +140,9 @@ impl ImoabcConfig {
     /// waypoints (the planner's reading for three objectives): eq. 13 also changes each
     /// other coordinate with a modification rate decaying from 0.8 to 0 on the onlookers'
     /// clock (every coordinate, as printed, is close to the start; one, like eq. 2, at the
-    /// end). On the bundled maps at 20,000 evaluations it raised IMOABC's median 3-D
+    /// end). The archive is truncated by hypervolume contributions
+    /// ([`Truncation::Hypervolume`]) instead of crowding distance, which spreads a
+    /// three-objective front poorly. On the bundled maps it raised IMOABC's median 3-D
     /// hypervolume of (length, safety, smoothness) above the anytime reading's (README
     /// "Smooth routes"); on UF1–UF6 such moves cost convergence (`docs/uf-results.md`).
     pub fn coupled() -> Self {
@@ -152,6 +154,10 @@ impl ImoabcConfig {
                 horizon: 1.0,
                 per_dimension: Some(1000.0),
             }),
+            archive: ArchiveConfig {
+                truncation: Truncation::Hypervolume,
+                ..Self::anytime().archive
+            },
             ..Self::anytime()
         }
     }
@@ -165,6 +171,7 @@ impl ImoabcConfig {
             archive: ArchiveConfig {
                 capacity: 100,
                 neighbourhood_radius: 0.002,
+                truncation: Truncation::Crowding,
             },
             guide: GuideSelection::CrowdingTournament,
             global_form: GlobalForm::ShiftInvariant,

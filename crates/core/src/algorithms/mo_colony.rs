@@ -683,6 +683,70 @@ fn pick_guide(rule: GuideSelection, crowding: &[f64], rng: &mut crate::driver::R
 mod tests {
     use super::*;
 
+    /// `rate(u) = end + (start − end)(1 − u)^power`, u the larger of the budget's and the
+    /// evaluations' clocks, computed by hand.
+    #[test]
+    fn rate_schedule_by_hand() {
+        let s = RateSchedule {
+            start: 0.8,
+            end: 0.2,
+            power: 2.0,
+            horizon: 0.5,
+            per_dimension: Some(10.0),
+        };
+        let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+        assert!(close(s.rate(0.0, 0, 5), 0.8));
+        // u = 0.1 / 0.5 = 0.2: 0.2 + 0.6 · 0.8² = 0.584.
+        assert!(close(s.rate(0.1, 0, 5), 0.584), "{}", s.rate(0.1, 0, 5));
+        // u = 25 / (10 · 5) = 0.5 beats 0.1 / 0.5: 0.2 + 0.6 · 0.25 = 0.35.
+        assert!(close(s.rate(0.1, 25, 5), 0.35), "{}", s.rate(0.1, 25, 5));
+        assert!(close(s.rate(0.5, 0, 5), 0.2));
+        assert!(close(s.rate(0.0, 50, 5), 0.2));
+        assert!(close(s.rate(0.3, 0, 5), 0.2 + 0.6 * 0.4f64.powi(2)));
+        let budget_only = RateSchedule {
+            per_dimension: None,
+            ..s
+        };
+        assert!(close(budget_only.rate(0.1, 1_000_000, 5), 0.584));
+    }
+
+    #[test]
+    fn rate_schedule_validation() {
+        let ok = RateSchedule {
+            start: 0.8,
+            end: 0.0,
+            power: 1.0,
+            horizon: 1.0,
+            per_dimension: Some(1000.0),
+        };
+        assert!(ok.validate().is_ok());
+        for bad in [
+            RateSchedule { start: 1.5, ..ok },
+            RateSchedule { end: -0.1, ..ok },
+            RateSchedule { power: 0.0, ..ok },
+            RateSchedule {
+                power: f64::INFINITY,
+                ..ok
+            },
+            RateSchedule {
+                power: f64::NAN,
+                ..ok
+            },
+            RateSchedule { horizon: 0.0, ..ok },
+            RateSchedule { horizon: 1.5, ..ok },
+            RateSchedule {
+                per_dimension: Some(0.0),
+                ..ok
+            },
+            RateSchedule {
+                per_dimension: Some(f64::INFINITY),
+                ..ok
+            },
+        ] {
+            assert!(bad.validate().is_err(), "{bad:?}");
+        }
+    }
+
     /// The sorted fast path of `nearest_to` gives the linear scan's answer, ties and
     /// exact matches (ignored) included.
     #[test]

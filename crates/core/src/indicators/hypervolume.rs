@@ -131,7 +131,7 @@ fn volume_3d(flat: &mut [f64], r: &[f64]) -> f64 {
 
 /// Inserts `(x, y)` into the staircase unless a member weakly dominates it, removing
 /// the members it dominates. Returns whether the staircase changed.
-fn insert_staircase(stair: &mut Vec<(f64, f64)>, x: f64, y: f64) -> bool {
+pub(crate) fn insert_staircase(stair: &mut Vec<(f64, f64)>, x: f64, y: f64) -> bool {
     let idx = stair.partition_point(|q| q.0 <= x);
     if idx > 0 && stair[idx - 1].1 <= y {
         return false;
@@ -149,7 +149,7 @@ fn insert_staircase(stair: &mut Vec<(f64, f64)>, x: f64, y: f64) -> bool {
     true
 }
 
-fn staircase_area(stair: &[(f64, f64)], r: &[f64]) -> f64 {
+pub(crate) fn staircase_area(stair: &[(f64, f64)], r: &[f64]) -> f64 {
     stair
         .iter()
         .enumerate()

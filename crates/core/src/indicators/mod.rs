@@ -17,7 +17,7 @@
 //! hypervolume returns a `Result` with [`IndicatorError`].
 
 mod distance;
-mod hypervolume;
+pub(crate) mod hypervolume;
 mod spacing;
 
 pub use distance::{gd, gd_root_sum_squares, igd, igd_root_sum_squares};

@@ -8,8 +8,12 @@
 //!    every objective kept first) is dropped.
 //! 2. **Iterative crowding truncation** (§3.1.2): while the archive holds more than
 //!    `capacity` members, the member with the smallest crowding distance is removed and
-//!    the crowding distances of the rest are brought up to date.
+//!    the crowding distances of the rest are brought up to date. With
+//!    [`Truncation::Hypervolume`] the member with the smallest hypervolume contribution
+//!    is removed instead ([`super::contribution`]), which spreads fronts of three or more
+//!    objectives better than crowding does.
 
+use super::contribution::truncate_by_hypervolume;
 use super::crowding::crowding_distance;
 use super::dominance::{constrained_dominance, Dominance};
 use crate::error::{Error, Result};
@@ -24,6 +28,24 @@ pub struct ArchiveConfig {
     /// Neighbourhood radius R_n in normalised objective space (§3.1.1); `0` disables
     /// radius pruning.
     pub neighbourhood_radius: f64,
+    /// The rule that picks the member to drop when the archive is over capacity.
+    #[serde(default)]
+    pub truncation: Truncation,
+}
+
+/// How an over-full [`Archive`] chooses the members it drops.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Truncation {
+    /// Iterative crowding truncation (§3.1.2): the smallest crowding distance leaves.
+    #[default]
+    Crowding,
+    /// For three or more objectives, iterative hypervolume-contribution truncation
+    /// ([`crate::pareto::contribution::truncate_by_hypervolume`]): the member whose removal
+    /// loses the least hypervolume leaves. Falls back to crowding while a member is
+    /// infeasible or not finite. Two-objective archives keep crowding truncation, whose
+    /// exact neighbour update along the sorted front spreads them well already.
+    Hypervolume,
 }
 
 impl ArchiveConfig {
@@ -32,6 +54,7 @@ impl ArchiveConfig {
         Self {
             capacity,
             neighbourhood_radius: 0.0,
+            truncation: Truncation::Crowding,
         }
     }
 
@@ -221,7 +244,7 @@ impl Archive {
         }
     }
 
-    /// Offers every candidate, then prunes (radius, then crowding truncation). Returns
+    /// Offers every candidate, then prunes (radius, then truncation). Returns
     /// how many candidates entered (some may have been pruned again).
     pub fn update<'a>(&mut self, candidates: impl IntoIterator<Item = &'a Solution>) -> usize {
         let entered = candidates.into_iter().filter(|c| self.offer(c)).count();
@@ -231,7 +254,8 @@ impl Archive {
         entered
     }
 
-    /// Applies radius pruning and then crowding truncation down to the capacity.
+    /// Applies radius pruning and then truncation down to the capacity (crowding, or
+    /// hypervolume contributions, as [`ArchiveConfig::truncation`] says).
     pub fn prune(&mut self) {
         let before = self.members.len();
         if self.config.neighbourhood_radius > 0.0 && self.members.len() > 2 {
@@ -251,7 +275,11 @@ impl Archive {
                 prune_by_radius(&mut self.members, self.config.neighbourhood_radius);
             }
         }
-        if self.members.len() > self.config.capacity {
+        let by_hypervolume = self.config.truncation == Truncation::Hypervolume
+            && self.members.len() > self.config.capacity
+            && self.members[0].objectives.len() >= 3
+            && truncate_by_hypervolume(&mut self.members, self.config.capacity);
+        if self.members.len() > self.config.capacity && !by_hypervolume {
             if self.is_sorted_two_objective() && self.config.capacity >= 2 {
                 truncate_two_objectives(
                     &mut self.members,
@@ -686,6 +714,29 @@ mod tests {
         }
     }
 
+    /// Infeasible members have no hypervolume contribution: the hypervolume rule falls
+    /// back to crowding truncation and still meets the capacity.
+    #[test]
+    fn hypervolume_truncation_falls_back_to_crowding_when_infeasible() {
+        let config = ArchiveConfig {
+            capacity: 2,
+            neighbourhood_radius: 0.0,
+            truncation: Truncation::Hypervolume,
+        };
+        let pts = [
+            [0.0, 1.0, 0.5],
+            [0.5, 0.5, 0.5],
+            [0.51, 0.49, 0.5],
+            [1.0, 0.0, 0.5],
+        ];
+        let batch: Vec<Solution> = pts.iter().map(|p| sol(p.to_vec(), 1.0)).collect();
+        let mut hv = Archive::new(config);
+        hv.update(batch.iter());
+        let mut crowding = batch.clone();
+        truncate_by_crowding(&mut crowding, 2);
+        assert_eq!(key(hv.members()), key(&crowding));
+    }
+
     /// The plain O(n) offer, for comparison with the fast path.
     fn reference_offer(members: &mut Vec<Solution>, c: &Solution) -> bool {
         for m in members.iter() {
@@ -751,6 +802,7 @@ mod tests {
         let mut a = Archive::new(ArchiveConfig {
             capacity: 10,
             neighbourhood_radius: 0.05,
+            truncation: Default::default(),
         });
         for p in [[0.0, 1.0], [0.5, 0.5], [0.501, 0.499], [1.0, 0.0]] {
             a.offer(&sol(p.to_vec(), 0.0));
@@ -775,11 +827,61 @@ mod tests {
     }
 
     proptest! {
+        /// With [`Truncation::Hypervolume`], an update keeps what the general offer keeps,
+        /// truncated by hypervolume contributions.
+        #[test]
+        fn hypervolume_truncation_is_what_the_archive_keeps(
+            points in prop::collection::vec((1u32..40, 1u32..40, 1u32..40, 0u8..8), 5..80),
+            capacity in 2usize..20,
+        ) {
+            let batch: Vec<Solution> = points
+                .iter()
+                .map(|&(a, b, c, k)| {
+                    let s = (a + b + c) as f64;
+                    let cv = if k == 0 { f64::from(a) } else { 0.0 };
+                    sol(vec![a as f64 / s, b as f64 / s, c as f64 / s], cv)
+                })
+                .collect();
+            let config = ArchiveConfig {
+                capacity,
+                neighbourhood_radius: 0.0,
+                truncation: Truncation::Hypervolume,
+            };
+            let mut archive = Archive::new(config);
+            archive.update(batch.iter());
+            let mut expected: Vec<Solution> = Vec::new();
+            for c in &batch {
+                reference_offer(&mut expected, c);
+            }
+            // Feasible members dominate infeasible ones: none is left to block the rule.
+            prop_assert!(truncate_by_hypervolume(&mut expected, capacity));
+            prop_assert_eq!(key(archive.members()), key(&expected));
+        }
+
+        /// Two objectives keep crowding truncation under either rule.
+        #[test]
+        fn two_objective_archives_truncate_by_crowding_under_either_rule(
+            points in prop::collection::vec((0u32..1000, 0u32..1000), 5..80),
+            capacity in 2usize..20,
+        ) {
+            let batch: Vec<Solution> = points
+                .iter()
+                .map(|&(a, b)| sol(vec![a as f64, b as f64], 0.0))
+                .collect();
+            let mut by_rule = [Truncation::Crowding, Truncation::Hypervolume].map(|truncation| {
+                Archive::new(ArchiveConfig { capacity, neighbourhood_radius: 0.0, truncation })
+            });
+            for a in &mut by_rule {
+                a.update(batch.iter());
+            }
+            prop_assert_eq!(key(by_rule[0].members()), key(by_rule[1].members()));
+        }
+
         #[test]
         fn archive_invariants(points in prop::collection::vec(
             (0.0f64..1.0, 0.0f64..1.0, prop_oneof![3 => Just(0.0), 1 => 0.0f64..1.0]), 1..120),
             capacity in 1usize..30, radius in prop_oneof![Just(0.0), 0.0f64..0.2]) {
-            let mut a = Archive::new(ArchiveConfig { capacity, neighbourhood_radius: radius });
+            let mut a = Archive::new(ArchiveConfig { capacity, neighbourhood_radius: radius, truncation: Truncation::Crowding });
             for chunk in points.chunks(17) {
                 let batch: Vec<Solution> = chunk.iter().map(|&(x, y, cv)| sol(vec![x, y], cv)).collect();
                 a.update(batch.iter());
@@ -798,7 +900,7 @@ mod tests {
             capacity in 2usize..40, radius in prop_oneof![Just(0.0), 0.0f64..0.2]) {
             // Integer grid points give many ties and duplicates; a few are infeasible, so
             // the archive moves between the fast path and the general one.
-            let mut fast = Archive::new(ArchiveConfig { capacity, neighbourhood_radius: radius });
+            let mut fast = Archive::new(ArchiveConfig { capacity, neighbourhood_radius: radius, truncation: Truncation::Crowding });
             let mut slow: Vec<Solution> = Vec::new();
             for chunk in points.chunks(13) {
                 for &(a, b, cv) in chunk {

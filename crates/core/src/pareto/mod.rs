@@ -2,6 +2,7 @@
 //! crowding distance, the bounded external archive and fuzzy-membership ranking.
 
 pub mod archive;
+pub mod contribution;
 pub mod crowding;
 pub mod dominance;
 pub mod fuzzy;
