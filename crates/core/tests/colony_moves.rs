@@ -1,8 +1,10 @@
 //! What IMOABC's moves do, observed through the evaluations they ask for.
 //!
 //! A recording problem keeps every point it evaluates, in order (runs are sequential). Its
-//! two objectives are both `x_0`, so a source's non-dominated rank is its place in the
-//! order of `x_0` and a candidate dominates its source exactly when its `x_0` is smaller.
+//! two objectives are both `x_0` (a chain), so a source's non-dominated rank is its place
+//! in the order of `x_0` and a candidate dominates its source exactly when its `x_0` is
+//! smaller; or `(m, 1 − m)` for the mean `m` of the coordinates (a trade-off line), where
+//! no point dominates another.
 //! The first cycle's evaluations are then: the SN initial sources, the SN employed
 //! candidates (candidate c made from source c), the SN onlooker candidates.
 //! - **Eq. 13's modification rate**: an employed candidate differs from its source in
@@ -23,7 +25,8 @@ const D: usize = 20;
 #[derive(Default)]
 struct Recording {
     /// `false`: both objectives are `x_0` (a chain: every source has its own rank);
-    /// `true`: `(x_0, 1 − x_0)` (one front: every source has rank 0, crowding decides).
+    /// `true`: `(m, 1 − m)` for the mean `m` of the coordinates (one front: every source
+    /// has rank 0, crowding decides, and every move changes the objectives).
     trade_off: bool,
     seen: Mutex<Vec<Vec<f64>>>,
 }
@@ -42,7 +45,9 @@ impl Problem for Recording {
         self.seen.lock().unwrap().push(x.to_vec());
         objectives.fill(x[0]);
         if self.trade_off {
-            objectives[1] = 1.0 - x[0];
+            let m = mean(x);
+            objectives[0] = m;
+            objectives[1] = 1.0 - m;
         }
         0.0
     }
@@ -61,6 +66,10 @@ fn cycle_on(problem: Recording, config: ImoabcConfig, seed: u64) -> Vec<Vec<f64>
     };
     optimize(&Imoabc::new(config), &problem, &options, None).unwrap();
     problem.seen.into_inner().unwrap()
+}
+
+fn mean(x: &[f64]) -> f64 {
+    x.iter().sum::<f64>() / x.len() as f64
 }
 
 fn differing(a: &[f64], b: &[f64]) -> usize {
@@ -153,15 +162,16 @@ fn onlookers_prefer_less_crowded_sources_of_equal_rank() {
             ..Default::default()
         };
         let seen = cycle_on(problem, config.clone(), seed);
-        // No candidate dominates a source on the line (x, 1 − x): the sources stay.
+        // No candidate dominates a source on the line (m, 1 − m): the sources stay.
         let sources: Vec<&Vec<f64>> = seen[..sn].iter().collect();
-        // Crowding distance along x_0 (both objectives give the same gaps); the two ends
+        // Crowding distance along m (both objectives give the same gaps); the two ends
         // are infinite.
-        let mut by_x: Vec<usize> = (0..sn).collect();
-        by_x.sort_by(|&a, &b| sources[a][0].total_cmp(&sources[b][0]));
+        let m: Vec<f64> = sources.iter().map(|s| mean(s)).collect();
+        let mut by_m: Vec<usize> = (0..sn).collect();
+        by_m.sort_by(|&a, &b| m[a].total_cmp(&m[b]));
         let mut crowding = vec![f64::INFINITY; sn];
-        for w in by_x.windows(3) {
-            crowding[w[1]] = sources[w[2]][0] - sources[w[0]][0];
+        for w in by_m.windows(3) {
+            crowding[w[1]] = m[w[2]] - m[w[0]];
         }
         for onlooker in &seen[2 * sn..3 * sn] {
             let i = source_of(&sources, onlooker);
@@ -177,4 +187,159 @@ fn onlookers_prefer_less_crowded_sources_of_equal_rank() {
         (0.28..0.40).contains(&mean),
         "mean normalised crowding order of the onlookers' sources {mean}"
     );
+}
+
+/// Eq. 13's `r3 (x_a − x_b)` term draws two different sources. On the chain problem the
+/// archive holds one member, the best source, so x_gbest is known; were a = b, every
+/// moved coordinate would land between the source's value and the guide's (a convex
+/// combination). With two different sources many land outside.
+#[test]
+fn eq13_differences_two_different_sources() {
+    let config = ImoabcConfig {
+        global_rate: 1.0,
+        employed_schedule: None,
+        ..ImoabcConfig::one_coordinate()
+    };
+    let sn = config.colony;
+    let (mut outside, mut moved) = (0usize, 0usize);
+    for seed in 0..3 {
+        let seen = first_cycle(config.clone(), seed);
+        let guide = (0..sn)
+            .min_by(|&a, &b| seen[a][0].total_cmp(&seen[b][0]))
+            .unwrap();
+        for c in 0..sn {
+            let (x, v, g) = (&seen[c], &seen[sn + c], &seen[guide]);
+            for j in 0..D {
+                if v[j] == x[j] || v[j] <= 0.0 || v[j] >= 1.0 {
+                    continue; // unmoved or clamped
+                }
+                moved += 1;
+                let (lo, hi) = (x[j].min(g[j]), x[j].max(g[j]));
+                if v[j] < lo - 1e-12 || v[j] > hi + 1e-12 {
+                    outside += 1;
+                }
+            }
+        }
+    }
+    let share = outside as f64 / moved as f64;
+    assert!(
+        share > 0.3,
+        "{outside} of {moved} moved coordinates outside [x, x_gbest]"
+    );
+}
+
+/// `IncomparableRule::AcceptIfArchived`: a candidate that enters the archive replaces its
+/// source even when neither dominates. On the trade-off line every candidate enters, so
+/// every onlooker works on an employed bee's candidate; with `KeepSource` none does.
+#[test]
+fn accept_if_archived_replaces_sources_by_archived_candidates() {
+    use imoabc_core::algorithms::IncomparableRule;
+    for (rule, expected) in [
+        (IncomparableRule::AcceptIfArchived, 1.0),
+        (IncomparableRule::KeepSource, 0.0),
+    ] {
+        let config = ImoabcConfig {
+            incomparable: rule,
+            archive: imoabc_core::pareto::ArchiveConfig::with_capacity(1000),
+            ..ImoabcConfig::one_coordinate()
+        };
+        let sn = config.colony;
+        let problem = Recording {
+            trade_off: true,
+            ..Default::default()
+        };
+        let seen = cycle_on(problem, config, 3);
+        let employed: Vec<&Vec<f64>> = seen[sn..2 * sn].iter().collect();
+        let from_candidates = seen[2 * sn..3 * sn]
+            .iter()
+            .filter(|o| employed.iter().any(|e| differing(e, o) <= 1))
+            .count();
+        let share = from_candidates as f64 / sn as f64;
+        assert!((share - expected).abs() < 0.05, "{rule:?}: {share}");
+    }
+}
+
+/// Line scouts (`ImoabcConfig::scout_line`): an abandoned source restarts at
+/// `x_g + φ (x_g − x_h)` for two archive members and `φ ∈ [−1, 1]` with that probability,
+/// and at a uniform random point (eq. 1) otherwise. On the trade-off line no source ever
+/// improves, so with limit 2 scouts fire every cycle; they are the evaluations of a
+/// cycle after its 2·SN employed and onlooker moves. Until the first scout the runs draw
+/// the same numbers whatever the probability, so the first scouting cycle abandons the
+/// same number of sources with line scouts as with the tested eq.-1 rule
+/// (`FoodSources::scouts`, `scouts.rs`): those past the limit.
+#[test]
+fn line_scouts_restart_on_lines_through_archive_members() {
+    let mut first_scouting = Vec::new();
+    for (p, lo, hi) in [(1.0, 1.0, 1.0), (0.0, 0.0, 0.0), (0.5, 0.3, 0.7)] {
+        let config = ImoabcConfig {
+            colony: 10,
+            limit: 2,
+            scout_line: p,
+            ..ImoabcConfig::one_coordinate()
+        };
+        let sn = config.colony;
+        let problem = Recording {
+            trade_off: true,
+            ..Default::default()
+        };
+        let mut ends = Vec::new();
+        let mut watch = |r: &imoabc_core::CycleReport<'_>| {
+            ends.push(r.evaluations as usize);
+            std::ops::ControlFlow::Continue(())
+        };
+        let options = RunOptions {
+            seed: 11,
+            termination: Termination::cycles(12),
+            parallel: false,
+        };
+        optimize(&Imoabc::new(config), &problem, &options, Some(&mut watch)).unwrap();
+        let seen = problem.seen.into_inner().unwrap();
+        let (mut on_line, mut scouts) = (0usize, 0usize);
+        let per_cycle: Vec<usize> = ends.windows(2).map(|w| w[1] - w[0] - 2 * sn).collect();
+        first_scouting.push(per_cycle.iter().copied().enumerate().find(|c| c.1 > 0));
+        for w in ends.windows(2) {
+            for s in (w[0] + 2 * sn)..w[1] {
+                scouts += 1;
+                if on_a_line(&seen[s], &seen[..w[0] + 2 * sn]) {
+                    on_line += 1;
+                }
+            }
+        }
+        assert!(scouts >= 20, "only {scouts} scouts");
+        let share = on_line as f64 / scouts as f64;
+        assert!(
+            (lo..=hi).contains(&share),
+            "scout_line {p}: {on_line} of {scouts} scouts on a line"
+        );
+    }
+    assert!(first_scouting[0].is_some());
+    assert!(
+        first_scouting.iter().all(|f| *f == first_scouting[0]),
+        "{first_scouting:?}"
+    );
+}
+
+/// Whether `x = a + φ (a − b)` for some `a ≠ b` of `earlier` and `φ ∈ [−1, 1]`, on
+/// every coordinate strictly inside the bounds (the others may have been clamped).
+fn on_a_line(x: &[f64], earlier: &[Vec<f64>]) -> bool {
+    let inside: Vec<usize> = (0..D).filter(|&j| x[j] > 0.0 && x[j] < 1.0).collect();
+    assert!(inside.len() >= 2, "too few coordinates inside the bounds");
+    earlier.iter().any(|a| {
+        earlier.iter().any(|b| {
+            // φ from the coordinate where a and b differ most, checked on the others.
+            let &j0 = inside
+                .iter()
+                .max_by(|&&i, &&j| (a[i] - b[i]).abs().total_cmp(&(a[j] - b[j]).abs()))
+                .unwrap();
+            let step = a[j0] - b[j0];
+            if step.abs() < 1e-6 {
+                return false;
+            }
+            let phi = (x[j0] - a[j0]) / step;
+            (-1.0 - 1e-9..=1.0 + 1e-9).contains(&phi)
+                && inside
+                    .iter()
+                    .all(|&j| (x[j] - (a[j] + phi * (a[j] - b[j]))).abs() < 1e-9)
+        })
+    })
 }

@@ -596,17 +596,17 @@ fn nearest_member(archive: &Archive, g: usize, rng: &mut crate::driver::Rng) -> 
         if h == g {
             continue;
         }
-        let d: f64 = m
-            .objectives
-            .iter()
-            .zip(fg)
-            .map(|(a, b)| (a - b) * (a - b))
-            .sum();
+        let d = squared_distance(&m.objectives, fg);
         if d < best.0 {
             best = (d, h);
         }
     }
     best.1
+}
+
+/// The squared Euclidean distance of two objective vectors.
+fn squared_distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
 }
 
 /// The archive member nearest to the objective vector `f` (Euclidean), ignoring members
@@ -617,12 +617,7 @@ fn nearest_to(archive: &Archive, f: &[f64]) -> Option<usize> {
     }
     let mut best: Option<(f64, usize)> = None;
     for (h, m) in archive.members().iter().enumerate() {
-        let d: f64 = m
-            .objectives
-            .iter()
-            .zip(f)
-            .map(|(a, b)| (a - b) * (a - b))
-            .sum();
+        let d = squared_distance(&m.objectives, f);
         if d > 0.0 && best.is_none_or(|(bd, _)| d < bd) {
             best = Some((d, h));
         }
@@ -682,6 +677,78 @@ fn pick_guide(rule: GuideSelection, crowding: &[f64], rng: &mut crate::driver::R
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Eq. 13 in both readings, by hand.
+    #[test]
+    fn eq13_by_hand() {
+        let r = [0.2, 0.3, 0.5];
+        // As printed: 0.2·1 + 0.3·4 + 0.5·(7 − 3) = 3.4.
+        assert!((eq13(GlobalForm::AsPrinted, r, 1.0, 4.0, 7.0, 3.0) - 3.4).abs() < 1e-12);
+        // Shift-invariant: 1 + 0.3·(4 − 1) + 0.5·(7 − 3) = 3.9.
+        assert!((eq13(GlobalForm::ShiftInvariant, r, 1.0, 4.0, 7.0, 3.0) - 3.9).abs() < 1e-12);
+    }
+
+    /// The nearest other member in a general (three-objective) archive, against a scan
+    /// written here; on the sorted two-objective archive, a neighbour along the front.
+    #[test]
+    fn nearest_member_is_the_nearest_other() {
+        let mut rng = Rng::seed_from_u64(3);
+        for _ in 0..50 {
+            let mut archive = Archive::new(ArchiveConfig::with_capacity(100));
+            for _ in 0..12 {
+                let a: f64 = rng.random();
+                let b: f64 = rng.random::<f64>() * (1.0 - a);
+                let f = vec![a, b, 1.0 - a - b];
+                archive.offer(&Solution {
+                    x: vec![],
+                    objectives: f,
+                    violation: 0.0,
+                });
+            }
+            let m = archive.members();
+            for g in 0..m.len() {
+                let h = nearest_member(&archive, g, &mut rng);
+                assert_ne!(h, g);
+                let d = |k: usize| squared_distance(&m[k].objectives, &m[g].objectives);
+                assert!((0..m.len()).filter(|&k| k != g).all(|k| d(h) <= d(k)));
+            }
+        }
+        let mut sorted = Archive::new(ArchiveConfig::with_capacity(100));
+        for i in 0..5 {
+            sorted.offer(&Solution {
+                x: vec![],
+                objectives: vec![i as f64, 4.0 - i as f64],
+                violation: 0.0,
+            });
+        }
+        assert_eq!(nearest_member(&sorted, 0, &mut rng), 1);
+        assert_eq!(nearest_member(&sorted, 4, &mut rng), 3);
+        let both: std::collections::BTreeSet<usize> = (0..40)
+            .map(|_| nearest_member(&sorted, 2, &mut rng))
+            .collect();
+        assert_eq!(both, [1, 3].into());
+    }
+
+    /// Eq. 3's weights are the domination counts plus one.
+    #[test]
+    fn onlooker_weights_are_domination_counts_plus_one() {
+        let sol = |f: [f64; 2]| Solution {
+            x: vec![],
+            objectives: f.to_vec(),
+            violation: 0.0,
+        };
+        // (0,0) dominates the three others, (1,1) dominates (2,2) and (1,3), and these
+        // two dominate nothing.
+        let set = [
+            sol([0.0, 0.0]),
+            sol([1.0, 1.0]),
+            sol([2.0, 2.0]),
+            sol([1.0, 3.0]),
+        ];
+        let mut w = Vec::new();
+        onlooker_weights(&set, &mut w);
+        assert_eq!(w, vec![4.0, 3.0, 1.0, 1.0]);
+    }
 
     /// `rate(u) = end + (start − end)(1 − u)^power`, u the larger of the budget's and the
     /// evaluations' clocks, computed by hand.
