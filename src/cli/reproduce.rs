@@ -144,14 +144,21 @@ pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
     }
 }
 
+/// The four bundled maps of the paper, decoded.
+fn bundled_maps() -> Result<Vec<ObstacleMap>, CliError> {
+    BUNDLED_MAPS
+        .iter()
+        .map(|bytes| Ok(ObstacleMap::from_image_bytes(bytes, &LoadOptions::default())?))
+        .collect()
+}
+
 fn run_smooth(args: &SmoothArgs) -> Result<(), CliError> {
     use imoabc::experiments::smooth::{self, SmoothCase, SmoothExperiment, ALGORITHMS};
     if args.runs == 0 {
         return Err("--runs must be at least 1".into());
     }
     let mut cases = Vec::new();
-    for (mi, bytes) in BUNDLED_MAPS.iter().enumerate() {
-        let map = ObstacleMap::from_image_bytes(bytes, &LoadOptions::default())?;
+    for (mi, map) in bundled_maps()?.into_iter().enumerate() {
         for (ci, &(start, goal)) in CASES.iter().enumerate() {
             cases.push(SmoothCase {
                 name: format!("map {}, case {}", mi + 1, ci + 1),
@@ -246,10 +253,7 @@ fn run_paths_with(
     label: &str,
     out: &Path,
 ) -> Result<(), CliError> {
-    let maps = BUNDLED_MAPS
-        .iter()
-        .map(|bytes| ObstacleMap::from_image_bytes(bytes, &LoadOptions::default()))
-        .collect::<Result<Vec<_>, _>>()?;
+    let maps = bundled_maps()?;
     let algorithms = AlgorithmKind::ALL.to_vec();
     let experiment = PathExperiment {
         maps,
