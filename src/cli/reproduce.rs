@@ -148,7 +148,12 @@ pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
 fn bundled_maps() -> Result<Vec<ObstacleMap>, CliError> {
     BUNDLED_MAPS
         .iter()
-        .map(|bytes| Ok(ObstacleMap::from_image_bytes(bytes, &LoadOptions::default())?))
+        .map(|bytes| {
+            Ok(ObstacleMap::from_image_bytes(
+                bytes,
+                &LoadOptions::default(),
+            )?)
+        })
         .collect()
 }
 

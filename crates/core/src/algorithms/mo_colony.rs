@@ -688,8 +688,9 @@ mod tests {
         assert!((eq13(GlobalForm::ShiftInvariant, r, 1.0, 4.0, 7.0, 3.0) - 3.9).abs() < 1e-12);
     }
 
-    /// The nearest other member in a general (three-objective) archive, against a scan
-    /// written here; on the sorted two-objective archive, a neighbour along the front.
+    /// The nearest other member, and the member nearest to a point, in a general
+    /// (three-objective) archive, against scans written here; on the sorted two-objective
+    /// archive, the nearest other member is a neighbour along the front.
     #[test]
     fn nearest_member_is_the_nearest_other() {
         let mut rng = Rng::seed_from_u64(3);
@@ -706,6 +707,17 @@ mod tests {
                 });
             }
             let m = archive.members();
+            // nearest_to: the nearest member to a point, a member's own point excluded.
+            for f in m
+                .iter()
+                .map(|s| s.objectives.clone())
+                .chain([vec![0.3, 0.3, 0.3]])
+            {
+                let h = nearest_to(&archive, &f).unwrap();
+                let d = |k: usize| squared_distance(&m[k].objectives, &f);
+                assert!(d(h) > 0.0);
+                assert!((0..m.len()).filter(|&k| d(k) > 0.0).all(|k| d(h) <= d(k)));
+            }
             for g in 0..m.len() {
                 let h = nearest_member(&archive, g, &mut rng);
                 assert_ne!(h, g);
