@@ -859,6 +859,22 @@ mod tests {
                 );
             }
         }
+        // Continuous convex fronts, with points near the front and far from it (where
+        // the outward scan's stopping rule decides).
+        for n in [2usize, 5, 30, 100] {
+            for _ in 0..300 {
+                let mut xs: Vec<f64> = (0..n).map(|_| rng.random::<f64>()).collect();
+                xs.sort_by(f64::total_cmp);
+                let keys: Vec<[f64; 2]> =
+                    xs.iter().map(|&x| [x, (1.0 - x.sqrt()).powi(2)]).collect();
+                let f = [rng.random_range(-0.3..1.3), rng.random_range(-0.3..1.3)];
+                assert_eq!(
+                    nearest_in_sorted(&keys, f),
+                    scan(&keys, f),
+                    "{keys:?} {f:?}"
+                );
+            }
+        }
     }
     use crate::algorithms::operators::abc_move_rate;
     use crate::driver::Rng;
