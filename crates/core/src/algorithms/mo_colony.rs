@@ -682,10 +682,10 @@ mod tests {
     #[test]
     fn eq13_by_hand() {
         let r = [0.2, 0.3, 0.5];
-        // As printed: 0.2·1 + 0.3·4 + 0.5·(7 − 3) = 3.4.
-        assert!((eq13(GlobalForm::AsPrinted, r, 1.0, 4.0, 7.0, 3.0) - 3.4).abs() < 1e-12);
-        // Shift-invariant: 1 + 0.3·(4 − 1) + 0.5·(7 − 3) = 3.9.
-        assert!((eq13(GlobalForm::ShiftInvariant, r, 1.0, 4.0, 7.0, 3.0) - 3.9).abs() < 1e-12);
+        // As printed: 0.2·2 + 0.3·4 + 0.5·(7 − 3) = 3.6.
+        assert!((eq13(GlobalForm::AsPrinted, r, 2.0, 4.0, 7.0, 3.0) - 3.6).abs() < 1e-12);
+        // Shift-invariant: 2 + 0.3·(4 − 2) + 0.5·(7 − 3) = 4.6.
+        assert!((eq13(GlobalForm::ShiftInvariant, r, 2.0, 4.0, 7.0, 3.0) - 4.6).abs() < 1e-12);
     }
 
     /// The nearest other member, and the member nearest to a point, in a general
