@@ -691,6 +691,15 @@ mod tests {
     /// The nearest other member, and the member nearest to a point, in a general
     /// (three-objective) archive, against scans written here; on the sorted two-objective
     /// archive, the nearest other member is a neighbour along the front.
+    /// The Euclidean distance, written independently of the code under test.
+    fn euclid(a: &[f64], b: &[f64]) -> f64 {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).powi(2))
+            .sum::<f64>()
+            .sqrt()
+    }
+
     #[test]
     fn nearest_member_is_the_nearest_other() {
         let mut rng = Rng::seed_from_u64(3);
@@ -714,14 +723,14 @@ mod tests {
                 .chain([vec![0.3, 0.3, 0.3]])
             {
                 let h = nearest_to(&archive, &f).unwrap();
-                let d = |k: usize| squared_distance(&m[k].objectives, &f);
+                let d = |k: usize| euclid(&m[k].objectives, &f);
                 assert!(d(h) > 0.0);
                 assert!((0..m.len()).filter(|&k| d(k) > 0.0).all(|k| d(h) <= d(k)));
             }
             for g in 0..m.len() {
                 let h = nearest_member(&archive, g, &mut rng);
                 assert_ne!(h, g);
-                let d = |k: usize| squared_distance(&m[k].objectives, &m[g].objectives);
+                let d = |k: usize| euclid(&m[k].objectives, &m[g].objectives);
                 assert!((0..m.len()).filter(|&k| k != g).all(|k| d(h) <= d(k)));
             }
         }
