@@ -324,6 +324,32 @@ mod tests {
         assert!(truncate_by_hypervolume(&mut small, 1));
     }
 
+    /// Two and four objectives take the general contributions (the sweep is 3-D only).
+    #[test]
+    fn other_objective_counts_match_the_eager_greedy() {
+        for m in [2usize, 4] {
+            // Points on the simplex (mutually non-dominated), from a fixed sequence.
+            let mut state = 12345u64;
+            let mut next = || {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                1.0 + (state >> 40) as f64 / (1u64 << 24) as f64
+            };
+            let members: Vec<Solution> = (0..25)
+                .map(|_| {
+                    let raw: Vec<f64> = (0..m).map(|_| next()).collect();
+                    let total: f64 = raw.iter().sum();
+                    sol(raw.iter().map(|v| v / total).collect())
+                })
+                .collect();
+            let mut lazy = members.clone();
+            assert!(truncate_by_hypervolume(&mut lazy, 12));
+            let lazy: Vec<Vec<f64>> = lazy.iter().map(|s| s.objectives.clone()).collect();
+            assert_eq!(lazy, eager(&members, 12), "{m} objectives");
+        }
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(64))]
         #[test]
