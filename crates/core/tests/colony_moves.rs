@@ -31,6 +31,16 @@ struct Recording {
     seen: Mutex<Vec<Vec<f64>>>,
 }
 
+impl Recording {
+    /// The recording problem on the trade-off line.
+    fn trade_off() -> Self {
+        Self {
+            trade_off: true,
+            ..Default::default()
+        }
+    }
+}
+
 impl Problem for Recording {
     fn dimension(&self) -> usize {
         D
@@ -157,10 +167,7 @@ fn onlookers_prefer_less_crowded_sources_of_equal_rank() {
     let sn = config.colony;
     let (mut order_sum, mut picks) = (0.0, 0usize);
     for seed in 0..6 {
-        let problem = Recording {
-            trade_off: true,
-            ..Default::default()
-        };
+        let problem = Recording::trade_off();
         let seen = cycle_on(problem, config.clone(), seed);
         // No candidate dominates a source on the line (m, 1 − m): the sources stay.
         let sources: Vec<&Vec<f64>> = seen[..sn].iter().collect();
@@ -244,10 +251,7 @@ fn accept_if_archived_replaces_sources_by_archived_candidates() {
             ..ImoabcConfig::one_coordinate()
         };
         let sn = config.colony;
-        let problem = Recording {
-            trade_off: true,
-            ..Default::default()
-        };
+        let problem = Recording::trade_off();
         let seen = cycle_on(problem, config, 3);
         let employed: Vec<&Vec<f64>> = seen[sn..2 * sn].iter().collect();
         let from_candidates = seen[2 * sn..3 * sn]
@@ -278,10 +282,7 @@ fn line_scouts_restart_on_lines_through_archive_members() {
             ..ImoabcConfig::one_coordinate()
         };
         let sn = config.colony;
-        let problem = Recording {
-            trade_off: true,
-            ..Default::default()
-        };
+        let problem = Recording::trade_off();
         let mut ends = Vec::new();
         let mut watch = |r: &imoabc_core::CycleReport<'_>| {
             ends.push(r.evaluations as usize);

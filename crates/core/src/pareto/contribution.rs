@@ -229,6 +229,16 @@ mod tests {
         }
     }
 
+    /// Points `(a, b, c) / (a + b + c)`: mutually non-dominated, ties included.
+    fn on_the_simplex(raw: &[(u32, u32, u32)]) -> Vec<Solution> {
+        raw.iter()
+            .map(|&(a, b, c)| {
+                let s = (a + b + c) as f64;
+                sol(vec![a as f64 / s, b as f64 / s, c as f64 / s])
+            })
+            .collect()
+    }
+
     /// Greedy truncation recomputing every contribution after every removal.
     fn eager(members: &[Solution], capacity: usize) -> Vec<Vec<f64>> {
         let scaled = scaled_objectives(members).unwrap();
@@ -380,13 +390,7 @@ mod tests {
             cut in 1usize..20,
         ) {
             // Points on the plane x + y + z = 100 (mutually non-dominated, with ties).
-            let members: Vec<Solution> = raw
-                .iter()
-                .map(|&(a, b, c)| {
-                    let s = (a + b + c).max(1) as f64;
-                    sol(vec![a as f64 / s, b as f64 / s, c as f64 / s])
-                })
-                .collect();
+            let members = on_the_simplex(&raw);
             let capacity = members.len().saturating_sub(cut).max(3);
             let mut lazy = members.clone();
             prop_assert!(truncate_by_hypervolume(&mut lazy, capacity));
@@ -400,13 +404,7 @@ mod tests {
         ) {
             // Dropping one member greedily is optimal: the kept set has the largest
             // hypervolume of every subset that keeps the extremes and drops one member.
-            let members: Vec<Solution> = raw
-                .iter()
-                .map(|&(a, b, c)| {
-                    let s = (a + b + c).max(1) as f64;
-                    sol(vec![a as f64 / s, b as f64 / s, c as f64 / s])
-                })
-                .collect();
+            let members = on_the_simplex(&raw);
             let n = members.len();
             let scaled = scaled_objectives(&members).unwrap();
             let protected = extremes(&scaled, 3);
