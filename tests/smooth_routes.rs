@@ -270,7 +270,7 @@ fn bad_smoothness_settings_are_clear_errors() {
 
 #[test]
 fn three_objective_plans_use_the_coupled_reading() {
-    use imoabc::core::algorithms::{ImoabcConfig, ImoabcReading};
+    use imoabc::core::algorithms::{ImoabcConfig, ImoabcReading, IncomparableRule};
     use imoabc::core::pareto::archive::Truncation;
     let map = bundled(2);
     let run = |reading: Option<ImoabcReading>| {
@@ -296,17 +296,20 @@ fn three_objective_plans_use_the_coupled_reading() {
         p.plan().unwrap()
     };
     assert_eq!(two(None), two(Some(ImoabcReading::OneCoordinate)));
-    // The coupled reading is the anytime reading with a decaying eq.-13 rate and an
-    // archive truncated by hypervolume contributions.
+    // The coupled reading is the anytime reading with a decaying eq.-13 rate, an archive
+    // truncated by hypervolume contributions and sources that follow a candidate into it.
     let (coupled, anytime) = (ImoabcConfig::coupled(), ImoabcConfig::anytime());
     let schedule = coupled.employed_schedule.expect("a schedule");
     assert_eq!((schedule.start, schedule.end), (0.8, 0.0));
     assert_eq!(coupled.archive.truncation, Truncation::Hypervolume);
     assert_eq!(anytime.archive.truncation, Truncation::Crowding);
+    assert_eq!(coupled.incomparable, IncomparableRule::AcceptIfArchived);
+    assert_eq!(anytime.incomparable, IncomparableRule::KeepSource);
     assert_eq!(
         ImoabcConfig {
             employed_schedule: None,
             archive: anytime.archive,
+            incomparable: anytime.incomparable,
             ..coupled
         },
         anytime

@@ -35,8 +35,6 @@ trait PieceSet {
     fn clip(&self, i: usize, a: Point, d: Vector, strict: bool) -> Option<(f64, f64)>;
     /// Squared distance from the segment to closed piece `i`, with nearest points.
     fn dist2(&self, i: usize, a: Point, d: Vector) -> (f64, Point, Point);
-    /// Whether `p` is strictly inside piece `i`.
-    fn contains_strict(&self, i: usize, p: Point) -> bool;
 }
 
 impl PieceSet for [(Point, Point)] {
@@ -50,11 +48,6 @@ impl PieceSet for [(Point, Point)] {
         let (min, max) = self[i];
         segment_box(a, d, min, max)
     }
-    #[inline(always)]
-    fn contains_strict(&self, i: usize, p: Point) -> bool {
-        let (min, max) = self[i];
-        min.x < p.x && p.x < max.x && min.y < p.y && p.y < max.y
-    }
 }
 
 impl PieceSet for [Vec<Point>] {
@@ -66,15 +59,18 @@ impl PieceSet for [Vec<Point>] {
     fn dist2(&self, i: usize, a: Point, d: Vector) -> (f64, Point, Point) {
         segment_convex(a, d, &self[i])
     }
-    #[inline(always)]
-    fn contains_strict(&self, i: usize, p: Point) -> bool {
-        let v = &self[i];
-        let n = v.len();
-        (0..n).all(|k| {
-            let (s, e) = (v[k], v[(k + 1) % n]);
-            (e.x - s.x) * (p.y - s.y) - (e.y - s.y) * (p.x - s.x) > 0.0
-        })
-    }
+}
+
+/// Whether `p` is strictly inside the counter-clockwise convex piece `v`. Only convex
+/// pieces need it: a map of rectangles comes from a raster, whose grid answers point
+/// queries ([`ObstacleMap::point_in_obstacle`]).
+#[inline(always)]
+fn convex_contains_strict(v: &[Point], p: Point) -> bool {
+    let n = v.len();
+    (0..n).all(|k| {
+        let (s, e) = (v[k], v[(k + 1) % n]);
+        (e.x - s.x) * (p.y - s.y) - (e.y - s.y) * (p.x - s.x) > 0.0
+    })
 }
 
 #[inline(always)]
@@ -315,7 +311,7 @@ impl ObstacleMap {
                 return TraversalAction::Prune;
             }
             if let Some(i) = node.leaf_data() {
-                if pieces.as_slice().contains_strict(i as usize, p) {
+                if convex_contains_strict(&pieces[i as usize], p) {
                     inside = true;
                     return TraversalAction::EarlyExit;
                 }

@@ -656,7 +656,8 @@ fn is_pymoo_problem(obj: &Bound<'_, PyAny>) -> PyResult<bool> {
 /// modification rate that decays over the budget, good at every budget), "one-coordinate"
 /// (the previous default, one coordinate per move, colony 100), "paper" (the paper read
 /// literally) or "coupled" (the anytime reading whose eq.-13 moves change many coordinates
-/// early, the path planner's for three objectives); see docs/uf-results.md. `colony=None` means the reading's colony for IMOABC
+/// early and whose sources follow incomparable candidates that enter the archive, the path
+/// planner's for three objectives); see docs/uf-results.md. `colony=None` means the reading's colony for IMOABC
 /// and 100 for the other algorithms.
 ///
 /// `callback`, when given, is called after initialisation (cycle 0) and after every cycle

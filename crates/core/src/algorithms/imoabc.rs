@@ -142,7 +142,11 @@ impl ImoabcConfig {
     /// clock (every coordinate, as printed, is close to the start; one, like eq. 2, at the
     /// end). The archive is truncated by hypervolume contributions
     /// ([`Truncation::Hypervolume`]) instead of crowding distance, which spreads a
-    /// three-objective front poorly. On the bundled maps it raised IMOABC's median 3-D
+    /// three-objective front poorly. A source moves to a candidate that neither dominates
+    /// nor is dominated by it when the candidate entered the archive
+    /// ([`IncomparableRule::AcceptIfArchived`]): the more objectives, the more candidates are
+    /// incomparable with their source, and keeping the source then holds it where the
+    /// archive has moved on. On the bundled maps it raised IMOABC's median 3-D
     /// hypervolume of (length, safety, smoothness) above the anytime reading's (README
     /// "Smooth routes"); on UF1–UF6 such moves cost convergence (`docs/uf-results.md`).
     pub fn coupled() -> Self {
@@ -158,6 +162,7 @@ impl ImoabcConfig {
                 truncation: Truncation::Hypervolume,
                 ..Self::anytime().archive
             },
+            incomparable: IncomparableRule::AcceptIfArchived,
             ..Self::anytime()
         }
     }
