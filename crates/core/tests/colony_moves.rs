@@ -344,3 +344,51 @@ fn on_a_line(x: &[f64], earlier: &[Vec<f64>]) -> bool {
         })
     })
 }
+
+/// The mean |m(v) − m(x)| of the first cycle's employed moves on the trade-off line, with
+/// eq. 13 on every coordinate and the nearest-member guide taken with probability `near`.
+/// Eq. 13's guide term r2 (x_gbest − x) moves m by r2 (m_g − m_x): little for the member
+/// next to the source on the front, much for the crowding tournament's, which favours the
+/// front's two ends (infinite crowding distance).
+fn mean_employed_shift(near: f64) -> f64 {
+    let config = ImoabcConfig {
+        global_rate: 1.0,
+        employed_schedule: None,
+        employed_near: near,
+        employed_near_schedule: None,
+        ..ImoabcConfig::one_coordinate()
+    };
+    let sn = config.colony;
+    let seeds = 5;
+    let mut total = 0.0;
+    for seed in 0..seeds {
+        let seen = cycle_on(Recording::trade_off(), config.clone(), seed);
+        for c in 0..sn {
+            total += (mean(&seen[sn + c]) - mean(&seen[c])).abs();
+        }
+    }
+    total / (seeds as usize * sn) as f64
+}
+
+/// `employed_near` is the probability of the nearest-member guide, not of its complement:
+/// the mean shift falls linearly from the tournament's (p = 0) to the nearest guide's
+/// (p = 1). Measured (500 moves each): 0.0405, 0.0407, 0.0341, 0.0270, 0.0252 at p = 0,
+/// 0.1, 0.5, 0.9, 1; the interpolation gives 0.0390 and 0.0267 at 0.1 and 0.9, and the
+/// standard error of each mean is about 0.0013. Drawing the guide with probability 1 − p
+/// would put 0.027 at p = 0.1.
+#[test]
+fn the_nearest_guide_is_taken_with_its_probability() {
+    let (never, always) = (mean_employed_shift(0.0), mean_employed_shift(1.0));
+    assert!(
+        never - always > 0.01,
+        "the nearest guide moves no less than the tournament's: {never} at p = 0, {always} at p = 1"
+    );
+    for p in [0.1, 0.9] {
+        let expected = never + p * (always - never);
+        let shift = mean_employed_shift(p);
+        assert!(
+            (shift - expected).abs() < 0.004,
+            "p = {p}: mean shift {shift}, expected {expected} between {never} (p = 0) and {always} (p = 1)"
+        );
+    }
+}

@@ -293,3 +293,141 @@ fn a_polygon_json_file_loads_like_the_string() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// About 400 small squares, rotated at random, one per cell of a 25 x 25 grid (the maps
+/// above have at most nine obstacles): a segment passes near dozens of them, so the
+/// nearest-piece search has deep BVH nodes to prune, at distances below one unit.
+fn crowd_of_squares(rng: &mut Rng) -> Vec<Region> {
+    let cell = SIZE / 25.0;
+    let mut regions = Vec::new();
+    for gx in 0..25 {
+        for gy in 0..25 {
+            if rng.unit() < 0.35 {
+                continue;
+            }
+            let c = [
+                (gx as f64 + 0.5) * cell + rng.range(-1.0, 1.0),
+                (gy as f64 + 0.5) * cell + rng.range(-1.0, 1.0),
+            ];
+            let (h, t) = (rng.range(0.1, 0.7), rng.range(0.0, std::f64::consts::TAU));
+            let exterior = (0..4)
+                .map(|k| {
+                    let a = t + k as f64 * std::f64::consts::FRAC_PI_2;
+                    [c[0] + h * a.cos(), c[1] + h * a.sin()]
+                })
+                .collect();
+            regions.push(Region {
+                exterior,
+                holes: Vec::new(),
+            });
+        }
+    }
+    regions
+}
+
+#[test]
+fn a_crowd_of_small_obstacles_matches_the_oracle() {
+    let mut close = 0;
+    for seed in 1..=4 {
+        let mut rng = Rng(1000 + seed);
+        let regions = crowd_of_squares(&mut rng);
+        let map = ObstacleMap::from_json_str(&to_json(&regions)).unwrap();
+        for _ in 0..150 {
+            let a = [rng.range(0.0, SIZE), rng.range(0.0, SIZE)];
+            let (len, dir) = (rng.range(0.5, 30.0), rng.range(0.0, std::f64::consts::TAU));
+            let b = [a[0] + len * dir.cos(), a[1] + len * dir.sin()];
+            let want = oracle_segment(&regions, a, b);
+            close += usize::from(!want.0 && want.2 > 0.0 && want.2 < 1.0);
+            let what = format!("seed {seed}: segment {a:?} -> {b:?}");
+            common::assert_segment_matches(&map, a, b, want, &what);
+        }
+    }
+    // Many free segments pass within one unit of a square: the comparison is not vacuous.
+    assert!(close > 100, "{close} free segments within one unit");
+}
+
+/// Chords between two vertices of one ring: the segments that can run exactly along a seam
+/// (an edge shared by two convex pieces of the decomposition, in the obstacle's interior,
+/// which neither piece's open interior contains). A chord through the interior collides
+/// with its whole length inside, whichever pieces the decomposition made.
+#[test]
+fn chords_between_vertices_match_the_oracle() {
+    let (mut inside_chords, mut checked) = (0, 0);
+    for seed in 1..=25 {
+        let mut rng = Rng(seed);
+        let regions = random_regions(&mut rng);
+        if regions.is_empty() {
+            continue;
+        }
+        let map = ObstacleMap::from_json_str(&to_json(&regions)).unwrap();
+        for ring in regions
+            .iter()
+            .flat_map(|g| std::iter::once(&g.exterior).chain(&g.holes))
+        {
+            let n = ring.len();
+            for i in 0..n {
+                for j in i + 2..n {
+                    if i == 0 && j == n - 1 {
+                        continue; // an edge, not a chord
+                    }
+                    let (a, b) = (ring[i], ring[j]);
+                    // Skip chords that pass within rounding of a third vertex: whether such
+                    // a chord dips into a sliver of the interior is not decidable in f64.
+                    let grazes = regions
+                        .iter()
+                        .flat_map(|g| std::iter::once(&g.exterior).chain(&g.holes))
+                        .flatten()
+                        .any(|&v| v != a && v != b && point_segment_distance(v, a, b) < 1e-6);
+                    // Only chords through the interior: one that leaves its end vertices
+                    // outwards may be clipped to a sliver of 1e-14 by the piece at a vertex.
+                    let mid = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
+                    if grazes || !oracle_inside(&regions, mid) {
+                        continue;
+                    }
+                    let want = oracle_segment(&regions, a, b);
+                    checked += 1;
+                    inside_chords += usize::from(want.0);
+                    let what = format!("seed {seed}: chord {a:?} -> {b:?}");
+                    common::assert_segment_matches(&map, a, b, want, &what);
+                }
+            }
+        }
+    }
+    assert!(
+        inside_chords > 100,
+        "{inside_chords} chords through an interior"
+    );
+    assert_eq!(inside_chords, checked, "every interior chord collides");
+}
+
+/// Every vertex written into the JSON (Rust's shortest round-trip form) is read back as the
+/// same f64, bit for bit: serde_json's default float parser may land one unit in the last
+/// place away, which put a vertex off the chord a caller draws to it (the chord test above).
+#[test]
+fn json_vertices_are_read_back_bit_for_bit() {
+    for seed in 1..=25 {
+        let regions = random_regions(&mut Rng(seed));
+        let map = ObstacleMap::from_json_str(&to_json(&regions)).unwrap();
+        let bits = |rings: &mut dyn Iterator<Item = [f64; 2]>| {
+            let mut v: Vec<[u64; 2]> = rings.map(|p| [p[0].to_bits(), p[1].to_bits()]).collect();
+            v.sort_unstable();
+            v
+        };
+        let written = bits(
+            &mut regions
+                .iter()
+                .flat_map(|g| std::iter::once(&g.exterior).chain(&g.holes))
+                .flatten()
+                .copied(),
+        );
+        let read = bits(
+            &mut map
+                .polygons()
+                .iter()
+                .flat_map(|g| std::iter::once(&g.exterior).chain(&g.holes))
+                .flatten()
+                .map(|p| [p.x, p.y]),
+        );
+        assert_eq!(written, read, "seed {seed}");
+    }
+}
