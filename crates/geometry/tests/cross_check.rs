@@ -23,6 +23,12 @@ fn compare(
     }
     let c = map.segment_clearance(a, b);
     let ref_d = reference.segment_distance(a, b);
+    // A pinch point is an obstacle point: a segment through one collides and has clearance 0.
+    if map.segment_touches_pinch(a, b) && !(ref_collides && ref_d == 0.0) {
+        return Err(format!(
+            "touches a pinch point but the reference says collides {ref_collides}, distance {ref_d}: {a} -> {b}"
+        ));
+    }
     let same =
         (c.distance.is_infinite() && ref_d.is_infinite()) || (c.distance - ref_d).abs() <= 1e-9;
     if !same {
@@ -115,6 +121,16 @@ fn bundled_maps_points_match_reference() {
                 reference.point_in_interior(p),
                 "{name}: point {p}"
             );
+            // The distance transform's bound: never below the exact clearance, and within
+            // about two cells of it (three half diagonals, `distance.rs`).
+            let (bound, exact) = (
+                map.clearance_upper_bound(p),
+                reference.segment_distance(p, p),
+            );
+            assert!(
+                bound >= exact - 1e-9 && bound <= exact + 1.5 * std::f64::consts::SQRT_2 + 1e-9,
+                "{name}: point {p}: bound {bound}, clearance {exact}"
+            );
         }
     }
 }
@@ -175,6 +191,36 @@ fn issue10_map() -> ObstacleMap {
     let mask = [f, f, f, f, f, f, t, t, t, t, f,
                 f, t, t, f, f, f, t, t, f, f, t];
     ObstacleMap::from_mask(11, 2, &mask, 1.0, [0.0, 0.0]).unwrap()
+}
+
+/// Segments longer than the grid walk takes (96 cells) go to the rectangles, and on a
+/// raster the seams are horizontal: the rows where two rectangles of one obstacle meet.
+/// Long horizontal segments on every row of a block made of rectangles of different
+/// widths run along those seams, inside the obstacle, and must count them.
+#[test]
+fn long_segments_along_raster_seams_match_reference() {
+    let (w, h) = (240, 12);
+    // Rows 2..10 are obstacle over columns that change from row to row, so the block is
+    // cut into rectangles stacked on top of each other.
+    let mask: Vec<bool> = (0..h)
+        .flat_map(|row| {
+            (0..w).map(move |col| (2..10).contains(&row) && col >= 5 + 3 * row && col < 230 - row)
+        })
+        .collect();
+    let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
+    let reference = PixelReference::new(map.occupancy().unwrap());
+    let mut inside = 0.0;
+    for y in 0..=h {
+        for (x0, x1) in [(0.0, 240.0), (20.5, 200.25), (35.0, 227.0)] {
+            let (a, b) = (Point::new(x0, y as f64), Point::new(x1, y as f64));
+            compare(&map, &reference, a, b).unwrap_or_else(|e| panic!("row {y}: {e}"));
+            inside += map.segment_inside_length(a, b);
+        }
+    }
+    assert!(
+        inside > 1000.0,
+        "the segments run inside the block: {inside}"
+    );
 }
 
 /// Regression (found by `random_maps_match_reference`): a segment that ends exactly on a
@@ -244,6 +290,10 @@ proptest! {
         for ((ax, ay), (bx, by), limit) in segs {
             let (a, b) = (Point::new(ax, ay), Point::new(bx, by));
             let full = map.segment_clearance(a, b);
+            prop_assert_eq!(
+                map.segment_distance_below(a, b, limit),
+                map.segment_clearance_within(a, b, limit).map(|c| c.distance)
+            );
             match map.segment_clearance_within(a, b, limit) {
                 Some(c) => {
                     prop_assert!(c.distance < limit, "{} not below {}", c.distance, limit);

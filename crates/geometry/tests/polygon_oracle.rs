@@ -236,6 +236,8 @@ fn check_map(seed: u64) -> usize {
             oracle_inside(&regions, p),
             "seed {seed}: point {p:?}"
         );
+        // Polygon maps have no distance transform: no finite bound.
+        assert_eq!(map.clearance_upper_bound(pt(p)), f64::INFINITY);
     }
     // Segments: long ones across the map, short ones near the edges.
     let mut hits = 0;
