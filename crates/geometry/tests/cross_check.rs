@@ -223,6 +223,32 @@ fn long_segments_along_raster_seams_match_reference() {
     );
 }
 
+/// A limit at or below zero, or NaN, asks for nothing: no clearance is below it, and
+/// every segment's clearance is at least it, even a segment through an obstacle.
+#[test]
+fn limits_at_or_below_zero_and_nan_ask_for_nothing() {
+    let map = issue10_map();
+    let reference = PixelReference::new(map.occupancy().unwrap());
+    let (a, b) = (Point::new(0.5, 1.5), Point::new(10.5, 1.5));
+    assert!(reference.segment_meets_interior(a, b));
+    for limit in [0.0, -1.0, -0.25, f64::NAN, f64::NEG_INFINITY] {
+        assert_eq!(
+            map.segment_clearance_within(a, b, limit),
+            None,
+            "limit {limit}"
+        );
+        assert_eq!(
+            map.segment_distance_below(a, b, limit),
+            None,
+            "limit {limit}"
+        );
+        assert!(map.segment_clearance_at_least(a, b, limit), "limit {limit}");
+    }
+    // The same segment against positive limits: it collides, so its clearance is 0.
+    assert_eq!(map.segment_distance_below(a, b, 0.5), Some(0.0));
+    assert!(!map.segment_clearance_at_least(a, b, 0.5));
+}
+
 /// Regression (found by `random_maps_match_reference`): a segment that ends exactly on a
 /// pinch corner collides, even when rebuilding its end as `a + (b − a)` rounds off it.
 #[test]
