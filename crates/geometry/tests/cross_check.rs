@@ -156,6 +156,56 @@ fn polyline_clearance_is_min_over_segments() {
     }
 }
 
+/// Free polylines too: random walks of short steps that meet no obstacle, so that the
+/// minimum is over positive distances and a later segment must beat an earlier one (the
+/// search of each segment is limited by the best distance so far).
+#[test]
+fn free_polyline_clearance_is_min_over_segments() {
+    let mut rng = Rng(314);
+    let mut later_wins = 0;
+    for (name, map) in bundled() {
+        let reference = PixelReference::new(map.occupancy().unwrap());
+        let mut walks = 0;
+        while walks < 25 {
+            let mut pts = vec![rng.point(100.0, 100.0)];
+            while pts.len() < 7 {
+                let p = *pts.last().unwrap();
+                let q = Point::new(
+                    (p.x + rng.range(-6.0, 6.0)).clamp(0.0, 100.0),
+                    (p.y + rng.range(-6.0, 6.0)).clamp(0.0, 100.0),
+                );
+                if reference.segment_distance(p, q) > 0.0 {
+                    pts.push(q);
+                } else if rng.unit() < 0.1 {
+                    break;
+                }
+            }
+            if pts.len() < 7 {
+                continue;
+            }
+            walks += 1;
+            let d: Vec<f64> = pts
+                .windows(2)
+                .map(|w| reference.segment_distance(w[0], w[1]))
+                .collect();
+            let want = d.iter().copied().fold(f64::INFINITY, f64::min);
+            later_wins += usize::from(d[0] > want);
+            for route in [pts.clone(), pts.iter().rev().copied().collect()] {
+                let c = map.polyline_clearance(&route);
+                assert!(
+                    (c.distance - want).abs() <= 1e-9,
+                    "{name}: {} vs {want} for {route:?}",
+                    c.distance
+                );
+            }
+        }
+    }
+    assert!(
+        later_wins > 20,
+        "{later_wins} walks whose nearest segment is not the first"
+    );
+}
+
 /// A random small map: cells obstacle with the given density.
 fn random_mask() -> impl Strategy<Value = (usize, usize, Vec<bool>)> {
     (1usize..12, 1usize..12, 0.0f64..0.8).prop_flat_map(|(w, h, p)| {
