@@ -73,6 +73,15 @@ fn compare(
             ));
         }
     }
+    // The closed box is convex: a segment leaves it exactly when an end lies outside.
+    let bb = map.bounds();
+    let out = |p: Point| p.x < bb.min.x || p.x > bb.max.x || p.y < bb.min.y || p.y > bb.max.y;
+    if map.segment_leaves_box(a, b) != (out(a) || out(b)) {
+        return Err(format!(
+            "segment_leaves_box is {} for {a} -> {b}",
+            !(out(a) || out(b))
+        ));
+    }
     let at_least = map.segment_clearance_at_least(a, b, 2.0);
     if at_least != (ref_d >= 2.0) {
         return Err(format!(
@@ -152,6 +161,18 @@ fn polyline_clearance_is_min_over_segments() {
                 "{name}: {} vs {want}",
                 c.distance
             );
+            let collides = pts
+                .windows(2)
+                .any(|w| reference.segment_meets_interior(w[0], w[1]));
+            let inside: f64 = pts
+                .windows(2)
+                .map(|w| reference.segment_inside_length(w[0], w[1]))
+                .sum();
+            assert_eq!(map.polyline_collides(&pts), collides, "{name}");
+            assert!(
+                (map.polyline_inside_length(&pts) - inside).abs() <= 1e-9,
+                "{name}"
+            );
         }
     }
 }
@@ -191,6 +212,8 @@ fn free_polyline_clearance_is_min_over_segments() {
             let want = d.iter().copied().fold(f64::INFINITY, f64::min);
             later_wins += usize::from(d[0] > want);
             for route in [pts.clone(), pts.iter().rev().copied().collect()] {
+                assert!(!map.polyline_collides(&route), "{name}: {route:?}");
+                assert_eq!(map.polyline_inside_length(&route), 0.0, "{name}: {route:?}");
                 let c = map.polyline_clearance(&route);
                 assert!(
                     (c.distance - want).abs() <= 1e-9,
@@ -204,6 +227,18 @@ fn free_polyline_clearance_is_min_over_segments() {
         later_wins > 20,
         "{later_wins} walks whose nearest segment is not the first"
     );
+}
+
+/// An empty polyline collides with nothing; a single point collides where it is inside.
+#[test]
+fn polylines_of_no_segment() {
+    let map = issue10_map();
+    assert!(!map.polyline_collides(&[]));
+    assert_eq!(map.polyline_inside_length(&[]), 0.0);
+    let (inside, free) = (Point::new(7.5, 1.5), Point::new(2.5, 1.5));
+    assert!(map.point_in_obstacle(inside) && !map.point_in_obstacle(free));
+    assert!(map.polyline_collides(&[inside]));
+    assert!(!map.polyline_collides(&[free]));
 }
 
 /// A random small map: cells obstacle with the given density.
