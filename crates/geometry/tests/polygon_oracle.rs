@@ -55,19 +55,23 @@ fn random_regions(rng: &mut Rng) -> Vec<Region> {
                     .fold(f64::INFINITY, f64::min);
                 let h = 0.5 * d;
                 let t = rng.range(0.0, 1.0);
-                holes.push(
-                    (0..4)
-                        .map(|k| {
-                            let a = t + k as f64 * std::f64::consts::FRAC_PI_2;
-                            [c[0] + h * a.cos(), c[1] + h * a.sin()]
-                        })
-                        .collect(),
-                );
+                holes.push(square(c, h, t));
             }
             regions.push(Region { exterior, holes });
         }
     }
     regions
+}
+
+/// The square of half-diagonal `h` centred on `c`, its first vertex at angle `t`
+/// (counter-clockwise).
+fn square(c: [f64; 2], h: f64, t: f64) -> Ring {
+    (0..4)
+        .map(|k| {
+            let a = t + k as f64 * std::f64::consts::FRAC_PI_2;
+            [c[0] + h * a.cos(), c[1] + h * a.sin()]
+        })
+        .collect()
 }
 
 fn to_json(regions: &[Region]) -> String {
@@ -312,14 +316,8 @@ fn crowd_of_squares(rng: &mut Rng) -> Vec<Region> {
                 (gy as f64 + 0.5) * cell + rng.range(-1.0, 1.0),
             ];
             let (h, t) = (rng.range(0.1, 0.7), rng.range(0.0, std::f64::consts::TAU));
-            let exterior = (0..4)
-                .map(|k| {
-                    let a = t + k as f64 * std::f64::consts::FRAC_PI_2;
-                    [c[0] + h * a.cos(), c[1] + h * a.sin()]
-                })
-                .collect();
             regions.push(Region {
-                exterior,
+                exterior: square(c, h, t),
                 holes: Vec::new(),
             });
         }
