@@ -416,8 +416,8 @@ fn guides_find_the_widest_door_when_its_width_is_even() {
 /// The optimizer's own view of a route, against the brute-force pixel reference on random
 /// maps and random decision vectors: its safety objective is the route's clearance (the
 /// bounded searches of `PathProblem::safety` find the same minimum), a route that meets an
-/// obstacle's interior has violation > 0, and a violation-free route inside the box meets
-/// none.
+/// obstacle's interior has violation > 0 (and `PathProblem::collides` says it meets one), and a
+/// violation-free route inside the box meets none.
 #[test]
 fn the_path_problem_agrees_with_the_pixel_reference_on_random_maps() {
     use imoabc::core::Problem;
@@ -467,6 +467,7 @@ fn the_path_problem_agrees_with_the_pixel_reference_on_random_maps() {
                     .map(|s| reference.segment_distance(s[0], s[1]))
                     .fold(f64::INFINITY, f64::min);
                 let inside_box = route.iter().all(|&p| map.point_in_box(p));
+                assert_eq!(problem.collides(&x), meets, "{route:?}: collides");
                 if meets {
                     colliding += 1;
                     assert!(violation > 0.0, "{route:?} meets an obstacle, violation 0");

@@ -349,3 +349,24 @@ impl PathProblem<'_> {
         0.0
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn objective_sets_print_and_parse_as_the_cli_names_them() {
+        let expected = ["length,safety", "length,safety,smoothness", "length"];
+        for (objectives, name) in Objectives::ALL.into_iter().zip(expected) {
+            assert_eq!(objectives.to_string(), name);
+            assert_eq!(name.parse::<Objectives>(), Ok(objectives));
+            assert_eq!(objectives.count(), name.split(',').count());
+        }
+        assert_eq!(" Length , SAFETY ".parse(), Ok(Objectives::LengthAndSafety));
+        let unknown = "safety,length".parse::<Objectives>().unwrap_err();
+        assert!(
+            unknown.contains("unknown objectives 'safety,length'"),
+            "{unknown}"
+        );
+    }
+}
