@@ -395,4 +395,139 @@ mod tests {
         let straight = d.route(&d.straight_line());
         assert!((straight[1].x - 10.0 / 3.0).abs() < 1e-12 && straight[1].y == 0.0);
     }
+
+    /// The guided decoding of `x` with all offsets 0 but waypoint `k`'s (offset, shift).
+    fn moved(d: &Decoder, guide: f64, k: usize, offset: f64, shift: f64) -> Point {
+        let mut x = vec![0.0; d.dimension()];
+        x[0] = guide;
+        x[2 * k - 1] = offset;
+        x[2 * k] = shift;
+        d.point(&x, k)
+    }
+
+    fn close(a: Point, b: Point) -> bool {
+        (a - b).norm() < 1e-12
+    }
+
+    #[test]
+    fn guided_frames_keep_the_bends_and_split_the_longest_segments() {
+        let (start, goal) = (Point::new(0.0, 0.0), Point::new(30.0, 10.0));
+        let guide = [start, Point::new(30.0, 0.0), goal];
+        let d = Decoder::guided(start, goal, &[&guide[..]], 4, 7.0);
+        assert_eq!((d.waypoints(), d.dimension(), d.guides()), (4, 9, 1));
+        assert_eq!(d.bounds()[0], (0.0, 1.0));
+        assert!(d.bounds()[1..].iter().all(|&b| b == (-7.0, 7.0)));
+        // The bend is kept and three waypoints are added, each to the leg with the longest
+        // pieces: two to the long leg, then one to the short (at the tie 30/3 = 10/1 the
+        // later leg wins).
+        let expected = [(10.0, 0.0), (20.0, 0.0), (30.0, 0.0), (30.0, 5.0)];
+        let on_guide = d.route(&d.straight_line());
+        assert_eq!(on_guide.len(), 6);
+        assert_eq!((on_guide[0], on_guide[5]), (start, goal));
+        for (p, (x, y)) in on_guide[1..5].iter().zip(expected) {
+            assert!(close(*p, Point::new(x, y)), "{on_guide:?}");
+        }
+        // Off the first leg: the offset along its left normal (0, 1), the shift along it.
+        assert!(close(moved(&d, 0.5, 1, 2.0, 1.0), Point::new(11.0, 2.0)));
+        // At the bend the offset follows the bisector (-1, 1)/√2, the shift (1, 1)/√2.
+        let r = 2f64.sqrt();
+        assert!(close(moved(&d, 0.5, 3, r, 0.0), Point::new(29.0, 1.0)));
+        assert!(close(moved(&d, 0.5, 3, 0.0, r), Point::new(31.0, 1.0)));
+        // On the second leg, heading +y: the left normal is (-1, 0).
+        assert!(close(moved(&d, 0.5, 4, 1.0, -1.0), Point::new(29.0, 4.0)));
+    }
+
+    #[test]
+    fn guided_waypoints_are_raised_to_the_most_bends() {
+        let (start, goal) = (Point::new(0.0, 0.0), Point::new(20.0, 10.0));
+        let stairs = [start, Point::new(10.0, 0.0), Point::new(10.0, 10.0), goal];
+        let straight = [start, goal];
+        let d = Decoder::guided(start, goal, &[&straight[..], &stairs[..]], 1, 3.0);
+        assert_eq!((d.waypoints(), d.dimension(), d.guides()), (2, 5, 2));
+        assert_eq!(d.bounds()[0], (0.0, 2.0));
+        let x = d.guide_vector(1).expect("guide 1");
+        assert_eq!(x, vec![1.5, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(d.route(&x), stairs.to_vec());
+        assert_eq!(d.guide_vector(2), None);
+        let straight_route = d.route(&d.guide_vector(0).expect("guide 0"));
+        assert!(close(straight_route[1], Point::new(20.0 / 3.0, 10.0 / 3.0)));
+        // No guides at all: the straight line.
+        let none = Decoder::guided(start, goal, &[], 2, 3.0);
+        assert_eq!(none.guides(), 1);
+        assert!(close(
+            none.route(&none.straight_line())[2],
+            straight_route[2]
+        ));
+    }
+
+    #[test]
+    fn a_guide_is_picked_by_the_integer_part_clamped_to_the_guides() {
+        let (start, goal) = (Point::new(0.0, 0.0), Point::new(10.0, 0.0));
+        let (a, b) = ([start, goal], [start, Point::new(5.0, 5.0), goal]);
+        let d = Decoder::guided(start, goal, &[&a[..], &b[..]], 1, 1.0);
+        let picks: Vec<usize> = [-0.5, 0.0, 0.99, 1.0, 1.7, 2.0, 7.0]
+            .iter()
+            .map(|&g| d.guide_of(&[g, 0.0, 0.0]))
+            .collect();
+        assert_eq!(picks, [0, 0, 0, 1, 1, 1, 1]);
+        assert!(close(moved(&d, 1.2, 1, 0.0, 0.0), Point::new(5.0, 5.0)));
+        assert!(close(moved(&d, 0.2, 1, 0.0, 0.0), Point::new(5.0, 0.0)));
+    }
+
+    #[test]
+    fn degenerate_guides_decode_to_finite_points() {
+        let (start, goal) = (Point::new(0.0, 0.0), Point::new(10.0, 0.0));
+        // A repeated bend (a zero-length leg): its direction falls back to +x.
+        let repeated = [start, Point::new(5.0, 0.0), Point::new(5.0, 0.0), goal];
+        let d = Decoder::guided(start, goal, &[&repeated[..]], 2, 1.0);
+        for k in 1..=2 {
+            assert!(close(moved(&d, 0.5, k, 1.0, 0.0), Point::new(5.0, 1.0)));
+        }
+        // A guide that doubles back (a 180° turn, no bisector): the offset runs along the
+        // incoming leg.
+        let back = [start, Point::new(12.0, 0.0), goal];
+        let d = Decoder::guided(start, goal, &[&back[..]], 1, 1.0);
+        assert!(close(moved(&d, 0.5, 1, 1.0, 0.0), Point::new(13.0, 0.0)));
+    }
+
+    #[test]
+    fn the_guided_encoding_without_guides_is_the_straight_line_with_offsets() {
+        let (start, goal) = (Point::new(0.0, 10.0), Point::new(10.0, 10.0));
+        let d = Decoder::new(Encoding::Guided, start, goal, 3, unit_box());
+        assert_eq!(d.encoding(), Encoding::Guided);
+        assert_eq!((d.guides(), d.dimension()), (1, 7));
+        assert_eq!(d.bounds()[1], (-5.0, 5.0));
+        let route = d.route(&d.straight_line());
+        for (k, p) in route.iter().enumerate() {
+            assert!(close(*p, Point::new(2.5 * k as f64, 10.0)), "{route:?}");
+        }
+        assert_eq!(d.along(), [1.0, 0.0]);
+    }
+
+    #[test]
+    fn line_offsets_are_limited_to_the_box_or_pinned_when_the_line_is_outside() {
+        // Horizontal: the normal is (0, 1), only y limits the offset.
+        let (start, goal) = (Point::new(0.0, 20.0), Point::new(100.0, 20.0));
+        let d = Decoder::new(Encoding::Line, start, goal, 2, unit_box());
+        assert_eq!(d.bounds(), &[(-20.0, 80.0), (-20.0, 80.0)]);
+        assert_eq!(d.encoding(), Encoding::Line);
+        assert_eq!((d.guides(), d.guide_vector(0)), (0, None));
+        // A line wholly outside the box: no offset puts it inside, the range is pinned.
+        let (start, goal) = (Point::new(-100.0, -100.0), Point::new(-50.0, -50.0));
+        let d = Decoder::new(Encoding::Line, start, goal, 1, unit_box());
+        assert_eq!(d.bounds(), &[(0.0, 0.0)]);
+        let s = 0.5f64.sqrt();
+        assert!((d.along()[0] - s).abs() < 1e-15 && (d.along()[1] - s).abs() < 1e-15);
+    }
+
+    #[test]
+    fn encodings_print_and_parse_by_name() {
+        for (encoding, name) in Encoding::ALL.into_iter().zip(["line", "free", "guided"]) {
+            assert_eq!(encoding.to_string(), name);
+            assert_eq!(name.parse::<Encoding>(), Ok(encoding));
+            assert_eq!(name.to_uppercase().parse::<Encoding>(), Ok(encoding));
+        }
+        let unknown = "spline".parse::<Encoding>().unwrap_err();
+        assert!(unknown.contains("unknown encoding 'spline'"), "{unknown}");
+    }
 }
