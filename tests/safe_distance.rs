@@ -69,3 +69,35 @@ fn a_cap_above_every_clearance_changes_nothing() {
     let loose = plan(&map, Some(60.0));
     assert_eq!(free.routes, loose.routes);
 }
+
+/// The optimizer's own view: `PathProblem::safety` and the safety objective of
+/// `evaluate` are capped too, not only the reported routes (which are re-measured and
+/// re-sorted, so an uncapped optimizer would still report a capped front).
+#[test]
+fn the_optimizers_safety_objective_is_capped() {
+    use imoabc::core::Problem;
+    use imoabc::planner::{Decoder, Encoding, Objectives, PathProblem};
+    // One blocked cell in a corner of an empty 40 × 40 map: a route across the middle
+    // keeps more than 10 from it.
+    let mut mask = vec![false; 40 * 40];
+    mask[0] = true;
+    let map = ObstacleMap::from_mask(40, 40, &mask, 1.0, [0.0, 0.0]).unwrap();
+    let (start, goal) = (Point::new(10.0, 20.0), Point::new(30.0, 20.0));
+    let decoder = Decoder::new(Encoding::Line, start, goal, 2, map.bounds());
+    let x = decoder.straight_line();
+    let clearance = map.polyline_clearance(&decoder.route(&x)).distance;
+    assert!(clearance > 10.0, "{clearance}");
+    for objectives in [
+        Objectives::LengthAndSafety,
+        Objectives::LengthSafetyAndSmoothness,
+    ] {
+        for (cap, expected) in [(None, clearance), (Some(2.0), 2.0), (Some(60.0), clearance)] {
+            let problem = PathProblem::new(&map, decoder.clone(), cap, objectives);
+            assert!((problem.safety(&x) - expected).abs() < 1e-9, "cap {cap:?}");
+            let mut f = vec![0.0; objectives.count()];
+            assert_eq!(problem.evaluate(&x, &mut f), 0.0);
+            assert!((f[1] + expected).abs() < 1e-9, "cap {cap:?}: {f:?}");
+            assert!((f[0] - 20.0).abs() < 1e-12);
+        }
+    }
+}
