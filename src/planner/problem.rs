@@ -369,4 +369,40 @@ mod tests {
             "{unknown}"
         );
     }
+
+    /// With a minimum turn radius the objectives are the filleted path's: its length, and
+    /// its clearance as safety (negated, capped).
+    #[test]
+    fn filleted_routes_are_scored_by_their_filleted_path() {
+        // One blocked cell in a corner: the route across the middle keeps more than 10
+        // from it, so only the sign and the cap decide the safety objective.
+        let mut mask = vec![false; 40 * 40];
+        mask[0] = true;
+        let map = ObstacleMap::from_mask(40, 40, &mask, 1.0, [0.0, 0.0]).unwrap();
+        let (start, goal) = (Point::new(10.0, 20.0), Point::new(30.0, 20.0));
+        let decoder = Decoder::new(crate::planner::Encoding::Line, start, goal, 2, map.bounds());
+        let x = [3.0, 3.0];
+        for cap in [None, Some(2.0)] {
+            let problem = PathProblem::new(&map, decoder.clone(), cap, Objectives::LengthAndSafety)
+                .with_min_turn_radius(1.0);
+            let route = problem.route(&x);
+            let path = problem
+                .fillet(&route)
+                .expect("a radius")
+                .expect("room for it");
+            let polyline: f64 = route.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+            assert!(
+                path.length < polyline - 1e-3,
+                "{} vs {polyline}",
+                path.length
+            );
+            let mut f = [0.0; 2];
+            assert_eq!(problem.evaluate(&x, &mut f), 0.0);
+            assert!((f[0] - path.length).abs() < 1e-12, "{f:?}");
+            let clearance = map.polyline_clearance(&path.points()).distance;
+            assert!(clearance > 10.0, "{clearance}");
+            let expected = cap.map_or(clearance, |c| clearance.min(c));
+            assert!((f[1] + expected).abs() < 1e-9, "cap {cap:?}: {f:?}");
+        }
+    }
 }
