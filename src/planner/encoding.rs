@@ -141,8 +141,7 @@ impl Decoder {
     ) -> Self {
         let d = goal - start;
         let len = d.norm();
-        let along = [d.x / len, d.y / len];
-        let normal = [-along[1], along[0]];
+        let (along, normal) = axes(start, goal);
         let bounds = match encoding {
             Encoding::Free => (0..waypoints)
                 .flat_map(|_| {
@@ -187,10 +186,7 @@ impl Decoder {
         waypoints: usize,
         max_offset: f64,
     ) -> Self {
-        let d = goal - start;
-        let len = d.norm();
-        let along = [d.x / len, d.y / len];
-        let normal = [-along[1], along[0]];
+        let (along, normal) = axes(start, goal);
         let straight = [start, goal];
         let guides: Vec<&[Point]> = if guides.is_empty() {
             vec![&straight[..]]
@@ -323,6 +319,14 @@ impl Decoder {
     }
 }
 
+/// The unit vector along start→goal and its left normal.
+fn axes(start: Point, goal: Point) -> ([f64; 2], [f64; 2]) {
+    let d = goal - start;
+    let len = d.norm();
+    let along = [d.x / len, d.y / len];
+    (along, [-along[1], along[0]])
+}
+
 /// The range of signed offsets `o` such that `base + o * normal` lies in the box.
 fn offset_range(base: Point, normal: [f64; 2], b: Bounds) -> (f64, f64) {
     let mut lo = f64::NEG_INFINITY;
@@ -445,6 +449,8 @@ mod tests {
         let d = Decoder::guided(start, goal, &[&straight[..], &stairs[..]], 1, 3.0);
         assert_eq!((d.waypoints(), d.dimension(), d.guides()), (2, 5, 2));
         assert_eq!(d.bounds()[0], (0.0, 2.0));
+        let r5 = 5f64.sqrt();
+        assert!((d.along()[0] - 2.0 / r5).abs() < 1e-15 && (d.along()[1] - 1.0 / r5).abs() < 1e-15);
         let x = d.guide_vector(1).expect("guide 1");
         assert_eq!(x, vec![1.5, 0.0, 0.0, 0.0, 0.0]);
         assert_eq!(d.route(&x), stairs.to_vec());
