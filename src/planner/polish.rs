@@ -259,4 +259,88 @@ mod tests {
         assert_eq!(r[0], Point::new(2.0, 2.0));
         assert_eq!(r[6], Point::new(18.0, 2.0));
     }
+
+    /// A 20 × 20 map with a bar of obstacle across x ∈ [0, 10), y ∈ [8, 12): a route from
+    /// below it to above it must pass its right end.
+    fn bar_map() -> ObstacleMap {
+        let mask: Vec<bool> = (0..400)
+            .map(|i| (8..12).contains(&(i / 20)) && i % 20 < 10)
+            .collect();
+        ObstacleMap::from_mask(20, 20, &mask, 1.0, [0.0, 0.0]).unwrap()
+    }
+
+    #[test]
+    fn routes_without_waypoints_are_left_alone_and_one_waypoint_is_tightened() {
+        let map = ObstacleMap::from_mask(10, 10, &[false; 100], 1.0, [0.0, 0.0]).unwrap();
+        for n in 0..3 {
+            let mut r: Vec<Point> = (0..n).map(|k| Point::new(k as f64, 1.0)).collect();
+            assert_eq!(tighten(&map, &mut r, 0.0), 0, "{n} points");
+        }
+        let mut r = [
+            Point::new(0.0, 0.0),
+            Point::new(5.0, 8.0),
+            Point::new(10.0, 0.0),
+        ];
+        assert!(tighten(&map, &mut r, 0.0) > 0);
+        assert_eq!(r[1], Point::new(5.0, 0.0));
+    }
+
+    #[test]
+    fn a_move_is_the_largest_bisection_step_that_keeps_the_route_free() {
+        let map = bar_map();
+        // The midpoint of start and goal, (5, 10), is inside the bar. From x = 14 the steps
+        // 1/2, 1/4, 3/8, 5/16 of the way to it are tried: only 1/4 keeps both segments
+        // right of the bar's corners (they cross y = 8 at x > 10 while the waypoint's x is
+        // above 11 2/3), so the waypoint lands at 14 − 9 / 4 = 11.75; from there even 1/16
+        // of the way is too far.
+        let mut r = [
+            Point::new(5.0, 2.0),
+            Point::new(14.0, 10.0),
+            Point::new(5.0, 18.0),
+        ];
+        assert!(!map.polyline_collides(&r));
+        assert_eq!(tighten(&map, &mut r, 0.0), 1);
+        assert_eq!(r[1], Point::new(11.75, 10.0));
+        assert!(!map.polyline_collides(&r));
+        // At x = 12 no step of 1/16 or more keeps the route free: no move.
+        let mut pinned = [
+            Point::new(5.0, 2.0),
+            Point::new(12.0, 10.0),
+            Point::new(5.0, 18.0),
+        ];
+        assert!(!map.polyline_collides(&pinned));
+        assert_eq!(tighten(&map, &mut pinned, 0.0), 0);
+        assert_eq!(pinned[1], Point::new(12.0, 10.0));
+    }
+
+    #[test]
+    fn the_free_side_of_a_touching_segment_points_away_from_the_obstacle() {
+        // The upper right quadrant [10, 20]² is blocked (rows 0..10 are the top).
+        let mask: Vec<bool> = (0..400).map(|i| i / 20 < 10 && i % 20 >= 10).collect();
+        let map = ObstacleMap::from_mask(20, 20, &mask, 1.0, [0.0, 0.0]).unwrap();
+        let r = 0.5f64.sqrt();
+        // A diagonal touching the corner (10, 10): its left normal (1, 1)/√2 points into
+        // the block, so the free side is the other one.
+        let (a, b, at) = (
+            Point::new(5.0, 15.0),
+            Point::new(15.0, 5.0),
+            Point::new(10.0, 10.0),
+        );
+        let side = free_side(&map, a, b, at, 1.0).expect("one side is free");
+        assert!(
+            (side.x + r).abs() < 1e-12 && (side.y + r).abs() < 1e-12,
+            "{side:?}"
+        );
+        // Along the block's lower face, heading −x: the left normal (0, −1) is the free side.
+        let (a, b) = (Point::new(18.0, 10.0), Point::new(2.0, 10.0));
+        let side = free_side(&map, a, b, Point::new(14.0, 10.0), 1.0).expect("below is free");
+        assert!(
+            side.x.abs() < 1e-12 && (side.y + 1.0).abs() < 1e-12,
+            "{side:?}"
+        );
+        // Inside the block neither side is free; a point segment has no sides.
+        let (a, b) = (Point::new(12.0, 15.0), Point::new(18.0, 15.0));
+        assert_eq!(free_side(&map, a, b, Point::new(15.0, 15.0), 1.0), None);
+        assert_eq!(free_side(&map, at, at, at, 1.0), None);
+    }
 }
