@@ -338,6 +338,20 @@ mod tests {
             side.x.abs() < 1e-12 && (side.y + 1.0).abs() < 1e-12,
             "{side:?}"
         );
+        // The probes stay close to the segment: with a second block [5, 7]² on the free
+        // side, 4.2 away, a push scale of 5 still finds that side free.
+        let mut mask = mask;
+        for (i, blocked) in mask.iter_mut().enumerate() {
+            *blocked |= (13..15).contains(&(i / 20)) && (5..7).contains(&(i % 20));
+        }
+        let crowded = ObstacleMap::from_mask(20, 20, &mask, 1.0, [0.0, 0.0]).unwrap();
+        assert!(crowded.point_in_obstacle(Point::new(6.5, 6.5)));
+        let (a, b) = (Point::new(5.0, 15.0), Point::new(15.0, 5.0));
+        let side = free_side(&crowded, a, b, at, 5.0).expect("one side is free");
+        assert!(
+            (side.x + r).abs() < 1e-12 && (side.y + r).abs() < 1e-12,
+            "{side:?}"
+        );
         // Inside the block neither side is free; a point segment has no sides.
         let (a, b) = (Point::new(12.0, 15.0), Point::new(18.0, 15.0));
         assert_eq!(free_side(&map, a, b, Point::new(15.0, 15.0), 1.0), None);
