@@ -128,11 +128,13 @@ mod nalgebra_vec {
 /// A route in the same corridor as `route` that keeps clearance at least `clearance`:
 /// every segment (after subdividing twice) closer than that to an obstacle pushes its
 /// ends away from its nearest obstacle point (to the free side when it touches one), for
-/// up to `INFLATE_ROUNDS` rounds (fewer when it stalls, see [`INFLATE_STALL`]), then the result is [`tighten`]ed at that clearance. `None` when the pushed
-/// route still comes closer than `clearance`, collides or leaves the box (the corridor
-/// is too narrow, or start or goal is too close to an obstacle).
+/// up to `INFLATE_ROUNDS` rounds (fewer when it stalls, see [`INFLATE_STALL`]), then the
+/// result is [`tighten`]ed at that clearance. `None` when the pushed route still comes
+/// closer than `clearance`, collides or leaves the box (the corridor is too narrow, or
+/// start or goal is too close to an obstacle), and for fewer than two points or a
+/// clearance that is not positive (NaN included).
 pub fn inflate(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec<Point>> {
-    if route.len() < 2 || clearance <= 0.0 {
+    if route.len() < 2 || clearance.is_nan() || clearance <= 0.0 {
         return None;
     }
     let mut r = subdivide(&subdivide(route));
@@ -356,5 +358,27 @@ mod tests {
         let (a, b) = (Point::new(12.0, 15.0), Point::new(18.0, 15.0));
         assert_eq!(free_side(&map, a, b, Point::new(15.0, 15.0), 1.0), None);
         assert_eq!(free_side(&map, at, at, at, 1.0), None);
+    }
+
+    #[test]
+    fn inflation_needs_a_route_and_a_positive_clearance() {
+        let mask: Vec<bool> = (0..300).map(|i| !(3..7).contains(&(i / 30))).collect();
+        let map = ObstacleMap::from_mask(30, 10, &mask, 1.0, [0.0, 0.0]).unwrap();
+        let straight = [Point::new(0.0, 5.0), Point::new(30.0, 5.0)];
+        let inflated = inflate(&map, &straight, 1.5).expect("a straight route down the middle");
+        assert_eq!(
+            (inflated[0], *inflated.last().unwrap()),
+            (straight[0], straight[1])
+        );
+        assert!(map.polyline_clearance(&inflated).distance >= 1.5);
+        for clearance in [0.0, -1.0, f64::NAN] {
+            assert_eq!(
+                inflate(&map, &straight, clearance),
+                None,
+                "clearance {clearance}"
+            );
+        }
+        assert_eq!(inflate(&map, &straight[..1], 1.5), None);
+        assert_eq!(inflate(&map, &[], 1.5), None);
     }
 }
