@@ -378,6 +378,19 @@ mod tests {
                 "clearance {clearance}"
             );
         }
+        // The ends never move: a goal 0.2 from the wall cannot be pushed to 1.5.
+        let low_goal = [
+            Point::new(0.0, 5.0),
+            Point::new(15.0, 5.0),
+            Point::new(30.0, 3.2),
+        ];
+        assert_eq!(inflate(&map, &low_goal, 1.5), None);
+        let low_start = [
+            Point::new(0.0, 3.2),
+            Point::new(15.0, 5.0),
+            Point::new(30.0, 5.0),
+        ];
+        assert_eq!(inflate(&map, &low_start, 1.5), None);
         assert_eq!(inflate(&map, &straight[..1], 1.5), None);
         assert_eq!(inflate(&map, &[], 1.5), None);
     }
