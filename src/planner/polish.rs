@@ -294,25 +294,19 @@ mod tests {
         // 1/2, 1/4, 3/8, 5/16 of the way to it are tried: only 1/4 keeps both segments
         // right of the bar's corners (they cross y = 8 at x > 10 while the waypoint's x is
         // above 11 2/3), so the waypoint lands at 14 − 9 / 4 = 11.75; from there even 1/16
-        // of the way is too far.
-        let mut r = [
-            Point::new(5.0, 2.0),
-            Point::new(14.0, 10.0),
-            Point::new(5.0, 18.0),
-        ];
-        assert!(!map.polyline_collides(&r));
-        assert_eq!(tighten(&map, &mut r, 0.0), 1);
-        assert_eq!(r[1], Point::new(11.75, 10.0));
-        assert!(!map.polyline_collides(&r));
-        // At x = 12 no step of 1/16 or more keeps the route free: no move.
-        let mut pinned = [
-            Point::new(5.0, 2.0),
-            Point::new(12.0, 10.0),
-            Point::new(5.0, 18.0),
-        ];
-        assert!(!map.polyline_collides(&pinned));
-        assert_eq!(tighten(&map, &mut pinned, 0.0), 0);
-        assert_eq!(pinned[1], Point::new(12.0, 10.0));
+        // of the way is too far. At x = 12 no step of 1/16 or more keeps the route free:
+        // no move.
+        for (from, moves, to) in [(14.0, 1, 11.75), (12.0, 0, 12.0)] {
+            let mut r = [
+                Point::new(5.0, 2.0),
+                Point::new(from, 10.0),
+                Point::new(5.0, 18.0),
+            ];
+            assert!(!map.polyline_collides(&r));
+            assert_eq!(tighten(&map, &mut r, 0.0), moves, "from x = {from}");
+            assert_eq!(r[1], Point::new(to, 10.0));
+            assert!(!map.polyline_collides(&r));
+        }
     }
 
     #[test]
