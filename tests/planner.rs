@@ -225,6 +225,17 @@ fn routes_are_ranked_non_dominated_and_memberships_sum_to_one() {
         .windows(2)
         .all(|w| w[0].membership >= w[1].membership));
     assert_eq!(result.history.len(), result.cycles + 1);
+    // The accessors read the same routes.
+    assert_eq!(result.best(), result.routes.first());
+    let pairs: Vec<[f64; 2]> = result.routes.iter().map(|r| [r.length, r.safety]).collect();
+    assert_eq!(result.front(), pairs);
+    let triples: Vec<[f64; 3]> = result
+        .routes
+        .iter()
+        .map(|r| [r.length, r.safety, r.smoothness])
+        .collect();
+    assert_eq!(result.front3(), triples);
+    assert!(triples.iter().all(|t| t[2] > 0.0), "every route bends");
 }
 
 /// Issue 10: a route whose two segments each end on a pinch corner squeezes through the

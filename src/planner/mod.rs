@@ -15,6 +15,8 @@ pub mod guides;
 pub mod polish;
 mod problem;
 pub mod smooth;
+#[cfg(test)]
+mod tests;
 
 pub use encoding::{Decoder, Encoding};
 pub use guides::{find_guides, Guide, Guides};

@@ -1,0 +1,194 @@
+//! Unit tests of the planner's cycle bookkeeping: the stagnation rule behind
+//! [`Planner::patience`](super::Planner::patience) and the history points, on fronts
+//! written by hand.
+
+use super::{history_point, HistoryPoint, Preset, Stall, DEFAULT_PATIENCE, PATIENCE_GAIN};
+use crate::planner::Encoding;
+use imoabc_core::{CycleReport, Solution};
+
+fn member(objectives: &[f64], violation: f64) -> Solution {
+    Solution {
+        x: vec![0.0],
+        objectives: objectives.to_vec(),
+        violation,
+    }
+}
+
+fn feasible(objectives: &[f64]) -> Solution {
+    member(objectives, 0.0)
+}
+
+/// Feeds one front to the rule as the report of `cycle`.
+fn stagnant_after(stall: &mut Stall, cycle: usize, front: &[Solution]) -> bool {
+    stall.stagnant(&CycleReport {
+        cycle,
+        evaluations: 10 * cycle as u64,
+        front,
+    })
+}
+
+/// Feeds each front in turn and returns the rule's answer after each.
+fn answers(stall: &mut Stall, fronts: &[Vec<Solution>]) -> Vec<bool> {
+    fronts
+        .iter()
+        .enumerate()
+        .map(|(cycle, f)| stagnant_after(stall, cycle, f))
+        .collect()
+}
+
+#[test]
+fn without_patience_a_run_never_stagnates() {
+    let mut stall = Stall::new(None, 0.0);
+    let front = vec![feasible(&[10.0, -1.0])];
+    assert_eq!(answers(&mut stall, &vec![front; 30]), vec![false; 30]);
+}
+
+#[test]
+fn an_unchanged_front_stops_the_run_after_patience_reports() {
+    // Reference (2 · 10, 0): the first front's hypervolume is 10 · 1 = 10 > 0, progress;
+    // every repeat of it counts one cycle without progress, the third ends the run.
+    let mut stall = Stall::new(Some(3), 0.0);
+    let front = vec![feasible(&[10.0, -1.0])];
+    assert_eq!(
+        answers(&mut stall, &vec![front; 5]),
+        [false, false, false, true, true]
+    );
+}
+
+#[test]
+fn a_front_of_routes_with_zero_safety_stagnates_too() {
+    // Routes that touch an obstacle are feasible with safety 0: the hypervolume stays 0,
+    // which is no gain over 0, from the first report on.
+    let mut stall = Stall::new(Some(2), 0.0);
+    let touching = vec![feasible(&[10.0, 0.0])];
+    assert_eq!(answers(&mut stall, &vec![touching; 3]), [false, true, true]);
+}
+
+#[test]
+fn fronts_without_a_feasible_member_neither_count_nor_reset() {
+    let mut stall = Stall::new(Some(2), 0.0);
+    let good = vec![feasible(&[10.0, -1.0])];
+    // A better member that violates a constraint is not progress.
+    let tempting = vec![feasible(&[10.0, -1.0]), member(&[5.0, -9.0], 0.5)];
+    let nothing = vec![member(&[5.0, -9.0], 0.5)];
+    let fronts = [good.clone(), nothing.clone(), tempting, nothing, good];
+    // Progress, no count, flat (1), no count, flat (2) → stagnant.
+    assert_eq!(
+        answers(&mut stall, &fronts),
+        [false, false, false, false, true]
+    );
+}
+
+#[test]
+fn progress_is_a_relative_gain_above_patience_gain() {
+    // hv(10, -s) = 10 s against the reference (20, 0). A gain of half PATIENCE_GAIN is
+    // flat, one of twice PATIENCE_GAIN resets the count.
+    let front = |s: f64| vec![feasible(&[10.0, -s])];
+    let small = 1.0 + 0.5 * PATIENCE_GAIN;
+    let large = 1.0 + 2.0 * PATIENCE_GAIN;
+    let mut stall = Stall::new(Some(2), 0.0);
+    let fronts = [
+        front(1.0),
+        front(small),
+        front(small * large),
+        front(small * large),
+    ];
+    assert_eq!(answers(&mut stall, &fronts), [false, false, false, false]);
+    assert!(stagnant_after(&mut stall, 4, &front(small * large)));
+}
+
+#[test]
+fn the_reference_length_is_twice_the_first_shortest_length_and_stays() {
+    // First front: lengths 10 and 14 → reference length 20, hv = 10·1 + 6·1 = 16.
+    // Shortening the best route to 9.9994 adds 0.0006: a relative gain of 3.75e-5, flat.
+    // (A reference of 12 would make it 0.0006 / 2 = 3e-4, progress.)
+    let mut stall = Stall::new(Some(1), 0.0);
+    let first = vec![feasible(&[10.0, -1.0]), feasible(&[14.0, -2.0])];
+    let shorter = vec![feasible(&[9.9994, -1.0]), feasible(&[14.0, -2.0])];
+    assert!(!stagnant_after(&mut stall, 0, &first));
+    assert!(stagnant_after(&mut stall, 1, &shorter));
+    // A much shorter route later is progress measured against the same reference.
+    let mut stall = Stall::new(Some(1), 0.0);
+    assert!(!stagnant_after(&mut stall, 0, &first));
+    let much_shorter = [feasible(&[5.0, -1.0]), feasible(&[14.0, -2.0])];
+    // hv 15 + 12 - 6 = 21 against the first reference; against a new one (10) it is 5.
+    assert!(!stagnant_after(&mut stall, 1, &much_shorter));
+}
+
+#[test]
+fn three_objective_fronts_use_the_reference_turning() {
+    // Reference (20, 0, 2): hv(10, -1, t) = 10 · 1 · (2 - t). Turning 1 → 0.5 is a gain of
+    // 50 %; a turning at or beyond the reference adds nothing.
+    let mut stall = Stall::new(Some(1), 2.0);
+    let at = |t: f64| vec![feasible(&[10.0, -1.0, t])];
+    assert!(!stagnant_after(&mut stall, 0, &at(1.0)));
+    assert!(!stagnant_after(&mut stall, 1, &at(0.5)));
+    assert!(stagnant_after(&mut stall, 2, &at(0.5)));
+    let mut beyond = Stall::new(Some(1), 2.0);
+    assert!(!stagnant_after(&mut beyond, 0, &at(1.0)));
+    assert!(stagnant_after(&mut beyond, 1, &[at(1.0), at(2.5)].concat()));
+}
+
+#[test]
+fn history_points_report_the_feasible_best_length_and_safety() {
+    // The safest member first: the first value seen must be read as it is, too.
+    let front = [
+        feasible(&[15.0, -3.0]),
+        feasible(&[12.0, -1.0]),
+        feasible(&[10.0, -0.5]),
+        // Infeasible members are better in both and must not be reported.
+        member(&[4.0, -9.0], 1e-3),
+    ];
+    let report = CycleReport {
+        cycle: 7,
+        evaluations: 700,
+        front: &front,
+    };
+    assert_eq!(
+        history_point(&report),
+        HistoryPoint {
+            cycle: 7,
+            evaluations: 700,
+            best_length: Some(10.0),
+            best_safety: Some(3.0),
+        }
+    );
+    // Length alone (ABC): no safety; nothing feasible: neither.
+    let single = [feasible(&[11.0]), feasible(&[9.0])];
+    let nothing = [member(&[4.0, -9.0], 1.0)];
+    let point = |front: &[Solution]| {
+        history_point(&CycleReport {
+            cycle: 1,
+            evaluations: 1,
+            front,
+        })
+    };
+    assert_eq!(
+        (point(&single).best_length, point(&single).best_safety),
+        (Some(9.0), None)
+    );
+    assert_eq!(
+        (point(&nothing).best_length, point(&nothing).best_safety),
+        (None, None)
+    );
+}
+
+#[test]
+fn presets_name_their_encoding_and_patience() {
+    assert_eq!(Preset::Guided.encoding(), Encoding::Guided);
+    assert_eq!(Preset::Paper.encoding(), Encoding::Line);
+    assert_eq!(Preset::Guided.patience(), Some(DEFAULT_PATIENCE));
+    assert_eq!(Preset::Paper.patience(), None);
+    for p in Preset::ALL {
+        assert_eq!(p.to_string(), p.name());
+        assert_eq!(p.name().to_uppercase().parse::<Preset>(), Ok(p));
+    }
+    assert_eq!(
+        (Preset::Guided.name(), Preset::Paper.name()),
+        ("guided", "paper")
+    );
+    assert_eq!(
+        "line".parse::<Preset>(),
+        Err("unknown preset 'line' (expected guided or paper)".to_string())
+    );
+}
