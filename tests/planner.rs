@@ -101,6 +101,19 @@ fn empty_map_shortest_route_is_the_straight_line() {
     assert!(shortest >= straight - 1e-9);
 }
 
+/// Without a start or goal, routes run from the box's bottom-left corner to its top-right
+/// corner (on a map whose origin is not (0, 0)).
+#[test]
+fn the_default_endpoints_are_the_bottom_left_and_top_right_corners() {
+    let map = ObstacleMap::from_mask(20, 10, &[false; 200], 0.5, [3.0, -2.0]).unwrap();
+    let result = Planner::new(&map).iterations(5).seed(1).plan().unwrap();
+    assert!(!result.routes.is_empty());
+    for r in &result.routes {
+        assert_eq!(r.waypoints.first(), Some(&[3.0, -2.0]));
+        assert_eq!(r.waypoints.last(), Some(&[13.0, 3.0]));
+    }
+}
+
 #[test]
 fn safety_is_the_clearance_of_the_whole_polyline() {
     // One 20 x 20 obstacle covering [40, 60] x [40, 60] (rows 40..60 from the top).
