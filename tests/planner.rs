@@ -416,6 +416,39 @@ fn guides_between(map: &ObstacleMap, start: [f64; 2], goal: [f64; 2]) -> imoabc:
 /// lattice rates both doors 1.5 (a 4-wide door's middle is on a cell corner), so without
 /// the corner lattice no guide uses the far door and the front's top (the exact front's
 /// largest clearance) is missed.
+/// The guided encoding's offsets reach twice the guides' bottleneck clearance, at least
+/// 2 % of the map's diagonal: a wide-open map takes the first, a wall with a narrow door the
+/// second.
+#[test]
+fn guided_offsets_reach_twice_the_bottleneck_or_two_percent_of_the_diagonal() {
+    let open = mask_map(40, 40, |c, r| {
+        (18..22).contains(&c) && (18..22).contains(&r)
+    });
+    let door = mask_map(100, 60, |c, r| c == 50 && r != 30);
+    for (map, start, goal, bottleneck_sets_it) in [
+        (&open, [2.0, 20.0], [38.0, 20.0], true),
+        (&door, [10.0, 30.5], [90.0, 30.5], false),
+    ] {
+        let b = guides_between(map, start, goal).bottleneck;
+        let bounds = map.bounds();
+        let diagonal = (bounds.max - bounds.min).norm();
+        assert_eq!(
+            2.0 * b > 0.02 * diagonal,
+            bottleneck_sets_it,
+            "bottleneck {b}"
+        );
+        let problem = Planner::new(map).start(start).goal(goal).problem().unwrap();
+        let decoder = problem.decoder();
+        let n = decoder.waypoints();
+        let offsets = &decoder.bounds()[decoder.dimension() - 2 * n..];
+        let expected = (2.0 * b).max(0.02 * diagonal);
+        assert!(
+            offsets.iter().all(|&o| o == (-expected, expected)),
+            "{offsets:?} vs ±{expected}"
+        );
+    }
+}
+
 #[test]
 fn guides_find_the_widest_door_when_its_width_is_even() {
     let n = 140usize;

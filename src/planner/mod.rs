@@ -578,7 +578,7 @@ impl<'m, 'o> Planner<'m, 'o> {
         let mut stall = Stall::new(
             self.patience
                 .unwrap_or_else(|| default_patience(self.encoding)),
-            std::f64::consts::PI * problem.decoder().waypoints() as f64,
+            problem.decoder().waypoints(),
         );
         let mut watch = |r: &CycleReport<'_>| {
             let point = history_point(r);
@@ -621,11 +621,12 @@ struct Stall {
 }
 
 impl Stall {
-    fn new(patience: Option<usize>, reference_turning: f64) -> Self {
+    /// The rule for routes with `waypoints` interior waypoints.
+    fn new(patience: Option<usize>, waypoints: usize) -> Self {
         Self {
             patience,
             reference_length: None,
-            reference_turning,
+            reference_turning: std::f64::consts::PI * waypoints as f64,
             best: 0.0,
             since: 0,
         }

@@ -38,7 +38,7 @@ fn answers(stall: &mut Stall, fronts: &[Vec<Solution>]) -> Vec<bool> {
 
 #[test]
 fn without_patience_a_run_never_stagnates() {
-    let mut stall = Stall::new(None, 0.0);
+    let mut stall = Stall::new(None, 6);
     let front = vec![feasible(&[10.0, -1.0])];
     assert_eq!(answers(&mut stall, &vec![front; 30]), vec![false; 30]);
 }
@@ -47,7 +47,7 @@ fn without_patience_a_run_never_stagnates() {
 fn an_unchanged_front_stops_the_run_after_patience_reports() {
     // Reference (2 · 10, 0): the first front's hypervolume is 10 · 1 = 10 > 0, progress;
     // every repeat of it counts one cycle without progress, the third ends the run.
-    let mut stall = Stall::new(Some(3), 0.0);
+    let mut stall = Stall::new(Some(3), 6);
     let front = vec![feasible(&[10.0, -1.0])];
     assert_eq!(
         answers(&mut stall, &vec![front; 5]),
@@ -59,14 +59,14 @@ fn an_unchanged_front_stops_the_run_after_patience_reports() {
 fn a_front_of_routes_with_zero_safety_stagnates_too() {
     // Routes that touch an obstacle are feasible with safety 0: the hypervolume stays 0,
     // which is no gain over 0, from the first report on.
-    let mut stall = Stall::new(Some(2), 0.0);
+    let mut stall = Stall::new(Some(2), 6);
     let touching = vec![feasible(&[10.0, 0.0])];
     assert_eq!(answers(&mut stall, &vec![touching; 3]), [false, true, true]);
 }
 
 #[test]
 fn fronts_without_a_feasible_member_neither_count_nor_reset() {
-    let mut stall = Stall::new(Some(2), 0.0);
+    let mut stall = Stall::new(Some(2), 6);
     let good = vec![feasible(&[10.0, -1.0])];
     // A better member that violates a constraint is not progress.
     let tempting = vec![feasible(&[10.0, -1.0]), member(&[5.0, -9.0], 0.5)];
@@ -86,7 +86,7 @@ fn progress_is_a_relative_gain_above_patience_gain() {
     let front = |s: f64| vec![feasible(&[10.0, -s])];
     let small = 1.0 + 0.5 * PATIENCE_GAIN;
     let large = 1.0 + 2.0 * PATIENCE_GAIN;
-    let mut stall = Stall::new(Some(2), 0.0);
+    let mut stall = Stall::new(Some(2), 6);
     let fronts = [
         front(1.0),
         front(small),
@@ -102,13 +102,13 @@ fn the_reference_length_is_twice_the_first_shortest_length_and_stays() {
     // First front: lengths 10 and 14 → reference length 20, hv = 10·1 + 6·1 = 16.
     // Shortening the best route to 9.9994 adds 0.0006: a relative gain of 3.75e-5, flat.
     // (A reference of 12 would make it 0.0006 / 2 = 3e-4, progress.)
-    let mut stall = Stall::new(Some(1), 0.0);
+    let mut stall = Stall::new(Some(1), 6);
     let first = vec![feasible(&[10.0, -1.0]), feasible(&[14.0, -2.0])];
     let shorter = vec![feasible(&[9.9994, -1.0]), feasible(&[14.0, -2.0])];
     assert!(!stagnant_after(&mut stall, 0, &first));
     assert!(stagnant_after(&mut stall, 1, &shorter));
     // A much shorter route later is progress measured against the same reference.
-    let mut stall = Stall::new(Some(1), 0.0);
+    let mut stall = Stall::new(Some(1), 6);
     assert!(!stagnant_after(&mut stall, 0, &first));
     let much_shorter = [feasible(&[5.0, -1.0]), feasible(&[14.0, -2.0])];
     // hv 15 + 12 - 6 = 21 against the first reference; against a new one (10) it is 5.
@@ -116,17 +116,24 @@ fn the_reference_length_is_twice_the_first_shortest_length_and_stays() {
 }
 
 #[test]
-fn three_objective_fronts_use_the_reference_turning() {
-    // Reference (20, 0, 2): hv(10, -1, t) = 10 · 1 · (2 - t). Turning 1 → 0.5 is a gain of
-    // 50 %; a turning at or beyond the reference adds nothing.
-    let mut stall = Stall::new(Some(1), 2.0);
-    let at = |t: f64| vec![feasible(&[10.0, -1.0, t])];
-    assert!(!stagnant_after(&mut stall, 0, &at(1.0)));
-    assert!(!stagnant_after(&mut stall, 1, &at(0.5)));
-    assert!(stagnant_after(&mut stall, 2, &at(0.5)));
-    let mut beyond = Stall::new(Some(1), 2.0);
-    assert!(!stagnant_after(&mut beyond, 0, &at(1.0)));
-    assert!(stagnant_after(&mut beyond, 1, &[at(1.0), at(2.5)].concat()));
+fn three_objective_fronts_use_pi_per_waypoint_as_the_reference_turning() {
+    // Two waypoints: reference (20, 0, 2π). hv(10, -1, t) = 10 · 1 · (2π - t).
+    let mut stall = Stall::new(Some(1), 2);
+    let at = |t: f64| feasible(&[10.0, -1.0, t]);
+    assert!(!stagnant_after(&mut stall, 0, &[at(1.0)]));
+    assert!(!stagnant_after(&mut stall, 1, &[at(0.5)]));
+    assert!(stagnant_after(&mut stall, 2, &[at(0.5)]));
+    // A shorter route that turns 5.5 adds 1 · 1 · (2π - 5.5) = 0.78 to 52.8: progress
+    // below 2π, nothing below π + 2 or π / 2.
+    let mut stall = Stall::new(Some(1), 2);
+    assert!(!stagnant_after(&mut stall, 0, &[at(1.0)]));
+    let turning_more = [at(1.0), feasible(&[9.0, -1.0, 5.5])];
+    assert!(!stagnant_after(&mut stall, 1, &turning_more));
+    // Turning beyond the reference adds nothing.
+    let mut stall = Stall::new(Some(1), 2);
+    assert!(!stagnant_after(&mut stall, 0, &[at(1.0)]));
+    let beyond = [at(1.0), feasible(&[9.0, -1.0, 6.5])];
+    assert!(stagnant_after(&mut stall, 1, &beyond));
 }
 
 #[test]
