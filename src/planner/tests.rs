@@ -2,9 +2,14 @@
 //! [`Planner::patience`](super::Planner::patience) and the history points, on fronts
 //! written by hand.
 
-use super::{history_point, HistoryPoint, Preset, Stall, DEFAULT_PATIENCE, PATIENCE_GAIN};
+use super::{
+    fill_front, history_point, measure, HistoryPoint, Measured, PathProblem, Planner, Preset,
+    Stall, DEFAULT_PATIENCE, FILL_ROUTES, PATIENCE_GAIN,
+};
 use crate::planner::Encoding;
+use imoabc_core::pareto::pareto_dominates;
 use imoabc_core::{CycleReport, Solution};
+use imoabc_geometry::{ObstacleMap, Point};
 
 fn member(objectives: &[f64], violation: f64) -> Solution {
     Solution {
@@ -198,4 +203,120 @@ fn presets_name_their_encoding_and_patience() {
         "line".parse::<Preset>(),
         Err("unknown preset 'line' (expected guided or paper)".to_string())
     );
+}
+
+/// A 100 × 40 map with a pillar x in [40, 60], y in [15, 25], the guided problem from
+/// (5, 20) to (95, 20), and two routes below the pillar: one grazing it (safety 0.198),
+/// one wide (safety 12, longer).
+fn pillar_routes(map: &ObstacleMap) -> (PathProblem<'_>, Vec<Measured>) {
+    let problem = Planner::new(map)
+        .start([5.0, 20.0])
+        .goal([95.0, 20.0])
+        .problem()
+        .unwrap();
+    let route = |points: &[[f64; 2]]| {
+        let points: Vec<Point> = points.iter().map(|q| Point::new(q[0], q[1])).collect();
+        let safety = problem.safety_of(&points);
+        measure(&problem, points, safety).unwrap()
+    };
+    let grazing = route(&[[5.0, 20.0], [40.0, 14.8], [60.0, 14.8], [95.0, 20.0]]);
+    let wide = route(&[[5.0, 20.0], [30.0, 3.0], [70.0, 3.0], [95.0, 20.0]]);
+    (problem, vec![grazing, wide])
+}
+
+fn pillar_map() -> ObstacleMap {
+    let (w, h) = (100usize, 40usize);
+    // Row 0 is the top row: cell (x, row) covers y in [h - 1 - row, h - row].
+    let mask: Vec<bool> = (0..w * h)
+        .map(|i| {
+            let (x, y) = (i % w, h - 1 - i / w);
+            (40..60).contains(&x) && (15..25).contains(&y)
+        })
+        .collect();
+    ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+}
+
+/// The (length, −safety) non-dominated routes, distinct by objectives.
+fn distinct_front(routes: &[Measured]) -> Vec<[f64; 2]> {
+    let v: Vec<[f64; 2]> = routes.iter().map(|m| [m.length, -m.safety]).collect();
+    let mut front: Vec<[f64; 2]> = v
+        .iter()
+        .filter(|a| !v.iter().any(|b| pareto_dominates(b, *a)))
+        .copied()
+        .collect();
+    front.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    front.dedup();
+    front
+}
+
+#[test]
+fn fill_front_inflates_into_the_widest_gaps_up_to_fill_routes() {
+    let map = pillar_map();
+    let (problem, mut routes) = pillar_routes(&map);
+    let (grazing, wide) = (
+        (routes[0].length, routes[0].safety),
+        (routes[1].length, routes[1].safety),
+    );
+    assert!(grazing.1 < 0.2 && wide.1 == 12.0 && grazing.0 < wide.0);
+    // A duplicate of the grazing route is one front member, not two.
+    routes.push(Measured {
+        points: routes[0].points.clone(),
+        fillet: None,
+        ..routes[0]
+    });
+    fill_front(&problem, &mut routes);
+    assert_eq!(
+        distinct_front(&routes).len(),
+        FILL_ROUTES,
+        "{:?}",
+        distinct_front(&routes)
+    );
+    let added = &routes[3..];
+    for m in added {
+        assert!(!map.polyline_collides(&m.points));
+        assert!((problem.safety_of(&m.points) - m.safety).abs() < 1e-12);
+        assert!(m.safety > grazing.1 && m.safety < wide.1 && m.length < wide.0);
+        assert_eq!(
+            (m.points[0], *m.points.last().unwrap()),
+            (routes[0].points[0], routes[0].points[3])
+        );
+    }
+    // Replay the gap choice: each added route lies at or above the middle of the widest
+    // gap not yet tried; wider gaps it skipped were tried and failed, and stay unfilled.
+    let mut safeties = vec![grazing.1, wide.1];
+    let mut failed: Vec<(f64, f64)> = Vec::new();
+    for m in added {
+        let mut gaps: Vec<(f64, f64)> = safeties
+            .windows(2)
+            .map(|w| (w[0], w[1]))
+            .filter(|g| !failed.contains(g))
+            .collect();
+        gaps.sort_by(|a, b| (b.1 - b.0).total_cmp(&(a.1 - a.0)));
+        let k = gaps
+            .iter()
+            .position(|&(lo, hi)| m.safety > lo && m.safety < hi)
+            .unwrap_or_else(|| panic!("{} is in no untried gap of {safeties:?}", m.safety));
+        failed.extend(&gaps[..k]);
+        let (lo, hi) = gaps[k];
+        assert!(
+            m.safety >= 0.5 * (lo + hi),
+            "{} below the middle of ({lo}, {hi})",
+            m.safety
+        );
+        safeties.push(m.safety);
+        safeties.sort_by(f64::total_cmp);
+    }
+    assert!(!failed.is_empty(), "the map has gaps inflation cannot fill");
+}
+
+#[test]
+fn a_front_of_fill_routes_is_left_alone() {
+    let map = pillar_map();
+    let (problem, routes) = pillar_routes(&map);
+    let mut full = routes;
+    fill_front(&problem, &mut full);
+    let before: Vec<[f64; 2]> = full.iter().map(|m| [m.length, m.safety]).collect();
+    fill_front(&problem, &mut full);
+    let after: Vec<[f64; 2]> = full.iter().map(|m| [m.length, m.safety]).collect();
+    assert_eq!(before, after);
 }
