@@ -323,6 +323,8 @@ fn patience_applies_to_the_guided_encoding_only() {
         .plan()
         .unwrap();
     assert_eq!(line.cycles, 80);
+    // The line encoding reports its decoded routes as they are (it does not tighten).
+    assert!(!line.routes.is_empty());
     let paper = Planner::new(&map)
         .preset(Preset::Paper)
         .colony(20)

@@ -3,8 +3,8 @@
 //! written by hand.
 
 use super::{
-    fill_front, history_point, measure, HistoryPoint, Measured, PathProblem, Planner, Preset,
-    Stall, DEFAULT_PATIENCE, FILL_ROUTES, PATIENCE_GAIN,
+    fill_front, history_point, measure, polish, routes_of, HistoryPoint, Measured, PathProblem,
+    Planner, Preset, Stall, DEFAULT_PATIENCE, FILL_ROUTES, PATIENCE_GAIN,
 };
 use crate::planner::Encoding;
 use imoabc_core::pareto::pareto_dominates;
@@ -319,4 +319,49 @@ fn a_front_of_fill_routes_is_left_alone() {
     fill_front(&problem, &mut full);
     let after: Vec<[f64; 2]> = full.iter().map(|m| [m.length, m.safety]).collect();
     assert_eq!(before, after);
+}
+
+/// With a minimum turn radius a tightened route may lose its fillets (tightening pulls it
+/// into corners where every arc of the radius meets the pillar); the untightened route
+/// is offered too and is what the plan reports.
+#[test]
+fn with_a_turn_radius_the_untightened_route_is_offered_too() {
+    let map = pillar_map();
+    let problem = Planner::new(&map)
+        .start([5.0, 20.0])
+        .goal([95.0, 20.0])
+        .min_turn_radius(8.0)
+        .problem()
+        .unwrap();
+    let d = problem.decoder();
+    let offsets = d.dimension() - 2 * d.waypoints()..d.dimension();
+    // The first guide, moved by half its offset range, whose route can be filleted only
+    // as it is.
+    let x = (0..d.guides())
+        .map(|g| {
+            let mut x = d.guide_vector(g).unwrap();
+            for k in offsets.clone() {
+                x[k] = 0.5 * d.bounds()[k].1;
+            }
+            x
+        })
+        .find(|x| {
+            let raw = problem.route(x);
+            let mut tight = polish::subdivide(&raw);
+            polish::tighten(&map, &mut tight, problem.safety_of_points(&raw));
+            !map.polyline_collides(&raw)
+                && matches!(problem.fillet(&raw), Some(Ok(_)))
+                && matches!(problem.fillet(&tight), Some(Err(_)))
+        })
+        .expect("a guide whose tightened route cannot be filleted");
+    let raw: Vec<[f64; 2]> = problem.route(&x).iter().map(|p| [p.x, p.y]).collect();
+    let solution = Solution {
+        x,
+        objectives: vec![0.0; 2],
+        violation: 0.0,
+    };
+    let routes = routes_of(&problem, &[solution], true);
+    assert_eq!(routes.len(), 1);
+    assert_eq!(routes[0].waypoints, raw);
+    assert!(routes[0].fillet.is_some());
 }
