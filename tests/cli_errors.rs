@@ -13,7 +13,7 @@ fn imoabc(args: &[&str]) -> Output {
 }
 
 fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("imoabc-cli-errors-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli-errors");
     std::fs::create_dir_all(&dir).unwrap();
     dir.join(name)
 }

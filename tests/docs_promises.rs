@@ -374,7 +374,7 @@ fn schema() -> Value {
 }
 
 fn plan_json(extra: &[&str]) -> Value {
-    let dir = std::env::temp_dir().join(format!("imoabc-docs-promises-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("docs-promises");
     std::fs::create_dir_all(&dir).unwrap();
     let path: PathBuf = dir.join(format!("plan-{}.json", extra.join("-")));
     let mut args = vec!["plan", "--iterations", "5", "--colony", "20", "--json"];

@@ -100,10 +100,14 @@ fn check_svg(svg: &str) {
     assert!(svg.len() > 1000);
 }
 
-fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("imoabc-render-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+/// A path `name` in a fresh folder that is removed with the returned guard.
+fn tmp(name: &str) -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::Builder::new()
+        .prefix("imoabc-render-")
+        .tempdir()
+        .unwrap();
+    let path = dir.path().join(name);
+    (dir, path)
 }
 
 /// Decodes a PNG and checks its size and that it is not blank.
@@ -226,13 +230,13 @@ fn plan_png_decodes() {
     let map = small_map();
     let res = three_routes();
     let fig = figure(&map, &res);
-    let path = tmp("plan.png");
+    let (_dir, path) = tmp("plan.png");
     plan_png(&fig, &path).unwrap();
     let size = plan::plan_size(&fig);
     check_png(&path, size);
     // The empty result too.
     let empty = result(Vec::new());
-    let path = tmp("plan-empty.png");
+    let (_dir, path) = tmp("plan-empty.png");
     plan_png(&figure(&map, &empty), &path).unwrap();
     check_png(&path, plan::plan_size(&figure(&map, &empty)));
 }
@@ -318,7 +322,7 @@ fn compare_svg_one_panel_per_algorithm() {
     for name in ["IMOABC", "MOABC", "ABC: no feasible route found"] {
         assert!(svg.contains(name), "{name}");
     }
-    let path = tmp("compare.png");
+    let (_dir, path) = tmp("compare.png");
     compare_png(
         &map,
         &panels,
@@ -376,7 +380,7 @@ fn fronts_svg_series_and_true_front() {
     let svg = fronts_svg("", Some(&gap), &[]).unwrap();
     assert_eq!(polylines_w(&svg, plotters::style::BLACK, "2"), 3);
 
-    let path = tmp("fronts.png");
+    let (_dir, path) = tmp("fronts.png");
     fronts_png("UF1", Some(&tf), &series, &path).unwrap();
     check_png(&path, image::image_dimensions(&path).unwrap());
 
@@ -426,7 +430,7 @@ fn boxplot_svg_groups() {
         // One outlier (0.05) in the first group.
         assert_eq!(count(&svg, "<circle"), 1);
     }
-    let path = tmp("box.png");
+    let (_dir, path) = tmp("box.png");
     boxplot_png("UF1 IGD", "IGD", &groups, true, &path).unwrap();
     check_png(&path, image::image_dimensions(&path).unwrap());
     assert!(matches!(
@@ -439,7 +443,7 @@ fn boxplot_svg_groups() {
 
 #[test]
 fn write_svg_roundtrip_and_error() {
-    let path = tmp("x.svg");
+    let (_dir, path) = tmp("x.svg");
     write_svg(&path, "<svg></svg>").unwrap();
     assert_eq!(std::fs::read_to_string(&path).unwrap(), "<svg></svg>");
     assert!(matches!(

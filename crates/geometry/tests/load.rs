@@ -8,7 +8,7 @@ use common::maps_dir;
 use imoabc_geometry::{LoadOptions, MapError, ObstacleMap, Point};
 
 fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("imoabc-geometry-tests-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("geometry-load");
     std::fs::create_dir_all(&dir).unwrap();
     dir.join(name)
 }

@@ -209,7 +209,7 @@ fn oversized_headers_are_refused_without_allocating() {
 
 #[test]
 fn invalid_utf8_file_is_an_error() {
-    let dir = std::env::temp_dir().join(format!("imoabc-movingai-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("movingai");
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("bad.map");
     std::fs::write(&path, b"type octile\nheight 1\nwidth 2\nmap\n.\xff\n").unwrap();

@@ -284,7 +284,7 @@ fn random_polygon_maps_match_the_ray_casting_oracle() {
 fn a_polygon_json_file_loads_like_the_string() {
     let mut rng = Rng(99);
     let regions = random_regions(&mut rng);
-    let dir = std::env::temp_dir().join(format!("imoabc-polygon-oracle-{}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("polygon-oracle");
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("random.json");
     std::fs::write(&path, to_json(&regions)).unwrap();

@@ -33,9 +33,10 @@ fn mask(seed: u64) -> Vec<bool> {
     m
 }
 
-/// A folder of this process and `seed` (tests run in parallel; each writes its own files).
+/// A folder of `seed` in cargo's scratch folder for tests (tests run in parallel; each
+/// writes its own files).
 fn tempdir(seed: u64) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("imoabc-ros-scaled-{}-{seed}", std::process::id()));
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("ros-scaled-{seed}"));
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
