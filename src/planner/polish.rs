@@ -388,4 +388,32 @@ mod tests {
         assert_eq!(inflate(&map, &straight[..1], 1.5), None);
         assert_eq!(inflate(&map, &[], 1.5), None);
     }
+
+    #[test]
+    fn inflation_follows_an_s_bend_up_to_nearly_its_half_width() {
+        // An S-shaped corridor 4 cells wide: a lower band, a riser, an upper band. The
+        // routes take the inner corners (through them, and 0.1 inside), and inflation must
+        // reach every clearance up to 1.99 of the half-width 2 (measured: all do). The push
+        // direction, its size, the overshoot schedule and giving up are all on this path.
+        let (w, h) = (40usize, 26usize);
+        let free = |x: usize, y: usize| {
+            ((4..8).contains(&y) && x < 30)
+                || ((26..30).contains(&x) && (4..22).contains(&y))
+                || ((18..22).contains(&y) && x >= 26)
+        };
+        // Row 0 is the top row: cell (x, row) covers y in [h - 1 - row, h - row].
+        let mask: Vec<bool> = (0..w * h).map(|i| !free(i % w, h - 1 - i / w)).collect();
+        let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
+        let (start, goal) = (Point::new(1.0, 6.0), Point::new(39.0, 20.0));
+        let near = [start, Point::new(26.1, 7.9), Point::new(29.9, 18.1), goal];
+        let touching = [start, Point::new(26.0, 8.0), Point::new(30.0, 18.0), goal];
+        for route in [near, touching] {
+            assert!(!map.polyline_collides(&route));
+            for c in [0.5, 1.0, 1.5, 1.8, 1.9, 1.95, 1.99] {
+                let inflated = inflate(&map, &route, c)
+                    .unwrap_or_else(|| panic!("{route:?} not inflated to {c}"));
+                assert!(map.polyline_clearance(&inflated).distance >= c);
+            }
+        }
+    }
 }
