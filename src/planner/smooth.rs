@@ -538,4 +538,44 @@ mod tests {
         assert_eq!(path.polyline, vec![[1.0, 1.0], [8.0, 8.0]]);
         assert!((path.length - 7.0 * 2f64.sqrt()).abs() < 1e-12);
     }
+
+    #[test]
+    fn violations_are_the_shortfall_or_the_inside_length_at_least_the_pinch_penalty() {
+        use crate::planner::PINCH_VIOLATION;
+        let tight = |shortfall| FilletFailure::TooTight {
+            corner: 1,
+            shortfall,
+        };
+        let collides = |inside| FilletFailure::Collides { corner: 2, inside };
+        assert_eq!(tight(0.25).violation(), 0.25);
+        assert_eq!(tight(1e-9).violation(), PINCH_VIOLATION);
+        assert_eq!(collides(3.5).violation(), 3.5);
+        // An arc that only touches an obstacle has no inside length, but violates.
+        assert_eq!(collides(0.0).violation(), PINCH_VIOLATION);
+    }
+
+    #[test]
+    fn the_fillet_tolerance_is_a_hundredth_of_a_cell() {
+        let map = |resolution| {
+            ObstacleMap::from_mask(4, 4, &[false; 16], resolution, [0.0, 0.0]).unwrap()
+        };
+        assert_eq!(fillet_tolerance(&map(1.0)), 0.01);
+        assert!((fillet_tolerance(&map(0.05)) - 5e-4).abs() < 1e-18);
+        assert!((fillet_tolerance(&map(20.0)) - 0.2).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_tolerance_above_the_radius_takes_a_chord_per_quarter_turn() {
+        // Every chord of a unit circle strays at most 1 from it: a quarter turn per chord,
+        // at least one.
+        assert_eq!(chords_for(1.0, 0.1, 2.0), 1);
+        assert_eq!(chords_for(1.0, FRAC_PI_2, 1.0), 1);
+        assert_eq!(chords_for(1.0, PI, 2.0), 2);
+        assert_eq!(chords_for(1.0, 1.5 * PI + 0.1, 1.5), 4);
+        // Below the radius: the sagitta r(1 − cos(φ/2)) of each chord stays within the
+        // tolerance; a quarter turn of radius 1 at tolerance 1 − cos(π/8) takes 2.
+        let t = 1.0 - (PI / 8.0).cos();
+        assert_eq!(chords_for(1.0, FRAC_PI_2, t * (1.0 + 1e-12)), 2);
+        assert_eq!(chords_for(1.0, FRAC_PI_2, 1e-30), MAX_CHORDS);
+    }
 }
