@@ -476,11 +476,16 @@ mod tests {
         // The largest radius would have collided (so the shrinking did something).
         let (largest, _) = arc_at(r[0], r[1], r[2], 8.0);
         assert!(map.polyline_collides(&largest.samples(0.01)));
-        // With a minimum radius the block leaves no room for, the route fails.
-        assert!(matches!(
-            fillet(&map, &r, 4.0, 0.01),
-            Err(FilletFailure::Collides { corner: 1, .. })
-        ));
+        // With a minimum radius the block leaves no room for, the route fails, and the
+        // violation is the length of that radius' arc inside the block (the arc sampled
+        // from its centre here, from the corner's tangent point in `fillet`).
+        let Err(FilletFailure::Collides { corner: 1, inside }) = fillet(&map, &r, 4.0, 0.01) else {
+            panic!("expected a collision at corner 1");
+        };
+        let (arc, _) = arc_at(r[0], r[1], r[2], 4.0);
+        let expected = map.polyline_inside_length(&arc.samples(0.01));
+        assert!(expected > 0.5, "{expected}");
+        assert!((inside - expected).abs() < 1e-9, "{inside} vs {expected}");
     }
 
     #[test]
