@@ -798,4 +798,199 @@ mod tests {
             );
         }
     }
+
+    /// A 30 × 20 map with a wall at column 10 and a door in rows 8..13 (5 cells, bottom-up),
+    /// at resolution 0.5 from (1, -2).
+    fn door_map(door: bool) -> ObstacleMap {
+        let (w, h) = (30usize, 20usize);
+        let mask: Vec<bool> = (0..w * h)
+            .map(|i| {
+                let (x, y) = (i % w, h - 1 - i / w);
+                x == 10 && !(door && (8..13).contains(&y))
+            })
+            .collect();
+        ObstacleMap::from_mask(w, h, &mask, 0.5, [1.0, -2.0]).unwrap()
+    }
+
+    #[test]
+    fn cells_and_their_centres_map_onto_each_other() {
+        let lattice = ClearanceLattice::new(&door_map(true));
+        assert_eq!((lattice.w, lattice.h, lattice.cell), (30, 20, 0.5));
+        for k in [0, 1, 29, 30, 31, 599] {
+            assert_eq!(lattice.cell_of(lattice.centre(k)), k);
+        }
+        assert_eq!(lattice.centre(31), Point::new(1.75, -1.25));
+        // Points outside the box clamp to the border cells.
+        assert_eq!(lattice.cell_of(Point::new(-50.0, -50.0)), 0);
+        assert_eq!(lattice.cell_of(Point::new(50.0, 50.0)), 599);
+        assert_eq!(lattice.cell_of(Point::new(50.0, -50.0)), 29);
+    }
+
+    #[test]
+    fn the_bottleneck_is_the_clearance_of_the_door_and_none_without_one() {
+        // The door's middle cell (row 10) is 3 cells from the wall cells of rows 7 and 13:
+        // its lattice clearance is (3 - 0.5) cells = 1.25.
+        let map = door_map(true);
+        let lattice = ClearanceLattice::new(&map);
+        let (s, g) = (
+            lattice.cell_of(Point::new(2.0, 3.0)),
+            lattice.cell_of(Point::new(15.0, 3.0)),
+        );
+        assert_eq!(lattice.clear[10 * 30 + 10], 1.25);
+        assert_eq!(lattice.bottleneck(s, g), Some(1.25));
+        // Between two cells on one side the whole box is open: the bottleneck is the
+        // smaller clearance of the two ends' neighbourhoods, not the door's.
+        let t = lattice.cell_of(Point::new(3.5, 3.0));
+        assert!(lattice.bottleneck(s, t).unwrap() > 1.25);
+        // From a cell of clearance 0 (a wall cell) no route has a positive clearance.
+        let wall = 10 * 30 + 10 - 30 * 3;
+        assert_eq!(lattice.clear[wall], 0.0);
+        assert_eq!(lattice.bottleneck(wall, g), None);
+        let closed = ClearanceLattice::new(&door_map(false));
+        assert_eq!(closed.bottleneck(s, g), None);
+    }
+
+    #[test]
+    fn lattice_routes_are_shortest_through_cells_of_the_threshold() {
+        let map = door_map(true);
+        let lattice = ClearanceLattice::new(&map);
+        let step = |a: usize, b: usize| {
+            let (dx, dy) = ((a % 30).abs_diff(b % 30), (a / 30).abs_diff(b / 30));
+            assert!(dx <= 1 && dy <= 1 && dx + dy > 0, "{a} -> {b} is no step");
+            if dx + dy == 2 {
+                std::f64::consts::SQRT_2
+            } else {
+                1.0
+            }
+        };
+        let length = |cells: &[usize]| cells.windows(2).map(|w| step(w[0], w[1])).sum::<f64>();
+        // On one side of the wall at threshold 0: the octile distance, 7 + 3(√2 - 1).
+        let (a, b) = (2 * 30 + 1, 5 * 30 + 8);
+        let r = lattice.route(a, b, 0.0).unwrap();
+        assert_eq!((r[0], *r.last().unwrap()), (a, b));
+        assert!((length(&r) - (7.0 + 3.0 * (std::f64::consts::SQRT_2 - 1.0))).abs() < 1e-12);
+        // Through the door at its clearance: only its middle row is open at 1.25.
+        let (s, g) = (10 * 30 + 2, 10 * 30 + 20);
+        let through = lattice.route(s, g, 1.25).unwrap();
+        assert_eq!(through, (2..=20).map(|x| 10 * 30 + x).collect::<Vec<_>>());
+        assert_eq!(lattice.route_clearance(&through), 1.25);
+        assert!(through[1..through.len() - 1]
+            .iter()
+            .all(|&k| lattice.clear[k] >= 1.25));
+        // Above it there is no route; the ends themselves may be at any clearance.
+        assert_eq!(lattice.route(s, g, 1.3), None);
+        let blocked_end = 10 * 30 + 10 - 30 * 3; // a wall cell, row 7
+        assert_eq!(lattice.clear[blocked_end], 0.0);
+        // Its neighbours (beside the wall, 0.5 cells = 0.25) must still meet the threshold.
+        assert!(lattice.route(s, blocked_end, 0.25).is_some());
+        assert_eq!(lattice.route(s, blocked_end, 0.3), None);
+    }
+
+    /// Shortest 8-connected length from `s` to `g` through cells that `ok` admits (a
+    /// diagonal step needs both orthogonal cells too), by a plain O(n²) Dijkstra.
+    fn dijkstra(w: usize, h: usize, s: usize, g: usize, ok: impl Fn(usize) -> bool) -> f64 {
+        let mut dist = vec![f64::INFINITY; w * h];
+        let mut done = vec![false; w * h];
+        dist[s] = 0.0;
+        while let Some(k) = (0..w * h)
+            .filter(|&k| !done[k] && dist[k].is_finite())
+            .min_by(|&a, &b| dist[a].total_cmp(&dist[b]))
+        {
+            done[k] = true;
+            let (x, y) = ((k % w) as i64, (k / w) as i64);
+            for dx in -1i64..=1 {
+                for dy in -1i64..=1 {
+                    let (nx, ny) = (x + dx, y + dy);
+                    if (dx, dy) == (0, 0) || nx < 0 || ny < 0 || nx >= w as i64 || ny >= h as i64 {
+                        continue;
+                    }
+                    let cell = |x: i64, y: i64| y as usize * w + x as usize;
+                    let n = cell(nx, ny);
+                    let diagonal = dx != 0 && dy != 0;
+                    if !ok(n) || (diagonal && !(ok(cell(nx, y)) && ok(cell(x, ny)))) {
+                        continue;
+                    }
+                    let step = if diagonal {
+                        std::f64::consts::SQRT_2
+                    } else {
+                        1.0
+                    };
+                    dist[n] = dist[n].min(dist[k] + step);
+                }
+            }
+        }
+        dist[g]
+    }
+
+    #[test]
+    fn lattice_routes_in_every_direction_match_a_plain_dijkstra() {
+        // The door map, and a 30 × 20 map with a quarter of its cells blocked at random
+        // (where a heuristic that overestimates finds longer routes).
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let random: Vec<bool> = (0..600)
+            .map(|_| {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (state >> 33) % 4 == 0
+            })
+            .collect();
+        let random = ObstacleMap::from_mask(30, 20, &random, 0.5, [1.0, -2.0]).unwrap();
+        for map in [door_map(true), random] {
+            routes_match_dijkstra(&ClearanceLattice::new(&map));
+        }
+    }
+
+    fn routes_match_dijkstra(lattice: &ClearanceLattice) {
+        let cells = [61, 158, 513, 567, 55, 312, 599, 0];
+        for c in [0.0, 0.3, 0.75, 1.25] {
+            for &s in &cells {
+                for &g in &cells {
+                    let ok = |k: usize| lattice.clear[k] >= c || k == s || k == g;
+                    let expected = dijkstra(30, 20, s, g, ok);
+                    let route = lattice.route(s, g, c);
+                    let Some(route) = route else {
+                        assert!(
+                            expected.is_infinite(),
+                            "{s} -> {g} at {c}: none, {expected}"
+                        );
+                        continue;
+                    };
+                    let length: f64 = route
+                        .windows(2)
+                        .map(|w| {
+                            let diagonal = w[0] % 30 != w[1] % 30 && w[0] / 30 != w[1] / 30;
+                            if diagonal {
+                                std::f64::consts::SQRT_2
+                            } else {
+                                1.0
+                            }
+                        })
+                        .sum();
+                    assert!(
+                        (length - expected).abs() < 1e-9,
+                        "{s} -> {g} at {c}: {length} vs {expected}"
+                    );
+                    // Its lattice clearance: the inner cells and the corners its diagonal
+                    // steps cut.
+                    let mut least = f64::INFINITY;
+                    for (i, w) in route.windows(2).enumerate() {
+                        if i + 2 < route.len() {
+                            least = least.min(lattice.clear[w[1]]);
+                        }
+                        let (a, b) = (w[0], w[1]);
+                        if a % 30 != b % 30 && a / 30 != b / 30 {
+                            least = least
+                                .min(lattice.clear[(a / 30) * 30 + b % 30])
+                                .min(lattice.clear[(b / 30) * 30 + a % 30]);
+                        }
+                    }
+                    assert_eq!(lattice.route_clearance(&route), least);
+                    if route.len() > 2 {
+                        assert!(least >= c);
+                    }
+                }
+            }
+        }
+    }
 }
