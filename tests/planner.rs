@@ -413,11 +413,6 @@ fn guides_between(map: &ObstacleMap, start: [f64; 2], goal: [f64; 2]) -> imoabc:
     )
 }
 
-/// A 140 × 140 map (too big for the half-cell lattice) split by a wall with two doors: a
-/// near one 3 cells wide (clearance 1.5) and a far one 4 cells wide (clearance 2). The cell
-/// lattice rates both doors 1.5 (a 4-wide door's middle is on a cell corner), so without
-/// the corner lattice no guide uses the far door and the front's top (the exact front's
-/// largest clearance) is missed.
 /// The guided encoding's offsets reach twice the guides' bottleneck clearance, at least
 /// 2 % of the map's diagonal: a wide-open map takes the first, a wall with a narrow door the
 /// second.
@@ -451,6 +446,11 @@ fn guided_offsets_reach_twice_the_bottleneck_or_two_percent_of_the_diagonal() {
     }
 }
 
+/// A 140 × 140 map (too big for the half-cell lattice) split by a wall with two doors: a
+/// near one 3 cells wide (clearance 1.5) and a far one 4 cells wide (clearance 2). The cell
+/// lattice rates both doors 1.5 (a 4-wide door's middle is on a cell corner), so without
+/// the corner lattice no guide uses the far door and the front's top (the exact front's
+/// largest clearance) is missed.
 #[test]
 fn guides_find_the_widest_door_when_its_width_is_even() {
     let n = 140usize;

@@ -843,17 +843,15 @@ mod tests {
         let t = lattice.cell_of(Point::new(3.5, 3.0));
         assert!(lattice.bottleneck(s, t).unwrap() > 1.25);
         // From a cell of clearance 0 (a wall cell) no route has a positive clearance.
-        let wall = 10 * 30 + 10 - 30 * 3;
+        let wall = 7 * 30 + 10;
         assert_eq!(lattice.clear[wall], 0.0);
         assert_eq!(lattice.bottleneck(wall, g), None);
         let closed = ClearanceLattice::new(&door_map(false));
         assert_eq!(closed.bottleneck(s, g), None);
     }
 
-    #[test]
-    fn lattice_routes_are_shortest_through_cells_of_the_threshold() {
-        let map = door_map(true);
-        let lattice = ClearanceLattice::new(&map);
+    /// The length in cells of a route of 8-connected steps on a lattice 30 cells wide.
+    fn route_length(cells: &[usize]) -> f64 {
         let step = |a: usize, b: usize| {
             let (dx, dy) = ((a % 30).abs_diff(b % 30), (a / 30).abs_diff(b / 30));
             assert!(dx <= 1 && dy <= 1 && dx + dy > 0, "{a} -> {b} is no step");
@@ -863,12 +861,18 @@ mod tests {
                 1.0
             }
         };
-        let length = |cells: &[usize]| cells.windows(2).map(|w| step(w[0], w[1])).sum::<f64>();
+        cells.windows(2).map(|w| step(w[0], w[1])).sum()
+    }
+
+    #[test]
+    fn lattice_routes_are_shortest_through_cells_of_the_threshold() {
+        let map = door_map(true);
+        let lattice = ClearanceLattice::new(&map);
         // On one side of the wall at threshold 0: the octile distance, 7 + 3(√2 - 1).
         let (a, b) = (2 * 30 + 1, 5 * 30 + 8);
         let r = lattice.route(a, b, 0.0).unwrap();
         assert_eq!((r[0], *r.last().unwrap()), (a, b));
-        assert!((length(&r) - (7.0 + 3.0 * (std::f64::consts::SQRT_2 - 1.0))).abs() < 1e-12);
+        assert!((route_length(&r) - (7.0 + 3.0 * (std::f64::consts::SQRT_2 - 1.0))).abs() < 1e-12);
         // Through the door at its clearance: only its middle row is open at 1.25.
         let (s, g) = (10 * 30 + 2, 10 * 30 + 20);
         let through = lattice.route(s, g, 1.25).unwrap();
@@ -879,7 +883,7 @@ mod tests {
             .all(|&k| lattice.clear[k] >= 1.25));
         // Above it there is no route; the ends themselves may be at any clearance.
         assert_eq!(lattice.route(s, g, 1.3), None);
-        let blocked_end = 10 * 30 + 10 - 30 * 3; // a wall cell, row 7
+        let blocked_end = 7 * 30 + 10; // a wall cell, row 7
         assert_eq!(lattice.clear[blocked_end], 0.0);
         // Its neighbours (beside the wall, 0.5 cells = 0.25) must still meet the threshold.
         assert!(lattice.route(s, blocked_end, 0.25).is_some());
@@ -941,6 +945,9 @@ mod tests {
         }
     }
 
+    /// Every route between 8 cells of a 30 × 20 lattice at 4 thresholds has the length
+    /// of [`dijkstra`] (or none where it finds none) and the lattice clearance its cells
+    /// give.
     fn routes_match_dijkstra(lattice: &ClearanceLattice) {
         let cells = [61, 158, 513, 567, 55, 312, 599, 0];
         for c in [0.0, 0.3, 0.75, 1.25] {
@@ -956,17 +963,7 @@ mod tests {
                         );
                         continue;
                     };
-                    let length: f64 = route
-                        .windows(2)
-                        .map(|w| {
-                            let diagonal = w[0] % 30 != w[1] % 30 && w[0] / 30 != w[1] / 30;
-                            if diagonal {
-                                std::f64::consts::SQRT_2
-                            } else {
-                                1.0
-                            }
-                        })
-                        .sum();
+                    let length = route_length(&route);
                     assert!(
                         (length - expected).abs() < 1e-9,
                         "{s} -> {g} at {c}: {length} vs {expected}"

@@ -205,15 +205,15 @@ fn presets_name_their_encoding_and_patience() {
     );
 }
 
-/// A 100 × 40 map with a pillar x in [40, 60], y in [15, 25], the guided problem from
-/// (5, 20) to (95, 20), and two routes below the pillar: one grazing it (safety 0.198),
-/// one wide (safety 12, longer).
+/// A planner from (5, 20) to (95, 20) on [`pillar_map`], past the pillar.
+fn pillar_planner(map: &ObstacleMap) -> Planner<'_, '_> {
+    Planner::new(map).start([5.0, 20.0]).goal([95.0, 20.0])
+}
+
+/// The guided problem of [`pillar_planner`] and two routes below the pillar: one grazing
+/// it (safety 0.198), one wide (safety 12, longer).
 fn pillar_routes(map: &ObstacleMap) -> (PathProblem<'_>, Vec<Measured>) {
-    let problem = Planner::new(map)
-        .start([5.0, 20.0])
-        .goal([95.0, 20.0])
-        .problem()
-        .unwrap();
+    let problem = pillar_planner(map).problem().unwrap();
     let route = |points: &[[f64; 2]]| {
         let points: Vec<Point> = points.iter().map(|q| Point::new(q[0], q[1])).collect();
         let safety = problem.safety_of(&points);
@@ -224,6 +224,7 @@ fn pillar_routes(map: &ObstacleMap) -> (PathProblem<'_>, Vec<Measured>) {
     (problem, vec![grazing, wide])
 }
 
+/// A 100 × 40 map with a pillar x in [40, 60], y in [15, 25].
 fn pillar_map() -> ObstacleMap {
     let (w, h) = (100usize, 40usize);
     // Row 0 is the top row: cell (x, row) covers y in [h - 1 - row, h - row].
@@ -265,12 +266,8 @@ fn fill_front_inflates_into_the_widest_gaps_up_to_fill_routes() {
         ..routes[0]
     });
     fill_front(&problem, &mut routes);
-    assert_eq!(
-        distinct_front(&routes).len(),
-        FILL_ROUTES,
-        "{:?}",
-        distinct_front(&routes)
-    );
+    let front = distinct_front(&routes);
+    assert_eq!(front.len(), FILL_ROUTES, "{front:?}");
     let added = &routes[3..];
     for m in added {
         assert!(!map.polyline_collides(&m.points));
@@ -312,8 +309,7 @@ fn fill_front_inflates_into_the_widest_gaps_up_to_fill_routes() {
 #[test]
 fn a_front_of_fill_routes_is_left_alone() {
     let map = pillar_map();
-    let (problem, routes) = pillar_routes(&map);
-    let mut full = routes;
+    let (problem, mut full) = pillar_routes(&map);
     fill_front(&problem, &mut full);
     let before: Vec<[f64; 2]> = full.iter().map(|m| [m.length, m.safety]).collect();
     fill_front(&problem, &mut full);
@@ -327,12 +323,7 @@ fn a_front_of_fill_routes_is_left_alone() {
 #[test]
 fn with_a_turn_radius_the_untightened_route_is_offered_too() {
     let map = pillar_map();
-    let problem = Planner::new(&map)
-        .start([5.0, 20.0])
-        .goal([95.0, 20.0])
-        .min_turn_radius(8.0)
-        .problem()
-        .unwrap();
+    let problem = pillar_planner(&map).min_turn_radius(8.0).problem().unwrap();
     let d = problem.decoder();
     let offsets = d.dimension() - 2 * d.waypoints()..d.dimension();
     // The first guide, moved by half its offset range, whose route can be filleted only
