@@ -27,6 +27,7 @@ use rayon::prelude::*;
 use imoabc_geometry::distance::squared_edt;
 use imoabc_geometry::{ObstacleMap, Point};
 
+use super::polish::keeps;
 use crate::roadmap::VisibilityGraph;
 
 /// Largest lattice side; larger grids are min-pooled into square blocks.
@@ -372,15 +373,6 @@ impl PartialOrd for Key {
     }
 }
 
-/// Whether the segment is usable by a guide that keeps clearance `c`: inside the box, not
-/// colliding, and (for `c > 0`) with clearance at least `c`.
-fn segment_ok(map: &ObstacleMap, a: Point, b: Point, c: f64) -> bool {
-    map.point_in_box(a)
-        && map.point_in_box(b)
-        && !map.segment_collides(a, b)
-        && (c <= 0.0 || map.segment_clearance_at_least(a, b, c))
-}
-
 /// Greedy string pulling: from each kept point, jump to the farthest later point the
 /// segment to which is usable at clearance `c` (found by doubling, then bisection), so
 /// the route keeps its corridor but loses the lattice's staircase.
@@ -394,7 +386,7 @@ fn pull(map: &ObstacleMap, pts: &[Point], c: f64) -> Vec<Point> {
         let mut step = 1;
         while good < last {
             let j = (i + 2 * step).min(last);
-            if segment_ok(map, pts[i], pts[j], c) {
+            if keeps(map, pts[i], pts[j], c) {
                 good = j;
                 step *= 2;
             } else {
@@ -405,7 +397,7 @@ fn pull(map: &ObstacleMap, pts: &[Point], c: f64) -> Vec<Point> {
         let mut bad = (i + 2 * step).min(last + 1);
         while bad > good + 1 {
             let mid = (good + bad) / 2;
-            if segment_ok(map, pts[i], pts[mid], c) {
+            if keeps(map, pts[i], pts[mid], c) {
                 good = mid;
             } else {
                 bad = mid;
@@ -609,7 +601,6 @@ pub fn find_guides(
     Guides { guides, bottleneck }
 }
 
-/// The length of a polyline.
 /// The shortest guide's own corridor at rising clearances (see `polish::inflate`), spaced
 /// quadratically up to `top` (dense near 0, where corridors are narrow): the shortest routes
 /// at small clearances, which the lattice's coarse thresholds miss. When the corridor holds
@@ -695,7 +686,7 @@ fn lattice_candidates(
         let keep = [c, 0.9 * c, 0.5 * c, 0.0]
             .into_iter()
             .map(|cc| (cc, pull(map, &pts, cc)))
-            .find(|(cc, p)| p.windows(2).all(|w| segment_ok(map, w[0], w[1], *cc)));
+            .find(|(cc, p)| p.windows(2).all(|w| keeps(map, w[0], w[1], *cc)));
         let Some((mut cc, mut points)) = keep else {
             continue;
         };
@@ -762,6 +753,7 @@ fn inflate_to_top(map: &ObstacleMap, guide: &Guide, hi: f64, levels: usize) -> V
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::planner::test_maps::{s_bend_ends, s_bend_map, s_bend_touching};
 
     #[test]
     fn corner_lattice_clearance_is_exact() {
@@ -989,5 +981,296 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// A 30 × 20 map at resolution 0.5 from (1, −2) with a quarter of its cells blocked at
+    /// random (a fixed generator).
+    fn random_map() -> ObstacleMap {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mask: Vec<bool> = (0..600)
+            .map(|_| {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (state >> 33) % 4 == 0
+            })
+            .collect();
+        ObstacleMap::from_mask(30, 20, &mask, 0.5, [1.0, -2.0]).unwrap()
+    }
+
+    #[test]
+    fn polyline_length_adds_the_segments() {
+        let pts = [
+            Point::new(1.0, -1.0),
+            Point::new(4.0, 3.0),
+            Point::new(4.0, 9.0),
+        ];
+        assert_eq!(polyline_length(&pts), 11.0);
+        assert_eq!(polyline_length(&pts[..1]), 0.0);
+    }
+
+    #[test]
+    fn vertex_distance_is_the_farthest_vertex_from_the_polyline() {
+        let p = Point::new;
+        let b = [p(-1.0, 1.0), p(1.0, 1.0), p(1.0, 6.0)];
+        let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+        // (2, 3): 1 from the second segment (foot (1, 3), 2/5 along it), √5 from the
+        // first one's end (1, 1).
+        assert!(close(vertex_distance(&[p(2.0, 3.0)], &b), 1.0));
+        // (0, 1.5): 0.5 from the first segment (foot (0, 1)), 1 from the second.
+        assert!(close(vertex_distance(&[p(0.0, 1.5)], &b), 0.5));
+        // (0, −2): 3 from the first segment (foot (0, 1)), √10 from the second's start.
+        let a = [p(2.0, 3.0), p(0.0, 1.5), p(0.0, -2.0)];
+        assert!(close(vertex_distance(&a, &b), 3.0));
+        // A segment of length 0 is its point; no vertices are at distance 0.
+        assert!(close(
+            vertex_distance(&[p(8.0, 9.0)], &[p(5.0, 5.0), p(5.0, 5.0)]),
+            5.0
+        ));
+        assert_eq!(vertex_distance(&[], &b), 0.0);
+    }
+
+    #[test]
+    fn usable_segments_are_inside_the_box_free_and_keep_the_clearance() {
+        // The door map's box is [1, 16] × [−2, 8]; its wall fills x ∈ [6, 6.5].
+        let map = door_map(true);
+        let (a, b) = (Point::new(2.0, 0.0), Point::new(4.0, 0.0));
+        assert!(keeps(&map, a, b, 0.0) && keeps(&map, a, b, -1.0));
+        // (2, 0) to (4, 0) is 2 from the wall and 2 from the box's bottom (not an
+        // obstacle), but 1 from the box's left edge — which is no obstacle either.
+        let exact = map.segment_clearance(a, b).distance;
+        assert!(keeps(&map, a, b, exact) && !keeps(&map, a, b, exact + 1e-6));
+        assert!(
+            !keeps(&map, Point::new(0.5, 0.0), b, 0.0),
+            "a start outside the box"
+        );
+        assert!(
+            !keeps(&map, a, Point::new(4.0, 8.5), 0.0),
+            "an end outside the box"
+        );
+        assert!(
+            !keeps(&map, a, Point::new(10.0, 0.0), 0.0),
+            "through the wall"
+        );
+    }
+
+    /// What [`pull`] promises for `pts` (whose consecutive segments keep `c`): the ends
+    /// are kept, the result is a subsequence whose segments keep `c`, and every jump is
+    /// as far as the search can see: the point after the one it reaches is not usable
+    /// from where it starts. Returns the number of points kept.
+    fn assert_pulled(map: &ObstacleMap, pts: &[Point], c: f64) -> usize {
+        let out = pull(map, pts, c);
+        assert_eq!((out[0], out[out.len() - 1]), (pts[0], pts[pts.len() - 1]));
+        let mut at = vec![0];
+        for q in &out[1..] {
+            let from = at[at.len() - 1] + 1;
+            let k = (from..pts.len())
+                .find(|&k| pts[k] == *q)
+                .unwrap_or_else(|| panic!("{q} is not a later point of the route"));
+            at.push(k);
+        }
+        let last = pts.len() - 1;
+        for w in at.windows(2) {
+            assert!(keeps(map, pts[w[0]], pts[w[1]], c), "{} -> {}", w[0], w[1]);
+            if w[1] < last {
+                assert!(
+                    !keeps(map, pts[w[0]], pts[w[1] + 1], c),
+                    "{} -> {} + 1",
+                    w[0],
+                    w[1]
+                );
+            }
+        }
+        out.len()
+    }
+
+    #[test]
+    fn pulled_routes_keep_their_ends_their_clearance_and_jump_as_far_as_they_can() {
+        // Collinear points in free space pull to their two ends.
+        let map = door_map(true);
+        let line: Vec<Point> = (0..13)
+            .map(|k| Point::new(2.0 + 0.25 * k as f64, 0.0))
+            .collect();
+        assert_eq!(pull(&map, &line, 0.5), vec![line[0], line[12]]);
+        // Lattice routes on the door map and a random map, at clearance 0 and at half
+        // their threshold (where consecutive cells keep it).
+        let mut checked = 0;
+        for map in [door_map(true), random_map()] {
+            let lattice = ClearanceLattice::new(&map);
+            for (s, g) in [(61, 567), (158, 513), (0, 599), (55, 312), (29, 570)] {
+                for t in [0.0, 0.3, 0.75] {
+                    let Some(cells) = lattice.route(s, g, t) else {
+                        continue;
+                    };
+                    let pts: Vec<Point> = cells.iter().map(|&k| lattice.centre(k)).collect();
+                    for c in [0.0, 0.5 * t] {
+                        if pts.windows(2).all(|w| keeps(&map, w[0], w[1], c)) {
+                            let kept = assert_pulled(&map, &pts, c);
+                            assert!(kept < pts.len() || pts.len() <= 2);
+                            checked += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(checked >= 20, "only {checked} routes checked");
+    }
+
+    #[test]
+    fn inflating_to_the_top_bisects_the_corridor_width() {
+        // The S-bend is 4 wide: every clearance below 2 fits, none above (start and goal
+        // are 2 from the walls). From clearance 0 and a ceiling of 10 the bisection tries
+        // 5, 2.5 (too wide), 1.25, 1.875 (fit), 2.1875, 2.03125 (too wide): top 1.875, and
+        // the levels below it at 1.875·j/3.
+        let map = s_bend_map();
+        let (start, goal) = s_bend_ends();
+        let touching = Guide {
+            points: s_bend_touching().to_vec(),
+            clearance: 0.0,
+        };
+        let clearances = |guides: &[Guide]| guides.iter().map(|g| g.clearance).collect::<Vec<_>>();
+        let tops = inflate_to_top(&map, &touching, 10.0, 3);
+        assert_eq!(clearances(&tops), [0.625, 1.25, 1.875]);
+        for g in &tops {
+            assert_eq!((g.points[0], g.points[g.points.len() - 1]), (start, goal));
+            assert!(map.polyline_clearance(&g.points).distance >= g.clearance);
+        }
+        // Below a ceiling of 1.5 everything fits: six halvings from (0, 1.5).
+        let tops = inflate_to_top(&map, &touching, 1.5, 1);
+        assert_eq!(clearances(&tops), [1.5 * (1.0 - 1.0 / 64.0)]);
+        // From 1: 5.5, 3.25, 2.125 (too wide), 1.5625, 1.84375, 1.984375 (fit).
+        let from_one = Guide {
+            points: tops[0].points.clone(),
+            clearance: 1.0,
+        };
+        let tops = inflate_to_top(&map, &from_one, 10.0, 4);
+        let top = 1.984375;
+        let expected: Vec<f64> = (1..=4)
+            .map(|j| 1.0 + (top - 1.0) * j as f64 / 4.0)
+            .collect();
+        assert_eq!(clearances(&tops), expected);
+        // Nothing above a guide already within 1 % of the ceiling, or at the top.
+        let at_top = Guide {
+            points: tops[3].points.clone(),
+            clearance: top,
+        };
+        assert!(inflate_to_top(&map, &at_top, 1.99, 3).is_empty());
+        let too_wide = Guide {
+            clearance: 2.5,
+            ..at_top
+        };
+        assert!(inflate_to_top(&map, &too_wide, 10.0, 3).is_empty());
+    }
+
+    #[test]
+    fn the_shortest_corridor_is_inflated_at_quadratically_spaced_clearances() {
+        let map = s_bend_map();
+        let (start, goal) = s_bend_ends();
+        let shortest = s_bend_touching();
+        let clearances = |top: f64, end: f64| -> Vec<f64> {
+            shortest_corridor(&map, &shortest, top, end)
+                .iter()
+                .map(|g| g.clearance)
+                .collect()
+        };
+        let levels = |top: f64, n: usize| -> Vec<f64> {
+            (1..=n)
+                .map(|k| top * (k as f64 / INFLATE_LEVELS as f64).powi(2))
+                .collect()
+        };
+        // Up to the lattice's 1.5, then up from there to the endpoints' 2: from (1.5, 2)
+        // the bisection fits 1.75, 1.875, 1.9375, 1.96875, 1.984375 and stops within 1 %.
+        let mut expected = levels(1.5, INFLATE_LEVELS);
+        expected.extend((1..=4).map(|j| 1.5 + (1.984375 - 1.5) * j as f64 / 4.0));
+        assert_eq!(clearances(1.5, 2.0), expected);
+        // Without room above the top, the levels alone.
+        assert_eq!(clearances(1.5, 1.5), levels(1.5, INFLATE_LEVELS));
+        // A top above the corridor's width: the levels stop at the first that does not
+        // fit (3·(10/12)² > 2), and there is nothing to go up to.
+        assert_eq!(clearances(3.0, 2.0), levels(3.0, 9));
+        for g in shortest_corridor(&map, &shortest, 1.5, 2.0) {
+            assert_eq!((g.points[0], g.points[g.points.len() - 1]), (start, goal));
+            assert!(map.polyline_clearance(&g.points).distance >= g.clearance);
+        }
+    }
+
+    #[test]
+    fn lattice_candidates_are_one_per_threshold_from_the_highest_down() {
+        let map = s_bend_map();
+        let (start, goal) = s_bend_ends();
+        let lattice = ClearanceLattice::new(&map);
+        // Cell centres in the 4-wide bands are at best 1.5 cells from a wall cell's centre
+        // less half a cell: the lattice's bottleneck is 1.5.
+        let b = lattice
+            .bottleneck(lattice.cell_of(start), lattice.cell_of(goal))
+            .unwrap();
+        assert_eq!(b, 1.5);
+        assert!(lattice_candidates(&map, &lattice, 0.0, start, goal, 3).is_empty());
+        let candidates = lattice_candidates(&map, &lattice, b, start, goal, 3);
+        let clearances: Vec<f64> = candidates.iter().map(|g| g.clearance).collect();
+        assert_eq!(clearances, [1.5, 1.0, 0.5]);
+        for g in &candidates {
+            assert_eq!((g.points[0], g.points[g.points.len() - 1]), (start, goal));
+            assert!(map.polyline_clearance(&g.points).distance >= g.clearance);
+            // String-pulled: a handful of bends, not the lattice's staircase.
+            assert!(g.points.len() <= 8, "{} points", g.points.len());
+        }
+    }
+
+    #[test]
+    fn guides_start_with_the_shortest_route_and_keep_their_clearances() {
+        let s_bend = s_bend_map();
+        let (start, goal) = s_bend_ends();
+        let random = random_map();
+        // On the random map: the free cell centres nearest two opposite corners, and two
+        // in the middle rows, each pair joined through the free cells.
+        let lattice = ClearanceLattice::new(&random);
+        let free: Vec<Point> = (0..600)
+            .filter(|&k| lattice.clear[k] > 0.0)
+            .map(|k| lattice.centre(k))
+            .collect();
+        let (first, last) = (free[0], free[free.len() - 1]);
+        let (low, high) = (free[free.len() / 3], free[2 * free.len() / 3]);
+        let cases = [
+            (&s_bend, start, goal),
+            (&random, first, last),
+            (&random, high, low),
+        ];
+        for (map, start, goal) in cases {
+            assert!(!map.point_in_obstacle(start) && !map.point_in_obstacle(goal));
+            let graph = VisibilityGraph::new(map);
+            let guides = find_guides(&graph, start, goal, 8);
+            let shortest = graph.shortest_path(start, goal).unwrap();
+            assert_eq!(guides.guides[0].points, shortest);
+            assert_eq!(guides.guides[0].clearance, 0.0);
+            assert!(guides.guides.len() > 3, "{} guides", guides.guides.len());
+            let lattices = [
+                ClearanceLattice::new(map),
+                ClearanceLattice::corners(map).unwrap(),
+            ];
+            let bottleneck = lattices
+                .iter()
+                .map(|l| {
+                    l.bottleneck(l.cell_of(start), l.cell_of(goal))
+                        .unwrap_or(0.0)
+                })
+                .fold(0.0, f64::max);
+            assert_eq!(guides.bottleneck, bottleneck);
+            let mut previous = 0.0;
+            for g in &guides.guides {
+                assert!(g.clearance >= previous, "not sorted by clearance");
+                previous = g.clearance;
+                assert_eq!((g.points[0], g.points[g.points.len() - 1]), (start, goal));
+                assert!(g.points.len() <= MAX_GUIDE_POINTS);
+                assert!(map.polyline_clearance(&g.points).distance >= g.clearance);
+            }
+        }
+        // The S-bend's guides reach its half-width, 2, the most any route has (the corner
+        // lattice's bottleneck, exact there: its middle line).
+        let graph = VisibilityGraph::new(&s_bend);
+        let guides = find_guides(&graph, start, goal, 8);
+        assert_eq!(guides.bottleneck, 2.0);
+        let top = guides.guides.last().unwrap().clearance;
+        assert_eq!(top, 2.0);
     }
 }

@@ -16,6 +16,8 @@ pub mod polish;
 mod problem;
 pub mod smooth;
 #[cfg(test)]
+mod test_maps;
+#[cfg(test)]
 mod tests;
 
 pub use encoding::{Decoder, Encoding};

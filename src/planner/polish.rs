@@ -31,8 +31,8 @@ const INFLATE_STALL: usize = 6;
 const INFLATE_DECAY: f64 = 0.8;
 
 /// Whether segment `ab` is inside the box, collision-free and (for `c > 0`) at least `c`
-/// from the obstacles.
-fn keeps(map: &ObstacleMap, a: Point, b: Point, c: f64) -> bool {
+/// from the obstacles: the test every pushed, tightened or string-pulled segment passes.
+pub(crate) fn keeps(map: &ObstacleMap, a: Point, b: Point, c: f64) -> bool {
     map.point_in_box(a)
         && map.point_in_box(b)
         && !map.segment_collides(a, b)
@@ -193,6 +193,7 @@ pub fn inflate(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::planner::test_maps::{s_bend_ends, s_bend_map, s_bend_touching};
 
     #[test]
     fn a_bent_route_in_free_space_becomes_nearly_straight() {
@@ -395,18 +396,10 @@ mod tests {
         // routes take the inner corners (through them, and 0.1 inside), and inflation must
         // reach every clearance up to 1.99 of the half-width 2 (measured: all do). The push
         // direction, its size, the overshoot schedule and giving up are all on this path.
-        let (w, h) = (40usize, 26usize);
-        let free = |x: usize, y: usize| {
-            ((4..8).contains(&y) && x < 30)
-                || ((26..30).contains(&x) && (4..22).contains(&y))
-                || ((18..22).contains(&y) && x >= 26)
-        };
-        // Row 0 is the top row: cell (x, row) covers y in [h - 1 - row, h - row].
-        let mask: Vec<bool> = (0..w * h).map(|i| !free(i % w, h - 1 - i / w)).collect();
-        let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
-        let (start, goal) = (Point::new(1.0, 6.0), Point::new(39.0, 20.0));
+        let map = s_bend_map();
+        let (start, goal) = s_bend_ends();
         let near = [start, Point::new(26.1, 7.9), Point::new(29.9, 18.1), goal];
-        let touching = [start, Point::new(26.0, 8.0), Point::new(30.0, 18.0), goal];
+        let touching = s_bend_touching();
         for route in [near, touching] {
             assert!(!map.polyline_collides(&route));
             for c in [0.5, 1.0, 1.5, 1.8, 1.9, 1.95, 1.99] {
