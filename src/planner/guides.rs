@@ -27,7 +27,6 @@ use rayon::prelude::*;
 use imoabc_geometry::distance::squared_edt;
 use imoabc_geometry::{ObstacleMap, Point};
 
-use super::polish::keeps;
 use crate::roadmap::VisibilityGraph;
 
 /// Largest lattice side; larger grids are min-pooled into square blocks.
@@ -386,7 +385,7 @@ fn pull(map: &ObstacleMap, pts: &[Point], c: f64) -> Vec<Point> {
         let mut step = 1;
         while good < last {
             let j = (i + 2 * step).min(last);
-            if keeps(map, pts[i], pts[j], c) {
+            if super::polish::keeps(map, pts[i], pts[j], c) {
                 good = j;
                 step *= 2;
             } else {
@@ -397,7 +396,7 @@ fn pull(map: &ObstacleMap, pts: &[Point], c: f64) -> Vec<Point> {
         let mut bad = (i + 2 * step).min(last + 1);
         while bad > good + 1 {
             let mid = (good + bad) / 2;
-            if keeps(map, pts[i], pts[mid], c) {
+            if super::polish::keeps(map, pts[i], pts[mid], c) {
                 good = mid;
             } else {
                 bad = mid;
@@ -686,7 +685,10 @@ fn lattice_candidates(
         let keep = [c, 0.9 * c, 0.5 * c, 0.0]
             .into_iter()
             .map(|cc| (cc, pull(map, &pts, cc)))
-            .find(|(cc, p)| p.windows(2).all(|w| keeps(map, w[0], w[1], *cc)));
+            .find(|(cc, p)| {
+                p.windows(2)
+                    .all(|w| super::polish::keeps(map, w[0], w[1], *cc))
+            });
         let Some((mut cc, mut points)) = keep else {
             continue;
         };
@@ -753,6 +755,7 @@ fn inflate_to_top(map: &ObstacleMap, guide: &Guide, hi: f64, levels: usize) -> V
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::planner::polish::keeps;
     use crate::planner::test_maps::{s_bend_ends, s_bend_map, s_bend_touching};
 
     #[test]

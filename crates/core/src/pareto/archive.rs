@@ -355,7 +355,8 @@ fn retain_flagged_into(
 /// Neighbourhood-radius pruning (§3.1.1), the general version: in objective space
 /// normalised by the set's extremes, scanning the extremes first and then the rest in
 /// lexicographic order, a member closer than `radius` to a member already kept is
-/// dropped (extremes are always kept). O(n · kept).
+/// dropped (extremes are always kept: the members with the least or the greatest value of
+/// an objective on which the members differ). O(n · kept).
 fn prune_by_radius(members: &mut Vec<Solution>, radius: f64) {
     let n = members.len();
     let m = members[0].objectives.len();
@@ -368,9 +369,12 @@ fn prune_by_radius(members: &mut Vec<Solution>, radius: f64) {
                 .collect::<Vec<_>>()
         })
         .collect();
+    // An objective on which every member agrees (span 0) has no extremes.
     let extreme: Vec<bool> = members
         .iter()
-        .map(|s| (0..m).any(|k| s.objectives[k] == lo[k] || s.objectives[k] == hi[k]))
+        .map(|s| {
+            (0..m).any(|k| hi[k] > lo[k] && (s.objectives[k] == lo[k] || s.objectives[k] == hi[k]))
+        })
         .collect();
     let mut order: Vec<usize> = (0..n).collect();
     // Extremes first, so that the span of the front survives pruning.
@@ -530,8 +534,10 @@ pub fn truncate_by_crowding(members: &mut Vec<Solution>, capacity: usize) {
     while members.len() > capacity {
         let points: Vec<&[f64]> = members.iter().map(|s| s.objectives.as_slice()).collect();
         let d = crowding_distance(&points);
+        // `remove`, not `swap_remove`: the members keep their order, so that ties go to
+        // the later member in the order they came in, as in the two-objective path.
         let worst = argmin_last(&d);
-        members.swap_remove(worst);
+        members.remove(worst);
     }
 }
 
@@ -826,6 +832,164 @@ mod tests {
         );
     }
 
+    /// The objectives of `members`, sorted lexicographically.
+    fn sorted_objectives_of(members: &[Solution]) -> Vec<Vec<f64>> {
+        let mut k: Vec<Vec<f64>> = members.iter().map(|s| s.objectives.clone()).collect();
+        k.sort_by(|a, b| {
+            a.iter()
+                .zip(b)
+                .map(|(x, y)| x.total_cmp(y))
+                .find(|o| o.is_ne())
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
+        k
+    }
+
+    #[test]
+    fn the_last_smallest_distance_is_the_one_removed() {
+        assert_eq!(argmin_last(&[3.0, 1.0, 2.0, 1.0, 5.0]), 3);
+        assert_eq!(argmin_last(&[0.5, 1.0, 2.0]), 0);
+        assert_eq!(argmin_last(&[f64::INFINITY, f64::INFINITY]), 1);
+    }
+
+    /// Five extremes spanning [0, 10] in each objective and three inner points, none
+    /// dominating another. Normalised to [0, 1]: A (4, 4, 6) is 0.458 from the nearest
+    /// extreme, (5, 2, 10); B (4.5, 3.8, 6) is 0.054 from A and 0.442 from (5, 2, 10);
+    /// C (6, 3, 4.5) is 0.269 from A, 0.228 from B and 0.5025 from the nearest extremes.
+    fn three_objective_radius_set() -> Vec<Solution> {
+        [
+            [6.0, 3.0, 4.5],
+            [0.0, 10.0, 5.0],
+            [4.5, 3.8, 6.0],
+            [10.0, 0.0, 5.0],
+            [5.0, 5.0, 0.0],
+            [4.0, 4.0, 6.0],
+            [5.0, 2.0, 10.0],
+            // An extreme 0.007 from another extreme: extremes are always kept.
+            [0.0, 9.95, 5.05],
+        ]
+        .iter()
+        .map(|p| sol(p.to_vec(), 0.0))
+        .collect()
+    }
+
+    #[test]
+    fn radius_pruning_in_three_objectives_by_hand() {
+        let extremes = [
+            [0.0, 9.95, 5.05],
+            [0.0, 10.0, 5.0],
+            [5.0, 2.0, 10.0],
+            [5.0, 5.0, 0.0],
+            [10.0, 0.0, 5.0],
+        ];
+        let (a, b, c) = ([4.0, 4.0, 6.0], [4.5, 3.8, 6.0], [6.0, 3.0, 4.5]);
+        let with = |inner: &[[f64; 3]]| {
+            let all: Vec<Solution> = extremes
+                .iter()
+                .chain(inner)
+                .map(|p| sol(p.to_vec(), 0.0))
+                .collect();
+            sorted_objectives_of(&all)
+        };
+        let cases = [
+            (0.05, with(&[a, b, c])),
+            (0.1, with(&[a, c])),
+            // C is 0.228 from B, but B was dropped: only kept members count.
+            (0.25, with(&[a, c])),
+            (0.3, with(&[a])),
+            (0.5, with(&[c])),
+            (0.6, with(&[])),
+        ];
+        for (radius, expected) in cases {
+            let mut members = three_objective_radius_set();
+            prune_by_radius(&mut members, radius);
+            assert_eq!(sorted_objectives_of(&members), expected, "radius {radius}");
+            // The archive prunes the same way.
+            let mut archive = Archive::new(ArchiveConfig {
+                capacity: 20,
+                neighbourhood_radius: radius,
+                truncation: Truncation::Crowding,
+            });
+            assert_eq!(archive.update(three_objective_radius_set().iter()), 8);
+            archive.prune();
+            assert_eq!(
+                sorted_objectives_of(archive.members()),
+                expected,
+                "archive, radius {radius}"
+            );
+        }
+        // An objective on which all members agree has no extremes: the distances come
+        // from the other two alone, and the inner members 0.028 apart are pruned.
+        let flat = [
+            [0.0, 1.0, 7.0],
+            [0.5, 0.5, 7.0],
+            [0.52, 0.48, 7.0],
+            [1.0, 0.0, 7.0],
+        ];
+        let mut members: Vec<Solution> = flat.iter().map(|p| sol(p.to_vec(), 0.0)).collect();
+        prune_by_radius(&mut members, 0.05);
+        assert_eq!(members.len(), 3);
+    }
+
+    /// Radius pruning written plainly: normalise by the extremes, extremes first, then the
+    /// rest in lexicographic order, keep a member unless it is within `radius` of one kept.
+    fn reference_radius_pruning(members: &[Solution], radius: f64) -> Vec<Vec<f64>> {
+        let m = members[0].objectives.len();
+        let lo: Vec<f64> = (0..m)
+            .map(|k| {
+                members
+                    .iter()
+                    .map(|s| s.objectives[k])
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .collect();
+        let hi: Vec<f64> = (0..m)
+            .map(|k| {
+                members
+                    .iter()
+                    .map(|s| s.objectives[k])
+                    .fold(f64::NEG_INFINITY, f64::max)
+            })
+            .collect();
+        let unit = |s: &Solution| -> Vec<f64> {
+            (0..m)
+                .map(|k| {
+                    if hi[k] > lo[k] {
+                        (s.objectives[k] - lo[k]) / (hi[k] - lo[k])
+                    } else {
+                        0.0
+                    }
+                })
+                .collect()
+        };
+        let is_extreme =
+            |s: &Solution| (0..m).any(|k| s.objectives[k] == lo[k] || s.objectives[k] == hi[k]);
+        let mut order: Vec<&Solution> = members.iter().collect();
+        order.sort_by(|a, b| {
+            is_extreme(b)
+                .cmp(&is_extreme(a))
+                .then_with(|| lexicographic(a, b))
+        });
+        let mut kept: Vec<&Solution> = Vec::new();
+        for s in order {
+            let p = unit(s);
+            let near = kept.iter().any(|q| {
+                let q = unit(q);
+                p.iter()
+                    .zip(&q)
+                    .map(|(a, b)| (a - b).powi(2))
+                    .sum::<f64>()
+                    .sqrt()
+                    < radius
+            });
+            if is_extreme(s) || !near {
+                kept.push(s);
+            }
+        }
+        let kept: Vec<Solution> = kept.into_iter().cloned().collect();
+        sorted_objectives_of(&kept)
+    }
+
     proptest! {
         /// With [`Truncation::Hypervolume`], an update keeps what the general offer keeps,
         /// truncated by hypervolume contributions.
@@ -918,6 +1082,56 @@ mod tests {
                 prop_assert!(fast.keys_in_sync());
                 slow = fast.members().to_vec();
             }
+        }
+
+        /// General radius pruning against the plain version, in three objectives.
+        #[test]
+        fn radius_pruning_matches_a_plain_version(
+            points in prop::collection::vec((0u32..1000, 0u32..1000, 0u32..1000), 3..60),
+            radius in 0.0f64..0.5,
+        ) {
+            let members: Vec<Solution> = points.iter().map(|&(a, b, c)| sol(vec![a as f64, b as f64, c as f64 * 0.01], 0.0)).collect();
+            let expected = reference_radius_pruning(&members, radius);
+            let mut pruned = members;
+            prune_by_radius(&mut pruned, radius);
+            prop_assert_eq!(sorted_objectives_of(&pruned), expected);
+        }
+
+        /// Crowding truncation of three-objective sets against recomputation from scratch
+        /// (continuous points: no ties between finite distances).
+        #[test]
+        fn three_objective_truncation_matches_recomputation(
+            points in prop::collection::vec((0.0f64..1.0, 0.0f64..1.0, 0.0f64..1.0), 3..50),
+            capacity in 1usize..20,
+        ) {
+            let members: Vec<Solution> = points.iter().map(|&(a, b, c)| sol(vec![a, b, c], 0.0)).collect();
+            let mut fast = members.clone();
+            truncate_by_crowding(&mut fast, capacity);
+            let slow = reference_truncation(members, capacity);
+            prop_assert_eq!(fast.len(), slow.len().min(capacity));
+            prop_assert_eq!(sorted_objectives_of(&fast), sorted_objectives_of(&slow));
+        }
+
+        /// Equally spaced fronts tie every inner distance: the later member (in the
+        /// members' own order) goes first, in both objectives' paths.
+        #[test]
+        fn ties_remove_the_later_member(
+            n in 3usize..30, capacity in 2usize..20, seed in any::<u64>(),
+        ) {
+            let mut members: Vec<Solution> = (0..n).map(|k| {
+                let x = k as f64 / (n - 1) as f64;
+                sol(vec![x, 1.0 - x], 0.0)
+            }).collect();
+            // Shuffle the members' order (Fisher–Yates with a fixed generator).
+            let mut state = seed | 1;
+            for i in (1..n).rev() {
+                state ^= state << 13; state ^= state >> 7; state ^= state << 17;
+                members.swap(i, (state % (i as u64 + 1)) as usize);
+            }
+            let slow = reference_truncation(members.clone(), capacity);
+            let mut fast = members;
+            truncate_by_crowding(&mut fast, capacity);
+            prop_assert_eq!(sorted_objectives_of(&fast), sorted_objectives_of(&slow));
         }
 
         #[test]
