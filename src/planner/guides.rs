@@ -888,6 +888,11 @@ mod tests {
     /// Shortest 8-connected length from `s` to `g` through cells that `ok` admits (a
     /// diagonal step needs both orthogonal cells too), by a plain O(n²) Dijkstra.
     fn dijkstra(w: usize, h: usize, s: usize, g: usize, ok: impl Fn(usize) -> bool) -> f64 {
+        dijkstra_from(w, h, s, ok)[g]
+    }
+
+    /// [`dijkstra`]'s lengths from `s` to every cell.
+    fn dijkstra_from(w: usize, h: usize, s: usize, ok: impl Fn(usize) -> bool) -> Vec<f64> {
         let mut dist = vec![f64::INFINITY; w * h];
         let mut done = vec![false; w * h];
         dist[s] = 0.0;
@@ -918,7 +923,7 @@ mod tests {
                 }
             }
         }
-        dist[g]
+        dist
     }
 
     #[test]
@@ -989,16 +994,74 @@ mod tests {
     /// A 30 × 20 map at resolution 0.5 from (1, −2) with a quarter of its cells blocked at
     /// random (a fixed generator).
     fn random_map() -> ObstacleMap {
-        let mut state = 0x2545_f491_4f6c_dd1du64;
+        random_map_of(0x2545_f491_4f6c_dd1d, 4, 1)
+    }
+
+    /// A 30 × 20 map at resolution 0.5 from (1, −2) with about `blocked / out_of` of its
+    /// cells blocked, drawn from `seed`.
+    fn random_map_of(seed: u64, out_of: u64, blocked: u64) -> ObstacleMap {
+        let mut state = seed;
         let mask: Vec<bool> = (0..600)
             .map(|_| {
                 state = state
                     .wrapping_mul(6364136223846793005)
                     .wrapping_add(1442695040888963407);
-                (state >> 33) % 4 == 0
+                (state >> 33) % out_of < blocked
             })
             .collect();
         ObstacleMap::from_mask(30, 20, &mask, 0.5, [1.0, -2.0]).unwrap()
+    }
+
+    /// A 30 × 20 serpentine: walls at every fourth column with a gap at alternate ends,
+    /// so that a route between the ends winds back and forth (a heuristic that
+    /// overestimates walks into the dead ends first and settles for longer routes).
+    fn serpentine_map() -> ObstacleMap {
+        let (w, h) = (30usize, 20usize);
+        let mask: Vec<bool> = (0..w * h)
+            .map(|i| {
+                let (x, y) = (i % w, h - 1 - i / w);
+                x % 4 == 2 && if (x / 4) % 2 == 0 { y >= 3 } else { y < h - 3 }
+            })
+            .collect();
+        ObstacleMap::from_mask(w, h, &mask, 0.5, [1.0, -2.0]).unwrap()
+    }
+
+    #[test]
+    fn lattice_routes_to_every_cell_are_as_short_as_a_plain_dijkstra_finds() {
+        // A serpentine and denser random maps, from 5 cells to every cell that meets the
+        // threshold (0.1: the free cells; then cells 1 and 2 from the obstacles). The A*
+        // heuristic must not overestimate: on random maps 1 (30 % blocked; 436 -> 57),
+        // 2 and 3 (25 %; 536 -> 31, 124 -> 596), heuristics that overestimate by a little
+        // (the octile diagonal factor √2 instead of √2 − 1, + instead of ·, or a
+        // coordinate taken as index / w or % w) found routes longer by 0.59–2.6 cells.
+        let mut maps = vec![serpentine_map()];
+        for (seed, out_of, blocked) in [(1u64, 10, 3), (1, 4, 1), (6, 4, 1), (2, 20, 7)] {
+            let seed = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15);
+            maps.push(random_map_of(seed, out_of, blocked));
+        }
+        let mut compared = 0;
+        for map in &maps {
+            let lattice = ClearanceLattice::new(map);
+            for &s in &[0, 124, 436, 536, 599] {
+                for c in [0.1, 0.3, 0.75] {
+                    let ok = |k: usize| lattice.clear[k] >= c || k == s;
+                    let expected = dijkstra_from(30, 20, s, ok);
+                    for g in (0..600).filter(|&g| g != s && ok(g)) {
+                        let found = lattice.route(s, g, c).map(|r| route_length(&r));
+                        match found {
+                            Some(length) => assert!(
+                                (length - expected[g]).abs() < 1e-9,
+                                "{s} -> {g} at {c}: {length} vs {}",
+                                expected[g]
+                            ),
+                            None => assert!(expected[g].is_infinite(), "{s} -> {g} at {c}"),
+                        }
+                        compared += usize::from(expected[g].is_finite());
+                    }
+                }
+            }
+        }
+        assert!(compared > 10_000, "only {compared} routes compared");
     }
 
     #[test]
