@@ -278,9 +278,15 @@ fn fill_front_inflates_into_the_widest_gaps_up_to_fill_routes() {
             (routes[0].points[0], routes[0].points[3])
         );
     }
-    // Replay the gap choice: each added route lies at or above the middle of the widest
-    // gap not yet tried; wider gaps it skipped were tried and failed, and stay unfilled.
-    let mut safeties = vec![grazing.1, wide.1];
+    let failed = replay_gap_choice(grazing.1, wide.1, added);
+    assert!(!failed.is_empty(), "the map has gaps inflation cannot fill");
+}
+
+/// Replays [`fill_front`]'s gap choice from a front of two routes of safety `lo` and `hi`:
+/// each added route must lie at or above the middle of the widest gap not yet tried, and
+/// the wider gaps it skipped were tried and failed. Returns those failed gaps.
+fn replay_gap_choice(lo: f64, hi: f64, added: &[Measured]) -> Vec<(f64, f64)> {
+    let mut safeties = vec![lo, hi];
     let mut failed: Vec<(f64, f64)> = Vec::new();
     for m in added {
         let mut gaps: Vec<(f64, f64)> = safeties
@@ -303,7 +309,48 @@ fn fill_front_inflates_into_the_widest_gaps_up_to_fill_routes() {
         safeties.push(m.safety);
         safeties.sort_by(f64::total_cmp);
     }
-    assert!(!failed.is_empty(), "the map has gaps inflation cannot fill");
+    failed
+}
+
+/// Below the pillar a floor (x in [30, 70), y < 10) leaves a corridor 5 wide; the safe
+/// route goes above the pillar (safety 11). Every gap from a route below to the one above
+/// whose middle is above 2.5 fails, so filling takes more tries than routes: 23 (measured)
+/// for 18 routes, within the cap of twice FILL_ROUTES.
+#[test]
+fn fill_front_keeps_trying_after_failed_gaps() {
+    let (w, h) = (100usize, 40usize);
+    let mask: Vec<bool> = (0..w * h)
+        .map(|i| {
+            let (x, y) = (i % w, h - 1 - i / w);
+            ((40..60).contains(&x) && (15..25).contains(&y)) || ((30..70).contains(&x) && y < 10)
+        })
+        .collect();
+    let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
+    let problem = pillar_planner(&map).problem().unwrap();
+    let route = |points: &[[f64; 2]]| {
+        let points: Vec<Point> = points.iter().map(|q| Point::new(q[0], q[1])).collect();
+        assert!(!map.polyline_collides(&points));
+        let safety = problem.safety_of(&points);
+        measure(&problem, points, safety).unwrap()
+    };
+    let grazing = route(&[[5.0, 20.0], [40.0, 14.8], [60.0, 14.8], [95.0, 20.0]]);
+    let above = route(&[[5.0, 20.0], [30.0, 36.0], [70.0, 36.0], [95.0, 20.0]]);
+    let (lo, hi) = (grazing.safety, above.safety);
+    assert_eq!(hi, 11.0);
+    let mut routes = vec![grazing, above];
+    fill_front(&problem, &mut routes);
+    assert_eq!(distinct_front(&routes).len(), FILL_ROUTES);
+    let added = &routes[2..];
+    let failed = replay_gap_choice(lo, hi, added);
+    assert!(
+        added.len() + failed.len() > 2 + FILL_ROUTES,
+        "{} routes and {} failed gaps",
+        added.len(),
+        failed.len()
+    );
+    for m in added {
+        assert!(!map.polyline_collides(&m.points));
+    }
 }
 
 #[test]
