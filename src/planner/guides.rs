@@ -1158,6 +1158,15 @@ mod tests {
             .map(|k| Point::new(2.0 + 0.25 * k as f64, 0.0))
             .collect();
         assert_eq!(pull(&map, &line, 0.5), vec![line[0], line[12]]);
+        // Points whose own segments do not keep the clearance (lattice centres may come a
+        // little closer than their cells' estimate): the pull still ends, keeping each
+        // next point, here through the wall at x ∈ [6, 6.5]: 4 reaches 6 (touching the
+        // wall), 6 only its next point 7, across the wall.
+        let through: Vec<Point> = (0..5).map(|k| Point::new(4.0 + k as f64, 0.0)).collect();
+        assert_eq!(
+            pull(&map, &through, 0.0),
+            [through[0], through[2], through[3], through[4]]
+        );
         // Lattice routes on the door map and a random map, at clearance 0 and at half
         // their threshold (where consecutive cells keep it).
         let mut checked = 0;
