@@ -392,8 +392,9 @@ fn pull(map: &ObstacleMap, pts: &[Point], c: f64) -> Vec<Point> {
                 break;
             }
         }
-        // Bisection between the last usable and the first unusable jump.
-        let mut bad = (i + 2 * step).min(last + 1);
+        // Bisection between the last usable and the first unusable jump (the doubling
+        // stopped at it, or reached the last point).
+        let mut bad = (i + 2 * step).min(last);
         while bad > good + 1 {
             let mid = (good + bad) / 2;
             if super::polish::keeps(map, pts[i], pts[mid], c) {
@@ -1167,6 +1168,13 @@ mod tests {
             pull(&map, &through, 0.0),
             [through[0], through[2], through[3], through[4]]
         );
+        // The bisection may end one short of the last point: from 0 the jumps to 2 and 4
+        // are usable, the last point (8, 0) is behind the wall, and 6 is the farthest.
+        let mut short: Vec<Point> = (0..7)
+            .map(|k| Point::new(2.0 + 0.5 * k as f64, 0.0))
+            .collect();
+        short.push(Point::new(8.0, 0.0));
+        assert_eq!(pull(&map, &short, 0.0), [short[0], short[6], short[7]]);
         // Lattice routes on the door map and a random map, at clearance 0 and at half
         // their threshold (where consecutive cells keep it).
         let mut checked = 0;
