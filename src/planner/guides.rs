@@ -1356,4 +1356,46 @@ mod tests {
         let top = guides.guides.last().unwrap().clearance;
         assert_eq!(top, 2.0);
     }
+
+    /// A 60 × 60 map whose free cells are a diagonal band (|x − y| ≤ 5 cells): its middle
+    /// line keeps clearance 5/√2 from the staircase walls, more than the lattice resolves.
+    fn diagonal_band_map() -> ObstacleMap {
+        let (w, h) = (60usize, 60usize);
+        let mask: Vec<bool> = (0..w * h)
+            .map(|i| ((i % w) as i64 - (h - 1 - i / w) as i64).abs() > 5)
+            .collect();
+        ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+    }
+
+    #[test]
+    fn the_widest_guide_is_inflated_to_its_corridors_top_in_even_steps() {
+        let map = diagonal_band_map();
+        let (start, goal) = (Point::new(3.0, 3.0), Point::new(57.0, 57.0));
+        let graph = VisibilityGraph::new(&map);
+        let guides = find_guides(&graph, start, goal, 8).guides;
+        let c: Vec<f64> = guides.iter().map(|g| g.clearance).collect();
+        let top = 2.5 * std::f64::consts::SQRT_2;
+        // Measured: 3.5350 of 3.5355; without the top's inflation the widest is 3.512.
+        assert!(
+            c[c.len() - 1] > 0.9995 * top && c[c.len() - 1] <= top,
+            "{c:?}"
+        );
+        // The last INFLATE_LEVELS / 2 are evenly spaced up to the top; the guide before
+        // them is the widest one they started from (one step below the first of them).
+        let n = INFLATE_LEVELS / 2;
+        let tail = &c[c.len() - n - 1..];
+        let step = tail[1] - tail[0];
+        assert!(step > 0.0);
+        for w in tail.windows(2) {
+            assert!(((w[1] - w[0]) - step).abs() < 1e-9, "{tail:?}");
+        }
+        let before = c[c.len() - n - 2];
+        assert!(
+            ((tail[0] - before) - step).abs() > 1e-6,
+            "more than {n} even steps: {c:?}"
+        );
+        for g in &guides {
+            assert!(map.polyline_clearance(&g.points).distance >= g.clearance);
+        }
+    }
 }
