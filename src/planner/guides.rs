@@ -1398,4 +1398,70 @@ mod tests {
             assert!(map.polyline_clearance(&g.points).distance >= g.clearance);
         }
     }
+
+    /// Replays the dropping of near-duplicates: a lattice candidate within half a lattice
+    /// cell (vertex distance, both ways) of the shortest guide, its corridor's guides or
+    /// an earlier kept candidate is not among the guides; every other one is.
+    #[test]
+    fn lattice_candidates_near_an_earlier_guide_are_dropped() {
+        let random = random_map();
+        let lattice = ClearanceLattice::new(&random);
+        let free: Vec<Point> = (0..600)
+            .filter(|&k| lattice.clear[k] > 0.0)
+            .map(|k| lattice.centre(k))
+            .collect();
+        let door = door_map(true);
+        let (s_bend, (s0, g0)) = (s_bend_map(), s_bend_ends());
+        let cases = [
+            (&random, free[0], free[free.len() - 1]),
+            (&door, Point::new(2.0, 3.0), Point::new(15.0, 0.5)),
+            (&s_bend, s0, g0),
+        ];
+        let (mut kept, mut dropped) = (0, 0);
+        for (map, start, goal) in cases {
+            let graph = VisibilityGraph::new(map);
+            let guides = find_guides(&graph, start, goal, 8);
+            let shortest = graph.shortest_path(start, goal).unwrap();
+            let lattices = [
+                ClearanceLattice::new(map),
+                ClearanceLattice::corners(map).unwrap(),
+            ];
+            let b: Vec<f64> = lattices
+                .iter()
+                .map(|l| {
+                    l.bottleneck(l.cell_of(start), l.cell_of(goal))
+                        .unwrap_or(0.0)
+                })
+                .collect();
+            let end = map
+                .segment_clearance(start, start)
+                .distance
+                .min(map.segment_clearance(goal, goal).distance);
+            let mut earlier = shortest_corridor(map, &shortest, end.min(b[0].max(b[1])), end);
+            earlier.push(Guide {
+                points: shortest,
+                clearance: 0.0,
+            });
+            for (l, &bl) in lattices.iter().zip(&b) {
+                for candidate in lattice_candidates(map, l, bl, start, goal, 8) {
+                    let near = earlier.iter().any(|o| {
+                        vertex_distance(&candidate.points, &o.points)
+                            .max(vertex_distance(&o.points, &candidate.points))
+                            < 0.5 * l.cell
+                    });
+                    let listed = guides.guides.iter().any(|g| g.points == candidate.points);
+                    // (A dropped candidate may have the very points of an earlier guide.)
+                    let copy = earlier.iter().any(|o| o.points == candidate.points);
+                    assert_eq!(listed, !near || copy, "{:?}", candidate.points);
+                    if near {
+                        dropped += 1;
+                    } else {
+                        kept += 1;
+                        earlier.push(candidate);
+                    }
+                }
+            }
+        }
+        assert!(kept >= 3 && dropped >= 3, "{kept} kept, {dropped} dropped");
+    }
 }
