@@ -1464,4 +1464,44 @@ mod tests {
         }
         assert!(kept >= 3 && dropped >= 3, "{kept} kept, {dropped} dropped");
     }
+
+    /// A wall across a 60 × 40 map with three gaps: 2 wide on the start–goal line, 5 wide
+    /// just below it and 7 wide at the top. The lattice's thresholds (multiples of an eighth
+    /// of the top gap's clearance) put one guide through the middle gap below its top of
+    /// 2.5; the next safer guide takes the long top gap. That knee's corridor must be
+    /// inflated to its top.
+    #[test]
+    fn a_corridor_between_two_others_is_inflated_to_its_top_at_the_knee() {
+        let (w, h) = (60usize, 40usize);
+        let gap = |y: usize| (19..21).contains(&y) || (12..17).contains(&y) || y >= 33;
+        let mask: Vec<bool> = (0..w * h)
+            .map(|i| {
+                let (x, y) = (i % w, h - 1 - i / w);
+                (28..32).contains(&x) && !gap(y)
+            })
+            .collect();
+        let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
+        let (start, goal) = (Point::new(5.0, 20.0), Point::new(55.0, 20.0));
+        let graph = VisibilityGraph::new(&map);
+        let guides = find_guides(&graph, start, goal, 8).guides;
+        // The middle gap's guides: through the wall below y = 17.
+        let below = |g: &Guide| {
+            g.points
+                .windows(2)
+                .any(|s| s[0].x <= 30.0 && s[1].x >= 30.0 && s[0].y.max(s[1].y) < 17.0)
+        };
+        let middle: Vec<f64> = guides
+            .iter()
+            .filter(|g| below(g))
+            .map(|g| g.clearance)
+            .collect();
+        let best = middle.iter().copied().fold(0.0, f64::max);
+        assert!(
+            best >= 0.98 * 2.5 && best <= 2.5,
+            "middle gap's guides at {middle:?}"
+        );
+        for g in &guides {
+            assert!(map.polyline_clearance(&g.points).distance >= g.clearance);
+        }
+    }
 }
