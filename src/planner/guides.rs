@@ -1497,7 +1497,7 @@ mod tests {
             .collect();
         let best = middle.iter().copied().fold(0.0, f64::max);
         assert!(
-            best >= 0.98 * 2.5 && best <= 2.5,
+            (0.98 * 2.5..=2.5).contains(&best),
             "middle gap's guides at {middle:?}"
         );
         for g in &guides {
