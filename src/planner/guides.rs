@@ -577,17 +577,26 @@ pub fn find_guides(
         })
         .collect();
     guides.extend(tops.into_iter().flatten());
-    // Keep every guide short enough for the encoding (the shortest guide is never dropped).
+    let mut guides = short_enough(map, guides, MAX_GUIDE_POINTS);
+    // Shortest first, then by clearance.
+    guides.sort_by(|a, b| a.clearance.total_cmp(&b.clearance));
+    Guides { guides, bottleneck }
+}
+
+/// The guides with at most `max_points` points each (every guide sets the encoding's
+/// dimension): a longer one is string-pulled at 0.97, else 0.9 of its clearance, and
+/// dropped if it is still too long. The first guide, the shortest, is kept as it is.
+fn short_enough(map: &ObstacleMap, guides: Vec<Guide>, max_points: usize) -> Vec<Guide> {
     let mut kept = Vec::with_capacity(guides.len());
     for (i, g) in guides.into_iter().enumerate() {
-        if i == 0 || g.points.len() <= MAX_GUIDE_POINTS {
+        if i == 0 || g.points.len() <= max_points {
             kept.push(g);
             continue;
         }
         let relaxed = [0.97, 0.9]
             .into_iter()
             .map(|f| (f * g.clearance, pull(map, &g.points, f * g.clearance)))
-            .find(|(_, p)| p.len() <= MAX_GUIDE_POINTS);
+            .find(|(_, p)| p.len() <= max_points);
         if let Some((c, points)) = relaxed {
             kept.push(Guide {
                 points,
@@ -595,10 +604,7 @@ pub fn find_guides(
             });
         }
     }
-    let mut guides = kept;
-    // Shortest first, then by clearance.
-    guides.sort_by(|a, b| a.clearance.total_cmp(&b.clearance));
-    Guides { guides, bottleneck }
+    kept
 }
 
 /// The shortest guide's own corridor at rising clearances (see `polish::inflate`), spaced
@@ -1503,5 +1509,38 @@ mod tests {
         for g in &guides {
             assert!(map.polyline_clearance(&g.points).distance >= g.clearance);
         }
+    }
+
+    #[test]
+    fn guides_too_long_for_the_encoding_are_pulled_at_less_clearance_or_dropped() {
+        // The S-bend's corner-lattice route at clearance 1.9 has 53 cells; string-pulled at
+        // 1.9, 0.97 · 1.9 or 0.9 · 1.9 it has 4 points (measured).
+        let map = s_bend_map();
+        let lattice = ClearanceLattice::corners(&map).unwrap();
+        let (start, goal) = s_bend_ends();
+        let cells = lattice
+            .route(lattice.cell_of(start), lattice.cell_of(goal), 1.9)
+            .unwrap();
+        let mut staircase: Vec<Point> = cells.iter().map(|&k| lattice.centre(k)).collect();
+        (staircase[0], *staircase.last_mut().unwrap()) = (start, goal);
+        let guide = |points: Vec<Point>, clearance: f64| Guide { points, clearance };
+        let shortest = guide(s_bend_touching().to_vec(), 0.0);
+        let long = guide(staircase.clone(), 1.9);
+        let n = long.points.len();
+        // Within the limit nothing changes.
+        let all = vec![shortest.clone(), long.clone()];
+        assert_eq!(short_enough(&map, all.clone(), n), all);
+        // Below it the long guide is pulled at 0.97 of its clearance, to at most the limit.
+        let pulled = short_enough(&map, all.clone(), 8);
+        assert_eq!(pulled[0], shortest);
+        assert_eq!(pulled[1].clearance, 0.97 * 1.9);
+        assert_eq!(pulled[1].points, pull(&map, &staircase, 0.97 * 1.9));
+        assert!(pulled[1].points.len() <= 8);
+        assert!(map.polyline_clearance(&pulled[1].points).distance >= pulled[1].clearance);
+        // Below what any pull reaches it is dropped; the shortest guide never is.
+        let dropped = short_enough(&map, all.clone(), 2);
+        assert_eq!(dropped, vec![shortest.clone()]);
+        let first_long = short_enough(&map, vec![long.clone(), shortest.clone()], 2);
+        assert_eq!(first_long, vec![long]);
     }
 }
