@@ -1486,28 +1486,35 @@ mod tests {
                 (28..32).contains(&x) && !gap(y)
             })
             .collect();
-        let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
-        let (start, goal) = (Point::new(5.0, 20.0), Point::new(55.0, 20.0));
-        let graph = VisibilityGraph::new(&map);
-        let guides = find_guides(&graph, start, goal, 8).guides;
-        // The middle gap's guides: through the wall below y = 17.
-        let below = |g: &Guide| {
-            g.points
-                .windows(2)
-                .any(|s| s[0].x <= 30.0 && s[1].x >= 30.0 && s[0].y.max(s[1].y) < 17.0)
-        };
-        let middle: Vec<f64> = guides
-            .iter()
-            .filter(|g| below(g))
-            .map(|g| g.clearance)
-            .collect();
-        let best = middle.iter().copied().fold(0.0, f64::max);
-        assert!(
-            (0.98 * 2.5..=2.5).contains(&best),
-            "middle gap's guides at {middle:?}"
-        );
-        for g in &guides {
-            assert!(map.polyline_clearance(&g.points).distance >= g.clearance);
+        // At resolution 1 and 0.5 (the same map at half the size: the inflation's bound,
+        // the next guide's clearance plus a cell, is in world units).
+        for r in [1.0, 0.5] {
+            let map = ObstacleMap::from_mask(w, h, &mask, r, [0.0, 0.0]).unwrap();
+            let (start, goal) = (
+                Point::new(5.0 * r, 20.0 * r),
+                Point::new(55.0 * r, 20.0 * r),
+            );
+            let graph = VisibilityGraph::new(&map);
+            let guides = find_guides(&graph, start, goal, 8).guides;
+            // The middle gap's guides: through the wall below y = 17.
+            let below = |g: &Guide| {
+                g.points.windows(2).any(|s| {
+                    s[0].x <= 30.0 * r && s[1].x >= 30.0 * r && s[0].y.max(s[1].y) < 17.0 * r
+                })
+            };
+            let middle: Vec<f64> = guides
+                .iter()
+                .filter(|g| below(g))
+                .map(|g| g.clearance)
+                .collect();
+            let best = middle.iter().copied().fold(0.0, f64::max);
+            assert!(
+                (0.98 * 2.5 * r..=2.5 * r).contains(&best),
+                "resolution {r}: middle gap's guides at {middle:?}"
+            );
+            for g in &guides {
+                assert!(map.polyline_clearance(&g.points).distance >= g.clearance);
+            }
         }
     }
 
