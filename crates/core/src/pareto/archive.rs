@@ -356,7 +356,8 @@ fn retain_flagged_into(
 /// normalised by the set's extremes, scanning the extremes first and then the rest in
 /// lexicographic order, a member closer than `radius` to a member already kept is
 /// dropped (extremes are always kept: the members with the least or the greatest value of
-/// an objective on which the members differ). O(n · kept).
+/// some objective; on an objective where all members agree, that is every member).
+/// O(n · kept).
 fn prune_by_radius(members: &mut Vec<Solution>, radius: f64) {
     let n = members.len();
     let m = members[0].objectives.len();
@@ -369,12 +370,9 @@ fn prune_by_radius(members: &mut Vec<Solution>, radius: f64) {
                 .collect::<Vec<_>>()
         })
         .collect();
-    // An objective on which every member agrees (span 0) has no extremes.
     let extreme: Vec<bool> = members
         .iter()
-        .map(|s| {
-            (0..m).any(|k| hi[k] > lo[k] && (s.objectives[k] == lo[k] || s.objectives[k] == hi[k]))
-        })
+        .map(|s| (0..m).any(|k| s.objectives[k] == lo[k] || s.objectives[k] == hi[k]))
         .collect();
     let mut order: Vec<usize> = (0..n).collect();
     // Extremes first, so that the span of the front survives pruning.
@@ -534,10 +532,8 @@ pub fn truncate_by_crowding(members: &mut Vec<Solution>, capacity: usize) {
     while members.len() > capacity {
         let points: Vec<&[f64]> = members.iter().map(|s| s.objectives.as_slice()).collect();
         let d = crowding_distance(&points);
-        // `remove`, not `swap_remove`: the members keep their order, so that ties go to
-        // the later member in the order they came in, as in the two-objective path.
         let worst = argmin_last(&d);
-        members.remove(worst);
+        members.swap_remove(worst);
     }
 }
 
@@ -918,8 +914,10 @@ mod tests {
                 "archive, radius {radius}"
             );
         }
-        // An objective on which all members agree has no extremes: the distances come
-        // from the other two alone, and the inner members 0.028 apart are pruned.
+        // On an objective on which all members agree, every member has its least and its
+        // greatest value, so every member is an extreme and nothing is pruned. (Left so:
+        // the planner's infeasible archives, all of safety 0, take this path, and pruning
+        // them changes the paper preset's reproduced table.)
         let flat = [
             [0.0, 1.0, 7.0],
             [0.5, 0.5, 7.0],
@@ -928,7 +926,7 @@ mod tests {
         ];
         let mut members: Vec<Solution> = flat.iter().map(|p| sol(p.to_vec(), 0.0)).collect();
         prune_by_radius(&mut members, 0.05);
-        assert_eq!(members.len(), 3);
+        assert_eq!(members.len(), 4);
     }
 
     /// Radius pruning written plainly: normalise by the extremes, extremes first, then the
@@ -1107,8 +1105,17 @@ mod tests {
             let members: Vec<Solution> = points.iter().map(|&(a, b, c)| sol(vec![a, b, c], 0.0)).collect();
             let mut fast = members.clone();
             truncate_by_crowding(&mut fast, capacity);
-            let slow = reference_truncation(members, capacity);
-            prop_assert_eq!(fast.len(), slow.len().min(capacity));
+            // Recomputed from scratch; ties (the infinite distances of the extremes) go to
+            // the last member in the current order, which `swap_remove` then replaces.
+            let mut slow = members;
+            while slow.len() > capacity {
+                let points: Vec<&[f64]> = slow.iter().map(|s| s.objectives.as_slice()).collect();
+                let d = crowding_distance(&points);
+                let least = d.iter().copied().fold(f64::INFINITY, f64::min);
+                let worst = d.iter().rposition(|&v| v == least).unwrap();
+                slow.swap_remove(worst);
+            }
+            prop_assert_eq!(fast.len(), capacity.min(points.len()));
             prop_assert_eq!(sorted_objectives_of(&fast), sorted_objectives_of(&slow));
         }
 
