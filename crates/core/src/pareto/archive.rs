@@ -848,8 +848,8 @@ mod tests {
         assert_eq!(argmin_last(&[f64::INFINITY, f64::INFINITY]), 1);
     }
 
-    /// Five extremes spanning [0, 10] in each objective and three inner points, none
-    /// dominating another. Normalised to [0, 1]: A (4, 4, 6) is 0.458 from the nearest
+    /// Five extremes spanning [0, 10] in each objective (before [`shifted`]) and three
+    /// inner points, none dominating another. Normalised to [0, 1]: A (4, 4, 6) is 0.458 from the nearest
     /// extreme, (5, 2, 10); B (4.5, 3.8, 6) is 0.054 from A and 0.442 from (5, 2, 10);
     /// C (6, 3, 4.5) is 0.269 from A, 0.228 from B and 0.5025 from the nearest extremes.
     fn three_objective_radius_set() -> Vec<Solution> {
@@ -865,8 +865,13 @@ mod tests {
             [0.0, 9.95, 5.05],
         ]
         .iter()
-        .map(|p| sol(p.to_vec(), 0.0))
+        .map(|p| sol(shifted(p), 0.0))
         .collect()
+    }
+
+    /// The radius set's objectives moved off 0 (normalising must subtract the least value).
+    fn shifted(p: &[f64; 3]) -> Vec<f64> {
+        vec![p[0] + 100.0, p[1] - 50.0, p[2] + 3.0]
     }
 
     #[test]
@@ -883,7 +888,7 @@ mod tests {
             let all: Vec<Solution> = extremes
                 .iter()
                 .chain(inner)
-                .map(|p| sol(p.to_vec(), 0.0))
+                .map(|p| sol(shifted(p), 0.0))
                 .collect();
             sorted_objectives_of(&all)
         };
