@@ -1313,11 +1313,7 @@ mod tests {
         let random = random_map();
         // On the random map: the free cell centres nearest two opposite corners, and two
         // in the middle rows, each pair joined through the free cells.
-        let lattice = ClearanceLattice::new(&random);
-        let free: Vec<Point> = (0..600)
-            .filter(|&k| lattice.clear[k] > 0.0)
-            .map(|k| lattice.centre(k))
-            .collect();
+        let free = free_centres(&random);
         let (first, last) = (free[0], free[free.len() - 1]);
         let (low, high) = (free[free.len() / 3], free[2 * free.len() / 3]);
         let cases = [
@@ -1400,9 +1396,7 @@ mod tests {
             ((tail[0] - before) - step).abs() > 1e-6,
             "more than {n} even steps: {c:?}"
         );
-        for g in &guides {
-            assert!(map.polyline_clearance(&g.points).distance >= g.clearance);
-        }
+        assert_keep_their_clearances(&map, &guides);
     }
 
     /// Replays the dropping of near-duplicates: a lattice candidate within half a lattice
@@ -1411,11 +1405,7 @@ mod tests {
     #[test]
     fn lattice_candidates_near_an_earlier_guide_are_dropped() {
         let random = random_map();
-        let lattice = ClearanceLattice::new(&random);
-        let free: Vec<Point> = (0..600)
-            .filter(|&k| lattice.clear[k] > 0.0)
-            .map(|k| lattice.centre(k))
-            .collect();
+        let free = free_centres(&random);
         let door = door_map(true);
         let (s_bend, (s0, g0)) = (s_bend_map(), s_bend_ends());
         let cases = [
@@ -1512,9 +1502,7 @@ mod tests {
                 (0.98 * 2.5 * r..=2.5 * r).contains(&best),
                 "resolution {r}: middle gap's guides at {middle:?}"
             );
-            for g in &guides {
-                assert!(map.polyline_clearance(&g.points).distance >= g.clearance);
-            }
+            assert_keep_their_clearances(&map, &guides);
         }
     }
 
@@ -1549,5 +1537,21 @@ mod tests {
         assert_eq!(dropped, vec![shortest.clone()]);
         let first_long = short_enough(&map, vec![long.clone(), shortest.clone()], 2);
         assert_eq!(first_long, vec![long]);
+    }
+
+    /// The centres of the lattice cells of `map` (30 × 20) that are free.
+    fn free_centres(map: &ObstacleMap) -> Vec<Point> {
+        let lattice = ClearanceLattice::new(map);
+        (0..600)
+            .filter(|&k| lattice.clear[k] > 0.0)
+            .map(|k| lattice.centre(k))
+            .collect()
+    }
+
+    /// Every guide keeps the clearance it claims (the exact polyline clearance).
+    fn assert_keep_their_clearances(map: &ObstacleMap, guides: &[Guide]) {
+        for g in guides {
+            assert!(map.polyline_clearance(&g.points).distance >= g.clearance);
+        }
     }
 }
