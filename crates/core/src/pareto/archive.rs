@@ -841,6 +841,26 @@ mod tests {
         k
     }
 
+    /// Infeasible two-objective sets may be flat in one objective (the planner's colliding
+    /// routes all have safety 0): that objective adds nothing to the crowding distance.
+    /// By hand, along 0.5, 1, 2, 3, 4, 6.5, 7, 9 (span 8.5), the members go in the order
+    /// 1, 3, 7, 2, 6.5, 4 (gaps 1.5, 2, 2.5, 3.5, 5, 6 between their neighbours then).
+    #[test]
+    fn two_objective_truncation_of_a_flat_set_by_hand() {
+        let members: Vec<Solution> = [3.0, 0.5, 7.0, 1.0, 6.5, 2.0, 9.0, 4.0]
+            .iter()
+            .map(|&x| sol(vec![x, 0.0], 1.0))
+            .collect();
+        let mut left = vec![0.5, 1.0, 2.0, 3.0, 4.0, 6.5, 7.0, 9.0];
+        for gone in [1.0, 3.0, 7.0, 2.0, 6.5, 4.0] {
+            left.retain(|&x| x != gone);
+            let mut kept = members.clone();
+            truncate_by_crowding(&mut kept, left.len());
+            let xs: Vec<f64> = sorted_objectives_of(&kept).iter().map(|f| f[0]).collect();
+            assert_eq!(xs, left);
+        }
+    }
+
     #[test]
     fn the_last_smallest_distance_is_the_one_removed() {
         assert_eq!(argmin_last(&[3.0, 1.0, 2.0, 1.0, 5.0]), 3);
@@ -1164,10 +1184,11 @@ mod tests {
         #[test]
         fn two_objective_truncation_matches_recomputation(
             xs in prop::collection::btree_set(0u32..10_000, 3..60), capacity in 2usize..20) {
-            // A strictly decreasing front: y = 1 - x^2 style, distinct coordinates.
+            // A strictly decreasing front: y = 1 - x^2 style, distinct coordinates, moved
+            // off 0 (the spans must subtract the least values).
             let members: Vec<Solution> = xs.iter().map(|&x| {
                 let x = x as f64 / 10_000.0;
-                sol(vec![x, (1.0 - x).powi(2)], 0.0)
+                sol(vec![x + 5.0, (1.0 - x).powi(2) - 2.0], 0.0)
             }).collect();
             let mut fast = members.clone();
             truncate_by_crowding(&mut fast, capacity);
