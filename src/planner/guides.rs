@@ -935,19 +935,8 @@ mod tests {
 
     #[test]
     fn lattice_routes_in_every_direction_match_a_plain_dijkstra() {
-        // The door map, and a 30 × 20 map with a quarter of its cells blocked at random
-        // (where a heuristic that overestimates finds longer routes).
-        let mut state = 0x2545_f491_4f6c_dd1du64;
-        let random: Vec<bool> = (0..600)
-            .map(|_| {
-                state = state
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                (state >> 33) % 4 == 0
-            })
-            .collect();
-        let random = ObstacleMap::from_mask(30, 20, &random, 0.5, [1.0, -2.0]).unwrap();
-        for map in [door_map(true), random] {
+        // The door map, and a 30 × 20 map with a quarter of its cells blocked at random.
+        for map in [door_map(true), random_map()] {
             routes_match_dijkstra(&ClearanceLattice::new(&map));
         }
     }
