@@ -1295,6 +1295,65 @@ mod tests {
         }
     }
 
+    /// An open 30 × 12 map at resolution 1 with one obstacle cell, `[x, x + 1] × [y, y + 1]`.
+    fn pillar_map(x: usize, y: usize) -> ObstacleMap {
+        let (w, h) = (30usize, 12usize);
+        let mask: Vec<bool> = (0..w * h).map(|i| i == (h - 1 - y) * w + x).collect();
+        ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+    }
+
+    /// A lattice over the pillar map whose every cell claims a clearance of 100: it
+    /// overstates what the map holds, the way pooled or sampled lattices may, so that
+    /// only the exact segment test decides a candidate's clearance. Its cell centres lie
+    /// on y = 5.5, the row the tests' starts and goals share.
+    fn overstating_lattice() -> ClearanceLattice {
+        let (w, h) = (30, 7);
+        ClearanceLattice {
+            w,
+            h,
+            cell: 1.0,
+            origin: Point::new(0.0, 2.0),
+            clear: vec![100.0; w * h],
+        }
+    }
+
+    /// The fallbacks of a lattice candidate: when the exact segments do not keep the
+    /// threshold `c`, the candidate keeps 0.9 c, else 0.5 c, and is pushed back up to `c`
+    /// where its corridor allows. One level (`c` = the bottleneck = 2, or 1.6), by hand.
+    #[test]
+    fn lattice_candidates_fall_back_to_the_clearance_their_segments_keep() {
+        let lattice = overstating_lattice();
+        let only = |map: &ObstacleMap, start: Point, goal: Point, c: f64| {
+            let mut candidates = lattice_candidates(map, &lattice, c, start, goal, 1);
+            assert_eq!(candidates.len(), 1);
+            let g = candidates.pop().unwrap();
+            assert_eq!((g.points[0], g.points[g.points.len() - 1]), (start, goal));
+            assert!(map.polyline_clearance(&g.points).distance >= g.clearance);
+            g
+        };
+        // The pillar [2, 3] × [5, 6] is 1.9 from a start at (4.9, 5.5): no route from
+        // there keeps 2, so there is nothing to push back up; 0.9 · 2 = 1.8 holds.
+        let near_start = pillar_map(2, 5);
+        let goal = Point::new(28.0, 5.5);
+        let g = only(&near_start, Point::new(4.9, 5.5), goal, 2.0);
+        assert_eq!(g.clearance, 0.9 * 2.0);
+        // At 1.5 from the pillar, 1.8 fails too and 0.5 · 2 = 1 holds.
+        let g = only(&near_start, Point::new(4.5, 5.5), goal, 2.0);
+        assert_eq!(g.clearance, 0.5 * 2.0);
+        // At 0.5, nothing but plain collision-freedom holds.
+        let g = only(&near_start, Point::new(3.5, 5.5), goal, 2.0);
+        assert_eq!(g.clearance, 0.0);
+        // The pillar [14, 15] × [7, 8] is 1.5 from the straight route along y = 5.5 and the
+        // ends are far from it: the route keeps 0.9 · 1.6 = 1.44, not 1.6, and open space
+        // lets it be pushed round the pillar to 1.6.
+        let mid_route = pillar_map(14, 7);
+        let (start, goal) = (Point::new(2.0, 5.5), Point::new(28.0, 5.5));
+        assert_eq!(mid_route.polyline_clearance(&[start, goal]).distance, 1.5);
+        let g = only(&mid_route, start, goal, 1.6);
+        assert_eq!(g.clearance, 1.6);
+        assert!(g.points.len() > 2, "{:?}", g.points);
+    }
+
     #[test]
     fn guides_start_with_the_shortest_route_and_keep_their_clearances() {
         let s_bend = s_bend_map();
