@@ -38,9 +38,12 @@ const INFLATE_LEVELS: usize = 12;
 /// Bisection steps for the largest inflation of the widest guide.
 const INFLATE_BISECTIONS: usize = 6;
 
-/// Most points a guide may have; a longer one is string-pulled at a slightly lower
-/// clearance, and dropped if it stays too long (every guide sets the encoding's
-/// dimension).
+/// Most points a guide may have, or twice the shortest guide's when that is more (a
+/// perfect maze's routes turn hundreds of times, a point per turn); a longer one is
+/// string-pulled at a slightly lower clearance, and dropped if it stays too long (every
+/// guide sets the encoding's dimension). On a 121 × 61 maze of 1-wide corridors the
+/// shortest guide has 375 points and the only safe one, through the corridors' middles,
+/// 426: a fixed 256 left the front at safety 0.
 const MAX_GUIDE_POINTS: usize = 256;
 
 /// A guide is the top of its corridor when the next safer guide is this much longer
@@ -509,12 +512,16 @@ pub fn find_guides(
     );
     guides.extend(corridor);
     for (lattice, candidates) in lattices.iter().zip(per_lattice) {
+        // A candidate near an earlier guide that is at least as safe adds nothing; one
+        // safer than every guide near it is kept (in 1-wide corridors the inflated
+        // guides stop short of the middle, 0.5, which only the lattice route reaches).
         let tol = 0.5 * lattice.cell;
         for candidate in candidates {
             if guides.iter().any(|o| {
-                vertex_distance(&candidate.points, &o.points)
-                    .max(vertex_distance(&o.points, &candidate.points))
-                    < tol
+                o.clearance >= candidate.clearance
+                    && vertex_distance(&candidate.points, &o.points)
+                        .max(vertex_distance(&o.points, &candidate.points))
+                        < tol
             }) {
                 continue;
             }
@@ -569,7 +576,8 @@ pub fn find_guides(
         .map(|&(_, i, next)| knee_tops(map, &guides[i], next + coarsest, end_clearance))
         .collect();
     guides.extend(tops.into_iter().flatten());
-    let mut guides = short_enough(map, guides, MAX_GUIDE_POINTS);
+    let limit = MAX_GUIDE_POINTS.max(2 * guides.first().map_or(0, |g| g.points.len()));
+    let mut guides = short_enough(map, guides, limit);
     // Shortest first, then by clearance.
     guides.sort_by(|a, b| a.clearance.total_cmp(&b.clearance));
     Guides { guides, bottleneck }
@@ -614,7 +622,9 @@ fn short_enough(map: &ObstacleMap, guides: Vec<Guide>, max_points: usize) -> Vec
 
 /// The shortest guide's own corridor at rising clearances (see `polish::inflate`), spaced
 /// quadratically up to `top` (dense near 0, where corridors are narrow): the shortest routes
-/// at small clearances, which the lattice's coarse thresholds miss. When the corridor holds
+/// at small clearances, which the lattice's coarse thresholds miss. A level the shortest
+/// route cannot be pushed to starts from the level below instead; the first level neither
+/// reaches ends the list. When the corridor holds
 /// at `top` (the lattice's bottleneck, a lower bound: pooled blocks lose up to a block's
 /// half-diagonal), its own top may lie above, up to `end_clearance`, the endpoints'.
 fn shortest_corridor(
@@ -626,7 +636,11 @@ fn shortest_corridor(
     let mut out: Vec<Guide> = Vec::new();
     for k in 1..=INFLATE_LEVELS {
         let c = top * (k as f64 / INFLATE_LEVELS as f64).powi(2);
-        let Some(points) = super::polish::inflate(map, shortest, c).map(|p| pull(map, &p, c))
+        // From the shortest route, else (a long winding route the pushes do not settle)
+        // from the level below, which is already most of the way there.
+        let raise =
+            |route: &[Point]| super::polish::inflate(map, route, c).map(|p| pull(map, &p, c));
+        let Some(points) = raise(shortest).or_else(|| out.last().and_then(|g| raise(&g.points)))
         else {
             return out;
         };
@@ -768,7 +782,7 @@ fn inflate_to_top(map: &ObstacleMap, guide: &Guide, hi: f64, levels: usize) -> V
 mod tests {
     use super::*;
     use crate::planner::polish::keeps;
-    use crate::planner::test_maps::{s_bend_ends, s_bend_map, s_bend_touching};
+    use crate::planner::test_maps::{perfect_maze, s_bend_ends, s_bend_map, s_bend_touching};
 
     #[test]
     fn corner_lattice_clearance_is_exact() {
@@ -1245,6 +1259,71 @@ mod tests {
         assert!(inflate_to_top(&map, &too_wide, 10.0, 3).is_empty());
     }
 
+    /// On Moving AI's random-32-32-20 map, corner to corner, the shortest route cannot be
+    /// pushed to the corridor's fifth level (0.087; its winding, cornered route makes the
+    /// pushes stall), but each level's guide can be pushed to the next: the corridor goes
+    /// on from the level below, up to the tenth (0.347), where the old rule stopped at the
+    /// fourth (measured).
+    #[test]
+    fn the_shortest_corridor_goes_on_from_the_level_below() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/maps/movingai/random-32-32-20.map"
+        );
+        let map = ObstacleMap::load(path).unwrap();
+        let (start, goal) = (Point::new(2.5, 1.5), Point::new(31.5, 31.5));
+        let graph = VisibilityGraph::new(&map);
+        let shortest = graph.shortest_path(start, goal).unwrap();
+        let top = 0.5;
+        let level = |k: usize| top * (k as f64 / INFLATE_LEVELS as f64).powi(2);
+        let direct = (1..=INFLATE_LEVELS)
+            .take_while(|&k| super::super::polish::inflate(&map, &shortest, level(k)).is_some())
+            .count();
+        assert_eq!(direct, 4);
+        let corridor = shortest_corridor(&map, &shortest, top, top);
+        let c: Vec<f64> = corridor.iter().map(|g| g.clearance).collect();
+        assert_eq!(c, (1..=10).map(level).collect::<Vec<_>>());
+        assert_keep_their_clearances(&map, &corridor);
+        // Each level from the shortest route where it can, else from the level below.
+        for (k, g) in corridor.iter().enumerate() {
+            let from = |r: &[Point]| {
+                super::super::polish::inflate(&map, r, g.clearance)
+                    .map(|p| pull(&map, &p, g.clearance))
+            };
+            let expected = from(&shortest).or_else(|| from(&corridor[k - 1].points));
+            assert_eq!(expected.as_ref(), Some(&g.points), "level {}", k + 1);
+        }
+    }
+
+    /// A perfect maze of 1-wide corridors, 60 × 30 cells (121 × 61): the shortest route
+    /// turns at hundreds of corners, and the safe guide through the corridors' middles
+    /// (clearance 0.5, the largest any route has) has more than `MAX_GUIDE_POINTS`
+    /// points. It is kept (the limit is twice the shortest guide's points); with the fixed
+    /// limit no guide above clearance 0 was left, and the front stopped at safety 0.
+    #[test]
+    fn a_mazes_safe_guide_is_kept_however_many_turns_it_has() {
+        let map = perfect_maze(60, 30, 14);
+        let (start, goal) = (Point::new(1.5, 1.5), Point::new(119.5, 59.5));
+        let graph = VisibilityGraph::new(&map);
+        let guides = find_guides(&graph, start, goal, 8).guides;
+        let (shortest, safest) = (&guides[0], &guides[guides.len() - 1]);
+        assert!(
+            shortest.points.len() > MAX_GUIDE_POINTS / 2,
+            "{}",
+            shortest.points.len()
+        );
+        assert_eq!(safest.clearance, 0.5);
+        assert!(
+            safest.points.len() > MAX_GUIDE_POINTS,
+            "{}",
+            safest.points.len()
+        );
+        assert!(guides
+            .iter()
+            .all(|g| g.points.len() <= 2 * shortest.points.len()));
+        assert_keep_their_clearances(&map, &guides);
+    }
+
     #[test]
     fn the_shortest_corridor_is_inflated_at_quadratically_spaced_clearances() {
         let map = s_bend_map();
@@ -1394,6 +1473,10 @@ mod tests {
                 })
                 .fold(0.0, f64::max);
             assert_eq!(guides.bottleneck, bottleneck);
+            // No guide twice (a copy only adds a dimension to the encoding).
+            for (i, g) in guides.guides.iter().enumerate() {
+                assert!(!guides.guides[..i].contains(g), "{g:?} twice");
+            }
             let mut previous = 0.0;
             for g in &guides.guides {
                 assert!(g.clearance >= previous, "not sorted by clearance");
@@ -1453,8 +1536,9 @@ mod tests {
     }
 
     /// Replays the dropping of near-duplicates: a lattice candidate within half a lattice
-    /// cell (vertex distance, both ways) of the shortest guide, its corridor's guides or
-    /// an earlier kept candidate is not among the guides; every other one is.
+    /// cell (vertex distance, both ways) of a guide at least as safe (the shortest guide,
+    /// its corridor's guides or an earlier kept candidate) is not among the guides; every
+    /// other one is, including some near only less safe guides.
     #[test]
     fn lattice_candidates_near_an_earlier_guide_are_dropped() {
         let random = random_map();
@@ -1466,7 +1550,7 @@ mod tests {
             (&door, Point::new(2.0, 3.0), Point::new(15.0, 0.5)),
             (&s_bend, s0, g0),
         ];
-        let (mut kept, mut dropped) = (0, 0);
+        let (mut kept, mut dropped, mut safer) = (0, 0, 0);
         for (map, start, goal) in cases {
             let graph = VisibilityGraph::new(map);
             let guides = find_guides(&graph, start, goal, 8);
@@ -1493,11 +1577,15 @@ mod tests {
             });
             for (l, &bl) in lattices.iter().zip(&b) {
                 for candidate in lattice_candidates(map, l, bl, start, goal, 8) {
-                    let near = earlier.iter().any(|o| {
+                    let close = |o: &Guide| {
                         vertex_distance(&candidate.points, &o.points)
                             .max(vertex_distance(&o.points, &candidate.points))
                             < 0.5 * l.cell
-                    });
+                    };
+                    let near = earlier
+                        .iter()
+                        .any(|o| o.clearance >= candidate.clearance && close(o));
+                    safer += usize::from(!near && earlier.iter().any(close));
                     let listed = guides.guides.iter().any(|g| g.points == candidate.points);
                     // (A dropped candidate may have the very points of an earlier guide.)
                     let copy = earlier.iter().any(|o| o.points == candidate.points);
@@ -1511,7 +1599,10 @@ mod tests {
                 }
             }
         }
-        assert!(kept >= 3 && dropped >= 3, "{kept} kept, {dropped} dropped");
+        assert!(
+            kept >= 3 && dropped >= 3 && safer >= 1,
+            "{kept} kept ({safer} near less safe guides), {dropped} dropped"
+        );
     }
 
     /// A wall across a 60 × 40 map with three gaps: 2 wide on the start–goal line, 5 wide

@@ -29,3 +29,49 @@ pub(crate) fn s_bend_touching() -> [Point; 4] {
     let (start, goal) = s_bend_ends();
     [start, Point::new(26.0, 8.0), Point::new(30.0, 18.0), goal]
 }
+
+/// A perfect maze (one route between any two cells, no loops) of `cells_w × cells_h`
+/// cells with corridors 1 wide and walls 1 thick, on a `(2 cells_w + 1) × (2 cells_h + 1)`
+/// map at resolution 1, carved by a depth-first search whose choices come from `seed`.
+/// Cell `(i, j)` is the free square `[2i + 1, 2i + 2] × [2j + 1, 2j + 2]`; the corridors'
+/// half-width, 0.5, is the largest clearance of any route.
+pub(crate) fn perfect_maze(cells_w: usize, cells_h: usize, seed: u64) -> ObstacleMap {
+    let (w, h) = (2 * cells_w + 1, 2 * cells_h + 1);
+    // free[y * w + x], y upwards.
+    let mut free = vec![false; w * h];
+    let mut state = seed;
+    let mut next = |n: usize| {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((state >> 33) % n as u64) as usize
+    };
+    let mut seen = vec![false; cells_w * cells_h];
+    let mut stack = vec![(0usize, 0usize)];
+    seen[0] = true;
+    free[w + 1] = true;
+    while let Some(&(i, j)) = stack.last() {
+        let options: Vec<(usize, usize)> = [(1i64, 0i64), (-1, 0), (0, 1), (0, -1)]
+            .iter()
+            .map(|&(di, dj)| (i as i64 + di, j as i64 + dj))
+            .filter(|&(a, b)| a >= 0 && b >= 0 && a < cells_w as i64 && b < cells_h as i64)
+            .map(|(a, b)| (a as usize, b as usize))
+            .filter(|&(a, b)| !seen[b * cells_w + a])
+            .collect();
+        if options.is_empty() {
+            stack.pop();
+            continue;
+        }
+        let (a, b) = options[next(options.len())];
+        seen[b * cells_w + a] = true;
+        free[(2 * b + 1) * w + 2 * a + 1] = true;
+        // The wall cell between the two cells.
+        free[(j + b + 1) * w + i + a + 1] = true;
+        stack.push((a, b));
+    }
+    // Row 0 is the top row.
+    let mask: Vec<bool> = (0..w * h)
+        .map(|k| !free[(h - 1 - k / w) * w + k % w])
+        .collect();
+    ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+}
