@@ -512,17 +512,19 @@ pub fn find_guides(
     );
     guides.extend(corridor);
     for (lattice, candidates) in lattices.iter().zip(per_lattice) {
-        // A candidate near an earlier guide that is at least as safe adds nothing; one
-        // safer than every guide near it is kept (in 1-wide corridors the inflated
-        // guides stop short of the middle, 0.5, which only the lattice route reaches).
+        // A candidate near an earlier guide adds little, unless it is safer than every
+        // guide so far: in 1-wide corridors the inflated guides stop short of the middle,
+        // 0.5, which only the lattice route reaches.
         let tol = 0.5 * lattice.cell;
         for candidate in candidates {
-            if guides.iter().any(|o| {
-                o.clearance >= candidate.clearance
-                    && vertex_distance(&candidate.points, &o.points)
+            let safest = guides.iter().map(|g| g.clearance).fold(0.0, f64::max);
+            if candidate.clearance <= safest
+                && guides.iter().any(|o| {
+                    vertex_distance(&candidate.points, &o.points)
                         .max(vertex_distance(&o.points, &candidate.points))
                         < tol
-            }) {
+                })
+            {
                 continue;
             }
             guides.push(candidate);
@@ -1536,9 +1538,9 @@ mod tests {
     }
 
     /// Replays the dropping of near-duplicates: a lattice candidate within half a lattice
-    /// cell (vertex distance, both ways) of a guide at least as safe (the shortest guide,
-    /// its corridor's guides or an earlier kept candidate) is not among the guides; every
-    /// other one is, including some near only less safe guides.
+    /// cell (vertex distance, both ways) of an earlier guide (the shortest guide, its
+    /// corridor's guides or an earlier kept candidate) is not among the guides unless it
+    /// is safer than all of them; every other one is.
     #[test]
     fn lattice_candidates_near_an_earlier_guide_are_dropped() {
         let random = random_map();
@@ -1582,9 +1584,8 @@ mod tests {
                             .max(vertex_distance(&o.points, &candidate.points))
                             < 0.5 * l.cell
                     };
-                    let near = earlier
-                        .iter()
-                        .any(|o| o.clearance >= candidate.clearance && close(o));
+                    let safest = earlier.iter().map(|g| g.clearance).fold(0.0, f64::max);
+                    let near = candidate.clearance <= safest && earlier.iter().any(close);
                     safer += usize::from(!near && earlier.iter().any(close));
                     let listed = guides.guides.iter().any(|g| g.points == candidate.points);
                     // (A dropped candidate may have the very points of an earlier guide.)
@@ -1601,7 +1602,7 @@ mod tests {
         }
         assert!(
             kept >= 3 && dropped >= 3 && safer >= 1,
-            "{kept} kept ({safer} near less safe guides), {dropped} dropped"
+            "{kept} kept ({safer} near an earlier guide but the safest), {dropped} dropped"
         );
     }
 
