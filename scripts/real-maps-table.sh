@@ -13,6 +13,7 @@ rows=(
   "maps/real/rooms.png 6.5,6.5 113.5,113.5 187.054"
   "maps/real/warehouse.png 6.5,6.5 153.5,93.5 1051.882"
   "maps/real/maze.png 4.5,4.5 95.5,95.5 364.953"
+  "maps/real/narrow-maze.png 1.5,1.5 119.5,59.5 1120.000"
   "maps/real/office.yaml -7.975,-2.975 47.025,42.025 89.017"
   "maps/movingai/random-32-32-20.map 2.5,1.5 31.5,31.5 -"
   "maps/movingai/Boston_0_256.map 125.5,254.5 26.5,22.5 376.41125488"

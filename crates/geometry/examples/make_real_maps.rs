@@ -9,6 +9,8 @@
 //! * `maze.png` (101 × 101): a perfect maze (one route between any two corridor cells),
 //!   corridors 5 cells wide and walls 2 (the right and top outer walls 3), carved by a
 //!   depth-first search driven by a seeded SplitMix64.
+//! * `narrow-maze.png` (121 × 61): a perfect maze of 60 × 30 corridor cells, corridors and
+//!   walls 1 cell wide, by the same search: every route turns at hundreds of corners.
 //! * `office.png` + `office.yaml` (1200 × 1000 at 0.05 m, origin [-10, -5]): a ROS
 //!   map_server map of an office floor: offices along two corridors, walls 4 cells thick,
 //!   doors, desks and cabinets, an open-plan area with desk clusters; unknown (grey 205)
@@ -113,6 +115,8 @@ pub struct Made {
     pub goal: [f64; 2],
     /// One line on what the map is.
     pub what: &'static str,
+    /// Free cells around the suggested start and goal, each way (a 1-wide corridor has 0).
+    pub margin: usize,
 }
 
 impl Made {
@@ -169,6 +173,7 @@ pub fn rooms() -> Made {
         start: [6.5, 6.5],
         goal: [113.5, 113.5],
         what: "3 x 3 rooms, walls 2 cells thick, one 4-cell door per wall between neighbouring rooms, near alternating ends",
+        margin: MARGIN_CELLS,
     }
 }
 
@@ -206,6 +211,56 @@ pub fn warehouse() -> Made {
         start: [6.5, 6.5],
         goal: [153.5, 93.5],
         what: "seven shelf rows (4 cells deep, 8-cell aisles), cross aisles only at alternating ends, pallets on the dock",
+        margin: MARGIN_CELLS,
+    }
+}
+
+/// Knocks out the walls of a perfect maze (one route between any two corridor cells) over
+/// `cols × rows` corridor cells, each `corridor` wide, the one of index `i` starting at
+/// `lo(i)` and the next `pitch` further: a depth-first search with an explicit stack,
+/// neighbours in a random order drawn from `seed`.
+fn carve_perfect_maze(
+    r: &mut Raster,
+    cols: usize,
+    rows: usize,
+    lo: impl Fn(usize) -> usize,
+    corridor: usize,
+    pitch: usize,
+    seed: u64,
+) {
+    let mut rng = Rng(seed);
+    let mut seen = vec![false; cols * rows];
+    let mut stack = vec![(0usize, 0usize)];
+    seen[0] = true;
+    while let Some(&(i, j)) = stack.last() {
+        let mut next: Vec<(usize, usize)> = Vec::with_capacity(4);
+        if i > 0 {
+            next.push((i - 1, j));
+        }
+        if i + 1 < cols {
+            next.push((i + 1, j));
+        }
+        if j > 0 {
+            next.push((i, j - 1));
+        }
+        if j + 1 < rows {
+            next.push((i, j + 1));
+        }
+        next.retain(|&(a, b)| !seen[b * cols + a]);
+        if next.is_empty() {
+            stack.pop();
+            continue;
+        }
+        let (a, b) = next[rng.range(0, next.len())];
+        seen[b * cols + a] = true;
+        // Knock out the wall between (i, j) and (a, b).
+        let (x0, y0) = (lo(i.min(a)), lo(j.min(b)));
+        if a != i {
+            r.fill(x0 + corridor, y0, x0 + pitch, y0 + corridor, FREE);
+        } else {
+            r.fill(x0, y0 + corridor, x0 + corridor, y0 + pitch, FREE);
+        }
+        stack.push((a, b));
     }
 }
 
@@ -222,41 +277,7 @@ pub fn maze() -> Made {
             r.fill(lo(i), lo(j), lo(i) + 5, lo(j) + 5, FREE);
         }
     }
-    // Depth-first search with an explicit stack; neighbours in a random order.
-    let mut rng = Rng(MAZE_SEED);
-    let mut seen = vec![false; cells * cells];
-    let mut stack = vec![(0usize, 0usize)];
-    seen[0] = true;
-    while let Some(&(i, j)) = stack.last() {
-        let mut next: Vec<(usize, usize)> = Vec::with_capacity(4);
-        if i > 0 {
-            next.push((i - 1, j));
-        }
-        if i + 1 < cells {
-            next.push((i + 1, j));
-        }
-        if j > 0 {
-            next.push((i, j - 1));
-        }
-        if j + 1 < cells {
-            next.push((i, j + 1));
-        }
-        next.retain(|&(a, b)| !seen[b * cells + a]);
-        if next.is_empty() {
-            stack.pop();
-            continue;
-        }
-        let (a, b) = next[rng.range(0, next.len())];
-        seen[b * cells + a] = true;
-        // Knock out the wall between (i, j) and (a, b).
-        let (x0, y0) = (lo(i.min(a)), lo(j.min(b)));
-        if a != i {
-            r.fill(x0 + 5, y0, x0 + pitch, y0 + 5, FREE);
-        } else {
-            r.fill(x0, y0 + 5, x0 + 5, y0 + pitch, FREE);
-        }
-        stack.push((a, b));
-    }
+    carve_perfect_maze(&mut r, cells, cells, lo, 5, pitch, MAZE_SEED);
     Made {
         name: "maze",
         raster: r,
@@ -265,6 +286,36 @@ pub fn maze() -> Made {
         start: [4.5, 4.5],
         goal: [95.5, 95.5],
         what: "perfect maze of 14 x 14 corridor cells (corridors 5 wide, walls 2; right and top outer walls 3), seeded depth-first search",
+        margin: MARGIN_CELLS,
+    }
+}
+
+/// Seed of the narrow maze's generator.
+pub const NARROW_MAZE_SEED: u64 = 20_261_221;
+
+/// A perfect maze of 1-wide corridors and 1-thick walls, 121 × 61: 60 × 30 corridor
+/// cells. Every route turns at hundreds of corners, and the safest keeps 0.5, the
+/// corridors' half-width.
+pub fn narrow_maze() -> Made {
+    let (cols, rows) = (60usize, 30usize);
+    let (w, h) = (2 * cols + 1, 2 * rows + 1);
+    let mut r = Raster::new(w, h, WALL);
+    let lo = |i: usize| 1 + 2 * i;
+    for j in 0..rows {
+        for i in 0..cols {
+            r.fill(lo(i), lo(j), lo(i) + 1, lo(j) + 1, FREE);
+        }
+    }
+    carve_perfect_maze(&mut r, cols, rows, lo, 1, 2, NARROW_MAZE_SEED);
+    Made {
+        name: "narrow-maze",
+        raster: r,
+        resolution: 1.0,
+        origin: [0.0, 0.0],
+        start: [1.5, 1.5],
+        goal: [119.5, 59.5],
+        what: "perfect maze of 60 x 30 corridor cells (corridors 1 wide, walls 1), seeded depth-first search",
+        margin: 0,
     }
 }
 
@@ -376,12 +427,13 @@ pub fn office() -> Made {
         start: [-7.975, -2.975],
         goal: [47.025, 42.025],
         what: "ROS map of an office floor (60 m x 50 m at 0.05 m): 45 offices on two corridors, walls 4 cells, 1 m doors, desks, cabinets, an open-plan area; unknown outside",
+        margin: MARGIN_CELLS,
     }
 }
 
 /// All four maps.
 pub fn all() -> Vec<Made> {
-    vec![rooms(), warehouse(), maze(), office()]
+    vec![rooms(), warehouse(), maze(), narrow_maze(), office()]
 }
 
 /// The ROS YAML written beside `office.png`.
@@ -479,15 +531,16 @@ pub fn octile_length(m: &Made, from: (usize, usize), to: (usize, usize)) -> Opti
     None
 }
 
-/// Free cells needed around the suggested start and goal (in cells, each way).
+/// Free cells needed around the suggested start and goal (in cells, each way), on every
+/// map but the narrow maze.
 pub const MARGIN_CELLS: usize = 2;
 
 /// Checks a made map: start and goal free with a margin, and joined by free space.
 pub fn check(m: &Made) {
     for p in [m.start, m.goal] {
         let (cx, cy) = m.cell_of(p);
-        for y in cy - MARGIN_CELLS..=cy + MARGIN_CELLS {
-            for x in cx - MARGIN_CELLS..=cx + MARGIN_CELLS {
+        for y in cy - m.margin..=cy + m.margin {
+            for x in cx - m.margin..=cx + m.margin {
                 assert!(
                     !m.blocked(x, y),
                     "{}: cell ({x}, {y}) near {p:?} is blocked",
@@ -581,8 +634,8 @@ fn main() {
 const README_HEAD: &str = "# Made-up real-world maps
 
 Maps shaped like the places a mobile robot works in, where routes must wind: rooms joined
-by off-centre doors, warehouse aisles joined only at alternating ends, a maze, and an office
-floor as a ROS map_server map. Black is obstacle, white free; in `office.png` grey 205 is
+by off-centre doors, warehouse aisles joined only at alternating ends, two mazes (one of
+1-wide corridors), and an office floor as a ROS map_server map. Black is obstacle, white free; in `office.png` grey 205 is
 unknown (outside the building), which the ROS loader counts as obstacle, and 254 is free.
 
 | file | cells | resolution | obstacle cells | suggested start | suggested goal | octile length | what |
@@ -592,7 +645,7 @@ unknown (outside the building), which the ROS loader counts as obstacle, and 254
 const README_TAIL: &str = "
 Start and goal are world coordinates (origin bottom-left, y up; for the office, metres in
 the ROS frame), cell centres near opposite corners, free with at least 2 free cells around
-them. *Octile length* is the shortest 8-connected path between their cells' centres that
+them (in the narrow maze, the corner cells of its 1-wide corridors). *Octile length* is the shortest 8-connected path between their cells' centres that
 never cuts a blocked cell's corner (diagonal √2), in world units, like a Moving AI
 scenario's `optimal_length`: such a path is collision-free, so the best any-angle route is
 never longer.

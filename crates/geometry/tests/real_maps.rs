@@ -17,10 +17,11 @@ fn real_dir() -> std::path::PathBuf {
 }
 
 /// Obstacle cells of each committed map (unknown counts as obstacle in the office).
-const OBSTACLE_CELLS: [(&str, usize); 4] = [
+const OBSTACLE_CELLS: [(&str, usize); 5] = [
     ("rooms", 1760),
     ("warehouse", 5272),
     ("maze", 3351),
+    ("narrow-maze", 3782),
     ("office", 211_600),
 ];
 
@@ -113,8 +114,10 @@ fn suggested_start_and_goal_are_free_joined_and_not_in_line_of_sight() {
         for p in [s, g] {
             assert!(map.point_in_box(p), "{}: {p} outside", m.name);
             assert!(!map.point_in_obstacle(p), "{}: {p} in an obstacle", m.name);
+            // At least a cell from the walls, or half a cell in a 1-wide corridor.
+            let least = if m.margin == 0 { 0.5 } else { 1.0 } * m.resolution;
             assert!(
-                map.segment_clearance(p, p).distance >= m.resolution,
+                map.segment_clearance(p, p).distance >= least,
                 "{}: {p}",
                 m.name
             );
@@ -159,6 +162,16 @@ fn maze_is_perfect() {
     let map = load(&m);
     // The corridors are one free region (one hole in the walls), and a loop of corridors
     // would cut off an island of wall: one wall region means no loop.
+    assert_eq!(map.stats().regions, 1, "the walls form one region");
+    assert_eq!(map.stats().holes, 1, "the corridors form one free region");
+}
+
+#[test]
+fn narrow_maze_is_perfect() {
+    // 60 x 30 corridor cells of 1 x 1 and, in a spanning tree, 1799 openings of 1 x 1.
+    let m = make_real_maps::narrow_maze();
+    assert_eq!(m.obstacle_cells(), 121 * 61 - (1800 + 1799));
+    let map = load(&m);
     assert_eq!(map.stats().regions, 1, "the walls form one region");
     assert_eq!(map.stats().holes, 1, "the corridors form one free region");
 }
