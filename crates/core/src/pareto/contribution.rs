@@ -286,6 +286,47 @@ mod tests {
     }
 
     #[test]
+    fn extremes_are_the_first_holders_of_each_objectives_minimum() {
+        // Member 0 holds objective 0's minimum alone, 1 and 3 tie on objective 1's (the
+        // first, 1, is taken), 2 holds objective 2's; 4 holds every maximum.
+        let scaled = [
+            vec![0.0, 0.4, 0.5],
+            vec![0.2, 0.0, 0.3],
+            vec![0.3, 0.2, 0.0],
+            vec![0.1, 0.0, 0.9],
+            vec![1.0, 1.0, 1.0],
+        ];
+        assert_eq!(extremes(&scaled, 3), [true, true, true, false, false]);
+        // Two objectives: the two ends of the front.
+        let front = [vec![0.5, 0.5], vec![1.0, 0.0], vec![0.0, 1.0]];
+        assert_eq!(extremes(&front, 2), [false, true, true]);
+    }
+
+    #[test]
+    fn an_extreme_with_the_smallest_contribution_is_kept() {
+        // Scaled, reference 2: (0, 1)'s exclusive box is [0, 0.01] x [1, 2] = 0.01, the
+        // smallest of all (the middle points': 0.49 x 0.7 and 0.5 x 0.1); the truncation
+        // to 3 still keeps it, and drops (0.5, 0.2), whose box is 0.5 x 0.1 = 0.05.
+        let mut set = vec![
+            sol(vec![0.0, 1.0]),
+            sol(vec![0.01, 0.3]),
+            sol(vec![0.5, 0.2]),
+            sol(vec![1.0, 0.0]),
+        ];
+        let scaled = scaled_objectives(&set).unwrap();
+        let alive = [true; 4];
+        let c: Vec<f64> = (0..4)
+            .map(|i| contribution(&scaled, &alive, i, 2))
+            .collect();
+        assert!((c[0] - 0.01).abs() < 1e-12, "{c:?}");
+        assert!((c[2] - 0.05).abs() < 1e-12, "{c:?}");
+        assert!(c[0] < c[1] && c[0] < c[2] && c[0] < c[3], "{c:?}");
+        assert!(truncate_by_hypervolume(&mut set, 3));
+        let kept: Vec<Vec<f64>> = set.iter().map(|s| s.objectives.clone()).collect();
+        assert_eq!(kept, [vec![0.0, 1.0], vec![0.01, 0.3], vec![1.0, 0.0]]);
+    }
+
+    #[test]
     fn drops_one_of_two_near_twins_and_keeps_extremes() {
         // (0.45, 0.55, 0) and (0.5, 0.5, 0) each add only a sliver next to the other; the
         // extremes and the lone (0.6, 0.6, -1) stay.
