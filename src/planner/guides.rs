@@ -41,9 +41,9 @@ const INFLATE_BISECTIONS: usize = 6;
 /// Most points a guide may have, or twice the shortest guide's when that is more (a
 /// perfect maze's routes turn hundreds of times, a point per turn); a longer one is
 /// string-pulled at a slightly lower clearance, and dropped if it stays too long (every
-/// guide sets the encoding's dimension). On a 121 × 61 maze of 1-wide corridors the
-/// shortest guide has 375 points and the only safe one, through the corridors' middles,
-/// 426: a fixed 256 left the front at safety 0.
+/// guide sets the encoding's dimension). On `maps/real/narrow-maze.png` (1-wide
+/// corridors) the shortest guide has 330 points and the only safe one, through the
+/// corridors' middles, 374: a fixed 256 left the front at safety 0.
 const MAX_GUIDE_POINTS: usize = 256;
 
 /// A guide is the top of its corridor when the next safer guide is this much longer
