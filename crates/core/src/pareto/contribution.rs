@@ -302,6 +302,35 @@ mod tests {
         assert_eq!(extremes(&front, 2), [false, true, true]);
     }
 
+    /// A constant objective (routes all at a capped safety, say) scales to 0, so every
+    /// contribution is the other two objectives' times the reference's depth, 2: the
+    /// truncation keeps what it keeps without that objective. Member 0 (protected as the
+    /// first holder of the constant objective's minimum) is the first objective's
+    /// minimum too.
+    #[test]
+    fn a_constant_objective_truncates_as_the_other_two() {
+        let points = [
+            (0.0, 1.0),
+            (0.1, 0.62),
+            (0.15, 0.6),
+            (0.4, 0.35),
+            (0.7, 0.2),
+            (0.72, 0.19),
+            (1.0, 0.0),
+        ];
+        let flat: Vec<Solution> = points.iter().map(|&(a, b)| sol(vec![a, b, 3.0])).collect();
+        let plane: Vec<Solution> = points.iter().map(|&(a, b)| sol(vec![a, b])).collect();
+        for capacity in 2..points.len() {
+            let (mut f, mut p) = (flat.clone(), plane.clone());
+            assert!(truncate_by_hypervolume(&mut f, capacity));
+            assert!(truncate_by_hypervolume(&mut p, capacity));
+            let kept: Vec<&[f64]> = f.iter().map(|s| &s.objectives[..2]).collect();
+            let want: Vec<&[f64]> = p.iter().map(|s| &s.objectives[..]).collect();
+            assert_eq!(kept, want, "capacity {capacity}");
+            assert!(f.iter().all(|s| s.objectives[2] == 3.0));
+        }
+    }
+
     #[test]
     fn an_extreme_with_the_smallest_contribution_is_kept() {
         // Scaled, reference 2: (0, 1)'s exclusive box is [0, 0.01] x [1, 2] = 0.01, the
