@@ -215,10 +215,11 @@ pub fn warehouse() -> Made {
     }
 }
 
-/// Knocks out the walls of a perfect maze (one route between any two corridor cells) over
-/// `cols × rows` corridor cells, each `corridor` wide, the one of index `i` starting at
-/// `lo(i)` and the next `pitch` further: a depth-first search with an explicit stack,
-/// neighbours in a random order drawn from `seed`.
+/// Carves a perfect maze (one route between any two corridor cells) of `cols × rows`
+/// square corridor cells, each `corridor` wide, the one of index `i` starting at `lo(i)`
+/// and the next `pitch` further: the cells, then the openings a depth-first search with
+/// an explicit stack knocks through the walls, neighbours in a random order drawn from
+/// `seed`.
 fn carve_perfect_maze(
     r: &mut Raster,
     cols: usize,
@@ -228,6 +229,11 @@ fn carve_perfect_maze(
     pitch: usize,
     seed: u64,
 ) {
+    for j in 0..rows {
+        for i in 0..cols {
+            r.fill(lo(i), lo(j), lo(i) + corridor, lo(j) + corridor, FREE);
+        }
+    }
     let mut rng = Rng(seed);
     let mut seen = vec![false; cols * rows];
     let mut stack = vec![(0usize, 0usize)];
@@ -272,11 +278,6 @@ pub fn maze() -> Made {
     let (n, cells, pitch) = (101usize, 14usize, 7usize);
     let mut r = Raster::new(n, n, WALL);
     let lo = |i: usize| 2 + pitch * i; // first cell of corridor i
-    for j in 0..cells {
-        for i in 0..cells {
-            r.fill(lo(i), lo(j), lo(i) + 5, lo(j) + 5, FREE);
-        }
-    }
     carve_perfect_maze(&mut r, cells, cells, lo, 5, pitch, MAZE_SEED);
     Made {
         name: "maze",
@@ -301,11 +302,6 @@ pub fn narrow_maze() -> Made {
     let (w, h) = (2 * cols + 1, 2 * rows + 1);
     let mut r = Raster::new(w, h, WALL);
     let lo = |i: usize| 1 + 2 * i;
-    for j in 0..rows {
-        for i in 0..cols {
-            r.fill(lo(i), lo(j), lo(i) + 1, lo(j) + 1, FREE);
-        }
-    }
     carve_perfect_maze(&mut r, cols, rows, lo, 1, 2, NARROW_MAZE_SEED);
     Made {
         name: "narrow-maze",
