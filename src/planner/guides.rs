@@ -285,6 +285,13 @@ impl ClearanceLattice {
         None
     }
 
+    /// [`bottleneck`](Self::bottleneck) between the cells of two world points, 0 when
+    /// they are not connected.
+    fn bottleneck_between(&self, start: Point, goal: Point) -> f64 {
+        self.bottleneck(self.cell_of(start), self.cell_of(goal))
+            .unwrap_or(0.0)
+    }
+
     /// The shortest 8-connected lattice route from `s` to `g` through cells of clearance at
     /// least `c` (A* with the octile distance, exact for 8-connected steps, as heuristic;
     /// ties go to the deeper node), as cell indices.
@@ -481,16 +488,10 @@ pub fn find_guides(
     }
     let bottlenecks: Vec<f64> = lattices
         .par_iter()
-        .map(|l| {
-            l.bottleneck(l.cell_of(start), l.cell_of(goal))
-                .unwrap_or(0.0)
-        })
+        .map(|l| l.bottleneck_between(start, goal))
         .collect();
     let bottleneck = bottlenecks.iter().copied().fold(0.0, f64::max);
-    let end_clearance = map
-        .segment_clearance(start, start)
-        .distance
-        .min(map.segment_clearance(goal, goal).distance);
+    let end_clearance = end_clearance(map, start, goal);
     // The shortest guide's corridor and each lattice's candidates are independent work
     // (only the dropping of near-duplicates below depends on the guides before), so they
     // run in parallel and are then taken in the fixed order: the same guides on any
@@ -516,8 +517,8 @@ pub fn find_guides(
         // guide so far: in 1-wide corridors the inflated guides stop short of the middle,
         // 0.5, which only the lattice route reaches.
         let tol = 0.5 * lattice.cell;
+        let mut safest = guides.iter().map(|g| g.clearance).fold(0.0, f64::max);
         for candidate in candidates {
-            let safest = guides.iter().map(|g| g.clearance).fold(0.0, f64::max);
             if candidate.clearance <= safest
                 && guides.iter().any(|o| {
                     vertex_distance(&candidate.points, &o.points)
@@ -527,6 +528,7 @@ pub fn find_guides(
             {
                 continue;
             }
+            safest = safest.max(candidate.clearance);
             guides.push(candidate);
         }
     }
@@ -734,6 +736,14 @@ fn lattice_candidates(
         });
     }
     out
+}
+
+/// The clearance of the nearer of `start` and `goal` to an obstacle: no route between
+/// them keeps more.
+fn end_clearance(map: &ObstacleMap, start: Point, goal: Point) -> f64 {
+    map.segment_clearance(start, start)
+        .distance
+        .min(map.segment_clearance(goal, goal).distance)
 }
 
 /// The length of a polyline.
@@ -1469,10 +1479,7 @@ mod tests {
             ];
             let bottleneck = lattices
                 .iter()
-                .map(|l| {
-                    l.bottleneck(l.cell_of(start), l.cell_of(goal))
-                        .unwrap_or(0.0)
-                })
+                .map(|l| l.bottleneck_between(start, goal))
                 .fold(0.0, f64::max);
             assert_eq!(guides.bottleneck, bottleneck);
             // No guide twice (a copy only adds a dimension to the encoding).
@@ -1563,15 +1570,9 @@ mod tests {
             ];
             let b: Vec<f64> = lattices
                 .iter()
-                .map(|l| {
-                    l.bottleneck(l.cell_of(start), l.cell_of(goal))
-                        .unwrap_or(0.0)
-                })
+                .map(|l| l.bottleneck_between(start, goal))
                 .collect();
-            let end = map
-                .segment_clearance(start, start)
-                .distance
-                .min(map.segment_clearance(goal, goal).distance);
+            let end = end_clearance(map, start, goal);
             let mut earlier = shortest_corridor(map, &shortest, end.min(b[0].max(b[1])), end);
             earlier.push(Guide {
                 points: shortest,
