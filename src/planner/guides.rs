@@ -385,7 +385,7 @@ impl PartialOrd for Key {
 /// Greedy string pulling: from each kept point, jump to the farthest later point the
 /// segment to which is usable at clearance `c` (found by doubling, then bisection), so
 /// the route keeps its corridor but loses the lattice's staircase.
-fn pull(map: &ObstacleMap, pts: &[Point], c: f64) -> Vec<Point> {
+pub(crate) fn pull(map: &ObstacleMap, pts: &[Point], c: f64) -> Vec<Point> {
     let mut out = vec![pts[0]];
     let mut i = 0;
     let last = pts.len() - 1;

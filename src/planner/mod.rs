@@ -725,11 +725,12 @@ fn measure(problem: &PathProblem<'_>, points: Vec<Point>, safety: f64) -> Option
 
 /// Fills the largest safety gaps of a guided front: while it has fewer than
 /// [`FILL_ROUTES`] non-dominated routes, the route below the widest remaining gap is
-/// [`polish::inflate`]d to the gap's middle clearance (same corridor, tightened); a result
-/// shorter than the route above the gap is a new Pareto route, else the gap is left. Each
-/// gap is tried once, so this ends after at most `2 · FILL_ROUTES` inflations. Gaps are
-/// those of the (length, safety) projection, whatever the objectives.
-fn fill_front(problem: &PathProblem<'_>, routes: &mut Vec<Measured>) {
+/// [`polish::inflate`]d to the gap's middle clearance (same corridor, tightened) and
+/// string-pulled at it; a result shorter than the route above the gap is a new Pareto
+/// route, else the gap is left. Each gap is tried once, so this ends after at most
+/// `2 · FILL_ROUTES` inflations. Gaps are those of the (length, safety) projection,
+/// whatever the objectives. Returns the number of gaps tried.
+fn fill_front(problem: &PathProblem<'_>, routes: &mut Vec<Measured>) -> usize {
     let map = problem.map();
     let mut tried: Vec<(f64, f64)> = Vec::new();
     for _ in 0..2 * FILL_ROUTES {
@@ -746,7 +747,7 @@ fn fill_front(problem: &PathProblem<'_>, routes: &mut Vec<Measured>) {
             routes[*a].length == routes[*b].length && routes[*a].safety == routes[*b].safety
         });
         if front.len() >= FILL_ROUTES {
-            return;
+            return tried.len();
         }
         let gap = front
             .windows(2)
@@ -757,11 +758,16 @@ fn fill_front(problem: &PathProblem<'_>, routes: &mut Vec<Measured>) {
                     .total_cmp(&(routes[b.1].safety - routes[b.0].safety))
             });
         let Some((lo, hi)) = gap else {
-            return;
+            return tried.len();
         };
         tried.push((routes[lo].safety, routes[hi].safety));
         let target = 0.5 * (routes[lo].safety + routes[hi].safety);
-        let Some(points) = polish::inflate(map, &routes[lo].points, target) else {
+        // String-pulled at the target: inflation subdivides the route twice, and a route
+        // filled from a filled one would grow fourfold again (on the narrow maze, routes
+        // of 47,745 points).
+        let Some(points) =
+            polish::inflate(map, &routes[lo].points, target).map(|p| guides::pull(map, &p, target))
+        else {
             continue;
         };
         if map.polyline_collides(&points) {
@@ -775,6 +781,7 @@ fn fill_front(problem: &PathProblem<'_>, routes: &mut Vec<Measured>) {
             routes.push(m);
         }
     }
+    tried.len()
 }
 
 /// Turns the optimizer's feasible set into routes: recomputes length and safety from the

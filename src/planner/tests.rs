@@ -278,27 +278,41 @@ fn fill_front_inflates_into_the_widest_gaps_up_to_fill_routes() {
             (routes[0].points[0], routes[0].points[3])
         );
     }
-    let failed = replay_gap_choice(grazing.1, wide.1, added);
-    assert!(!failed.is_empty(), "the map has gaps inflation cannot fill");
+    // Every added route lies in the widest untried gap (failed gaps: the next test).
+    replay_gap_choice(grazing, wide, added);
 }
 
-/// Replays [`fill_front`]'s gap choice from a front of two routes of safety `lo` and `hi`:
-/// each added route must lie at or above the middle of the widest gap not yet tried, and
-/// the wider gaps it skipped were tried and failed. Returns those failed gaps.
-fn replay_gap_choice(lo: f64, hi: f64, added: &[Measured]) -> Vec<(f64, f64)> {
-    let mut safeties = vec![lo, hi];
+/// Replays [`fill_front`]'s gap choice from a front of two routes, `lo` and `hi` (length,
+/// safety): each added route must lie at or above the middle of the widest gap of the
+/// current front (its non-dominated routes by safety: a pulled route may dominate earlier
+/// ones) not yet tried, and the wider gaps it skipped were tried and failed. Returns
+/// those failed gaps (as safety pairs).
+fn replay_gap_choice(lo: (f64, f64), hi: (f64, f64), added: &[Measured]) -> Vec<(f64, f64)> {
+    let mut routes = vec![lo, hi];
     let mut failed: Vec<(f64, f64)> = Vec::new();
+    let objective = |r: &(f64, f64)| [r.0, -r.1];
     for m in added {
-        let mut gaps: Vec<(f64, f64)> = safeties
+        let mut front: Vec<(f64, f64)> = routes
+            .iter()
+            .filter(|a| {
+                !routes
+                    .iter()
+                    .any(|b| pareto_dominates(&objective(b), &objective(a)))
+            })
+            .copied()
+            .collect();
+        front.sort_by(|a, b| a.1.total_cmp(&b.1));
+        front.dedup();
+        let mut gaps: Vec<(f64, f64)> = front
             .windows(2)
-            .map(|w| (w[0], w[1]))
+            .map(|w| (w[0].1, w[1].1))
             .filter(|g| !failed.contains(g))
             .collect();
         gaps.sort_by(|a, b| (b.1 - b.0).total_cmp(&(a.1 - a.0)));
         let k = gaps
             .iter()
             .position(|&(lo, hi)| m.safety > lo && m.safety < hi)
-            .unwrap_or_else(|| panic!("{} is in no untried gap of {safeties:?}", m.safety));
+            .unwrap_or_else(|| panic!("{} is in no untried gap of {front:?}", m.safety));
         failed.extend(&gaps[..k]);
         let (lo, hi) = gaps[k];
         assert!(
@@ -306,23 +320,23 @@ fn replay_gap_choice(lo: f64, hi: f64, added: &[Measured]) -> Vec<(f64, f64)> {
             "{} below the middle of ({lo}, {hi})",
             m.safety
         );
-        safeties.push(m.safety);
-        safeties.sort_by(f64::total_cmp);
+        routes.push((m.length, m.safety));
     }
     failed
 }
 
-/// Below the pillar a floor (x in [30, 70), y < 10) leaves a corridor 5 wide; the safe
-/// route goes above the pillar (safety 11). Every gap from a route below to the one above
-/// whose middle is above 2.5 fails, so filling takes more tries than routes: 23 (measured)
-/// for 18 routes, within the cap of twice FILL_ROUTES.
+/// A pillar (x in [40, 60), y in [18, 28)) over a floor (x in [30, 70), y < 14) that
+/// leaves a corridor 4 wide below it; the safe route goes above the pillar. Gaps from a
+/// route below to one above whose middle is above 2 fail, and filled routes (string-pulled)
+/// may dominate earlier ones, so filling needs more tries than the cap `2 + FILL_ROUTES`
+/// would allow: 32 (measured), within the cap of twice FILL_ROUTES.
 #[test]
 fn fill_front_keeps_trying_after_failed_gaps() {
     let (w, h) = (100usize, 40usize);
     let mask: Vec<bool> = (0..w * h)
         .map(|i| {
             let (x, y) = (i % w, h - 1 - i / w);
-            ((40..60).contains(&x) && (15..25).contains(&y)) || ((30..70).contains(&x) && y < 10)
+            ((40..60).contains(&x) && (18..28).contains(&y)) || ((30..70).contains(&x) && y < 14)
         })
         .collect();
     let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
@@ -333,23 +347,25 @@ fn fill_front_keeps_trying_after_failed_gaps() {
         let safety = problem.safety_of(&points);
         measure(&problem, points, safety).unwrap()
     };
-    let grazing = route(&[[5.0, 20.0], [40.0, 14.8], [60.0, 14.8], [95.0, 20.0]]);
+    let grazing = route(&[[5.0, 20.0], [40.0, 17.8], [60.0, 17.8], [95.0, 20.0]]);
     let above = route(&[[5.0, 20.0], [30.0, 36.0], [70.0, 36.0], [95.0, 20.0]]);
-    let (lo, hi) = (grazing.safety, above.safety);
-    assert_eq!(hi, 11.0);
+    let (lo, hi) = (
+        (grazing.length, grazing.safety),
+        (above.length, above.safety),
+    );
     let mut routes = vec![grazing, above];
-    fill_front(&problem, &mut routes);
+    let tries = fill_front(&problem, &mut routes);
     assert_eq!(distinct_front(&routes).len(), FILL_ROUTES);
     let added = &routes[2..];
     let failed = replay_gap_choice(lo, hi, added);
-    assert!(
-        added.len() + failed.len() > 2 + FILL_ROUTES,
-        "{} routes and {} failed gaps",
-        added.len(),
-        failed.len()
-    );
+    assert!(!failed.is_empty(), "no gap failed");
+    assert!(tries >= added.len() + failed.len());
+    assert!(tries > 2 + FILL_ROUTES, "{tries} tries");
     for m in added {
         assert!(!map.polyline_collides(&m.points));
+        // String-pulled: a route round the pillar needs a handful of bends (inflation
+        // alone gives 13 points from 4, and four times more per fill from a fill).
+        assert!(m.points.len() <= 12, "{} points", m.points.len());
     }
 }
 
