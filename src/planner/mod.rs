@@ -770,6 +770,7 @@ fn fill_front(problem: &PathProblem<'_>, routes: &mut Vec<Measured>) -> usize {
         else {
             continue;
         };
+
         if map.polyline_collides(&points) {
             continue;
         }
@@ -833,7 +834,13 @@ fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution], tighten: bool) -
         v
     };
     let mut routes: Vec<(Route, Vec<f64>)> = Vec::new();
-    for m in measured {
+    // Every route has at least the encoding's waypoints, as decoded routes do; a filled
+    // route (string-pulled) may have fewer, and gets midpoints (the route does not change).
+    let least = problem.decoder().waypoints() + 2;
+    for mut m in measured {
+        while m.points.len() < least {
+            m.points = polish::subdivide(&m.points);
+        }
         let v = objective_vector(&m);
         let key = |v: &[f64]| v.iter().map(|x| (x * 1e9).round()).collect::<Vec<f64>>();
         if routes.iter().any(|(_, w)| key(w) == key(&v)) {
