@@ -16,6 +16,11 @@
 //! let json: serde_json::Value = serde_json::from_str(&set.to_json()).unwrap();
 //! assert_eq!(json["algorithm"], "imoabc");
 //! assert!(json.get("history").is_none());
+//! assert_eq!(RouteSet::from_json(&set.to_json()).unwrap(), set);
+//! // A misspelt key is refused, by name.
+//! let typo = set.to_json().replacen("\"routes\"", "\"route\"", 1);
+//! let e = RouteSet::from_json(&typo).unwrap_err().to_string();
+//! assert!(e.contains("unknown field `route`"), "{e}");
 //! ```
 
 use crate::algorithm::AlgorithmKind;
@@ -29,6 +34,7 @@ pub const SCHEMA_PATH: &str = "docs/route-set.schema.json";
 
 /// One plan's routes and what they were planned on (world coordinates throughout).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RouteSet {
     /// The map: its path, or how it was made ("bundled map 1", "array", "polygons", ...).
     pub map: String,
@@ -101,11 +107,19 @@ impl RouteSet {
         }
     }
 
-    /// The default start and goal of a map: its bottom-left and top-right corners (the
-    /// `Planner`'s defaults).
+    /// The default start and goal of a map (the `Planner`'s defaults):
+    /// [`ObstacleMap::default_endpoints`].
     pub fn default_endpoints(map: &ObstacleMap) -> ([f64; 2], [f64; 2]) {
-        let b = map.bounds();
-        ([b.min.x, b.min.y], [b.max.x, b.max.y])
+        map.default_endpoints()
+    }
+
+    /// Reads a route set back from its JSON. An unknown key (at any level) is an error
+    /// naming it and the keys allowed, so that nothing under a misspelt key is lost.
+    ///
+    /// # Errors
+    /// The parser's error: bad JSON, a missing or unknown field, a value of the wrong type.
+    pub fn from_json(text: &str) -> Result<Self, serde_json::Error> {
+        serde_json::from_str(text)
     }
 
     /// Pretty-printed JSON (non-finite numbers, such as an unbounded safety, become

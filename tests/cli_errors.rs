@@ -179,9 +179,8 @@ fn huge_colony_is_an_error_not_an_abort() {
 }
 
 #[test]
-fn no_feasible_route_is_reported() {
-    // The goal's cell (6, 1) of a 9 x 9 map is walled in on all eight sides. (A wall across
-    // the whole map is not enough: the map border is free, so a route may run along it.)
+fn a_walled_in_goal_is_an_error() {
+    // The goal's cell (6, 1) of a 9 x 9 map is walled in on all eight sides.
     let mut pgm = b"P5\n9 9\n255\n".to_vec();
     for row in 0..9 {
         for col in 0..9 {
@@ -190,13 +189,57 @@ fn no_feasible_route_is_reported() {
         }
     }
     let path = write("walled.pgm", &pgm);
+    let args = |goal: &'static str| {
+        [
+            "plan",
+            &path,
+            "--start",
+            "1,1",
+            "--goal",
+            goal,
+            "--colony",
+            "10",
+            "--iterations",
+            "3",
+        ]
+        .map(str::to_string)
+    };
+    let run = |goal| imoabc(&args(goal).iter().map(String::as_str).collect::<Vec<_>>());
+    let line = assert_fails(&run("6.5,7.5"), "are not connected");
+    assert!(line.contains("the goal's 1"), "{line}");
+    // A wall across the whole map, from the top edge to the bottom one, is enough: the
+    // map's edge is a wall beside it.
+    let mut pgm = b"P5\n9 9\n255\n".to_vec();
+    for _row in 0..9 {
+        for col in 0..9 {
+            pgm.push(if col == 4 { 0 } else { 255 });
+        }
+    }
+    let path = write("wall-across.pgm", &pgm);
+    let out = imoabc(&["plan", &path, "--start", "1,1", "--goal", "8,8"]);
+    assert_fails(&out, "are not connected");
+    let out = imoabc(&["reference", &path, "--start", "1,1", "--goal", "8,8"]);
+    assert_fails(&out, "are not connected");
+    // On the edge beside the wall: the point itself is refused, by name.
+    let out = imoabc(&["plan", &path, "--start", "4.5,9", "--goal", "8,8"]);
+    assert_fails(
+        &out,
+        "the start (4.5, 9) lies on the map's edge beside an obstacle",
+    );
+}
+
+#[test]
+fn no_feasible_route_is_reported() {
+    // A polygon map (no cells, so no region check): a closed ring round the goal.
+    let json = br#"{"width": 9, "height": 9, "obstacles": [{"exterior": [[5, 5], [8, 5], [8, 8], [5, 8]], "holes": [[[6, 6], [7, 6], [7, 7], [6, 7]]]}]}"#;
+    let path = write("ring.json", json);
     let out = imoabc(&[
         "plan",
         &path,
         "--start",
         "1,1",
         "--goal",
-        "6.5,7.5",
+        "6.5,6.5",
         "--colony",
         "10",
         "--iterations",
@@ -210,6 +253,28 @@ fn no_feasible_route_is_reported() {
         String::from_utf8_lossy(&out.stderr)
     );
     assert!(stdout.contains("no feasible route found"), "{stdout}");
+}
+
+#[test]
+fn a_misspelt_obstacle_list_is_refused_not_lost() {
+    let json = br#"{"width": 100, "height": 100, "polygons": [{"exterior": [[40, 0], [60, 0], [60, 100], [40, 100]]}]}"#;
+    let path = write("misspelt.json", json);
+    let line = assert_fails(&imoabc(&["plan", &path]), "unknown field `polygons`");
+    assert!(line.contains("`obstacles`"), "{line}");
+    // No obstacle list at all: refused too; an empty one is a map without obstacles.
+    let path = write("no-list.json", br#"{"width": 10, "height": 10}"#);
+    assert_fails(&imoabc(&["map", &path]), "missing field `obstacles`");
+    let path = write(
+        "empty-list.json",
+        br#"{"width": 10, "height": 10, "obstacles": []}"#,
+    );
+    let out = imoabc(&["map", &path]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 #[test]

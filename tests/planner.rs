@@ -3,7 +3,7 @@
 
 use imoabc::algorithm::AlgorithmKind;
 use imoabc::geometry::raster_reference::segment_meets_interior;
-use imoabc::geometry::{ObstacleMap, Point};
+use imoabc::geometry::{EndpointError, ObstacleMap, Point};
 use imoabc::planner::{Encoding, PlanError, Planner};
 
 fn bundled(n: usize) -> ObstacleMap {
@@ -163,19 +163,19 @@ fn bad_endpoints_are_typed_errors() {
     let err = |p: Planner<'_, '_>| p.plan().unwrap_err();
     assert!(matches!(
         err(Planner::new(&map).start([50.0, 50.0])),
-        PlanError::InsideObstacle { which: "start", .. }
+        PlanError::Endpoint(EndpointError::InsideObstacle { which: "start", .. })
     ));
     assert!(matches!(
         err(Planner::new(&map).goal([45.0, 55.0])),
-        PlanError::InsideObstacle { which: "goal", .. }
+        PlanError::Endpoint(EndpointError::InsideObstacle { which: "goal", .. })
     ));
     assert!(matches!(
         err(Planner::new(&map).start([-1.0, 0.0])),
-        PlanError::OutsideMap { which: "start", .. }
+        PlanError::Endpoint(EndpointError::OutsideMap { which: "start", .. })
     ));
     assert!(matches!(
         err(Planner::new(&map).goal([0.0, f64::NAN])),
-        PlanError::OutsideMap { which: "goal", .. }
+        PlanError::Endpoint(EndpointError::OutsideMap { which: "goal", .. })
     ));
     assert!(matches!(
         err(Planner::new(&map).start([5.0, 5.0]).goal([5.0, 5.0])),
@@ -197,16 +197,65 @@ fn bad_endpoints_are_typed_errors() {
 }
 
 #[test]
-fn a_map_with_no_feasible_route_says_so_without_error() {
-    // A closed ring (cells 80..96 x rows 4..20, two thick) round the goal. (A wall that
-    // touches the map border would not do: a route may run along the border, DESIGN.)
+fn a_goal_walled_off_is_an_error_naming_both_regions() {
+    // A closed ring (cells 80..96 x rows 4..20, two thick) round the goal.
     let map = mask_map(100, 100, |c, r| {
         let in_box = (80..96).contains(&c) && (4..20).contains(&r);
         in_box && (!(82..94).contains(&c) || !(6..18).contains(&r))
     });
     assert!(imoabc::reference::shortest_path(&map, [0.0, 0.0], [88.0, 88.0], 0.0).is_none());
+    let e = Planner::new(&map).goal([88.0, 88.0]).plan().unwrap_err();
+    assert!(
+        matches!(
+            e,
+            PlanError::Endpoint(EndpointError::NotConnected {
+                start_cells: 9_744,
+                goal_cells: 144,
+                ..
+            })
+        ),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("not connected"), "{e}");
+    // A wall from the top edge to the bottom edge: the edge is no way round it.
+    let wall = mask_map(100, 100, |c, _| c == 50);
+    let e = Planner::new(&wall)
+        .start([10.0, 50.0])
+        .goal([90.0, 50.0])
+        .plan();
+    assert!(
+        matches!(
+            e,
+            Err(PlanError::Endpoint(EndpointError::NotConnected { .. }))
+        ),
+        "{e:?}"
+    );
+    // A start on the edge beside that wall: on the wall itself.
+    let e = Planner::new(&wall)
+        .start([50.5, 100.0])
+        .goal([90.0, 50.0])
+        .plan();
+    assert!(
+        matches!(
+            e,
+            Err(PlanError::Endpoint(EndpointError::OnWall {
+                which: "start",
+                ..
+            }))
+        ),
+        "{e:?}"
+    );
+}
+
+#[test]
+fn a_map_with_no_feasible_route_says_so_without_error() {
+    // A polygon map (no cells, so no region check) whose goal a closed ring surrounds.
+    let json = r#"{"width": 100, "height": 100, "obstacles": [{"exterior": [[70, 70], [95, 70], [95, 95], [70, 95]], "holes": [[[75, 75], [90, 75], [90, 90], [75, 90]]]}]}"#;
+    let map = ObstacleMap::from_json_str(json).unwrap();
+    assert!(imoabc::reference::shortest_path(&map, [5.0, 5.0], [80.0, 80.0], 0.0).is_none());
     let result = Planner::new(&map)
-        .goal([88.0, 88.0])
+        .start([5.0, 5.0])
+        .goal([80.0, 80.0])
         .iterations(20)
         .colony(20)
         .seed(1)

@@ -7,7 +7,7 @@ use std::collections::BinaryHeap;
 use std::f64::consts::PI;
 
 use imoabc::geometry::raster_reference::{segment_distance, segment_meets_interior};
-use imoabc::geometry::{ObstacleMap, Point, Polygon};
+use imoabc::geometry::{EndpointError, ObstacleMap, Point, Polygon};
 use imoabc::reference::{
     gap_summary, hypervolume_ratio, length_gap, max_clearance, reference_front, shortest_path,
     ReferenceError, ReferenceFront, ReferencePoint,
@@ -370,15 +370,24 @@ fn bad_input_is_a_typed_error() {
     let ok = [0.0, 0.0];
     assert!(matches!(
         reference_front(&map, [-1.0, 0.0], ok, 5),
-        Err(ReferenceError::OutsideMap { which: "start", .. })
+        Err(ReferenceError::Endpoint(EndpointError::OutsideMap {
+            which: "start",
+            ..
+        }))
     ));
     assert!(matches!(
         reference_front(&map, ok, [0.0, f64::NAN], 5),
-        Err(ReferenceError::OutsideMap { which: "goal", .. })
+        Err(ReferenceError::Endpoint(EndpointError::OutsideMap {
+            which: "goal",
+            ..
+        }))
     ));
     assert!(matches!(
         reference_front(&map, [50.0, 50.0], ok, 5),
-        Err(ReferenceError::InObstacle { which: "start", .. })
+        Err(ReferenceError::Endpoint(EndpointError::InsideObstacle {
+            which: "start",
+            ..
+        }))
     ));
     assert_eq!(
         reference_front(&map, ok, ok, 5),
@@ -388,37 +397,72 @@ fn bad_input_is_a_typed_error() {
         reference_front(&map, ok, [100.0, 100.0], 0),
         Err(ReferenceError::NoLevels)
     );
-    // The start walled in (a wall that reaches the border would still leave the border,
-    // which is not an obstacle, as a touching route).
+    // The start walled in: another free region than the goal's.
     let walled = mask_map(50, 50, |c, r| {
         (10..=20).contains(&c)
             && (10..=20).contains(&r)
             && (c == 10 || c == 20 || r == 10 || r == 20)
     });
     let (inside, outside) = ([15.0, 35.0], [45.0, 5.0]);
-    assert_eq!(
+    assert!(matches!(
         reference_front(&walled, inside, outside, 5),
-        Err(ReferenceError::NoRoute)
-    );
+        Err(ReferenceError::Endpoint(EndpointError::NotConnected {
+            start_cells: 81,
+            ..
+        }))
+    ));
     assert!(shortest_path(&walled, inside, outside, 0.0).is_none());
     assert!(max_clearance(&walled, inside, outside).is_nan());
-    // Along the top border past a wall that touches it: allowed (the border is free).
+    assert!(shortest_path(&map, ok, [100.0, 100.0], -1.0).is_none());
+}
+
+/// The search itself, not only the endpoint check, finds no route past the walls of the
+/// map box's edge.
+fn search_finds_no_route(map: &ObstacleMap, start: [f64; 2], goal: [f64; 2]) {
+    let graph = imoabc::roadmap::VisibilityGraph::new(map);
+    let route = graph.shortest_path(Point::new(start[0], start[1]), Point::new(goal[0], goal[1]));
+    assert!(route.is_none(), "{route:?}");
+    assert!(matches!(
+        reference_front(map, start, goal, 5),
+        Err(ReferenceError::Endpoint(EndpointError::NotConnected { .. }))
+    ));
+}
+
+#[test]
+fn the_map_edge_is_a_wall() {
+    // A wall from the top edge to the bottom edge: no route slides along the edge past it.
     let wall = mask_map(50, 50, |c, _| c == 25);
-    let p = shortest_path(&wall, [0.0, 30.0], [50.0, 30.0], 0.0).unwrap();
+    search_finds_no_route(&wall, [0.0, 30.0], [50.0, 30.0]);
+    // Two pixels touching diagonally, from edge to edge (a staircase of pinches whose
+    // ends touch the box's corners): blocked too.
+    let stairs = mask_map(20, 20, |c, r| c == r);
+    search_finds_no_route(&stairs, [2.5, 10.5], [17.5, 10.5]);
+    // Diagonal blocks whose pinch is the only contact, each touching two edges.
+    let pinch = mask_map(20, 20, |c, r| (c < 10 && r < 10) || (c >= 10 && r >= 10));
+    search_finds_no_route(&pinch, [5.0, 5.0], [15.0, 15.0]);
+    // A one-pixel gap between the wall and the top edge: the only route bends round the
+    // wall's two top corners (25, 49) and (26, 49), by hand
+    // sqrt(25² + 19²) + 1 + sqrt(24² + 19²).
+    let gap = mask_map(50, 50, |c, r| c == 25 && r >= 1);
+    let p = shortest_path(&gap, [0.0, 30.0], [50.0, 30.0], 0.0).unwrap();
+    let want = 986f64.sqrt() + 1.0 + 937f64.sqrt();
+    assert!((p.length - want).abs() < 1e-9, "{} vs {want}", p.length);
     assert_eq!(
         p.waypoints,
-        vec![[0.0, 30.0], [25.0, 50.0], [26.0, 50.0], [50.0, 30.0]]
+        vec![[0.0, 30.0], [25.0, 49.0], [26.0, 49.0], [50.0, 30.0]]
     );
-    assert!(shortest_path(&map, ok, [100.0, 100.0], -1.0).is_none());
-    // A diagonal pinch is no passage: the route goes round a block, along the border.
-    let pinch = mask_map(20, 20, |c, r| (c < 10 && r < 10) || (c >= 10 && r >= 10));
-    let p = shortest_path(&pinch, [5.0, 5.0], [15.0, 15.0], 0.0).unwrap();
-    assert!(!p.waypoints.contains(&[10.0, 10.0]), "{:?}", p.waypoints);
-    assert!(
-        (p.length - (20.0 + 2.0 * 50f64.sqrt())).abs() < 1e-9,
-        "{:?}",
-        p
-    );
+    // Along the top edge through the gap: free (the edge beside free cells is no wall).
+    let grid = gap.occupancy().unwrap();
+    assert!(!segment_meets_interior(
+        grid,
+        Point::new(24.0, 50.0),
+        Point::new(27.0, 50.0)
+    ));
+    assert!(segment_meets_interior(
+        grid,
+        Point::new(0.0, 0.0),
+        Point::new(50.0, 0.0)
+    ));
 }
 
 #[test]

@@ -4,8 +4,8 @@
 //! and the paper preset still reproducing the bundled-map table.
 
 use imoabc::geometry::raster_reference::PixelReference;
-use imoabc::geometry::{load_scenarios, ObstacleMap, Point};
-use imoabc::planner::{PlanResult, Planner, Preset};
+use imoabc::geometry::{load_scenarios, EndpointError, ObstacleMap, Point};
+use imoabc::planner::{PlanError, PlanResult, Planner, Preset};
 use imoabc::reference::shortest_path;
 use proptest::prelude::*;
 
@@ -272,14 +272,20 @@ proptest! {
         mask[(h - 1 - gy) * w + gx] = false;
         let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
         let exact = shortest_path(&map, start, goal, 0.0);
-        let result = Planner::new(&map)
+        let planned = Planner::new(&map)
             .start(start)
             .goal(goal)
             .colony(20)
             .iterations(10)
             .seed(seed)
-            .plan()
-            .unwrap();
+            .plan();
+        // Start and goal in different free regions: an error before any search, and then
+        // the reference has no route either.
+        if let Err(PlanError::Endpoint(EndpointError::NotConnected { .. })) = planned {
+            prop_assert!(exact.is_none(), "connected by the reference: {exact:?}");
+            return Ok(());
+        }
+        let result = planned.unwrap();
         assert_routes_free(&map, &result, "random map");
         match exact {
             Some(e) => {

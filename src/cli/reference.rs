@@ -78,9 +78,9 @@ pub fn as_plan_result(front: &ReferenceFront) -> PlanResult {
 /// Runs `imoabc reference`.
 pub fn run(args: &ReferenceArgs) -> Result<(), CliError> {
     let (map, name) = load_map(args.map.as_ref())?;
-    let b = map.bounds();
-    let start = args.start.unwrap_or([b.min.x, b.min.y]);
-    let goal = args.goal.unwrap_or([b.max.x, b.max.y]);
+    let (default_start, default_goal) = map.default_endpoints();
+    let start = args.start.unwrap_or(default_start);
+    let goal = args.goal.unwrap_or(default_goal);
     let started = std::time::Instant::now();
     let front = reference_front(&map, start, goal, args.levels)?;
     let elapsed = started.elapsed();

@@ -29,7 +29,7 @@ use crate::algorithm::{AlgorithmKind, AlgorithmSettings};
 use imoabc_core::algorithms::ImoabcReading;
 use imoabc_core::pareto::fuzzy_membership;
 use imoabc_core::{CycleReport, RunOptions, Solution, StopReason, Termination};
-use imoabc_geometry::{ObstacleMap, Point};
+use imoabc_geometry::{EndpointError, ObstacleMap, Point};
 use serde::{Deserialize, Serialize};
 use std::ops::ControlFlow;
 
@@ -37,34 +37,10 @@ use std::ops::ControlFlow;
 /// its [`PlanResult::routes`] is empty.
 #[derive(Debug, thiserror::Error)]
 pub enum PlanError {
-    /// The start or goal is not a finite point inside the map box.
-    #[error("the {which} ({x}, {y}) is outside the map [{min_x}, {max_x}] x [{min_y}, {max_y}]")]
-    OutsideMap {
-        /// "start" or "goal".
-        which: &'static str,
-        /// Its x.
-        x: f64,
-        /// Its y.
-        y: f64,
-        /// The map box.
-        min_x: f64,
-        /// The map box.
-        max_x: f64,
-        /// The map box.
-        min_y: f64,
-        /// The map box.
-        max_y: f64,
-    },
-    /// The start or goal lies inside an obstacle.
-    #[error("the {which} ({x}, {y}) is inside an obstacle")]
-    InsideObstacle {
-        /// "start" or "goal".
-        which: &'static str,
-        /// Its x.
-        x: f64,
-        /// Its y.
-        y: f64,
-    },
+    /// The start or goal cannot be used: outside the map, on a wall of its edge, inside an
+    /// obstacle, or not connected to the other.
+    #[error(transparent)]
+    Endpoint(#[from] EndpointError),
     /// Start and goal coincide.
     #[error("start and goal are the same point ({0}, {1})")]
     StartEqualsGoal(f64, f64),
@@ -78,6 +54,7 @@ pub enum PlanError {
 
 /// One route of the result.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Route {
     /// 1-based rank by fuzzy membership (1 = best compromise).
     pub rank: usize,
@@ -102,6 +79,7 @@ pub struct Route {
 
 /// The archive's best length and best safety after one cycle.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct HistoryPoint {
     /// Cycle (0 = after initialisation).
     pub cycle: usize,
@@ -421,35 +399,13 @@ impl<'m, 'o> Planner<'m, 'o> {
         self
     }
 
-    fn endpoint(&self, which: &'static str, p: Option<[f64; 2]>) -> Result<Point, PlanError> {
-        let b = self.map.bounds();
-        let [x, y] = p.unwrap_or(if which == "start" {
-            [b.min.x, b.min.y]
-        } else {
-            [b.max.x, b.max.y]
-        });
-        let point = Point::new(x, y);
-        if !x.is_finite() || !y.is_finite() || !self.map.point_in_box(point) {
-            return Err(PlanError::OutsideMap {
-                which,
-                x,
-                y,
-                min_x: b.min.x,
-                max_x: b.max.x,
-                min_y: b.min.y,
-                max_y: b.max.y,
-            });
-        }
-        if self.map.point_in_obstacle(point) {
-            return Err(PlanError::InsideObstacle { which, x, y });
-        }
-        Ok(point)
-    }
-
     /// Checks the settings and endpoints and builds the path problem.
     pub fn problem(&self) -> Result<PathProblem<'m>, PlanError> {
-        let start = self.endpoint("start", self.start)?;
-        let goal = self.endpoint("goal", self.goal)?;
+        let (default_start, default_goal) = self.map.default_endpoints();
+        let (start, goal) = self.map.check_endpoints(
+            self.start.unwrap_or(default_start),
+            self.goal.unwrap_or(default_goal),
+        )?;
         if start == goal {
             return Err(PlanError::StartEqualsGoal(start.x, start.y));
         }

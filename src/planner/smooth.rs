@@ -65,6 +65,7 @@ fn signed_turn(a: [f64; 2], b: [f64; 2]) -> f64 {
 /// A circular arc of a filleted path, traversed from `start_angle` to `end_angle`
 /// (counter-clockwise when `end_angle > start_angle`, a left turn; clockwise otherwise).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Arc {
     /// The centre.
     pub centre: [f64; 2],
@@ -128,6 +129,7 @@ fn chords_for(r: f64, sweep: f64, tolerance: f64) -> usize {
 
 /// A curvature-bounded path: the route with each corner replaced by an arc.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct FilletedPath {
     /// One arc per corner, in route order (straight parts join consecutive arcs).
     pub arcs: Vec<Arc>,

@@ -389,13 +389,14 @@ fn with_a_turn_radius_the_untightened_route_is_offered_too() {
     let problem = pillar_planner(&map).min_turn_radius(8.0).problem().unwrap();
     let d = problem.decoder();
     let offsets = d.dimension() - 2 * d.waypoints()..d.dimension();
-    // The first guide, moved by half its offset range, whose route can be filleted only
-    // as it is.
+    // The first guide, moved by a part of its offset range, whose route stays in the map
+    // and can be filleted only as it is.
     let x = (0..d.guides())
-        .map(|g| {
+        .flat_map(|g| (-10..=10).map(move |f| (g, f as f64 / 20.0)))
+        .map(|(g, f)| {
             let mut x = d.guide_vector(g).unwrap();
             for k in offsets.clone() {
-                x[k] = 0.5 * d.bounds()[k].1;
+                x[k] = f * d.bounds()[k].1;
             }
             x
         })
@@ -404,7 +405,8 @@ fn with_a_turn_radius_the_untightened_route_is_offered_too() {
             let mut tight = polish::subdivide(&raw);
             polish::tighten(&map, &mut tight, problem.safety_of_points(&raw));
             !map.polyline_collides(&raw)
-                && matches!(problem.fillet(&raw), Some(Ok(_)))
+                && measure(&problem, raw.clone(), problem.safety_of_points(&raw))
+                    .is_some_and(|m| m.fillet.is_some())
                 && matches!(problem.fillet(&tight), Some(Err(_)))
         })
         .expect("a guide whose tightened route cannot be filleted");

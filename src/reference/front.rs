@@ -1,7 +1,7 @@
 //! The largest clearance any route can have (by trisection on the shortest-path search)
 //! and the reference Pareto front over evenly spaced clearance levels.
 
-use imoabc_geometry::{ObstacleMap, Point};
+use imoabc_geometry::Point;
 use rayon::prelude::*;
 
 use super::visibility::Context;
@@ -12,19 +12,6 @@ use crate::roadmap::VisibilityGraph;
 /// fraction of its upper bound.
 const BRACKET_TOL: f64 = 1e-4;
 
-/// Checks one endpoint: finite, in the map box, not inside an obstacle.
-fn endpoint(map: &ObstacleMap, which: &'static str, p: [f64; 2]) -> Result<Point, ReferenceError> {
-    let [x, y] = p;
-    let point = Point::new(x, y);
-    if !(x.is_finite() && y.is_finite() && map.point_in_box(point)) {
-        return Err(ReferenceError::OutsideMap { which, x, y });
-    }
-    if map.point_in_obstacle(point) {
-        return Err(ReferenceError::InObstacle { which, x, y });
-    }
-    Ok(point)
-}
-
 /// Checks start and goal and builds the shared search context on `graph`.
 pub(crate) fn context<'g, 'm>(
     graph: &'g VisibilityGraph<'m>,
@@ -32,8 +19,7 @@ pub(crate) fn context<'g, 'm>(
     goal: [f64; 2],
 ) -> Result<Context<'g, 'm>, ReferenceError> {
     let map = graph.map();
-    let s = endpoint(map, "start", start)?;
-    let g = endpoint(map, "goal", goal)?;
+    let (s, g) = map.check_endpoints(start, goal)?;
     if s == g {
         return Err(ReferenceError::StartEqualsGoal(s.x, s.y));
     }

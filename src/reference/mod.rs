@@ -45,7 +45,7 @@
 //! assert!(front.points.windows(2).all(|w| w[0].length < w[1].length && w[0].clearance < w[1].clearance));
 //! ```
 
-use imoabc_geometry::ObstacleMap;
+use imoabc_geometry::{EndpointError, ObstacleMap};
 use serde::{Deserialize, Serialize};
 
 use crate::roadmap::VisibilityGraph;
@@ -88,26 +88,10 @@ pub struct ReferenceFront {
 /// Why a reference front could not be computed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ReferenceError {
-    /// The start or goal is not a finite point inside the map box.
-    #[error("{which} ({x}, {y}) is not a finite point inside the map box")]
-    OutsideMap {
-        /// "start" or "goal".
-        which: &'static str,
-        /// x coordinate.
-        x: f64,
-        /// y coordinate.
-        y: f64,
-    },
-    /// The start or goal lies inside an obstacle.
-    #[error("{which} ({x}, {y}) lies inside an obstacle")]
-    InObstacle {
-        /// "start" or "goal".
-        which: &'static str,
-        /// x coordinate.
-        x: f64,
-        /// y coordinate.
-        y: f64,
-    },
+    /// The start or goal cannot be used: outside the map, on a wall of its edge, inside an
+    /// obstacle, or not connected to the other.
+    #[error(transparent)]
+    Endpoint(#[from] EndpointError),
     /// Start and goal coincide.
     #[error("start and goal are the same point ({0}, {1})")]
     StartEqualsGoal(f64, f64),
@@ -177,8 +161,8 @@ pub fn max_clearance_with(graph: &VisibilityGraph<'_>, start: [f64; 2], goal: [f
 /// largest clearance; for several start–goal pairs on one map, use [`reference_front_with`].
 ///
 /// # Errors
-/// [`ReferenceError::OutsideMap`] or [`ReferenceError::InObstacle`] for a bad start or
-/// goal, [`ReferenceError::StartEqualsGoal`], [`ReferenceError::NoLevels`] for
+/// [`ReferenceError::Endpoint`] for a bad start or goal (outside the map, on a wall,
+/// inside an obstacle, or in another free region than the other), [`ReferenceError::StartEqualsGoal`], [`ReferenceError::NoLevels`] for
 /// `levels == 0`, and [`ReferenceError::NoRoute`] when start and goal are not connected
 /// (rather than an empty front).
 pub fn reference_front(

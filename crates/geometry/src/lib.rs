@@ -9,7 +9,13 @@
 //! ## Conventions
 //! * World coordinates: origin bottom-left, x right, y up. Pixel `(col, row)`, row 0 the top
 //!   image row, covers `[col, col+1] × [H−1−row, H−row]`, times the resolution, plus the
-//!   origin. The robot lives in the map box; its border is not an obstacle.
+//!   origin. The robot lives in the closed map box.
+//! * **The box's edge is a wall for collision.** Outside the box counts as obstacle: no
+//!   route leaves the box, runs along its edge beside an obstacle pixel, or passes a
+//!   zero-width gap between an obstacle and the edge (the pinch rule holds at the edge too).
+//!   Touching the edge beside free space is allowed. Clearance (safety) ignores the edge:
+//!   it is the distance to the obstacles only, so a route in a free corner keeps its
+//!   clearance.
 //! * A pixel is an obstacle when its luminance is below the threshold (default 128);
 //!   fully transparent pixels are free. ROS maps follow map_server (unknown = obstacle).
 //! * Obstacle regions are 8-connected: pixels touching at a corner form one region.
@@ -40,6 +46,7 @@
 
 mod decompose;
 pub mod distance;
+mod edge;
 mod error;
 mod grid;
 pub mod limits;
@@ -50,6 +57,7 @@ mod polygonize;
 mod prim;
 mod query;
 pub mod raster_reference;
+mod reach;
 mod ros;
 mod svg;
 mod world;
@@ -67,6 +75,7 @@ pub use polygon::{
     MAX_POLYGON_VERTICES,
 };
 pub use query::Clearance;
+pub use reach::{EndpointError, FreeRegions};
 pub use ros::{parse_ros_yaml, RosMapMeta};
 pub use world::{Bounds, MapStats, ObstacleMap};
 

@@ -83,6 +83,7 @@ pub fn ring_area(ring: &[Point]) -> f64 {
 
 /// One obstacle in the JSON format: `{"exterior": [[x, y], ...], "holes": [[[x, y], ...], ...]}`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PolygonJson {
     /// The outer ring.
     pub exterior: Vec<[f64; 2]>,
@@ -96,8 +97,11 @@ pub struct PolygonJson {
 ///
 /// `width` and `height` are in cells; the map box is `origin + [0, width·resolution] ×
 /// [0, height·resolution]`. Obstacle coordinates are world coordinates. On input,
-/// `resolution` defaults to 1 and `origin` to `[0, 0]`.
+/// `resolution` defaults to 1 and `origin` to `[0, 0]`; `obstacles` is required (`[]` for
+/// a map without any), and an unknown key is an error that names it and the keys allowed,
+/// so that no obstacle list under a misspelt key is lost.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct MapJson {
     /// Width in cells.
     pub width: f64,
@@ -109,8 +113,7 @@ pub struct MapJson {
     /// World position of the bottom-left corner.
     #[serde(default)]
     pub origin: [f64; 2],
-    /// The obstacles.
-    #[serde(default)]
+    /// The obstacles. Required on input: a map without obstacles says so with an empty list.
     pub obstacles: Vec<PolygonJson>,
 }
 

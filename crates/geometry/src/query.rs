@@ -1,5 +1,6 @@
 //! The exact queries of [`ObstacleMap`]: point, segment and polyline against the obstacles
-//! and the map box. None allocates; all are safe to call from many threads at once.
+//! and the map box, whose edge is a wall for collision (`edge.rs`) and nothing for
+//! clearance. None allocates; all are safe to call from many threads at once.
 
 use parry2d_f64::partitioning::{BvhNode, TraversalAction};
 
@@ -293,10 +294,12 @@ impl ObstacleMap {
     }
 
     /// Whether `p` is in an obstacle's interior (on an outer edge or convex corner: no; at a
-    /// pinch point: yes). Points outside the map box are free.
+    /// pinch point: yes), counting the outside of the map box and its walls as obstacle:
+    /// a point outside the closed box (or not finite), or on the box's edge beside an
+    /// obstacle, is inside. [`point_on_wall`](Self::point_on_wall) tells the last case apart.
     pub fn point_in_obstacle(&self, p: Point) -> bool {
-        if !(p.x.is_finite() && p.y.is_finite()) {
-            return false;
+        if !self.point_in_box(p) || self.walls.contains(p) {
+            return true;
         }
         if let Some(g) = &self.grid {
             return grid_point_interior(g, p);
@@ -326,12 +329,35 @@ impl ObstacleMap {
             || self.pinches.contains(&p)
     }
 
-    /// Whether the closed segment `ab` meets an obstacle's interior. Running along an edge or
-    /// touching a corner is allowed; passing through (or ending at) a pinch point is not.
+    /// Whether `p` lies on the map box's edge where it is a wall: beside an obstacle (on a
+    /// stretch of the edge that an obstacle covers from inside), or at a point where an
+    /// obstacle touches the edge (see the crate docs).
+    pub fn point_on_wall(&self, p: Point) -> bool {
+        self.walls.contains(p) || (self.touches_pinch(p, p) && self.on_box_edge(p))
+    }
+
+    /// Whether `p` lies on the edge of the closed map box.
+    fn on_box_edge(&self, p: Point) -> bool {
+        let b = self.bounds;
+        self.point_in_box(p)
+            && (p.x == b.min.x || p.x == b.max.x || p.y == b.min.y || p.y == b.max.y)
+    }
+
+    /// Whether the closed segment `ab` meets an obstacle's interior, the outside of the map
+    /// box counting as obstacle. Running along an obstacle's edge or touching its corner is
+    /// allowed, and so is running along the box's edge beside free space; leaving the box,
+    /// running along its edge beside an obstacle, and passing through (or ending at) a
+    /// pinch point are not.
     pub fn segment_collides(&self, a: Point, b: Point) -> bool {
+        if self.segment_leaves_box(a, b) {
+            return true;
+        }
         let d = b - a;
         if d.x == 0.0 && d.y == 0.0 {
             return self.point_in_obstacle(a);
+        }
+        if self.walls.segment_meets(a, b) {
+            return true;
         }
         let hit = match &self.pieces {
             Pieces::Rects(r) => collides_with(self, r.as_slice(), a, d),
@@ -340,25 +366,28 @@ impl ObstacleMap {
         hit || self.touches_pinch(a, b) || self.seam_length(a, d, true) > 0.0
     }
 
-    /// Length of the segment that lies inside the obstacles' interior (0 for a free
-    /// segment). This is the continuous constraint violation of a path. A segment that only
-    /// passes a pinch point collides but has inside length 0.
+    /// Length of the segment that lies inside the obstacles' interior, walls of the map box
+    /// included (0 for a free segment); the part outside the box is
+    /// [`segment_outside_box_length`](Self::segment_outside_box_length). The two together are
+    /// the continuous constraint violation of a path. A segment that only passes a pinch
+    /// point collides but has inside length 0.
     pub fn segment_inside_length(&self, a: Point, b: Point) -> f64 {
         let d = b - a;
         if d.x == 0.0 && d.y == 0.0 {
             return 0.0;
         }
+        let walls = self.walls.segment_length(a, b);
         if let Some(g) = &self.grid {
             let res = g.resolution();
             if (d.x.abs() + d.y.abs()) / res <= GRID_WALK_MAX_CELLS {
-                return grid_inside_length(g, self.bounds, a, b);
+                return grid_inside_length(g, self.bounds, a, b) + walls;
             }
         }
         let pieces = match &self.pieces {
             Pieces::Rects(r) => inside_length_with(self, r.as_slice(), a, d),
             Pieces::Convex(c) => inside_length_with(self, c.as_slice(), a, d),
         };
-        pieces + self.seam_length(a, d, false)
+        pieces + self.seam_length(a, d, false) + walls
     }
 
     /// Distance from the closed segment `ab` to the nearest obstacle (0 when it touches or
@@ -451,8 +480,9 @@ impl ObstacleMap {
             .map(|c| c.distance)
     }
 
-    /// Whether the closed segment `ab` passes through, starts at or ends at a pinch point
-    /// (the one way a segment can collide with zero inside length).
+    /// Whether the closed segment `ab` passes through, starts at or ends at a pinch point,
+    /// edge pinches included (the one way a segment in the map box can collide with zero
+    /// inside length).
     pub fn segment_touches_pinch(&self, a: Point, b: Point) -> bool {
         self.touches_pinch(a, b)
     }

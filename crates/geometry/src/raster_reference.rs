@@ -7,7 +7,9 @@
 //! squares, i.e. the open squares, the open edges shared by two obstacle pixels and the
 //! corners surrounded by four, plus every *pinch point* (a corner where exactly two
 //! diagonally opposite pixels are obstacles), so that no segment squeezes through a
-//! diagonal contact.
+//! diagonal contact. For collision the map box is closed: every cell outside the grid
+//! counts as an obstacle pixel here, so the outside is interior, and so are the edges and
+//! corners a border pixel shares with it. Distances are to the grid's own pixels only.
 
 use crate::grid::OccupancyGrid;
 use crate::Point;
@@ -33,32 +35,57 @@ fn obstacle_cells(g: &OccupancyGrid) -> impl Iterator<Item = (i64, i64)> + '_ {
         .filter(|&(cx, cy)| g.occ(cx, cy))
 }
 
-/// Pinch vertices, world coordinates.
-fn pinch_points(g: &OccupancyGrid) -> impl Iterator<Item = Point> + '_ {
+/// Whether bottom-up cell `(cx, cy)` is an obstacle, every cell outside the grid counting
+/// as one (the closed box).
+fn closed_occ(g: &OccupancyGrid, cx: i64, cy: i64) -> bool {
     let (w, h) = (g.width() as i64, g.height() as i64);
-    (1..h)
-        .flat_map(move |y| (1..w).map(move |x| (x, y)))
-        .filter_map(move |(x, y)| {
-            let ne = g.occ(x, y);
-            let nw = g.occ(x - 1, y);
-            let sw = g.occ(x - 1, y - 1);
-            let se = g.occ(x, y - 1);
-            let pinch = (ne && sw && !nw && !se) || (nw && se && !ne && !sw);
-            pinch.then(|| g.world(x, y))
-        })
+    cx < 0 || cy < 0 || cx >= w || cy >= h || g.occ(cx, cy)
 }
 
-/// Open edges shared by two obstacle cells, as closed-segment endpoints (world coordinates).
-fn shared_edges(g: &OccupancyGrid) -> impl Iterator<Item = (Point, Point)> + '_ {
-    obstacle_cells(g).flat_map(move |(cx, cy)| {
-        let right = g
-            .occ(cx + 1, cy)
-            .then(|| (g.world(cx + 1, cy), g.world(cx + 1, cy + 1)));
-        let up = g
-            .occ(cx, cy + 1)
-            .then(|| (g.world(cx, cy + 1), g.world(cx + 1, cy + 1)));
-        right.into_iter().chain(up)
+/// The grid vertices of the closed box, bottom-up, as `(x, y)`.
+fn box_vertices(g: &OccupancyGrid) -> impl Iterator<Item = (i64, i64)> {
+    let (w, h) = (g.width() as i64, g.height() as i64);
+    (0..=h).flat_map(move |y| (0..=w).map(move |x| (x, y)))
+}
+
+/// Pinch vertices of the closed box, world coordinates.
+fn pinch_points(g: &OccupancyGrid) -> impl Iterator<Item = Point> + '_ {
+    box_vertices(g).filter_map(move |(x, y)| {
+        let ne = closed_occ(g, x, y);
+        let nw = closed_occ(g, x - 1, y);
+        let sw = closed_occ(g, x - 1, y - 1);
+        let se = closed_occ(g, x, y - 1);
+        let pinch = (ne && sw && !nw && !se) || (nw && se && !ne && !sw);
+        pinch.then(|| g.world(x, y))
     })
+}
+
+/// Vertices of the closed box surrounded by four obstacle cells, world coordinates.
+fn inner_corners(g: &OccupancyGrid) -> impl Iterator<Item = Point> + '_ {
+    box_vertices(g).filter_map(move |(x, y)| {
+        let all = closed_occ(g, x, y)
+            && closed_occ(g, x - 1, y)
+            && closed_occ(g, x - 1, y - 1)
+            && closed_occ(g, x, y - 1);
+        all.then(|| g.world(x, y))
+    })
+}
+
+/// Open edges shared by two obstacle cells that lie in the closed box (a border pixel and
+/// the outside share one), as closed-segment endpoints (world coordinates).
+fn shared_edges(g: &OccupancyGrid) -> impl Iterator<Item = (Point, Point)> + '_ {
+    let (w, h) = (g.width() as i64, g.height() as i64);
+    let vertical = (0..=w).flat_map(move |x| {
+        (0..h)
+            .filter(move |&y| closed_occ(g, x - 1, y) && closed_occ(g, x, y))
+            .map(move |y| (g.world(x, y), g.world(x, y + 1)))
+    });
+    let horizontal = (0..=h).flat_map(move |y| {
+        (0..w)
+            .filter(move |&x| closed_occ(g, x, y - 1) && closed_occ(g, x, y))
+            .map(move |x| (g.world(x, y), g.world(x + 1, y)))
+    });
+    vertical.chain(horizontal)
 }
 
 /// The part `(t0, t1)` of segment `ab` (parameter in [0, 1]) inside the *open* square, if
@@ -98,15 +125,18 @@ fn axis_edge_overlap(a: Point, b: Point, p: Point, q: Point) -> f64 {
     0.0
 }
 
-/// The pixel squares, shared edges, four-cell corners and pinch points of a grid, listed once
-/// so that many brute-force queries can be run on the same grid. Every query still visits
-/// every listed item.
+/// The pixel squares, shared edges, four-cell corners and pinch points of a grid in its
+/// closed box, listed once so that many brute-force queries can be run on the same grid.
+/// Every query still visits every listed item.
 #[derive(Clone, Debug)]
 pub struct PixelReference {
     squares: Vec<(Point, Point)>,
     shared: Vec<(Point, Point)>,
     inner_corners: Vec<Point>,
     pinches: Vec<Point>,
+    /// The closed map box.
+    min: Point,
+    max: Point,
 }
 
 impl PixelReference {
@@ -117,19 +147,26 @@ impl PixelReference {
                 .map(|(cx, cy)| g.cell_box(cx, cy))
                 .collect(),
             shared: shared_edges(g).collect(),
-            inner_corners: obstacle_cells(g)
-                .filter(|&(cx, cy)| g.occ(cx + 1, cy) && g.occ(cx, cy + 1) && g.occ(cx + 1, cy + 1))
-                .map(|(cx, cy)| g.world(cx + 1, cy + 1))
-                .collect(),
+            inner_corners: inner_corners(g).collect(),
             pinches: pinch_points(g).collect(),
+            min: g.world(0, 0),
+            max: g.world(g.width() as i64, g.height() as i64),
         }
     }
 
-    /// Whether `p` is in the obstacles' interior (see the module docs).
+    /// Whether `p` lies in the closed map box.
+    fn in_box(&self, p: Point) -> bool {
+        self.min.x <= p.x && p.x <= self.max.x && self.min.y <= p.y && p.y <= self.max.y
+    }
+
+    /// Whether `p` is in the obstacles' interior (see the module docs); every point outside
+    /// the closed box is.
     pub fn point_in_interior(&self, p: Point) -> bool {
-        self.squares
-            .iter()
-            .any(|&(min, max)| min.x < p.x && p.x < max.x && min.y < p.y && p.y < max.y)
+        !self.in_box(p)
+            || self
+                .squares
+                .iter()
+                .any(|&(min, max)| min.x < p.x && p.x < max.x && min.y < p.y && p.y < max.y)
             || self
                 .shared
                 .iter()
@@ -140,8 +177,8 @@ impl PixelReference {
 
     /// Whether the closed segment `ab` meets the obstacles' interior.
     pub fn segment_meets_interior(&self, a: Point, b: Point) -> bool {
-        if a == b {
-            return self.point_in_interior(a);
+        if a == b || !(self.in_box(a) && self.in_box(b)) {
+            return self.point_in_interior(a) || self.point_in_interior(b);
         }
         self.squares
             .iter()
@@ -153,7 +190,8 @@ impl PixelReference {
             || self.pinches.iter().any(|&q| on_segment(q, a, b))
     }
 
-    /// Length of the segment `ab` inside the obstacles' interior.
+    /// Length of the segment `ab` inside the obstacles' interior within the closed box (the
+    /// part outside the box is not counted).
     pub fn segment_inside_length(&self, a: Point, b: Point) -> f64 {
         if a == b {
             return 0.0;

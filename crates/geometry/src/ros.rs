@@ -42,6 +42,17 @@ pub struct RosMapMeta {
     pub trinary: bool,
 }
 
+/// The keys a map_server YAML may have (a misspelt one would silently lose a setting).
+pub const ROS_YAML_KEYS: [&str; 7] = [
+    "image",
+    "resolution",
+    "origin",
+    "negate",
+    "occupied_thresh",
+    "free_thresh",
+    "mode",
+];
+
 fn yaml_err(path: &Path, message: impl Into<String>) -> MapError {
     MapError::Yaml {
         path: path.to_path_buf(),
@@ -59,6 +70,27 @@ pub fn parse_ros_yaml(text: &str, path: &Path) -> Result<RosMapMeta, MapError> {
     let doc: Value = serde_yaml_ng::from_str(text).map_err(|e| yaml_err(path, e.to_string()))?;
     if !doc.is_mapping() {
         return Err(yaml_err(path, "expected a mapping of `key: value` lines"));
+    }
+    if let Some(map) = doc.as_mapping() {
+        for key in map.keys() {
+            let known = key.as_str().is_some_and(|k| ROS_YAML_KEYS.contains(&k));
+            if !known {
+                let name = key
+                    .as_str()
+                    .map_or_else(|| format!("{key:?}"), str::to_string);
+                return Err(yaml_err(
+                    path,
+                    format!(
+                        "unknown key `{name}`; the keys of a map_server YAML are {}",
+                        ROS_YAML_KEYS
+                            .iter()
+                            .map(|k| format!("`{k}`"))
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                ));
+            }
+        }
     }
     let get = |key: &str| doc.get(key);
     let need = |key: &str| get(key).ok_or_else(|| yaml_err(path, format!("missing `{key}`")));

@@ -9,6 +9,7 @@ use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
 use parry2d_f64::shape::ConvexPolygon;
 
 use crate::decompose::{polygon_pieces, raster_rects};
+use crate::edge::BoxWalls;
 use crate::error::{memory_path, MapError};
 use crate::grid::{check_origin, check_resolution, OccupancyGrid};
 use crate::load::{grid_from_image_bytes, map_kind, read_file, LoadOptions, MapKind};
@@ -29,13 +30,16 @@ pub struct MapStats {
     pub pieces: usize,
     /// Seams: open edges shared by two pieces (inside the obstacles).
     pub seams: usize,
-    /// Pinch points: corners where two obstacle cells touch diagonally.
+    /// Pinch points: corners where two obstacle cells touch diagonally, and points where an
+    /// obstacle touches the map box's edge at one point only.
     pub pinches: usize,
     /// Obstacle cells (0 for polygon maps).
     pub obstacle_cells: usize,
 }
 
-/// The axis-aligned map box: the robot lives in `[min, max]`; its border is not an obstacle.
+/// The axis-aligned map box: the robot lives in `[min, max]`. For collision its edge is a
+/// wall (outside counts as obstacle); for clearance it is not (ARCHITECTURE.md, "Maps and
+/// geometry").
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Bounds {
     /// Bottom-left corner.
@@ -59,7 +63,10 @@ pub(crate) enum Pieces {
 /// The obstacles' *interior* is the interior of the union of the obstacle pixels (or
 /// polygons), plus every *pinch point*, where two obstacle pixels touch only at a corner:
 /// a segment that touches a pinch point collides, so no route squeezes through a diagonal
-/// gap. Touching an obstacle's edge or convex corner is allowed.
+/// gap. Touching an obstacle's edge or convex corner is allowed. The map box's edge is a
+/// wall: outside the box counts as obstacle for every collision query (not for clearance),
+/// so no route leaves the box, runs along its edge beside an obstacle, or passes a
+/// zero-width gap between an obstacle and the edge.
 ///
 /// The map is immutable, `Send + Sync`, and queries allocate nothing: share one across
 /// rayon threads.
@@ -79,11 +86,17 @@ pub struct ObstacleMap {
     pub(crate) seams: Vec<[Point; 2]>,
     pub(crate) seam_bvh: Bvh,
     pub(crate) seams_horizontal: bool,
+    /// Pinch points between obstacles, then the edge pinches (where an obstacle touches
+    /// the box's edge at one point).
     pub(crate) pinches: Vec<Point>,
     pub(crate) pinch_bvh: Bvh,
+    /// The stretches of the box's edge that are walls (`edge.rs`).
+    pub(crate) walls: BoxWalls,
     pub(crate) stats: MapStats,
     /// Clearance upper bounds from the grid's distance transform, made on first use.
     pub(crate) clearance_bound: OnceLock<Option<crate::distance::ClearanceBound>>,
+    /// The free regions of a raster map (`reach.rs`), made on first use.
+    pub(crate) free_regions: OnceLock<Option<crate::reach::FreeRegions>>,
 }
 
 /// Vertices that occur more than once over all rings: where a weakly simple outline touches
@@ -383,6 +396,13 @@ impl ObstacleMap {
         } else {
             bvh_of(seams.iter().map(|s| aabb_of(s)))
         };
+        let (walls, edge_pinches) = BoxWalls::new(bounds, &pieces);
+        let mut pinches = pinches;
+        let new: Vec<Point> = edge_pinches
+            .into_iter()
+            .filter(|p| !pinches.contains(p))
+            .collect();
+        pinches.extend(new);
         let pinch_bvh = bvh_of(pinches.iter().map(|&p| Aabb::new(p, p)));
         let stats = MapStats {
             regions: polygons.len(),
@@ -409,8 +429,10 @@ impl ObstacleMap {
             seams_horizontal,
             pinches,
             pinch_bvh,
+            walls,
             stats,
             clearance_bound: OnceLock::new(),
+            free_regions: OnceLock::new(),
         }
     }
 
@@ -467,7 +489,8 @@ impl ObstacleMap {
         &self.piece_bvh
     }
 
-    /// The pinch points (diagonal corner contacts between obstacle cells), world coordinates.
+    /// The pinch points (diagonal corner contacts between obstacle cells, and points where an
+    /// obstacle touches the map box's edge at one point only), world coordinates.
     pub fn pinch_points(&self) -> &[Point] {
         &self.pinches
     }

@@ -487,3 +487,41 @@ fn ros_image_that_is_not_an_image() {
         "{no_image}"
     );
 }
+
+// ---- unknown keys: nothing under a misspelt key is lost --------------------------------
+
+#[test]
+fn polygon_json_with_an_unknown_key_is_refused_by_name() {
+    // The obstacle list under a misspelt key would otherwise load as an empty map.
+    let text = r#"{"width": 100, "height": 100, "polygons": [{"exterior": [[40, 0], [60, 0], [60, 100], [40, 100]]}]}"#;
+    let e = ObstacleMap::from_json_str(text).unwrap_err().to_string();
+    assert!(e.contains("unknown field `polygons`"), "{e}");
+    assert!(e.contains("`obstacles`") && e.contains("`origin`"), "{e}");
+    // Inside a polygon too.
+    let text = r#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1, 1], [2, 1], [2, 2]], "hole": []}]}"#;
+    let e = ObstacleMap::from_json_str(text).unwrap_err().to_string();
+    assert!(
+        e.contains("unknown field `hole`") && e.contains("`holes`"),
+        "{e}"
+    );
+    // No obstacle list: refused; an empty list: a map with no obstacles.
+    let e = ObstacleMap::from_json_str(r#"{"width": 10, "height": 10}"#)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("missing field `obstacles`"), "{e}");
+    let empty = ObstacleMap::from_json_str(r#"{"width": 10, "height": 10, "obstacles": []}"#);
+    assert_eq!(empty.unwrap().stats().regions, 0);
+}
+
+#[test]
+fn ros_yaml_with_an_unknown_key_is_refused_by_name() {
+    let e = ros("image: m.pgm\nresolution: 0.5\norigin: [1, 2, 0]\nfree_tresh: 0.3\n")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("unknown key `free_tresh`"), "{e}");
+    assert!(e.contains("`free_thresh`") && e.contains("`mode`"), "{e}");
+    // Every known key is accepted.
+    let all = "image: m.pgm\nresolution: 0.5\norigin: [1, 2, 0]\nnegate: 0\n\
+               occupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n";
+    assert!(ros(all).is_ok());
+}

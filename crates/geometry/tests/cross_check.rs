@@ -188,14 +188,20 @@ fn free_polyline_clearance_is_min_over_segments() {
         let reference = PixelReference::new(map.occupancy().unwrap());
         let mut walks = 0;
         while walks < 25 {
-            let mut pts = vec![rng.point(100.0, 100.0)];
+            // A free walk starts in the map box (outside it counts as obstacle).
+            let start = rng.point(100.0, 100.0);
+            let mut pts = vec![Point::new(
+                start.x.clamp(0.0, 100.0),
+                start.y.clamp(0.0, 100.0),
+            )];
             while pts.len() < 7 {
                 let p = *pts.last().unwrap();
                 let q = Point::new(
                     (p.x + rng.range(-6.0, 6.0)).clamp(0.0, 100.0),
                     (p.y + rng.range(-6.0, 6.0)).clamp(0.0, 100.0),
                 );
-                if reference.segment_distance(p, q) > 0.0 {
+                if reference.segment_distance(p, q) > 0.0 && !reference.segment_meets_interior(p, q)
+                {
                     pts.push(q);
                 } else if rng.unit() < 0.1 {
                     break;

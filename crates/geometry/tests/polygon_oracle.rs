@@ -164,6 +164,12 @@ fn crossing(a: [f64; 2], b: [f64; 2], p: [f64; 2], q: [f64; 2]) -> Option<f64> {
     ((0.0..=1.0).contains(&t) && (0.0..=1.0).contains(&s)).then_some(t)
 }
 
+/// Whether `p` lies in the closed map box `[0, SIZE]²` (outside counts as obstacle for
+/// collision; the random polygons never touch the box's edge, so it has no walls).
+fn in_box(p: [f64; 2]) -> bool {
+    (0.0..=SIZE).contains(&p[0]) && (0.0..=SIZE).contains(&p[1])
+}
+
 /// (collides, inside length, clearance) of segment `ab` by the oracle.
 fn oracle_segment(regions: &[Region], a: [f64; 2], b: [f64; 2]) -> (bool, f64, f64) {
     let edges = all_edges(regions);
@@ -193,7 +199,7 @@ fn oracle_segment(regions: &[Region], a: [f64; 2], b: [f64; 2]) -> (bool, f64, f
             })
             .fold(f64::INFINITY, f64::min)
     };
-    (inside > 0.0, inside, clearance)
+    (inside > 0.0 || !(in_box(a) && in_box(b)), inside, clearance)
 }
 
 // ------------------------------------------------------------------ the checks
@@ -237,7 +243,7 @@ fn check_map(seed: u64) -> usize {
         };
         assert_eq!(
             map.point_in_obstacle(pt(p)),
-            oracle_inside(&regions, p),
+            oracle_inside(&regions, p) || !in_box(p),
             "seed {seed}: point {p:?}"
         );
         // Polygon maps have no distance transform: no finite bound.
@@ -293,7 +299,7 @@ fn a_polygon_json_file_loads_like_the_string() {
         let p = near_edge(&mut rng, &regions);
         assert_eq!(
             map.point_in_obstacle(pt(p)),
-            oracle_inside(&regions, p),
+            oracle_inside(&regions, p) || !in_box(p),
             "{p:?}"
         );
     }

@@ -102,8 +102,17 @@ fn all_obstacle() {
     let s = map.stats();
     assert_eq!((s.regions, s.holes, s.vertices, s.pieces), (1, 0, 4, 1));
     check_coverage(&map);
-    // Along the border: touching, not colliding.
-    assert!(!map.segment_collides(Point::new(0.0, 0.0), Point::new(4.0, 0.0)));
+    // Along the box's edge beside obstacles: the edge is a wall, its whole length inside.
+    assert!(map.segment_collides(Point::new(0.0, 0.0), Point::new(4.0, 0.0)));
+    assert_eq!(
+        map.segment_inside_length(Point::new(0.0, 0.0), Point::new(4.0, 0.0)),
+        4.0
+    );
+    assert!(
+        map.point_in_obstacle(Point::new(0.0, 0.0)),
+        "a covered box corner"
+    );
+    assert!(map.point_on_wall(Point::new(2.0, 3.0)));
     assert!(map.segment_collides(Point::new(0.0, 0.0), Point::new(4.0, 3.0)));
     assert!(
         (map.segment_inside_length(Point::new(0.0, 0.0), Point::new(4.0, 3.0)) - 5.0).abs() < 1e-12
@@ -114,7 +123,11 @@ fn all_obstacle() {
         4.0
     );
     assert!(map.point_in_obstacle(Point::new(2.0, 1.0)));
-    assert!(!map.point_in_obstacle(Point::new(0.0, 1.0)));
+    // On the box's edge beside obstacles: inside (the wall), though it is no pixel's interior.
+    assert!(map.point_in_obstacle(Point::new(0.0, 1.0)));
+    assert!(
+        !map.point_in_obstacle(Point::new(0.0, 1.0)) || map.point_on_wall(Point::new(0.0, 1.0))
+    );
 }
 
 #[test]
@@ -198,8 +211,25 @@ fn obstacles_touching_the_border() {
     let s = map.stats();
     assert_eq!(s.regions, 4);
     check_coverage(&map);
-    // Along the map border next to border obstacles: touching only.
-    assert!(!map.segment_collides(Point::new(0.0, 0.0), Point::new(0.0, 4.0)));
+    // Along the box's left edge: a wall beside column 0's obstacles (y in [0, 2] and
+    // [3, 4]), free beside its free cell (y in [2, 3]), touching the walls' ends allowed.
+    assert!(map.segment_collides(Point::new(0.0, 0.0), Point::new(0.0, 4.0)));
+    assert_eq!(
+        map.segment_inside_length(Point::new(0.0, 0.0), Point::new(0.0, 4.0)),
+        3.0
+    );
+    assert!(!map.segment_collides(Point::new(0.0, 2.0), Point::new(0.0, 3.0)));
+    assert!(map.segment_collides(Point::new(0.0, 1.9), Point::new(0.0, 3.0)));
+    assert!(!map.point_in_obstacle(Point::new(0.0, 2.5)));
+    assert!(map.point_in_obstacle(Point::new(0.0, 1.5)));
+    assert!(map.point_on_wall(Point::new(0.0, 1.5)));
+    assert!(!map.point_on_wall(Point::new(0.0, 2.0)));
+    // The corners (4, 0) and (4, 4) belong to obstacle cells: inside.
+    assert!(map.point_in_obstacle(Point::new(4.0, 0.0)));
+    assert!(map.point_in_obstacle(Point::new(4.0, 4.0)));
+    // The top-left corner cell (y in [3, 4]) is an obstacle, the next one free.
+    assert!(!map.segment_collides(Point::new(1.0, 4.0), Point::new(3.0, 4.0)));
+    assert!(map.segment_collides(Point::new(0.5, 4.0), Point::new(3.0, 4.0)));
     assert!(map.segment_collides(Point::new(0.5, -1.0), Point::new(0.5, 5.0)));
     assert!(map.point_in_box(Point::new(4.0, 4.0)));
     assert!(!map.point_in_box(Point::new(4.0001, 4.0)));

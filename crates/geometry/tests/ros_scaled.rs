@@ -136,7 +136,13 @@ fn oracle_segment(boxes: &[([f64; 2], [f64; 2])], a: [f64; 2], b: [f64; 2]) -> (
             );
         clearance = clearance.min(d);
     }
-    (inside > 1e-12, inside, clearance)
+    // Outside the map box [-10, -8] x [-5, -3.5] counts as obstacle for collision.
+    let in_box = |p: [f64; 2]| (-10.0..=-8.0).contains(&p[0]) && (-5.0..=-3.5).contains(&p[1]);
+    (
+        inside > 1e-12 || !(in_box(a) && in_box(b)),
+        inside,
+        clearance,
+    )
 }
 
 #[test]
@@ -185,7 +191,8 @@ fn cells_sit_at_their_world_coordinates() {
     assert!((cell_box(0, 0).1[1] - -3.5).abs() < 1e-12);
     assert!((cell_box(W - 1, H - 1).0[0] - (-8.0 - RES)).abs() < 1e-12);
     assert_eq!(cell_box(W - 1, H - 1).0[1], -5.0);
-    // Outside the box (in pixel units the map would start at 0): free, not in the box.
+    // Outside the box (in pixel units the map would start at 0): not in the box, so
+    // obstacle for collision.
     for p in [
         [0.5, 0.5],
         [-10.01, -4.0],
@@ -193,7 +200,7 @@ fn cells_sit_at_their_world_coordinates() {
         [-7.99, -4.0],
         [-9.0, -5.01],
     ] {
-        assert!(!map.point_in_obstacle(pt(p)), "{p:?}");
+        assert!(map.point_in_obstacle(pt(p)), "{p:?}");
         assert!(!map.point_in_box(pt(p)), "{p:?}");
     }
 }
@@ -222,7 +229,7 @@ fn segment_queries_at_world_points_match_the_pixels() {
         let what = format!("segment {a:?} -> {b:?}");
         common::assert_segment_matches(&map, a, b, (collides, inside, clearance), &what);
     }
-    assert!(hits > 300 && hits < 1200, "{hits} colliding segments");
+    assert!(hits > 300 && hits < 1400, "{hits} colliding segments");
 }
 
 /// Known world points on the hand-placed block (pixels cols 8..15, rows 5..12): its world
@@ -250,5 +257,5 @@ fn the_block_is_where_the_resolution_and_origin_put_it() {
     let len = map.segment_inside_length(pt([-9.425, -4.2]), pt([-9.425, -3.65]));
     assert!(len >= 0.35 - 1e-9, "{len}");
     // In pixel units (resolution 1, origin 0) these points would be far outside the map.
-    assert!(!map.point_in_obstacle(pt([9.0 + 0.5, 30.0 - 8.5])));
+    assert!(!map.point_in_box(pt([9.0 + 0.5, 30.0 - 8.5])));
 }

@@ -30,14 +30,14 @@ pub fn reference<'py>(
     goal: Option<&Bound<'py, PyAny>>,
     levels: i64,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let b = map.inner.bounds();
+    let (default_start, default_goal) = map.inner.default_endpoints();
     let start = match start.filter(|s| !s.is_none()) {
         Some(s) => arrays::point(s, "start")?,
-        None => [b.min.x, b.min.y],
+        None => default_start,
     };
     let goal = match goal.filter(|g| !g.is_none()) {
         Some(g) => arrays::point(g, "goal")?,
-        None => [b.max.x, b.max.y],
+        None => default_goal,
     };
     let levels = arrays::count("levels", levels)?;
     let inner = map.inner.clone();

@@ -1,0 +1,386 @@
+//! Where a route may start and end: the checks of a start or goal (in the box, not on a
+//! wall, not in an obstacle, connected to the other end) and the default endpoints, shared
+//! by the planner, the exact reference front and the Python bindings.
+//!
+//! On a raster map the free cells fall into *regions*: two free cells that share an edge
+//! are joined (the open edge between them is free). A route between free cells that only
+//! touch at a corner needs one of the other two cells free (else the corner is a pinch),
+//! and then the cells are joined through it, so edge-sharing is the whole rule. The box's
+//! edge joins nothing: it is a wall.
+
+use std::fmt::Write as _;
+
+use crate::grid::OccupancyGrid;
+use crate::{ObstacleMap, Point};
+
+/// Why a start or goal cannot be used. The messages name the point, where it is and why.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum EndpointError {
+    /// The point is not finite or lies outside the map box.
+    #[error("the {which} ({x}, {y}) is outside the map [{min_x}, {max_x}] x [{min_y}, {max_y}]")]
+    OutsideMap {
+        /// "start" or "goal".
+        which: &'static str,
+        /// Its x.
+        x: f64,
+        /// Its y.
+        y: f64,
+        /// The map box.
+        min_x: f64,
+        /// The map box.
+        max_x: f64,
+        /// The map box.
+        min_y: f64,
+        /// The map box.
+        max_y: f64,
+    },
+    /// The point lies on the box's edge beside an obstacle, where the edge is a wall.
+    #[error(
+        "the {which} ({x}, {y}) lies on the map's edge beside an obstacle; the edge is a wall \
+         there (outside the map counts as obstacle), so no route can start or end on it"
+    )]
+    OnWall {
+        /// "start" or "goal".
+        which: &'static str,
+        /// Its x.
+        x: f64,
+        /// Its y.
+        y: f64,
+    },
+    /// The point lies inside an obstacle (or at a pinch point).
+    #[error("the {which} ({x}, {y}) is inside an obstacle")]
+    InsideObstacle {
+        /// "start" or "goal".
+        which: &'static str,
+        /// Its x.
+        x: f64,
+        /// Its y.
+        y: f64,
+    },
+    /// Start and goal lie in free regions that no route joins.
+    #[error(
+        "the start ({}, {}) and the goal ({}, {}) are not connected: the start's free region \
+         has {start_cells} cells and the goal's {goal_cells}, and no route joins them without \
+         crossing an obstacle or running along the map's edge beside one",
+        start[0], start[1], goal[0], goal[1]
+    )]
+    NotConnected {
+        /// The start.
+        start: [f64; 2],
+        /// The goal.
+        goal: [f64; 2],
+        /// Free cells in the start's region.
+        start_cells: usize,
+        /// Free cells in the goal's region.
+        goal_cells: usize,
+    },
+}
+
+/// The free regions of a raster map: a label per cell (bottom-up rows, `u32::MAX` for
+/// obstacle cells) and the size of each region.
+#[derive(Clone, Debug)]
+pub struct FreeRegions {
+    width: usize,
+    height: usize,
+    labels: Vec<u32>,
+    sizes: Vec<usize>,
+}
+
+impl FreeRegions {
+    /// Labels the free cells of `grid` by flood fill over shared edges.
+    pub fn new(grid: &OccupancyGrid) -> Self {
+        let (w, h) = (grid.width(), grid.height());
+        let mut labels = vec![u32::MAX; w * h];
+        let mut sizes = Vec::new();
+        let mut stack = Vec::new();
+        for start in 0..w * h {
+            let (sx, sy) = (start % w, start / w);
+            if labels[start] != u32::MAX || grid.occ(sx as i64, sy as i64) {
+                continue;
+            }
+            let label = sizes.len() as u32;
+            let mut size = 0usize;
+            labels[start] = label;
+            stack.push(start);
+            while let Some(k) = stack.pop() {
+                size += 1;
+                let (x, y) = (k % w, k / w);
+                let mut visit = |nx: usize, ny: usize| {
+                    let n = ny * w + nx;
+                    if labels[n] == u32::MAX && !grid.occ(nx as i64, ny as i64) {
+                        labels[n] = label;
+                        stack.push(n);
+                    }
+                };
+                if x > 0 {
+                    visit(x - 1, y);
+                }
+                if x + 1 < w {
+                    visit(x + 1, y);
+                }
+                if y > 0 {
+                    visit(x, y - 1);
+                }
+                if y + 1 < h {
+                    visit(x, y + 1);
+                }
+            }
+            sizes.push(size);
+        }
+        Self {
+            width: w,
+            height: h,
+            labels,
+            sizes,
+        }
+    }
+
+    /// The number of regions.
+    pub fn count(&self) -> usize {
+        self.sizes.len()
+    }
+
+    /// The free cells in region `label`.
+    pub fn size(&self, label: u32) -> usize {
+        self.sizes.get(label as usize).copied().unwrap_or(0)
+    }
+
+    /// The region of bottom-up cell `(cx, cy)`, `None` for an obstacle or outside the grid.
+    pub fn label(&self, cx: i64, cy: i64) -> Option<u32> {
+        if cx < 0 || cy < 0 || cx >= self.width as i64 || cy >= self.height as i64 {
+            return None;
+        }
+        let l = self.labels[cy as usize * self.width + cx as usize];
+        (l != u32::MAX).then_some(l)
+    }
+
+    /// The largest region (the first of equal ones in bottom-up row order).
+    pub fn largest(&self) -> Option<u32> {
+        let mut best: Option<u32> = None;
+        for (l, &s) in self.sizes.iter().enumerate() {
+            if best.is_none_or(|b| s > self.sizes[b as usize]) {
+                best = Some(l as u32);
+            }
+        }
+        best
+    }
+
+    /// The region of a free point of the map: that of a free cell whose closed square holds
+    /// it (all such cells are in one region unless the point is a pinch, which is not free).
+    pub fn label_of(&self, grid: &OccupancyGrid, p: Point) -> Option<u32> {
+        let res = grid.resolution();
+        let cx = ((p.x - grid.origin()[0]) / res).floor() as i64;
+        let cy = ((p.y - grid.origin()[1]) / res).floor() as i64;
+        (cx - 1..=cx + 1)
+            .flat_map(|x| (cy - 1..=cy + 1).map(move |y| (x, y)))
+            .filter(|&(x, y)| {
+                let (min, max) = grid.cell_box(x, y);
+                min.x <= p.x && p.x <= max.x && min.y <= p.y && p.y <= max.y
+            })
+            .find_map(|(x, y)| self.label(x, y))
+    }
+
+    /// The cell of region `label` whose centre is nearest to `target` (the first in
+    /// bottom-up row order on a tie).
+    fn nearest_cell(&self, grid: &OccupancyGrid, label: u32, target: Point) -> Option<(i64, i64)> {
+        let mut best: Option<((i64, i64), f64)> = None;
+        for (k, &l) in self.labels.iter().enumerate() {
+            if l != label {
+                continue;
+            }
+            let (x, y) = ((k % self.width) as i64, (k / self.width) as i64);
+            let d = (cell_centre(grid, x, y) - target).norm_squared();
+            if best.is_none_or(|(_, b)| d < b) {
+                best = Some(((x, y), d));
+            }
+        }
+        best.map(|(c, _)| c)
+    }
+}
+
+/// The world centre of bottom-up cell `(x, y)`.
+fn cell_centre(grid: &OccupancyGrid, x: i64, y: i64) -> Point {
+    let (min, max) = grid.cell_box(x, y);
+    Point::new(0.5 * (min.x + max.x), 0.5 * (min.y + max.y))
+}
+
+impl ObstacleMap {
+    /// The free regions of a raster map (`None` for polygon maps), made on the first call.
+    pub fn free_regions(&self) -> Option<&FreeRegions> {
+        self.free_regions
+            .get_or_init(|| self.grid.as_ref().map(FreeRegions::new))
+            .as_ref()
+    }
+
+    /// Checks one endpoint (`which` is "start" or "goal"): a finite point of the closed map
+    /// box, not on a wall of its edge, not inside an obstacle.
+    pub fn check_endpoint(&self, which: &'static str, p: [f64; 2]) -> Result<Point, EndpointError> {
+        let [x, y] = p;
+        let point = Point::new(x, y);
+        if !(x.is_finite() && y.is_finite() && self.point_in_box(point)) {
+            let b = self.bounds();
+            return Err(EndpointError::OutsideMap {
+                which,
+                x,
+                y,
+                min_x: b.min.x,
+                max_x: b.max.x,
+                min_y: b.min.y,
+                max_y: b.max.y,
+            });
+        }
+        if self.point_on_wall(point) {
+            return Err(EndpointError::OnWall { which, x, y });
+        }
+        if self.point_in_obstacle(point) {
+            return Err(EndpointError::InsideObstacle { which, x, y });
+        }
+        Ok(point)
+    }
+
+    /// Checks a start and a goal: each by [`check_endpoint`](Self::check_endpoint), and on
+    /// raster maps that they lie in one free region (on polygon maps, where a route exists
+    /// is left to the search).
+    pub fn check_endpoints(
+        &self,
+        start: [f64; 2],
+        goal: [f64; 2],
+    ) -> Result<(Point, Point), EndpointError> {
+        let s = self.check_endpoint("start", start)?;
+        let g = self.check_endpoint("goal", goal)?;
+        if let (Some(regions), Some(grid)) = (self.free_regions(), self.grid.as_ref()) {
+            let (ls, lg) = (regions.label_of(grid, s), regions.label_of(grid, g));
+            if ls != lg {
+                return Err(EndpointError::NotConnected {
+                    start,
+                    goal,
+                    start_cells: ls.map_or(0, |l| regions.size(l)),
+                    goal_cells: lg.map_or(0, |l| regions.size(l)),
+                });
+            }
+        }
+        Ok((s, g))
+    }
+
+    /// The default start and goal: on a raster map, in its largest free region, the cells
+    /// nearest the box's bottom-left and top-right corners (the corner itself when that
+    /// cell is the corner cell, else the cell's centre), so that the two always reach each
+    /// other and never lie in an unknown or walled-off border; on a polygon map (or one
+    /// with no free cell) the two corners of the box.
+    pub fn default_endpoints(&self) -> ([f64; 2], [f64; 2]) {
+        let b = self.bounds();
+        let corners = ([b.min.x, b.min.y], [b.max.x, b.max.y]);
+        let (Some(regions), Some(grid)) = (self.free_regions(), self.grid.as_ref()) else {
+            return corners;
+        };
+        let Some(label) = regions.largest() else {
+            return corners;
+        };
+        let (w, h) = (grid.width() as i64, grid.height() as i64);
+        let pick = |corner: [f64; 2], corner_cell: (i64, i64)| -> [f64; 2] {
+            let target = Point::new(corner[0], corner[1]);
+            match regions.nearest_cell(grid, label, target) {
+                Some(c) if c == corner_cell => corner,
+                Some((x, y)) => {
+                    let p = cell_centre(grid, x, y);
+                    [p.x, p.y]
+                }
+                None => corner,
+            }
+        };
+        (pick(corners.0, (0, 0)), pick(corners.1, (w - 1, h - 1)))
+    }
+
+    /// A one-line description of the free regions for messages: how many, and the largest.
+    pub fn describe_free_regions(&self) -> Option<String> {
+        let regions = self.free_regions()?;
+        let mut s = String::new();
+        let _ = write!(s, "{} free regions", regions.count());
+        if let Some(l) = regions.largest() {
+            let _ = write!(s, ", the largest of {} cells", regions.size(l));
+        }
+        Some(s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn map(rows: &[&str]) -> ObstacleMap {
+        let h = rows.len();
+        let w = rows[0].len();
+        let mask: Vec<bool> = rows
+            .iter()
+            .flat_map(|r| r.chars().map(|c| c == '#'))
+            .collect();
+        ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+    }
+
+    #[test]
+    fn regions_join_over_shared_edges_only() {
+        // A diagonal contact between free cells (the others obstacles) is a pinch.
+        let m = map(&[".#..", "#.##", "....", "##.#"]);
+        let r = m.free_regions().unwrap();
+        // Bottom-up: row 3 "##.#" is y = 0.
+        assert_eq!(r.count(), 3, "{r:?}");
+        assert_ne!(
+            r.label(0, 3),
+            r.label(1, 2),
+            "top-left cell is cut off by a pinch"
+        );
+        assert_eq!(r.label(2, 0), r.label(1, 2));
+        assert_eq!(r.label(2, 3), r.label(3, 3));
+        assert_ne!(r.label(2, 3), r.label(2, 1));
+        assert_eq!(r.size(r.largest().unwrap()), 6);
+        assert_eq!(r.label(0, 0), None);
+    }
+
+    #[test]
+    fn endpoints_are_checked_in_order_and_for_connection() {
+        let m = map(&["..#.", "..#.", "..#.", "..#."]);
+        assert!(matches!(
+            m.check_endpoint("start", [f64::NAN, 1.0]),
+            Err(EndpointError::OutsideMap { which: "start", .. })
+        ));
+        assert!(matches!(
+            m.check_endpoint("goal", [2.5, 4.0]),
+            Err(EndpointError::OnWall { which: "goal", .. })
+        ));
+        assert!(matches!(
+            m.check_endpoint("goal", [2.5, 2.0]),
+            Err(EndpointError::InsideObstacle { which: "goal", .. })
+        ));
+        assert_eq!(
+            m.check_endpoint("start", [2.0, 4.0]),
+            Ok(Point::new(2.0, 4.0))
+        );
+        let e = m.check_endpoints([0.5, 0.5], [3.5, 3.5]).unwrap_err();
+        assert_eq!(
+            e,
+            EndpointError::NotConnected {
+                start: [0.5, 0.5],
+                goal: [3.5, 3.5],
+                start_cells: 8,
+                goal_cells: 4
+            }
+        );
+        assert!(e.to_string().contains("not connected"), "{e}");
+        assert!(
+            m.check_endpoints([0.5, 0.5], [2.0, 1.0]).is_ok(),
+            "on the wall's side"
+        );
+    }
+
+    #[test]
+    fn default_endpoints_keep_free_corners_and_avoid_walled_borders() {
+        let open = map(&["....", "....", "...."]);
+        assert_eq!(open.default_endpoints(), ([0.0, 0.0], [4.0, 3.0]));
+        // An obstacle border all round (as a ROS map's unknown frame): cell centres inside.
+        let framed = map(&["#####", "#...#", "#...#", "#####"]);
+        assert_eq!(framed.default_endpoints(), ([1.5, 1.5], [3.5, 2.5]));
+        // A small free pocket at the corner is not the largest region.
+        let pocket = map(&["....#", "....#", "#####", ".#..."]);
+        assert_eq!(pocket.default_endpoints(), ([0.5, 2.5], [3.5, 3.5]));
+    }
+}
