@@ -13,6 +13,10 @@ use std::fmt::Write as _;
 use crate::grid::OccupancyGrid;
 use crate::{ObstacleMap, Point};
 
+/// A default endpoint's cell needs at least this fraction of the largest clearance in its
+/// free region ([`ObstacleMap::default_endpoints`]).
+const DEFAULT_ENDPOINT_CLEARANCE: f64 = 0.25;
+
 /// Why a start or goal cannot be used. The messages name the point, where it is and why.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum EndpointError {
@@ -180,12 +184,18 @@ impl FreeRegions {
             .find_map(|(x, y)| self.label(x, y))
     }
 
-    /// The cell of region `label` whose centre is nearest to `target` (the first in
-    /// bottom-up row order on a tie).
-    fn nearest_cell(&self, grid: &OccupancyGrid, label: u32, target: Point) -> Option<(i64, i64)> {
+    /// The cell of region `label` whose centre is nearest to `target` among those that
+    /// `eligible` accepts (the first in bottom-up row order on a tie).
+    fn nearest_cell(
+        &self,
+        grid: &OccupancyGrid,
+        label: u32,
+        target: Point,
+        eligible: impl Fn(usize) -> bool,
+    ) -> Option<(i64, i64)> {
         let mut best: Option<((i64, i64), f64)> = None;
         for (k, &l) in self.labels.iter().enumerate() {
-            if l != label {
+            if l != label || !eligible(k) {
                 continue;
             }
             let (x, y) = ((k % self.width) as i64, (k / self.width) as i64);
@@ -262,11 +272,13 @@ impl ObstacleMap {
         Ok((s, g))
     }
 
-    /// The default start and goal: on a raster map, in its largest free region, the cells
-    /// nearest the box's bottom-left and top-right corners (the corner itself when that
-    /// cell is the corner cell, else the cell's centre), so that the two always reach each
-    /// other and never lie in an unknown or walled-off border; on a polygon map (or one
-    /// with no free cell) the two corners of the box.
+    /// The default start and goal. On a raster map: in its largest free region, among the
+    /// cells whose clearance (by the distance transform) is at least a quarter of the
+    /// region's largest, the cells nearest the box's bottom-left and top-right corners (the
+    /// corner itself when that cell is the corner cell, else the cell's centre). So the two
+    /// always reach each other, and never lie in an unknown or walled-off border nor in a
+    /// sliver of free cells along it. On a polygon map (or one with no free cell): the two
+    /// corners of the box.
     pub fn default_endpoints(&self) -> ([f64; 2], [f64; 2]) {
         let b = self.bounds();
         let corners = ([b.min.x, b.min.y], [b.max.x, b.max.y]);
@@ -276,10 +288,26 @@ impl ObstacleMap {
         let Some(label) = regions.largest() else {
             return corners;
         };
-        let (w, h) = (grid.width() as i64, grid.height() as i64);
+        let w = grid.width();
+        let clearance: Vec<f64> = regions
+            .labels
+            .iter()
+            .enumerate()
+            .map(|(k, &l)| {
+                if l == label {
+                    let (x, y) = ((k % w) as i64, (k / w) as i64);
+                    self.clearance_upper_bound(cell_centre(grid, x, y))
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let widest = clearance.iter().copied().fold(0.0, f64::max);
+        let eligible = |k: usize| clearance[k] >= DEFAULT_ENDPOINT_CLEARANCE * widest;
+        let (w, h) = (w as i64, grid.height() as i64);
         let pick = |corner: [f64; 2], corner_cell: (i64, i64)| -> [f64; 2] {
             let target = Point::new(corner[0], corner[1]);
-            match regions.nearest_cell(grid, label, target) {
+            match regions.nearest_cell(grid, label, target, eligible) {
                 Some(c) if c == corner_cell => corner,
                 Some((x, y)) => {
                     let p = cell_centre(grid, x, y);
