@@ -16,10 +16,11 @@ pub const BUNDLED_MAP1: &[u8] = super::reproduce::BUNDLED_MAPS[0];
 pub struct PlanArgs {
     /// The map (BMP/PNG/PGM image, ROS map YAML or polygon JSON); the bundled map 1 when omitted.
     pub map: Option<PathBuf>,
-    /// Start point "X,Y" in world coordinates (default: the bottom-left corner).
+    /// Start point "X,Y" in world coordinates (default: near the bottom-left corner, see
+    /// `ObstacleMap::default_endpoints`).
     #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
     pub start: Option<[f64; 2]>,
-    /// Goal point "X,Y" (default: the top-right corner).
+    /// Goal point "X,Y" (default: near the top-right corner).
     #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
     pub goal: Option<[f64; 2]>,
     /// The optimizer (abc optimises length alone and returns one route).

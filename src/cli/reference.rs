@@ -14,10 +14,11 @@ use std::path::PathBuf;
 pub struct ReferenceArgs {
     /// The map; the bundled map 1 when omitted.
     pub map: Option<PathBuf>,
-    /// Start point "X,Y" (default: the bottom-left corner).
+    /// Start point "X,Y" (default: near the bottom-left corner, see
+    /// `ObstacleMap::default_endpoints`).
     #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
     pub start: Option<[f64; 2]>,
-    /// Goal point "X,Y" (default: the top-right corner).
+    /// Goal point "X,Y" (default: near the top-right corner).
     #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
     pub goal: Option<[f64; 2]>,
     /// Clearance levels from 0 to the largest clearance any route can have.

@@ -101,7 +101,8 @@ impl OccupancyGrid {
     }
 
     /// Whether the cell at `(cx, cy)` counted **bottom-up** (cy = 0 is the bottom row) is an
-    /// obstacle; `false` outside the grid (the border is free).
+    /// obstacle; `false` outside the grid (these are the pixels; the box's edge as a wall for
+    /// collision is the map's business, not the grid's).
     #[inline]
     pub fn occ(&self, cx: i64, cy: i64) -> bool {
         if cx < 0 || cy < 0 || cx >= self.width as i64 || cy >= self.height as i64 {

@@ -15,7 +15,8 @@ use std::sync::Arc;
 /// An obstacle map. World coordinates have the origin at the bottom-left, x right and y
 /// up; pixel (col, row) of an image, row 0 the top row, covers
 /// [col, col+1] x [H-1-row, H-row] (times the resolution, plus the origin). The robot
-/// lives in the map box; its border is not an obstacle.
+/// lives in the map box, whose edge is a wall for collision (outside counts as obstacle)
+/// but not for clearance.
 ///
 /// Build one with `Map.load(path)`, `Map.from_array(mask)`, `Map.from_polygons(...)` or
 /// `Map.from_json(text)`. Maps are immutable and can be shared between threads.
