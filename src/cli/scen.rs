@@ -4,7 +4,7 @@
 use super::{progress_bar, write_json, CliError};
 use imoabc::algorithm::AlgorithmKind;
 use imoabc::experiments::paths::median;
-use imoabc::geometry::{load_scenarios, ObstacleMap, Scenario};
+use imoabc::geometry::{load_scenarios, scenario_map_path, MapLookup, ObstacleMap, Scenario};
 use imoabc::planner::{Planner, Preset};
 use imoabc::reference::{hypervolume_ratio, reference_front};
 use serde::Serialize;
@@ -14,7 +14,8 @@ use std::time::Instant;
 /// Arguments of `imoabc scen`.
 #[derive(clap::Args, Debug)]
 pub struct ScenArgs {
-    /// The Moving AI scenario file (`.scen`); its map is looked up beside it.
+    /// The Moving AI scenario file (`.scen`); its map is looked up as the scenarios name it
+    /// (relative to this file), then by its file name beside this file.
     pub file: PathBuf,
     /// Buckets to run, "A..B" (inclusive) or one number; default: all.
     #[arg(long, value_parser = parse_buckets)]
@@ -130,8 +131,14 @@ pub fn run(args: &ScenArgs) -> Result<(), CliError> {
         )
         .into());
     }
-    let dir = args.file.parent().map(PathBuf::from).unwrap_or_default();
-    let map_path = dir.join(&chosen[0].map);
+    let (map_path, lookup) = scenario_map_path(&args.file, &chosen[0].map)?;
+    if lookup == MapLookup::Beside {
+        eprintln!(
+            "imoabc: the scenarios name their map `{}`; not found there, using {} beside the scenario file",
+            chosen[0].map,
+            map_path.display()
+        );
+    }
     let map = ObstacleMap::load(&map_path)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(1)

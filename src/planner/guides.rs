@@ -30,7 +30,10 @@ use imoabc_geometry::{ObstacleMap, Point};
 use crate::roadmap::VisibilityGraph;
 
 /// Largest lattice side; larger grids are min-pooled into square blocks.
-const MAX_LATTICE_SIDE: usize = 256;
+const MAX_LATTICE_SIDE: usize = 4096;
+
+/// Largest raster side that also gets the lattice of cell corners.
+const MAX_CORNER_LATTICE_SIDE: usize = 256;
 
 /// Clearance levels at which the shortest guide's corridor is inflated.
 const INFLATE_LEVELS: usize = 12;
@@ -483,7 +486,7 @@ pub fn find_guides(
         .occupancy()
         .map_or(usize::MAX, |g| g.width().max(g.height()));
     let mut lattices = vec![ClearanceLattice::new(map)];
-    if side <= MAX_LATTICE_SIDE {
+    if side <= MAX_CORNER_LATTICE_SIDE {
         lattices.extend(ClearanceLattice::corners(map));
     }
     let bottlenecks: Vec<f64> = lattices

@@ -367,6 +367,39 @@ mod tests {
     }
 
     #[test]
+    fn a_box_off_the_origin_has_its_walls_on_its_own_sides() {
+        // [-10, -6] x [5, 8], a rectangle on each side.
+        let b = Bounds {
+            min: Point::new(-10.0, 5.0),
+            max: Point::new(-6.0, 8.0),
+        };
+        let pieces = rects(&[
+            (-10.0, 6.0, -9.0, 7.0),
+            (-7.0, 5.5, -6.0, 6.5),
+            (-8.5, 5.0, -8.0, 5.5),
+            (-9.0, 7.5, -8.0, 8.0),
+        ]);
+        let (walls, pinches) = BoxWalls::new(b, &pieces);
+        assert!(pinches.is_empty());
+        assert_eq!(walls.sides[0], vec![(6.0, 7.0)]);
+        assert_eq!(walls.sides[1], vec![(5.5, 6.5)]);
+        assert_eq!(walls.sides[2], vec![(-8.5, -8.0)]);
+        assert_eq!(walls.sides[3], vec![(-9.0, -8.0)]);
+        for (p, on) in [
+            ((-10.0, 6.5), true),
+            ((-6.0, 6.0), true),
+            ((-8.25, 5.0), true),
+            ((-8.5, 8.0), true),
+            ((-10.0, 7.5), false),
+            ((-6.0, 7.0), false),
+            ((-9.0, 5.0), false),
+            ((-7.0, 8.0), false),
+        ] {
+            assert_eq!(walls.contains(Point::new(p.0, p.1)), on, "{p:?}");
+        }
+    }
+
+    #[test]
     fn a_triangle_touching_a_side_at_a_corner_is_an_edge_pinch() {
         let b = unit_box(10.0, 10.0);
         let touching = Pieces::Convex(vec![vec![
@@ -401,6 +434,17 @@ mod tests {
         let (walls, pinches) = BoxWalls::new(b, &with_wall);
         assert!(pinches.is_empty());
         assert_eq!(walls.sides[0], vec![(5.0, 7.0)]);
+        // A touch below that wall, on the same side, stays a pinch.
+        let mut below = with_wall.clone();
+        if let Pieces::Convex(c) = &mut below {
+            c.push(vec![
+                Point::new(0.0, 2.0),
+                Point::new(1.0, 1.5),
+                Point::new(1.0, 2.5),
+            ]);
+        }
+        let (_, pinches) = BoxWalls::new(b, &below);
+        assert_eq!(pinches, vec![Point::new(0.0, 2.0)]);
     }
 
     #[test]

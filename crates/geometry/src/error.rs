@@ -15,6 +15,22 @@ pub enum MapError {
         /// The path that was asked for.
         path: PathBuf,
     },
+    /// A scenario file's map is neither where the scenario names it nor beside the
+    /// scenario file.
+    #[error(
+        "the map `{name}` of scenario file {} was not found: tried {} (as written) and {} (its file name beside the scenario file)",
+        scenarios.display(), as_written.display(), beside.display()
+    )]
+    ScenarioMapNotFound {
+        /// The scenario file.
+        scenarios: PathBuf,
+        /// The map as the scenario names it.
+        name: String,
+        /// The path as written, relative to the scenario file's folder.
+        as_written: PathBuf,
+        /// The map's file name in the scenario file's folder.
+        beside: PathBuf,
+    },
     /// The file exists but could not be read.
     #[error("cannot read map file {}: {source}", path.display())]
     Io {

@@ -69,7 +69,9 @@ pub use error::MapError;
 pub use grid::{OccupancyGrid, MAX_CELLS};
 pub use limits::{current as limits, Limits};
 pub use load::{map_kind, LoadOptions, MapKind};
-pub use movingai::{load_scenarios, parse_movingai_map, parse_scenarios, Scenario};
+pub use movingai::{
+    load_scenarios, parse_movingai_map, parse_scenarios, scenario_map_path, MapLookup, Scenario,
+};
 pub use polygon::{
     ring_area, MapJson, Polygon, PolygonJson, EXTENT_MARGIN, MAX_COORDINATE, MAX_POLYGONS,
     MAX_POLYGON_VERTICES,

@@ -298,6 +298,44 @@ pub fn parse_scenarios(text: &str) -> Result<Vec<Scenario>, MapError> {
     parse_scenarios_at(text, &memory_path())
 }
 
+/// How [`scenario_map_path`] found a scenario's map.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MapLookup {
+    /// At the path the scenario names, relative to the scenario file's folder.
+    AsWritten,
+    /// By its file name in the scenario file's folder (scenario files in the wild name
+    /// their map by its place in the benchmark's own tree, e.g. `maps/rooms/32room_000.map`).
+    Beside,
+}
+
+/// The map file of a scenario whose map is named `map` in scenario file `scenarios`: the
+/// path as written, relative to the scenario file's folder, if that file exists, else the
+/// map's file name beside the scenario file.
+///
+/// # Errors
+/// [`MapError::ScenarioMapNotFound`] naming both paths tried ([`MapError::NotFound`] when
+/// the scenario names the map by its file name alone).
+pub fn scenario_map_path(scenarios: &Path, map: &str) -> Result<(PathBuf, MapLookup), MapError> {
+    let dir = scenarios.parent().unwrap_or_else(|| Path::new(""));
+    let as_written = dir.join(map);
+    if as_written.is_file() {
+        return Ok((as_written, MapLookup::AsWritten));
+    }
+    let beside = dir.join(Path::new(map).file_name().unwrap_or_default());
+    if beside.is_file() {
+        return Ok((beside, MapLookup::Beside));
+    }
+    if beside == as_written {
+        return Err(MapError::NotFound { path: as_written });
+    }
+    Err(MapError::ScenarioMapNotFound {
+        scenarios: scenarios.to_path_buf(),
+        name: map.to_string(),
+        as_written,
+        beside,
+    })
+}
+
 /// Reads a `.scen` file (see [`parse_scenarios`]).
 pub fn load_scenarios(path: impl AsRef<Path>) -> Result<Vec<Scenario>, MapError> {
     let path = path.as_ref();

@@ -415,3 +415,28 @@ fn repo_copy_matches_shared_testdata() {
         }
     }
 }
+
+/// A scenario file names its map by the benchmark's own tree (`maps/rooms/x.map`): found
+/// as written when that path exists beside the scenario file, else by its file name.
+#[test]
+fn a_scenarios_map_is_found_as_written_then_beside() {
+    use imoabc_geometry::{scenario_map_path, MapError, MapLookup};
+    let dir = std::env::temp_dir().join(format!("imoabc-scen-lookup-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("maps/rooms")).unwrap();
+    let scen = dir.join("x.map.scen");
+    let map = "type octile\nheight 1\nwidth 2\nmap\n..\n";
+    std::fs::write(dir.join("x.map"), map).unwrap();
+    let (found, how) = scenario_map_path(&scen, "maps/rooms/x.map").unwrap();
+    assert_eq!((found, how), (dir.join("x.map"), MapLookup::Beside));
+    std::fs::write(dir.join("maps/rooms/x.map"), map).unwrap();
+    let (found, how) = scenario_map_path(&scen, "maps/rooms/x.map").unwrap();
+    assert_eq!((found, how), (dir.join("maps/rooms/x.map"), MapLookup::AsWritten));
+    let e = scenario_map_path(&scen, "maps/dao/gone.map").unwrap_err();
+    assert!(matches!(e, MapError::ScenarioMapNotFound { .. }), "{e}");
+    let text = e.to_string();
+    assert!(text.contains("maps/dao/gone.map") && text.contains("beside"), "{text}");
+    let e = scenario_map_path(&scen, "gone.map").unwrap_err();
+    assert!(matches!(e, MapError::NotFound { .. }), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
