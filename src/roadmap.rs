@@ -55,6 +55,8 @@ pub struct VisibilityGraph<'m> {
     obstacles: Obstacles,
     points: Vec<Point>,
     raster: Option<Raster<'m>>,
+    /// The corners bucketed by tile, on raster maps (see [`CornerTiles`]).
+    tiles: Option<CornerTiles>,
     visible: Vec<OnceLock<Vec<usize>>>,
     near: Vec<OnceLock<NearPixels>>,
 }
@@ -78,11 +80,14 @@ impl<'m> VisibilityGraph<'m> {
         let points: Vec<Point> = obstacles.corners.iter().map(|c| c.p).collect();
         let visible = (0..points.len()).map(|_| OnceLock::new()).collect();
         let near = (0..points.len()).map(|_| OnceLock::new()).collect();
+        let raster = map.occupancy().map(Raster::new).filter(|r| r.trusted(map));
+        let tiles = raster.as_ref().map(|r| CornerTiles::new(r, &points));
         VisibilityGraph {
             map,
             obstacles,
             points,
-            raster: map.occupancy().map(Raster::new).filter(|r| r.trusted(map)),
+            raster,
+            tiles,
             visible,
             near,
         }
@@ -151,21 +156,64 @@ impl<'m> VisibilityGraph<'m> {
         if !(p.x.is_finite() && p.y.is_finite()) {
             return Vec::new();
         }
-        let mut blockers = self.raster.as_ref().map(|r| Blockers::new(r, p));
-        (0..self.points.len())
-            .filter(|&j| {
-                let q = self.points[j];
-                if q == p || self.obstacles.corners[j].enters(p - q) {
+        self.scan(p, |j, blockers| {
+            let q = self.points[j];
+            if q == p || self.obstacles.corners[j].enters(p - q) {
+                return false;
+            }
+            if let (Some(r), Some(b)) = (self.raster.as_ref(), blockers) {
+                if b.blocked(r, q) {
                     return false;
                 }
-                if let (Some(r), Some(b)) = (self.raster.as_ref(), blockers.as_mut()) {
-                    if b.blocked(r, q) {
-                        return false;
+            }
+            self.exact_clear(p, q)
+        })
+    }
+
+    /// The corners `j` for which `keep(j, blockers)` holds, by increasing index. On raster
+    /// maps the corners are visited tile by tile in rings round `p`, and a tile that the
+    /// blocks found so far hide from `p` ([`Blockers::hides_box`]) is skipped: each of its
+    /// corners' segments from `p` certainly crosses an obstacle, so `keep` (which must
+    /// reject such corners) would reject it. Elsewhere every corner is visited.
+    fn scan(
+        &self,
+        p: Point,
+        mut keep: impl FnMut(usize, Option<&mut Blockers>) -> bool,
+    ) -> Vec<usize> {
+        let (Some(r), Some(tiles)) = (self.raster.as_ref(), self.tiles.as_ref()) else {
+            return (0..self.points.len()).filter(|&j| keep(j, None)).collect();
+        };
+        let mut blockers = Blockers::new(r, p);
+        let mut out = Vec::new();
+        let (ou, ov) = blockers.o;
+        let (cx, cy) = tiles.tile_of(ou, ov);
+        let rings = tiles.tw.max(tiles.th) as i64;
+        for ring in 0..=rings {
+            // Every tile of this ring and beyond is at least (ring − 1) tiles away.
+            let near = ((ring - 1).max(0) as f64) * TILE;
+            if ring > 1 && blockers.hidden_everywhere_beyond() < near * near {
+                break;
+            }
+            for (tx, ty) in ring_tiles(cx, cy, ring) {
+                let Some(list) = tiles.list(tx, ty) else {
+                    continue;
+                };
+                if list.is_empty() {
+                    continue;
+                }
+                let (u0, v0) = (tx as f64 * TILE, ty as f64 * TILE);
+                if ring > 1 && blockers.hides_box((u0, v0), (u0 + TILE, v0 + TILE)) {
+                    continue;
+                }
+                for &j in list {
+                    if !blockers.hides(r.cell(self.points[j])) && keep(j, Some(&mut blockers)) {
+                        out.push(j);
                     }
                 }
-                self.exact_clear(p, q)
-            })
-            .collect()
+            }
+        }
+        out.sort_unstable();
+        out
     }
 
     /// Whether the segment `ab` has zero length inside the obstacles' interior (on raster
@@ -193,37 +241,30 @@ impl<'m> VisibilityGraph<'m> {
         let corners = &self.obstacles.corners;
         let pi = self.points[i];
         let ci = &corners[i];
-        let mut blockers = self.raster.as_ref().map(|r| Blockers::new(r, pi));
-        let mut out = Vec::new();
-        for (j, cj) in corners.iter().enumerate() {
+        self.scan(pi, |j, blockers| {
+            let cj = &corners[j];
             let pj = cj.p;
             if j == i || pj == pi {
-                continue;
+                return false;
             }
             // Cheap arithmetic first: a segment that starts into the obstacle at either end.
             let d = pj - pi;
             if ci.enters(d) || cj.enters(-d) {
-                continue;
+                return false;
             }
             // A list already made answers for the pair (the test is a function of the
             // unordered pair).
             if let Some(list) = self.visible[j].get() {
-                if list.binary_search(&i).is_ok() {
-                    out.push(j);
-                }
-                continue;
+                return list.binary_search(&i).is_ok();
             }
-            if let (Some(r), Some(b)) = (self.raster.as_ref(), blockers.as_mut()) {
+            if let (Some(r), Some(b)) = (self.raster.as_ref(), blockers) {
                 if b.blocked(r, pj) {
-                    continue;
+                    return false;
                 }
             }
             let (a, b) = if i < j { (pi, pj) } else { (pj, pi) };
-            if self.exact_clear(a, b) {
-                out.push(j);
-            }
-        }
-        out
+            self.exact_clear(a, b)
+        })
     }
 
     /// The obstacle pixels near corner `i` (see [`NearPixels`]), computed on first use.
@@ -510,8 +551,66 @@ impl<'m> Raster<'m> {
     }
 }
 
+/// The corners of a raster map bucketed into square tiles of [`TILE`] cells (cell units
+/// from the grid's bottom-left), each tile's list by increasing index.
+struct CornerTiles {
+    tw: usize,
+    th: usize,
+    lists: Vec<Vec<usize>>,
+}
+
+impl CornerTiles {
+    fn new(raster: &Raster<'_>, points: &[Point]) -> Self {
+        let tw = ((raster.width as f64 / TILE).ceil() as usize).max(1);
+        let th = ((raster.height as f64 / TILE).ceil() as usize).max(1);
+        let mut tiles = Self {
+            tw,
+            th,
+            lists: vec![Vec::new(); tw * th],
+        };
+        for (j, &p) in points.iter().enumerate() {
+            let (u, v) = raster.cell(p);
+            let (tx, ty) = tiles.tile_of(u, v);
+            tiles.lists[ty as usize * tw + tx as usize].push(j);
+        }
+        tiles
+    }
+
+    /// The tile holding cell-unit point `(u, v)`, clamped to the grid.
+    fn tile_of(&self, u: f64, v: f64) -> (i64, i64) {
+        let clamp = |x: f64, n: usize| ((x / TILE).floor().max(0.0) as i64).min(n as i64 - 1);
+        (clamp(u, self.tw), clamp(v, self.th))
+    }
+
+    fn list(&self, tx: i64, ty: i64) -> Option<&[usize]> {
+        if tx < 0 || ty < 0 || tx >= self.tw as i64 || ty >= self.th as i64 {
+            return None;
+        }
+        Some(&self.lists[ty as usize * self.tw + tx as usize])
+    }
+}
+
+/// The tiles at Chebyshev distance `ring` from `(cx, cy)`, each once.
+fn ring_tiles(cx: i64, cy: i64, ring: i64) -> impl Iterator<Item = (i64, i64)> {
+    let side = (-ring..=ring).flat_map(move |d| {
+        let edges = [(cx + d, cy - ring), (cx + d, cy + ring)];
+        let n = if ring == 0 { 1 } else { 2 };
+        edges.into_iter().take(n)
+    });
+    let rest = (-ring + 1..ring).flat_map(move |d| [(cx - ring, cy + d), (cx + ring, cy + d)]);
+    side.chain(rest)
+}
+
 /// Angular bins of [`Blockers`].
 const BINS: usize = 512;
+
+/// How far inside a block's angular span (in pseudo-angle, about radians) a bin must lie
+/// for [`Blockers::hide`] to count it hidden behind the block: far above rounding, so a
+/// direction in it crosses the block by a chord far longer than [`WALK_GAP`].
+const HIDE_MARGIN: f64 = 1e-3;
+
+/// Side of the square tiles, in cells, that [`CornerTiles`] buckets corners into.
+const TILE: f64 = 16.0;
 
 /// The pseudo-angle of `(dx, dy)` in `[0, 4]`, increasing with the angle from the +x axis.
 #[inline]
@@ -549,6 +648,10 @@ struct Blockers {
     o: (f64, f64),
     /// Per bin: the block and its farthest corner's squared distance from `o`.
     bins: Vec<Option<(Block, f64)>>,
+    /// Per bin: a squared distance from `o` beyond which every point whose direction lies
+    /// in the bin is certainly hidden (a known block spans the whole bin, and such a point
+    /// lies behind it); infinity where no block is known to.
+    hidden_beyond: Vec<f64>,
 }
 
 impl Blockers {
@@ -556,6 +659,7 @@ impl Blockers {
         Blockers {
             o: raster.cell(p),
             bins: vec![None; BINS],
+            hidden_beyond: vec![f64::INFINITY; BINS],
         }
     }
 
@@ -619,6 +723,7 @@ impl Blockers {
             }
             (lo, hi) = span(angles);
         }
+        self.hide(&block);
         let (b0, b1) = (bin_of(lo), (hi * (BINS as f64 / 4.0)) as usize);
         for b in b0..=b1.max(b0).min(b0 + BINS - 1) {
             let slot = &mut self.bins[b % BINS];
@@ -626,6 +731,110 @@ impl Blockers {
                 *slot = Some((block, far));
             }
         }
+    }
+
+    /// Marks the bins that `block`, shrunk by [`WALK_MARGIN`] (as [`crosses_block`]
+    /// shrinks it), spans with [`HIDE_MARGIN`] to spare on both sides: beyond the shrunk
+    /// block's farthest corner every direction in such a bin crosses it.
+    fn hide(&mut self, block: &Block) {
+        let (ou, ov) = self.o;
+        let m = WALK_MARGIN;
+        let (x0, y0, x1, y1) = (block.x0 + m, block.y0 + m, block.x1 - m, block.y1 - m);
+        if ou > x0 && ou < x1 && ov > y0 && ov < y1 {
+            return;
+        }
+        let mut angles = [0.0f64; 4];
+        let mut far = 0.0f64;
+        for (k, (x, y)) in [(x0, y0), (x1, y0), (x0, y1), (x1, y1)]
+            .into_iter()
+            .enumerate()
+        {
+            let (dx, dy) = (x - ou, y - ov);
+            if dx == 0.0 && dy == 0.0 {
+                return;
+            }
+            far = far.max(dx * dx + dy * dy);
+            angles[k] = pseudo_angle(dx, dy);
+        }
+        let span = |a: &[f64; 4]| {
+            a.iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
+                    (lo.min(x), hi.max(x))
+                })
+        };
+        let (mut lo, mut hi) = span(&angles);
+        if hi - lo > 2.0 {
+            for a in angles.iter_mut() {
+                if *a < 2.0 {
+                    *a += 4.0;
+                }
+            }
+            (lo, hi) = span(&angles);
+        }
+        if hi - lo >= 2.0 {
+            return;
+        }
+        let per = BINS as f64 / 4.0;
+        let first = ((lo + HIDE_MARGIN) * per).ceil() as usize;
+        let end = ((hi - HIDE_MARGIN) * per).floor() as usize;
+        for b in first..end {
+            let slot = &mut self.hidden_beyond[b % BINS];
+            *slot = slot.min(far);
+        }
+    }
+
+    /// Whether every point of the cell-unit box `[min, max]` is certainly hidden: the box
+    /// is farther than each bin it spans is hidden beyond. `false` when the box holds or
+    /// touches the point.
+    fn hides_box(&self, (u0, v0): (f64, f64), (u1, v1): (f64, f64)) -> bool {
+        let (ou, ov) = self.o;
+        if ou >= u0 && ou <= u1 && ov >= v0 && ov <= v1 {
+            return false;
+        }
+        let gx = (u0 - ou).max(ou - u1).max(0.0);
+        let gy = (v0 - ov).max(ov - v1).max(0.0);
+        let near2 = gx * gx + gy * gy;
+        let mut angles = [0.0f64; 4];
+        for (k, (x, y)) in [(u0, v0), (u1, v0), (u0, v1), (u1, v1)]
+            .into_iter()
+            .enumerate()
+        {
+            angles[k] = pseudo_angle(x - ou, y - ov);
+        }
+        let span = |a: &[f64; 4]| {
+            a.iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
+                    (lo.min(x), hi.max(x))
+                })
+        };
+        let (mut lo, mut hi) = span(&angles);
+        if hi - lo > 2.0 {
+            for a in angles.iter_mut() {
+                if *a < 2.0 {
+                    *a += 4.0;
+                }
+            }
+            (lo, hi) = span(&angles);
+        }
+        let per = BINS as f64 / 4.0;
+        let (b0, b1) = ((lo * per).floor() as usize, (hi * per).floor() as usize);
+        (b0..=b1).all(|b| self.hidden_beyond[b % BINS] < near2)
+    }
+
+    /// Whether the cell-unit point `(u, v)` is certainly hidden: farther than its
+    /// direction's bin is hidden beyond.
+    #[inline]
+    fn hides(&self, (u, v): (f64, f64)) -> bool {
+        let (du, dv) = (u - self.o.0, v - self.o.1);
+        if du == 0.0 && dv == 0.0 {
+            return false;
+        }
+        self.hidden_beyond[bin_of(pseudo_angle(du, dv))] < du * du + dv * dv
+    }
+
+    /// The largest squared distance any bin is hidden beyond.
+    fn hidden_everywhere_beyond(&self) -> f64 {
+        self.hidden_beyond.iter().copied().fold(0.0, f64::max)
     }
 }
 

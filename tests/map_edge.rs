@@ -9,7 +9,7 @@
 //!   8.24 % longer than any route that may touch obstacles (a taut route bends only at cell
 //!   corners, and between two corners the octile length exceeds the straight one by at
 //!   most √(4 − 2√2) = 1.0824, at 22.5°), so the exact shortest is at least that path's
-//!   length / 1.0824.
+//!   length / 1.0824, less what joining start and goal to the corners costs.
 //!   (The Moving AI optimum divided by 1.0824 is no lower bound: a route may pass a corner
 //!   diagonally where the grid may not cut it.)
 
@@ -205,6 +205,11 @@ impl Cells {
     }
 }
 
+/// The distance from `p` to the nearest grid vertex.
+fn nearest_corner(p: [f64; 2]) -> f64 {
+    (p[0] - p[0].round()).hypot(p[1] - p[1].round())
+}
+
 fn check_bounds(cells: &Cells, map: &ObstacleMap, start: [f64; 2], goal: [f64; 2]) -> Option<f64> {
     let exact = shortest_path(map, start, goal, 0.0);
     let cell = |p: [f64; 2]| (p[0].floor() as i64, p[1].floor() as i64);
@@ -215,9 +220,14 @@ fn check_bounds(cells: &Cells, map: &ObstacleMap, start: [f64; 2], goal: [f64; 2
     match &exact {
         Some(e) => {
             let lo = lower.expect("the corner lattice connects whatever a route connects");
+            // The lattice path between the corners nearest start and goal (D away in all)
+            // is at most 1.0824 times the route's length plus D, and at least the lattice
+            // length less D: so the route is at least lo / 1.0824 − D·(1 + 1 / 1.0824).
+            let d = nearest_corner(start) + nearest_corner(goal);
+            let bound = lo / OCTILE_EXCESS - d * (1.0 + 1.0 / OCTILE_EXCESS);
             assert!(
-                e.length >= lo / OCTILE_EXCESS - 1e-9,
-                "exact {} < {lo} / 1.0824",
+                e.length >= bound - 1e-9,
+                "exact {} < {lo} / 1.0824 - {d} (1 + 1 / 1.0824)",
                 e.length
             );
             if let Some(up) = upper {

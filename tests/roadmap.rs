@@ -359,3 +359,77 @@ proptest! {
         }
     }
 }
+
+/// Maps large enough that the scans skip tiles hidden behind known blocks (tiles of 16
+/// cells; a corner's third ring of tiles and beyond): the lists of sampled corners, and of
+/// sampled free points, equal the documented test by brute force over every corner.
+#[test]
+fn hidden_tiles_skip_no_visible_corner_on_large_maps() {
+    for (seed, density, res, origin) in [
+        (1u64, 0.30, 1.0, [0.0, 0.0]),
+        (2, 0.12, 1.0, [0.0, 0.0]),
+        (3, 0.45, 0.05, [-3.3, 1.7]),
+    ] {
+        let (w, h) = (112usize, 96usize);
+        let mut state = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mask: Vec<bool> = (0..w * h)
+            .map(|_| (next() % 1000) as f64 / 1000.0 < density)
+            .collect();
+        let map = mask_map(w, h, &mask, res, origin);
+        let graph = VisibilityGraph::new(&map);
+        let corners = graph.corners();
+        let n = corners.len();
+        let listed_exactly = |from: Point, list: &[usize], skip: Option<usize>| {
+            for (j, &q) in corners.iter().enumerate() {
+                if Some(j) == skip || q == from {
+                    assert!(list.binary_search(&j).is_err());
+                    continue;
+                }
+                let (a, b) = match skip {
+                    Some(i) if i > j => (q, from),
+                    _ => (from, q),
+                };
+                let inside = map.segment_inside_length(a, b);
+                let clear = !map.segment_collides(a, b) || inside <= tolerance(a, b);
+                assert_eq!(
+                    list.binary_search(&j).is_ok(),
+                    clear,
+                    "seed {seed}: {a} -> {b} (inside length {inside})"
+                );
+            }
+        };
+        let mut far_visible = 0;
+        for k in 0..24 {
+            let i = (next() as usize) % n;
+            let list = graph.visible_from(i);
+            far_visible += list
+                .iter()
+                .filter(|&&j| (corners[j] - corners[i]).norm() > 48.0 * res)
+                .count();
+            listed_exactly(corners[i], list, Some(i));
+            if k % 3 == 0 {
+                let p = Point::new(
+                    origin[0] + (next() % (w as u64 * 100)) as f64 / 100.0 * res,
+                    origin[1] + (next() % (h as u64 * 100)) as f64 / 100.0 * res,
+                );
+                if !map.point_in_obstacle(p) {
+                    let list = graph.visible_from_point(p);
+                    assert!(list.windows(2).all(|w| w[0] < w[1]));
+                    listed_exactly(p, &list, None);
+                }
+            }
+        }
+        if density < 0.2 {
+            assert!(
+                far_visible > 0,
+                "seed {seed}: no corner sees past three tiles"
+            );
+        }
+    }
+}

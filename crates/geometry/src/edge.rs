@@ -458,6 +458,15 @@ mod tests {
         let (walls, pinches) = BoxWalls::new(b, &across);
         assert!(pinches.is_empty());
         assert_eq!(walls.sides[0], vec![(2.5, 3.5)]);
+        // A longer chord, by hand: the edges cross x = 0 a quarter and three quarters of
+        // the way along, at y = 2 + 2/4 and y = 4 + 2·3/4.
+        let long = Pieces::Convex(vec![vec![
+            Point::new(-1.0, 2.0),
+            Point::new(3.0, 4.0),
+            Point::new(-1.0, 6.0),
+        ]]);
+        let (walls, _) = BoxWalls::new(b, &long);
+        assert_eq!(walls.sides[0], vec![(2.5, 5.5)]);
         let outside = Pieces::Convex(vec![vec![
             Point::new(-2.0, 2.0),
             Point::new(0.0, 2.0),

@@ -431,11 +431,17 @@ fn a_scenarios_map_is_found_as_written_then_beside() {
     assert_eq!((found, how), (dir.join("x.map"), MapLookup::Beside));
     std::fs::write(dir.join("maps/rooms/x.map"), map).unwrap();
     let (found, how) = scenario_map_path(&scen, "maps/rooms/x.map").unwrap();
-    assert_eq!((found, how), (dir.join("maps/rooms/x.map"), MapLookup::AsWritten));
+    assert_eq!(
+        (found, how),
+        (dir.join("maps/rooms/x.map"), MapLookup::AsWritten)
+    );
     let e = scenario_map_path(&scen, "maps/dao/gone.map").unwrap_err();
     assert!(matches!(e, MapError::ScenarioMapNotFound { .. }), "{e}");
     let text = e.to_string();
-    assert!(text.contains("maps/dao/gone.map") && text.contains("beside"), "{text}");
+    assert!(
+        text.contains("maps/dao/gone.map") && text.contains("beside"),
+        "{text}"
+    );
     let e = scenario_map_path(&scen, "gone.map").unwrap_err();
     assert!(matches!(e, MapError::NotFound { .. }), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
