@@ -1,7 +1,7 @@
 //! `imoabc map`: load a map, polygonize its obstacles and report, save or draw them.
 
 use super::{write_text, CliError};
-use imoabc::geometry::ObstacleMap;
+use imoabc::geometry::{LoadOptions, ObstacleMap, Unknown};
 use std::path::PathBuf;
 
 /// Arguments of `imoabc map`.
@@ -15,11 +15,18 @@ pub struct MapArgs {
     /// Draw the map with the polygons over the pixels as SVG.
     #[arg(long)]
     pub svg: Option<PathBuf>,
+    /// What a ROS map's unknown cells are: obstacle or free.
+    #[arg(long, default_value = "obstacle")]
+    pub unknown: Unknown,
 }
 
 /// Runs `imoabc map`.
 pub fn run(args: &MapArgs) -> Result<(), CliError> {
-    let map = ObstacleMap::load(&args.map)?;
+    let options = LoadOptions {
+        unknown: args.unknown,
+        ..LoadOptions::default()
+    };
+    let map = ObstacleMap::load_with(&args.map, &options)?;
     println!("{}: {}", args.map.display(), map.summary());
     let write = |path: &PathBuf, text: String| -> Result<(), CliError> {
         write_text(path, &text)?;

@@ -2,7 +2,7 @@
 
 use super::{progress_bar, write_text, CliError};
 use imoabc::algorithm::AlgorithmKind;
-use imoabc::geometry::{LoadOptions, ObstacleMap};
+use imoabc::geometry::{LoadOptions, ObstacleMap, Unknown};
 use imoabc::planner::{Encoding, Objectives, PlanResult, Planner, Preset, DEFAULT_WAYPOINTS};
 use imoabc::route_set::RouteSet;
 use std::ops::ControlFlow;
@@ -16,13 +16,18 @@ pub const BUNDLED_MAP1: &[u8] = super::reproduce::BUNDLED_MAPS[0];
 pub struct PlanArgs {
     /// The map (BMP/PNG/PGM image, ROS map YAML or polygon JSON); the bundled map 1 when omitted.
     pub map: Option<PathBuf>,
-    /// Start point "X,Y" in world coordinates (default: near the bottom-left corner, see
-    /// `ObstacleMap::default_endpoints`).
+    /// Start point "X,Y" in world coordinates (default: in the largest free region, the
+    /// cell nearest the bottom-left corner among those with at least a quarter of the
+    /// region's largest clearance; the corner itself when that is the corner cell).
     #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
     pub start: Option<[f64; 2]>,
-    /// Goal point "X,Y" (default: near the top-right corner).
+    /// Goal point "X,Y" (default: as the start's, nearest the top-right corner).
     #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
     pub goal: Option<[f64; 2]>,
+    /// What a ROS map's unknown cells (between its free and occupied thresholds) are:
+    /// obstacle or free.
+    #[arg(long, default_value = "obstacle")]
+    pub unknown: Unknown,
     /// The optimizer (abc optimises length alone and returns one route).
     #[arg(long, default_value = "imoabc", ignore_case = true,
           value_parser = super::algorithm_parser(&AlgorithmKind::EVERY))]
@@ -101,9 +106,21 @@ pub fn parse_point(s: &str) -> Result<[f64; 2], String> {
 }
 
 /// Loads `path`, or the bundled map 1; returns the map and its display name.
-pub fn load_map(path: Option<&PathBuf>) -> Result<(ObstacleMap, String), CliError> {
+pub fn load_map(
+    path: Option<&PathBuf>,
+    unknown: Unknown,
+) -> Result<(ObstacleMap, String), CliError> {
     Ok(match path {
-        Some(p) => (ObstacleMap::load(p)?, p.display().to_string()),
+        Some(p) => {
+            let options = LoadOptions {
+                unknown,
+                ..LoadOptions::default()
+            };
+            (
+                ObstacleMap::load_with(p, &options)?,
+                p.display().to_string(),
+            )
+        }
         None => (
             ObstacleMap::from_image_bytes(BUNDLED_MAP1, &LoadOptions::default())?,
             "bundled map 1".to_string(),
@@ -113,7 +130,7 @@ pub fn load_map(path: Option<&PathBuf>) -> Result<(ObstacleMap, String), CliErro
 
 /// Runs `imoabc plan`.
 pub fn run(args: &PlanArgs) -> Result<(), CliError> {
-    let (map, name) = load_map(args.map.as_ref())?;
+    let (map, name) = load_map(args.map.as_ref(), args.unknown)?;
     let (default_start, default_goal) = RouteSet::default_endpoints(&map);
     let start = args.start.unwrap_or(default_start);
     let goal = args.goal.unwrap_or(default_goal);

@@ -3,6 +3,7 @@
 
 use super::plan::{load_map, parse_point};
 use super::{write_json, write_text, CliError};
+use imoabc::geometry::Unknown;
 use imoabc::planner::{HistoryPoint, PlanResult, Route};
 use imoabc::reference::{reference_front, ReferenceFront};
 use imoabc_core::pareto::fuzzy_membership;
@@ -14,13 +15,15 @@ use std::path::PathBuf;
 pub struct ReferenceArgs {
     /// The map; the bundled map 1 when omitted.
     pub map: Option<PathBuf>,
-    /// Start point "X,Y" (default: near the bottom-left corner, see
-    /// `ObstacleMap::default_endpoints`).
+    /// Start point "X,Y" (default: as `imoabc plan`'s).
     #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
     pub start: Option<[f64; 2]>,
-    /// Goal point "X,Y" (default: near the top-right corner).
+    /// Goal point "X,Y" (default: as `imoabc plan`'s).
     #[arg(long, value_parser = parse_point, allow_hyphen_values = true)]
     pub goal: Option<[f64; 2]>,
+    /// What a ROS map's unknown cells are: obstacle or free.
+    #[arg(long, default_value = "obstacle")]
+    pub unknown: Unknown,
     /// Clearance levels from 0 to the largest clearance any route can have.
     #[arg(long, default_value_t = 40)]
     pub levels: usize,
@@ -78,7 +81,7 @@ pub fn as_plan_result(front: &ReferenceFront) -> PlanResult {
 
 /// Runs `imoabc reference`.
 pub fn run(args: &ReferenceArgs) -> Result<(), CliError> {
-    let (map, name) = load_map(args.map.as_ref())?;
+    let (map, name) = load_map(args.map.as_ref(), args.unknown)?;
     let (default_start, default_goal) = map.default_endpoints();
     let start = args.start.unwrap_or(default_start);
     let goal = args.goal.unwrap_or(default_goal);

@@ -741,6 +741,36 @@ fn fill_front(problem: &PathProblem<'_>, routes: &mut Vec<Measured>) -> usize {
     tried.len()
 }
 
+/// The route itself when it is collision-free; else, when it only touches obstacles by
+/// rounding (its inside length within [`inside_tolerance`](crate::roadmap::inside_tolerance)
+/// of zero on every segment: waypoints on a guide's segment between obstacle corners lie
+/// a few ulps off it), the route without its waypoints that lie within rounding of the
+/// segment between their neighbours, if that is collision-free; else `None`.
+fn touching_free(map: &ObstacleMap, route: Vec<Point>) -> Option<Vec<Point>> {
+    if !map.polyline_collides(&route) {
+        return Some(route);
+    }
+    let grazes = route.windows(2).all(|w| {
+        map.segment_inside_length(w[0], w[1]) <= crate::roadmap::inside_tolerance(w[0], w[1])
+    });
+    if !grazes {
+        return None;
+    }
+    let mut kept: Vec<Point> = Vec::with_capacity(route.len());
+    for &q in &route {
+        while let [.., a, m] = kept[..] {
+            let off = crate::roadmap::segment_box_dist2(a, q, m, m).sqrt();
+            if off <= crate::roadmap::inside_tolerance(a, q) && !map.segment_collides(a, q) {
+                kept.pop();
+            } else {
+                break;
+            }
+        }
+        kept.push(q);
+    }
+    (!map.polyline_collides(&kept)).then_some(kept)
+}
+
 /// Turns the optimizer's feasible set into routes: recomputes length and safety from the
 /// decoded waypoints (after [`polish::tighten`]ing each at its own safety when `tighten`
 /// is set; with smoothness as an objective or a minimum turn radius the untightened route
@@ -758,15 +788,14 @@ fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution], tighten: bool) -
         .par_iter()
         .map(|s| {
             let mut out = Vec::new();
-            let raw = problem.route(&s.x);
-            if map.polyline_collides(&raw) {
+            let Some(raw) = touching_free(map, problem.route(&s.x)) else {
                 return out;
-            }
+            };
             let raw_safety = problem.safety_of_points(&raw);
             if tighten {
                 let mut points = polish::subdivide(&raw);
                 polish::tighten(map, &mut points, raw_safety);
-                if !map.polyline_collides(&points) {
+                if let Some(points) = touching_free(map, points) {
                     let safety = problem.safety_of(&points);
                     out.extend(measure(problem, points, safety));
                 }

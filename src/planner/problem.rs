@@ -178,8 +178,14 @@ impl<'m> PathProblem<'m> {
         let (mut length, mut violation) = (0.0, 0.0);
         for w in points.windows(2) {
             length += (w[1] - w[0]).norm();
-            violation += self.map.segment_inside_length(w[0], w[1])
-                + self.map.segment_outside_box_length(w[0], w[1]);
+            // An inside length within rounding of zero is a route that touches obstacles
+            // (waypoints on a guide's segment between two obstacle corners are a few ulps
+            // off it); `routes_of` string-pulls such a route before it is reported.
+            let inside = self.map.segment_inside_length(w[0], w[1]);
+            if inside > crate::roadmap::inside_tolerance(w[0], w[1]) {
+                violation += inside;
+            }
+            violation += self.map.segment_outside_box_length(w[0], w[1]);
         }
         if violation == 0.0
             && points

@@ -421,3 +421,44 @@ fn with_a_turn_radius_the_untightened_route_is_offered_too() {
     assert_eq!(routes[0].waypoints, raw);
     assert!(routes[0].fillet.is_some());
 }
+
+/// A route along a staircase of obstacle corners on the line y = x + 54, with waypoints a
+/// third of the way along its segment: they lie an ulp off the line, inside the obstacle,
+/// so the route collides by rounding. `touching_free` drops them and keeps the exact
+/// segment; a route that truly enters the obstacle stays refused.
+#[test]
+fn a_route_that_only_touches_by_rounding_is_cleaned_not_dropped() {
+    let (w, h) = (60usize, 120usize);
+    let mask: Vec<bool> = (0..w * h)
+        .map(|i| {
+            let (cx, cy) = ((i % w) as i64, (h - 1 - i / w) as i64);
+            cy <= cx + 53
+        })
+        .collect();
+    let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
+    let (a, b) = (Point::new(44.0, 98.0), Point::new(37.0, 91.0));
+    assert!(
+        !map.segment_collides(a, b),
+        "the exact segment touches corners only"
+    );
+    let third = |t: f64| a + (b - a) * t;
+    let route = vec![
+        Point::new(50.0, 110.0),
+        a,
+        third(1.0 / 3.0),
+        third(2.0 / 3.0),
+        b,
+    ];
+    assert!(
+        map.polyline_collides(&route),
+        "rounding puts a waypoint inside"
+    );
+    let cleaned = super::touching_free(&map, route).expect("cleaned");
+    assert_eq!(cleaned, vec![Point::new(50.0, 110.0), a, b]);
+    // Into the obstacle for real: refused.
+    let deep = vec![a, Point::new(44.0, 90.0), b];
+    assert!(super::touching_free(&map, deep).is_none());
+    // A free route is returned as it is.
+    let free = vec![Point::new(10.0, 100.0), Point::new(20.0, 110.0)];
+    assert_eq!(super::touching_free(&map, free.clone()), Some(free));
+}

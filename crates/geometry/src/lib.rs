@@ -68,7 +68,7 @@ pub type Point = nalgebra::Point2<f64>;
 pub use error::MapError;
 pub use grid::{OccupancyGrid, MAX_CELLS};
 pub use limits::{current as limits, Limits};
-pub use load::{map_kind, LoadOptions, MapKind};
+pub use load::{map_kind, LoadOptions, MapKind, Unknown};
 pub use movingai::{
     load_scenarios, parse_movingai_map, parse_scenarios, scenario_map_path, MapLookup, Scenario,
 };

@@ -10,6 +10,30 @@ use crate::grid::OccupancyGrid;
 #[cfg(doc)]
 use crate::grid::MAX_CELLS;
 
+/// What the *unknown* cells of a ROS map_server map are: those whose occupancy lies
+/// between `free_thresh` and `occupied_thresh` (the grey of unexplored space).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Unknown {
+    /// Obstacles (map_server's and Nav2's default for planning): no route enters them.
+    #[default]
+    Obstacle,
+    /// Free space.
+    Free,
+}
+
+impl std::str::FromStr for Unknown {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s.to_ascii_lowercase().as_str() {
+            "obstacle" => Ok(Self::Obstacle),
+            "free" => Ok(Self::Free),
+            _ => Err(format!(
+                "unknown cells are \"obstacle\" or \"free\", got '{s}'"
+            )),
+        }
+    }
+}
+
 /// How an image is turned into an occupancy grid.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LoadOptions {
@@ -19,6 +43,9 @@ pub struct LoadOptions {
     pub resolution: f64,
     /// World position of the image's bottom-left corner. Default `[0, 0]`.
     pub origin: [f64; 2],
+    /// What a ROS map's unknown cells are (the one option a ROS YAML map takes; the
+    /// others come from the YAML). Default [`Unknown::Obstacle`].
+    pub unknown: Unknown,
 }
 
 impl Default for LoadOptions {
@@ -27,6 +54,7 @@ impl Default for LoadOptions {
             threshold: 128,
             resolution: 1.0,
             origin: [0.0, 0.0],
+            unknown: Unknown::Obstacle,
         }
     }
 }

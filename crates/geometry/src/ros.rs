@@ -21,7 +21,7 @@ use serde_yaml_ng::Value;
 
 use crate::error::MapError;
 use crate::grid::OccupancyGrid;
-use crate::load::{decode_image, read_file};
+use crate::load::{decode_image, read_file, Unknown};
 
 /// Parsed contents of a ROS map YAML file.
 #[derive(Clone, Debug, PartialEq)]
@@ -208,7 +208,7 @@ pub fn parse_ros_yaml(text: &str, path: &Path) -> Result<RosMapMeta, MapError> {
 }
 
 /// map_server's obstacle mask of an image (row-major, row 0 = top).
-pub(crate) fn ros_mask(img: &DynamicImage, meta: &RosMapMeta) -> Vec<bool> {
+pub(crate) fn ros_mask(img: &DynamicImage, meta: &RosMapMeta, unknown: Unknown) -> Vec<bool> {
     use image::ColorType as C;
     let obstacle = |sum: u32, n: u32| {
         let mut avg = f64::from(sum) / f64::from(n);
@@ -216,8 +216,15 @@ pub(crate) fn ros_mask(img: &DynamicImage, meta: &RosMapMeta) -> Vec<bool> {
             avg = 255.0 - avg;
         }
         let occ = (255.0 - avg) / 255.0;
-        // Occupied (occ > occupied_thresh) or unknown: only a free cell is not an obstacle.
-        occ >= meta.free_thresh || occ.is_nan()
+        // map_server's trinary rule: occupied above occupied_thresh, free below
+        // free_thresh, unknown between (an obstacle unless asked otherwise).
+        if occ > meta.occupied_thresh || occ.is_nan() {
+            true
+        } else if occ < meta.free_thresh {
+            false
+        } else {
+            unknown == Unknown::Obstacle
+        }
     };
     match img.color() {
         C::L8 | C::L16 => img
@@ -261,9 +268,31 @@ fn grid_from_meta(
     meta: &RosMapMeta,
     image_bytes: &[u8],
     image_path: &Path,
+    unknown: Unknown,
 ) -> Result<OccupancyGrid, MapError> {
+    if let Some(maxval) = pnm_maxval(image_bytes).filter(|&m| m != 255) {
+        return Err(MapError::UnsupportedRos {
+            path: image_path.to_path_buf(),
+            what: format!(
+                "a PGM image with maxval {maxval}; map_server images are 8-bit, maxval 255"
+            ),
+        });
+    }
     let img = decode_image(image_bytes, image_path)?;
-    let mask = ros_mask(&img, meta);
+    use image::ColorType as C;
+    if matches!(
+        img.color(),
+        C::L16 | C::La16 | C::Rgb16 | C::Rgba16 | C::Rgb32F | C::Rgba32F
+    ) {
+        return Err(MapError::UnsupportedRos {
+            path: image_path.to_path_buf(),
+            what: format!(
+                "a {:?} image (16-bit or float); map_server images are 8-bit",
+                img.color()
+            ),
+        });
+    }
+    let mask = ros_mask(&img, meta, unknown);
     OccupancyGrid::new(
         img.width() as usize,
         img.height() as usize,
@@ -278,11 +307,11 @@ fn grid_from_meta(
 pub(crate) fn grid_from_ros_bytes(yaml: &str, image: &[u8]) -> Result<OccupancyGrid, MapError> {
     let path = crate::error::memory_path();
     let meta = parse_ros_yaml(yaml, &path)?;
-    grid_from_meta(&meta, image, &path)
+    grid_from_meta(&meta, image, &path, Unknown::Obstacle)
 }
 
 /// Loads a ROS map YAML file and its image into a grid.
-pub(crate) fn load_ros(path: &Path) -> Result<OccupancyGrid, MapError> {
+pub(crate) fn load_ros(path: &Path, unknown: Unknown) -> Result<OccupancyGrid, MapError> {
     let bytes = read_file(path)?;
     let text =
         String::from_utf8(bytes).map_err(|_| yaml_err(path, "the file is not UTF-8 text"))?;
@@ -316,5 +345,39 @@ pub(crate) fn load_ros(path: &Path) -> Result<OccupancyGrid, MapError> {
         }
         other => other?,
     };
-    grid_from_meta(&meta, &image_bytes, &meta.image)
+    grid_from_meta(&meta, &image_bytes, &meta.image, unknown)
+}
+
+/// The maxval of a binary or plain PGM/PPM header (`P2`, `P3`, `P5`, `P6`), `None` for
+/// other formats or a header that does not parse (the decoder then reports it).
+fn pnm_maxval(bytes: &[u8]) -> Option<u32> {
+    if bytes.len() < 2 || bytes[0] != b'P' || !matches!(bytes[1], b'2' | b'3' | b'5' | b'6') {
+        return None;
+    }
+    let mut fields = Vec::with_capacity(3);
+    let mut i = 2;
+    while fields.len() < 3 && i < bytes.len() {
+        match bytes[i] {
+            b'#' => {
+                while i < bytes.len() && bytes[i] != b'\n' {
+                    i += 1;
+                }
+            }
+            c if c.is_ascii_whitespace() => i += 1,
+            c if c.is_ascii_digit() => {
+                let start = i;
+                while i < bytes.len() && bytes[i].is_ascii_digit() {
+                    i += 1;
+                }
+                fields.push(
+                    std::str::from_utf8(&bytes[start..i])
+                        .ok()?
+                        .parse::<u32>()
+                        .ok()?,
+                );
+            }
+            _ => return None,
+        }
+    }
+    fields.get(2).copied()
 }

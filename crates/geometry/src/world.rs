@@ -168,7 +168,7 @@ impl ObstacleMap {
     }
 
     /// Like [`load`](Self::load), with options for images (ignored by YAML, JSON and Moving AI
-    /// maps, which carry their own).
+    /// maps, which carry their own, except [`LoadOptions::unknown`] for ROS YAML maps).
     pub fn load_with(path: impl AsRef<Path>, options: &LoadOptions) -> Result<Self, MapError> {
         let path = path.as_ref();
         match map_kind(path)? {
@@ -180,7 +180,10 @@ impl ObstacleMap {
                     Some(path),
                 )?))
             }
-            MapKind::RosYaml => Ok(Self::from_grid(crate::ros::load_ros(path)?)),
+            MapKind::RosYaml => Ok(Self::from_grid(crate::ros::load_ros(
+                path,
+                options.unknown,
+            )?)),
             MapKind::MovingAi => Ok(Self::from_grid(crate::movingai::load_movingai_map(path)?)),
             MapKind::PolygonJson => {
                 let bytes = read_file(path)?;

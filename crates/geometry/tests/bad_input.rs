@@ -525,3 +525,81 @@ fn ros_yaml_with_an_unknown_key_is_refused_by_name() {
                occupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n";
     assert!(ros(all).is_ok());
 }
+
+// ---- ROS trinary rule ------------------------------------------------------------------
+
+/// The cells (row 0 = top) of a one-row ROS map of `values`, with the given YAML tail.
+fn ros_cells(
+    name: &str,
+    values: &[u8],
+    yaml_tail: &str,
+    unknown: imoabc_geometry::Unknown,
+) -> Vec<bool> {
+    let dir = tmp(name);
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut pgm = format!("P5\n{} 1\n255\n", values.len()).into_bytes();
+    pgm.extend_from_slice(values);
+    std::fs::write(dir.join("m.pgm"), pgm).unwrap();
+    let yaml = format!("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\n{yaml_tail}");
+    std::fs::write(dir.join("m.yaml"), yaml).unwrap();
+    let options = LoadOptions {
+        unknown,
+        ..LoadOptions::default()
+    };
+    let map = ObstacleMap::load_with(dir.join("m.yaml"), &options).unwrap();
+    map.occupancy().unwrap().cells().to_vec()
+}
+
+#[test]
+fn ros_maps_follow_map_servers_trinary_rule_at_every_threshold_edge() {
+    use imoabc_geometry::Unknown;
+    // occ = (255 - v) / 255 against free_thresh 0.2 and occupied_thresh 0.6: 255 and 205
+    // free (occ 0, 0.196); 204 exactly 0.2, unknown; 103 (0.596) unknown; 102 exactly 0.6,
+    // unknown; 101 (0.604) and 0 occupied.
+    let values = [255, 205, 204, 103, 102, 101, 0];
+    let tail = "occupied_thresh: 0.6\nfree_thresh: 0.2\n";
+    let as_obstacle = ros_cells("trinary-o", &values, tail, Unknown::Obstacle);
+    assert_eq!(as_obstacle, [false, false, true, true, true, true, true]);
+    let as_free = ros_cells("trinary-f", &values, tail, Unknown::Free);
+    assert_eq!(as_free, [false, false, false, false, false, true, true]);
+    // negate: 1 reads v as 255 - v (white occupied).
+    let negated = ros_cells(
+        "trinary-n",
+        &values,
+        &format!("{tail}negate: 1\n"),
+        Unknown::Free,
+    );
+    assert_eq!(negated, [true, true, true, false, false, false, false]);
+    let negated = ros_cells(
+        "trinary-no",
+        &values,
+        &format!("{tail}negate: 1\n"),
+        Unknown::Obstacle,
+    );
+    assert_eq!(negated, [true, true, true, true, true, true, false]);
+}
+
+#[test]
+fn ros_images_that_are_not_8_bit_are_refused_by_name() {
+    let dir = tmp("ros-16bit");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut pgm = b"P5\n2 1\n65535\n".to_vec();
+    pgm.extend_from_slice(&[0, 0, 255, 255]);
+    std::fs::write(dir.join("m.pgm"), pgm).unwrap();
+    std::fs::write(
+        dir.join("m.yaml"),
+        "image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\n",
+    )
+    .unwrap();
+    let e = ObstacleMap::load(dir.join("m.yaml"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("maxval 65535") && e.contains("8-bit"), "{e}");
+    let mut pgm = b"P5\n# a comment\n2 1\n100\n".to_vec();
+    pgm.extend_from_slice(&[0, 100]);
+    std::fs::write(dir.join("m.pgm"), pgm).unwrap();
+    let e = ObstacleMap::load(dir.join("m.yaml"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("maxval 100"), "{e}");
+}

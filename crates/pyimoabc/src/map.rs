@@ -3,7 +3,9 @@
 
 use crate::arrays::{self, rows_of, shaped};
 use crate::errors::map_error;
-use imoabc_geometry::{map_kind, LoadOptions, MapJson, MapKind, ObstacleMap, Point, PolygonJson};
+use imoabc_geometry::{
+    map_kind, LoadOptions, MapJson, MapKind, ObstacleMap, Point, PolygonJson, Unknown,
+};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2, PyArrayDyn};
 use pyo3::exceptions::PyValueError;
@@ -99,17 +101,32 @@ impl Map {
     /// their own resolution and origin) or .map (Moving AI). `resolution` (world units per
     /// pixel, default 1) and `origin` (the world position of the image's bottom-left
     /// corner, default (0, 0)) apply to images only: passing `threshold`, `resolution` or
-    /// `origin` for any other kind raises ValueError rather than being ignored.
+    /// `origin` for any other kind raises ValueError rather than being ignored. `unknown`
+    /// ("obstacle", the default, or "free") applies to ROS maps only: what the cells
+    /// between `free_thresh` and `occupied_thresh` are.
     ///
     /// Raises FileNotFoundError for a missing file and ValueError for an unreadable one.
     #[staticmethod]
-    #[pyo3(signature = (path, *, threshold = None, resolution = None, origin = None))]
+    #[pyo3(signature = (path, *, threshold = None, resolution = None, origin = None, unknown = None))]
     fn load(
         path: PathBuf,
         threshold: Option<i64>,
         resolution: Option<f64>,
         origin: Option<&Bound<'_, PyAny>>,
+        unknown: Option<&str>,
     ) -> PyResult<Self> {
+        if let (Some(_), Ok(kind)) = (unknown, map_kind(&path)) {
+            if kind != MapKind::RosYaml {
+                return Err(PyValueError::new_err(format!(
+                    "Map.load: unknown= applies to ROS map YAML files only; {} is not one",
+                    path.display()
+                )));
+            }
+        }
+        let unknown: Unknown = unknown
+            .unwrap_or("obstacle")
+            .parse()
+            .map_err(|e: String| PyValueError::new_err(format!("Map.load: {e}")))?;
         let given: Vec<&str> = [
             threshold.map(|_| "threshold="),
             resolution.map(|_| "resolution="),
@@ -150,6 +167,7 @@ impl Map {
             threshold,
             resolution: resolution.unwrap_or(1.0),
             origin,
+            unknown,
         };
         ObstacleMap::load_with(&path, &options)
             .map(|m| Self::wrap(m, path.display().to_string()))

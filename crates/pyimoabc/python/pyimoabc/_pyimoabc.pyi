@@ -27,6 +27,7 @@ class Map:
         threshold: Optional[int] = None,
         resolution: Optional[float] = None,
         origin: Optional[_Floats] = None,
+        unknown: Optional[str] = None,
     ) -> Map: ...
     @staticmethod
     def from_array(mask: npt.ArrayLike, resolution: float = 1.0, origin: Optional[_Floats] = None) -> Map: ...
