@@ -8,7 +8,7 @@
 //!   reduced visibility graph of the obstacles' convex corners ([`VisibilityGraph`]); it
 //!   touches the obstacles, so its safety is 0;
 //! * **clearance guides**: on a lattice of clearances (an exact Euclidean distance
-//!   transform of the occupancy grid, min-pooled into blocks on large maps), the widest
+//!   transform of the occupancy grid, min-pooled into blocks only beyond 4,096 cells a side), the widest
 //!   (maximin) route gives the largest clearance `B` any lattice route has; then for
 //!   clearance thresholds `c_k = B·k/K` an 8-connected A* over the cells with clearance at
 //!   least `c_k` gives one route per threshold, string-pulled with exact segment tests
@@ -29,7 +29,9 @@ use imoabc_geometry::{ObstacleMap, Point};
 
 use crate::roadmap::VisibilityGraph;
 
-/// Largest lattice side; larger grids are min-pooled into square blocks.
+/// Largest lattice side (cells). Up to it the lattice is the map's own cells; larger
+/// grids are min-pooled into square blocks, which closes every corridor narrower than a
+/// block (at 256, the former limit, a 512-cell map lost all its one-cell doors).
 const MAX_LATTICE_SIDE: usize = 4096;
 
 /// Largest raster side that also gets the lattice of cell corners.
@@ -75,7 +77,7 @@ pub(crate) struct ClearanceLattice {
 
 impl ClearanceLattice {
     /// The lattice of a map: its own cells for raster maps up to [`MAX_LATTICE_SIDE`],
-    /// min-pooled blocks of them above, a sampled lattice for polygon maps.
+    /// min-pooled blocks of them above (see there), a sampled lattice for polygon maps.
     pub fn new(map: &ObstacleMap) -> Self {
         let b = map.bounds();
         let diagonal = (b.max - b.min).norm();
