@@ -34,6 +34,14 @@ use crate::roadmap::VisibilityGraph;
 /// block (at 256, the former limit, a 512-cell map lost all its one-cell doors).
 const MAX_LATTICE_SIDE: usize = 4096;
 
+/// Grids larger than this a side are searched on min-pooled blocks of about this side
+/// when those keep [`POOL_KEEPS`] of the fine lattice's bottleneck
+/// ([`ClearanceLattice::for_search`]).
+const POOLED_SIDE: usize = 256;
+
+/// The share of the fine lattice's bottleneck a pooled lattice must keep to be searched.
+const POOL_KEEPS: f64 = 0.75;
+
 /// Largest raster side that also gets the lattice of cell corners.
 const MAX_CORNER_LATTICE_SIDE: usize = 256;
 
@@ -101,38 +109,15 @@ impl ClearanceLattice {
                     }
                 })
                 .collect();
-            let block = w.max(h).div_ceil(MAX_LATTICE_SIDE).max(1);
-            if block == 1 {
-                return Self {
-                    w,
-                    h,
-                    cell: res,
-                    origin: b.min,
-                    clear: fine,
-                };
-            }
-            let (cw, ch) = (w.div_ceil(block), h.div_ceil(block));
-            let mut clear = vec![f64::INFINITY; cw * ch];
-            for cy in 0..h {
-                for cx in 0..w {
-                    let k = (cy / block) * cw + cx / block;
-                    clear[k] = clear[k].min(fine[cy * w + cx]);
-                }
-            }
-            // A block's clearance is that of its worst cell less the farthest that cell can
-            // be from the block centre (so, like the cells', at most 0.21 cells above exact).
-
-            let shrink = block as f64 * res * std::f64::consts::FRAC_1_SQRT_2;
-            for c in &mut clear {
-                *c = (*c - shrink).max(0.0);
-            }
-            return Self {
-                w: cw,
-                h: ch,
-                cell: block as f64 * res,
+            let fine = Self {
+                w,
+                h,
+                cell: res,
                 origin: b.min,
-                clear,
+                clear: fine,
             };
+            let block = w.max(h).div_ceil(MAX_LATTICE_SIDE).max(1);
+            return if block == 1 { fine } else { fine.pooled(block) };
         }
         let side = POLYGON_LATTICE_SIDE;
         let cell = (b.max.x - b.min.x).max(b.max.y - b.min.y) / side as f64;
@@ -158,6 +143,53 @@ impl ClearanceLattice {
             cell,
             origin: b.min,
             clear,
+        }
+    }
+
+    /// This lattice min-pooled into square blocks of `block` cells: a block's clearance is
+    /// that of its worst cell less the farthest that cell can be from the block centre (so,
+    /// like the cells', at most 0.21 cells above exact). Closes every corridor narrower
+    /// than a block.
+    fn pooled(&self, block: usize) -> Self {
+        let (w, h) = (self.w, self.h);
+        let (cw, ch) = (w.div_ceil(block), h.div_ceil(block));
+        let mut clear = vec![f64::INFINITY; cw * ch];
+        for cy in 0..h {
+            for cx in 0..w {
+                let k = (cy / block) * cw + cx / block;
+                clear[k] = clear[k].min(self.clear[cy * w + cx]);
+            }
+        }
+        let shrink = block as f64 * self.cell * std::f64::consts::FRAC_1_SQRT_2;
+        for c in &mut clear {
+            *c = (*c - shrink).max(0.0);
+        }
+        Self {
+            w: cw,
+            h: ch,
+            cell: block as f64 * self.cell,
+            origin: self.origin,
+            clear,
+        }
+    }
+
+    /// The lattice to search between `start` and `goal`: this one, or on a grid more than
+    /// [`POOLED_SIDE`] cells a side its min-pooled blocks of about that side when they keep
+    /// at least [`POOL_KEEPS`] of this lattice's bottleneck between the two (far fewer
+    /// cells to search where corridors are wide; never where pooling closes them).
+    /// Returns the lattice and its bottleneck between the two.
+    fn for_search(self, start: Point, goal: Point) -> (Self, f64) {
+        let block = self.w.max(self.h).div_ceil(POOLED_SIDE);
+        let fine = self.bottleneck_between(start, goal);
+        if block <= 1 || fine <= 0.0 {
+            return (self, fine);
+        }
+        let pooled = self.pooled(block);
+        let coarse = pooled.bottleneck_between(start, goal);
+        if coarse >= POOL_KEEPS * fine {
+            (pooled, coarse)
+        } else {
+            (self, fine)
         }
     }
 
@@ -487,14 +519,15 @@ pub fn find_guides(
     let side = map
         .occupancy()
         .map_or(usize::MAX, |g| g.width().max(g.height()));
-    let mut lattices = vec![ClearanceLattice::new(map)];
+    let (cells, cells_bottleneck) = ClearanceLattice::new(map).for_search(start, goal);
+    let mut lattices = vec![cells];
+    let mut bottlenecks = vec![cells_bottleneck];
     if side <= MAX_CORNER_LATTICE_SIDE {
-        lattices.extend(ClearanceLattice::corners(map));
+        if let Some(corners) = ClearanceLattice::corners(map) {
+            bottlenecks.push(corners.bottleneck_between(start, goal));
+            lattices.push(corners);
+        }
     }
-    let bottlenecks: Vec<f64> = lattices
-        .par_iter()
-        .map(|l| l.bottleneck_between(start, goal))
-        .collect();
     let bottleneck = bottlenecks.iter().copied().fold(0.0, f64::max);
     let end_clearance = end_clearance(map, start, goal);
     // The shortest guide's corridor and each lattice's candidates are independent work
@@ -848,6 +881,38 @@ mod tests {
             })
             .collect();
         ObstacleMap::from_mask(w, h, &mask, 0.5, [1.0, -2.0]).unwrap()
+    }
+
+    /// A 600 x 300 map (pooled blocks of 3 cells) split by a wall at x = 300 with a door
+    /// `door` cells wide in the middle.
+    fn wide_map(door: usize) -> ObstacleMap {
+        let (w, h) = (600usize, 300usize);
+        let lo = 150 - door / 2;
+        let mask: Vec<bool> = (0..w * h)
+            .map(|i| {
+                let (x, y) = (i % w, h - 1 - i / w);
+                (300..303).contains(&x) && !(lo..lo + door).contains(&y)
+            })
+            .collect();
+        ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+    }
+
+    #[test]
+    fn a_large_map_is_searched_on_pooled_blocks_only_where_they_keep_its_doors() {
+        let (s, g) = (Point::new(100.5, 150.5), Point::new(500.5, 150.5));
+        // A one-cell door: pooling would close it; the map's own cells are searched, with
+        // the door's bottleneck (its cell's centre is a cell from the jambs' centres, less
+        // half a cell: 0.5).
+        let (narrow, b) = ClearanceLattice::new(&wide_map(1)).for_search(s, g);
+        assert_eq!((narrow.w, narrow.cell, b), (600, 1.0, 0.5));
+        // Three cells: pooled blocks of 3 keep nothing of its bottleneck of 2 - 0.5.
+        let (three, b) = ClearanceLattice::new(&wide_map(3)).for_search(s, g);
+        assert_eq!((three.cell, b), (1.0, 1.5));
+        // Sixty cells: the pooled blocks keep most of the bottleneck (29.5 less at most a
+        // block's 2.1 half-diagonal and its worst cell), and are searched.
+        let (wide, b) = ClearanceLattice::new(&wide_map(60)).for_search(s, g);
+        assert_eq!((wide.w, wide.h, wide.cell), (200, 100, 3.0));
+        assert!(b >= POOL_KEEPS * 29.5 && b <= 29.5, "{b}");
     }
 
     #[test]

@@ -186,7 +186,11 @@ pub enum MapError {
     /// An input is larger than one of the documented limits ([`MAX_CELLS`](crate::MAX_CELLS),
     /// [`MAX_POLYGONS`](crate::MAX_POLYGONS), [`MAX_POLYGON_VERTICES`](crate::MAX_POLYGON_VERTICES)).
     /// It is checked before anything of that size is allocated.
-    #[error("{subject} has {got} {unit}, more than the limit of {limit}")]
+    #[error(
+        "{subject} has {got} {unit}, more than the limit of {limit} (raise it with \
+         imoabc_geometry::limits::set, pyimoabc.set_limits or, on the command line, {})",
+        limit_variable(unit)
+    )]
     TooLarge {
         /// What is too large, e.g. `image big.png (20000 x 20000)`.
         subject: String,
@@ -214,4 +218,13 @@ pub enum MapError {
 /// The path used in errors for maps that come from memory rather than a file.
 pub(crate) fn memory_path() -> PathBuf {
     PathBuf::from("<memory>")
+}
+
+/// The command line's environment variable for the limit on `unit` (see `imoabc --help`).
+fn limit_variable(unit: &str) -> &'static str {
+    match unit {
+        "polygons" => "IMOABC_MAX_POLYGONS",
+        "vertices" => "IMOABC_MAX_POLYGON_VERTICES",
+        _ => "IMOABC_MAX_CELLS",
+    }
 }

@@ -251,7 +251,9 @@ fn polygon_map_size_limits() {
     assert_eq!(
         e.to_string(),
         format!(
-            "polygon map has {} polygons, more than the limit of {MAX_POLYGONS}",
+            "polygon map has {} polygons, more than the limit of {MAX_POLYGONS} (raise it with \
+             imoabc_geometry::limits::set, pyimoabc.set_limits or, on the command line, \
+             IMOABC_MAX_POLYGONS)",
             MAX_POLYGONS + 1
         )
     );
@@ -296,7 +298,7 @@ fn image_dimensions_are_checked_before_decoding() {
     );
     assert_eq!(
         e.to_string(),
-        format!("image <memory> (20000 x 20000) has 400000000 pixels, more than the limit of {MAX_CELLS}")
+        format!("image <memory> (20000 x 20000) has 400000000 pixels, more than the limit of {MAX_CELLS} (raise it with imoabc_geometry::limits::set, pyimoabc.set_limits or, on the command line, IMOABC_MAX_CELLS)")
     );
     let e = ObstacleMap::from_image_bytes(b"P5\n0 0\n255\n", &LoadOptions::default()).unwrap_err();
     assert!(
