@@ -912,7 +912,7 @@ mod tests {
         // block's 2.1 half-diagonal and its worst cell), and are searched.
         let (wide, b) = ClearanceLattice::new(&wide_map(60)).for_search(s, g);
         assert_eq!((wide.w, wide.h, wide.cell), (200, 100, 3.0));
-        assert!(b >= POOL_KEEPS * 29.5 && b <= 29.5, "{b}");
+        assert!((POOL_KEEPS * 29.5..=29.5).contains(&b), "{b}");
     }
 
     #[test]
