@@ -17,7 +17,7 @@
 //! when the obstacles diverge there: never unsafe, at most a single touch point refused),
 //! and a wall that reaches a corner of the box blocks the corner.
 
-use crate::world::{Bounds, Pieces};
+use crate::pieces::{Bounds, Pieces};
 use crate::Point;
 
 /// The four sides, in the order of [`BoxWalls::sides`].

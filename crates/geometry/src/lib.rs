@@ -52,12 +52,14 @@ mod grid;
 pub mod limits;
 mod load;
 pub mod movingai;
+mod pieces;
 mod polygon;
 mod polygonize;
 mod prim;
 mod query;
 pub mod raster_reference;
 mod reach;
+mod regions;
 mod ros;
 mod svg;
 mod world;
@@ -72,14 +74,16 @@ pub use load::{map_kind, LoadOptions, MapKind, Unknown};
 pub use movingai::{
     load_scenarios, parse_movingai_map, parse_scenarios, scenario_map_path, MapLookup, Scenario,
 };
+pub use pieces::Bounds;
 pub use polygon::{
     ring_area, MapJson, Polygon, PolygonJson, EXTENT_MARGIN, MAX_COORDINATE, MAX_POLYGONS,
     MAX_POLYGON_VERTICES,
 };
 pub use query::Clearance;
-pub use reach::{EndpointError, FreeRegions};
+pub use reach::EndpointError;
+pub use regions::FreeRegions;
 pub use ros::{parse_ros_yaml, RosMapMeta};
-pub use world::{Bounds, MapStats, ObstacleMap};
+pub use world::{MapStats, ObstacleMap};
 
 /// Re-export of the parry2d crate used for the pieces and the BVH.
 pub use parry2d_f64;

@@ -4,11 +4,12 @@
 
 use parry2d_f64::partitioning::{BvhNode, TraversalAction};
 
+use crate::pieces::Pieces;
 use crate::prim::{
     clip_box, clip_convex, collinear_overlap, point_on_segment, segment_box, segment_box_dist2,
     segment_convex, Vector,
 };
-use crate::world::{ObstacleMap, Pieces};
+use crate::world::ObstacleMap;
 
 /// Where (as fractions of the way from `a` to `b`) an unbounded segment clearance query
 /// looks up the distance-transform bound before its search: the least of them is its
@@ -611,7 +612,7 @@ const GRID_WALK_MAX_CELLS: f64 = 96.0;
 /// pixel reference).
 fn grid_inside_length(
     g: &crate::grid::OccupancyGrid,
-    bounds: crate::world::Bounds,
+    bounds: crate::pieces::Bounds,
     a: Point,
     b: Point,
 ) -> f64 {

@@ -13,6 +13,8 @@ use crate::edge::BoxWalls;
 use crate::error::{memory_path, MapError};
 use crate::grid::{check_origin, check_resolution, OccupancyGrid};
 use crate::load::{grid_from_image_bytes, map_kind, read_file, LoadOptions, MapKind};
+pub use crate::pieces::Bounds;
+pub(crate) use crate::pieces::Pieces;
 use crate::polygon::{MapJson, Polygon, PolygonJson, MAX_COORDINATE};
 use crate::polygonize::trace;
 use crate::Point;
@@ -35,26 +37,6 @@ pub struct MapStats {
     pub pinches: usize,
     /// Obstacle cells (0 for polygon maps).
     pub obstacle_cells: usize,
-}
-
-/// The axis-aligned map box: the robot lives in `[min, max]`. For collision its edge is a
-/// wall (outside counts as obstacle); for clearance it is not (ARCHITECTURE.md, "Maps and
-/// geometry").
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Bounds {
-    /// Bottom-left corner.
-    pub min: Point,
-    /// Top-right corner.
-    pub max: Point,
-}
-
-/// The convex pieces, in the form the exact queries use.
-#[derive(Clone, Debug)]
-pub(crate) enum Pieces {
-    /// Axis-aligned rectangles `(min, max)` (raster maps).
-    Rects(Vec<(Point, Point)>),
-    /// Convex CCW polygons (polygon maps).
-    Convex(Vec<Vec<Point>>),
 }
 
 /// An obstacle world: the obstacle polygons of a map, decomposed into convex parry2d pieces
@@ -96,7 +78,7 @@ pub struct ObstacleMap {
     /// Clearance upper bounds from the grid's distance transform, made on first use.
     pub(crate) clearance_bound: OnceLock<Option<crate::distance::ClearanceBound>>,
     /// The free regions of a raster map (`reach.rs`), made on first use.
-    pub(crate) free_regions: OnceLock<Option<crate::reach::FreeRegions>>,
+    pub(crate) free_regions: OnceLock<Option<crate::regions::FreeRegions>>,
 }
 
 /// Vertices that occur more than once over all rings: where a weakly simple outline touches

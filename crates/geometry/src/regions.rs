@@ -1,0 +1,142 @@
+//! The free regions of a raster map: free cells joined over shared edges (a route between
+//! free cells that only touch at a corner needs one of the other two cells free, else the
+//! corner is a pinch, and then the cells are joined through it). The box's edge joins
+//! nothing: it is a wall. A leaf module over the grid; `reach.rs` uses it for the checks
+//! of start and goal.
+
+use crate::grid::OccupancyGrid;
+use crate::Point;
+
+/// The free regions of a raster map: a label per cell (bottom-up rows, `u32::MAX` for
+/// obstacle cells) and the size of each region.
+#[derive(Clone, Debug)]
+pub struct FreeRegions {
+    width: usize,
+    height: usize,
+    pub(crate) labels: Vec<u32>,
+    sizes: Vec<usize>,
+}
+
+impl FreeRegions {
+    /// Labels the free cells of `grid` by flood fill over shared edges.
+    pub fn new(grid: &OccupancyGrid) -> Self {
+        let (w, h) = (grid.width(), grid.height());
+        let mut labels = vec![u32::MAX; w * h];
+        let mut sizes = Vec::new();
+        let mut stack = Vec::new();
+        for start in 0..w * h {
+            let (sx, sy) = (start % w, start / w);
+            if labels[start] != u32::MAX || grid.occ(sx as i64, sy as i64) {
+                continue;
+            }
+            let label = sizes.len() as u32;
+            let mut size = 0usize;
+            labels[start] = label;
+            stack.push(start);
+            while let Some(k) = stack.pop() {
+                size += 1;
+                let (x, y) = (k % w, k / w);
+                let mut visit = |nx: usize, ny: usize| {
+                    let n = ny * w + nx;
+                    if labels[n] == u32::MAX && !grid.occ(nx as i64, ny as i64) {
+                        labels[n] = label;
+                        stack.push(n);
+                    }
+                };
+                if x > 0 {
+                    visit(x - 1, y);
+                }
+                if x + 1 < w {
+                    visit(x + 1, y);
+                }
+                if y > 0 {
+                    visit(x, y - 1);
+                }
+                if y + 1 < h {
+                    visit(x, y + 1);
+                }
+            }
+            sizes.push(size);
+        }
+        Self {
+            width: w,
+            height: h,
+            labels,
+            sizes,
+        }
+    }
+
+    /// The number of regions.
+    pub fn count(&self) -> usize {
+        self.sizes.len()
+    }
+
+    /// The free cells in region `label`.
+    pub fn size(&self, label: u32) -> usize {
+        self.sizes.get(label as usize).copied().unwrap_or(0)
+    }
+
+    /// The region of bottom-up cell `(cx, cy)`, `None` for an obstacle or outside the grid.
+    pub fn label(&self, cx: i64, cy: i64) -> Option<u32> {
+        if cx < 0 || cy < 0 || cx >= self.width as i64 || cy >= self.height as i64 {
+            return None;
+        }
+        let l = self.labels[cy as usize * self.width + cx as usize];
+        (l != u32::MAX).then_some(l)
+    }
+
+    /// The largest region (the first of equal ones in bottom-up row order).
+    pub fn largest(&self) -> Option<u32> {
+        let mut best: Option<u32> = None;
+        for (l, &s) in self.sizes.iter().enumerate() {
+            if best.is_none_or(|b| s > self.sizes[b as usize]) {
+                best = Some(l as u32);
+            }
+        }
+        best
+    }
+
+    /// The region of a free point of the map: that of a free cell whose closed square holds
+    /// it (all such cells are in one region unless the point is a pinch, which is not free).
+    pub fn label_of(&self, grid: &OccupancyGrid, p: Point) -> Option<u32> {
+        let res = grid.resolution();
+        let cx = ((p.x - grid.origin()[0]) / res).floor() as i64;
+        let cy = ((p.y - grid.origin()[1]) / res).floor() as i64;
+        (cx - 1..=cx + 1)
+            .flat_map(|x| (cy - 1..=cy + 1).map(move |y| (x, y)))
+            .filter(|&(x, y)| {
+                let (min, max) = grid.cell_box(x, y);
+                min.x <= p.x && p.x <= max.x && min.y <= p.y && p.y <= max.y
+            })
+            .find_map(|(x, y)| self.label(x, y))
+    }
+
+    /// The cell of region `label` whose centre is nearest to `target` among those that
+    /// `eligible` accepts (the first in bottom-up row order on a tie).
+    pub(crate) fn nearest_cell(
+        &self,
+        grid: &OccupancyGrid,
+        label: u32,
+        target: Point,
+        eligible: impl Fn(usize) -> bool,
+    ) -> Option<(i64, i64)> {
+        let mut best: Option<((i64, i64), f64)> = None;
+        for (k, &l) in self.labels.iter().enumerate() {
+            if l != label || !eligible(k) {
+                continue;
+            }
+            let (x, y) = ((k % self.width) as i64, (k / self.width) as i64);
+            let d = (cell_centre(grid, x, y) - target).norm_squared();
+            if best.is_none_or(|(_, b)| d < b) {
+                best = Some(((x, y), d));
+            }
+        }
+        best.map(|(c, _)| c)
+    }
+}
+
+/// The world centre of bottom-up cell `(x, y)`.
+pub(crate) fn cell_centre(grid: &OccupancyGrid, x: i64, y: i64) -> Point {
+    let (min, max) = grid.cell_box(x, y);
+    Point::new(0.5 * (min.x + max.x), 0.5 * (min.y + max.y))
+}
