@@ -344,3 +344,35 @@ proptest::proptest! {
         }
     }
 }
+
+/// The box's edge on a polygon map: an obstacle that touches a side at one corner makes
+/// that point an edge pinch (on the wall: a route along the edge may not pass it), a
+/// polygon edge along a side makes a wall, and a pinch between two polygons inside the
+/// box is a pinch but not on the wall.
+#[test]
+fn polygon_maps_wall_the_box_edge_where_obstacles_touch_it() {
+    let json = r#"{"width": 10, "height": 10, "obstacles": [
+        {"exterior": [[0, 5], [2, 4], [2, 6]]},
+        {"exterior": [[4, 0], [6, 0], [5, 2]]},
+        {"exterior": [[4, 4], [5, 5], [4, 5]]},
+        {"exterior": [[5, 5], [6, 5], [6, 6]]}
+    ]}"#;
+    let map = ObstacleMap::from_json_str(json).unwrap();
+    let p = |x: f64, y: f64| Point::new(x, y);
+    // The edge pinch at (0, 5): on the wall, inside for collision, and in the way.
+    assert!(map.point_on_wall(p(0.0, 5.0)));
+    assert!(map.point_in_obstacle(p(0.0, 5.0)));
+    assert!(map.segment_collides(p(0.0, 3.0), p(0.0, 7.0)));
+    assert!(!map.segment_collides(p(0.0, 3.0), p(0.0, 4.9)));
+    // The wall along the bottom side, x in (4, 6).
+    assert!(map.point_on_wall(p(5.0, 0.0)));
+    assert!(!map.point_on_wall(p(3.0, 0.0)));
+    assert!(map.segment_collides(p(3.0, 0.0), p(7.0, 0.0)));
+    assert!((map.segment_inside_length(p(3.0, 0.0), p(7.0, 0.0)) - 2.0).abs() < 1e-12);
+    // Two triangles touching at (5, 5) inside the box: a pinch, not a wall.
+    assert!(map.point_in_obstacle(p(5.0, 5.0)));
+    assert!(!map.point_on_wall(p(5.0, 5.0)));
+    // Clearance ignores the edge: the corner (10, 10) is 4√2 from (6, 6).
+    let c = map.segment_clearance(p(10.0, 10.0), p(10.0, 10.0)).distance;
+    assert!((c - 32f64.sqrt()).abs() < 1e-12, "{c}");
+}
