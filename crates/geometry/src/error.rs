@@ -106,6 +106,24 @@ pub enum MapError {
         /// y of the origin.
         y: f64,
     },
+    /// An inflation parameter of a cost map is out of range.
+    #[error("invalid inflation parameter {name} = {value}: {expected}")]
+    BadInflation {
+        /// Which parameter.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// The valid range, in words.
+        expected: &'static str,
+    },
+    /// A cost-map file cannot be a cost map (not an 8-bit grey image, ...).
+    #[error("invalid cost map {}: {reason}", path.display())]
+    BadCostMap {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        reason: String,
+    },
     /// A threshold is outside its valid range.
     #[error("invalid threshold {name} = {value}: {expected}")]
     BadThreshold {

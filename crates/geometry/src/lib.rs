@@ -44,6 +44,7 @@
 
 #![warn(missing_docs)]
 
+pub mod costmap;
 mod decompose;
 pub mod distance;
 mod edge;
@@ -67,6 +68,7 @@ mod world;
 /// A point in world coordinates.
 pub type Point = nalgebra::Point2<f64>;
 
+pub use costmap::{CostMap, Inflation};
 pub use error::MapError;
 pub use grid::{OccupancyGrid, MAX_CELLS};
 pub use limits::{current as limits, Limits};

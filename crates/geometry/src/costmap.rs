@@ -1,0 +1,388 @@
+//! Cost maps in Nav2's convention (ARCHITECTURE.md, "Cost maps"): an 8-bit cost per cell of
+//! the map's own grid, 0 free, 1–252 graded, 253 inscribed, 254 lethal, 255 unknown. Cells
+//! of 253 and above are not traversable ([`CostMap::obstacle_mask`] makes them obstacles).
+//!
+//! A cost map is loaded from an 8-bit grey image whose pixel value is the cost, or derived
+//! from an occupancy grid as Nav2's inflation layer does ([`Inflation`]). The `cost` of a
+//! route is the exact line integral of the cell cost along it
+//! ([`CostMap::segment_integral`]): per segment, the sum over the cells it crosses of the
+//! length inside the cell times the cell's cost; a piece along a cell edge takes the mean
+//! of the two cells beside it (on the map's edge, the one cell inside).
+
+use std::path::Path;
+
+use crate::distance::squared_edt;
+use crate::error::MapError;
+use crate::grid::{check_origin, check_resolution, OccupancyGrid};
+use crate::load::{decode_image, read_file};
+use crate::Point;
+
+/// Nav2's lethal cost: an obstacle cell.
+pub const LETHAL: u8 = 254;
+/// Nav2's inscribed cost: the robot's centre here puts its body into an obstacle.
+pub const INSCRIBED: u8 = 253;
+/// Nav2's unknown cost.
+pub const UNKNOWN: u8 = 255;
+/// The largest graded cost (`INSCRIBED − 1`).
+pub const MAX_GRADED: u8 = 252;
+
+/// Nav2's inflation layer: a cell's cost from its distance `d` (world units, cell centre to
+/// the nearest obstacle cell's centre): [`LETHAL`] at 0, [`INSCRIBED`] up to the robot's
+/// radius, `⌊252·e^(−k·(d − robot_radius))⌋` up to the inflation radius, 0 beyond.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inflation {
+    /// The robot's radius (world units). Nav2's default 0.1.
+    pub robot_radius: f64,
+    /// How far from obstacles cost is added (world units). Nav2's default 0.55.
+    pub inflation_radius: f64,
+    /// How fast the cost falls off with distance (`k`, per world unit). Nav2's default 10.
+    pub cost_scaling_factor: f64,
+}
+
+impl Default for Inflation {
+    fn default() -> Self {
+        Self {
+            robot_radius: 0.1,
+            inflation_radius: 0.55,
+            cost_scaling_factor: 10.0,
+        }
+    }
+}
+
+impl Inflation {
+    /// Checks the parameters: finite, non-negative, and an inflation radius no smaller
+    /// than the robot's.
+    pub fn check(&self) -> Result<(), MapError> {
+        let bad = |name: &'static str, value: f64, expected: &'static str| {
+            Err(MapError::BadInflation {
+                name,
+                value,
+                expected,
+            })
+        };
+        for (name, v) in [
+            ("robot_radius", self.robot_radius),
+            ("inflation_radius", self.inflation_radius),
+            ("cost_scaling_factor", self.cost_scaling_factor),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return bad(name, v, "it must be a finite number of at least 0");
+            }
+        }
+        if self.inflation_radius < self.robot_radius {
+            return bad(
+                "inflation_radius",
+                self.inflation_radius,
+                "it must be at least robot_radius",
+            );
+        }
+        Ok(())
+    }
+
+    /// The cost of a cell whose centre is `d` (world units) from the nearest obstacle
+    /// cell's centre.
+    pub fn cost(&self, d: f64) -> u8 {
+        if d == 0.0 {
+            LETHAL
+        } else if d <= self.robot_radius {
+            INSCRIBED
+        } else if d <= self.inflation_radius {
+            let c =
+                f64::from(MAX_GRADED) * (-self.cost_scaling_factor * (d - self.robot_radius)).exp();
+            c.floor().clamp(0.0, f64::from(MAX_GRADED)) as u8
+        } else {
+            0
+        }
+    }
+}
+
+/// An 8-bit cost per cell, row-major with row 0 the top row, placed in the world like an
+/// [`OccupancyGrid`] (cell `(col, row)` covers `[col, col+1] × [H−1−row, H−row]` times the
+/// resolution, plus the origin).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CostMap {
+    width: usize,
+    height: usize,
+    cells: Vec<u8>,
+    resolution: f64,
+    origin: [f64; 2],
+}
+
+impl CostMap {
+    /// A cost map from its cells (row-major, row 0 the top row).
+    pub fn new(
+        width: usize,
+        height: usize,
+        cells: Vec<u8>,
+        resolution: f64,
+        origin: [f64; 2],
+    ) -> Result<Self, MapError> {
+        // The occupancy grid's checks: sizes, cell limit, resolution, origin.
+        OccupancyGrid::new(width, height, vec![false; cells.len()], resolution, origin)?;
+        Ok(Self {
+            width,
+            height,
+            cells,
+            resolution,
+            origin,
+        })
+    }
+
+    /// Loads an 8-bit grey PGM or PNG whose pixel value is the cost (resolution 1, origin
+    /// `[0, 0]`; [`with_placement`](Self::with_placement) moves it). A colour, 16-bit or
+    /// otherwise non-grey image is refused by name.
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, MapError> {
+        let path = path.as_ref();
+        let bytes = read_file(path)?;
+        let img = decode_image(&bytes, path)?;
+        if img.color() != image::ColorType::L8 {
+            return Err(MapError::BadCostMap {
+                path: path.to_path_buf(),
+                reason: format!(
+                    "a cost map is an 8-bit grey image (pixel value = cost), this one is {:?}",
+                    img.color()
+                ),
+            });
+        }
+        let (w, h) = (img.width() as usize, img.height() as usize);
+        Self::new(w, h, img.into_luma8().into_raw(), 1.0, [0.0, 0.0])
+    }
+
+    /// The same cells at another resolution and origin.
+    pub fn with_placement(self, resolution: f64, origin: [f64; 2]) -> Result<Self, MapError> {
+        check_resolution(resolution)?;
+        check_origin(origin)?;
+        Self::new(self.width, self.height, self.cells, resolution, origin)
+    }
+
+    /// Nav2's inflation of an occupancy grid: every obstacle cell [`LETHAL`], the others by
+    /// [`Inflation::cost`] of their distance to the nearest obstacle cell.
+    pub fn inflate(grid: &OccupancyGrid, inflation: &Inflation) -> Result<Self, MapError> {
+        inflation.check()?;
+        let (w, h) = (grid.width(), grid.height());
+        let d2 = squared_edt(w, h, grid.cells());
+        let res = grid.resolution();
+        let cells = d2
+            .iter()
+            .map(|&d| {
+                if d == f64::INFINITY {
+                    0
+                } else {
+                    inflation.cost(d.sqrt() * res)
+                }
+            })
+            .collect();
+        Self::new(w, h, cells, res, grid.origin())
+    }
+
+    /// Width in cells.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    /// Height in cells.
+    pub fn height(&self) -> usize {
+        self.height
+    }
+
+    /// World units per cell.
+    pub fn resolution(&self) -> f64 {
+        self.resolution
+    }
+
+    /// World position of the bottom-left corner.
+    pub fn origin(&self) -> [f64; 2] {
+        self.origin
+    }
+
+    /// The cells, row-major, row 0 the top row.
+    pub fn cells(&self) -> &[u8] {
+        &self.cells
+    }
+
+    /// The cost of bottom-up cell `(cx, cy)` (`cy = 0` the bottom row), `None` outside.
+    pub fn cost(&self, cx: i64, cy: i64) -> Option<u8> {
+        if cx < 0 || cy < 0 || cx >= self.width as i64 || cy >= self.height as i64 {
+            return None;
+        }
+        Some(self.cells[(self.height - 1 - cy as usize) * self.width + cx as usize])
+    }
+
+    /// The cost of the cell holding world point `p` (a point on a cell edge belongs to the
+    /// cell above or to the right), `None` outside the map.
+    pub fn cost_at(&self, p: Point) -> Option<u8> {
+        let u = (p.x - self.origin[0]) / self.resolution;
+        let v = (p.y - self.origin[1]) / self.resolution;
+        let (cx, cy) = (u.floor() as i64, v.floor() as i64);
+        // The top and right edges of the map belong to its last cells.
+        let cx = if u == self.width as f64 { cx - 1 } else { cx };
+        let cy = if v == self.height as f64 { cy - 1 } else { cy };
+        self.cost(cx, cy)
+    }
+
+    /// The cells of [`INSCRIBED`] cost and above: not traversable, obstacles for collision
+    /// (row-major, row 0 the top row, like [`OccupancyGrid::cells`]).
+    pub fn obstacle_mask(&self) -> Vec<bool> {
+        self.cells.iter().map(|&c| c >= INSCRIBED).collect()
+    }
+
+    /// The exact line integral of the cell cost along segment `ab` (cost × world length):
+    /// per cell crossed, the length inside it times its cost; a piece along a cell edge
+    /// takes the mean of the two cells beside it (on the map's edge the one inside). The
+    /// part outside the map counts nothing.
+    pub fn segment_integral(&self, a: Point, b: Point) -> f64 {
+        let len = (b - a).norm();
+        if len == 0.0 || !len.is_finite() {
+            return 0.0;
+        }
+        let res = self.resolution;
+        let (au, av) = ((a.x - self.origin[0]) / res, (a.y - self.origin[1]) / res);
+        let (bu, bv) = ((b.x - self.origin[0]) / res, (b.y - self.origin[1]) / res);
+        let (du, dv) = (bu - au, bv - av);
+        // Every parameter where the segment crosses a grid line, then one piece per gap.
+        let mut ts = vec![0.0, 1.0];
+        let mut crossings = |o: f64, d: f64, n: usize| {
+            if d == 0.0 {
+                return;
+            }
+            let (lo, hi) = (o.min(o + d), o.max(o + d));
+            let first = lo.floor().max(0.0) as i64;
+            let last = hi.ceil().min(n as f64) as i64;
+            for k in first..=last {
+                let t = (k as f64 - o) / d;
+                if t > 0.0 && t < 1.0 {
+                    ts.push(t);
+                }
+            }
+        };
+        crossings(au, du, self.width);
+        crossings(av, dv, self.height);
+        ts.sort_by(f64::total_cmp);
+        let mut sum = 0.0;
+        for w in ts.windows(2) {
+            let (t0, t1) = (w[0], w[1]);
+            if t1 <= t0 {
+                continue;
+            }
+            let t = 0.5 * (t0 + t1);
+            let (u, v) = (au + t * du, av + t * dv);
+            sum += (t1 - t0) * self.piece_cost(u, v, du == 0.0, dv == 0.0);
+        }
+        sum * len
+    }
+
+    /// The cost of the piece whose midpoint is `(u, v)` (cell units): its cell's, or on a
+    /// grid line it runs along, the mean of the cells on both sides (the inside one alone
+    /// on the map's edge); 0 outside the map.
+    fn piece_cost(&self, u: f64, v: f64, vertical: bool, horizontal: bool) -> f64 {
+        let (cx, cy) = (u.floor() as i64, v.floor() as i64);
+        let get = |x: i64, y: i64| self.cost(x, y).map(f64::from);
+        let mean = |a: Option<f64>, b: Option<f64>| match (a, b) {
+            (Some(a), Some(b)) => 0.5 * (a + b),
+            (Some(a), None) | (None, Some(a)) => a,
+            (None, None) => 0.0,
+        };
+        if vertical && u == u.floor() {
+            return mean(get(cx - 1, cy), get(cx, cy));
+        }
+        if horizontal && v == v.floor() {
+            return mean(get(cx, cy - 1), get(cx, cy));
+        }
+        get(cx, cy).unwrap_or(0.0)
+    }
+
+    /// [`segment_integral`](Self::segment_integral) summed over a polyline's segments.
+    pub fn polyline_integral(&self, points: &[Point]) -> f64 {
+        points
+            .windows(2)
+            .map(|w| self.segment_integral(w[0], w[1]))
+            .sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 3 x 3 cost map, rows top first.
+    fn three(rows: [[u8; 3]; 3]) -> CostMap {
+        CostMap::new(3, 3, rows.concat(), 1.0, [0.0, 0.0]).unwrap()
+    }
+
+    #[test]
+    fn integrals_by_hand_on_three_by_three() {
+        // Bottom row (y in [0, 1]) 10 20 30, middle 40 50 60, top 70 80 90.
+        let m = three([[70, 80, 90], [40, 50, 60], [10, 20, 30]]);
+        let p = Point::new;
+        // Across the middle row: 40 + 50 + 60.
+        assert_eq!(m.segment_integral(p(0.0, 1.5), p(3.0, 1.5)), 150.0);
+        // Half of the bottom-left cell and all of the next: 0.5·10 + 20.
+        assert_eq!(m.segment_integral(p(0.5, 0.5), p(2.0, 0.5)), 25.0);
+        // Along the line y = 1 between the bottom and middle rows: means 25, 35, 45.
+        assert_eq!(m.segment_integral(p(0.0, 1.0), p(3.0, 1.0)), 105.0);
+        // Along the map's bottom edge: the inside cells alone.
+        assert_eq!(m.segment_integral(p(0.0, 0.0), p(3.0, 0.0)), 60.0);
+        // Along x = 2, the middle of cells' shared edges: means of 20|30, 50|60, 80|90.
+        assert_eq!(
+            m.segment_integral(p(2.0, 0.0), p(2.0, 3.0)),
+            25.0 + 55.0 + 85.0
+        );
+        // The diagonal through the vertices: √2 in each of 10, 50, 90.
+        let d = m.segment_integral(p(0.0, 0.0), p(3.0, 3.0));
+        assert!((d - 150.0 * 2f64.sqrt()).abs() < 1e-12, "{d}");
+        // Reversed, the same; outside the map, nothing.
+        assert_eq!(m.segment_integral(p(3.0, 1.5), p(0.0, 1.5)), 150.0);
+        assert_eq!(m.segment_integral(p(-2.0, 1.5), p(0.0, 1.5)), 0.0);
+        assert_eq!(m.segment_integral(p(-1.0, 1.5), p(1.0, 1.5)), 40.0);
+        // A slope: from (0, 0.5) to (3, 2): in cell (0,0) for x < 1 (y 0.5..1), ...
+        // y = 0.5 + x/2: cells (0,0) x 0..1, (1,1) x 1..2... crosses y = 1 at x = 1,
+        // y = 1.5 at x = 2, so (0,0) [0,1], (1,1) [1,2], (2,1) [2,3]; each √1.25 long.
+        let s = m.segment_integral(p(0.0, 0.5), p(3.0, 2.0));
+        assert!(
+            (s - (10.0 + 50.0 + 60.0) * 1.25f64.sqrt()).abs() < 1e-12,
+            "{s}"
+        );
+        assert_eq!(
+            m.polyline_integral(&[p(0.0, 1.5), p(3.0, 1.5), p(3.0, 1.5)]),
+            150.0
+        );
+    }
+
+    #[test]
+    fn nav2_inflation_by_its_formula() {
+        let i = Inflation {
+            robot_radius: 1.0,
+            inflation_radius: 3.0,
+            cost_scaling_factor: 0.5,
+        };
+        assert_eq!(i.cost(0.0), LETHAL);
+        assert_eq!(i.cost(0.5), INSCRIBED);
+        assert_eq!(i.cost(1.0), INSCRIBED);
+        // 252·e^(−0.5·1) = 152.84 -> 152; at 3: 252·e^(−1) = 92.7 -> 92.
+        assert_eq!(i.cost(2.0), 152);
+        assert_eq!(i.cost(3.0), 92);
+        assert_eq!(i.cost(3.0001), 0);
+        assert!(i.check().is_ok());
+        let bad = |f: fn(&mut Inflation)| {
+            let mut j = i;
+            f(&mut j);
+            j.check().unwrap_err().to_string()
+        };
+        assert!(bad(|j| j.robot_radius = -1.0).contains("robot_radius"));
+        assert!(bad(|j| j.cost_scaling_factor = f64::NAN).contains("cost_scaling_factor"));
+        assert!(bad(|j| j.inflation_radius = 0.5).contains("at least robot_radius"));
+    }
+
+    #[test]
+    fn costs_at_points_and_the_obstacle_mask() {
+        let m = three([[70, 80, 255], [40, 253, 60], [10, 20, 254]]);
+        assert_eq!(m.cost_at(Point::new(0.5, 0.5)), Some(10));
+        assert_eq!(m.cost_at(Point::new(3.0, 3.0)), Some(255));
+        assert_eq!(m.cost_at(Point::new(1.0, 1.0)), Some(253));
+        assert_eq!(m.cost_at(Point::new(-0.1, 1.0)), None);
+        assert_eq!(
+            m.obstacle_mask(),
+            vec![false, false, true, false, true, false, false, false, true]
+        );
+    }
+}
