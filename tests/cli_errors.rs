@@ -452,3 +452,50 @@ fn usage_errors_are_claps_few_lines() {
         assert!(lines.len() <= 4, "{stderr}");
     }
 }
+
+#[test]
+fn the_grid_front_of_a_cost_map_and_its_bad_input() {
+    // A 6 x 4 map with one obstacle pixel; its derived cost map and a given one.
+    let mut pgm = b"P5\n6 4\n255\n".to_vec();
+    for k in 0..24 {
+        pgm.push(if k == 8 { 0 } else { 255 });
+    }
+    let map = write("cost-base.pgm", &pgm);
+    let base = [
+        "reference",
+        &map,
+        "--start",
+        "0.5,0.5",
+        "--goal",
+        "5.5,3.5",
+        "--objectives",
+        "length,cost",
+    ];
+    let out = imoabc(&base);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(stdout.contains("grid front (length, cost)"), "{stdout}");
+    // Bad inflation, a cost map of another size, --svg with the cost front.
+    let with = |extra: &[&str]| {
+        let mut args: Vec<&str> = base.to_vec();
+        args.extend_from_slice(extra);
+        imoabc(&args)
+    };
+    assert_fails(
+        &with(&["--robot-radius", "2", "--inflation-radius", "1"]),
+        "inflation_radius = 1: it must be at least robot_radius",
+    );
+    let small = write("cost-small.pgm", b"P5\n2 2\n255\n\x00\x00\x00\x00");
+    assert_fails(&with(&["--costmap", &small]), "they must be the same size");
+    let colour = write("cost-colour.ppm", b"P6\n1 1\n255\n\x01\x02\x03");
+    assert_fails(&with(&["--costmap", &colour]), "8-bit grey image");
+    assert_fails(
+        &with(&["--svg", "x.svg"]),
+        "--svg draws the length,safety front only",
+    );
+}

@@ -46,11 +46,14 @@
 //! ```
 
 use imoabc_geometry::{EndpointError, ObstacleMap};
+
+pub use grid_front::{grid_front, GridFrontPoint};
 use serde::{Deserialize, Serialize};
 
 use crate::roadmap::VisibilityGraph;
 
 mod front;
+mod grid_front;
 pub(crate) mod inflate;
 mod report;
 pub(crate) mod visibility;

@@ -1,0 +1,229 @@
+//! The exact grid front of a cost map (BOA*) against searches written here: every simple
+//! path on tiny grids, and a label-setting search (Martins') keeping every non-dominated
+//! label per cell on small ones.
+
+use std::collections::VecDeque;
+
+use imoabc::geometry::CostMap;
+use imoabc::reference::grid_front;
+
+/// xorshift64.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+}
+
+/// A random cost map: about a fifth of the cells lethal, the rest graded 0-252.
+fn random_costs(rng: &mut Rng, w: usize, h: usize) -> CostMap {
+    let cells = (0..w * h)
+        .map(|_| {
+            let r = rng.next() % 100;
+            if r < 20 {
+                254
+            } else {
+                (rng.next() % 253) as u8
+            }
+        })
+        .collect();
+    CostMap::new(w, h, cells, 1.0, [0.0, 0.0]).unwrap()
+}
+
+/// The moves of the test's own grid: (neighbour, length, cost) from bottom-up cell (x, y).
+fn moves(m: &CostMap, x: i64, y: i64) -> Vec<((i64, i64), f64, f64)> {
+    let free = |x: i64, y: i64| m.cost(x, y).filter(|&c| c < 253).map(f64::from);
+    let Some(c0) = free(x, y) else { return vec![] };
+    let mut out = vec![];
+    for dx in -1..=1i64 {
+        for dy in -1..=1i64 {
+            if dx == 0 && dy == 0 {
+                continue;
+            }
+            let Some(c1) = free(x + dx, y + dy) else {
+                continue;
+            };
+            let diagonal = dx != 0 && dy != 0;
+            if diagonal && (free(x + dx, y).is_none() || free(x, y + dy).is_none()) {
+                continue;
+            }
+            let len = if diagonal { 2f64.sqrt() } else { 1.0 };
+            out.push(((x + dx, y + dy), len, len * (c0 + c1) / 2.0));
+        }
+    }
+    out
+}
+
+/// The non-dominated (length, cost) pairs of `points`, by increasing length; lengths that
+/// differ by rounding only (moves summed in another order) count as equal.
+fn pareto(mut points: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    points.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    let mut out: Vec<(f64, f64)> = vec![];
+    for p in points {
+        while out
+            .last()
+            .is_some_and(|q| (p.0 - q.0).abs() <= 1e-9 * (1.0 + q.0) && p.1 < q.1)
+        {
+            out.pop();
+        }
+        if out.last().is_none_or(|q| p.1 < q.1 - 1e-9) {
+            out.push(p);
+        }
+    }
+    out
+}
+
+fn brute_force(m: &CostMap, s: (i64, i64), g: (i64, i64)) -> Vec<(f64, f64)> {
+    fn dfs(
+        m: &CostMap,
+        at: (i64, i64),
+        g: (i64, i64),
+        seen: &mut Vec<(i64, i64)>,
+        len: f64,
+        cost: f64,
+        out: &mut Vec<(f64, f64)>,
+    ) {
+        if at == g {
+            out.push((len, cost));
+            return;
+        }
+        for (n, l, c) in moves(m, at.0, at.1) {
+            if !seen.contains(&n) {
+                seen.push(n);
+                dfs(m, n, g, seen, len + l, cost + c, out);
+                seen.pop();
+            }
+        }
+    }
+    let mut out = vec![];
+    dfs(m, s, g, &mut vec![s], 0.0, 0.0, &mut out);
+    pareto(out)
+}
+
+/// Martins' label-setting search: every non-dominated label per cell, labels taken in
+/// lexicographic order; the goal's labels are the front.
+fn label_setting(m: &CostMap, s: (i64, i64), g: (i64, i64)) -> Vec<(f64, f64)> {
+    let w = m.width() as i64;
+    let id = |p: (i64, i64)| (p.1 * w + p.0) as usize;
+    let mut permanent: Vec<Vec<(f64, f64)>> = vec![vec![]; m.width() * m.height()];
+    let mut open: Vec<((i64, i64), f64, f64)> = vec![(s, 0.0, 0.0)];
+    let dominated = |set: &[(f64, f64)], l: f64, c: f64| {
+        set.iter().any(|&(a, b)| a <= l + 1e-12 && b <= c + 1e-12)
+    };
+    while !open.is_empty() {
+        // The lexicographically smallest open label.
+        let k = (0..open.len())
+            .min_by(|&i, &j| {
+                open[i]
+                    .1
+                    .total_cmp(&open[j].1)
+                    .then(open[i].2.total_cmp(&open[j].2))
+            })
+            .unwrap();
+        let (p, l, c) = open.swap_remove(k);
+        if dominated(&permanent[id(p)], l, c) {
+            continue;
+        }
+        permanent[id(p)].push((l, c));
+        if p == g {
+            continue;
+        }
+        let mut queue = VecDeque::from(moves(m, p.0, p.1));
+        while let Some((n, dl, dc)) = queue.pop_front() {
+            let (nl, nc) = (l + dl, c + dc);
+            if !dominated(&permanent[id(n)], nl, nc) {
+                open.push((n, nl, nc));
+            }
+        }
+    }
+    pareto(permanent[id(g)].clone())
+}
+
+fn assert_same(got: &[(f64, f64)], want: &[(f64, f64)], what: &str) {
+    assert_eq!(got.len(), want.len(), "{what}: {got:?} vs {want:?}");
+    for (a, b) in got.iter().zip(want) {
+        assert!(
+            (a.0 - b.0).abs() < 1e-9 && (a.1 - b.1).abs() < 1e-9 * (1.0 + b.1),
+            "{what}: {got:?} vs {want:?}"
+        );
+    }
+}
+
+fn front_of(m: &CostMap, s: (i64, i64), g: (i64, i64)) -> Option<Vec<(f64, f64)>> {
+    let c = |p: (i64, i64)| [p.0 as f64 + 0.5, p.1 as f64 + 0.5];
+    grid_front(m, c(s), c(g))
+        .ok()
+        .map(|f| f.iter().map(|p| (p.length, p.cost)).collect())
+}
+
+#[test]
+fn the_grid_front_is_every_simple_paths_pareto_set_on_tiny_grids() {
+    let mut rng = Rng(0x5EED);
+    let mut fronts = 0;
+    for case in 0..300 {
+        let (w, h) = [(4, 3), (3, 4), (6, 2), (2, 6)][case % 4];
+        let m = random_costs(&mut rng, w, h);
+        let s = (
+            (rng.next() % w as u64) as i64,
+            (rng.next() % h as u64) as i64,
+        );
+        let g = (
+            (rng.next() % w as u64) as i64,
+            (rng.next() % h as u64) as i64,
+        );
+        let want = if m.cost(s.0, s.1).unwrap() < 253 && m.cost(g.0, g.1).unwrap() < 253 {
+            brute_force(&m, s, g)
+        } else {
+            vec![]
+        };
+        match front_of(&m, s, g) {
+            Some(got) => {
+                assert_same(&got, &want, &format!("case {case}"));
+                fronts += usize::from(got.len() > 1);
+            }
+            None => assert!(want.is_empty(), "case {case}: no front, but {want:?}"),
+        }
+    }
+    assert!(fronts > 15, "{fronts} cases with more than one front point");
+}
+
+#[test]
+fn the_grid_front_equals_a_label_setting_search_on_small_grids() {
+    let mut rng = Rng(0xC0FFEE);
+    for case in 0..12 {
+        let m = random_costs(&mut rng, 12, 10);
+        let (s, g) = ((0, 0), (11, 9));
+        let (ok_s, ok_g) = (m.cost(0, 0).unwrap() < 253, m.cost(11, 9).unwrap() < 253);
+        let want = if ok_s && ok_g {
+            label_setting(&m, s, g)
+        } else {
+            vec![]
+        };
+        match front_of(&m, s, g) {
+            Some(got) => assert_same(&got, &want, &format!("case {case}")),
+            None => assert!(want.is_empty(), "case {case}: {want:?}"),
+        }
+    }
+}
+
+#[test]
+fn a_front_route_walks_cell_centres_with_its_length_and_cost() {
+    // Bottom row cheap but long round a lethal cell, top row expensive and straight.
+    //   row 0 (top):    9 9 9
+    //   row 1:          0 254 0
+    //   row 2 (bottom): 0 0 0
+    let m = CostMap::new(3, 3, vec![9, 9, 9, 0, 254, 0, 0, 0, 0], 1.0, [0.0, 0.0]).unwrap();
+    let f = grid_front(&m, [0.5, 1.5], [2.5, 1.5]).unwrap();
+    // Straight over the top: up (cost 4.5), across (9 + 9), down (4.5): length 4, cost 27;
+    // or via the corners diagonally? blocked: a diagonal needs both neighbours free, and
+    // the middle is lethal. Bottom: down, across, up: length 4, cost 0.
+    assert_eq!(f.len(), 1, "{f:?}");
+    assert_eq!((f[0].length, f[0].cost), (4.0, 0.0));
+    assert_eq!(
+        f[0].waypoints,
+        vec![[0.5, 1.5], [0.5, 0.5], [1.5, 0.5], [2.5, 0.5], [2.5, 1.5]]
+    );
+}
