@@ -140,3 +140,81 @@ pub(crate) fn cell_centre(grid: &OccupancyGrid, x: i64, y: i64) -> Point {
     let (min, max) = grid.cell_box(x, y);
     Point::new(0.5 * (min.x + max.x), 0.5 * (min.y + max.y))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A grid from rows (top first, `#` an obstacle) at resolution 0.5 from (-2, 3).
+    fn grid(rows: &[&str]) -> OccupancyGrid {
+        let (h, w) = (rows.len(), rows[0].len());
+        let cells = rows
+            .iter()
+            .flat_map(|r| r.chars().map(|c| c == '#'))
+            .collect();
+        OccupancyGrid::new(w, h, cells, 0.5, [-2.0, 3.0]).unwrap()
+    }
+
+    #[test]
+    fn labels_outside_the_grid_are_none_on_every_side() {
+        let g = grid(&["..", ".."]);
+        let r = FreeRegions::new(&g);
+        assert_eq!(r.count(), 1);
+        for (x, y) in [(-1, 0), (0, -1), (2, 0), (0, 2), (-1, -1), (2, 2)] {
+            assert_eq!(r.label(x, y), None, "({x}, {y})");
+        }
+        assert_eq!(r.size(7), 0);
+    }
+
+    #[test]
+    fn a_point_belongs_to_a_free_cell_whose_square_holds_it_in_world_units() {
+        // Bottom-up, y = 0 is "..#" and y = 1 is "#..": the free cells (0, 0), (1, 0),
+        // (1, 1), (2, 1) join over shared edges into one region.
+        let g = grid(&["#..", "..#"]);
+        let r = FreeRegions::new(&g);
+        assert_eq!(r.count(), 1);
+        let w = |u: f64, v: f64| Point::new(-2.0 + 0.5 * u, 3.0 + 0.5 * v);
+        // Cell centres, the box's corners and edges, a point between two free cells.
+        assert_eq!(r.label_of(&g, w(0.5, 0.5)), Some(0));
+        assert_eq!(r.label_of(&g, w(0.0, 0.0)), Some(0), "bottom-left corner");
+        assert_eq!(r.label_of(&g, w(3.0, 2.0)), Some(0), "top-right corner");
+        assert_eq!(
+            r.label_of(&g, w(1.0, 0.5)),
+            Some(0),
+            "between two free cells"
+        );
+        // In the obstacle cell (2, 0) and its far corner: no free cell holds them.
+        assert_eq!(r.label_of(&g, w(2.5, 0.5)), None);
+        assert_eq!(r.label_of(&g, w(3.0, 0.0)), None);
+        // Outside the box.
+        assert_eq!(r.label_of(&g, w(-0.5, 0.5)), None);
+        assert_eq!(r.label_of(&g, w(0.5, 2.5)), None);
+    }
+
+    #[test]
+    fn ties_go_to_the_first_region_and_the_first_cell() {
+        // Two regions of 2 cells each, split by a wall column.
+        let g = grid(&[".#.", ".#."]);
+        let r = FreeRegions::new(&g);
+        assert_eq!((r.count(), r.size(0), r.size(1)), (2, 2, 2));
+        assert_eq!(r.largest(), Some(0));
+        assert_eq!(r.label(0, 0), Some(0));
+        // The cells of region 0 are (0, 0) and (0, 1), equally near (-1.75, 3.5) between
+        // their centres: the first in bottom-up order wins.
+        let c = r.nearest_cell(&g, 0, Point::new(-1.75, 3.5), |_| true);
+        assert_eq!(c, Some((0, 0)));
+        // With (0, 0) ineligible, the other; none eligible, none.
+        assert_eq!(
+            r.nearest_cell(&g, 0, Point::new(-1.75, 3.5), |k| k != 0),
+            Some((0, 1))
+        );
+        assert_eq!(
+            r.nearest_cell(&g, 0, Point::new(-1.75, 3.5), |_| false),
+            None
+        );
+        // A larger second region wins.
+        let g = grid(&[".#.", ".#.", "##."]);
+        let r = FreeRegions::new(&g);
+        assert_eq!(r.size(r.largest().unwrap()), 3);
+    }
+}
