@@ -9,6 +9,7 @@
 use pyo3::prelude::*;
 
 mod arrays;
+mod costmap;
 mod errors;
 mod indicators;
 mod limits;
@@ -38,6 +39,8 @@ fn _pyimoabc(m: &Bound<'_, PyModule>) -> PyResult<()> {
         .collect();
     m.add("ALGORITHMS", pyo3::types::PyTuple::new(m.py(), names)?)?;
     m.add_class::<map::Map>()?;
+    m.add_class::<costmap::CostMap>()?;
+    m.add_function(wrap_pyfunction!(costmap::grid_front, m)?)?;
     m.add_class::<plan::Route>()?;
     m.add_class::<plan::PlanResult>()?;
     m.add_class::<plan::Progress>()?;

@@ -423,7 +423,7 @@ fn segments_as_rows<'py>(obj: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>>
     Ok(rows.into_pyarray(py).into_any())
 }
 
-fn polyline(obj: &Bound<'_, PyAny>) -> PyResult<Vec<Point>> {
+pub(crate) fn polyline(obj: &Bound<'_, PyAny>) -> PyResult<Vec<Point>> {
     let a = arrays::f64_matrix(obj, "waypoints", Some(2))?;
     if a.nrows() < 2 {
         return Err(PyValueError::new_err(format!(

@@ -21,6 +21,7 @@ random seed; ``threads=None`` means all cores.
 
 from ._pyimoabc import (
     ALGORITHMS,
+    CostMap,
     DEFAULT_CYCLES,
     DEFAULT_SEED,
     DEFAULT_WAYPOINTS,
@@ -33,6 +34,7 @@ from ._pyimoabc import (
     TestProblem,
     __version__,
     gd,
+    grid_front,
     hypervolume,
     igd,
     limits,
@@ -46,6 +48,7 @@ from . import plot, problems
 
 __all__ = [
     "ALGORITHMS",
+    "CostMap",
     "DEFAULT_CYCLES",
     "DEFAULT_SEED",
     "DEFAULT_WAYPOINTS",
@@ -58,6 +61,7 @@ __all__ = [
     "TestProblem",
     "__version__",
     "gd",
+    "grid_front",
     "hypervolume",
     "igd",
     "limits",

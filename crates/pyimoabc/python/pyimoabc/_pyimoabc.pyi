@@ -150,6 +150,29 @@ def reference(
     """The exact reference front: {"front": (m, 2) length/clearance, "routes": [(k, 2)], "start", "goal"}."""
     ...
 
+class CostMap:
+    """A Nav2 cost map: 0 free, 1-252 graded, 253 inscribed, 254 lethal, 255 unknown."""
+
+    @staticmethod
+    def load(
+        path: Union[str, os.PathLike[str]], *, resolution: float = 1.0, origin: Optional[_Floats] = None
+    ) -> CostMap: ...
+    @staticmethod
+    def inflate(
+        map: Map, *, robot_radius: float = 0.1, inflation_radius: float = 0.55, cost_scaling_factor: float = 10.0
+    ) -> CostMap: ...
+    @property
+    def array(self) -> npt.NDArray[np.uint8]: ...
+    @property
+    def shape(self) -> Tuple[int, int]: ...
+    @property
+    def resolution(self) -> float: ...
+    def route_cost(self, waypoints: _Floats) -> float: ...
+
+def grid_front(costmap: CostMap, start: _Floats, goal: _Floats) -> List[Dict[str, Any]]:
+    """The exact (length, cost) front of the 8-connected grid (BOA*): [{"length", "cost", "waypoints"}]."""
+    ...
+
 class MinimizeProgress:
     """What a `minimize` callback is shown after every cycle: the current feasible
     non-dominated front, best compromise first."""
