@@ -192,6 +192,19 @@ mod tests {
     }
 
     #[test]
+    fn points_far_from_the_origin_find_their_cells() {
+        // One row of 8 free cells at resolution 0.5 from (-2, 3): every cell centre and
+        // every grid vertex on the row lies in region 0.
+        let g = grid(&["........"]);
+        let r = FreeRegions::new(&g);
+        for k in 0..=16 {
+            let u = 0.5 * k as f64;
+            let p = Point::new(-2.0 + 0.5 * u, 3.25);
+            assert_eq!(r.label_of(&g, p), Some(0), "u = {u}");
+        }
+    }
+
+    #[test]
     fn ties_go_to_the_first_region_and_the_first_cell() {
         // Two regions of 2 cells each, split by a wall column.
         let g = grid(&[".#.", ".#."]);

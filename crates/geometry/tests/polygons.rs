@@ -355,7 +355,9 @@ fn polygon_maps_wall_the_box_edge_where_obstacles_touch_it() {
         {"exterior": [[0, 5], [2, 4], [2, 6]]},
         {"exterior": [[4, 0], [6, 0], [5, 2]]},
         {"exterior": [[4, 4], [5, 5], [4, 5]]},
-        {"exterior": [[5, 5], [6, 5], [6, 6]]}
+        {"exterior": [[5, 5], [6, 5], [6, 6]]},
+        {"exterior": [[10, 2], [8, 3], [8, 1]]},
+        {"exterior": [[8, 10], [7, 8], [9, 8]]}
     ]}"#;
     let map = ObstacleMap::from_json_str(json).unwrap();
     let p = |x: f64, y: f64| Point::new(x, y);
@@ -369,10 +371,15 @@ fn polygon_maps_wall_the_box_edge_where_obstacles_touch_it() {
     assert!(!map.point_on_wall(p(3.0, 0.0)));
     assert!(map.segment_collides(p(3.0, 0.0), p(7.0, 0.0)));
     assert!((map.segment_inside_length(p(3.0, 0.0), p(7.0, 0.0)) - 2.0).abs() < 1e-12);
+    // Edge pinches on the right side and the top.
+    assert!(map.point_on_wall(p(10.0, 2.0)));
+    assert!(map.point_on_wall(p(8.0, 10.0)));
+    assert!(map.segment_collides(p(10.0, 1.0), p(10.0, 3.0)));
+    assert!(map.segment_collides(p(7.0, 10.0), p(9.0, 10.0)));
     // Two triangles touching at (5, 5) inside the box: a pinch, not a wall.
     assert!(map.point_in_obstacle(p(5.0, 5.0)));
     assert!(!map.point_on_wall(p(5.0, 5.0)));
-    // Clearance ignores the edge: the corner (10, 10) is 4√2 from (6, 6).
-    let c = map.segment_clearance(p(10.0, 10.0), p(10.0, 10.0)).distance;
-    assert!((c - 32f64.sqrt()).abs() < 1e-12, "{c}");
+    // Clearance ignores the edge: the corner (0, 0) is 4 from the triangle at (4, 0).
+    let c = map.segment_clearance(p(0.0, 0.0), p(0.0, 0.0)).distance;
+    assert!((c - 4.0).abs() < 1e-12, "{c}");
 }
