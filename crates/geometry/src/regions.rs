@@ -205,6 +205,29 @@ mod tests {
     }
 
     #[test]
+    fn a_point_on_a_grid_line_that_rounding_puts_in_the_cell_below_still_finds_its_cell() {
+        // At resolution 0.1, 43 × 0.1 / 0.1 rounds to just below 43: the vertex (43, 43)
+        // computes as cell (42, 42), an obstacle here (column 42 and row 42 are walls);
+        // the free cell (43, 43) that holds it is one further on each axis.
+        let (w, h) = (50usize, 50usize);
+        let cells = (0..w * h)
+            .map(|k| {
+                let (x, y) = (k % w, h - 1 - k / w);
+                x == 42 || y == 42
+            })
+            .collect();
+        let g = OccupancyGrid::new(w, h, cells, 0.1, [0.0, 0.0]).unwrap();
+        let r = FreeRegions::new(&g);
+        let p = g.world(43, 43);
+        assert!(
+            ((p.x - 0.0) / 0.1).floor() < 43.0,
+            "the rounding this test is about"
+        );
+        assert_eq!(r.label_of(&g, p), r.label(43, 43));
+        assert!(r.label(43, 43).is_some());
+    }
+
+    #[test]
     fn ties_go_to_the_first_region_and_the_first_cell() {
         // Two regions of 2 cells each, split by a wall column.
         let g = grid(&[".#.", ".#."]);
