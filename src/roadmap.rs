@@ -623,6 +623,28 @@ fn pseudo_angle(dx: f64, dy: f64) -> f64 {
     }
 }
 
+/// The pseudo-angle interval `[lo, hi]` the directions `angles` span, the shorter way
+/// round: when they straddle the +x axis (a spread of more than a half turn), the angles
+/// below 2 are moved up by a full turn, so `hi` may exceed 4 (bins are taken modulo).
+fn pseudo_span(angles: &mut [f64]) -> (f64, f64) {
+    let span = |a: &[f64]| {
+        a.iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
+                (lo.min(x), hi.max(x))
+            })
+    };
+    let (lo, hi) = span(angles);
+    if hi - lo <= 2.0 {
+        return (lo, hi);
+    }
+    for a in angles.iter_mut() {
+        if *a < 2.0 {
+            *a += 4.0;
+        }
+    }
+    span(angles)
+}
+
 #[inline]
 fn bin_of(a: f64) -> usize {
     ((a * (BINS as f64 / 4.0)) as usize).min(BINS - 1)
@@ -706,23 +728,9 @@ impl Blockers {
             }
         }
         let angles = &mut angles[..n];
-        let span = |a: &[f64]| {
-            a.iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
-                    (lo.min(x), hi.max(x))
-                })
-        };
-        let (mut lo, mut hi) = span(angles);
-        if hi - lo > 2.0 {
-            // The span wraps round the +x axis (or the point is on the block's boundary:
-            // then the span is at most a half turn and this is still a superset).
-            for a in angles.iter_mut() {
-                if *a < 2.0 {
-                    *a += 4.0;
-                }
-            }
-            (lo, hi) = span(angles);
-        }
+        // (When the point is on the block's boundary the span is at most a half turn and
+        // still a superset.)
+        let (lo, hi) = pseudo_span(angles);
         self.hide(&block);
         let (b0, b1) = (bin_of(lo), (hi * (BINS as f64 / 4.0)) as usize);
         for b in b0..=b1.max(b0).min(b0 + BINS - 1) {
@@ -756,21 +764,7 @@ impl Blockers {
             far = far.max(dx * dx + dy * dy);
             angles[k] = pseudo_angle(dx, dy);
         }
-        let span = |a: &[f64; 4]| {
-            a.iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
-                    (lo.min(x), hi.max(x))
-                })
-        };
-        let (mut lo, mut hi) = span(&angles);
-        if hi - lo > 2.0 {
-            for a in angles.iter_mut() {
-                if *a < 2.0 {
-                    *a += 4.0;
-                }
-            }
-            (lo, hi) = span(&angles);
-        }
+        let (lo, hi) = pseudo_span(&mut angles);
         if hi - lo >= 2.0 {
             return;
         }
@@ -801,21 +795,7 @@ impl Blockers {
         {
             angles[k] = pseudo_angle(x - ou, y - ov);
         }
-        let span = |a: &[f64; 4]| {
-            a.iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
-                    (lo.min(x), hi.max(x))
-                })
-        };
-        let (mut lo, mut hi) = span(&angles);
-        if hi - lo > 2.0 {
-            for a in angles.iter_mut() {
-                if *a < 2.0 {
-                    *a += 4.0;
-                }
-            }
-            (lo, hi) = span(&angles);
-        }
+        let (lo, hi) = pseudo_span(&mut angles);
         let per = BINS as f64 / 4.0;
         let (b0, b1) = ((lo * per).floor() as usize, (hi * per).floor() as usize);
         (b0..=b1).all(|b| self.hidden_beyond[b % BINS] < near2)
