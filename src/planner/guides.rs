@@ -31,7 +31,7 @@ use crate::roadmap::VisibilityGraph;
 
 /// Largest lattice side (cells). Up to it the lattice is the map's own cells; larger
 /// grids are min-pooled into square blocks, which closes every corridor narrower than a
-/// block (at 256, the former limit, a 512-cell map lost all its one-cell doors).
+/// block (pooled to 256 cells a side, a 512-cell map loses all its one-cell doors).
 const MAX_LATTICE_SIDE: usize = 4096;
 
 /// Grids larger than this a side are searched on min-pooled blocks of about this side
