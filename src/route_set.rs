@@ -92,12 +92,7 @@ impl RouteSet {
             goal,
             algorithm: algorithm.name().to_string(),
             seed,
-            objectives: result
-                .objectives
-                .names()
-                .iter()
-                .map(|s| s.to_string())
-                .collect(),
+            objectives: result.objectives.clone(),
             min_turn_radius: result.min_turn_radius,
             evaluations: result.evaluations,
             cycles: result.cycles,

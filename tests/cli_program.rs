@@ -140,7 +140,7 @@ fn plan_writes_schema_valid_json_and_pictures() {
         assert!(stdout.contains(&format!("wrote {path}")), "{stdout}");
     }
     assert!(
-        stdout.starts_with("rank     length     safety smoothness  membership"),
+        stdout.starts_with("rank       length       safety  membership"),
         "{stdout}"
     );
 
@@ -189,9 +189,18 @@ fn plan_writes_schema_valid_json_and_pictures() {
                 "length",
                 "safety",
                 "smoothness",
+                "objectives",
                 "membership"
             ])
         );
+        // One field per objective, equal to the measured length and safety.
+        assert_eq!(keys(&r["objectives"]), set(&["length", "safety"]));
+        assert_eq!(r["objectives"]["length"], r["length"]);
+        let (a, b) = (
+            r["objectives"]["safety"].as_f64().unwrap(),
+            r["safety"].as_f64().unwrap(),
+        );
+        assert!((a - b).abs() <= 1e-12 * b.max(1.0), "{a} vs {b}");
         assert_eq!(r["rank"].as_u64(), Some(i as u64 + 1));
         let w = r["waypoints"].as_array().unwrap();
         assert_eq!((&w[0], w.last().unwrap()), (&doc["start"], &doc["goal"]));
@@ -604,13 +613,6 @@ fn bad_point_syntax_is_a_usage_error() {
             ["--goal", "1,inf"],
             ["'1,inf' for '--goal <GOAL>'", "not a finite point"],
         ),
-        (
-            ["--objectives", "length,smoothness"],
-            [
-                "unknown objectives 'length,smoothness'",
-                "length,safety,smoothness",
-            ],
-        ),
     ] {
         let what = format!("{args:?}");
         assert_usage_error(&o.plan(&args), &words, &what);
@@ -737,7 +739,31 @@ fn out_of_range_settings() {
                 "--objectives",
                 "length,safety,smoothness",
             ][..],
-            "abc optimises length alone",
+            "abc optimises one objective: objectives 'length,safety,smoothness' need a multi-objective algorithm",
+        ),
+        (
+            &["--objectives", "length,speed"][..],
+            "unknown objective 'speed' (the built-ins are length, safety, smoothness and cost)",
+        ),
+        (
+            &["--objectives", "length,length"][..],
+            "objective 'length' is given twice",
+        ),
+        (
+            &["--objectives", "length,safety,smoothness,cost"][..],
+            "a plan takes 1 to 3 objectives, got 4",
+        ),
+        (
+            &["--objectives", "length,"][..],
+            "unknown objective ''",
+        ),
+        (
+            &["--objectives", "length,cost", "--robot-radius", "-1"][..],
+            "robot_radius",
+        ),
+        (
+            &["--objectives", "length,cost", "--inflation-radius", "0.05"][..],
+            "at least robot_radius",
         ),
     ] {
         let what = format!("{args:?}");

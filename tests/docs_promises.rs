@@ -412,9 +412,12 @@ fn the_schema_check_rejects_what_the_schema_forbids() {
     let schema = schema();
     let good = plan_json(&[]);
     type Spoil = fn(&mut Value);
-    let broken: [(&str, Spoil); 8] = [
-        ("unknown objectives", |d| {
-            d["objectives"] = serde_json::json!(["safety", "length"])
+    let broken: [(&str, Spoil); 9] = [
+        ("four objectives", |d| {
+            d["objectives"] = serde_json::json!(["length", "safety", "smoothness", "cost"])
+        }),
+        ("an objective value that is not a number", |d| {
+            d["routes"][0]["objectives"]["length"] = "long".into()
         }),
         ("a route without smoothness", |d| {
             d["routes"][0].as_object_mut().unwrap().remove("smoothness");

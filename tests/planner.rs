@@ -306,14 +306,15 @@ fn routes_are_ranked_non_dominated_and_memberships_sum_to_one() {
 #[test]
 fn a_route_through_a_pinch_corner_is_infeasible_to_the_optimizer() {
     use imoabc::core::Problem;
-    use imoabc::planner::{Decoder, Objectives, PathProblem, PINCH_VIOLATION};
+    use imoabc::objectives::ObjectiveSet;
+    use imoabc::planner::{Decoder, PathProblem, PINCH_VIOLATION};
     // 11 x 2: the corner (10, 1) is a pinch between cells (9, row 0) and (10, row 1).
     let map = mask_map(11, 2, |c, r| {
         (r == 0 && (6..=9).contains(&c)) || (r == 1 && [1, 2, 6, 7, 10].contains(&c))
     });
     let (start, goal) = (Point::new(9.5, 0.2), Point::new(10.6, 1.7));
     let decoder = Decoder::new(Encoding::Free, start, goal, 1, map.bounds());
-    let problem = PathProblem::new(&map, decoder, None, Objectives::LengthAndSafety);
+    let problem = PathProblem::new(&map, decoder, None, ObjectiveSet::length_safety());
     let mut f = [0.0; 2];
     let through = problem.evaluate(&[10.0, 1.0], &mut f);
     assert_eq!(through, PINCH_VIOLATION);
@@ -530,7 +531,8 @@ fn guides_find_the_widest_door_when_its_width_is_even() {
 fn the_path_problem_agrees_with_the_pixel_reference_on_random_maps() {
     use imoabc::core::Problem;
     use imoabc::geometry::raster_reference::PixelReference;
-    use imoabc::planner::{Decoder, Objectives, PathProblem};
+    use imoabc::objectives::ObjectiveSet;
+    use imoabc::planner::{Decoder, PathProblem};
     let mut state = 11u64;
     let mut unit = || {
         state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
@@ -549,7 +551,7 @@ fn the_path_problem_agrees_with_the_pixel_reference_on_random_maps() {
         let (start, goal) = (Point::new(0.0, 0.0), Point::new(w as f64, h as f64));
         for encoding in [Encoding::Free, Encoding::Line] {
             let decoder = Decoder::new(encoding, start, goal, 2, map.bounds());
-            let problem = PathProblem::new(&map, decoder, None, Objectives::LengthAndSafety);
+            let problem = PathProblem::new(&map, decoder, None, ObjectiveSet::length_safety());
             let bounds = problem.bounds();
             for sample in 0..60 {
                 let mut x: Vec<f64> = bounds
@@ -586,17 +588,16 @@ fn the_path_problem_agrees_with_the_pixel_reference_on_random_maps() {
                     outside += 1;
                     assert!(violation > 0.0, "{route:?} leaves the box, violation 0");
                 }
+                // Feasible or not, the safety objective is the route's clearance.
+                assert!(
+                    (-f[1] - clearance).abs() <= 1e-9,
+                    "{route:?}: safety {} against the pixels' {clearance}",
+                    -f[1]
+                );
+                assert!((problem.safety(&x) - clearance).abs() <= 1e-9);
                 if violation == 0.0 {
                     feasible += 1;
                     safe += usize::from(clearance > 0.0);
-                    assert!(
-                        (-f[1] - clearance).abs() <= 1e-9,
-                        "{route:?}: safety {} against the pixels' {clearance}",
-                        -f[1]
-                    );
-                    assert!((problem.safety(&x) - clearance).abs() <= 1e-9);
-                } else {
-                    assert_eq!(f[1], 0.0);
                 }
                 let length: f64 = route.windows(2).map(|s| (s[1] - s[0]).norm()).sum();
                 assert!((f[0] - length).abs() <= 1e-9 * length);

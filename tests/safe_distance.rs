@@ -76,7 +76,8 @@ fn a_cap_above_every_clearance_changes_nothing() {
 #[test]
 fn the_optimizers_safety_objective_is_capped() {
     use imoabc::core::Problem;
-    use imoabc::planner::{Decoder, Encoding, Objectives, PathProblem};
+    use imoabc::objectives::ObjectiveSet;
+    use imoabc::planner::{Decoder, Encoding, PathProblem};
     // One blocked cell in a corner of an empty 40 × 40 map: a route across the middle
     // keeps more than 10 from it.
     let mut mask = vec![false; 40 * 40];
@@ -88,13 +89,13 @@ fn the_optimizers_safety_objective_is_capped() {
     let clearance = map.polyline_clearance(&decoder.route(&x)).distance;
     assert!(clearance > 10.0, "{clearance}");
     for objectives in [
-        Objectives::LengthAndSafety,
-        Objectives::LengthSafetyAndSmoothness,
+        ObjectiveSet::length_safety(),
+        ObjectiveSet::length_safety_smoothness(),
     ] {
         for (cap, expected) in [(None, clearance), (Some(2.0), 2.0), (Some(60.0), clearance)] {
-            let problem = PathProblem::new(&map, decoder.clone(), cap, objectives);
+            let problem = PathProblem::new(&map, decoder.clone(), cap, objectives.clone());
             assert!((problem.safety(&x) - expected).abs() < 1e-9, "cap {cap:?}");
-            let mut f = vec![0.0; objectives.count()];
+            let mut f = vec![0.0; objectives.len()];
             assert_eq!(problem.evaluate(&x, &mut f), 0.0);
             assert!((f[1] + expected).abs() < 1e-9, "cap {cap:?}: {f:?}");
             assert!((f[0] - 20.0).abs() < 1e-12);

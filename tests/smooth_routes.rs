@@ -6,9 +6,8 @@ use imoabc::algorithm::AlgorithmKind;
 use imoabc::core::Problem;
 use imoabc::geometry::raster_reference::PixelReference;
 use imoabc::geometry::{ObstacleMap, Point};
-use imoabc::planner::{
-    turning, Decoder, Encoding, Objectives, PathProblem, PlanResult, Planner, Route,
-};
+use imoabc::objectives::{Builtins, ObjectiveError, ObjectiveSet};
+use imoabc::planner::{turning, Decoder, Encoding, PathProblem, PlanResult, Planner, Route};
 
 fn bundled(n: usize) -> ObstacleMap {
     let path = format!("{}/maps/map{n}.bmp", env!("CARGO_MANIFEST_DIR"));
@@ -19,7 +18,7 @@ fn points(w: &[[f64; 2]]) -> Vec<Point> {
     w.iter().map(|p| Point::new(p[0], p[1])).collect()
 }
 
-fn plan(map: &ObstacleMap, objectives: Objectives, radius: f64, threads: usize) -> PlanResult {
+fn plan(map: &ObstacleMap, objectives: ObjectiveSet, radius: f64, threads: usize) -> PlanResult {
     Planner::new(map)
         .start([0.0, 0.0])
         .goal([100.0, 100.0])
@@ -42,17 +41,35 @@ fn pixel_clearance(pixels: &PixelReference, line: &[Point]) -> f64 {
 
 #[test]
 fn objectives_are_named_as_the_cli_takes_them() {
-    for o in Objectives::ALL {
-        assert_eq!(o.name().parse::<Objectives>(), Ok(o));
-        assert_eq!(o.count(), o.names().len());
+    let b = Builtins::default();
+    for set in [
+        ObjectiveSet::length_safety(),
+        ObjectiveSet::length_safety_smoothness(),
+        ObjectiveSet::length_only(),
+    ] {
+        assert_eq!(ObjectiveSet::parse(&set.name(), &b), Ok(set.clone()));
+        assert_eq!(set.len(), set.names().len());
     }
     assert_eq!(
-        "Length, Safety ,smoothness".parse::<Objectives>(),
-        Ok(Objectives::LengthSafetyAndSmoothness)
+        ObjectiveSet::parse("Length, Safety ,smoothness", &b),
+        Ok(ObjectiveSet::length_safety_smoothness())
     );
-    let err = "safety,length".parse::<Objectives>().unwrap_err();
-    assert!(err.contains("length,safety,smoothness"), "{err}");
-    assert!("length,smoothness".parse::<Objectives>().is_err());
+    let err = ObjectiveSet::parse("length,speed", &b).unwrap_err();
+    assert_eq!(
+        err,
+        ObjectiveError::Unknown {
+            name: "speed".into()
+        }
+    );
+    assert!(
+        err.to_string()
+            .contains("length, safety, smoothness and cost"),
+        "{err}"
+    );
+    assert_eq!(
+        ObjectiveSet::parse("length,smoothness", &b).map(|s| s.names()),
+        Ok(vec!["length".to_string(), "smoothness".to_string()])
+    );
 }
 
 #[test]
@@ -118,7 +135,7 @@ fn assert_drivable(map: &ObstacleMap, routes: &[Route], radius: f64) {
 fn filleted_routes_are_drivable_on_the_raw_pixels() {
     for (m, radius) in [(1, 3.0), (3, 1.5)] {
         let map = bundled(m);
-        let result = plan(&map, Objectives::LengthAndSafety, radius, 2);
+        let result = plan(&map, ObjectiveSet::length_safety(), radius, 2);
         assert_eq!(result.min_turn_radius, radius);
         assert_drivable(&map, &result.routes, radius);
     }
@@ -134,9 +151,9 @@ fn the_optimizers_constraint_sees_fillets_that_fail() {
     let pixels = PixelReference::new(map.occupancy().unwrap());
     let (start, goal) = (Point::new(0.0, 0.0), Point::new(100.0, 100.0));
     let decoder = || Decoder::new(Encoding::Free, start, goal, 3, map.bounds());
-    let plain = PathProblem::new(&map, decoder(), None, Objectives::LengthAndSafety);
+    let plain = PathProblem::new(&map, decoder(), None, ObjectiveSet::length_safety());
     let radius = 4.0;
-    let filleted = PathProblem::new(&map, decoder(), None, Objectives::LengthAndSafety)
+    let filleted = PathProblem::new(&map, decoder(), None, ObjectiveSet::length_safety())
         .with_min_turn_radius(radius);
     let mut rng = 0x2545F4914F6CDD1Du64;
     let mut next = || {
@@ -192,13 +209,16 @@ fn three_objective_fronts_are_non_dominated_and_ranked() {
     for algorithm in AlgorithmKind::MULTI_OBJECTIVE {
         let result = Planner::new(&map)
             .algorithm(algorithm)
-            .objectives(Objectives::LengthSafetyAndSmoothness)
+            .objectives(ObjectiveSet::length_safety_smoothness())
             .iterations(30)
             .colony(30)
             .seed(2)
             .plan()
             .unwrap();
-        assert_eq!(result.objectives, Objectives::LengthSafetyAndSmoothness);
+        assert_eq!(
+            result.objectives,
+            ObjectiveSet::length_safety_smoothness().names()
+        );
         let v: Vec<[f64; 3]> = result
             .routes
             .iter()
@@ -234,8 +254,8 @@ fn three_objective_fronts_are_non_dominated_and_ranked() {
 #[test]
 fn smooth_plans_are_the_same_on_one_and_two_threads() {
     let map = bundled(4);
-    let a = plan(&map, Objectives::LengthSafetyAndSmoothness, 2.0, 1);
-    let b = plan(&map, Objectives::LengthSafetyAndSmoothness, 2.0, 2);
+    let a = plan(&map, ObjectiveSet::length_safety_smoothness(), 2.0, 1);
+    let b = plan(&map, ObjectiveSet::length_safety_smoothness(), 2.0, 2);
     assert_eq!(a, b);
     assert!(!a.routes.is_empty());
     assert_drivable(&map, &a.routes, 2.0);
@@ -246,11 +266,11 @@ fn bad_smoothness_settings_are_clear_errors() {
     let map = bundled(1);
     let abc = Planner::new(&map)
         .algorithm(AlgorithmKind::Abc)
-        .objectives(Objectives::LengthSafetyAndSmoothness)
+        .objectives(ObjectiveSet::length_safety_smoothness())
         .plan()
         .unwrap_err()
         .to_string();
-    assert!(abc.contains("abc optimises length alone"), "{abc}");
+    assert!(abc.contains("abc optimises one objective"), "{abc}");
     for r in [-1.0, f64::NAN, f64::INFINITY] {
         let msg = Planner::new(&map)
             .min_turn_radius(r)
@@ -275,7 +295,7 @@ fn three_objective_plans_use_the_coupled_reading() {
     let map = bundled(2);
     let run = |reading: Option<ImoabcReading>| {
         let mut p = Planner::new(&map)
-            .objectives(Objectives::LengthSafetyAndSmoothness)
+            .objectives(ObjectiveSet::length_safety_smoothness())
             .iterations(20)
             .colony(20)
             .seed(4);

@@ -1,5 +1,6 @@
 //! Subcommands of the `imoabc` binary, one module each, and the helpers they share.
 
+pub mod costmap;
 pub mod limits;
 pub mod map;
 pub mod plan;

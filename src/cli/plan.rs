@@ -1,9 +1,11 @@
 //! `imoabc plan`: plan routes on a map and print, save and draw them. The README's main job.
 
+use super::costmap::CostMapArgs;
 use super::{progress_bar, write_text, CliError};
 use imoabc::algorithm::AlgorithmKind;
 use imoabc::geometry::{LoadOptions, ObstacleMap, Unknown};
-use imoabc::planner::{Encoding, Objectives, PlanResult, Planner, Preset, DEFAULT_WAYPOINTS};
+use imoabc::objectives::{Builtins, ObjectiveSet};
+use imoabc::planner::{Encoding, PlanResult, Planner, Preset, DEFAULT_WAYPOINTS};
 use imoabc::route_set::RouteSet;
 use std::ops::ControlFlow;
 use std::path::PathBuf;
@@ -57,10 +59,14 @@ pub struct PlanArgs {
     /// Cap safety at this distance (the paper's safe distance).
     #[arg(long)]
     pub safe_distance: Option<f64>,
-    /// Objectives, comma separated: length,safety or length,safety,smoothness (adds the
-    /// total turning); abc optimises length alone.
+    /// Objectives, comma separated, 2 or 3 of length, safety, smoothness (total turning)
+    /// and cost (the cost map's line integral); abc optimises length alone [default:
+    /// length,safety].
     #[arg(long)]
-    pub objectives: Option<Objectives>,
+    pub objectives: Option<String>,
+    /// The cost map of the cost objective (its cells of cost 253 or more are obstacles).
+    #[command(flatten)]
+    pub costs: CostMapArgs,
     /// The robot's minimum turn radius (world units): every corner is filleted by an arc of
     /// at least this radius and only routes whose filleted path is collision-free are
     /// kept (0: routes are polylines).
@@ -130,14 +136,23 @@ pub fn load_map(
 
 /// Runs `imoabc plan`.
 pub fn run(args: &PlanArgs) -> Result<(), CliError> {
-    let (map, name) = load_map(args.map.as_ref(), args.unknown)?;
+    let (map, name, costs) = planning_map(args)?;
+    let objectives = match &args.objectives {
+        Some(list) => Some(ObjectiveSet::parse(
+            list,
+            &Builtins {
+                cost_map: costs.clone(),
+            },
+        )?),
+        None => None,
+    };
     let (default_start, default_goal) = RouteSet::default_endpoints(&map);
     let start = args.start.unwrap_or(default_start);
     let goal = args.goal.unwrap_or(default_goal);
     let bar = progress_bar(args.iterations as u64, "iterations");
     let started = std::time::Instant::now();
     let mut planner = Planner::new(&map);
-    if let Some(o) = args.objectives {
+    if let Some(o) = objectives {
         planner = planner.objectives(o);
     }
     let result = planner
@@ -185,7 +200,24 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
     if result.routes.is_empty() {
         println!("no feasible route found: try more iterations, more waypoints or --encoding free");
     }
-    let reference = if args.reference {
+    let reference = if args.reference && result.objectives == ["length", "cost"] {
+        let costs = costs.as_deref().ok_or("no cost map")?;
+        let started = std::time::Instant::now();
+        let front = imoabc::reference::grid_front(costs, start, goal)?;
+        let took = started.elapsed().as_secs_f64();
+        let ratio = imoabc::reference::grid_hypervolume_ratio(&values_2d(&result), &front);
+        println!(
+            "grid front (8-connected, BOA*): {} points in {took:.3} s; hypervolume ratio {ratio:.4} (reference point 1.1 x the grid front's maxima)",
+            front.len()
+        );
+        None
+    } else if args.reference && result.objectives != ["length", "safety"] {
+        return Err(format!(
+            "--reference compares length,safety or length,cost plans with their exact front, not {}",
+            result.objectives.join(",")
+        )
+        .into());
+    } else if args.reference {
         let front = imoabc::reference::reference_front(&map, start, goal, 40)?;
         let ratio = imoabc::reference::hypervolume_ratio(&result.front(), &front);
         let gaps =
@@ -245,16 +277,62 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-fn print_routes(result: &PlanResult) {
-    println!(
-        "{:>4} {:>10} {:>10} {:>10} {:>11}",
-        "rank", "length", "safety", "smoothness", "membership"
-    );
-    for r in &result.routes {
-        println!(
-            "{:>4} {:>10.3} {:>10.4} {:>10.4} {:>11.4}",
-            r.rank, r.length, r.safety, r.smoothness, r.membership
+/// The map to plan on, its name and the cost map of the cost objective: with `cost`
+/// among the objectives or `--costmap` given, the map's obstacles and the cost map's
+/// cells of cost 253 or more (the cost map alone when no map is given with `--costmap`).
+fn planning_map(
+    args: &PlanArgs,
+) -> Result<
+    (
+        ObstacleMap,
+        String,
+        Option<std::sync::Arc<imoabc::geometry::CostMap>>,
+    ),
+    CliError,
+> {
+    let wants_cost = args
+        .objectives
+        .as_deref()
+        .is_some_and(|o| o.split(',').any(|n| n.trim().eq_ignore_ascii_case("cost")));
+    if !wants_cost && args.costs.costmap.is_none() {
+        let (map, name) = load_map(args.map.as_ref(), args.unknown)?;
+        return Ok((map, name, None));
+    }
+    if let (None, Some(path)) = (&args.map, &args.costs.costmap) {
+        let costs = imoabc::geometry::CostMap::load(path)?;
+        let map = ObstacleMap::from_cost_map(&costs)?;
+        let name = path.file_name().map_or_else(
+            || path.display().to_string(),
+            |n| n.to_string_lossy().into_owned(),
         );
+        return Ok((map, name, Some(std::sync::Arc::new(costs))));
+    }
+    let (map, name) = load_map(args.map.as_ref(), args.unknown)?;
+    let costs = args.costs.cost_map(&map)?;
+    let planning = CostMapArgs::planning_map(&map, &costs)?;
+    Ok((planning, name, Some(std::sync::Arc::new(costs))))
+}
+
+/// The routes' first two objective values, as (length, cost) points for a hypervolume.
+fn values_2d(result: &PlanResult) -> Vec<[f64; 2]> {
+    result.values().iter().map(|v| [v[0], v[1]]).collect()
+}
+
+fn print_routes(result: &PlanResult) {
+    print!("{:>4}", "rank");
+    for name in &result.objectives {
+        print!(" {name:>12}");
+    }
+    println!(" {:>11}", "membership");
+    for r in &result.routes {
+        print!("{:>4}", r.rank);
+        for name in &result.objectives {
+            print!(
+                " {:>12.4}",
+                r.objectives.get(name).copied().unwrap_or(f64::NAN)
+            );
+        }
+        println!(" {:>11.4}", r.membership);
     }
 }
 

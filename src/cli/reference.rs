@@ -1,10 +1,10 @@
 //! `imoabc reference`: the exact reference Pareto front of a map (shortest route at each
 //! clearance level), the physical limit any planner run is measured against.
 
+use super::costmap::CostMapArgs;
 use super::plan::{load_map, parse_point};
 use super::{write_json, write_text, CliError};
 use imoabc::geometry::Unknown;
-use imoabc::geometry::{CostMap, Inflation, ObstacleMap};
 use imoabc::planner::{HistoryPoint, PlanResult, Route};
 use imoabc::reference::{grid_front, reference_front, ReferenceFront};
 use imoabc_core::pareto::fuzzy_membership;
@@ -29,20 +29,9 @@ pub struct ReferenceArgs {
     /// length,cost (the exact front of the 8-connected grid over a cost map, by BOA*).
     #[arg(long, default_value = "length,safety")]
     pub objectives: FrontObjectives,
-    /// With length,cost: the cost map, an 8-bit grey PGM/PNG of the map's size whose pixel
-    /// value is the cost (Nav2's: 253 and above not traversable); else it is derived from
-    /// the map by Nav2's inflation.
-    #[arg(long)]
-    pub costmap: Option<PathBuf>,
-    /// The robot's radius for the derived cost map (world units).
-    #[arg(long, default_value_t = 0.1)]
-    pub robot_radius: f64,
-    /// How far from obstacles the derived cost map adds cost (world units).
-    #[arg(long, default_value_t = 0.55)]
-    pub inflation_radius: f64,
-    /// How fast the derived cost falls off with distance (per world unit).
-    #[arg(long, default_value_t = 10.0)]
-    pub cost_scaling_factor: f64,
+    /// With length,cost: the cost map.
+    #[command(flatten)]
+    pub costs: CostMapArgs,
     /// Clearance levels from 0 to the largest clearance any route can have.
     #[arg(long, default_value_t = 40)]
     pub levels: usize,
@@ -78,6 +67,12 @@ pub fn as_plan_result(front: &ReferenceFront) -> PlanResult {
                     .map(|w| imoabc::geometry::Point::new(w[0], w[1]))
                     .collect::<Vec<_>>(),
             ),
+            objectives: [
+                ("length".to_string(), p.length),
+                ("safety".to_string(), p.clearance),
+            ]
+            .into_iter()
+            .collect(),
             membership,
             fillet: None,
         })
@@ -88,7 +83,7 @@ pub fn as_plan_result(front: &ReferenceFront) -> PlanResult {
     }
     let history: Vec<HistoryPoint> = Vec::new();
     PlanResult {
-        objectives: imoabc::planner::Objectives::LengthAndSafety,
+        objectives: vec!["length".into(), "safety".into()],
         min_turn_radius: 0.0,
         routes,
         evaluations: 0,
@@ -120,42 +115,10 @@ impl std::str::FromStr for FrontObjectives {
     }
 }
 
-/// The cost map of `map` for `imoabc reference --objectives length,cost`.
-fn cost_map(map: &ObstacleMap, args: &ReferenceArgs) -> Result<CostMap, CliError> {
-    let Some(grid) = map.occupancy() else {
-        return Err("--objectives length,cost needs a raster map (image, ROS or Moving AI)".into());
-    };
-    match &args.costmap {
-        Some(path) => {
-            let cm = CostMap::load(path)?.with_placement(grid.resolution(), grid.origin())?;
-            if (cm.width(), cm.height()) != (grid.width(), grid.height()) {
-                return Err(format!(
-                    "the cost map {} is {} x {} cells, the map {} x {}: they must be the same size",
-                    path.display(),
-                    cm.width(),
-                    cm.height(),
-                    grid.width(),
-                    grid.height()
-                )
-                .into());
-            }
-            Ok(cm)
-        }
-        None => Ok(CostMap::inflate(
-            grid,
-            &Inflation {
-                robot_radius: args.robot_radius,
-                inflation_radius: args.inflation_radius,
-                cost_scaling_factor: args.cost_scaling_factor,
-            },
-        )?),
-    }
-}
-
 /// Runs `imoabc reference --objectives length,cost`.
 fn run_cost(
     args: &ReferenceArgs,
-    map: &ObstacleMap,
+    cm: &imoabc::geometry::CostMap,
     name: &str,
     start: [f64; 2],
     goal: [f64; 2],
@@ -163,9 +126,8 @@ fn run_cost(
     if args.svg.is_some() {
         return Err("--svg draws the length,safety front only".into());
     }
-    let cm = cost_map(map, args)?;
     let started = std::time::Instant::now();
-    let front = grid_front(&cm, start, goal)?;
+    let front = grid_front(cm, start, goal)?;
     let elapsed = started.elapsed();
     println!("{:>10} {:>12} {:>9}", "length", "cost", "cells");
     for p in &front {
@@ -199,7 +161,12 @@ pub fn run(args: &ReferenceArgs) -> Result<(), CliError> {
     let start = args.start.unwrap_or(default_start);
     let goal = args.goal.unwrap_or(default_goal);
     if args.objectives == FrontObjectives::LengthCost {
-        return run_cost(args, &map, &name, start, goal);
+        let costs = args.costs.cost_map(&map)?;
+        let planning = CostMapArgs::planning_map(&map, &costs)?;
+        let (default_start, default_goal) = planning.default_endpoints();
+        let start = args.start.unwrap_or(default_start);
+        let goal = args.goal.unwrap_or(default_goal);
+        return run_cost(args, &costs, &name, start, goal);
     }
     let started = std::time::Instant::now();
     let front = reference_front(&map, start, goal, args.levels)?;

@@ -7,7 +7,8 @@ use super::paths::median;
 use super::stats::rank_sum_p_value;
 use crate::algorithm::AlgorithmKind;
 use crate::geometry::ObstacleMap;
-use crate::planner::{Objectives, PlanError, PlanResult, Planner};
+use crate::objectives::ObjectiveSet;
+use crate::planner::{PlanError, PlanResult, Planner};
 use crate::reference::{hypervolume_ratio, ReferenceFront};
 use imoabc_core::algorithms::ImoabcReading;
 use imoabc_core::indicators::hypervolume;
@@ -108,11 +109,17 @@ pub fn smooth_hypervolume(result: &PlanResult, reference: &[f64; 3]) -> f64 {
     hypervolume(&points, reference).unwrap_or(f64::NAN)
 }
 
+/// Length, safety and smoothness.
+fn three_objectives() -> ObjectiveSet {
+    ObjectiveSet::parse("length,safety,smoothness", &Default::default())
+        .expect("the built-ins need nothing")
+}
+
 fn planner<'m>(case: &'m SmoothCase, e: &SmoothExperiment) -> Planner<'m, 'static> {
     Planner::new(&case.map)
         .start(case.start)
         .goal(case.goal)
-        .objectives(Objectives::LengthSafetyAndSmoothness)
+        .objectives(three_objectives())
         .colony(e.colony)
         .iterations(usize::MAX)
         .patience(None)

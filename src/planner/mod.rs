@@ -22,15 +22,17 @@ mod tests;
 
 pub use encoding::{Decoder, Encoding};
 pub use guides::{find_guides, Guide, Guides};
-pub use problem::{Objectives, PathProblem, PINCH_VIOLATION};
+pub use problem::{PathProblem, PINCH_VIOLATION};
 pub use smooth::{turning, Arc, FilletedPath};
 
 use crate::algorithm::{AlgorithmKind, AlgorithmSettings};
+use crate::objectives::ObjectiveSet;
 use imoabc_core::algorithms::ImoabcReading;
 use imoabc_core::pareto::fuzzy_membership;
 use imoabc_core::{CycleReport, RunOptions, Solution, StopReason, Termination};
 use imoabc_geometry::{EndpointError, ObstacleMap, Point};
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 use std::ops::ControlFlow;
 
 /// Why a plan could not be made. A run that finds no feasible route is not an error:
@@ -50,6 +52,15 @@ pub enum PlanError {
     /// The optimizer failed (its configuration was rejected).
     #[error(transparent)]
     Optimizer(#[from] imoabc_core::Error),
+    /// An objective cannot score routes on this map, or gave a value that is not a
+    /// finite number.
+    #[error("objective '{name}': {message}")]
+    Objective {
+        /// The objective's name.
+        name: String,
+        /// What went wrong.
+        message: String,
+    },
 }
 
 /// One route of the result.
@@ -68,8 +79,12 @@ pub struct Route {
     /// only when [`Planner::objectives`] selects it, reported always).
     #[serde(default)]
     pub smoothness: f64,
-    /// Fuzzy membership (eq. 11–12) over the plan's objectives (length, −safety and,
-    /// when selected, smoothness); the memberships of a result sum to 1.
+    /// The value of each of the plan's objectives, by name, each in its own direction
+    /// (safety as a clearance).
+    #[serde(default)]
+    pub objectives: BTreeMap<String, f64>,
+    /// Fuzzy membership (eq. 11–12) over the plan's objectives (each as minimised: safety
+    /// negated); the memberships of a result sum to 1.
     pub membership: f64,
     /// With a minimum turn radius ([`Planner::min_turn_radius`]): the curvature-bounded
     /// path the robot drives, whose length and safety `length` and `safety` are.
@@ -94,9 +109,9 @@ pub struct HistoryPoint {
 /// What [`Planner::plan`] returns.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PlanResult {
-    /// The objectives the routes were optimised for.
-    #[serde(default)]
-    pub objectives: Objectives,
+    /// The names of the objectives the routes were optimised for, in order.
+    #[serde(default = "default_objective_names")]
+    pub objectives: Vec<String>,
     /// The minimum turn radius the routes were filleted with (0: none).
     #[serde(default)]
     pub min_turn_radius: f64,
@@ -113,7 +128,26 @@ pub struct PlanResult {
     pub history: Vec<HistoryPoint>,
 }
 
+/// Length and safety, the default objectives.
+fn default_objective_names() -> Vec<String> {
+    ObjectiveSet::length_safety().names()
+}
+
 impl PlanResult {
+    /// Each route's objective values in the order of [`objectives`](Self::objectives),
+    /// each in its own direction.
+    pub fn values(&self) -> Vec<Vec<f64>> {
+        self.routes
+            .iter()
+            .map(|r| {
+                self.objectives
+                    .iter()
+                    .map(|n| r.objectives.get(n).copied().unwrap_or(f64::NAN))
+                    .collect()
+            })
+            .collect()
+    }
+
     /// The best-membership route, if any.
     pub fn best(&self) -> Option<&Route> {
         self.routes.first()
@@ -238,7 +272,7 @@ pub struct Planner<'m, 'o> {
     patience: Option<Option<usize>>,
     seed: u64,
     threads: Option<usize>,
-    objectives: Option<Objectives>,
+    objectives: Option<ObjectiveSet>,
     min_turn_radius: f64,
     max_evaluations: Option<u64>,
     imoabc_reading: Option<ImoabcReading>,
@@ -356,11 +390,10 @@ impl<'m, 'o> Planner<'m, 'o> {
         self
     }
 
-    /// What the routes are optimised for (default: (length, safety) for the
-    /// multi-objective algorithms, length for ABC). [`Objectives::LengthSafetyAndSmoothness`]
-    /// adds the total turning as a third objective; ABC takes only
-    /// [`Objectives::LengthOnly`].
-    pub fn objectives(mut self, objectives: Objectives) -> Self {
+    /// What the routes are optimised for: 1 to 3 [`RouteObjective`](crate::objectives::RouteObjective)s
+    /// (default: length and safety for the multi-objective algorithms, length for ABC,
+    /// which takes one objective only).
+    pub fn objectives(mut self, objectives: ObjectiveSet) -> Self {
         self.objectives = Some(objectives);
         self
     }
@@ -465,17 +498,23 @@ impl<'m, 'o> Planner<'m, 'o> {
                 "max evaluations must be at least 1".into(),
             ));
         }
-        let objectives = match (self.objectives, self.algorithm.is_multi_objective()) {
-            (None, true) => Objectives::LengthAndSafety,
-            (None, false) | (Some(Objectives::LengthOnly), false) => Objectives::LengthOnly,
-            (Some(o), true) => o,
-            (Some(o), false) => {
+        let objectives = match (&self.objectives, self.algorithm.is_multi_objective()) {
+            (None, true) => ObjectiveSet::length_safety(),
+            (None, false) => ObjectiveSet::length_only(),
+            (Some(o), multi) if multi || o.len() == 1 => o.clone(),
+            (Some(o), _) => {
                 return Err(PlanError::InvalidSetting(format!(
-                    "{} optimises length alone: objectives '{o}' need a multi-objective algorithm",
+                    "{} optimises one objective: objectives '{o}' need a multi-objective algorithm",
                     self.algorithm
                 )))
             }
         };
+        for o in objectives.iter() {
+            o.check(self.map).map_err(|message| PlanError::Objective {
+                name: o.name().to_string(),
+                message,
+            })?;
+        }
         Ok(
             PathProblem::new(self.map, decoder, self.safe_distance, objectives)
                 .with_min_turn_radius(self.min_turn_radius),
@@ -536,10 +575,15 @@ impl<'m, 'o> Planner<'m, 'o> {
         let mut stall = Stall::new(
             self.patience
                 .unwrap_or_else(|| default_patience(self.encoding)),
+            problem.objectives(),
             problem.decoder().waypoints(),
         );
+        let positions = (
+            problem.objectives().position("length"),
+            problem.objectives().position("safety"),
+        );
         let mut watch = |r: &CycleReport<'_>| {
-            let point = history_point(r);
+            let point = history_point(r, positions);
             history.push(point);
             if stall.stagnant(r) {
                 return ControlFlow::Break(());
@@ -556,8 +600,14 @@ impl<'m, 'o> Planner<'m, 'o> {
         let result = settings.run(&problem, &options, Some(&mut watch))?;
         let tighten = problem.decoder().encoding() == Encoding::Guided;
         let routes = routes_of(&problem, &result.solutions, tighten);
+        if let Some((name, value)) = problem.failure() {
+            return Err(PlanError::Objective {
+                name: name.clone(),
+                message: format!("gave {value} for a route (objectives must be finite numbers)"),
+            });
+        }
         Ok(PlanResult {
-            objectives: problem.objectives(),
+            objectives: problem.objectives().names(),
             min_turn_radius: problem.min_turn_radius(),
             routes,
             evaluations: result.evaluations,
@@ -568,23 +618,27 @@ impl<'m, 'o> Planner<'m, 'o> {
     }
 }
 
-/// The stagnation rule of [`Planner::patience`].
+/// The stagnation rule of [`Planner::patience`]: the hypervolume of the archive's feasible
+/// front, against a reference point fixed from the first feasible front
+/// ([`RouteObjective::patience_reference`](crate::objectives::RouteObjective::patience_reference)),
+/// must grow by [`PATIENCE_GAIN`] within `patience` cycles. Off for one objective.
 struct Stall {
     patience: Option<usize>,
-    reference_length: Option<f64>,
-    /// The reference smoothness of three-objective fronts (π per interior waypoint).
-    reference_turning: f64,
+    objectives: ObjectiveSet,
+    waypoints: usize,
+    reference: Option<Vec<f64>>,
     best: f64,
     since: usize,
 }
 
 impl Stall {
-    /// The rule for routes with `waypoints` interior waypoints.
-    fn new(patience: Option<usize>, waypoints: usize) -> Self {
+    /// The rule for `objectives` on routes with `waypoints` interior waypoints.
+    fn new(patience: Option<usize>, objectives: &ObjectiveSet, waypoints: usize) -> Self {
         Self {
-            patience,
-            reference_length: None,
-            reference_turning: std::f64::consts::PI * waypoints as f64,
+            patience: patience.filter(|_| objectives.len() >= 2),
+            objectives: objectives.clone(),
+            waypoints,
+            reference: None,
             best: 0.0,
             since: 0,
         }
@@ -598,18 +652,28 @@ impl Stall {
         let points: Vec<&[f64]> = r
             .front
             .iter()
-            .filter(|s| s.is_feasible() && matches!(s.objectives.len(), 2 | 3))
+            .filter(|s| s.is_feasible())
             .map(|s| s.objectives.as_slice())
             .collect();
         if points.is_empty() {
             return false;
         }
-        let l = *self
-            .reference_length
-            .get_or_insert_with(|| 2.0 * points.iter().map(|p| p[0]).fold(f64::INFINITY, f64::min));
-        let reference = [l, 0.0, self.reference_turning];
-        let hv = imoabc_core::indicators::hypervolume(&points, &reference[..points[0].len()])
-            .unwrap_or(0.0);
+        let (objectives, waypoints) = (&self.objectives, self.waypoints);
+        let reference = self.reference.get_or_insert_with(|| {
+            objectives
+                .iter()
+                .enumerate()
+                .map(|(k, o)| {
+                    let best = points.iter().map(|p| p[k]).fold(f64::INFINITY, f64::min);
+                    let worst = points
+                        .iter()
+                        .map(|p| p[k])
+                        .fold(f64::NEG_INFINITY, f64::max);
+                    o.patience_reference(best, worst, waypoints)
+                })
+                .collect()
+        });
+        let hv = imoabc_core::indicators::hypervolume(&points, reference).unwrap_or(0.0);
         if hv > self.best * (1.0 + PATIENCE_GAIN) {
             self.best = hv;
             self.since = 0;
@@ -620,13 +684,16 @@ impl Stall {
     }
 }
 
-/// The archive's best length and safety (objectives (length, −safety), or (length)).
-fn history_point(r: &CycleReport<'_>) -> HistoryPoint {
+/// The archive's best length and safety, where `positions` (of length, of safety) says
+/// which objectives they are.
+fn history_point(r: &CycleReport<'_>, positions: (Option<usize>, Option<usize>)) -> HistoryPoint {
     let feasible = r.front.iter().filter(|s| s.is_feasible());
     let (mut best_length, mut best_safety) = (None::<f64>, None::<f64>);
     for s in feasible {
-        best_length = Some(best_length.map_or(s.objectives[0], |b| b.min(s.objectives[0])));
-        if let Some(&neg) = s.objectives.get(1) {
+        if let Some(&length) = positions.0.and_then(|k| s.objectives.get(k)) {
+            best_length = Some(best_length.map_or(length, |b| b.min(length)));
+        }
+        if let Some(&neg) = positions.1.and_then(|k| s.objectives.get(k)) {
             best_safety = Some(best_safety.map_or(-neg, |b| b.max(-neg)));
         }
     }
@@ -643,40 +710,61 @@ fn history_point(r: &CycleReport<'_>) -> HistoryPoint {
 pub const FILL_ROUTES: usize = 20;
 
 /// A route measured for the result: its polyline, length, safety and smoothness (of the
-/// filleted path when there is one).
+/// filleted path when there is one) and its objective values (each in its own direction).
 struct Measured {
     points: Vec<Point>,
     length: f64,
     safety: f64,
     smoothness: f64,
+    values: Vec<f64>,
     fillet: Option<FilletedPath>,
+}
+
+impl Measured {
+    /// The objective values as the optimizers see them (all minimised).
+    fn minimised(&self, problem: &PathProblem<'_>) -> Vec<f64> {
+        problem
+            .objectives()
+            .iter()
+            .zip(&self.values)
+            .map(|(o, &v)| o.direction().minimised(v))
+            .collect()
+    }
 }
 
 /// Measures a collision-free polyline of clearance `safety`: as it is, or through its
 /// filleted path when the problem has a minimum turn radius (`None` when that path cannot
-/// be made or collides, see [`PathProblem`]).
+/// be made or collides, see [`PathProblem`], or when an objective is not finite on it).
 fn measure(problem: &PathProblem<'_>, points: Vec<Point>, safety: f64) -> Option<Measured> {
     let smoothness = turning(&points);
-    match problem.fillet(&points) {
-        None => Some(Measured {
-            length: guides::polyline_length(&points),
-            points,
-            safety,
-            smoothness,
-            fillet: None,
-        }),
-        Some(Err(_)) => None,
-        Some(Ok(path)) => {
-            let safety = problem.safety_of(&path.points());
-            (safety > path.tolerance).then_some(Measured {
-                length: path.length,
-                points,
-                safety,
-                smoothness,
-                fillet: Some(path),
-            })
+    let fillet = match problem.fillet(&points) {
+        None => None,
+        Some(Err(_)) => return None,
+        Some(Ok(path)) => Some(path),
+    };
+    let (length, safety, values) = {
+        let view = problem.view(&points);
+        let view = match &fillet {
+            None => view.with_clearance(safety),
+            Some(path) => view.with_fillet(path),
+        };
+        if fillet
+            .as_ref()
+            .is_some_and(|path| view.clearance() <= path.tolerance)
+        {
+            return None;
         }
-    }
+        let values = problem.values(&view)?;
+        (view.length(), view.clearance(), values)
+    };
+    Some(Measured {
+        points,
+        length,
+        safety,
+        smoothness,
+        values,
+        fillet,
+    })
 }
 
 /// Fills the largest safety gaps of a guided front: while it has fewer than
@@ -771,19 +859,22 @@ fn touching_free(map: &ObstacleMap, route: Vec<Point>) -> Option<Vec<Point>> {
     (!map.polyline_collides(&kept)).then_some(kept)
 }
 
-/// Turns the optimizer's feasible set into routes: recomputes length and safety from the
+/// Turns the optimizer's feasible set into routes: re-evaluates the objectives on the
 /// decoded waypoints (after [`polish::tighten`]ing each at its own safety when `tighten`
-/// is set; with smoothness as an objective or a minimum turn radius the untightened route
-/// is offered too, since tightening may turn more or leave no room for fillets), drops any
+/// is set; tightening keeps length and clearance from getting worse, so with any other
+/// objective, or a minimum turn radius, the untightened route is offered too), drops any
 /// route that an exact segment test finds colliding (none should) or whose fillets fail,
-/// fills the largest safety gaps of a guided front ([`fill_front`]), merges routes with the
-/// same rounded objectives, keeps the non-dominated ones and ranks them by fuzzy
-/// membership over the plan's objectives (length, −safety, and smoothness when selected).
+/// fills the largest safety gaps of a guided front that has safety as an objective
+/// ([`fill_front`]), merges routes with the same rounded objectives, keeps the
+/// non-dominated ones and ranks them by fuzzy membership over the plan's objectives.
 fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution], tighten: bool) -> Vec<Route> {
     use rayon::prelude::*;
     let map = problem.map();
-    let keep_raw =
-        !tighten || problem.objectives().has_smoothness() || problem.min_turn_radius() > 0.0;
+    let tightening_keeps_all = problem
+        .objectives()
+        .iter()
+        .all(|o| matches!(o.name(), "length" | "safety"));
+    let keep_raw = !tighten || !tightening_keeps_all || problem.min_turn_radius() > 0.0;
     let measured: Vec<Vec<Measured>> = solutions
         .par_iter()
         .map(|s| {
@@ -791,7 +882,7 @@ fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution], tighten: bool) -
             let Some(raw) = touching_free(map, problem.route(&s.x)) else {
                 return out;
             };
-            let raw_safety = problem.safety_of_points(&raw);
+            let raw_safety = problem.safety_of(&raw);
             if tighten {
                 let mut points = polish::subdivide(&raw);
                 polish::tighten(map, &mut points, raw_safety);
@@ -807,17 +898,9 @@ fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution], tighten: bool) -
         })
         .collect();
     let mut measured: Vec<Measured> = measured.into_iter().flatten().collect();
-    if tighten {
+    if tighten && problem.objectives().position("safety").is_some() {
         fill_front(problem, &mut measured);
     }
-    let three = problem.objectives().has_smoothness();
-    let objective_vector = |m: &Measured| {
-        let mut v = vec![m.length, -m.safety];
-        if three {
-            v.push(m.smoothness);
-        }
-        v
-    };
     let mut routes: Vec<(Route, Vec<f64>)> = Vec::new();
     // Every route has at least the encoding's waypoints, as decoded routes do; a filled
     // route (string-pulled) may have fewer, and gets midpoints (the route does not change).
@@ -826,7 +909,7 @@ fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution], tighten: bool) -
         while m.points.len() < least {
             m.points = polish::subdivide(&m.points);
         }
-        let v = objective_vector(&m);
+        let v = m.minimised(problem);
         let key = |v: &[f64]| v.iter().map(|x| (x * 1e9).round()).collect::<Vec<f64>>();
         if routes.iter().any(|(_, w)| key(w) == key(&v)) {
             continue;
@@ -838,6 +921,12 @@ fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution], tighten: bool) -
                 length: m.length,
                 safety: m.safety,
                 smoothness: m.smoothness,
+                objectives: problem
+                    .objectives()
+                    .names()
+                    .into_iter()
+                    .zip(m.values)
+                    .collect(),
                 membership: 0.0,
                 fillet: m.fillet,
             },

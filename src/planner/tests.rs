@@ -6,6 +6,7 @@ use super::{
     fill_front, history_point, measure, polish, routes_of, HistoryPoint, Measured, PathProblem,
     Planner, Preset, Stall, DEFAULT_PATIENCE, FILL_ROUTES, PATIENCE_GAIN,
 };
+use crate::objectives::ObjectiveSet;
 use crate::planner::Encoding;
 use imoabc_core::pareto::pareto_dominates;
 use imoabc_core::{CycleReport, Solution};
@@ -41,9 +42,44 @@ fn answers(stall: &mut Stall, fronts: &[Vec<Solution>]) -> Vec<bool> {
         .collect()
 }
 
+/// A cost (the default reference rule): one span beyond the worst value of the first
+/// front, or one |worst| when the span is smaller.
+#[test]
+fn other_objectives_take_their_reference_one_span_beyond_the_first_front() {
+    use crate::objectives::{Length, RouteObjective, Smoothness};
+    struct Energy;
+    impl RouteObjective for Energy {
+        fn name(&self) -> &str {
+            "energy"
+        }
+        fn evaluate(&self, _: &crate::objectives::RouteView<'_>) -> f64 {
+            0.0
+        }
+    }
+    assert_eq!(Energy.patience_reference(2.0, 5.0, 6), 10.0);
+    assert_eq!(Energy.patience_reference(0.0, 10.0, 6), 20.0);
+    assert_eq!(Energy.patience_reference(-4.0, -1.0, 6), 2.0);
+    assert_eq!(Energy.patience_reference(0.0, 0.0, 6), 1e-9);
+    assert_eq!(Length.patience_reference(7.0, 30.0, 6), 14.0);
+    assert_eq!(
+        Smoothness.patience_reference(0.0, 1.0, 3),
+        3.0 * std::f64::consts::PI
+    );
+    // A front of zero cost still has a hypervolume: its routes' costs are below 1e-9.
+    let set = ObjectiveSet::new(vec![
+        std::sync::Arc::new(Length),
+        std::sync::Arc::new(Energy),
+    ])
+    .unwrap();
+    let mut stall = Stall::new(Some(1), &set, 6);
+    assert!(!stagnant_after(&mut stall, 0, &[feasible(&[10.0, 0.0])]));
+    assert!(stagnant_after(&mut stall, 1, &[feasible(&[10.0, 0.0])]));
+    assert!(!stagnant_after(&mut stall, 2, &[feasible(&[9.0, 0.0])]));
+}
+
 #[test]
 fn without_patience_a_run_never_stagnates() {
-    let mut stall = Stall::new(None, 6);
+    let mut stall = Stall::new(None, &ObjectiveSet::length_safety(), 6);
     let front = vec![feasible(&[10.0, -1.0])];
     assert_eq!(answers(&mut stall, &vec![front; 30]), vec![false; 30]);
 }
@@ -52,7 +88,7 @@ fn without_patience_a_run_never_stagnates() {
 fn an_unchanged_front_stops_the_run_after_patience_reports() {
     // Reference (2 · 10, 0): the first front's hypervolume is 10 · 1 = 10 > 0, progress;
     // every repeat of it counts one cycle without progress, the third ends the run.
-    let mut stall = Stall::new(Some(3), 6);
+    let mut stall = Stall::new(Some(3), &ObjectiveSet::length_safety(), 6);
     let front = vec![feasible(&[10.0, -1.0])];
     assert_eq!(
         answers(&mut stall, &vec![front; 5]),
@@ -64,14 +100,14 @@ fn an_unchanged_front_stops_the_run_after_patience_reports() {
 fn a_front_of_routes_with_zero_safety_stagnates_too() {
     // Routes that touch an obstacle are feasible with safety 0: the hypervolume stays 0,
     // which is no gain over 0, from the first report on.
-    let mut stall = Stall::new(Some(2), 6);
+    let mut stall = Stall::new(Some(2), &ObjectiveSet::length_safety(), 6);
     let touching = vec![feasible(&[10.0, 0.0])];
     assert_eq!(answers(&mut stall, &vec![touching; 3]), [false, true, true]);
 }
 
 #[test]
 fn fronts_without_a_feasible_member_neither_count_nor_reset() {
-    let mut stall = Stall::new(Some(2), 6);
+    let mut stall = Stall::new(Some(2), &ObjectiveSet::length_safety(), 6);
     let good = vec![feasible(&[10.0, -1.0])];
     // A better member that violates a constraint is not progress.
     let tempting = vec![feasible(&[10.0, -1.0]), member(&[5.0, -9.0], 0.5)];
@@ -91,7 +127,7 @@ fn progress_is_a_relative_gain_above_patience_gain() {
     let front = |s: f64| vec![feasible(&[10.0, -s])];
     let small = 1.0 + 0.5 * PATIENCE_GAIN;
     let large = 1.0 + 2.0 * PATIENCE_GAIN;
-    let mut stall = Stall::new(Some(2), 6);
+    let mut stall = Stall::new(Some(2), &ObjectiveSet::length_safety(), 6);
     let fronts = [
         front(1.0),
         front(small),
@@ -107,13 +143,13 @@ fn the_reference_length_is_twice_the_first_shortest_length_and_stays() {
     // First front: lengths 10 and 14 → reference length 20, hv = 10·1 + 6·1 = 16.
     // Shortening the best route to 9.9994 adds 0.0006: a relative gain of 3.75e-5, flat.
     // (A reference of 12 would make it 0.0006 / 2 = 3e-4, progress.)
-    let mut stall = Stall::new(Some(1), 6);
+    let mut stall = Stall::new(Some(1), &ObjectiveSet::length_safety(), 6);
     let first = vec![feasible(&[10.0, -1.0]), feasible(&[14.0, -2.0])];
     let shorter = vec![feasible(&[9.9994, -1.0]), feasible(&[14.0, -2.0])];
     assert!(!stagnant_after(&mut stall, 0, &first));
     assert!(stagnant_after(&mut stall, 1, &shorter));
     // A much shorter route later is progress measured against the same reference.
-    let mut stall = Stall::new(Some(1), 6);
+    let mut stall = Stall::new(Some(1), &ObjectiveSet::length_safety(), 6);
     assert!(!stagnant_after(&mut stall, 0, &first));
     let much_shorter = [feasible(&[5.0, -1.0]), feasible(&[14.0, -2.0])];
     // hv 15 + 12 - 6 = 21 against the first reference; against a new one (10) it is 5.
@@ -123,19 +159,19 @@ fn the_reference_length_is_twice_the_first_shortest_length_and_stays() {
 #[test]
 fn three_objective_fronts_use_pi_per_waypoint_as_the_reference_turning() {
     // Two waypoints: reference (20, 0, 2π). hv(10, -1, t) = 10 · 1 · (2π - t).
-    let mut stall = Stall::new(Some(1), 2);
+    let mut stall = Stall::new(Some(1), &ObjectiveSet::length_safety_smoothness(), 2);
     let at = |t: f64| feasible(&[10.0, -1.0, t]);
     assert!(!stagnant_after(&mut stall, 0, &[at(1.0)]));
     assert!(!stagnant_after(&mut stall, 1, &[at(0.5)]));
     assert!(stagnant_after(&mut stall, 2, &[at(0.5)]));
     // A shorter route that turns 5.5 adds 1 · 1 · (2π - 5.5) = 0.78 to 52.8: progress
     // below 2π, nothing below π + 2 or π / 2.
-    let mut stall = Stall::new(Some(1), 2);
+    let mut stall = Stall::new(Some(1), &ObjectiveSet::length_safety_smoothness(), 2);
     assert!(!stagnant_after(&mut stall, 0, &[at(1.0)]));
     let turning_more = [at(1.0), feasible(&[9.0, -1.0, 5.5])];
     assert!(!stagnant_after(&mut stall, 1, &turning_more));
     // Turning beyond the reference adds nothing.
-    let mut stall = Stall::new(Some(1), 2);
+    let mut stall = Stall::new(Some(1), &ObjectiveSet::length_safety_smoothness(), 2);
     assert!(!stagnant_after(&mut stall, 0, &[at(1.0)]));
     let beyond = [at(1.0), feasible(&[9.0, -1.0, 6.5])];
     assert!(stagnant_after(&mut stall, 1, &beyond));
@@ -157,7 +193,7 @@ fn history_points_report_the_feasible_best_length_and_safety() {
         front: &front,
     };
     assert_eq!(
-        history_point(&report),
+        history_point(&report, (Some(0), Some(1))),
         HistoryPoint {
             cycle: 7,
             evaluations: 700,
@@ -169,11 +205,14 @@ fn history_points_report_the_feasible_best_length_and_safety() {
     let single = [feasible(&[11.0]), feasible(&[9.0])];
     let nothing = [member(&[4.0, -9.0], 1.0)];
     let point = |front: &[Solution]| {
-        history_point(&CycleReport {
-            cycle: 1,
-            evaluations: 1,
-            front,
-        })
+        history_point(
+            &CycleReport {
+                cycle: 1,
+                evaluations: 1,
+                front,
+            },
+            (Some(0), Some(1)),
+        )
     };
     assert_eq!(
         (point(&single).best_length, point(&single).best_safety),
@@ -262,6 +301,7 @@ fn fill_front_inflates_into_the_widest_gaps_up_to_fill_routes() {
     // A duplicate of the grazing route is one front member, not two.
     routes.push(Measured {
         points: routes[0].points.clone(),
+        values: routes[0].values.clone(),
         fillet: None,
         ..routes[0]
     });
@@ -403,9 +443,9 @@ fn with_a_turn_radius_the_untightened_route_is_offered_too() {
         .find(|x| {
             let raw = problem.route(x);
             let mut tight = polish::subdivide(&raw);
-            polish::tighten(&map, &mut tight, problem.safety_of_points(&raw));
+            polish::tighten(&map, &mut tight, problem.safety_of(&raw));
             !map.polyline_collides(&raw)
-                && measure(&problem, raw.clone(), problem.safety_of_points(&raw))
+                && measure(&problem, raw.clone(), problem.safety_of(&raw))
                     .is_some_and(|m| m.fillet.is_some())
                 && matches!(problem.fillet(&tight), Some(Err(_)))
         })

@@ -246,3 +246,24 @@ pub fn grid_front(
         })
         .collect())
 }
+
+/// The hypervolume of (length, cost) `points` over that of the grid front `front`, both
+/// against the reference point 1.1 × the front's largest length and largest cost (the
+/// yardstick of cost-map plans); NaN when the front is empty.
+pub fn grid_hypervolume_ratio(points: &[[f64; 2]], front: &[GridFrontPoint]) -> f64 {
+    let Some(reference) = grid_reference_point(front) else {
+        return f64::NAN;
+    };
+    let exact: Vec<[f64; 2]> = front.iter().map(|p| [p.length, p.cost]).collect();
+    let hv = |p: &[[f64; 2]]| imoabc_core::indicators::hypervolume(p, &reference).unwrap_or(0.0);
+    hv(points) / hv(&exact)
+}
+
+/// 1.1 × the grid front's largest length and largest cost; `None` for an empty front.
+pub fn grid_reference_point(front: &[GridFrontPoint]) -> Option<[f64; 2]> {
+    if front.is_empty() {
+        return None;
+    }
+    let max = |f: fn(&GridFrontPoint) -> f64| front.iter().map(f).fold(f64::MIN, f64::max);
+    Some([1.1 * max(|p| p.length), 1.1 * max(|p| p.cost)])
+}

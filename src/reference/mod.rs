@@ -47,7 +47,7 @@
 
 use imoabc_geometry::{EndpointError, ObstacleMap};
 
-pub use grid_front::{grid_front, GridFrontPoint};
+pub use grid_front::{grid_front, grid_hypervolume_ratio, grid_reference_point, GridFrontPoint};
 use serde::{Deserialize, Serialize};
 
 use crate::roadmap::VisibilityGraph;

@@ -122,25 +122,34 @@ fn smoothness_color(s: f64, lo: f64, hi: f64) -> RGBColor {
     )
 }
 
-/// Objective `k` of a route as drawn: 0 length, 1 safety, 2 smoothness.
-fn objective_value(r: &Route, k: usize) -> f64 {
-    match k {
-        0 => r.length,
-        1 => r.safety,
-        _ => r.smoothness,
+/// The objective called `name` of a route, in its own direction (a route set written
+/// without per-objective values falls back on its measured length, safety and smoothness).
+fn objective_value(r: &Route, name: &str) -> f64 {
+    match (r.objectives.get(name), name) {
+        (Some(&v), _) => v,
+        (None, "length") => r.length,
+        (None, "safety") => r.safety,
+        (None, "smoothness") => r.smoothness,
+        (None, _) => f64::NAN,
     }
 }
 
-/// The axis description of objective `k`.
-fn objective_desc(k: usize) -> &'static str {
-    [X_DESC, Y_DESC, S_DESC][k.min(2)]
+/// The axis description of the objective called `name`.
+fn objective_desc(name: &str) -> String {
+    match name {
+        "length" => X_DESC.into(),
+        "safety" => Y_DESC.into(),
+        "smoothness" => S_DESC.into(),
+        "cost" => "cost: integral of cell cost along the route".into(),
+        other => other.into(),
+    }
 }
 
-/// The smallest and largest smoothness of `routes`.
-fn smoothness_range(routes: &[Route]) -> (f64, f64) {
+/// The smallest and largest value of the objective called `name` over `routes`.
+fn value_range(routes: &[Route], name: &str) -> (f64, f64) {
     routes
         .iter()
-        .map(|r| r.smoothness)
+        .map(|r| objective_value(r, name))
         .filter(|s| s.is_finite())
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| {
             (lo.min(s), hi.max(s))
@@ -220,7 +229,19 @@ impl PlanDrawing<'_> {
         (lines, points)
     }
 
+    /// The name of objective `k` of the plan.
+    fn name(&self, k: usize) -> &str {
+        self.fig
+            .result
+            .objectives
+            .get(k)
+            .map_or(["length", "safety", "smoothness"][k.min(2)], String::as_str)
+    }
+
     fn front_panel(&self) -> ScatterPanel {
+        if self.name(0) != "length" || self.name(1) != "safety" {
+            return self.projection_panel(0, 1);
+        }
         let routes = &self.fig.result.routes;
         let (lines, points) = self.front_series(
             objective_point,
@@ -245,9 +266,9 @@ impl PlanDrawing<'_> {
         }
     }
 
-    /// Whether the plan has smoothness as its third objective.
+    /// Whether the plan has a third objective.
     fn three(&self) -> bool {
-        self.fig.result.objectives.has_smoothness()
+        self.fig.result.objectives.len() == 3
     }
 
     /// The (length, safety, smoothness) front as three 2-D projections: objective `x`
@@ -255,7 +276,10 @@ impl PlanDrawing<'_> {
     fn projection_panel(&self, x: usize, y: usize) -> ScatterPanel {
         let routes = &self.fig.result.routes;
         let point = |r: &Route| {
-            let (a, b) = (objective_value(r, x), objective_value(r, y));
+            let (a, b) = (
+                objective_value(r, self.name(x)),
+                objective_value(r, self.name(y)),
+            );
             (a.is_finite() && b.is_finite()).then_some((a, b))
         };
         let (lines, points) = self.front_series(
@@ -263,14 +287,13 @@ impl PlanDrawing<'_> {
             ((x, y) == (0, 1)).then_some("exact 2-D front"),
             "best compromise: membership (eq. 12)",
         );
-        let names = ["length", "safety", "smoothness"];
         ScatterPanel {
             caption: Some((
-                format!("Pareto front: {} against {}", names[y], names[x]),
+                format!("Pareto front: {} against {}", self.name(y), self.name(x)),
                 BLACK,
             )),
-            x_desc: objective_desc(x).into(),
-            y_desc: objective_desc(y).into(),
+            x_desc: objective_desc(self.name(x)),
+            y_desc: objective_desc(self.name(y)),
             lines,
             points,
             legend: if y == 1 {
@@ -286,7 +309,7 @@ impl PlanDrawing<'_> {
 
     fn map_panel(&self) -> MapPanel<'_> {
         let routes = &self.fig.result.routes;
-        let (lo, hi) = smoothness_range(routes);
+        let (lo, hi) = value_range(routes, self.name(2));
         let three = self.three();
         let mut lines: Vec<RouteLine> = routes
             .iter()
@@ -294,7 +317,7 @@ impl PlanDrawing<'_> {
             .map(|r| {
                 let mut line = muted_line(r);
                 if three {
-                    line.color = smoothness_color(r.smoothness, lo, hi);
+                    line.color = smoothness_color(objective_value(r, self.name(2)), lo, hi);
                 }
                 line
             })
@@ -321,20 +344,26 @@ impl PlanDrawing<'_> {
         };
         let mut legend = map_legend(BEST, routes.len());
         if three && routes.len() > 1 {
-            // The other routes are coloured by smoothness: name the ramp's ends instead.
+            // The other routes are coloured by the third objective: name the ramp's ends.
             legend.retain(|(k, _)| !matches!(k, LegendKey::Line(c, 1) if *c == MUTED));
             legend.insert(
                 1,
                 (
                     LegendKey::Line(SMOOTHEST_COLOR, 2),
-                    format!("smoothest ({} rad)", fmt_num(lo)),
+                    match self.name(2) {
+                        "smoothness" => format!("smoothest ({} rad)", fmt_num(lo)),
+                        other => format!("least {other} ({})", fmt_num(lo)),
+                    },
                 ),
             );
             legend.insert(
                 2,
                 (
                     LegendKey::Line(MOST_TURNING_COLOR, 2),
-                    format!("most turning ({} rad)", fmt_num(hi)),
+                    match self.name(2) {
+                        "smoothness" => format!("most turning ({} rad)", fmt_num(hi)),
+                        other => format!("most {other} ({})", fmt_num(hi)),
+                    },
                 ),
             );
         }

@@ -32,6 +32,12 @@ fn route(rank: usize, waypoints: Vec<[f64; 2]>, safety: f64, membership: f64) ->
         length,
         safety,
         smoothness: 0.0,
+        objectives: [
+            ("length".to_string(), length),
+            ("safety".to_string(), safety),
+        ]
+        .into_iter()
+        .collect(),
         membership,
         fillet: None,
     }
@@ -39,7 +45,7 @@ fn route(rank: usize, waypoints: Vec<[f64; 2]>, safety: f64, membership: f64) ->
 
 fn result(routes: Vec<Route>) -> PlanResult {
     PlanResult {
-        objectives: Default::default(),
+        objectives: vec!["length".into(), "safety".into()],
         min_turn_radius: 0.0,
         routes,
         evaluations: 100,
@@ -646,12 +652,14 @@ fn plan_svg_puts_the_route_where_the_map_is() {
 /// draws a filleted route along its arcs, not its corners.
 #[test]
 fn three_objective_plans_draw_three_projections_and_routes_by_smoothness() {
-    use crate::planner::{Arc, FilletedPath, Objectives};
+    use crate::objectives::ObjectiveSet;
+    use crate::planner::{Arc, FilletedPath};
     let map = small_map();
     let mut plan = three_routes();
-    plan.objectives = Objectives::LengthSafetyAndSmoothness;
+    plan.objectives = ObjectiveSet::length_safety_smoothness().names();
     for (r, s) in plan.routes.iter_mut().zip([0.5, 0.2, 1.4]) {
         r.smoothness = s;
+        r.objectives.insert("smoothness".into(), s);
     }
     // Route 3 (the most turning) as a filleted path: a polyline of 7 points.
     let arc_line: Vec<[f64; 2]> = (0..=6)

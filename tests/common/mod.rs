@@ -63,15 +63,15 @@ pub fn validate(root: &Value, schema: &Value, value: &Value, at: &str) -> Result
                 }
             }
             "additionalProperties" => {
-                assert_eq!(
-                    rule,
-                    &Value::Bool(false),
-                    "only additionalProperties: false"
-                );
                 if let Some(map) = value.as_object() {
-                    for k in map.keys() {
-                        if obj["properties"].get(k).is_none() {
-                            return fail(format!("unexpected key {k:?}"));
+                    for (k, v) in map {
+                        if obj.get("properties").and_then(|p| p.get(k)).is_some() {
+                            continue;
+                        }
+                        match rule {
+                            Value::Bool(false) => return fail(format!("unexpected key {k:?}")),
+                            Value::Object(_) => validate(root, rule, v, &format!("{at}.{k}"))?,
+                            other => panic!("additionalProperties: false or a schema, not {other}"),
                         }
                     }
                 }

@@ -68,7 +68,7 @@ mod world;
 /// A point in world coordinates.
 pub type Point = nalgebra::Point2<f64>;
 
-pub use costmap::{CostMap, Inflation};
+pub use costmap::{CostMap, Inflation, INSCRIBED, LETHAL, MAX_GRADED, UNKNOWN};
 pub use error::MapError;
 pub use grid::{OccupancyGrid, MAX_CELLS};
 pub use limits::{current as limits, Limits};

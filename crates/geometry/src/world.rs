@@ -213,6 +213,42 @@ impl ObstacleMap {
         )?))
     }
 
+    /// The obstacles of a cost map: every cell of cost
+    /// [`INSCRIBED`](crate::costmap::INSCRIBED) or more (inscribed, lethal, unknown), at the
+    /// cost map's resolution and origin.
+    pub fn from_cost_map(costs: &crate::CostMap) -> Result<Self, MapError> {
+        Self::from_mask(
+            costs.width(),
+            costs.height(),
+            &costs.obstacle_mask(),
+            costs.resolution(),
+            costs.origin(),
+        )
+    }
+
+    /// The obstacles of `grid` together with those of a cost map on the same grid (cells
+    /// of cost [`INSCRIBED`](crate::costmap::INSCRIBED) or more); `None` when the sizes
+    /// differ.
+    pub fn with_cost_map_obstacles(grid: &OccupancyGrid, costs: &crate::CostMap) -> Option<Self> {
+        if (grid.width(), grid.height()) != (costs.width(), costs.height()) {
+            return None;
+        }
+        let mask: Vec<bool> = grid
+            .cells()
+            .iter()
+            .zip(costs.obstacle_mask())
+            .map(|(&a, b)| a || b)
+            .collect();
+        Self::from_mask(
+            grid.width(),
+            grid.height(),
+            &mask,
+            costs.resolution(),
+            costs.origin(),
+        )
+        .ok()
+    }
+
     /// Builds a map from an occupancy grid: traces the outlines, decomposes into rectangles.
     pub fn from_grid(grid: OccupancyGrid) -> Self {
         let traced = trace(&grid);

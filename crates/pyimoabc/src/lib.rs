@@ -15,6 +15,7 @@ mod indicators;
 mod limits;
 mod map;
 mod minimize;
+mod objective;
 mod plan;
 mod problems;
 mod reference;
@@ -41,6 +42,7 @@ fn _pyimoabc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<map::Map>()?;
     m.add_class::<costmap::CostMap>()?;
     m.add_function(wrap_pyfunction!(costmap::grid_front, m)?)?;
+    m.add_class::<objective::RouteObjective>()?;
     m.add_class::<plan::Route>()?;
     m.add_class::<plan::PlanResult>()?;
     m.add_class::<plan::Progress>()?;

@@ -1,15 +1,18 @@
 //! `pyimoabc.plan`: the multi-objective path planner, and its result types.
 
 use crate::arrays::{self, count};
+use crate::costmap::CostMap;
 use crate::errors::{no_panic, plan_error};
 use crate::map::Map;
+use crate::objective::{PyObjective, RouteObjective};
 use crate::run::{cancelled, interruptible};
 use imoabc::algorithm::AlgorithmKind;
+use imoabc::objectives::{Builtins, ObjectiveSet};
 use imoabc::planner::{self, Encoding, Planner, Preset};
 use imoabc::route_set::RouteSet;
 use numpy::ndarray::Array1;
 use numpy::{IntoPyArray, PyArray2};
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
 use std::ops::ControlFlow;
@@ -56,6 +59,17 @@ impl Route {
         self.inner.smoothness
     }
 
+    /// The value of each of the plan's objectives by name (a dict of floats, each in its
+    /// own direction: safety as a clearance).
+    #[getter]
+    fn objectives<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for (name, value) in &self.inner.objectives {
+            d.set_item(name, value)?;
+        }
+        Ok(d)
+    }
+
     /// Fuzzy membership (eq. 11-12) over the plan's objectives; a result's memberships sum
     /// to 1.
     #[getter]
@@ -89,8 +103,8 @@ impl Route {
     }
 
     /// The route as a dict (rank, waypoints as a list of [x, y], length, safety,
-    /// smoothness, membership, and fillet when there is one), the shape of one route in
-    /// the CLI's JSON.
+    /// smoothness, objectives (a dict by name), membership, and fillet when there is one),
+    /// the shape of one route in the CLI's JSON.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let d = PyDict::new(py);
         d.set_item("rank", self.inner.rank)?;
@@ -105,6 +119,7 @@ impl Route {
         d.set_item("length", self.inner.length)?;
         d.set_item("safety", self.inner.safety)?;
         d.set_item("smoothness", self.inner.smoothness)?;
+        d.set_item("objectives", self.objectives(py)?)?;
         d.set_item("membership", self.inner.membership)?;
         if let Some(f) = &self.inner.fillet {
             // The JSON's shape: plain lists, as serde writes them.
@@ -166,21 +181,18 @@ impl PlanResult {
         self.inner.best().map(route)
     }
 
-    /// The Pareto front in route order: an (m, 2) float64 array of (length, safety), or
-    /// (m, 3) of (length, safety, smoothness) when smoothness is an objective.
+    /// The Pareto front in route order: an (m, k) float64 array of the k objectives'
+    /// values in the order of `objectives`, each in its own direction (e.g. (length,
+    /// safety)).
     #[getter]
     fn front<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        if self.inner.objectives.has_smoothness() {
-            arrays::matrix(self.inner.front3(), 3).into_pyarray(py)
-        } else {
-            arrays::matrix(self.inner.front(), 2).into_pyarray(py)
-        }
+        arrays::matrix(self.inner.values(), self.inner.objectives.len()).into_pyarray(py)
     }
 
     /// The objectives the routes were optimised for, e.g. ("length", "safety").
     #[getter]
     fn objectives<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        PyTuple::new(py, self.inner.objectives.names())
+        PyTuple::new(py, &self.inner.objectives)
     }
 
     /// The minimum turn radius the routes were filleted with (0: none).
@@ -396,8 +408,11 @@ fn show(
 /// across start->goal) or "free" (x, y per waypoint). `patience` stops a run after that
 /// many cycles without a gain of the archive's hypervolume (`None`: 10 for the guided
 /// encoding, never for line and free; 0: never). `objectives` is ("length", "safety")
-/// by default; ("length", "safety", "smoothness") (or the string
-/// "length,safety,smoothness") adds the total turning as a third objective.
+/// by default: 1 to 3 entries (a comma-separated string, or a sequence of names and
+/// `RouteObjective`s) among the built-ins "length", "safety", "smoothness" (total
+/// turning) and "cost" (the exact line integral of `costmap`), and objectives of your own
+/// (`RouteObjective`). With `costmap` (a `CostMap` of the map's grid) its cells of cost 253
+/// or more are obstacles too.
 /// `min_turn_radius` > 0 fillets every corner with an arc of at least that radius and
 /// keeps only routes whose filleted path is collision-free (their length and safety are
 /// the path's; `Route.fillet` has the arcs). The same
@@ -414,13 +429,13 @@ fn show(
     map, start = None, goal = None, algorithm = "imoabc", colony = 100, iterations = 200,
     waypoints = 6, encoding = None, safe_distance = None, seed = None, threads = None,
     progress = None, preset = "guided", patience = None, objectives = None,
-    min_turn_radius = 0.0
+    min_turn_radius = 0.0, costmap = None
 ))]
 #[pyo3(
     text_signature = "(map, start=None, goal=None, algorithm='imoabc', colony=100, iterations=200, \
                       waypoints=6, encoding=None, safe_distance=None, seed=None, threads=None, \
                       progress=False, preset='guided', patience=None, objectives=None, \
-                      min_turn_radius=0.0)"
+                      min_turn_radius=0.0, costmap=None)"
 )]
 #[allow(clippy::too_many_arguments)]
 pub fn plan(
@@ -441,12 +456,17 @@ pub fn plan(
     patience: Option<i64>,
     objectives: Option<&Bound<'_, PyAny>>,
     min_turn_radius: f64,
+    costmap: Option<PyRef<'_, CostMap>>,
 ) -> PyResult<PlanResult> {
     let kind: AlgorithmKind = algorithm.parse().map_err(PyValueError::new_err)?;
-    let objectives = objectives
-        .filter(|o| !o.is_none())
-        .map(objectives_of)
-        .transpose()?;
+    let cost_map = costmap.as_ref().map(|c| c.inner.clone());
+    let (objectives, failures) = match objectives.filter(|o| !o.is_none()) {
+        Some(o) => {
+            let (set, failures) = objectives_of(py, o, cost_map.clone())?;
+            (Some(set), failures)
+        }
+        None => (None, Vec::new()),
+    };
     let preset: Preset = preset.parse().map_err(PyValueError::new_err)?;
     let encoding: Encoding = match encoding {
         Some(e) => e.parse().map_err(PyValueError::new_err)?,
@@ -475,7 +495,10 @@ pub fn plan(
         None => Report::None,
     };
     let source = map.source.clone();
-    let map = map.inner.clone();
+    let map = match &cost_map {
+        None => map.inner.clone(),
+        Some(costs) => Arc::new(with_cost_obstacles(&map.inner, costs)?),
+    };
     let (default_start, default_goal) = RouteSet::default_endpoints(&map);
     let meta = Meta {
         map: map.clone(),
@@ -522,9 +545,12 @@ pub fn plan(
                     Python::attach(|py| show(py, report, p, failure_ref))
                 })
                 .plan();
-            match failure {
-                Some(e) => Err(e),
-                None => planned.map_err(plan_error),
+            let raised = failures
+                .iter()
+                .find_map(|f| f.lock().unwrap_or_else(|e| e.into_inner()).take());
+            match (failure, raised) {
+                (Some(e), _) | (None, Some(e)) => Err(e),
+                (None, None) => planned.map_err(plan_error),
             }
         })
     })??;
@@ -534,15 +560,67 @@ pub fn plan(
     })
 }
 
-/// `objectives=`: a comma-separated string or a sequence of names.
-fn objectives_of(o: &Bound<'_, PyAny>) -> PyResult<planner::Objectives> {
+/// Where a Python objective keeps its first failure.
+type Failure = Arc<std::sync::Mutex<Option<PyErr>>>;
+
+/// `objectives=`: a comma-separated string, or a sequence of names and `RouteObjective`s;
+/// with the failure slots of the Python objectives.
+fn objectives_of(
+    py: Python<'_>,
+    o: &Bound<'_, PyAny>,
+    cost_map: Option<Arc<imoabc::geometry::CostMap>>,
+) -> PyResult<(ObjectiveSet, Vec<Failure>)> {
+    let builtins = Builtins { cost_map };
+    let value_error = |e: imoabc::objectives::ObjectiveError| PyValueError::new_err(e.to_string());
     if let Ok(s) = o.extract::<String>() {
-        return s.parse().map_err(PyValueError::new_err);
+        return Ok((
+            ObjectiveSet::parse(&s, &builtins).map_err(value_error)?,
+            Vec::new(),
+        ));
     }
-    let names: Vec<String> = o.extract().map_err(|_| {
-        PyValueError::new_err(format!(
-            "objectives must be a string or a sequence of strings, got {o}"
-        ))
+    let entries: Vec<Bound<'_, PyAny>> =
+        o.try_iter()
+            .and_then(|it| it.collect::<PyResult<Vec<_>>>())
+            .map_err(|_| {
+                PyTypeError::new_err(format!(
+                "objectives must be a string or a sequence of names and RouteObjectives, got {}",
+                o.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string())
+            ))
+            })?;
+    let mut items: Vec<Arc<dyn imoabc::objectives::RouteObjective>> = Vec::new();
+    let mut failures = Vec::new();
+    for entry in &entries {
+        if let Ok(name) = entry.extract::<String>() {
+            items.push(builtins.get(&name).map_err(value_error)?);
+        } else if let Ok(user) = entry.cast::<RouteObjective>() {
+            let objective = PyObjective::new(py, user.get());
+            failures.push(objective.failure());
+            items.push(Arc::new(objective));
+        } else {
+            return Err(PyTypeError::new_err(format!(
+                "an objective is a name or a RouteObjective, got {}",
+                entry.repr()?
+            )));
+        }
+    }
+    Ok((ObjectiveSet::new(items).map_err(value_error)?, failures))
+}
+
+/// The map's obstacles and the cost map's cells of cost 253 or more.
+fn with_cost_obstacles(
+    map: &imoabc_geometry::ObstacleMap,
+    costs: &imoabc::geometry::CostMap,
+) -> PyResult<imoabc_geometry::ObstacleMap> {
+    let grid = map.occupancy().ok_or_else(|| {
+        PyValueError::new_err("costmap= needs a raster map (image, ROS or Moving AI)")
     })?;
-    planner::Objectives::from_names(&names).map_err(PyValueError::new_err)
+    imoabc_geometry::ObstacleMap::with_cost_map_obstacles(grid, costs).ok_or_else(|| {
+        PyValueError::new_err(format!(
+            "the cost map is {} x {} cells, the map {} x {}: they must be the same size",
+            costs.width(),
+            costs.height(),
+            grid.width(),
+            grid.height()
+        ))
+    })
 }

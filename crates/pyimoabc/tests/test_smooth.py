@@ -89,12 +89,18 @@ def test_filleted_routes_are_drivable_and_in_the_json(map1, tmp_path):
 @pytest.mark.parametrize(
     "kwargs, match",
     [
-        (dict(objectives=("safety", "length")), "unknown objectives"),
-        (dict(objectives=3), "objectives must be"),
+        (dict(objectives=("length", "speed")), "unknown objective 'speed'"),
         (dict(min_turn_radius=-1.0), "minimum turn radius"),
-        (dict(algorithm="abc", objectives="length,safety,smoothness"), "length alone"),
+        (dict(algorithm="abc", objectives="length,safety,smoothness"), "optimises one objective"),
     ],
 )
 def test_bad_smoothness_settings_are_value_errors(map1, kwargs, match):
     with pytest.raises(ValueError, match=match):
         pyimoabc.plan(map1, **{**FAST, **kwargs})
+
+
+def test_objectives_of_another_type_are_type_errors(map1):
+    with pytest.raises(TypeError, match="objectives must be a string or a sequence"):
+        pyimoabc.plan(map1, objectives=3, **FAST)
+    with pytest.raises(TypeError, match="an objective is a name or a RouteObjective"):
+        pyimoabc.plan(map1, objectives=("length", 3), **FAST)

@@ -109,7 +109,8 @@ def test_uf_and_plan_results(maps):
     direct = pyimoabc.plan(pyimoabc.Map.load(MAPS / "map1.bmp"), start=[0, 0], goal=[100, 100], seed=4, colony=20, iterations=8)
     assert r["routes"] == [x.to_dict() for x in direct.routes] and len(r["routes"]) > 0
     assert r["front"] == direct.front.tolist() and r["evaluations"] == direct.evaluations
-    assert set(r["routes"][0]) == {"rank", "waypoints", "length", "safety", "smoothness", "membership"}
+    assert set(r["routes"][0]) == {"rank", "waypoints", "length", "safety", "smoothness", "objectives", "membership"}
+    assert r["routes"][0]["objectives"] == {"length": r["routes"][0]["length"], "safety": r["routes"][0]["safety"]}
     # the ROS YAML's resolution and origin apply (the image is the same picture)
     ros = sweep.run_job({**plan, "map": str(maps / "office.yaml"), "start": [1, 2], "goal": [51, 52]})
     assert ros["routes"][0]["waypoints"][0] == [1.0, 2.0] and ros["routes"][0]["waypoints"][-1] == [51.0, 52.0]

@@ -4,7 +4,9 @@ Numpy in, numpy out:
 
 - :class:`Map` -- obstacle maps from images (BMP/PNG/PGM), ROS map YAML, polygon JSON,
   polygons or a numpy mask, with vectorised clearance and collision queries;
-- :func:`plan` -- ranked, collision-free (length, safety) Pareto routes on a map;
+- :func:`plan` -- ranked, collision-free Pareto routes on a map, for (length, safety) by
+  default, any 2 or 3 of the built-ins ("length", "safety", "smoothness", "cost" over a
+  :class:`CostMap`) and objectives of your own (:class:`RouteObjective`);
 - :func:`minimize` -- a bee colony on your own Python objective, a Rust test problem or a
   pymoo ``Problem``, returning pymoo-style ``X``, ``F``, ``CV`` arrays (``to_pymoo()`` for
   pymoo's own ``Result``), a per-cycle ``history`` and an optional per-cycle ``callback``;
@@ -31,6 +33,7 @@ from ._pyimoabc import (
     PlanResult,
     Progress,
     Route,
+    RouteObjective,
     TestProblem,
     __version__,
     gd,
@@ -58,6 +61,7 @@ __all__ = [
     "PlanResult",
     "Progress",
     "Route",
+    "RouteObjective",
     "TestProblem",
     "__version__",
     "gd",

@@ -79,6 +79,8 @@ class Route:
     @property
     def smoothness(self) -> float: ...
     @property
+    def objectives(self) -> Dict[str, float]: ...
+    @property
     def membership(self) -> float: ...
     @property
     def fillet(self) -> Optional[Dict[str, Any]]: ...
@@ -137,9 +139,29 @@ def plan(
     progress: Union[bool, None, Callable[[Progress], Optional[bool]]] = False,
     preset: str = "guided",
     patience: Optional[int] = None,
-    objectives: Union[None, str, Sequence[str]] = None,
+    objectives: Union[None, str, Sequence[Union[str, RouteObjective]]] = None,
     min_turn_radius: float = 0.0,
+    costmap: Optional[CostMap] = None,
 ) -> PlanResult: ...
+
+class RouteObjective:
+    """An objective of your own: ``fn(route: (n, 2) float64) -> float`` (vectorized) or
+    ``fn(a: (2,), b: (2,)) -> float`` per segment, summed; direction "min" or "max"."""
+
+    def __init__(
+        self,
+        name: str,
+        fn: Union[Callable[[_F64], float], Callable[[_F64, _F64], float]],
+        *,
+        vectorized: bool = True,
+        direction: str = "min",
+    ) -> None: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def vectorized(self) -> bool: ...
+    @property
+    def direction(self) -> str: ...
 
 def reference(
     map: Map,

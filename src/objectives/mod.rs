@@ -1,0 +1,115 @@
+//! Objectives are values (ARCHITECTURE.md, "Objectives"): a route is scored by a list of
+//! [`RouteObjective`]s, and the planner, the optimizers, the JSON output and the pictures
+//! see them only through this trait.
+//!
+//! The built-ins, one file each: [`Length`] (eq. 8), [`Safety`] (eq. 6–7, maximised),
+//! [`Smoothness`] (total turning) and [`Cost`] (the exact line integral of a cost map).
+//! A user's objective is one more implementation of the trait:
+//!
+//! ```
+//! use imoabc::objectives::{Direction, RouteObjective, RouteView};
+//! /// Time at 0.5 m/s plus 2 s per waypoint (a stop at each corner).
+//! struct Time;
+//! impl RouteObjective for Time {
+//!     fn name(&self) -> &str { "time" }
+//!     fn evaluate(&self, route: &RouteView<'_>) -> f64 {
+//!         route.length() / 0.5 + 2.0 * route.points().len().saturating_sub(2) as f64
+//!     }
+//! }
+//! assert_eq!(Time.direction(), Direction::Minimise);
+//! ```
+
+mod cost;
+mod length;
+mod safety;
+mod set;
+mod smoothness;
+mod view;
+
+pub use cost::Cost;
+pub use length::Length;
+pub use safety::Safety;
+pub use set::{Builtins, ObjectiveError, ObjectiveSet, MAX_OBJECTIVES};
+pub use smoothness::Smoothness;
+pub use view::RouteView;
+
+use imoabc_geometry::{CostMap, ObstacleMap};
+
+/// Whether an objective is to be made small or large.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Direction {
+    /// Smaller is better (length, cost, turning).
+    Minimise,
+    /// Larger is better (safety).
+    Maximise,
+}
+
+impl Direction {
+    /// The value as the optimizers see it: every objective minimised, so a maximised one
+    /// is negated.
+    pub fn minimised(self, value: f64) -> f64 {
+        match self {
+            Direction::Minimise => value,
+            Direction::Maximise => -value,
+        }
+    }
+}
+
+/// One thing a route is scored on (OMPL's `OptimizationObjective` is the model): a name,
+/// a direction and the evaluation of a route.
+///
+/// Implementations must be pure (the same route gives the same value, whatever thread
+/// asks: a run is a function of its seed) and finite on every route; a non-finite value
+/// stops the plan with [`PlanError::Objective`](crate::planner::PlanError::Objective).
+pub trait RouteObjective: Send + Sync {
+    /// The name: the CLI's and Python's `objectives` entry, the JSON field, the axis label.
+    /// Names are unique within an [`ObjectiveSet`].
+    fn name(&self) -> &str;
+
+    /// Whether the value is minimised (the default) or maximised.
+    fn direction(&self) -> Direction {
+        Direction::Minimise
+    }
+
+    /// The value of the route `route` (in its own direction: safety as a positive
+    /// clearance).
+    fn evaluate(&self, route: &RouteView<'_>) -> f64;
+
+    /// The values of many routes at once, into `out` (as long as `routes`); the default
+    /// evaluates them one by one. An objective that pays per call (a Python callable, a
+    /// GPU) overrides it.
+    fn evaluate_batch(&self, routes: &[RouteView<'_>], out: &mut [f64]) {
+        for (route, value) in routes.iter().zip(out.iter_mut()) {
+            *value = self.evaluate(route);
+        }
+    }
+
+    /// The reference value of this objective (as minimised) for the planner's stagnation
+    /// rule (a hypervolume must keep growing), from `best` and `worst`, the least and the
+    /// greatest minimised value on the first feasible front, and the routes' interior
+    /// waypoints: a value worse than any route of interest. The default lies one span (or
+    /// one `|worst|`, whichever is larger) beyond `worst`.
+    fn patience_reference(&self, best: f64, worst: f64, waypoints: usize) -> f64 {
+        let _ = waypoints;
+        worst + (worst - best).max(worst.abs()).max(1e-9)
+    }
+
+    /// The axis description in pictures (default: the name).
+    fn description(&self) -> String {
+        self.name().to_string()
+    }
+
+    /// The cost map when the objective is the exact line integral of its cells (which lets
+    /// guides search the grid for it); `None` for any other objective.
+    fn cost_map(&self) -> Option<&CostMap> {
+        None
+    }
+
+    /// Whether the objective can score routes on `map`; an error names what does not fit
+    /// (a cost map of another size, say). Called once before a plan.
+    fn check(&self, map: &ObstacleMap) -> Result<(), String> {
+        let _ = map;
+        Ok(())
+    }
+}

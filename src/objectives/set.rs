@@ -1,0 +1,252 @@
+//! The objectives of one plan, in order.
+
+use super::{Cost, Direction, Length, RouteObjective, RouteView, Safety, Smoothness};
+use imoabc_geometry::CostMap;
+use std::sync::Arc;
+
+/// The most objectives a plan takes (the Pareto machinery's hypervolume and pictures
+/// handle 2 and 3; a single objective is the length-only ABC baseline).
+pub const MAX_OBJECTIVES: usize = 3;
+
+/// Why a list of objectives cannot be used.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ObjectiveError {
+    /// A name that is no built-in.
+    #[error("unknown objective '{name}' (the built-ins are length, safety, smoothness and cost)")]
+    Unknown {
+        /// The name given.
+        name: String,
+    },
+    /// The same name twice.
+    #[error("objective '{0}' is given twice")]
+    Repeated(String),
+    /// No objective, or more than [`MAX_OBJECTIVES`].
+    #[error("a plan takes 1 to {MAX_OBJECTIVES} objectives, got {0}")]
+    Count(usize),
+    /// `cost` named with no cost map to integrate.
+    #[error("the cost objective needs a cost map (--costmap FILE, or the inflation of the map)")]
+    NoCostMap,
+}
+
+/// What the built-in objectives are made from when named.
+#[derive(Clone, Debug, Default)]
+pub struct Builtins {
+    /// The cost map of the `cost` objective.
+    pub cost_map: Option<Arc<CostMap>>,
+}
+
+impl Builtins {
+    /// The built-in objective called `name` (trimmed, any case).
+    pub fn get(&self, name: &str) -> Result<Arc<dyn RouteObjective>, ObjectiveError> {
+        match name.trim().to_ascii_lowercase().as_str() {
+            "length" => Ok(Arc::new(Length)),
+            "safety" => Ok(Arc::new(Safety)),
+            "smoothness" => Ok(Arc::new(Smoothness)),
+            "cost" => match &self.cost_map {
+                Some(map) => Ok(Arc::new(Cost::new(map.clone()))),
+                None => Err(ObjectiveError::NoCostMap),
+            },
+            other => Err(ObjectiveError::Unknown {
+                name: other.to_string(),
+            }),
+        }
+    }
+}
+
+/// The objectives of a plan, in order: 1 to [`MAX_OBJECTIVES`] of them, named uniquely.
+#[derive(Clone)]
+pub struct ObjectiveSet {
+    items: Vec<Arc<dyn RouteObjective>>,
+}
+
+impl std::fmt::Debug for ObjectiveSet {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "ObjectiveSet({})", self.names().join(","))
+    }
+}
+
+impl PartialEq for ObjectiveSet {
+    /// Sets are equal when they name the same objectives in the same order.
+    fn eq(&self, other: &Self) -> bool {
+        self.names() == other.names()
+    }
+}
+
+impl Default for ObjectiveSet {
+    /// Length and safety (eq. 4), the planner's default.
+    fn default() -> Self {
+        Self::length_safety()
+    }
+}
+
+impl ObjectiveSet {
+    /// The objectives `items`, in order.
+    pub fn new(items: Vec<Arc<dyn RouteObjective>>) -> Result<Self, ObjectiveError> {
+        if items.is_empty() || items.len() > MAX_OBJECTIVES {
+            return Err(ObjectiveError::Count(items.len()));
+        }
+        for (i, a) in items.iter().enumerate() {
+            if items[..i].iter().any(|b| b.name() == a.name()) {
+                return Err(ObjectiveError::Repeated(a.name().to_string()));
+            }
+        }
+        Ok(Self { items })
+    }
+
+    /// Length and safety (eq. 4).
+    pub fn length_safety() -> Self {
+        Self {
+            items: vec![Arc::new(Length), Arc::new(Safety)],
+        }
+    }
+
+    /// Length, safety and smoothness (total turning).
+    pub fn length_safety_smoothness() -> Self {
+        Self {
+            items: vec![Arc::new(Length), Arc::new(Safety), Arc::new(Smoothness)],
+        }
+    }
+
+    /// Length alone (the single-objective ABC baseline).
+    pub fn length_only() -> Self {
+        Self {
+            items: vec![Arc::new(Length)],
+        }
+    }
+
+    /// The built-ins called `names`, in order.
+    pub fn from_names<S: AsRef<str>>(
+        names: &[S],
+        builtins: &Builtins,
+    ) -> Result<Self, ObjectiveError> {
+        let items = names
+            .iter()
+            .map(|n| builtins.get(n.as_ref()))
+            .collect::<Result<Vec<_>, _>>()?;
+        Self::new(items)
+    }
+
+    /// The built-ins of a comma-separated list, such as `"length,cost"`.
+    pub fn parse(list: &str, builtins: &Builtins) -> Result<Self, ObjectiveError> {
+        Self::from_names(&list.split(',').collect::<Vec<_>>(), builtins)
+    }
+
+    /// How many objectives.
+    pub fn len(&self) -> usize {
+        self.items.len()
+    }
+
+    /// Always `false`: a set holds at least one objective.
+    pub fn is_empty(&self) -> bool {
+        self.items.is_empty()
+    }
+
+    /// The objectives, in order.
+    pub fn iter(&self) -> impl Iterator<Item = &Arc<dyn RouteObjective>> {
+        self.items.iter()
+    }
+
+    /// Objective `k`.
+    pub fn get(&self, k: usize) -> Option<&Arc<dyn RouteObjective>> {
+        self.items.get(k)
+    }
+
+    /// The names, in order.
+    pub fn names(&self) -> Vec<String> {
+        self.items.iter().map(|o| o.name().to_string()).collect()
+    }
+
+    /// The names joined by commas, as `--objectives` takes them.
+    pub fn name(&self) -> String {
+        self.names().join(",")
+    }
+
+    /// The position of the objective called `name`.
+    pub fn position(&self, name: &str) -> Option<usize> {
+        self.items.iter().position(|o| o.name() == name)
+    }
+
+    /// The directions, in order.
+    pub fn directions(&self) -> Vec<Direction> {
+        self.items.iter().map(|o| o.direction()).collect()
+    }
+
+    /// The values of `route`, each in its own direction.
+    pub fn evaluate(&self, route: &RouteView<'_>) -> Vec<f64> {
+        self.items.iter().map(|o| o.evaluate(route)).collect()
+    }
+
+    /// The values of `route` as the optimizers see them (all minimised) into `out`.
+    pub fn evaluate_minimised(&self, route: &RouteView<'_>, out: &mut [f64]) {
+        for (o, v) in self.items.iter().zip(out.iter_mut()) {
+            *v = o.direction().minimised(o.evaluate(route));
+        }
+    }
+}
+
+impl std::fmt::Display for ObjectiveSet {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.name())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_parse_into_builtins_in_order() {
+        let b = Builtins::default();
+        let set = ObjectiveSet::parse(" Length , SAFETY,smoothness", &b).unwrap();
+        assert_eq!(set.names(), ["length", "safety", "smoothness"]);
+        assert_eq!(
+            set.directions(),
+            [
+                Direction::Minimise,
+                Direction::Maximise,
+                Direction::Minimise
+            ]
+        );
+        assert_eq!(set.position("smoothness"), Some(2));
+        assert_eq!(
+            ObjectiveSet::default(),
+            ObjectiveSet::parse("length,safety", &b).unwrap()
+        );
+        assert_eq!(
+            ObjectiveSet::parse("safety,length", &b).unwrap().names(),
+            ["safety", "length"]
+        );
+    }
+
+    #[test]
+    fn bad_lists_are_refused_by_name() {
+        let b = Builtins::default();
+        let err = |s: &str| ObjectiveSet::parse(s, &b).unwrap_err();
+        assert_eq!(
+            err("length,speed"),
+            ObjectiveError::Unknown {
+                name: "speed".into()
+            }
+        );
+        assert_eq!(
+            err("length,length"),
+            ObjectiveError::Repeated("length".into())
+        );
+        assert_eq!(
+            err("length,safety,smoothness,length"),
+            ObjectiveError::Count(4)
+        );
+        assert_eq!(err("length,cost"), ObjectiveError::NoCostMap);
+        assert_eq!(
+            ObjectiveSet::new(vec![]).unwrap_err(),
+            ObjectiveError::Count(0)
+        );
+        assert!(err("length,speed").to_string().contains("'speed'"));
+    }
+
+    #[test]
+    fn maximised_objectives_are_negated_for_the_optimizers() {
+        assert_eq!(Direction::Maximise.minimised(2.5), -2.5);
+        assert_eq!(Direction::Minimise.minimised(2.5), 2.5);
+    }
+}

@@ -1,0 +1,134 @@
+//! What an objective sees of a route: its waypoints, the path the robot drives (the
+//! filleted path with a minimum turn radius) and the map, with the costly measures
+//! computed once and shared by every objective of the route.
+
+use crate::planner::FilletedPath;
+use imoabc_geometry::{ObstacleMap, Point};
+use std::cell::OnceCell;
+
+/// A route as the objectives see it.
+pub struct RouteView<'a> {
+    map: &'a ObstacleMap,
+    points: &'a [Point],
+    fillet: Option<&'a FilletedPath>,
+    driven: OnceCell<Vec<Point>>,
+    safety_cap: f64,
+    clearance: OnceCell<f64>,
+}
+
+impl<'a> RouteView<'a> {
+    /// The route through `points` (start, waypoints, goal) on `map`, its clearance capped
+    /// at `safety_cap` (the planner's safe distance, else the map box's diagonal).
+    pub fn new(map: &'a ObstacleMap, points: &'a [Point], safety_cap: f64) -> Self {
+        Self {
+            map,
+            points,
+            fillet: None,
+            driven: OnceCell::new(),
+            safety_cap,
+            clearance: OnceCell::new(),
+        }
+    }
+
+    /// The same route driven along `fillet` (its curvature-bounded path).
+    pub fn with_fillet(mut self, fillet: &'a FilletedPath) -> Self {
+        self.fillet = Some(fillet);
+        self
+    }
+
+    /// The same route whose clearance (capped) is already known to be `clearance`.
+    pub(crate) fn with_clearance(self, clearance: f64) -> Self {
+        let _ = self.clearance.set(clearance);
+        self
+    }
+
+    /// The map.
+    pub fn map(&self) -> &'a ObstacleMap {
+        self.map
+    }
+
+    /// The waypoints: start, the intermediate waypoints, goal.
+    pub fn points(&self) -> &'a [Point] {
+        self.points
+    }
+
+    /// The filleted path, when the plan has a minimum turn radius.
+    pub fn fillet(&self) -> Option<&'a FilletedPath> {
+        self.fillet
+    }
+
+    /// The path the robot drives as a polyline: the filleted path's samples, or the
+    /// waypoints.
+    pub fn driven(&self) -> &[Point] {
+        match self.fillet {
+            None => self.points,
+            Some(f) => self.driven.get_or_init(|| f.points()),
+        }
+    }
+
+    /// The length of the driven path (eq. 8; arcs exactly with fillets).
+    pub fn length(&self) -> f64 {
+        match self.fillet {
+            Some(f) => f.length,
+            None => polyline_length(self.points),
+        }
+    }
+
+    /// The cap of [`clearance`](Self::clearance).
+    pub fn safety_cap(&self) -> f64 {
+        self.safety_cap
+    }
+
+    /// The clearance of the driven path (eq. 6–7: the least distance from any of its
+    /// segments to the obstacles), capped at [`safety_cap`](Self::safety_cap); computed
+    /// once per view.
+    pub fn clearance(&self) -> f64 {
+        *self
+            .clearance
+            .get_or_init(|| capped_clearance(self.map, self.driven(), self.safety_cap))
+    }
+
+    /// The clearance when something has computed it already.
+    pub fn known_clearance(&self) -> Option<f64> {
+        self.clearance.get().copied()
+    }
+}
+
+/// The length of a polyline.
+pub(crate) fn polyline_length(points: &[Point]) -> f64 {
+    points.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
+}
+
+/// The clearance of the polyline through `points`, capped at `cap`.
+///
+/// On raster maps the first limit is the least [`ObstacleMap::clearance_upper_bound`] of
+/// the route's points (a little raised against rounding): a segment through that point is
+/// closer than it, so the minimum is found below it, and no search looks farther.
+pub(crate) fn capped_clearance(map: &ObstacleMap, points: &[Point], cap: f64) -> f64 {
+    let least = points
+        .iter()
+        .map(|&p| map.clearance_upper_bound(p))
+        .fold(f64::INFINITY, f64::min);
+    let limit = least * (1.0 + 1e-9) + 1e-12;
+    if limit < cap {
+        if let Some(d) = clearance_below(map, points, limit) {
+            return d;
+        }
+    }
+    clearance_below(map, points, cap).unwrap_or(cap)
+}
+
+/// The clearance of the route through `points` when it is below `limit`, else `None`.
+/// Each segment only searches for obstacles closer than the best so far.
+fn clearance_below(map: &ObstacleMap, points: &[Point], limit: f64) -> Option<f64> {
+    let mut best: Option<f64> = None;
+    for w in points.windows(2) {
+        if let Some(d) = map.segment_distance_below(w[0], w[1], best.unwrap_or(limit)) {
+            best = Some(d);
+            if d == 0.0 {
+                break;
+            }
+        }
+    }
+    best
+}
