@@ -2,10 +2,11 @@
 //! the map's own grid, 0 free, 1–252 graded, 253 inscribed, 254 lethal, 255 unknown. Cells
 //! of 253 and above are not traversable ([`CostMap::obstacle_mask`] makes them obstacles).
 //!
-//! A cost map is loaded from an 8-bit grey image whose pixel value is the cost, or derived
-//! from an occupancy grid as Nav2's inflation layer does ([`Inflation`]). The `cost` of a
-//! route is the exact line integral of the cell cost along it
-//! ([`CostMap::segment_integral`]): per segment, the sum over the cells it crosses of the
+//! A cost map is loaded from an 8-bit grey image whose pixel value is the cost, or from a
+//! ROS map_server YAML file in `raw` mode that names such an image and places it
+//! ([`CostMap::load`]), or derived from an occupancy grid as Nav2's inflation layer does
+//! ([`Inflation`]). The `cost` of a route is the exact line integral of the cell cost along
+//! it ([`CostMap::segment_integral`]): per segment, the sum over the cells it crosses of the
 //! length inside the cell times the cell's cost; a piece along a cell edge takes the mean
 //! of the two cells beside it (on the map's edge, the one cell inside).
 
@@ -14,7 +15,8 @@ use std::path::Path;
 use crate::distance::squared_edt;
 use crate::error::MapError;
 use crate::grid::{check_origin, check_resolution, OccupancyGrid};
-use crate::load::{decode_image, read_file};
+use crate::load::{decode_image, map_kind, read_file, MapKind};
+use crate::ros::{pnm_maxval, read_ros_image, read_ros_yaml, RosMode};
 use crate::Point;
 
 /// Nav2's lethal cost: an obstacle cell.
@@ -128,24 +130,48 @@ impl CostMap {
         })
     }
 
-    /// Loads an 8-bit grey PGM or PNG whose pixel value is the cost (resolution 1, origin
-    /// `[0, 0]`; [`with_placement`](Self::with_placement) moves it). A colour, 16-bit or
-    /// otherwise non-grey image is refused by name.
+    /// Loads a cost map file: an 8-bit grey PGM or PNG whose pixel value is the cost
+    /// (resolution 1, origin `[0, 0]`; [`with_placement`](Self::with_placement) moves it),
+    /// or a ROS map_server YAML file (`.yaml`, `.yml`) with `mode: raw` that names such an
+    /// image (relative to the YAML file's folder) and places it: its `resolution`, and its
+    /// `origin` `[x, y, yaw]` with yaw 0. `negate` and the thresholds play no part, as in
+    /// map_server's raw mode.
+    ///
+    /// Refused, each by name: an image that is not 8-bit grey (colour, 16-bit, grey with
+    /// alpha, a PGM of maxval other than 255: [`MapError::BadCostMap`]); a YAML whose mode is
+    /// not `raw`, or that has none (trinary: [`MapError::CostMapMode`]); and whatever an
+    /// occupancy map's YAML is refused for (an unknown key or a missing field,
+    /// [`MapError::Yaml`]; a missing image, [`MapError::MissingRosImage`]; a bad resolution
+    /// or origin, [`MapError::BadResolution`], [`MapError::BadOrigin`]; a yaw other than 0,
+    /// [`MapError::UnsupportedRos`]).
     pub fn load(path: impl AsRef<Path>) -> Result<Self, MapError> {
         let path = path.as_ref();
+        if map_kind(path).is_ok_and(|k| k == MapKind::RosYaml) {
+            return Self::load_ros_yaml(path);
+        }
         let bytes = read_file(path)?;
-        let img = decode_image(&bytes, path)?;
-        if img.color() != image::ColorType::L8 {
-            return Err(MapError::BadCostMap {
+        let (w, h, cells) = grey_cells(&bytes, path, None)?;
+        Self::new(w, h, cells, 1.0, [0.0, 0.0])
+    }
+
+    /// Loads a ROS map_server YAML file of `mode: raw` and its 8-bit grey image.
+    fn load_ros_yaml(path: &Path) -> Result<Self, MapError> {
+        let meta = read_ros_yaml(path)?;
+        if meta.mode != RosMode::Raw {
+            return Err(MapError::CostMapMode {
                 path: path.to_path_buf(),
-                reason: format!(
-                    "a cost map is an 8-bit grey image (pixel value = cost), this one is {:?}",
-                    img.color()
-                ),
+                mode: meta.mode,
             });
         }
-        let (w, h) = (img.width() as usize, img.height() as usize);
-        Self::new(w, h, img.into_luma8().into_raw(), 1.0, [0.0, 0.0])
+        let bytes = read_ros_image(path, &meta)?;
+        let (w, h, cells) = grey_cells(&bytes, &meta.image, Some(path))?;
+        Self::new(
+            w,
+            h,
+            cells,
+            meta.resolution,
+            [meta.origin[0], meta.origin[1]],
+        )
     }
 
     /// The same cells at another resolution and origin.
@@ -226,6 +252,38 @@ impl CostMap {
         self.cells.iter().map(|&c| c >= INSCRIBED).collect()
     }
 
+    /// The occupancy grid of the cells that are not traversable ([`INSCRIBED`] and above, as
+    /// [`obstacle_mask`](Self::obstacle_mask)), at this cost map's resolution and origin.
+    pub fn obstacle_grid(&self) -> OccupancyGrid {
+        OccupancyGrid::from_checked_parts(
+            self.width,
+            self.height,
+            self.obstacle_mask(),
+            self.resolution,
+            self.origin,
+        )
+    }
+
+    /// Checks that this cost map has as many columns and rows as `grid`, the map it goes
+    /// with; `path` names the cost map in the error, [`MapError::CostMapSize`]. The
+    /// placement (resolution, origin) is not compared.
+    pub fn check_same_size(
+        &self,
+        grid: &OccupancyGrid,
+        path: impl AsRef<Path>,
+    ) -> Result<(), MapError> {
+        if (self.width, self.height) == (grid.width(), grid.height()) {
+            return Ok(());
+        }
+        Err(MapError::CostMapSize {
+            path: path.as_ref().to_path_buf(),
+            width: self.width,
+            height: self.height,
+            map_width: grid.width(),
+            map_height: grid.height(),
+        })
+    }
+
     /// The exact line integral of the cell cost along segment `ab` (cost × world length):
     /// per cell crossed, the length inside it times its cost; a piece along a cell edge
     /// takes the mean of the two cells beside it (on the map's edge the one inside). The
@@ -298,6 +356,57 @@ impl CostMap {
             .map(|w| self.segment_integral(w[0], w[1]))
             .sum()
     }
+}
+
+/// The size and cells of an 8-bit grey image (pixel value = cost) from its bytes; any other
+/// image is [`MapError::BadCostMap`] naming the file `path` (and `yaml`, the cost map YAML
+/// file that names it, if any).
+fn grey_cells(
+    bytes: &[u8],
+    path: &Path,
+    yaml: Option<&Path>,
+) -> Result<(usize, usize, Vec<u8>), MapError> {
+    let bad = |this_one: String| MapError::BadCostMap {
+        path: path.to_path_buf(),
+        reason: format!(
+            "a cost map is an 8-bit grey image (pixel value = cost), this one is {this_one}{}",
+            yaml.map_or_else(String::new, |y| format!(
+                " (the image of cost map YAML {})",
+                y.display()
+            ))
+        ),
+    };
+    // The decoder would rescale the values of a PGM of another maxval.
+    if let Some(maxval) = pnm_maxval(bytes).filter(|&m| m != 255) {
+        return Err(bad(format!(
+            "a PGM of maxval {maxval} (8-bit is maxval 255)"
+        )));
+    }
+    let img = decode_image(bytes, path)?;
+    if img.color() != image::ColorType::L8 {
+        return Err(bad(colour_name(img.color())));
+    }
+    let (w, h) = (img.width() as usize, img.height() as usize);
+    Ok((w, h, img.into_luma8().into_raw()))
+}
+
+/// An image's pixel type in words, e.g. `16-bit grey (L16)`.
+fn colour_name(c: image::ColorType) -> String {
+    use image::ColorType as C;
+    let words = match c {
+        C::L8 => "8-bit grey",
+        C::L16 => "16-bit grey",
+        C::La8 => "8-bit grey with alpha",
+        C::La16 => "16-bit grey with alpha",
+        C::Rgb8 => "8-bit colour",
+        C::Rgba8 => "8-bit colour with alpha",
+        C::Rgb16 => "16-bit colour",
+        C::Rgba16 => "16-bit colour with alpha",
+        C::Rgb32F => "32-bit float colour",
+        C::Rgba32F => "32-bit float colour with alpha",
+        _ => "an unusual pixel type",
+    };
+    format!("{words} ({c:?})")
 }
 
 #[cfg(test)]

@@ -2,6 +2,8 @@
 
 use std::path::PathBuf;
 
+use crate::ros::RosMode;
+
 /// Why a map could not be loaded or built.
 ///
 /// Every variant names the file involved (where there is one) and reads as a sentence a
@@ -123,6 +125,37 @@ pub enum MapError {
         path: PathBuf,
         /// What is wrong.
         reason: String,
+    },
+    /// A ROS map YAML loaded as a cost map ([`CostMap::load`](crate::CostMap::load)) has
+    /// another `mode` than `raw` (no `mode` at all is map_server's default, trinary).
+    #[error(
+        "the cost map YAML {} has mode `{mode}`{}: a cost map YAML needs `mode: raw` (the pixel value is the cost)",
+        path.display(),
+        if *mode == RosMode::Trinary { " (map_server's default when there is no `mode`)" } else { "" }
+    )]
+    CostMapMode {
+        /// The YAML file.
+        path: PathBuf,
+        /// Its mode.
+        mode: RosMode,
+    },
+    /// A cost map is not the size of the map it goes with
+    /// ([`CostMap::check_same_size`](crate::CostMap::check_same_size)).
+    #[error(
+        "the cost map {} is {width} x {height} cells, the map {map_width} x {map_height}: they must be the same size",
+        path.display()
+    )]
+    CostMapSize {
+        /// The cost map's file.
+        path: PathBuf,
+        /// The cost map's width in cells.
+        width: usize,
+        /// The cost map's height in cells.
+        height: usize,
+        /// The map's width in cells.
+        map_width: usize,
+        /// The map's height in cells.
+        map_height: usize,
     },
     /// A threshold is outside its valid range.
     #[error("invalid threshold {name} = {value}: {expected}")]

@@ -70,6 +70,26 @@ impl OccupancyGrid {
         })
     }
 
+    /// A grid from parts that [`OccupancyGrid::new`] accepted before (those of a cost map,
+    /// checked the same way), without checking them again: the cell limit may have been
+    /// lowered since, and the grid is no larger than what is already in memory.
+    pub(crate) fn from_checked_parts(
+        width: usize,
+        height: usize,
+        cells: Vec<bool>,
+        resolution: f64,
+        origin: [f64; 2],
+    ) -> Self {
+        debug_assert_eq!(cells.len(), width * height);
+        Self {
+            width,
+            height,
+            cells,
+            resolution,
+            origin,
+        }
+    }
+
     /// Width in cells.
     pub fn width(&self) -> usize {
         self.width

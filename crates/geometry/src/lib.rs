@@ -84,7 +84,7 @@ pub use polygon::{
 pub use query::Clearance;
 pub use reach::EndpointError;
 pub use regions::FreeRegions;
-pub use ros::{parse_ros_yaml, RosMapMeta};
+pub use ros::{parse_ros_yaml, RosMapMeta, RosMode};
 pub use world::{MapStats, ObstacleMap};
 
 /// Re-export of the parry2d crate used for the pieces and the BVH.

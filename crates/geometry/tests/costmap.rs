@@ -2,7 +2,9 @@
 //! cell, and the line integral by clipping the segment against every cell's square.
 
 use imoabc_geometry::costmap::{INSCRIBED, LETHAL};
-use imoabc_geometry::{CostMap, Inflation, MapError, ObstacleMap, Point};
+use std::path::{Path, PathBuf};
+
+use imoabc_geometry::{CostMap, Inflation, MapError, ObstacleMap, OccupancyGrid, Point, RosMode};
 
 mod common;
 use common::Rng;
@@ -210,4 +212,257 @@ fn bad_cost_maps_and_parameters_are_refused_by_name() {
         "{e}"
     );
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A fresh, empty folder of this process for the test `name`.
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("imoabc-costmap-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Writes `img` as a PNG at `path`.
+fn write_png(img: image::DynamicImage, path: &Path) {
+    img.save_with_format(path, image::ImageFormat::Png).unwrap();
+}
+
+/// The cells of the 3 x 2 cost map of the YAML tests, rows top first.
+const CELLS: [u8; 6] = [0, 100, 252, 253, 254, 255];
+
+/// A folder with the 8-bit grey `img/c.png` of [`CELLS`] and `c.yaml` naming it: the
+/// YAML text is `image: img/c.png` and then `rest`.
+fn yaml_dir(name: &str, rest: &str) -> (PathBuf, PathBuf) {
+    let dir = tmp(name);
+    std::fs::create_dir_all(dir.join("img")).unwrap();
+    let grey = image::GrayImage::from_raw(3, 2, CELLS.to_vec()).unwrap();
+    write_png(
+        image::DynamicImage::ImageLuma8(grey),
+        &dir.join("img/c.png"),
+    );
+    let yaml = dir.join("c.yaml");
+    std::fs::write(&yaml, format!("image: img/c.png\n{rest}")).unwrap();
+    (dir, yaml)
+}
+
+const PLACED: &str = "resolution: 0.05\norigin: [-1, 2, 0]\n";
+
+#[test]
+fn a_raw_yaml_places_its_image_and_keeps_the_values_as_costs() {
+    let (dir, yaml) = yaml_dir("raw", &format!("{PLACED}mode: raw\nnegate: 1\n"));
+    let cm = CostMap::load(&yaml).unwrap();
+    assert_eq!((cm.width(), cm.height()), (3, 2));
+    assert_eq!(cm.resolution(), 0.05);
+    assert_eq!(cm.origin(), [-1.0, 2.0]);
+    // The values as they are (negate plays no part in raw mode).
+    assert_eq!(cm.cells(), &CELLS);
+    // The bottom row (253, 254, 255) starts at y = 2, the top row (0, 100, 252) at 2.05;
+    // the columns at x = -1, -0.95, -0.9, and the map ends at x = -0.85, y = 2.1.
+    let at = |x: f64, y: f64| cm.cost_at(Point::new(x, y));
+    assert_eq!(at(-0.975, 2.025), Some(253));
+    assert_eq!(at(-0.925, 2.025), Some(254));
+    assert_eq!(at(-0.875, 2.025), Some(255));
+    assert_eq!(at(-0.975, 2.075), Some(0));
+    assert_eq!(at(-0.925, 2.075), Some(100));
+    assert_eq!(at(-0.86, 2.09), Some(252));
+    assert_eq!(at(-1.01, 2.025), None);
+    assert_eq!(at(-0.975, 1.99), None);
+    assert_eq!(at(-0.84, 2.075), None);
+    assert_eq!(at(-0.975, 2.11), None);
+    // Across the top row, 0.15 long: 0.05 · (0 + 100 + 252).
+    let s = cm.segment_integral(Point::new(-1.0, 2.075), Point::new(-0.85, 2.075));
+    assert!((s - 0.05 * 352.0).abs() < 1e-9, "{s}");
+    // The obstacle grid: 253 and above, at the same placement.
+    let grid = cm.obstacle_grid();
+    assert_eq!((grid.width(), grid.height()), (3, 2));
+    assert_eq!((grid.resolution(), grid.origin()), (0.05, [-1.0, 2.0]));
+    assert_eq!(grid.cells(), &[false, false, false, true, true, true]);
+    // A `.yml` file too, and the image found beside the YAML whatever the working folder.
+    let yml = dir.join("c.yml");
+    std::fs::copy(&yaml, &yml).unwrap();
+    assert_eq!(CostMap::load(&yml).unwrap(), cm);
+    // As an occupancy map the same YAML is Nav2's raw occupancy: 0 free, 100 occupied,
+    // 252-255 unknown (an obstacle by default).
+    let map = ObstacleMap::load(&yaml).unwrap();
+    let occ = map.occupancy().unwrap();
+    assert_eq!((occ.resolution(), occ.origin()), (0.05, [-1.0, 2.0]));
+    assert_eq!(occ.cells(), &[false, true, true, true, true, true]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_cost_map_yaml_of_another_mode_is_refused_naming_the_mode() {
+    for (name, mode_line, mode, default_note) in [
+        ("trinary", "mode: trinary\n", RosMode::Trinary, true),
+        ("scale", "mode: scale\n", RosMode::Scale, false),
+        ("none", "", RosMode::Trinary, true),
+    ] {
+        let (dir, yaml) = yaml_dir(&format!("mode-{name}"), &format!("{PLACED}{mode_line}"));
+        let e = CostMap::load(&yaml).unwrap_err();
+        assert!(
+            matches!(&e, MapError::CostMapMode { path, mode: m } if *path == yaml && *m == mode),
+            "{e:?}"
+        );
+        let text = e.to_string();
+        assert!(
+            text.contains(&format!("the cost map YAML {}", yaml.display()))
+                && text.contains(&format!("has mode `{mode}`"))
+                && text.contains("a cost map YAML needs `mode: raw`"),
+            "{text}"
+        );
+        assert_eq!(
+            text.contains("default when there is no `mode`"),
+            default_note,
+            "{text}"
+        );
+        // The same YAML is an occupancy map.
+        assert!(ObstacleMap::load(&yaml).is_ok());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+    // A mode map_server does not have is the parser's error, which lists the modes.
+    let (dir, yaml) = yaml_dir("mode-bogus", &format!("{PLACED}mode: cost\n"));
+    let e = CostMap::load(&yaml).unwrap_err();
+    assert!(matches!(e, MapError::UnsupportedRos { .. }), "{e:?}");
+    assert!(
+        e.to_string().contains("mode `cost`") && e.to_string().contains("`raw`"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn sixteen_bit_and_colour_pngs_are_no_cost_maps() {
+    let dir = tmp("png-kinds");
+    let l16 = image::ImageBuffer::<image::Luma<u16>, _>::from_raw(2, 1, vec![7u16, 254]).unwrap();
+    write_png(image::DynamicImage::ImageLuma16(l16), &dir.join("l16.png"));
+    let rgb = image::RgbImage::from_raw(2, 1, vec![7, 7, 7, 254, 254, 254]).unwrap();
+    write_png(image::DynamicImage::ImageRgb8(rgb), &dir.join("rgb.png"));
+    let la = image::GrayAlphaImage::from_raw(2, 1, vec![7, 255, 254, 255]).unwrap();
+    write_png(image::DynamicImage::ImageLumaA8(la), &dir.join("la.png"));
+    let grey = image::GrayImage::from_raw(2, 1, vec![7, 254]).unwrap();
+    write_png(image::DynamicImage::ImageLuma8(grey), &dir.join("grey.png"));
+    assert_eq!(
+        CostMap::load(dir.join("grey.png")).unwrap().cells(),
+        &[7, 254]
+    );
+    for (file, words) in [
+        ("l16.png", "16-bit grey (L16)"),
+        ("rgb.png", "8-bit colour (Rgb8)"),
+        ("la.png", "8-bit grey with alpha (La8)"),
+    ] {
+        let image = dir.join(file);
+        // Loaded directly and through a raw YAML, which the message then names too.
+        let yaml = dir.join(format!("{file}.yaml"));
+        std::fs::write(&yaml, format!("image: {file}\n{PLACED}mode: raw\n")).unwrap();
+        for (source, via_yaml) in [(&image, false), (&yaml, true)] {
+            let e = CostMap::load(source).unwrap_err();
+            assert!(
+                matches!(&e, MapError::BadCostMap { path, .. } if *path == image),
+                "{e:?}"
+            );
+            let text = e.to_string();
+            assert!(
+                text.contains(&image.display().to_string())
+                    && text.contains("a cost map is an 8-bit grey image")
+                    && text.contains(&format!("this one is {words}")),
+                "{text}"
+            );
+            assert_eq!(
+                text.contains(&format!("cost map YAML {}", yaml.display())),
+                via_yaml,
+                "{text}"
+            );
+        }
+    }
+    // A PGM of another maxval than 255 would be rescaled: refused.
+    std::fs::write(dir.join("m100.pgm"), b"P5\n2 1\n100\n\x07\x64").unwrap();
+    let e = CostMap::load(dir.join("m100.pgm")).unwrap_err().to_string();
+    assert!(e.contains("maxval 100") && e.contains("8-bit grey"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_cost_map_yaml_is_checked_like_a_map_yaml() {
+    let check = |name: &str, rest: &str, want: &dyn Fn(&MapError) -> bool, words: &[&str]| {
+        let (dir, yaml) = yaml_dir(name, rest);
+        let e = CostMap::load(&yaml).unwrap_err();
+        let text = e.to_string();
+        assert!(want(&e), "{name}: {e:?}");
+        for w in words {
+            assert!(text.contains(w), "{name}: {text}");
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    };
+    // An unknown key, by name, with the keys allowed.
+    check(
+        "unknown-key",
+        &format!("{PLACED}mode: raw\ncost_scale: 2\n"),
+        &|e| matches!(e, MapError::Yaml { .. }),
+        &["unknown key `cost_scale`", "`mode`", "`resolution`"],
+    );
+    check(
+        "bad-resolution",
+        "resolution: 0\norigin: [-1, 2, 0]\nmode: raw\n",
+        &|e| matches!(e, MapError::BadResolution { value } if *value == 0.0),
+        &["resolution 0"],
+    );
+    check(
+        "bad-origin",
+        "resolution: 0.05\norigin: [-1, .nan, 0]\nmode: raw\n",
+        &|e| matches!(e, MapError::BadOrigin { .. }),
+        &["map origin"],
+    );
+    check(
+        "yaw",
+        "resolution: 0.05\norigin: [-1, 2, 0.5]\nmode: raw\n",
+        &|e| matches!(e, MapError::UnsupportedRos { .. }),
+        &["yaw = 0.5"],
+    );
+    check(
+        "no-resolution",
+        "origin: [-1, 2, 0]\nmode: raw\n",
+        &|e| matches!(e, MapError::Yaml { .. }),
+        &["missing `resolution`"],
+    );
+    // A missing image: the YAML and the image it names (relative to the YAML's folder).
+    let dir = tmp("missing-image");
+    let yaml = dir.join("c.yaml");
+    std::fs::write(&yaml, format!("image: gone.png\n{PLACED}mode: raw\n")).unwrap();
+    let e = CostMap::load(&yaml).unwrap_err();
+    assert!(
+        matches!(&e, MapError::MissingRosImage { yaml: y, image } if *y == yaml && *image == dir.join("gone.png")),
+        "{e:?}"
+    );
+    assert!(CostMap::load(dir.join("none.yaml"))
+        .unwrap_err()
+        .to_string()
+        .contains("not found"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_cost_map_of_another_size_than_the_map_is_refused() {
+    let cm = CostMap::new(3, 2, CELLS.to_vec(), 1.0, [0.0, 0.0]).unwrap();
+    let same = OccupancyGrid::new(3, 2, vec![false; 6], 0.5, [4.0, 4.0]).unwrap();
+    assert!(cm.check_same_size(&same, "c.yaml").is_ok());
+    for (w, h) in [(2, 3), (3, 3), (4, 2)] {
+        let grid = OccupancyGrid::new(w, h, vec![false; w * h], 1.0, [0.0, 0.0]).unwrap();
+        let e = cm
+            .check_same_size(&grid, Path::new("maps/c.yaml"))
+            .unwrap_err();
+        assert!(
+            matches!(
+                e,
+                MapError::CostMapSize { width: 3, height: 2, map_width, map_height, .. }
+                    if (map_width, map_height) == (w, h)
+            ),
+            "{e:?}"
+        );
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "the cost map maps/c.yaml is 3 x 2 cells, the map {w} x {h}: they must be the same size"
+            )
+        );
+    }
 }
