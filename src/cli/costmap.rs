@@ -2,15 +2,15 @@
 //! Nav2's inflation of the map.
 
 use super::CliError;
-use imoabc::geometry::{CostMap, Inflation, ObstacleMap};
+use imoabc::geometry::{map_kind, CostMap, Inflation, MapKind, ObstacleMap};
 use std::path::PathBuf;
 
 /// Where the cost map comes from.
 #[derive(clap::Args, Debug, Clone)]
 pub struct CostMapArgs {
     /// The cost map: an 8-bit grey PGM/PNG whose pixel value is the cost (Nav2's: 253 and
-    /// above not traversable), of the map's size; else it is derived from the map by
-    /// Nav2's inflation.
+    /// above not traversable), or a ROS map_server YAML with `mode: raw`, of the map's
+    /// size; else it is derived from the map by Nav2's inflation.
     #[arg(long)]
     pub costmap: Option<PathBuf>,
     /// The robot's radius for the derived cost map (world units).
@@ -34,27 +34,33 @@ impl CostMapArgs {
         }
     }
 
-    /// The cost map of `map`: the `--costmap` file placed on the map's grid (same size
-    /// required), or the map's inflation.
+    /// The cost map of `map`: the `--costmap` file (same size required; an image is placed
+    /// on the map's grid, a raw-mode YAML keeps its own resolution and origin, which must
+    /// then be the map's), or the map's inflation.
     pub fn cost_map(&self, map: &ObstacleMap) -> Result<CostMap, CliError> {
         let Some(grid) = map.occupancy() else {
             return Err("a cost map needs a raster map (image, ROS or Moving AI)".into());
         };
         match &self.costmap {
             Some(path) => {
-                let cm = CostMap::load(path)?.with_placement(grid.resolution(), grid.origin())?;
-                if (cm.width(), cm.height()) != (grid.width(), grid.height()) {
-                    return Err(format!(
-                        "the cost map {} is {} x {} cells, the map {} x {}: they must be the same size",
-                        path.display(),
-                        cm.width(),
-                        cm.height(),
-                        grid.width(),
-                        grid.height()
-                    )
-                    .into());
+                let loaded = CostMap::load(path)?;
+                loaded.check_same_size(grid, path)?;
+                if map_kind(path).is_ok_and(|k| k == MapKind::RosYaml) {
+                    if (loaded.resolution(), loaded.origin()) != (grid.resolution(), grid.origin())
+                    {
+                        return Err(format!(
+                            "the cost map {} lies at resolution {} origin {:?}, the map at {} {:?}: they must match",
+                            path.display(),
+                            loaded.resolution(),
+                            loaded.origin(),
+                            grid.resolution(),
+                            grid.origin()
+                        )
+                        .into());
+                    }
+                    return Ok(loaded);
                 }
-                Ok(cm)
+                Ok(loaded.with_placement(grid.resolution(), grid.origin())?)
             }
             None => Ok(CostMap::inflate(grid, &self.inflation())?),
         }

@@ -11,6 +11,7 @@
 //! counts as an obstacle pixel here, so the outside is interior, and so are the edges and
 //! corners a border pixel shares with it. Distances are to the grid's own pixels only.
 
+use crate::costmap::CostMap;
 use crate::grid::OccupancyGrid;
 use crate::Point;
 
@@ -315,4 +316,56 @@ fn squares_distance(squares: impl Iterator<Item = (Point, Point)>, a: Point, b: 
         }
     }
     best
+}
+
+/// The exact line integral of `cm`'s cell cost along segment `ab`, by clipping it against
+/// every cell's closed square (no grid walk, unlike [`CostMap::segment_integral`]): a piece
+/// of positive length inside a square counts the cell's cost, halved when the piece runs
+/// along the square's edge and a neighbour shares that edge (so the two cells beside an
+/// edge each count half).
+pub fn cost_integral(cm: &CostMap, a: Point, b: Point) -> f64 {
+    let (w, h, res, o) = (cm.width(), cm.height(), cm.resolution(), cm.origin());
+    let len = (b - a).norm();
+    let mut sum = 0.0;
+    for row in 0..h {
+        for col in 0..w {
+            let (x0, y0) = (o[0] + col as f64 * res, o[1] + (h - 1 - row) as f64 * res);
+            let (x1, y1) = (x0 + res, y0 + res);
+            let (mut lo, mut hi) = (0.0f64, 1.0f64);
+            let mut on_edge_line = false;
+            let mut inside = true;
+            for (p, d, mn, mx) in [(a.x, b.x - a.x, x0, x1), (a.y, b.y - a.y, y0, y1)] {
+                if d == 0.0 {
+                    if p < mn || p > mx {
+                        inside = false;
+                    }
+                    on_edge_line |= p == mn || p == mx;
+                } else {
+                    let (t0, t1) = ((mn - p) / d, (mx - p) / d);
+                    lo = lo.max(t0.min(t1));
+                    hi = hi.min(t0.max(t1));
+                }
+            }
+            if !inside || hi <= lo {
+                continue;
+            }
+            let cost = f64::from(cm.cells()[row * w + col]);
+            // Along an edge: half, unless the map ends there (no neighbour shares it).
+            let shared = if on_edge_line {
+                let vertical = b.x == a.x;
+                let at_min = if vertical { a.x == x0 } else { a.y == y0 };
+                let (ncol, nrow) = match (vertical, at_min) {
+                    (true, true) => (col as i64 - 1, row as i64),
+                    (true, false) => (col as i64 + 1, row as i64),
+                    (false, true) => (col as i64, row as i64 + 1),
+                    (false, false) => (col as i64, row as i64 - 1),
+                };
+                ncol >= 0 && nrow >= 0 && ncol < w as i64 && nrow < h as i64
+            } else {
+                false
+            };
+            sum += (hi - lo) * len * cost * if shared { 0.5 } else { 1.0 };
+        }
+    }
+    sum
 }

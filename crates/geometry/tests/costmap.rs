@@ -8,6 +8,7 @@ use imoabc_geometry::{CostMap, Inflation, MapError, ObstacleMap, OccupancyGrid, 
 
 mod common;
 use common::Rng;
+use imoabc_geometry::raster_reference::cost_integral;
 
 /// A random mask (row 0 the top row) of about `density` obstacles.
 fn mask(rng: &mut Rng, w: usize, h: usize, density: f64) -> Vec<bool> {
@@ -76,56 +77,6 @@ fn inflation_equals_the_formula_on_brute_force_distances() {
     }
 }
 
-/// The integral by clipping against every cell's closed square: a piece of positive length
-/// inside a square counts the cell's cost, halved when the piece runs along the square's
-/// edge and a neighbour shares that edge (so the two cells beside an edge each count half).
-fn clipped_integral(cm: &CostMap, a: Point, b: Point) -> f64 {
-    let (w, h, res, o) = (cm.width(), cm.height(), cm.resolution(), cm.origin());
-    let len = (b - a).norm();
-    let mut sum = 0.0;
-    for row in 0..h {
-        for col in 0..w {
-            let (x0, y0) = (o[0] + col as f64 * res, o[1] + (h - 1 - row) as f64 * res);
-            let (x1, y1) = (x0 + res, y0 + res);
-            let (mut lo, mut hi) = (0.0f64, 1.0f64);
-            let mut on_edge_line = false;
-            let mut inside = true;
-            for (p, d, mn, mx) in [(a.x, b.x - a.x, x0, x1), (a.y, b.y - a.y, y0, y1)] {
-                if d == 0.0 {
-                    if p < mn || p > mx {
-                        inside = false;
-                    }
-                    on_edge_line |= p == mn || p == mx;
-                } else {
-                    let (t0, t1) = ((mn - p) / d, (mx - p) / d);
-                    lo = lo.max(t0.min(t1));
-                    hi = hi.min(t0.max(t1));
-                }
-            }
-            if !inside || hi <= lo {
-                continue;
-            }
-            let cost = f64::from(cm.cells()[row * w + col]);
-            // Along an edge: half, unless the map ends there (no neighbour shares it).
-            let shared = if on_edge_line {
-                let vertical = b.x == a.x;
-                let at_min = if vertical { a.x == x0 } else { a.y == y0 };
-                let (ncol, nrow) = match (vertical, at_min) {
-                    (true, true) => (col as i64 - 1, row as i64),
-                    (true, false) => (col as i64 + 1, row as i64),
-                    (false, true) => (col as i64, row as i64 + 1),
-                    (false, false) => (col as i64, row as i64 - 1),
-                };
-                ncol >= 0 && nrow >= 0 && ncol < w as i64 && nrow < h as i64
-            } else {
-                false
-            };
-            sum += (hi - lo) * len * cost * if shared { 0.5 } else { 1.0 };
-        }
-    }
-    sum
-}
-
 #[test]
 fn integrals_equal_the_clipping_on_random_segments() {
     let mut rng = Rng(11);
@@ -159,7 +110,7 @@ fn integrals_equal_the_clipping_on_random_segments() {
             }
             on_lines += usize::from(lattice && (a.x == b.x || a.y == b.y));
             let got = cm.segment_integral(a, b);
-            let want = clipped_integral(&cm, a, b);
+            let want = cost_integral(&cm, a, b);
             assert!(
                 (got - want).abs() <= 1e-9 * (1.0 + want.abs()),
                 "{a} -> {b}: {got} vs {want}"

@@ -28,18 +28,37 @@ pub struct CostMap {
 #[pymethods]
 impl CostMap {
     /// Loads an 8-bit grey PGM or PNG whose pixel value is the cost, placed at
-    /// `resolution` (default 1) and `origin` (default (0, 0)). Raises FileNotFoundError
-    /// for a missing file and ValueError for a colour or 16-bit image.
+    /// `resolution` (default 1) and `origin` (default (0, 0)), or a ROS map_server YAML with
+    /// `mode: raw` (which gives its own resolution and origin). Raises FileNotFoundError
+    /// for a missing file and ValueError for a colour or 16-bit image or a YAML of another
+    /// mode.
     #[staticmethod]
-    #[pyo3(signature = (path, *, resolution = 1.0, origin = None))]
-    fn load(path: PathBuf, resolution: f64, origin: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
-        let origin = match origin.filter(|o| !o.is_none()) {
-            Some(o) => arrays::point(o, "origin")?,
-            None => [0.0, 0.0],
+    #[pyo3(signature = (path, *, resolution = None, origin = None))]
+    fn load(
+        path: PathBuf,
+        resolution: Option<f64>,
+        origin: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let origin = origin
+            .filter(|o| !o.is_none())
+            .map(|o| arrays::point(o, "origin"))
+            .transpose()?;
+        let yaml = imoabc::geometry::map_kind(&path)
+            .is_ok_and(|k| k == imoabc::geometry::MapKind::RosYaml);
+        if yaml && (resolution.is_some() || origin.is_some()) {
+            return Err(PyValueError::new_err(format!(
+                "{}: a cost map YAML gives its own resolution and origin; do not pass them",
+                path.display()
+            )));
+        }
+        let loaded = RustCostMap::load(&path).map_err(map_error)?;
+        let inner = if yaml {
+            loaded
+        } else {
+            loaded
+                .with_placement(resolution.unwrap_or(1.0), origin.unwrap_or([0.0, 0.0]))
+                .map_err(map_error)?
         };
-        let inner = RustCostMap::load(&path)
-            .and_then(|c| c.with_placement(resolution, origin))
-            .map_err(map_error)?;
         Ok(Self {
             inner: Arc::new(inner),
         })

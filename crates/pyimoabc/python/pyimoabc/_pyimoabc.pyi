@@ -177,7 +177,7 @@ class CostMap:
 
     @staticmethod
     def load(
-        path: Union[str, os.PathLike[str]], *, resolution: float = 1.0, origin: Optional[_Floats] = None
+        path: Union[str, os.PathLike[str]], *, resolution: Optional[float] = None, origin: Optional[_Floats] = None
     ) -> CostMap: ...
     @staticmethod
     def inflate(
