@@ -10,6 +10,7 @@
 //! assert!(best.length < 20.0 * 2f64.sqrt() * 1.01);
 //! ```
 
+mod cost_guides;
 mod encoding;
 pub mod guides;
 pub mod polish;
@@ -470,13 +471,37 @@ impl<'m, 'o> Planner<'m, 'o> {
                 "threads must be at least 1".into(),
             ));
         }
+        let objectives = match (&self.objectives, self.algorithm.is_multi_objective()) {
+            (None, true) => ObjectiveSet::length_safety(),
+            (None, false) => ObjectiveSet::length_only(),
+            (Some(o), multi) if multi || o.len() == 1 => o.clone(),
+            (Some(o), _) => {
+                return Err(PlanError::InvalidSetting(format!(
+                    "{} optimises one objective: objectives '{o}' need a multi-objective algorithm",
+                    self.algorithm
+                )))
+            }
+        };
+        for o in objectives.iter() {
+            o.check(self.map).map_err(|message| PlanError::Objective {
+                name: o.name().to_string(),
+                message,
+            })?;
+        }
         let decoder = if self.encoding == Encoding::Guided {
             let graph = crate::roadmap::VisibilityGraph::new(self.map);
             let found = find_guides(&graph, start, goal, GUIDE_LEVELS);
             let b = self.map.bounds();
             let max_offset = (2.0 * found.bottleneck).max(0.02 * (b.max - b.min).norm());
-            let polylines: Vec<&[Point]> =
+            let mut polylines: Vec<&[Point]> =
                 found.guides.iter().map(|g| g.points.as_slice()).collect();
+            // Objectives that integrate a cost map get the grid's weighted-sum routes too.
+            let cost_routes: Vec<Vec<Point>> = objectives
+                .iter()
+                .find_map(|o| o.cost_map())
+                .map(|costs| cost_guides::cost_guides(self.map, costs, start, goal))
+                .unwrap_or_default();
+            polylines.extend(cost_routes.iter().map(Vec::as_slice));
             Decoder::guided(start, goal, &polylines, self.waypoints, max_offset)
         } else {
             Decoder::new(
@@ -497,23 +522,6 @@ impl<'m, 'o> Planner<'m, 'o> {
             return Err(PlanError::InvalidSetting(
                 "max evaluations must be at least 1".into(),
             ));
-        }
-        let objectives = match (&self.objectives, self.algorithm.is_multi_objective()) {
-            (None, true) => ObjectiveSet::length_safety(),
-            (None, false) => ObjectiveSet::length_only(),
-            (Some(o), multi) if multi || o.len() == 1 => o.clone(),
-            (Some(o), _) => {
-                return Err(PlanError::InvalidSetting(format!(
-                    "{} optimises one objective: objectives '{o}' need a multi-objective algorithm",
-                    self.algorithm
-                )))
-            }
-        };
-        for o in objectives.iter() {
-            o.check(self.map).map_err(|message| PlanError::Objective {
-                name: o.name().to_string(),
-                message,
-            })?;
         }
         Ok(
             PathProblem::new(self.map, decoder, self.safe_distance, objectives)

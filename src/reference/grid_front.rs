@@ -37,19 +37,8 @@ pub struct GridFrontPoint {
     pub waypoints: Vec<[f64; 2]>,
 }
 
-/// The 8 moves: (dx, dy, diagonal).
-const MOVES: [(i64, i64, bool); 8] = [
-    (1, 0, false),
-    (-1, 0, false),
-    (0, 1, false),
-    (0, -1, false),
-    (1, 1, true),
-    (1, -1, true),
-    (-1, 1, true),
-    (-1, -1, true),
-];
-
-/// The traversable grid of a cost map, bottom-up, with its moves' costs.
+/// The traversable grid of a cost map, bottom-up, with its moves' costs
+/// ([`CostMap::grid_moves`]).
 struct Grid<'c> {
     map: &'c CostMap,
     w: i64,
@@ -65,25 +54,8 @@ impl Grid<'_> {
     }
 
     /// The moves out of cell `k` (bottom-up index): (neighbour, length, cost).
-    fn moves(&self, k: usize, mut f: impl FnMut(usize, f64, f64)) {
-        let (x, y) = (k as i64 % self.w, k as i64 / self.w);
-        let Some(ck) = self.cost(x, y) else { return };
-        let res = self.map.resolution();
-        for (dx, dy, diagonal) in MOVES {
-            let (nx, ny) = (x + dx, y + dy);
-            let Some(cn) = self.cost(nx, ny) else {
-                continue;
-            };
-            if diagonal && (self.cost(x + dx, y).is_none() || self.cost(x, y + dy).is_none()) {
-                continue;
-            }
-            let len = if diagonal {
-                std::f64::consts::SQRT_2
-            } else {
-                1.0
-            } * res;
-            f((ny * self.w + nx) as usize, len, 0.5 * len * (ck + cn));
-        }
+    fn moves(&self, k: usize, f: impl FnMut(usize, f64, f64)) {
+        self.map.grid_moves(k, f);
     }
 
     /// Single-objective Dijkstra from `goal` on objective `which` (0 length, 1 cost): the
@@ -110,9 +82,8 @@ impl Grid<'_> {
     }
 
     fn centre(&self, k: usize) -> [f64; 2] {
-        let (x, y) = (k as i64 % self.w, k as i64 / self.w);
-        let (res, o) = (self.map.resolution(), self.map.origin());
-        [o[0] + (x as f64 + 0.5) * res, o[1] + (y as f64 + 0.5) * res]
+        let c = self.map.grid_centre(k);
+        [c.x, c.y]
     }
 }
 

@@ -246,6 +246,64 @@ impl CostMap {
         self.cost(cx, cy)
     }
 
+    /// The moves of the 8-connected grid out of bottom-up cell `k` (`k = cy·width + cx`):
+    /// `f(neighbour, length, cost)` for each neighbour of cost below [`INSCRIBED`] (from a
+    /// cell of cost below it), a diagonal only when both orthogonal neighbours are
+    /// traversable too. A move's length is 1 or √2 cells (times the resolution), its cost
+    /// the exact line integral between the two cell centres, `½·length·(c_a + c_b)` (half
+    /// of the move lies in each cell; a diagonal crosses the shared corner only).
+    pub fn grid_moves(&self, k: usize, mut f: impl FnMut(usize, f64, f64)) {
+        const MOVES: [(i64, i64, bool); 8] = [
+            (1, 0, false),
+            (-1, 0, false),
+            (0, 1, false),
+            (0, -1, false),
+            (1, 1, true),
+            (1, -1, true),
+            (-1, 1, true),
+            (-1, -1, true),
+        ];
+        let w = self.width as i64;
+        let (x, y) = (k as i64 % w, k as i64 / w);
+        let traversable =
+            |x: i64, y: i64| self.cost(x, y).filter(|&c| c < INSCRIBED).map(f64::from);
+        let Some(ck) = traversable(x, y) else { return };
+        for (dx, dy, diagonal) in MOVES {
+            let Some(cn) = traversable(x + dx, y + dy) else {
+                continue;
+            };
+            if diagonal && (traversable(x + dx, y).is_none() || traversable(x, y + dy).is_none()) {
+                continue;
+            }
+            let len = if diagonal {
+                std::f64::consts::SQRT_2
+            } else {
+                1.0
+            } * self.resolution;
+            f(((y + dy) * w + x + dx) as usize, len, 0.5 * len * (ck + cn));
+        }
+    }
+
+    /// The world centre of bottom-up cell `k` (`k = cy·width + cx`).
+    pub fn grid_centre(&self, k: usize) -> Point {
+        let (x, y) = (k % self.width, k / self.width);
+        Point::new(
+            self.origin[0] + (x as f64 + 0.5) * self.resolution,
+            self.origin[1] + (y as f64 + 0.5) * self.resolution,
+        )
+    }
+
+    /// The bottom-up index of the cell holding `p` (see [`cost_at`](Self::cost_at)), `None`
+    /// outside the map.
+    pub fn grid_cell(&self, p: Point) -> Option<usize> {
+        let u = (p.x - self.origin[0]) / self.resolution;
+        let v = (p.y - self.origin[1]) / self.resolution;
+        let cx = if u == self.width as f64 { u - 1.0 } else { u }.floor();
+        let cy = if v == self.height as f64 { v - 1.0 } else { v }.floor();
+        (cx >= 0.0 && cy >= 0.0 && cx < self.width as f64 && cy < self.height as f64)
+            .then(|| cy as usize * self.width + cx as usize)
+    }
+
     /// The cells of [`INSCRIBED`] cost and above: not traversable, obstacles for collision
     /// (row-major, row 0 the top row, like [`OccupancyGrid::cells`]).
     pub fn obstacle_mask(&self) -> Vec<bool> {

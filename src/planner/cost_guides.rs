@@ -1,0 +1,285 @@
+//! Guides that see a cost map (ARCHITECTURE.md, "Objectives"): the supported points of
+//! the (length, cost) front of the 8-connected grid, found as weighted-sum shortest paths
+//! by dichotomic search over the weights (Aneja and Nair, "Bicriteria transportation
+//! problem", Management Science 1979), each then made any-angle by shortcuts that never
+//! raise its own weighted sum (the cost of a shortcut is its exact line integral).
+//!
+//! This is the planner's own search; the exact grid front (`reference::grid_front`, BOA*)
+//! stays an independent yardstick that the planner never calls.
+
+use imoabc_geometry::{CostMap, ObstacleMap, Point};
+use rayon::prelude::*;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+/// The most weighted-sum searches a plan spends on guides.
+pub const MAX_SEARCHES: usize = 24;
+
+/// A shortcut search from one waypoint gives up after this many grid steps that do not
+/// give a valid shortcut in a row.
+const PATIENCE: usize = 12;
+
+/// A weighted-sum shortest path of the grid: its cells and its (length, cost).
+#[derive(Clone, Debug)]
+struct GridPath {
+    cells: Vec<usize>,
+    length: f64,
+    cost: f64,
+    /// The weights it is shortest for: (length weight, cost weight).
+    weights: (f64, f64),
+}
+
+/// A min-heap entry: smallest key first, then index.
+#[derive(PartialEq)]
+struct MinKey(f64, usize);
+impl Eq for MinKey {}
+impl Ord for MinKey {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
+    }
+}
+impl PartialOrd for MinKey {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+/// The shortest path of `wl·length + wc·cost` from cell `from` to cell `to` (ties broken
+/// by the smaller cell index, so the path is a function of its inputs), `None` when `to`
+/// cannot be reached.
+fn weighted_path(costs: &CostMap, from: usize, to: usize, wl: f64, wc: f64) -> Option<GridPath> {
+    let n = costs.width() * costs.height();
+    let mut dist = vec![f64::INFINITY; n];
+    let mut parent = vec![usize::MAX; n];
+    let mut heap = BinaryHeap::new();
+    dist[from] = 0.0;
+    heap.push(MinKey(0.0, from));
+    while let Some(MinKey(d, k)) = heap.pop() {
+        if d > dist[k] {
+            continue;
+        }
+        if k == to {
+            break;
+        }
+        costs.grid_moves(k, |m, len, cost| {
+            let nd = d + wl * len + wc * cost;
+            if nd < dist[m] {
+                dist[m] = nd;
+                parent[m] = k;
+                heap.push(MinKey(nd, m));
+            }
+        });
+    }
+    if dist[to] == f64::INFINITY {
+        return None;
+    }
+    let mut cells = vec![to];
+    while let Some(&k) = cells.last() {
+        if k == from {
+            break;
+        }
+        cells.push(parent[k]);
+    }
+    cells.reverse();
+    let (mut length, mut cost) = (0.0, 0.0);
+    for w in cells.windows(2) {
+        costs.grid_moves(w[0], |m, len, c| {
+            if m == w[1] {
+                length += len;
+                cost += c;
+            }
+        });
+    }
+    Some(GridPath {
+        cells,
+        length,
+        cost,
+        weights: (wl, wc),
+    })
+}
+
+/// The supported points of the grid's (length, cost) front between cells `from` and `to`,
+/// by increasing length: the two lexicographic extremes, then, between each pair of
+/// neighbours `a`, `b`, the shortest path for the weights `(c_a − c_b, l_b − l_a)` that
+/// make both equally good, kept when it is better than both (a new supported point).
+/// At most [`MAX_SEARCHES`] searches, run a level at a time in parallel.
+fn supported_paths(costs: &CostMap, from: usize, to: usize) -> Vec<GridPath> {
+    // A tiny weight on the other objective picks the best of the ties.
+    let tie = 1e-6;
+    let extremes: Vec<Option<GridPath>> = [(1.0, tie), (tie, 1.0)]
+        .par_iter()
+        .map(|&(wl, wc)| weighted_path(costs, from, to, wl, wc))
+        .collect();
+    let [Some(shortest), Some(cheapest)] = [extremes[0].clone(), extremes[1].clone()] else {
+        return Vec::new();
+    };
+    let mut found = vec![shortest.clone()];
+    if cheapest.cost < shortest.cost && cheapest.length > shortest.length {
+        found.push(cheapest);
+    }
+    let mut searches = 2;
+    let mut pending: Vec<(usize, usize)> = if found.len() == 2 {
+        vec![(0, 1)]
+    } else {
+        vec![]
+    };
+    while !pending.is_empty() && searches < MAX_SEARCHES {
+        pending.truncate(MAX_SEARCHES - searches);
+        searches += pending.len();
+        let results: Vec<Option<GridPath>> = pending
+            .par_iter()
+            .map(|&(a, b)| {
+                let (pa, pb) = (&found[a], &found[b]);
+                weighted_path(costs, from, to, pa.cost - pb.cost, pb.length - pa.length)
+            })
+            .collect();
+        let mut next = Vec::new();
+        for (&(a, b), result) in pending.iter().zip(results) {
+            let Some(p) = result else { continue };
+            let (pa, pb) = (&found[a], &found[b]);
+            let (wl, wc) = (pa.cost - pb.cost, pb.length - pa.length);
+            let value = wl * p.length + wc * p.cost;
+            let edge = wl * pa.length + wc * pa.cost;
+            if value < edge * (1.0 - 1e-9) {
+                let k = found.len();
+                found.push(p);
+                next.push((a, k));
+                next.push((k, b));
+            }
+        }
+        pending = next;
+    }
+    found.sort_by(|a, b| a.length.total_cmp(&b.length));
+    found
+}
+
+/// The any-angle route of grid path `path` from `start` to `goal`: from each waypoint, the
+/// farthest later cell centre reachable by a collision-free segment whose weighted sum
+/// (the path's own weights; the segment's exact cost integral) is no more than the grid
+/// path's between the two.
+fn shortcut(
+    map: &ObstacleMap,
+    costs: &CostMap,
+    path: &GridPath,
+    start: Point,
+    goal: Point,
+) -> Vec<Point> {
+    let (wl, wc) = path.weights;
+    let mut points: Vec<Point> = Vec::with_capacity(path.cells.len() + 2);
+    points.push(start);
+    points.extend(path.cells.iter().map(|&k| costs.grid_centre(k)));
+    points.push(goal);
+    points.dedup();
+    // The weighted sum along the polyline, prefix by prefix.
+    let weighted = |a: Point, b: Point| wl * (b - a).norm() + wc * costs.segment_integral(a, b);
+    let mut prefix = vec![0.0; points.len()];
+    for i in 1..points.len() {
+        prefix[i] = prefix[i - 1] + weighted(points[i - 1], points[i]);
+    }
+    let tolerance = 1e-9 * prefix[points.len() - 1].abs().max(1e-12);
+    let mut out = vec![points[0]];
+    let mut i = 0;
+    while i + 1 < points.len() {
+        let mut best = i + 1;
+        let mut misses = 0;
+        for j in i + 2..points.len() {
+            let ok = !map.segment_collides(points[i], points[j])
+                && weighted(points[i], points[j]) <= prefix[j] - prefix[i] + tolerance;
+            if ok {
+                best = j;
+                misses = 0;
+            } else {
+                misses += 1;
+                if misses > PATIENCE {
+                    break;
+                }
+            }
+        }
+        out.push(points[best]);
+        i = best;
+    }
+    out
+}
+
+/// Guides for plans with a cost objective: the any-angle forms of the supported points of
+/// the grid's (length, cost) front from `start` to `goal` (see the module docs), by
+/// increasing length, each collision-free on `map`; empty when start or goal lies in no
+/// traversable cell or none joins them.
+pub fn cost_guides(
+    map: &ObstacleMap,
+    costs: &CostMap,
+    start: Point,
+    goal: Point,
+) -> Vec<Vec<Point>> {
+    let (Some(from), Some(to)) = (costs.grid_cell(start), costs.grid_cell(goal)) else {
+        return Vec::new();
+    };
+    supported_paths(costs, from, to)
+        .par_iter()
+        .map(|p| shortcut(map, costs, p, start, goal))
+        .filter(|route| !map.polyline_collides(route))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 9 × 5 corridor whose middle row is expensive: the shortest route crosses it, the
+    /// cheapest goes round by the cheap rows.
+    fn striped() -> (CostMap, ObstacleMap) {
+        let (w, h) = (9, 5);
+        let mut cells = vec![0u8; w * h];
+        for col in 1..w - 1 {
+            cells[2 * w + col] = 200; // the middle row (row 2 from the top)
+        }
+        let costs = CostMap::new(w, h, cells, 1.0, [0.0, 0.0]).unwrap();
+        let map = ObstacleMap::from_cost_map(&costs).unwrap();
+        (costs, map)
+    }
+
+    #[test]
+    fn weighted_paths_trade_length_for_cost() {
+        let (costs, _) = striped();
+        let (from, to) = (costs.grid_cell(Point::new(4.5, 2.5)).unwrap(), 0);
+        let short = weighted_path(&costs, from, to, 1.0, 1e-6).unwrap();
+        let cheap = weighted_path(&costs, from, to, 1e-6, 1.0).unwrap();
+        assert!(short.length <= cheap.length && short.cost >= cheap.cost);
+        // From the centre of the expensive row to the corner (0, 0): the diagonal steps
+        // cost half of 200 · √2 on the first move, then nothing.
+        assert!(
+            (short.length - (2.0 * 2f64.sqrt() + 2.0)).abs() < 1e-12,
+            "{short:?}"
+        );
+        assert!((cheap.cost - 100.0).abs() < 1e-9, "{cheap:?}");
+    }
+
+    #[test]
+    fn supported_paths_are_mutually_non_dominated_and_sorted() {
+        let (costs, _) = striped();
+        let from = costs.grid_cell(Point::new(0.5, 0.5)).unwrap();
+        let to = costs.grid_cell(Point::new(8.5, 4.5)).unwrap();
+        let paths = supported_paths(&costs, from, to);
+        assert!(paths.len() >= 2, "{paths:?}");
+        for w in paths.windows(2) {
+            assert!(w[0].length < w[1].length && w[0].cost > w[1].cost, "{w:?}");
+        }
+    }
+
+    #[test]
+    fn shortcuts_never_raise_the_weighted_sum_and_stay_collision_free() {
+        let (costs, map) = striped();
+        let (start, goal) = (Point::new(0.5, 0.5), Point::new(8.5, 4.5));
+        let from = costs.grid_cell(start).unwrap();
+        let to = costs.grid_cell(goal).unwrap();
+        for p in supported_paths(&costs, from, to) {
+            let route = shortcut(&map, &costs, &p, start, goal);
+            assert!(!map.polyline_collides(&route));
+            let (wl, wc) = p.weights;
+            let length: f64 = route.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+            let value = wl * length + wc * costs.polyline_integral(&route);
+            assert!(value <= wl * p.length + wc * p.cost + 1e-9, "{route:?}");
+            assert!(route.len() < p.cells.len() + 2);
+        }
+    }
+}
