@@ -100,7 +100,8 @@ fn a_cost_plan_is_the_same_on_one_and_two_threads() {
     assert_eq!(one, two);
 }
 
-/// The integral of a cost map as a user would write it: another name, the same sum.
+/// The integral of a cost map as a user would write it: another name, the same sum, and
+/// the cost map offered to the guides.
 struct MyCost(Arc<CostMap>);
 
 impl RouteObjective for MyCost {
@@ -109,6 +110,9 @@ impl RouteObjective for MyCost {
     }
     fn evaluate(&self, route: &RouteView<'_>) -> f64 {
         self.0.polyline_integral(route.driven())
+    }
+    fn cost_map(&self) -> Option<&CostMap> {
+        Some(&self.0)
     }
 }
 

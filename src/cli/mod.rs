@@ -1,6 +1,7 @@
 //! Subcommands of the `imoabc` binary, one module each, and the helpers they share.
 
 pub mod costmap;
+pub mod costmap_experiment;
 pub mod limits;
 pub mod map;
 pub mod plan;

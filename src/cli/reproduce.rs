@@ -38,6 +38,9 @@ pub enum Experiment {
     /// Issue 13: IMOABC, MOABC and NSGA-II on (length, safety, smoothness) at equal
     /// evaluations: 3-D hypervolume, Wilcoxon p-values, projection against the exact front.
     Smooth(SmoothArgs),
+    /// (length, cost) plans on Nav2 cost maps against the exact grid front (BOA*),
+    /// one cycle, NSGA-II and MOABC at equal evaluations.
+    Costmap(super::costmap_experiment::CostmapArgs),
 }
 
 /// Arguments of `imoabc reproduce smooth`.
@@ -141,11 +144,12 @@ pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
         Experiment::Paths(a) => run_paths(a),
         Experiment::Uf(a) => run_uf(a),
         Experiment::Smooth(a) => run_smooth(a),
+        Experiment::Costmap(a) => super::costmap_experiment::run(a),
     }
 }
 
 /// The four bundled maps of the paper, decoded.
-fn bundled_maps() -> Result<Vec<ObstacleMap>, CliError> {
+pub fn bundled_maps() -> Result<Vec<ObstacleMap>, CliError> {
     BUNDLED_MAPS
         .iter()
         .map(|bytes| {

@@ -1,5 +1,6 @@
 //! The paper's experiments, reproduced.
 
+pub mod costmap;
 pub mod paths;
 pub mod smooth;
 pub mod stats;

@@ -48,6 +48,19 @@ impl PartialOrd for MinKey {
 /// by the smaller cell index, so the path is a function of its inputs), `None` when `to`
 /// cannot be reached.
 fn weighted_path(costs: &CostMap, from: usize, to: usize, wl: f64, wc: f64) -> Option<GridPath> {
+    weighted_path_avoiding(costs, from, to, wl, wc, None)
+}
+
+/// [`weighted_path`] where entering a cell marked in `avoid.0` costs `avoid.1` times the
+/// move's length more (the path's reported length and cost are the true ones).
+fn weighted_path_avoiding(
+    costs: &CostMap,
+    from: usize,
+    to: usize,
+    wl: f64,
+    wc: f64,
+    avoid: Option<(&[bool], f64)>,
+) -> Option<GridPath> {
     let n = costs.width() * costs.height();
     let mut dist = vec![f64::INFINITY; n];
     let mut parent = vec![usize::MAX; n];
@@ -62,7 +75,8 @@ fn weighted_path(costs: &CostMap, from: usize, to: usize, wl: f64, wc: f64) -> O
             break;
         }
         costs.grid_moves(k, |m, len, cost| {
-            let nd = d + wl * len + wc * cost;
+            let penalty = avoid.map_or(0.0, |(cells, p)| if cells[m] { p * len } else { 0.0 });
+            let nd = d + wl * len + wc * cost + penalty;
             if nd < dist[m] {
                 dist[m] = nd;
                 parent[m] = k;
@@ -153,6 +167,52 @@ fn supported_paths(costs: &CostMap, from: usize, to: usize) -> Vec<GridPath> {
     found
 }
 
+/// Up to `budget` paths that avoid the cells of the supported ones: between each pair of
+/// neighbouring supported paths (and at either end) the same weighted sum with every cell
+/// of the two paths made dearer by half the pair's mean weighted cost per unit length, so
+/// the search goes round the other side of an obstacle (another homotopy class, where the
+/// front's unsupported points lie). Kept when no supported path dominates it.
+fn alternative_paths(
+    costs: &CostMap,
+    from: usize,
+    to: usize,
+    supported: &[GridPath],
+    budget: usize,
+) -> Vec<GridPath> {
+    let n = costs.width() * costs.height();
+    let pairs: Vec<(usize, usize)> = (0..supported.len())
+        .map(|i| (i, (i + 1).min(supported.len() - 1)))
+        .take(budget)
+        .collect();
+    pairs
+        .par_iter()
+        .filter_map(|&(a, b)| {
+            let (pa, pb) = (&supported[a], &supported[b]);
+            let (wl, wc) = if a == b {
+                pa.weights
+            } else {
+                (pa.cost - pb.cost, pb.length - pa.length)
+            };
+            let mut avoid = vec![false; n];
+            for &k in pa.cells.iter().chain(&pb.cells) {
+                avoid[k] = true;
+            }
+            avoid[from] = false;
+            avoid[to] = false;
+            let per_length = 0.5 * (wl * (pa.length + pb.length) + wc * (pa.cost + pb.cost))
+                / (pa.length + pb.length).max(1e-12);
+            let p = weighted_path_avoiding(costs, from, to, wl, wc, Some((&avoid, per_length)))?;
+            let dominated = supported
+                .iter()
+                .any(|s| s.length <= p.length && s.cost <= p.cost);
+            (!dominated).then_some(GridPath {
+                weights: (wl, wc),
+                ..p
+            })
+        })
+        .collect()
+}
+
 /// The any-angle route of grid path `path` from `start` to `goal`: from each waypoint, the
 /// farthest later cell centre reachable by a collision-free segment whose weighted sum
 /// (the path's own weights; the segment's exact cost integral) is no more than the grid
@@ -203,8 +263,9 @@ fn shortcut(
 
 /// Guides for plans with a cost objective: the any-angle forms of the supported points of
 /// the grid's (length, cost) front from `start` to `goal` (see the module docs), by
-/// increasing length, each collision-free on `map`; empty when start or goal lies in no
-/// traversable cell or none joins them.
+/// increasing length, then of the paths that avoid them ([`alternative_paths`]), each
+/// collision-free on `map`; empty when start or goal lies in no traversable cell or none
+/// joins them.
 pub fn cost_guides(
     map: &ObstacleMap,
     costs: &CostMap,
@@ -214,7 +275,13 @@ pub fn cost_guides(
     let (Some(from), Some(to)) = (costs.grid_cell(start), costs.grid_cell(goal)) else {
         return Vec::new();
     };
-    supported_paths(costs, from, to)
+    let mut paths = supported_paths(costs, from, to);
+    if paths.is_empty() {
+        return Vec::new();
+    }
+    let alternatives = alternative_paths(costs, from, to, &paths, MAX_SEARCHES);
+    paths.extend(alternatives);
+    paths
         .par_iter()
         .map(|p| shortcut(map, costs, p, start, goal))
         .filter(|route| !map.polyline_collides(route))
@@ -263,6 +330,36 @@ mod tests {
         assert!(paths.len() >= 2, "{paths:?}");
         for w in paths.windows(2) {
             assert!(w[0].length < w[1].length && w[0].cost > w[1].cost, "{w:?}");
+        }
+    }
+
+    #[test]
+    fn alternatives_are_new_routes_no_supported_one_dominates() {
+        // A 9 × 9 open map with a 3 × 3 block in the middle and costs rising to the left:
+        // routes pass the block on either side or squeeze along the cheap right edge.
+        let (w, h) = (9, 9);
+        let mut cells = vec![0u8; w * h];
+        for row in 0..h {
+            for col in 0..w {
+                cells[row * w + col] = if (3..6).contains(&row) && (3..6).contains(&col) {
+                    254
+                } else {
+                    (10 * (8 - col)) as u8
+                };
+            }
+        }
+        let costs = CostMap::new(w, h, cells, 1.0, [0.0, 0.0]).unwrap();
+        let from = costs.grid_cell(Point::new(4.5, 0.5)).unwrap();
+        let to = costs.grid_cell(Point::new(4.5, 8.5)).unwrap();
+        let supported = supported_paths(&costs, from, to);
+        let alternatives = alternative_paths(&costs, from, to, &supported, 8);
+        assert!(!alternatives.is_empty());
+        for a in &alternatives {
+            assert!(!supported
+                .iter()
+                .any(|s| s.length <= a.length && s.cost <= a.cost));
+            assert!(supported.iter().all(|s| s.cells != a.cells));
+            assert_eq!((a.cells[0], *a.cells.last().unwrap()), (from, to));
         }
     }
 

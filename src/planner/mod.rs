@@ -416,12 +416,7 @@ impl<'m, 'o> Planner<'m, 'o> {
     }
 
     /// Which IMOABC reading plans (IMOABC only; the colony stays
-    /// [`colony`](Self::colony)). Default: the one-coordinate reading for (length,
-    /// safety), which the pinned path tables use, and the coupled reading
-    /// ([`ImoabcConfig::coupled`](imoabc_core::algorithms::ImoabcConfig::coupled)) when
-    /// smoothness is an objective (README "Smooth routes": at 20,000 evaluations its
-    /// median 3-D hypervolume is above the anytime reading's on 7 of the 8 bundled
-    /// map-cases and above the one-coordinate reading's on 8 of 8).
+    /// [`colony`](Self::colony)). Default: [`default_reading`].
     pub fn imoabc_reading(mut self, reading: ImoabcReading) -> Self {
         self.imoabc_reading = Some(reading);
         self
@@ -489,18 +484,33 @@ impl<'m, 'o> Planner<'m, 'o> {
             })?;
         }
         let decoder = if self.encoding == Encoding::Guided {
-            let graph = crate::roadmap::VisibilityGraph::new(self.map);
-            let found = find_guides(&graph, start, goal, GUIDE_LEVELS);
-            let b = self.map.bounds();
-            let max_offset = (2.0 * found.bottleneck).max(0.02 * (b.max - b.min).norm());
-            let mut polylines: Vec<&[Point]> =
-                found.guides.iter().map(|g| g.points.as_slice()).collect();
-            // Objectives that integrate a cost map get the grid's weighted-sum routes too.
+            // Objectives that integrate a cost map get the grid's weighted-sum routes; the
+            // clearance guides serve safety, and every objective without a grid to search.
             let cost_routes: Vec<Vec<Point>> = objectives
                 .iter()
                 .find_map(|o| o.cost_map())
                 .map(|costs| cost_guides::cost_guides(self.map, costs, start, goal))
                 .unwrap_or_default();
+            let clearance_guides = cost_routes.is_empty()
+                || objectives
+                    .iter()
+                    .any(|o| o.cost_map().is_none() && o.name() != "length")
+                || std::env::var("IMOABC_BOTH").is_ok();
+            let b = self.map.bounds();
+            let (found, bottleneck) = if clearance_guides {
+                let graph = crate::roadmap::VisibilityGraph::new(self.map);
+                let found = find_guides(&graph, start, goal, GUIDE_LEVELS);
+                let bottleneck = found.bottleneck;
+                (found.guides, bottleneck)
+            } else {
+                let widest = cost_routes
+                    .iter()
+                    .map(|r| self.map.polyline_clearance(r).distance)
+                    .fold(0.0, f64::max);
+                (Vec::new(), widest)
+            };
+            let max_offset = (2.0 * bottleneck).max(0.02 * (b.max - b.min).norm());
+            let mut polylines: Vec<&[Point]> = found.iter().map(|g| g.points.as_slice()).collect();
             polylines.extend(cost_routes.iter().map(Vec::as_slice));
             Decoder::guided(start, goal, &polylines, self.waypoints, max_offset)
         } else {
@@ -560,13 +570,9 @@ impl<'m, 'o> Planner<'m, 'o> {
                 imoabc_core::Problem::dimension(&problem)
             )));
         }
-        let reading =
-            self.imoabc_reading
-                .unwrap_or(if imoabc_core::Problem::n_objectives(&problem) == 3 {
-                    ImoabcReading::Coupled
-                } else {
-                    ImoabcReading::OneCoordinate
-                });
+        let reading = self
+            .imoabc_reading
+            .unwrap_or_else(|| default_reading(problem.objectives()));
         let settings = AlgorithmSettings {
             colony: self.colony,
             imoabc_reading: reading,
@@ -623,6 +629,28 @@ impl<'m, 'o> Planner<'m, 'o> {
             stop_reason: result.stop_reason,
             history,
         })
+    }
+}
+
+/// The IMOABC reading a plan gets unless [`Planner::imoabc_reading`] sets one: the
+/// one-coordinate reading for length and safety (which the pinned path tables use), the
+/// coupled reading ([`ImoabcConfig::coupled`](imoabc_core::algorithms::ImoabcConfig::coupled))
+/// for three objectives (README "Smooth routes": at 20,000 evaluations its median 3-D
+/// hypervolume is above the anytime reading's on 7 of the 8 bundled map-cases and above
+/// the one-coordinate reading's on 8 of 8), and the coupled reading with onlookers at
+/// archive members
+/// ([`ImoabcConfig::coupled_archive`](imoabc_core::algorithms::ImoabcConfig::coupled_archive))
+/// for any other pair (README "Cost maps").
+pub fn default_reading(objectives: &ObjectiveSet) -> ImoabcReading {
+    if objectives.len() == 3 {
+        ImoabcReading::Coupled
+    } else if objectives
+        .iter()
+        .all(|o| matches!(o.name(), "length" | "safety"))
+    {
+        ImoabcReading::OneCoordinate
+    } else {
+        ImoabcReading::CoupledArchive
     }
 }
 

@@ -327,8 +327,18 @@ pub fn cost_integral(cm: &CostMap, a: Point, b: Point) -> f64 {
     let (w, h, res, o) = (cm.width(), cm.height(), cm.resolution(), cm.origin());
     let len = (b - a).norm();
     let mut sum = 0.0;
-    for row in 0..h {
-        for col in 0..w {
+    // Only the cells of the segment's bounding box (one more on each side) can hold a
+    // piece of it.
+    let span = |lo: f64, hi: f64, origin: f64, n: usize| {
+        let first = (((lo - origin) / res).floor() - 1.0).max(0.0) as usize;
+        let last = (((hi - origin) / res).ceil() + 1.0).clamp(0.0, n as f64) as usize;
+        first..last.max(first)
+    };
+    let cols = span(a.x.min(b.x), a.x.max(b.x), o[0], w);
+    let ups = span(a.y.min(b.y), a.y.max(b.y), o[1], h);
+    let rows = (h - ups.end.min(h))..(h - ups.start.min(h));
+    for row in rows {
+        for col in cols.clone() {
             let (x0, y0) = (o[0] + col as f64 * res, o[1] + (h - 1 - row) as f64 * res);
             let (x1, y1) = (x0 + res, y0 + res);
             let (mut lo, mut hi) = (0.0f64, 1.0f64);

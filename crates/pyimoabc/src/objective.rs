@@ -17,7 +17,9 @@ use pyo3::prelude::*;
 /// (n, 2) float64 array of points (start first, goal last; world units) and returns a
 /// float. With `vectorized=False` `fn(a, b)` is called once per segment with its two
 /// end points as float64 arrays of shape (2,), and the route's value is the sum.
-/// `direction` is "min" (the default) or "max". `fn` must be pure (a run is a function of
+/// `direction` is "min" (the default) or "max". With `costmap` (a `CostMap`) the
+/// objective says that `fn` integrates (or follows) that cost map's cells: the planner's
+/// guides then search its grid as they do for the built-in "cost". `fn` must be pure (a run is a function of
 /// its seed, whatever the thread count). The GIL is held only while `fn` runs. An
 /// exception raised by `fn` stops the plan and reaches the caller of `plan`; a return
 /// value that is not a float raises TypeError, NaN or infinity ValueError.
@@ -27,18 +29,20 @@ pub struct RouteObjective {
     fun: Py<PyAny>,
     vectorized: bool,
     direction: Direction,
+    cost_map: Option<Arc<imoabc::geometry::CostMap>>,
 }
 
 #[pymethods]
 impl RouteObjective {
     #[new]
-    #[pyo3(signature = (name, r#fn, *, vectorized = true, direction = "min"))]
-    #[pyo3(text_signature = "(name, fn, *, vectorized=True, direction='min')")]
+    #[pyo3(signature = (name, r#fn, *, vectorized = true, direction = "min", costmap = None))]
+    #[pyo3(text_signature = "(name, fn, *, vectorized=True, direction='min', costmap=None)")]
     fn new(
         name: String,
         r#fn: Bound<'_, PyAny>,
         vectorized: bool,
         direction: &str,
+        costmap: Option<PyRef<'_, crate::costmap::CostMap>>,
     ) -> PyResult<Self> {
         if name.trim().is_empty() || name.contains(',') {
             return Err(PyValueError::new_err(format!(
@@ -65,6 +69,7 @@ impl RouteObjective {
             fun: r#fn.unbind(),
             vectorized,
             direction,
+            cost_map: costmap.map(|c| c.inner.clone()),
         })
     }
 
@@ -106,6 +111,7 @@ pub struct PyObjective {
     fun: Py<PyAny>,
     vectorized: bool,
     direction: Direction,
+    cost_map: Option<Arc<imoabc::geometry::CostMap>>,
     failure: Arc<Mutex<Option<PyErr>>>,
 }
 
@@ -117,6 +123,7 @@ impl PyObjective {
             fun: objective.fun.clone_ref(py),
             vectorized: objective.vectorized,
             direction: objective.direction,
+            cost_map: objective.cost_map.clone(),
             failure: Arc::new(Mutex::new(None)),
         }
     }
@@ -182,6 +189,10 @@ impl RustObjective for PyObjective {
 
     fn direction(&self) -> Direction {
         self.direction
+    }
+
+    fn cost_map(&self) -> Option<&imoabc::geometry::CostMap> {
+        self.cost_map.as_deref()
     }
 
     fn evaluate(&self, route: &RouteView<'_>) -> f64 {

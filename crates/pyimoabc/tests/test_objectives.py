@@ -42,9 +42,9 @@ def test_a_cost_plan_reports_the_integral_of_each_route(map1, cm):
 
 def test_python_objectives_that_compute_the_integral_give_the_built_in_front(map1, cm):
     builtin = pyimoabc.plan(map1, costmap=cm, objectives="length,cost", **FAST)
-    whole = RouteObjective("mine", lambda route: cm.route_cost(route))
+    whole = RouteObjective("mine", lambda route: cm.route_cost(route), costmap=cm)
     per_segment = RouteObjective(
-        "mine", lambda a, b: cm.route_cost(np.stack([a, b])), vectorized=False
+        "mine", lambda a, b: cm.route_cost(np.stack([a, b])), vectorized=False, costmap=cm
     )
     for objective in (whole, per_segment):
         user = pyimoabc.plan(map1, costmap=cm, objectives=["length", objective], **FAST)

@@ -167,6 +167,19 @@ impl ImoabcConfig {
         }
     }
 
+    /// The coupled reading whose onlookers start from archive members drawn like the
+    /// employed bees' guides ([`OnlookerBase::Archive`]) instead of from the food source
+    /// they chose: they search around the best routes found so far. On (length, cost)
+    /// plans of the bundled maps (README "Cost maps") it raised IMOABC's hypervolume at
+    /// equal evaluations above NSGA-II's on 7 of 8 cases, where the coupled reading was
+    /// above it on 3.
+    pub fn coupled_archive() -> Self {
+        Self {
+            onlooker_base: OnlookerBase::Archive,
+            ..Self::coupled()
+        }
+    }
+
     /// The previous default, tuned at 500,000 evaluations on UF1–UF6: colony 100, limit
     /// 100, one coordinate per move in both phases, otherwise as [`ImoabcConfig::anytime`].
     pub fn one_coordinate() -> Self {
@@ -225,24 +238,30 @@ pub enum ImoabcReading {
     /// [`ImoabcConfig::coupled`], the anytime reading with many-coordinate eq.-13 moves
     /// early: the planner's for three objectives.
     Coupled,
+    /// [`ImoabcConfig::coupled_archive`], the coupled reading whose onlookers search
+    /// around archive members: the planner's for objectives other than length and
+    /// safety (cost maps, a user's own).
+    CoupledArchive,
 }
 
 impl ImoabcReading {
     /// Every reading.
-    pub const ALL: [ImoabcReading; 4] = [
+    pub const ALL: [ImoabcReading; 5] = [
         ImoabcReading::Anytime,
         ImoabcReading::OneCoordinate,
         ImoabcReading::Paper,
         ImoabcReading::Coupled,
+        ImoabcReading::CoupledArchive,
     ];
 
-    /// The name: `anytime`, `one-coordinate`, `paper` or `coupled`.
+    /// The name: `anytime`, `one-coordinate`, `paper`, `coupled` or `coupled-archive`.
     pub fn name(self) -> &'static str {
         match self {
             ImoabcReading::Anytime => "anytime",
             ImoabcReading::OneCoordinate => "one-coordinate",
             ImoabcReading::Paper => "paper",
             ImoabcReading::Coupled => "coupled",
+            ImoabcReading::CoupledArchive => "coupled-archive",
         }
     }
 
@@ -253,6 +272,7 @@ impl ImoabcReading {
             ImoabcReading::OneCoordinate => ImoabcConfig::one_coordinate(),
             ImoabcReading::Paper => ImoabcConfig::paper(),
             ImoabcReading::Coupled => ImoabcConfig::coupled(),
+            ImoabcReading::CoupledArchive => ImoabcConfig::coupled_archive(),
         }
     }
 }
@@ -271,7 +291,7 @@ impl std::str::FromStr for ImoabcReading {
             .find(|r| r.name().eq_ignore_ascii_case(s.trim()))
             .ok_or_else(|| {
                 format!(
-                    "unknown IMOABC reading '{s}' (expected anytime, one-coordinate, paper or coupled)"
+                    "unknown IMOABC reading '{s}' (expected anytime, one-coordinate, paper, coupled or coupled-archive)"
                 )
             })
     }

@@ -155,6 +155,7 @@ class RouteObjective:
         *,
         vectorized: bool = True,
         direction: str = "min",
+        costmap: Optional[CostMap] = None,
     ) -> None: ...
     @property
     def name(self) -> str: ...
