@@ -32,6 +32,10 @@ impl RouteObjective for Cost {
         self.map.polyline_integral(route.driven())
     }
 
+    fn additive(&self) -> bool {
+        true
+    }
+
     fn description(&self) -> String {
         "cost: integral of cell cost along the route".into()
     }

@@ -21,6 +21,10 @@ impl RouteObjective for Length {
         2.0 * best
     }
 
+    fn additive(&self) -> bool {
+        true
+    }
+
     fn description(&self) -> String {
         "path length (world units)".into()
     }

@@ -100,6 +100,14 @@ pub trait RouteObjective: Send + Sync {
         self.name().to_string()
     }
 
+    /// Whether the value is additive along the route: the sum, over its segments, of the
+    /// value of each segment alone (the line integral of a field, as length and cost are).
+    /// The planner's guides then probe the field cell by cell when there is no
+    /// [`cost_map`](Self::cost_map). Default `false`.
+    fn additive(&self) -> bool {
+        false
+    }
+
     /// The cost map when the objective is the exact line integral of its cells (which lets
     /// guides search the grid for it); `None` for any other objective.
     fn cost_map(&self) -> Option<&CostMap> {

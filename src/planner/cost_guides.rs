@@ -7,7 +7,8 @@
 //! This is the planner's own search; the exact grid front (`reference::grid_front`, BOA*)
 //! stays an independent yardstick that the planner never calls.
 
-use imoabc_geometry::{CostMap, ObstacleMap, Point};
+use crate::objectives::{RouteObjective, RouteView};
+use imoabc_geometry::{CostMap, ObstacleMap, Point, LETHAL, MAX_GRADED};
 use rayon::prelude::*;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -261,6 +262,58 @@ fn shortcut(
     out
 }
 
+/// The cost map that guides see for an [`additive`](RouteObjective::additive) objective
+/// without one of its own: in every free cell of `map`'s raster, the objective of a
+/// segment a quarter cell either side of the centre, per unit length (its density there),
+/// scaled so that the largest density is 252; obstacle cells [`LETHAL`]. `None` for
+/// polygon maps or a field without positive finite densities. The guides only search it:
+/// routes are scored by the objective itself.
+pub fn probed_cost_map(
+    map: &ObstacleMap,
+    objective: &dyn RouteObjective,
+    safety_cap: f64,
+) -> Option<CostMap> {
+    let grid = map.occupancy()?;
+    let (w, h, res, o) = (
+        grid.width(),
+        grid.height(),
+        grid.resolution(),
+        grid.origin(),
+    );
+    let densities: Vec<f64> = (0..w * h)
+        .into_par_iter()
+        .map(|i| {
+            if grid.cells()[i] {
+                return f64::NAN;
+            }
+            let (col, row) = (i % w, i / w);
+            let y = o[1] + ((h - 1 - row) as f64 + 0.5) * res;
+            let x = o[0] + (col as f64 + 0.5) * res;
+            let probe = [Point::new(x - 0.25 * res, y), Point::new(x + 0.25 * res, y)];
+            objective.evaluate(&RouteView::new(map, &probe, safety_cap)) / (0.5 * res)
+        })
+        .collect();
+    let top = densities
+        .iter()
+        .copied()
+        .filter(|d| d.is_finite())
+        .fold(0.0, f64::max);
+    if top <= 0.0 || densities.iter().any(|d| d.is_infinite()) {
+        return None;
+    }
+    let cells = densities
+        .iter()
+        .map(|&d| {
+            if d.is_nan() {
+                LETHAL
+            } else {
+                (d.max(0.0) / top * f64::from(MAX_GRADED)).round() as u8
+            }
+        })
+        .collect();
+    CostMap::new(w, h, cells, res, o).ok()
+}
+
 /// Guides for plans with a cost objective: the any-angle forms of the supported points of
 /// the grid's (length, cost) front from `start` to `goal` (see the module docs), by
 /// increasing length, then of the paths that avoid them ([`alternative_paths`]), each
@@ -361,6 +414,47 @@ mod tests {
             assert!(supported.iter().all(|s| s.cells != a.cells));
             assert_eq!((a.cells[0], *a.cells.last().unwrap()), (from, to));
         }
+    }
+
+    /// A field of density x + 1 (at a cell's centre), as an additive objective.
+    struct Ramp;
+    impl RouteObjective for Ramp {
+        fn name(&self) -> &str {
+            "ramp"
+        }
+        fn evaluate(&self, route: &RouteView<'_>) -> f64 {
+            route
+                .points()
+                .windows(2)
+                .map(|w| (w[1] - w[0]).norm() * (0.5 * (w[0].x + w[1].x) + 1.0))
+                .sum()
+        }
+        fn additive(&self) -> bool {
+            true
+        }
+    }
+
+    #[test]
+    fn probed_fields_scale_the_densities_to_252_and_mark_obstacles_lethal() {
+        let mut mask = vec![false; 4 * 2];
+        mask[0] = true; // top-left cell
+        let map = ObstacleMap::from_mask(4, 2, &mask, 1.0, [0.0, 0.0]).unwrap();
+        let probed = probed_cost_map(&map, &Ramp, 10.0).unwrap();
+        // Densities 1.5, 2.5, 3.5, 4.5 by column; 4.5 is 252.
+        let scaled = |d: f64| (d / 4.5 * 252.0).round() as u8;
+        assert_eq!(
+            probed.cells(),
+            &[
+                LETHAL,
+                scaled(2.5),
+                scaled(3.5),
+                252,
+                scaled(1.5),
+                scaled(2.5),
+                scaled(3.5),
+                252
+            ]
+        );
     }
 
     #[test]

@@ -484,18 +484,16 @@ impl<'m, 'o> Planner<'m, 'o> {
             })?;
         }
         let decoder = if self.encoding == Encoding::Guided {
-            // Objectives that integrate a cost map get the grid's weighted-sum routes; the
-            // clearance guides serve safety, and every objective without a grid to search.
-            let cost_routes: Vec<Vec<Point>> = objectives
-                .iter()
-                .find_map(|o| o.cost_map())
-                .map(|costs| cost_guides::cost_guides(self.map, costs, start, goal))
+            // Objectives that integrate a field (a cost map, or an additive objective probed
+            // cell by cell) get the grid's weighted-sum routes; the clearance guides serve
+            // safety and every other objective that has no field to search.
+            let cost_routes = guide_field(&objectives, self.map, self.safe_distance)
+                .map(|costs| cost_guides::cost_guides(self.map, &costs, start, goal))
                 .unwrap_or_default();
             let clearance_guides = cost_routes.is_empty()
                 || objectives
                     .iter()
-                    .any(|o| o.cost_map().is_none() && o.name() != "length")
-                || std::env::var("IMOABC_BOTH").is_ok();
+                    .any(|o| o.cost_map().is_none() && !o.additive());
             let b = self.map.bounds();
             let (found, bottleneck) = if clearance_guides {
                 let graph = crate::roadmap::VisibilityGraph::new(self.map);
@@ -630,6 +628,28 @@ impl<'m, 'o> Planner<'m, 'o> {
             history,
         })
     }
+}
+
+/// The field the guides search for `objectives` (ARCHITECTURE.md, "Objectives"): the
+/// cost map of the first objective that has one, else the probed field
+/// ([`cost_guides::probed_cost_map`]) of the first
+/// [`additive`](crate::objectives::RouteObjective::additive) objective other than length;
+/// `None` when neither exists.
+fn guide_field<'a>(
+    objectives: &'a ObjectiveSet,
+    map: &ObstacleMap,
+    safe_distance: Option<f64>,
+) -> Option<std::borrow::Cow<'a, imoabc_geometry::CostMap>> {
+    if let Some(costs) = objectives.iter().find_map(|o| o.cost_map()) {
+        return Some(std::borrow::Cow::Borrowed(costs));
+    }
+    let b = map.bounds();
+    let cap = safe_distance.unwrap_or((b.max - b.min).norm());
+    objectives
+        .iter()
+        .filter(|o| o.additive() && o.name() != "length")
+        .find_map(|o| cost_guides::probed_cost_map(map, o.as_ref(), cap))
+        .map(std::borrow::Cow::Owned)
 }
 
 /// The IMOABC reading a plan gets unless [`Planner::imoabc_reading`] sets one: the

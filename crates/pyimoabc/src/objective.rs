@@ -16,7 +16,9 @@ use pyo3::prelude::*;
 /// With `vectorized=True` (the default) `fn(route)` gets the route the robot drives as an
 /// (n, 2) float64 array of points (start first, goal last; world units) and returns a
 /// float. With `vectorized=False` `fn(a, b)` is called once per segment with its two
-/// end points as float64 arrays of shape (2,), and the route's value is the sum.
+/// end points as float64 arrays of shape (2,), and the route's value is the sum (then the
+/// planner's guides probe `fn` on a short segment in every free cell of a raster map and
+/// search that field as they search a cost map).
 /// `direction` is "min" (the default) or "max". With `costmap` (a `CostMap`) the
 /// objective says that `fn` integrates (or follows) that cost map's cells: the planner's
 /// guides then search its grid as they do for the built-in "cost". `fn` must be pure (a run is a function of
@@ -193,6 +195,11 @@ impl RustObjective for PyObjective {
 
     fn cost_map(&self) -> Option<&imoabc::geometry::CostMap> {
         self.cost_map.as_deref()
+    }
+
+    /// Per segment and summed: additive by construction.
+    fn additive(&self) -> bool {
+        !self.vectorized
     }
 
     fn evaluate(&self, route: &RouteView<'_>) -> f64 {
