@@ -915,6 +915,24 @@ fn touching_free(map: &ObstacleMap, route: Vec<Point>) -> Option<Vec<Point>> {
     (!map.polyline_collides(&kept)).then_some(kept)
 }
 
+/// `points` subdivided (midpoints inserted) until it has at least `least` points; as it is
+/// when the subdivided route collides (a midpoint is a rounding off its segment: on a
+/// route that touches an obstacle's corner it may cut into it).
+fn with_least_points(map: &ObstacleMap, points: Vec<Point>, least: usize) -> Vec<Point> {
+    if points.len() >= least {
+        return points;
+    }
+    let mut more = polish::subdivide(&points);
+    while more.len() < least {
+        more = polish::subdivide(&more);
+    }
+    if map.polyline_collides(&more) {
+        points
+    } else {
+        more
+    }
+}
+
 /// Turns the optimizer's feasible set into routes: re-evaluates the objectives on the
 /// decoded waypoints (after [`polish::tighten`]ing each at its own safety when `tighten`
 /// is set; tightening keeps length and clearance from getting worse, so with any other
@@ -959,12 +977,11 @@ fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution], tighten: bool) -
     }
     let mut routes: Vec<(Route, Vec<f64>)> = Vec::new();
     // Every route has at least the encoding's waypoints, as decoded routes do; a filled
-    // route (string-pulled) may have fewer, and gets midpoints (the route does not change).
+    // route (string-pulled) may have fewer, and gets midpoints (the route does not change)
+    // unless they would collide.
     let least = problem.decoder().waypoints() + 2;
     for mut m in measured {
-        while m.points.len() < least {
-            m.points = polish::subdivide(&m.points);
-        }
+        m.points = with_least_points(map, m.points, least);
         let v = m.minimised(problem);
         let key = |v: &[f64]| v.iter().map(|x| (x * 1e9).round()).collect::<Vec<f64>>();
         if routes.iter().any(|(_, w)| key(w) == key(&v)) {

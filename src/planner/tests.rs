@@ -502,3 +502,23 @@ fn a_route_that_only_touches_by_rounding_is_cleaned_not_dropped() {
     let free = vec![Point::new(10.0, 100.0), Point::new(20.0, 110.0)];
     assert_eq!(super::touching_free(&map, free.clone()), Some(free));
 }
+
+/// A route that touches an obstacle's corner keeps its points when the midpoints that
+/// would give it the encoding's waypoints cut into the obstacle (a rounding off the
+/// segment), and gets them otherwise.
+#[test]
+fn midpoints_are_added_only_where_they_stay_collision_free() {
+    let mut mask = vec![false; 16];
+    mask[2 * 4 + 1] = true; // the cell [1, 2] x [1, 2]
+    let map = ObstacleMap::from_mask(4, 4, &mask, 1.0, [0.0, 0.0]).unwrap();
+    // Through the corner (1, 1), up to rounding: found by a search over such segments.
+    let a = Point::new(1.4877196137987199, 0.905528895065606);
+    let b = Point::new(0.2684724785796688, 1.1416966045310983);
+    assert!(!map.segment_collides(a, b));
+    assert!(map.polyline_collides(&super::polish::subdivide(&[a, b])));
+    assert_eq!(super::with_least_points(&map, vec![a, b], 5), vec![a, b]);
+    let (c, d) = (Point::new(0.5, 0.5), Point::new(3.5, 0.5));
+    let more = super::with_least_points(&map, vec![c, d], 5);
+    assert_eq!(more.len(), 5);
+    assert_eq!((more[0], more[2], more[4]), (c, Point::new(2.0, 0.5), d));
+}
