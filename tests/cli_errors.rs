@@ -499,3 +499,84 @@ fn the_grid_front_of_a_cost_map_and_its_bad_input() {
         "--svg draws the length,safety front only",
     );
 }
+
+#[test]
+fn a_cost_plan_reports_each_route_cost_and_its_bad_input() {
+    // 12 x 8, one obstacle pixel in the middle; the cost map by inflation (world units).
+    let (w, h) = (12usize, 8usize);
+    let mut pgm = format!("P5\n{w} {h}\n255\n").into_bytes();
+    for k in 0..w * h {
+        pgm.push(if k == 3 * w + 5 { 0 } else { 255 });
+    }
+    let map = write("cost-plan.pgm", &pgm);
+    let json = std::env::temp_dir().join(format!("imoabc-cost-plan-{}.json", std::process::id()));
+    let base = [
+        "plan",
+        &map,
+        "--start",
+        "0.5,0.5",
+        "--goal",
+        "11.5,7.5",
+        "--objectives",
+        "length,cost",
+        "--robot-radius",
+        "1",
+        "--inflation-radius",
+        "4",
+        "--cost-scaling-factor",
+        "0.5",
+        "--iterations",
+        "10",
+    ];
+    let mut args = base.to_vec();
+    let json_arg = json.to_string_lossy().into_owned();
+    args.extend_from_slice(&["--reference", "--json", &json_arg]);
+    let out = imoabc(&args);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        stdout.starts_with("rank       length         cost  membership"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("grid front (8-connected, BOA*)") && stdout.contains("hypervolume ratio"),
+        "{stdout}"
+    );
+    let doc: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    assert_eq!(doc["objectives"], serde_json::json!(["length", "cost"]));
+    let route = &doc["routes"][0];
+    assert!(
+        route["objectives"]["cost"].as_f64().unwrap() > 0.0,
+        "{route}"
+    );
+    assert_eq!(route["objectives"]["length"], route["length"]);
+    // Bad input: a start in an inscribed cell (an obstacle of the planning map), a fourth
+    // objective, a cost map YAML of another mode, a cost map of another size.
+    // Each case replaces one option of the base command (or adds one).
+    let with = |option: &str, value: &str| {
+        let mut args: Vec<&str> = base.to_vec();
+        match args.iter().position(|a| *a == option) {
+            Some(i) => args[i + 1] = value,
+            None => args.extend_from_slice(&[option, value]),
+        }
+        imoabc(&args)
+    };
+    assert_fails(&with("--start", "5.5,5.5"), "inside an obstacle");
+    assert_fails(
+        &with("--objectives", "length,cost,safety,smoothness"),
+        "a plan takes 1 to 3 objectives, got 4",
+    );
+    let yaml = write(
+        "cost-trinary.yaml",
+        b"image: cost-plan.pgm\nresolution: 1\norigin: [0, 0, 0]\n",
+    );
+    assert_fails(&with("--costmap", &yaml), "needs `mode: raw`");
+    let small = write("cost-plan-small.pgm", b"P5\n2 2\n255\n\x00\x00\x00\x00");
+    assert_fails(&with("--costmap", &small), "they must be the same size");
+    assert_fails(&with("--robot-radius", "NaN"), "robot_radius");
+}

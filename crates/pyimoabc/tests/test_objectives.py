@@ -114,6 +114,8 @@ def test_a_failing_objective_stops_the_plan_with_its_error(map1, objective, erro
 def test_bad_objective_lists_and_cost_maps_are_refused(map1, cm):
     with pytest.raises(ValueError, match="the cost objective needs a cost map"):
         pyimoabc.plan(map1, objectives="length,cost", **FAST)
+    with pytest.raises(ValueError, match="takes 1 to 3 objectives, got 0"):
+        pyimoabc.plan(map1, objectives=[], **FAST)
     with pytest.raises(ValueError, match="objective 'length' is given twice"):
         pyimoabc.plan(map1, objectives=["length", "length"], **FAST)
     with pytest.raises(ValueError, match="takes 1 to 3 objectives, got 4"):

@@ -2,7 +2,7 @@
 X being the built-in cost, a vectorised Python objective computing the same integral, or a
 per-segment one: the per-call overhead of Python objectives.
 
-    target/venv-test/bin/python scripts/python-objective-overhead.py
+    target/venv-test/bin/python crates/pyimoabc/bench/route_objective_overhead.py
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ import numpy as np
 import pyimoabc
 from pyimoabc import CostMap, Map, RouteObjective
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[3]
 
 
 def main() -> None:
