@@ -265,15 +265,16 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
         write_text(path, &set.to_json())?;
         println!("wrote {}", path.display());
     }
-    draw(
-        &map,
-        &result,
+    let figure = imoabc::render::PlanFigure {
+        map: &map,
+        result: &result,
         start,
         goal,
-        &name,
-        reference.as_deref(),
-        args,
-    )?;
+        title: format!("{} on {name}, seed {}", args.algorithm, args.seed),
+        reference_front: reference.as_deref(),
+        cost_map: costs.as_deref(),
+    };
+    draw(&figure, args)?;
     Ok(())
 }
 
@@ -336,32 +337,16 @@ fn print_routes(result: &PlanResult) {
     }
 }
 
-/// Writes the --svg / --png pictures: the map with every route, the best highlighted,
-/// and the Pareto front beside it.
-fn draw(
-    map: &ObstacleMap,
-    result: &PlanResult,
-    start: [f64; 2],
-    goal: [f64; 2],
-    name: &str,
-    reference_front: Option<&[[f64; 2]]>,
-    args: &PlanArgs,
-) -> Result<(), CliError> {
-    let figure = imoabc::render::PlanFigure {
-        map,
-        result,
-        start,
-        goal,
-        title: format!("{} on {name}, seed {}", args.algorithm, args.seed),
-        reference_front,
-    };
+/// Writes the --svg / --png pictures of `figure`: the map with every route, the best
+/// highlighted, and the Pareto front beside it.
+fn draw(figure: &imoabc::render::PlanFigure<'_>, args: &PlanArgs) -> Result<(), CliError> {
     if let Some(path) = &args.svg {
-        write_text(path, &imoabc::render::plan_svg(&figure)?)?;
+        write_text(path, &imoabc::render::plan_svg(figure)?)?;
         println!("wrote {}", path.display());
     }
     if let Some(path) = &args.png {
         super::create_parent(path)?;
-        imoabc::render::plan_png(&figure, path)?;
+        imoabc::render::plan_png(figure, path)?;
         println!("wrote {}", path.display());
     }
     Ok(())

@@ -208,6 +208,7 @@ pub fn run(args: &ReferenceArgs) -> Result<(), CliError> {
             goal,
             title: format!("reference front of {name} ({} levels)", args.levels),
             reference_front: Some(&points),
+            cost_map: None,
         };
         write_text(path, &imoabc::render::plan_svg(&figure)?)?;
         println!("wrote {}", path.display());

@@ -4,7 +4,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use imoabc_geometry::{ObstacleMap, OccupancyGrid};
+use imoabc_geometry::{CostMap, ObstacleMap, OccupancyGrid};
 
 use super::style::{
     caption_strip, fmt_num, text, CAPTION_H, DESC_PX, GOAL, MUTED, OBSTACLE, OUTSIDE, START,
@@ -84,6 +84,51 @@ pub(crate) struct MapPanel<'a> {
     pub(crate) caption_color: RGBColor,
     /// The legend row under the map (route styles, start, goal).
     pub(crate) legend: Vec<(LegendKey, String)>,
+    /// A cost map drawn as a heat layer under the obstacles and routes.
+    pub(crate) costs: Option<&'a CostMap>,
+}
+
+/// Bands of the cost heat layer: costs 1–252 fall into this many shades.
+const COST_BANDS: u8 = 8;
+
+/// The heat layer of `costs`: one rectangle per run of neighbouring cells of a row in the
+/// same band of graded cost (1–252; free and untraversable cells are left out), with the
+/// band's shade (light yellow to orange).
+pub(crate) fn cost_rects(costs: &CostMap) -> Vec<([(f64, f64); 2], RGBColor)> {
+    let (w, h, res, o) = (
+        costs.width(),
+        costs.height(),
+        costs.resolution(),
+        costs.origin(),
+    );
+    let band = |c: u8| {
+        (c > 0 && c <= imoabc_geometry::MAX_GRADED)
+            .then(|| ((u32::from(c) - 1) * u32::from(COST_BANDS) / 252) as u8)
+    };
+    let shade = |b: u8| {
+        let t = (f64::from(b) + 0.5) / f64::from(COST_BANDS);
+        let mix = |a: f64, z: f64| (a + t * (z - a)).round() as u8;
+        RGBColor(mix(255.0, 230.0), mix(245.0, 120.0), mix(200.0, 20.0))
+    };
+    let mut out = Vec::new();
+    for row in 0..h {
+        let cells = &costs.cells()[row * w..(row + 1) * w];
+        let y0 = o[1] + (h - 1 - row) as f64 * res;
+        let mut col = 0;
+        while col < w {
+            let Some(b) = band(cells[col]) else {
+                col += 1;
+                continue;
+            };
+            let start = col;
+            while col < w && band(cells[col]) == Some(b) {
+                col += 1;
+            }
+            let (x0, x1) = (o[0] + start as f64 * res, o[0] + col as f64 * res);
+            out.push(([(x0, y0), (x1, y0 + res)], shade(b)));
+        }
+    }
+    out
 }
 
 /// The path a route's line follows as chart points: its filleted path (arcs sampled) when
@@ -204,7 +249,14 @@ impl MapPanel<'_> {
             WHITE.filled(),
         )))?;
 
-        // Obstacles.
+        // The cost heat layer, then the obstacles.
+        if let Some(costs) = self.costs {
+            chart.draw_series(
+                cost_rects(costs)
+                    .into_iter()
+                    .map(|(corners, color)| Rectangle::new(corners, color.filled())),
+            )?;
+        }
         if let Some(grid) = self.map.occupancy() {
             chart.draw_series(
                 obstacle_rects(grid)

@@ -27,6 +27,7 @@
 //!     goal: [20.0, 20.0],
 //!     title: "an empty map".into(),
 //!     reference_front: None,
+//!     cost_map: None,
 //! };
 //! let svg = plan_svg(&fig).unwrap();
 //! assert!(svg.starts_with("<svg"));

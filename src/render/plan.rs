@@ -34,6 +34,8 @@ pub struct PlanFigure<'a> {
     /// (length, clearance) points of an exact reference Pareto front, drawn as a line on
     /// the front panel when present (non-finite points are skipped).
     pub reference_front: Option<&'a [[f64; 2]]>,
+    /// A cost map drawn as a heat layer under the routes (a plan with a cost objective).
+    pub cost_map: Option<&'a imoabc_geometry::CostMap>,
 }
 
 /// Long side of a map's plotting area in a plan figure, pixels.
@@ -71,17 +73,22 @@ fn objective_point(r: &Route) -> Option<(f64, f64)> {
     (r.length.is_finite() && r.safety.is_finite()).then_some((r.length, r.safety))
 }
 
-/// "length 12.3, safety 4.56".
-fn route_summary(r: &Route) -> String {
-    format!(
-        "length {}, safety {}",
-        fmt_num(r.length),
-        if r.safety.is_finite() {
-            fmt_num(r.safety)
-        } else {
-            "unbounded".into()
-        }
-    )
+/// "length 12.3, safety 4.56": the route's values of the objectives `names` (its length
+/// and safety when it has no value by that name).
+fn route_summary(r: &Route, names: &[String]) -> String {
+    names
+        .iter()
+        .map(|n| {
+            let v = objective_value(r, n);
+            let shown = if v.is_finite() {
+                fmt_num(v)
+            } else {
+                "unbounded".into()
+            };
+            format!("{n} {shown}")
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// "2 routes with unbounded safety not shown" when some are.
@@ -335,7 +342,7 @@ impl PlanDrawing<'_> {
                         "{} route{}; best: {}",
                         routes.len(),
                         if routes.len() == 1 { "" } else { "s" },
-                        route_summary(best)
+                        route_summary(best, &self.fig.result.objectives)
                     ),
                     BLACK,
                 )
@@ -375,6 +382,7 @@ impl PlanDrawing<'_> {
             caption,
             caption_color,
             legend,
+            costs: self.fig.cost_map,
         }
     }
 }
@@ -524,7 +532,7 @@ impl CompareDrawing<'_> {
                         "{name}: {} route{}; best {}",
                         routes.len(),
                         if routes.len() == 1 { "" } else { "s" },
-                        route_summary(best)
+                        route_summary(best, &result.objectives)
                     ),
                     BLACK,
                 )
@@ -539,6 +547,7 @@ impl CompareDrawing<'_> {
             caption,
             caption_color,
             legend: map_legend(series_color(i), routes.len()),
+            costs: None,
         }
     }
 }

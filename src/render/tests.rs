@@ -76,6 +76,7 @@ fn figure<'a>(map: &'a ObstacleMap, result: &'a PlanResult) -> PlanFigure<'a> {
         goal: [19.0, 19.0],
         title: "test plan".into(),
         reference_front: None,
+        cost_map: None,
     }
 }
 
@@ -497,6 +498,7 @@ fn gallery() {
         goal,
         title: "IMOABC on map 1".into(),
         reference_front: Some(&reference),
+        cost_map: None,
     };
     plan_png(&fig, &dir.join("gallery-plan.png")).unwrap();
     write_svg(dir.join("gallery-plan.svg"), &plan_svg(&fig).unwrap()).unwrap();
@@ -505,6 +507,7 @@ fn gallery() {
         result: &empty,
         title: "nothing found".into(),
         reference_front: None,
+        cost_map: None,
         ..fig
     };
     plan_png(&fig, &dir.join("gallery-empty.png")).unwrap();
@@ -565,6 +568,7 @@ fn gallery() {
         goal: [b.max.x, b.max.y],
         title: "polygon map".into(),
         reference_front: None,
+        cost_map: None,
     };
     plan_png(&fig, &dir.join("gallery-polygons.png")).unwrap();
     let mut mask = vec![false; 200 * 20];
@@ -579,6 +583,7 @@ fn gallery() {
         goal: [89.0, 12.0],
         title: "long map".into(),
         reference_front: None,
+        cost_map: None,
     };
     plan_png(&fig, &dir.join("gallery-long.png")).unwrap();
 }
@@ -721,4 +726,70 @@ fn three_objective_plans_draw_three_projections_and_routes_by_smoothness() {
     let two = plan_svg(&figure(&map, &three_routes())).unwrap();
     assert_eq!(count(&two, "Pareto front: smoothness against length"), 0);
     assert!(!two.contains("smoothest ("));
+}
+
+/// The heat layer merges a row's neighbouring cells of one band and leaves free and
+/// untraversable cells out.
+#[test]
+fn cost_rects_merge_runs_of_a_band_per_row() {
+    use super::map::cost_rects;
+    // Rows top first: [0, 10, 20, 252] / [254, 130, 130, 0].
+    let costs = imoabc_geometry::CostMap::new(
+        4,
+        2,
+        vec![0, 10, 20, 252, 254, 130, 130, 0],
+        1.0,
+        [0.0, 0.0],
+    )
+    .unwrap();
+    let rects = cost_rects(&costs);
+    let corners: Vec<[(f64, f64); 2]> = rects.iter().map(|r| r.0).collect();
+    // 10 and 20 share the lowest band (1..=31); 252 is the top band; 130 130 one run.
+    assert_eq!(
+        corners,
+        [
+            [(1.0, 1.0), (3.0, 2.0)],
+            [(3.0, 1.0), (4.0, 2.0)],
+            [(1.0, 0.0), (3.0, 1.0)]
+        ]
+    );
+    assert_ne!(rects[0].1, rects[1].1);
+}
+
+/// A (length, cost) plan: the Pareto panel's axes name the objectives, and the cost map
+/// is drawn under the routes.
+#[test]
+fn cost_plans_draw_the_heat_layer_and_name_their_axes() {
+    let map = small_map();
+    let mut res = three_routes();
+    res.objectives = vec!["length".into(), "cost".into()];
+    for (r, c) in res.routes.iter_mut().zip([300.0, 200.0, 100.0]) {
+        r.objectives.remove("safety");
+        r.objectives.insert("cost".into(), c);
+    }
+    let grid = map.occupancy().unwrap();
+    let inflation = imoabc_geometry::Inflation {
+        robot_radius: 0.5,
+        inflation_radius: 4.0,
+        cost_scaling_factor: 0.5,
+    };
+    let costs = imoabc_geometry::CostMap::inflate(grid, &inflation).unwrap();
+    let mut fig = figure(&map, &res);
+    let plain = plan_svg(&fig).unwrap();
+    fig.cost_map = Some(&costs);
+    let svg = plan_svg(&fig).unwrap();
+    check_svg(&svg);
+    assert!(
+        svg.contains("cost: integral of cell cost along the route"),
+        "axis"
+    );
+    assert!(svg.contains("Pareto front: cost against length"));
+    let shades = super::map::cost_rects(&costs).len();
+    assert!(shades > 10);
+    assert!(
+        svg.len() > plain.len() + shades * 40,
+        "{} vs {}",
+        svg.len(),
+        plain.len()
+    );
 }
