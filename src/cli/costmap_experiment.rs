@@ -98,7 +98,7 @@ pub fn run(args: &CostmapArgs) -> Result<(), CliError> {
         return Err("--runs must be at least 1".into());
     }
     let mut cases = Vec::new();
-    for (mi, map) in super::reproduce::bundled_maps()?.iter().enumerate() {
+    for (mi, map) in super::bundled::bundled_maps()?.iter().enumerate() {
         for (ci, &(start, goal)) in CASES.iter().enumerate() {
             let name = format!("map {}, case {}", mi + 1, ci + 1);
             cases.extend(CostCase::inflated(name, map, start, goal));

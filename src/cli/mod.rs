@@ -1,5 +1,6 @@
 //! Subcommands of the `imoabc` binary, one module each, and the helpers they share.
 
+pub mod bundled;
 pub mod costmap;
 pub mod costmap_experiment;
 pub mod limits;

@@ -11,7 +11,7 @@ use std::ops::ControlFlow;
 use std::path::PathBuf;
 
 /// The bundled map 1, embedded so that `imoabc plan` works anywhere.
-pub const BUNDLED_MAP1: &[u8] = super::reproduce::BUNDLED_MAPS[0];
+pub const BUNDLED_MAP1: &[u8] = super::bundled::BUNDLED_MAPS[0];
 
 /// Arguments of `imoabc plan`.
 #[derive(clap::Args, Debug)]

@@ -1,24 +1,17 @@
 //! `imoabc reproduce`: the paper's experiments, as tables (markdown + CSV) and pictures.
 
+use super::bundled::bundled_maps;
 use super::{progress_bar, write_json, write_text, CliError};
 use imoabc::algorithm::{AlgorithmKind, AlgorithmSettings};
 use imoabc::experiments::paths::{self, PathExperiment, CASES};
 use imoabc::experiments::stats::rank_sum_p_value;
 use imoabc::experiments::uf::{run_many, Stats, UfReport};
-use imoabc::geometry::{LoadOptions, ObstacleMap};
+use imoabc::geometry::ObstacleMap;
 use imoabc::planner::{Encoding, Planner, Preset};
 use imoabc_core::problems::{by_name, TestProblem};
 use imoabc_core::Termination;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-
-/// The bundled maps 1–4, embedded in the binary.
-pub const BUNDLED_MAPS: [&[u8]; 4] = [
-    include_bytes!("../../maps/map1.bmp"),
-    include_bytes!("../../maps/map2.bmp"),
-    include_bytes!("../../maps/map3.bmp"),
-    include_bytes!("../../maps/map4.bmp"),
-];
 
 /// Arguments of `imoabc reproduce`.
 #[derive(clap::Args, Debug)]
@@ -146,19 +139,6 @@ pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
         Experiment::Smooth(a) => run_smooth(a),
         Experiment::Costmap(a) => super::costmap_experiment::run(a),
     }
-}
-
-/// The four bundled maps of the paper, decoded.
-pub fn bundled_maps() -> Result<Vec<ObstacleMap>, CliError> {
-    BUNDLED_MAPS
-        .iter()
-        .map(|bytes| {
-            Ok(ObstacleMap::from_image_bytes(
-                bytes,
-                &LoadOptions::default(),
-            )?)
-        })
-        .collect()
 }
 
 fn run_smooth(args: &SmoothArgs) -> Result<(), CliError> {

@@ -21,7 +21,7 @@ impl RouteObjective for Length {
         2.0 * best
     }
 
-    fn additive(&self) -> bool {
+    fn kept_by_tightening(&self) -> bool {
         true
     }
 

@@ -100,11 +100,25 @@ pub trait RouteObjective: Send + Sync {
         self.name().to_string()
     }
 
-    /// Whether the value is additive along the route: the sum, over its segments, of the
-    /// value of each segment alone (the line integral of a field, as length and cost are).
-    /// The planner's guides then probe the field cell by cell when there is no
-    /// [`cost_map`](Self::cost_map). Default `false`.
+    /// Whether the value is the line integral of a field that varies over the map: the
+    /// sum, over the route's segments, of the value of each segment alone (cost is; length
+    /// is a sum too, but of a uniform field, so it says no). The planner's guides then
+    /// probe the field cell by cell when there is no [`cost_map`](Self::cost_map).
+    /// Default `false`.
     fn additive(&self) -> bool {
+        false
+    }
+
+    /// Whether the value is the route's clearance (the planner then adds the clearance
+    /// lattice's guides and fills the front's clearance gaps). Default `false`.
+    fn is_clearance(&self) -> bool {
+        false
+    }
+
+    /// Whether tightening a route at its own clearance (shortening it without lowering
+    /// its clearance) never makes this objective worse; when some objective says no, the
+    /// planner offers the untightened route too. Default `false`.
+    fn kept_by_tightening(&self) -> bool {
         false
     }
 

@@ -27,6 +27,14 @@ impl RouteObjective for Safety {
         0.0
     }
 
+    fn is_clearance(&self) -> bool {
+        true
+    }
+
+    fn kept_by_tightening(&self) -> bool {
+        true
+    }
+
     fn description(&self) -> String {
         "safety: clearance (world units)".into()
     }

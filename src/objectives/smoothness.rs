@@ -1,7 +1,7 @@
 //! The smoothness objective: total turning.
 
 use super::{RouteObjective, RouteView};
-use crate::planner::turning;
+use crate::planner::smooth::turning;
 
 /// Smoothness: the total turning of the waypoint polyline in radians (the sum of the
 /// absolute heading changes at its waypoints, [`turning`]). Minimised.

@@ -2,7 +2,7 @@
 //! filleted path with a minimum turn radius) and the map, with the costly measures
 //! computed once and shared by every objective of the route.
 
-use crate::planner::FilletedPath;
+use crate::planner::smooth::FilletedPath;
 use imoabc_geometry::{ObstacleMap, Point};
 use std::cell::OnceCell;
 

@@ -485,15 +485,13 @@ impl<'m, 'o> Planner<'m, 'o> {
         }
         let decoder = if self.encoding == Encoding::Guided {
             // Objectives that integrate a field (a cost map, or an additive objective probed
-            // cell by cell) get the grid's weighted-sum routes; the clearance guides serve
-            // safety and every other objective that has no field to search.
+            // cell by cell) get the grid's weighted-sum routes; the clearance lattice's
+            // guides serve the clearance, and every plan without a field to search.
             let cost_routes = guide_field(&objectives, self.map, self.safe_distance)
                 .map(|costs| cost_guides::cost_guides(self.map, &costs, start, goal))
                 .unwrap_or_default();
-            let clearance_guides = cost_routes.is_empty()
-                || objectives
-                    .iter()
-                    .any(|o| o.cost_map().is_none() && !o.additive());
+            let clearance_guides =
+                cost_routes.is_empty() || objectives.iter().any(|o| o.is_clearance());
             let b = self.map.bounds();
             let (found, bottleneck) = if clearance_guides {
                 let graph = crate::roadmap::VisibilityGraph::new(self.map);
@@ -633,8 +631,8 @@ impl<'m, 'o> Planner<'m, 'o> {
 /// The field the guides search for `objectives` (ARCHITECTURE.md, "Objectives"): the
 /// cost map of the first objective that has one, else the probed field
 /// ([`cost_guides::probed_cost_map`]) of the first
-/// [`additive`](crate::objectives::RouteObjective::additive) objective other than length;
-/// `None` when neither exists.
+/// [`additive`](crate::objectives::RouteObjective::additive) objective; `None` when
+/// neither exists.
 fn guide_field<'a>(
     objectives: &'a ObjectiveSet,
     map: &ObstacleMap,
@@ -647,27 +645,26 @@ fn guide_field<'a>(
     let cap = safe_distance.unwrap_or((b.max - b.min).norm());
     objectives
         .iter()
-        .filter(|o| o.additive() && o.name() != "length")
+        .filter(|o| o.additive())
         .find_map(|o| cost_guides::probed_cost_map(map, o.as_ref(), cap))
         .map(std::borrow::Cow::Owned)
 }
 
 /// The IMOABC reading a plan gets unless [`Planner::imoabc_reading`] sets one: the
-/// one-coordinate reading for length and safety (which the pinned path tables use), the
+/// one-coordinate reading when tightening keeps every objective (length and safety,
+/// [`kept_by_tightening`](crate::objectives::RouteObjective::kept_by_tightening), which
+/// the pinned path tables use), the
 /// coupled reading ([`ImoabcConfig::coupled`](imoabc_core::algorithms::ImoabcConfig::coupled))
 /// for three objectives (README "Smooth routes": at 20,000 evaluations its median 3-D
 /// hypervolume is above the anytime reading's on 7 of the 8 bundled map-cases and above
 /// the one-coordinate reading's on 8 of 8), and the coupled reading with onlookers at
 /// archive members
 /// ([`ImoabcConfig::coupled_archive`](imoabc_core::algorithms::ImoabcConfig::coupled_archive))
-/// for any other pair (README "Cost maps").
+/// for any other one or two (README "Cost maps").
 pub fn default_reading(objectives: &ObjectiveSet) -> ImoabcReading {
     if objectives.len() == 3 {
         ImoabcReading::Coupled
-    } else if objectives
-        .iter()
-        .all(|o| matches!(o.name(), "length" | "safety"))
-    {
+    } else if objectives.iter().all(|o| o.kept_by_tightening()) {
         ImoabcReading::OneCoordinate
     } else {
         ImoabcReading::CoupledArchive
@@ -944,10 +941,7 @@ fn with_least_points(map: &ObstacleMap, points: Vec<Point>, least: usize) -> Vec
 fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution], tighten: bool) -> Vec<Route> {
     use rayon::prelude::*;
     let map = problem.map();
-    let tightening_keeps_all = problem
-        .objectives()
-        .iter()
-        .all(|o| matches!(o.name(), "length" | "safety"));
+    let tightening_keeps_all = problem.objectives().iter().all(|o| o.kept_by_tightening());
     let keep_raw = !tighten || !tightening_keeps_all || problem.min_turn_radius() > 0.0;
     let measured: Vec<Vec<Measured>> = solutions
         .par_iter()
@@ -972,7 +966,7 @@ fn routes_of(problem: &PathProblem<'_>, solutions: &[Solution], tighten: bool) -
         })
         .collect();
     let mut measured: Vec<Measured> = measured.into_iter().flatten().collect();
-    if tighten && problem.objectives().position("safety").is_some() {
+    if tighten && problem.objectives().iter().any(|o| o.is_clearance()) {
         fill_front(problem, &mut measured);
     }
     let mut routes: Vec<(Route, Vec<f64>)> = Vec::new();

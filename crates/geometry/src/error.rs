@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use crate::ros::RosMode;
+use crate::ros_mode::RosMode;
 
 /// Why a map could not be loaded or built.
 ///

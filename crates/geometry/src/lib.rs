@@ -62,6 +62,7 @@ pub mod raster_reference;
 mod reach;
 mod regions;
 mod ros;
+mod ros_mode;
 mod svg;
 mod world;
 
