@@ -367,16 +367,13 @@ fn octile_dijkstra_oracle_reproduces_boston_optimal_lengths() {
     eprintln!("largest relative difference: {worst:e}");
 }
 
-/// Where the shared test data lives when this checkout sits beside it (`/work/shared` on the
-/// dev machines, `../shared` beside a CI clone).
+/// The shared test data's Moving AI maps: `$IMOABC_TESTDATA/movingai`, else
+/// `../shared/testdata/movingai` beside the repository; `None` on a checkout without it.
 fn shared_movingai() -> Option<PathBuf> {
-    let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    [
-        repo.join("../shared/testdata/movingai"),
-        PathBuf::from("/work/shared/testdata/movingai"),
-    ]
-    .into_iter()
-    .find(|p| p.is_dir())
+    let testdata = std::env::var_os("IMOABC_TESTDATA")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/testdata"));
+    Some(testdata.join("movingai")).filter(|p| p.is_dir())
 }
 
 /// FNV-1a (64 bit) of a file's bytes.
