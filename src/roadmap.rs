@@ -275,7 +275,7 @@ impl<'m> VisibilityGraph<'m> {
     }
 
     /// The shortest collision-free route from `start` to `goal` (touching obstacles
-    /// allowed, squeezing through a pinch point not; see DESIGN), as its polyline: start,
+    /// allowed, squeezing through a pinch point not; see ARCHITECTURE.md, "Maps and geometry"), as its polyline: start,
     /// the convex corners it bends round, goal. `None` when there is none, or when `start`
     /// or `goal` is not a finite point of the map box or lies inside an obstacle.
     /// `start == goal` gives the one-point route.

@@ -1,5 +1,5 @@
 //! The multi-objective path planner: a builder over a map that returns ranked,
-//! collision-free routes (DESIGN "The planner").
+//! collision-free routes (ARCHITECTURE.md, "The planner").
 //!
 //! ```
 //! use imoabc::planner::Planner;

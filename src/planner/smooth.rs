@@ -2,7 +2,7 @@
 //! curvature-bounded path a wheeled robot can drive (every corner filleted by a circular
 //! arc of radius at least the robot's minimum turn radius).
 //!
-//! Conventions: headings and arc angles are radians, counter-clockwise from +x (DESIGN's
+//! Conventions: headings and arc angles are radians, counter-clockwise from +x (ARCHITECTURE.md's
 //! y-up world frame); a left turn is positive.
 
 use imoabc_geometry::{ObstacleMap, Point};

@@ -1,5 +1,5 @@
 //! Pictures of maps, routes, Pareto fronts and indicator statistics, drawn with
-//! [plotters](https://docs.rs/plotters) (DESIGN "Pictures").
+//! [plotters](https://docs.rs/plotters) (ARCHITECTURE.md, "Pictures").
 //!
 //! Every figure is available as SVG text (`*_svg`, no fonts needed) and as a PNG file
 //! (`*_png`). PNG text is drawn with the DejaVu Sans font that the crate carries

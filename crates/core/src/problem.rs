@@ -7,7 +7,7 @@ use rayon::prelude::*;
 /// A box-constrained, possibly constrained, multi-objective minimisation problem.
 ///
 /// Evaluation takes `&self` and the trait requires `Sync`, so a colony is evaluated in
-/// parallel with rayon (DESIGN "Core"). Implementations should not allocate in
+/// parallel with rayon (ARCHITECTURE.md, "Core"). Implementations should not allocate in
 /// [`Problem::evaluate`]: it is the hot path.
 pub trait Problem: Sync {
     /// Number of decision variables.

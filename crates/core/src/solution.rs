@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 /// One point of the search space with its evaluation.
 ///
-/// All objectives are minimised. `violation >= 0`; `0` means feasible (DESIGN "Core").
+/// All objectives are minimised. `violation >= 0`; `0` means feasible (ARCHITECTURE.md, "Core").
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Solution {
     /// The decision vector, inside the problem's box bounds.

@@ -1,4 +1,4 @@
-//! `Problem::evaluate` of every test problem allocates nothing (DESIGN "Performance").
+//! `Problem::evaluate` of every test problem allocates nothing (ARCHITECTURE.md, "Performance").
 
 use imoabc_core::problems::{by_name, Rosenbrock, Uf, Zdt};
 use imoabc_core::Problem;

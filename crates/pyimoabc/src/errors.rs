@@ -1,4 +1,4 @@
-//! Rust errors as Python exceptions (DESIGN "Errors"): FileNotFoundError for missing
+//! Rust errors as Python exceptions (ARCHITECTURE.md, "Errors"): FileNotFoundError for missing
 //! files, ValueError for bad input, RuntimeError for everything else; a Python
 //! exception raised inside a user's objective comes back unchanged.
 

@@ -2,7 +2,7 @@
 //! problems and the indicators, numpy in and out. The Python package `pyimoabc` wraps
 //! this extension module (`pyimoabc._pyimoabc`); its stub is `_pyimoabc.pyi`.
 //!
-//! The bindings hold no algorithm of their own (DESIGN "Layout"): each module converts
+//! The bindings hold no algorithm of their own (ARCHITECTURE.md, "Layout"): each module converts
 //! arguments, calls the facade or core with the GIL released, and converts results and
 //! errors back.
 

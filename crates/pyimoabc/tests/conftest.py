@@ -65,7 +65,7 @@ def segment_hits_open_squares(a, b, x0, y0, x1, y1, eps: float = 1e-9) -> np.nda
 
 
 def route_collides_with_mask(waypoints, mask, resolution=1.0, origin=(0.0, 0.0)) -> bool:
-    """Whether the polyline meets any obstacle pixel's interior (the DESIGN's pixel
+    """Whether the polyline meets any obstacle pixel's interior (ARCHITECTURE.md's pixel
     convention: pixel (col, row) covers [col, col+1] x [H-1-row, H-row])."""
     h = mask.shape[0]
     rows, cols = np.nonzero(mask)

@@ -10,7 +10,7 @@ use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
 /// What greedy selection does when neither the source nor the candidate dominates the
-/// other (DESIGN "Reading the paper": the rule is ours to choose; this is it).
+/// other (ARCHITECTURE.md, "Reading the paper": the rule is ours to choose; this is it).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum IncomparableRule {

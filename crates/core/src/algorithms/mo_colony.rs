@@ -65,7 +65,7 @@ pub enum GuideSelection {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum OnlookerSelection {
-    /// Roulette wheel on eq. 3, `P_i ∝ dom(i) + 1` (MOABC §2.1; DESIGN's reading).
+    /// Roulette wheel on eq. 3, `P_i ∝ dom(i) + 1` (MOABC §2.1; ARCHITECTURE.md, "Reading the paper").
     #[default]
     DominanceCount,
     /// Binary tournament on (non-dominated rank, crowding distance) of the colony: of two
@@ -523,7 +523,7 @@ fn evaluate_and_select<P: Problem + ?Sized>(
     Ok(())
 }
 
-/// Eq. 3 with DESIGN's reading: fit_i = (dom(i) + 1) / SN, where dom(i) counts the colony
+/// Eq. 3 as ARCHITECTURE.md reads it ("Reading the paper"): fit_i = (dom(i) + 1) / SN, where dom(i) counts the colony
 /// members i constrained-dominates; the `+1` makes an all-non-dominated colony uniform.
 /// Probabilities are `fit_i / Σ fit`; `roulette` normalises, so the weights are dom(i)+1.
 /// The counts come from [`domination_counts`] (O(n log n) for two feasible objectives).

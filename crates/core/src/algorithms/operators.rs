@@ -48,7 +48,7 @@ pub fn index_other_than(n: usize, exclude: usize, rng: &mut Rng) -> usize {
 }
 
 /// A point uniformly distributed on the 2-simplex: `(r1, r2, r3) >= 0`, `r1+r2+r3 = 1`
-/// (paper eq. 13's weights; DESIGN "Reading the paper").
+/// (paper eq. 13's weights; ARCHITECTURE.md, "Reading the paper").
 #[inline]
 pub fn simplex3(rng: &mut Rng) -> [f64; 3] {
     let (a, b): (f64, f64) = (rng.random(), rng.random());

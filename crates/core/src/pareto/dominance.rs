@@ -51,7 +51,7 @@ pub fn compare_objectives(a: &[f64], b: &[f64]) -> Dominance {
     }
 }
 
-/// Deb's constrained dominance (DESIGN "Core"): a feasible solution beats an infeasible
+/// Deb's constrained dominance (ARCHITECTURE.md, "Core"): a feasible solution beats an infeasible
 /// one; of two infeasible ones the smaller violation wins; of two feasible ones, Pareto
 /// dominance decides.
 #[inline]

@@ -6,7 +6,7 @@
 /// sums η_i over the objectives and normalises over the set, so the memberships sum to 1.
 /// The larger the membership, the better the compromise. Empty in, empty out.
 ///
-/// For path planning apply it to (length, −safety), both minimised (DESIGN).
+/// For path planning apply it to (length, −safety), both minimised (ARCHITECTURE.md, "Reading the paper").
 pub fn fuzzy_membership(points: &[&[f64]]) -> Vec<f64> {
     let n = points.len();
     if n == 0 {
