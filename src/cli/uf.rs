@@ -29,8 +29,9 @@ pub struct UfArgs {
     #[arg(long)]
     pub colony: Option<usize>,
     /// The IMOABC reading: anytime (the default), one-coordinate (the previous default),
-    /// paper (the paper read literally) or coupled (many-coordinate eq.-13 moves early, the
-    /// planner's for three objectives).
+    /// paper (the paper read literally), coupled (many-coordinate eq.-13 moves early, the
+    /// planner's for three objectives) or coupled-archive (coupled, with onlookers at
+    /// archive members: the planner's for objectives beyond length and safety).
     #[arg(long, default_value = "anytime")]
     pub reading: ImoabcReading,
     /// Cycles per run (the paper's maxCycle), unless --evaluations is given.

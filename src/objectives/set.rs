@@ -245,6 +245,51 @@ mod tests {
     }
 
     #[test]
+    fn sets_compare_print_and_index_by_their_objectives() {
+        let (two, one) = (ObjectiveSet::length_safety(), ObjectiveSet::length_only());
+        assert_ne!(two, one);
+        assert_ne!(two, ObjectiveSet::length_safety_smoothness());
+        assert_eq!(two, ObjectiveSet::length_safety());
+        assert_eq!(one.names(), ["length"]);
+        assert_eq!(format!("{two:?}"), "ObjectiveSet(length,safety)");
+        assert_eq!(two.to_string(), "length,safety");
+        assert!(!one.is_empty() && !two.is_empty());
+        assert_eq!(
+            two.get(1).map(|o| o.name().to_string()),
+            Some("safety".into())
+        );
+        assert!(two.get(2).is_none());
+        assert_eq!(
+            two.iter().map(|o| o.name().to_string()).collect::<Vec<_>>(),
+            ["length", "safety"]
+        );
+    }
+
+    #[test]
+    fn values_come_in_order_each_in_its_direction_or_minimised() {
+        use imoabc_geometry::{ObstacleMap, Point};
+        let mut mask = vec![false; 100];
+        mask[0] = true; // the top-left cell [0, 1] x [9, 10]
+        let map = ObstacleMap::from_mask(10, 10, &mask, 1.0, [0.0, 0.0]).unwrap();
+        let route = [
+            Point::new(5.0, 1.0),
+            Point::new(5.0, 5.0),
+            Point::new(9.0, 5.0),
+        ];
+        let view = RouteView::new(&map, &route, 100.0);
+        let set = ObjectiveSet::length_safety_smoothness();
+        // Length 8; clearance from (1, 9): the point (5, 5) is √32 away; a right turn, π/2.
+        let values = set.evaluate(&view);
+        let expected = [8.0, 32f64.sqrt(), std::f64::consts::FRAC_PI_2];
+        for (v, e) in values.iter().zip(expected) {
+            assert!((v - e).abs() < 1e-12, "{values:?}");
+        }
+        let mut minimised = [0.0; 3];
+        set.evaluate_minimised(&view, &mut minimised);
+        assert_eq!(minimised, [values[0], -values[1], values[2]]);
+    }
+
+    #[test]
     fn maximised_objectives_are_negated_for_the_optimizers() {
         assert_eq!(Direction::Maximise.minimised(2.5), -2.5);
         assert_eq!(Direction::Minimise.minimised(2.5), 2.5);

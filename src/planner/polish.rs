@@ -128,7 +128,7 @@ mod nalgebra_vec {
 /// A route in the same corridor as `route` that keeps clearance at least `clearance`:
 /// every segment (after subdividing twice) closer than that to an obstacle pushes its
 /// ends away from its nearest obstacle point (to the free side when it touches one), for
-/// up to `INFLATE_ROUNDS` rounds (fewer when it stalls, see [`INFLATE_STALL`]), then the
+/// up to `INFLATE_ROUNDS` rounds (fewer when it stalls, see `INFLATE_STALL`), then the
 /// result is [`tighten`]ed at that clearance. `None` when the pushed route still comes
 /// closer than `clearance`, collides or leaves the box (the corridor is too narrow, or
 /// start or goal is too close to an obstacle), and for fewer than two points or a

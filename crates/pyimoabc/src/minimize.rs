@@ -657,7 +657,9 @@ fn is_pymoo_problem(obj: &Bound<'_, PyAny>) -> PyResult<bool> {
 /// (the previous default, one coordinate per move, colony 100), "paper" (the paper read
 /// literally) or "coupled" (the anytime reading whose eq.-13 moves change many coordinates
 /// early and whose sources follow incomparable candidates that enter the archive, the path
-/// planner's for three objectives); see docs/uf-results.md. `colony=None` means the reading's colony for IMOABC
+/// planner's for three objectives) or "coupled-archive" (coupled, with onlookers at
+/// archive members: the planner's for objectives beyond length and safety); see
+/// docs/uf-results.md. `colony=None` means the reading's colony for IMOABC
 /// and 100 for the other algorithms.
 ///
 /// `callback`, when given, is called after initialisation (cycle 0) and after every cycle

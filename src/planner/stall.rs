@@ -1,0 +1,100 @@
+//! When a plan stops early: the stagnation rule of [`Planner::patience`](super::Planner::patience),
+//! and the history point of each cycle.
+
+use super::{HistoryPoint, PATIENCE_GAIN};
+use crate::objectives::ObjectiveSet;
+use imoabc_core::CycleReport;
+
+/// The stagnation rule of [`Planner::patience`]: the hypervolume of the archive's feasible
+/// front, against a reference point fixed from the first feasible front
+/// ([`RouteObjective::patience_reference`](crate::objectives::RouteObjective::patience_reference)),
+/// must grow by [`PATIENCE_GAIN`] within `patience` cycles. Off for one objective.
+pub(super) struct Stall {
+    patience: Option<usize>,
+    objectives: ObjectiveSet,
+    waypoints: usize,
+    reference: Option<Vec<f64>>,
+    best: f64,
+    since: usize,
+}
+
+impl Stall {
+    /// The rule for `objectives` on routes with `waypoints` interior waypoints.
+    pub(super) fn new(
+        patience: Option<usize>,
+        objectives: &ObjectiveSet,
+        waypoints: usize,
+    ) -> Self {
+        Self {
+            patience: patience.filter(|_| objectives.len() >= 2),
+            objectives: objectives.clone(),
+            waypoints,
+            reference: None,
+            best: 0.0,
+            since: 0,
+        }
+    }
+
+    /// Whether the run has made no progress for `patience` cycles (after this report).
+    pub(super) fn stagnant(&mut self, r: &CycleReport<'_>) -> bool {
+        let Some(patience) = self.patience else {
+            return false;
+        };
+        let points: Vec<&[f64]> = r
+            .front
+            .iter()
+            .filter(|s| s.is_feasible())
+            .map(|s| s.objectives.as_slice())
+            .collect();
+        if points.is_empty() {
+            return false;
+        }
+        let (objectives, waypoints) = (&self.objectives, self.waypoints);
+        let reference = self.reference.get_or_insert_with(|| {
+            objectives
+                .iter()
+                .enumerate()
+                .map(|(k, o)| {
+                    let best = points.iter().map(|p| p[k]).fold(f64::INFINITY, f64::min);
+                    let worst = points
+                        .iter()
+                        .map(|p| p[k])
+                        .fold(f64::NEG_INFINITY, f64::max);
+                    o.patience_reference(best, worst, waypoints)
+                })
+                .collect()
+        });
+        let hv = imoabc_core::indicators::hypervolume(&points, reference).unwrap_or(0.0);
+        if hv > self.best * (1.0 + PATIENCE_GAIN) {
+            self.best = hv;
+            self.since = 0;
+        } else {
+            self.since += 1;
+        }
+        self.since >= patience
+    }
+}
+
+/// The archive's best length and safety, where `positions` (of length, of safety) says
+/// which objectives they are.
+pub(super) fn history_point(
+    r: &CycleReport<'_>,
+    positions: (Option<usize>, Option<usize>),
+) -> HistoryPoint {
+    let feasible = r.front.iter().filter(|s| s.is_feasible());
+    let (mut best_length, mut best_safety) = (None::<f64>, None::<f64>);
+    for s in feasible {
+        if let Some(&length) = positions.0.and_then(|k| s.objectives.get(k)) {
+            best_length = Some(best_length.map_or(length, |b| b.min(length)));
+        }
+        if let Some(&neg) = positions.1.and_then(|k| s.objectives.get(k)) {
+            best_safety = Some(best_safety.map_or(-neg, |b| b.max(-neg)));
+        }
+    }
+    HistoryPoint {
+        cycle: r.cycle,
+        evaluations: r.evaluations,
+        best_length,
+        best_safety,
+    }
+}
