@@ -176,6 +176,19 @@ fn bad_objectives_are_clear_errors() {
         err.contains("the cost map is 10 x 10 cells, the map 100 x 100"),
         "{err}"
     );
+    // The same cells at another resolution, or another origin.
+    let cells = costs.cells().to_vec();
+    for (resolution, origin) in [(0.5, [0.0, 0.0]), (1.0, [0.0, 1.0])] {
+        let moved = CostMap::new(100, 100, cells.clone(), resolution, origin).unwrap();
+        let set = ObjectiveSet::new(vec![Arc::new(Length), Arc::new(Cost::new(Arc::new(moved)))])
+            .unwrap();
+        let err = Planner::new(&map)
+            .objectives(set)
+            .plan()
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("they must match"), "{err}");
+    }
     // Planning on the map without the cost map's obstacles: refused by name.
     let plain = ObstacleMap::load(format!("{}/maps/map1.bmp", env!("CARGO_MANIFEST_DIR"))).unwrap();
     let err = Planner::new(&plain)

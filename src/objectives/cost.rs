@@ -36,10 +36,6 @@ impl RouteObjective for Cost {
         true
     }
 
-    fn description(&self) -> String {
-        "cost: integral of cell cost along the route".into()
-    }
-
     fn cost_map(&self) -> Option<&CostMap> {
         Some(&self.map)
     }

@@ -24,8 +24,4 @@ impl RouteObjective for Length {
     fn kept_by_tightening(&self) -> bool {
         true
     }
-
-    fn description(&self) -> String {
-        "path length (world units)".into()
-    }
 }

@@ -95,11 +95,6 @@ pub trait RouteObjective: Send + Sync {
         worst + (worst - best).max(worst.abs()).max(1e-9)
     }
 
-    /// The axis description in pictures (default: the name).
-    fn description(&self) -> String {
-        self.name().to_string()
-    }
-
     /// Whether the value is the line integral of a field that varies over the map: the
     /// sum, over the route's segments, of the value of each segment alone (cost is; length
     /// is a sum too, but of a uniform field, so it says no). The planner's guides then

@@ -34,8 +34,4 @@ impl RouteObjective for Safety {
     fn kept_by_tightening(&self) -> bool {
         true
     }
-
-    fn description(&self) -> String {
-        "safety: clearance (world units)".into()
-    }
 }

@@ -21,8 +21,4 @@ impl RouteObjective for Smoothness {
     fn patience_reference(&self, _best: f64, _worst: f64, waypoints: usize) -> f64 {
         std::f64::consts::PI * waypoints as f64
     }
-
-    fn description(&self) -> String {
-        "smoothness: total turning (rad)".into()
-    }
 }
