@@ -135,6 +135,51 @@ fn a_user_objective_that_computes_the_integral_gives_the_built_in_front() {
     }
 }
 
+/// [`MyCost`] scored a batch at a time, as a Python objective is; counts its batches.
+struct BatchedCost(Arc<CostMap>, std::sync::atomic::AtomicUsize);
+
+impl RouteObjective for BatchedCost {
+    fn name(&self) -> &str {
+        "my_cost"
+    }
+    fn evaluate(&self, route: &RouteView<'_>) -> f64 {
+        self.0.polyline_integral(route.driven())
+    }
+    fn evaluate_batch(&self, routes: &[RouteView<'_>], out: &mut [f64]) {
+        self.1.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        for (r, v) in routes.iter().zip(out.iter_mut()) {
+            *v = self.0.polyline_integral(r.driven());
+        }
+    }
+    fn batched(&self) -> bool {
+        true
+    }
+    fn cost_map(&self) -> Option<&CostMap> {
+        Some(&self.0)
+    }
+}
+
+#[test]
+fn a_batched_objective_gives_the_same_front_as_one_scored_route_by_route() {
+    let (costs, map) = costed(2);
+    let one = plan(
+        &map,
+        ObjectiveSet::new(vec![Arc::new(Length), Arc::new(MyCost(costs.clone()))]).unwrap(),
+        2,
+    );
+    for threads in [1, 2] {
+        let batched = Arc::new(BatchedCost(costs.clone(), Default::default()));
+        let set = ObjectiveSet::new(vec![Arc::new(Length), batched.clone()]).unwrap();
+        assert_eq!(plan(&map, set, threads), one, "{threads} threads");
+        // One call a colony phase: far fewer than the evaluations.
+        let calls = batched.1.load(std::sync::atomic::Ordering::Relaxed);
+        assert!(
+            calls > 10 && (calls as u64) < one.evaluations / 10,
+            "{calls} batches"
+        );
+    }
+}
+
 /// Returns NaN for routes longer than 150.
 struct Broken;
 

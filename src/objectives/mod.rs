@@ -104,6 +104,14 @@ pub trait RouteObjective: Send + Sync {
         false
     }
 
+    /// Whether the planner should score each batch of routes (a colony phase) with one call
+    /// of [`evaluate_batch`](Self::evaluate_batch) instead of one [`evaluate`](Self::evaluate)
+    /// per route from many threads: for an objective that pays per call or serialises its
+    /// calls (a Python callable and its GIL). Default `false`.
+    fn batched(&self) -> bool {
+        false
+    }
+
     /// Whether the value is the route's clearance (the planner then adds the clearance
     /// lattice's guides and fills the front's clearance gaps). Default `false`.
     fn is_clearance(&self) -> bool {

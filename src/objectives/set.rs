@@ -176,6 +176,22 @@ impl ObjectiveSet {
         self.items.iter().map(|o| o.evaluate(route)).collect()
     }
 
+    /// The values of `route`, each in its own direction, taking `given[k]` for objective `k`
+    /// where it is `Some` (a value a batch call already computed).
+    pub fn evaluate_given(&self, route: &RouteView<'_>, given: &[Option<f64>]) -> Vec<f64> {
+        self.items
+            .iter()
+            .enumerate()
+            .map(|(k, o)| {
+                given
+                    .get(k)
+                    .copied()
+                    .flatten()
+                    .unwrap_or_else(|| o.evaluate(route))
+            })
+            .collect()
+    }
+
     /// The values of `route` as the optimizers see them (all minimised) into `out`.
     pub fn evaluate_minimised(&self, route: &RouteView<'_>, out: &mut [f64]) {
         for (o, v) in self.items.iter().zip(out.iter_mut()) {

@@ -96,7 +96,12 @@ impl<'m> PathProblem<'m> {
     /// The objective values of `route`, each in its own direction; `None`, with the first
     /// such value remembered ([`failure`](Self::failure)), when one is not a finite number.
     pub fn values(&self, route: &RouteView<'_>) -> Option<Vec<f64>> {
-        let values = self.objectives.evaluate(route);
+        self.values_given(route, &[])
+    }
+
+    /// [`values`](Self::values), taking `given[k]` for objective `k` where it is `Some`.
+    fn values_given(&self, route: &RouteView<'_>, given: &[Option<f64>]) -> Option<Vec<f64>> {
+        let values = self.objectives.evaluate_given(route, given);
         match values.iter().position(|v| !v.is_finite()) {
             None => Some(values),
             Some(k) => {
@@ -110,7 +115,12 @@ impl<'m> PathProblem<'m> {
     /// The objectives of `route` as the optimizers see them (all minimised) into `out`;
     /// `false` when one is not a finite number (see [`values`](Self::values)).
     pub fn score(&self, route: &RouteView<'_>, out: &mut [f64]) -> bool {
-        let Some(values) = self.values(route) else {
+        self.score_given(route, &[], out)
+    }
+
+    /// [`score`](Self::score), taking `given[k]` for objective `k` where it is `Some`.
+    fn score_given(&self, route: &RouteView<'_>, given: &[Option<f64>], out: &mut [f64]) -> bool {
+        let Some(values) = self.values_given(route, given) else {
             return false;
         };
         for ((o, v), slot) in self.objectives.iter().zip(values).zip(out.iter_mut()) {
@@ -219,18 +229,93 @@ impl Problem for PathProblem<'_> {
         if self.min_turn_radius > 0.0 {
             return self.evaluate_filleted(&points, objectives);
         }
-        let view = self.view(&points);
-        if !self.score(&view, objectives) {
-            return f64::MAX;
+        self.evaluate_polyline(&points, &[], objectives)
+    }
+
+    /// Objectives that want whole batches ([`RouteObjective::batched`]) score the batch's
+    /// routes with one call each; the others, and the violation, per route as in
+    /// [`evaluate`](Self::evaluate), in parallel when `parallel` is set. The same values as
+    /// route by route, whatever the thread count. With a minimum turn radius, route by
+    /// route.
+    ///
+    /// [`RouteObjective::batched`]: crate::objectives::RouteObjective::batched
+    fn evaluate_batch(
+        &self,
+        batch: &mut [imoabc_core::Solution],
+        parallel: bool,
+    ) -> Result<(), imoabc_core::ProblemError> {
+        use rayon::prelude::*;
+        let batched: Vec<usize> = (0..self.objectives.len())
+            .filter(|&k| self.objectives.get(k).is_some_and(|o| o.batched()))
+            .collect();
+        let parallel = parallel && batch.len() > 1;
+        if batched.is_empty() || self.min_turn_radius > 0.0 {
+            let one = |s: &mut imoabc_core::Solution| {
+                s.violation = self.evaluate(&s.x, &mut s.objectives);
+            };
+            if parallel {
+                batch.par_iter_mut().for_each(one);
+            } else {
+                batch.iter_mut().for_each(one);
+            }
+            return Ok(());
         }
-        match view.known_clearance() {
-            Some(c) if c > 0.0 => self.outside(&points),
-            _ => self.violation(&points),
+        let routes: Vec<Vec<Point>> = if parallel {
+            batch.par_iter().map(|s| self.decoder.route(&s.x)).collect()
+        } else {
+            batch.iter().map(|s| self.decoder.route(&s.x)).collect()
+        };
+        let mut given = vec![vec![None; self.objectives.len()]; batch.len()];
+        for &k in &batched {
+            let views: Vec<RouteView<'_>> = routes.iter().map(|p| self.view(p)).collect();
+            let mut out = vec![f64::NAN; batch.len()];
+            if let Some(o) = self.objectives.get(k) {
+                o.evaluate_batch(&views, &mut out);
+            }
+            for (g, v) in given.iter_mut().zip(out) {
+                g[k] = Some(v);
+            }
         }
+        let one = |(s, (points, given)): (
+            &mut imoabc_core::Solution,
+            (&Vec<Point>, &Vec<Option<f64>>),
+        )| {
+            s.violation = self.evaluate_polyline(points, given, &mut s.objectives);
+        };
+        if parallel {
+            batch
+                .par_iter_mut()
+                .zip(routes.par_iter().zip(given.par_iter()))
+                .for_each(one);
+        } else {
+            batch
+                .iter_mut()
+                .zip(routes.iter().zip(given.iter()))
+                .for_each(one);
+        }
+        Ok(())
     }
 }
 
 impl PathProblem<'_> {
+    /// [`Problem::evaluate`] of the polyline through `points`, taking `given[k]` for
+    /// objective `k` where it is `Some`: the objectives first, then the violation.
+    fn evaluate_polyline(
+        &self,
+        points: &[Point],
+        given: &[Option<f64>],
+        objectives: &mut [f64],
+    ) -> f64 {
+        let view = self.view(points);
+        if !self.score_given(&view, given, objectives) {
+            return f64::MAX;
+        }
+        match view.known_clearance() {
+            Some(c) if c > 0.0 => self.outside(points),
+            _ => self.violation(points),
+        }
+    }
+
     /// [`Problem::evaluate`] with fillets: the polyline's objectives and violation while it
     /// collides, else those of its filleted path, the fillet's failure being the violation.
     /// A filleted path counts as colliding unless its samples keep a clearance above the

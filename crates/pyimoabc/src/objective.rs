@@ -130,6 +130,22 @@ impl PyObjective {
         }
     }
 
+    /// Whether `fn` has failed already (then the plan stops; no more calls).
+    fn failed(&self) -> bool {
+        self.failure
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .is_some()
+    }
+
+    /// Keeps `e` unless an earlier failure is kept.
+    fn remember(&self, e: PyErr) {
+        self.failure
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .get_or_insert(e);
+    }
+
     /// Where the first failure of `fn` is kept.
     pub fn failure(&self) -> Arc<Mutex<Option<PyErr>>> {
         self.failure.clone()
@@ -202,20 +218,38 @@ impl RustObjective for PyObjective {
         !self.vectorized
     }
 
+    /// A batch with one hold of the GIL, not a thread per route taking turns at it.
+    fn batched(&self) -> bool {
+        true
+    }
+
+    fn evaluate_batch(&self, routes: &[RouteView<'_>], out: &mut [f64]) {
+        if self.failed() {
+            out.fill(f64::NAN);
+            return;
+        }
+        Python::attach(|py| {
+            for (route, value) in routes.iter().zip(out.iter_mut()) {
+                *value = match self.call(py, route.driven()) {
+                    Ok(v) => v,
+                    Err(e) => {
+                        self.remember(e);
+                        f64::NAN
+                    }
+                };
+            }
+        });
+    }
+
     fn evaluate(&self, route: &RouteView<'_>) -> f64 {
-        let failed =
-            |f: &Mutex<Option<PyErr>>| f.lock().unwrap_or_else(|e| e.into_inner()).is_some();
-        if failed(&self.failure) {
+        if self.failed() {
             return f64::NAN;
         }
         let points = route.driven();
         Python::attach(|py| match self.call(py, points) {
             Ok(v) => v,
             Err(e) => {
-                self.failure
-                    .lock()
-                    .unwrap_or_else(|e| e.into_inner())
-                    .get_or_insert(e);
+                self.remember(e);
                 f64::NAN
             }
         })
