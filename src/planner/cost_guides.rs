@@ -458,6 +458,29 @@ mod tests {
     }
 
     #[test]
+    fn shortcuts_join_start_and_goal_straight_when_that_is_cheaper() {
+        let (costs, map) = striped();
+        let (start, goal) = (Point::new(0.5, 0.5), Point::new(8.5, 4.5));
+        let from = costs.grid_cell(start).unwrap();
+        let to = costs.grid_cell(goal).unwrap();
+        // For length (cost a tie-break) the straight segment is the route.
+        let short = weighted_path(&costs, from, to, 1.0, 1e-6).unwrap();
+        assert_eq!(
+            shortcut(&map, &costs, &short, start, goal),
+            vec![start, goal]
+        );
+        // For cost the route keeps off the dear row: cost 0, as the grid path's, and
+        // shorter than it.
+        let cheap = weighted_path(&costs, from, to, 1e-6, 1.0).unwrap();
+        assert_eq!(cheap.cost, 0.0);
+        let route = shortcut(&map, &costs, &cheap, start, goal);
+        assert_eq!((route[0], *route.last().unwrap()), (start, goal));
+        assert_eq!(costs.polyline_integral(&route), 0.0);
+        let length: f64 = route.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        assert!(length < cheap.length - 0.3, "{length} vs {}", cheap.length);
+    }
+
+    #[test]
     fn shortcuts_never_raise_the_weighted_sum_and_stay_collision_free() {
         let (costs, map) = striped();
         let (start, goal) = (Point::new(0.5, 0.5), Point::new(8.5, 4.5));
