@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The real-maps table of the README (issue 9): for each map, start and goal, seeds 1-5 of
+# The real-maps table of the README: for each map, start and goal, seeds 1-5 of
 # `imoabc plan` (default settings) against `imoabc reference`, both on one thread
 # (RAYON_NUM_THREADS=1, so wall time is CPU time). Prints one markdown row per map:
 # median routes, shortest over exact shortest, hypervolume ratio, plan and reference time.

@@ -371,7 +371,7 @@ fn a_reference_front_without_area_is_reported_as_such_not_nan() {
     );
 }
 
-/// A negative number reaches the option's own check (issue 14: clap used to say
+/// A negative number reaches the option's own check (clap used to say
 /// "unexpected argument '-1'").
 #[test]
 fn negative_safe_distance_gets_the_planners_message() {

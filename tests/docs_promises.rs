@@ -1,4 +1,4 @@
-//! What the README and `--help` promise is what a user gets (issue 14): the README's
+//! What the README and `--help` promise is what a user gets: the README's
 //! command-line summary against every subcommand's `--help`, the algorithm lists, the
 //! route-set JSON of `imoabc plan --json` against `docs/route-set.schema.json`, and the
 //! Rust and Python version claims against the manifests.

@@ -300,7 +300,7 @@ fn routes_are_ranked_non_dominated_and_memberships_sum_to_one() {
     assert!(triples.iter().all(|t| t[2] > 0.0), "every route bends");
 }
 
-/// Issue 10: a route whose two segments each end on a pinch corner squeezes through the
+/// A route whose two segments each end on a pinch corner squeezes through the
 /// diagonal gap. The optimizer's own constraint must see it (violation > 0), not only the
 /// final collision filter.
 #[test]
@@ -328,7 +328,7 @@ fn a_route_through_a_pinch_corner_is_infeasible_to_the_optimizer() {
     );
 }
 
-/// Issue 10: sizes that cannot fit in memory are refused up front, not aborted on.
+/// Sizes that cannot fit in memory are refused up front, not aborted on.
 #[test]
 fn huge_sizes_are_errors_not_aborts() {
     let map = bundled(1);

@@ -1,4 +1,4 @@
-//! Issue 13: smoothness as a third objective, and curvature-bounded (filleted) routes,
+//! Smoothness as a third objective, and curvature-bounded (filleted) routes,
 //! checked against independent references: the raw pixels for collisions and clearance,
 //! hand-computed turning, Pareto dominance by brute force.
 

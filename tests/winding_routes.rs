@@ -1,4 +1,4 @@
-//! The guided planner where routes must wind (issue 9): known shortest lengths on
+//! The guided planner where routes must wind: known shortest lengths on
 //! hand-made maps with doors and an S-shaped corridor, the octile oracle on Moving AI
 //! scenarios, a property test against the exact reference on random maps, determinism,
 //! and the paper preset still reproducing the bundled-map table.

@@ -28,7 +28,7 @@ pub enum Experiment {
     Paths(PathsArgs),
     /// Table 2, Figures 4 and 5: IGD on UF1–UF6 for every multi-objective algorithm.
     Uf(ReproduceUfArgs),
-    /// Issue 13: IMOABC, MOABC and NSGA-II on (length, safety, smoothness) at equal
+    /// IMOABC, MOABC and NSGA-II on (length, safety, smoothness) at equal
     /// evaluations: 3-D hypervolume, Wilcoxon p-values, projection against the exact front.
     Smooth(SmoothArgs),
     /// (length, cost) plans on Nav2 cost maps against the exact grid front (BOA*),

@@ -1,4 +1,4 @@
-//! The smooth-routes experiment (issue 13): IMOABC, MOABC and NSGA-II planning for
+//! The smooth-routes experiment: IMOABC, MOABC and NSGA-II planning for
 //! (length, safety, smoothness) at equal evaluations, compared by 3-D hypervolume and
 //! Wilcoxon rank-sum p-values, and the (length, safety) projection of each front against
 //! the exact 2-D reference front.

@@ -183,7 +183,7 @@ fn plan_svg_tolerates_bad_numbers() {
     assert_eq!(polylines(&svg, style::MUTED), 0);
 }
 
-/// Issue 14: the map panel has its own legend and axis units, the membership is
+/// The map panel has its own legend and axis units, the membership is
 /// explained, and start and goal are drawn after every route.
 #[test]
 fn plan_svg_legend_units_and_endpoints_last() {
@@ -220,7 +220,7 @@ fn plan_svg_legend_units_and_endpoints_last() {
     }
 }
 
-/// Issue 14: a logarithmic box plot says so on its axis.
+/// A logarithmic box plot says so on its axis.
 #[test]
 fn log_boxplot_says_log_scale() {
     let groups = vec![("a", vec![0.1, 0.2, 0.3]), ("b", vec![0.2, 0.4, 0.5])];
@@ -601,7 +601,7 @@ fn log_ticks_are_readable() {
     assert!(!bold.is_empty() || log_ticks(2.0, 2.5).1.is_empty());
 }
 
-/// Issue 15: where a route lands on the picture. The best route's polyline must be the
+/// Where a route lands on the picture. The best route's polyline must be the
 /// world route under one axis-aligned map with y flipped (SVG rows grow downwards): start
 /// (1, 1) bottom-left, goal (19, 19) top-right, the bend (6, 14) where the same scale puts
 /// it, and equal scales on both axes (square cells).
@@ -652,7 +652,7 @@ fn plan_svg_puts_the_route_where_the_map_is() {
     );
 }
 
-/// Issue 13: a three-objective plan draws the (length, safety) front and the two other
+/// A three-objective plan draws the (length, safety) front and the two other
 /// projections, colours the other routes by smoothness (ramp ends in the legend) and
 /// draws a filleted route along its arcs, not its corners.
 #[test]

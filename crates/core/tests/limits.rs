@@ -1,4 +1,4 @@
-//! Issue 10: a run too large for memory is refused before anything is allocated.
+//! A run too large for memory is refused before anything is allocated.
 
 use imoabc_core::algorithms::{Imoabc, ImoabcConfig, Nsga2, Nsga2Config};
 use imoabc_core::problems::Zdt;

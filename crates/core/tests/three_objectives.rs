@@ -1,4 +1,4 @@
-//! Issue 15: three-objective runs of every multi-objective optimizer (UF8, UF9, UF10 and
+//! Three-objective runs of every multi-objective optimizer (UF8, UF9, UF10 and
 //! DTLZ2): fronts and archives mutually non-dominated in 3-D, within capacity, inside the
 //! bounds, deterministic across thread counts, and converging on DTLZ2.
 

@@ -1,6 +1,6 @@
 //! Bad input, one test per row of `docs/bad-input.md`: every way a map can be wrong gets
 //! its own typed error and a message that names the culprit, and no obstacle is ever
-//! dropped silently (issue 10).
+//! dropped silently.
 
 use std::path::PathBuf;
 

@@ -1,4 +1,4 @@
-//! Issue 10: the size limits are overridable. One test in its own binary, because the
+//! The size limits are overridable. One test in its own binary, because the
 //! limits are process-wide.
 
 use imoabc_geometry::{limits, Limits, MapError, ObstacleMap, MAX_CELLS};

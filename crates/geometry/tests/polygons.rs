@@ -323,7 +323,7 @@ fn round_trip_config() -> proptest::test_runner::Config {
 proptest::proptest! {
     #![proptest_config(round_trip_config())]
 
-    /// Random masks survive the JSON round trip with every obstacle (issue 10: an island
+    /// Random masks survive the JSON round trip with every obstacle (an island
     /// touching its hole's outline at a pinch used to be dropped).
     #[test]
     fn random_masks_survive_the_json_round_trip(

@@ -189,7 +189,7 @@ def test_plan_bad_settings(map1, kwargs, error, match):
         pyimoabc.plan(map1, **settings)
 
 
-# Issue 10: colony=10**9 killed the interpreter (a failed allocation). The planner's size
+# colony=10**9 killed the interpreter (a failed allocation). The planner's size
 # check (PlanError::InvalidSetting for colony x dimension over a documented limit) refuses
 # it; the subprocess turns a regression into a failed test instead of a dead test run.
 @pytest.mark.parametrize("colony", [10**9, 10**12])

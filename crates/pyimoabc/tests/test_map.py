@@ -158,7 +158,7 @@ def test_load_polygon_json():
 
 
 def test_load_options_for_non_images_are_refused():
-    """Issue 14: Map.load(yaml, resolution=2.0) used to ignore the option silently."""
+    """Map.load(yaml, resolution=2.0) used to ignore the option silently."""
     for path in ["map1.yaml", "polygons.json", "movingai/random-32-32-20.map"]:
         for kwargs in [dict(resolution=2.0), dict(threshold=50), dict(origin=(1.0, 2.0))]:
             key = next(iter(kwargs))
@@ -173,7 +173,7 @@ def test_load_options_for_non_images_are_refused():
 
 
 def test_from_polygons_sizes_are_world_units():
-    """Issue 14: width and height are in the vertices' units (world), whatever the
+    """Width and height are in the vertices' units (world), whatever the
     resolution; to_json() writes cells."""
     square = np.array([[2.0, 2.0], [4.0, 2.0], [4.0, 4.0], [2.0, 4.0]])
     m = Map.from_polygons([square], 10.0, 5.0, resolution=0.5, origin=(1.0, 1.0))

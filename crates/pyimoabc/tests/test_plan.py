@@ -88,7 +88,7 @@ def schema_errors(doc):
 
 
 def test_to_json_is_a_route_set(result1, map1):
-    """Issue 14: one route-set schema for Python and the CLI."""
+    """One route-set schema for Python and the CLI."""
     data = json.loads(result1.to_json())
     assert schema_errors(data) == []
     assert data["map"].endswith("map1.bmp")

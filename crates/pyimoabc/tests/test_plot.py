@@ -27,7 +27,7 @@ def test_plot_routes_and_front(tmp_path):
 
 
 def test_routes_axes_labelled_and_endpoints_on_top():
-    """Issue 14: plot.routes had no axis labels and hid start/goal under the routes."""
+    """plot.routes had no axis labels and hid start/goal under the routes."""
     pytest.importorskip("matplotlib")
     import matplotlib
 

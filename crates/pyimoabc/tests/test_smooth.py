@@ -1,4 +1,4 @@
-"""Issue 13 from Python: smoothness as a third objective and filleted routes."""
+"""Smoothness as a third objective and filleted routes."""
 
 import json
 import math

@@ -149,7 +149,7 @@ mod tests {
         }
     }
 
-    /// Issue 15: each branch of greedy selection has its known consequence.
+    /// Each branch of greedy selection has its known consequence.
     #[test]
     fn greedy_selection_follows_dominance_then_the_rule() {
         let mut rng = crate::driver::Rng::seed_from_u64(1);

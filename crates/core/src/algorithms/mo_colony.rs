@@ -889,7 +889,7 @@ mod tests {
     use crate::driver::Rng;
     use rand::SeedableRng;
 
-    /// Issue 15: what each eq.-13 form does. Both move towards the guide by r2 and along
+    /// What each eq.-13 form does. Both move towards the guide by r2 and along
     /// the difference of two sources by r3; only the shift-invariant form commutes with a
     /// translation of the search space (as printed, r1 + r2 < 1 pulls every coordinate
     /// towards 0, which is why it failed on UF1).
@@ -908,7 +908,7 @@ mod tests {
         assert_eq!(eq13(GlobalForm::ShiftInvariant, r, g, g, xa, xa), g);
     }
 
-    /// Issue 15: the x_gbest tournament must prefer the less crowded member (larger
+    /// The x_gbest tournament must prefer the less crowded member (larger
     /// crowding distance). With distinct distances, a binary tournament picks the member of
     /// rank r (0 = most crowded) with probability (2r + 1) / n², so the least crowded of 4
     /// wins 7/16 of the draws and the most crowded 1/16; uniform picking gives 1/4 each.
