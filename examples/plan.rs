@@ -15,6 +15,7 @@ use imoabc::planner::{PlanError, PlanResult, Planner, Preset};
 /// The bundled map 2 (100 x 100 pixels), embedded so the example runs from any folder.
 const MAP2: &[u8] = include_bytes!("../maps/map2.bmp");
 
+// ANCHOR: plan
 /// Plans from `start` to `goal` on `map` with IMOABC, 50 bees for up to 100 cycles.
 fn plan(map: &ObstacleMap, start: [f64; 2], goal: [f64; 2]) -> Result<PlanResult, PlanError> {
     Planner::new(map)
@@ -27,6 +28,7 @@ fn plan(map: &ObstacleMap, start: [f64; 2], goal: [f64; 2]) -> Result<PlanResult
         .seed(7)
         .plan() // a typed PlanError on bad input (start inside an obstacle, ...)
 }
+// ANCHOR_END: plan
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (map, name) = match std::env::args_os().nth(1) {

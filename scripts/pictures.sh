@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Regenerates every picture in docs/ with the release binary: the README's first command
-# (docs/plan-map1.png), the Boston plan against the exact front (docs/plan-boston.png), one
-# `reproduce paths` comparison (docs/paths-map4-case2.png) and the UF3 box plot and fronts
-# of `reproduce uf` (docs/uf-boxplot-uf3.png, docs/uf-fronts-uf3.png). About 10 minutes on
+# Regenerates every picture of the book (docs/book/src/pictures/) with the release binary: the README's first command
+# (docs/book/src/pictures/plan-map1.png), the Boston plan against the exact front (docs/book/src/pictures/plan-boston.png), one
+# `reproduce paths` comparison (docs/book/src/pictures/paths-map4-case2.png) and the UF3 box plot and fronts
+# of `reproduce uf` (docs/book/src/pictures/uf-boxplot-uf3.png, docs/book/src/pictures/uf-fronts-uf3.png). About 10 minutes on
 # 2 cores, nearly all of it the 120 UF3 runs; `--quick` draws the UF pictures from 3 runs
 # of 50,000 evaluations instead (for checking the look, not for the docs).
 set -euo pipefail
@@ -21,17 +21,17 @@ out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 
 # The README's first command, as printed there.
-"$bin" plan --json "$out/plan.json" --svg "$out/plan.svg" --png docs/plan-map1.png
-"$bin" plan --objectives length,safety,smoothness --min-turn-radius 3 --png docs/plan-map1-smooth.png
+"$bin" plan --json "$out/plan.json" --svg "$out/plan.svg" --png docs/book/src/pictures/plan-map1.png
+"$bin" plan --objectives length,safety,smoothness --min-turn-radius 3 --png docs/book/src/pictures/plan-map1-smooth.png
 # Boston_0_256, the first scenario of bucket 93, against the exact reference front.
 "$bin" plan maps/movingai/Boston_0_256.map --start 21.5,27.5 --goal 240.5,247.5 \
-    --reference --png docs/plan-boston.png
+    --reference --png docs/book/src/pictures/plan-boston.png
 # The pictures of `reproduce paths` are seed 1 of each algorithm whatever --runs says: one
 # run and no reference columns draw them without the tables' hour.
 "$bin" reproduce paths --runs 1 --presets paper --reference-levels 0 --out "$out/paths"
-cp "$out/paths/paper/map4-case2.png" docs/paths-map4-case2.png
+cp "$out/paths/paper/map4-case2.png" docs/book/src/pictures/paths-map4-case2.png
 # Table 2's UF3 column: 20 runs of 500,000 evaluations per algorithm.
 "$bin" reproduce uf --problems uf3 --runs "$runs" --evaluations "$evaluations" --out "$out/uf"
-cp "$out/uf/boxplot-uf3.png" docs/uf-boxplot-uf3.png
-cp "$out/uf/fronts-uf3.png" docs/uf-fronts-uf3.png
-echo "wrote docs/plan-map1.png, docs/plan-map1-smooth.png, docs/plan-boston.png, docs/paths-map4-case2.png, docs/uf-boxplot-uf3.png, docs/uf-fronts-uf3.png"
+cp "$out/uf/boxplot-uf3.png" docs/book/src/pictures/uf-boxplot-uf3.png
+cp "$out/uf/fronts-uf3.png" docs/book/src/pictures/uf-fronts-uf3.png
+echo "wrote docs/book/src/pictures/plan-map1.png, docs/book/src/pictures/plan-map1-smooth.png, docs/book/src/pictures/plan-boston.png, docs/book/src/pictures/paths-map4-case2.png, docs/book/src/pictures/uf-boxplot-uf3.png, docs/book/src/pictures/uf-fronts-uf3.png"

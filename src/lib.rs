@@ -50,3 +50,8 @@ pub mod reference;
 pub mod render;
 pub mod roadmap;
 pub mod route_set;
+
+/// The README's Rust example, compiled as a doctest so that it stays true.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

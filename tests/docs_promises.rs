@@ -1,5 +1,5 @@
-//! What the README and `--help` promise is what a user gets: the README's
-//! command-line summary against every subcommand's `--help`, the algorithm lists, the
+//! What the docs and `--help` promise is what a user gets: the book's command-line
+//! summary (`docs/book/src/guide/cli.md`) against every subcommand's `--help`, the algorithm lists, the
 //! route-set JSON of `imoabc plan --json` against `docs/route-set.schema.json`, and the
 //! Rust and Python version claims against the manifests.
 
@@ -164,9 +164,9 @@ fn help_of(path: &[String]) -> Help {
     parse_help(&imoabc(&args))
 }
 
-// ------------------------------------------------------------------ the README's summary
+// ------------------------------------------------------------------ the book's summary
 
-/// One option in the README's summary.
+/// One option in the book's summary.
 #[derive(Debug)]
 struct ReadmeFlag {
     optional: bool,
@@ -174,18 +174,18 @@ struct ReadmeFlag {
 }
 
 #[derive(Debug, Default)]
-struct ReadmeEntry {
+struct SummaryEntry {
     flags: BTreeMap<String, ReadmeFlag>,
     positionals: Vec<(String, bool)>,
 }
 
-/// The README's "## Command line" code block, one entry per `imoabc ...` line (with its
-/// continuation lines), keyed by the subcommand path.
-fn readme_summary() -> BTreeMap<Vec<String>, ReadmeEntry> {
-    let readme = read("README.md");
-    let section = &readme[readme
-        .find("\n## Command line")
-        .expect("a Command line section")..];
+/// The book's command-line page (its first code block is the summary of every command).
+const CLI_PAGE: &str = "docs/book/src/guide/cli.md";
+
+/// The summary block of the book's command-line page, one entry per `imoabc ...` line
+/// (with its continuation lines), keyed by the subcommand path.
+fn book_summary() -> BTreeMap<Vec<String>, SummaryEntry> {
+    let section = read(CLI_PAGE);
     let start = section.find("```sh\n").expect("a code block") + 6;
     let block = &section[start..start + section[start..].find("```").unwrap()];
     let mut texts: Vec<String> = Vec::new();
@@ -203,7 +203,7 @@ fn readme_summary() -> BTreeMap<Vec<String>, ReadmeEntry> {
         let tokens: Vec<&str> = text.split_whitespace().skip(1).collect();
         let words = if tokens[0] == "reproduce" { 2 } else { 1 };
         let path: Vec<String> = tokens[..words].iter().map(|s| s.to_string()).collect();
-        let mut entry = ReadmeEntry::default();
+        let mut entry = SummaryEntry::default();
         let mut depth = 0i32;
         let mut i = words;
         while i < tokens.len() {
@@ -226,7 +226,7 @@ fn readme_summary() -> BTreeMap<Vec<String>, ReadmeEntry> {
                 let dup = entry
                     .flags
                     .insert(content.to_string(), ReadmeFlag { optional, value });
-                assert!(dup.is_none(), "{path:?}: {content} twice in the README");
+                assert!(dup.is_none(), "{path:?}: {content} twice in the summary");
             } else {
                 entry.positionals.push((content.to_string(), !optional));
             }
@@ -234,7 +234,7 @@ fn readme_summary() -> BTreeMap<Vec<String>, ReadmeEntry> {
         }
         assert!(
             entries.insert(path.clone(), entry).is_none(),
-            "{path:?} twice in the README's summary"
+            "{path:?} twice in the book's summary"
         );
     }
     entries
@@ -246,15 +246,15 @@ fn is_placeholder(v: &str) -> bool {
 }
 
 #[test]
-fn readme_command_line_matches_help() {
-    let readme = readme_summary();
+fn the_books_command_line_matches_help() {
+    let readme = book_summary();
     let commands = commands();
     assert!(commands.len() >= 7, "{commands:?}");
     let mut problems = Vec::new();
     for path in &commands {
         let Some(entry) = readme.get(path) else {
             problems.push(format!(
-                "imoabc {}: missing from the README",
+                "imoabc {}: missing from the summary",
                 path.join(" ")
             ));
             continue;
@@ -264,24 +264,24 @@ fn readme_command_line_matches_help() {
         let mut say = |m: String| problems.push(format!("{cmd}: {m}"));
         for name in help.flags.keys() {
             if !entry.flags.contains_key(name) {
-                say(format!("{name} is in --help but not in the README"));
+                say(format!("{name} is in --help but not in the summary"));
             }
         }
         if entry.positionals != help.positionals {
             say(format!(
-                "positionals {:?} in the README, {:?} in --help",
+                "positionals {:?} in the summary, {:?} in --help",
                 entry.positionals, help.positionals
             ));
         }
         for (name, flag) in &entry.flags {
             let Some(h) = help.flags.get(name) else {
-                say(format!("{name} is in the README but not in --help"));
+                say(format!("{name} is in the summary but not in --help"));
                 continue;
             };
             let required = help.required.contains(name);
             if flag.optional == required {
                 say(format!(
-                    "{name} is {} in the README but {} in --help",
+                    "{name} is {} in the summary but {} in --help",
                     if flag.optional {
                         "optional"
                     } else {
@@ -304,7 +304,7 @@ fn readme_command_line_matches_help() {
                     }
                     if value.contains('|') && listed != *possible {
                         say(format!(
-                            "{name}: the README lists {value}, --help {possible:?}"
+                            "{name}: the summary lists {value}, --help {possible:?}"
                         ));
                     }
                 }
@@ -312,11 +312,11 @@ fn readme_command_line_matches_help() {
             match &h.default {
                 Some(d) if value != d && !(value.contains('|') && listed.contains(&d.as_str())) => {
                     say(format!(
-                        "{name}: the README shows {value}, the default is {d}"
+                        "{name}: the summary shows {value}, the default is {d}"
                     ))
                 }
                 None if !is_placeholder(value) && !value.contains('|') => say(format!(
-                    "{name}: the README shows {value}, but there is no default"
+                    "{name}: the summary shows {value}, but there is no default"
                 )),
                 _ => {}
             }
@@ -325,7 +325,7 @@ fn readme_command_line_matches_help() {
     for path in readme.keys() {
         if !commands.contains(path) {
             problems.push(format!(
-                "the README lists imoabc {}, which does not exist",
+                "the summary lists imoabc {}, which does not exist",
                 path.join(" ")
             ));
         }
@@ -522,7 +522,7 @@ fn version_claims_match_the_manifests() {
     assert!(seen.0 >= 2 && seen.1 >= 2, "too few claims found: {seen:?}");
 }
 
-/// The stagnation default that `plan --help` and the README state is the library's.
+/// The stagnation default that `plan --help` and the book's command-line page state is the library's.
 #[test]
 fn help_states_the_planners_patience() {
     let stated = format!(
@@ -534,7 +534,83 @@ fn help_states_the_planners_patience() {
         help.contains(&stated),
         "plan --help does not say {stated}:\n{help}"
     );
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
-        .expect("README.md");
-    assert!(readme.contains(&stated), "the README does not say {stated}");
+    let page = read(CLI_PAGE);
+    assert!(page.contains(&stated), "{CLI_PAGE} does not say {stated}");
+}
+
+// ------------------------------------------------------------------ links
+
+/// The Markdown files a reader follows links in: the READMEs, ARCHITECTURE.md,
+/// CHANGELOG.md and every page of the book.
+fn markdown_files() -> Vec<PathBuf> {
+    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                walk(&path, out);
+            } else if path.extension().is_some_and(|e| e == "md") {
+                out.push(path);
+            }
+        }
+    }
+    let mut files: Vec<PathBuf> = ["README.md", "ARCHITECTURE.md", "CHANGELOG.md"]
+        .iter()
+        .chain(&["crates/pyimoabc/README.md"])
+        .map(|f| root().join(f))
+        .collect();
+    walk(&root().join("docs/book/src"), &mut files);
+    files
+}
+
+/// The targets of a page's inline links `[text](target)`, outside code blocks and spans.
+fn link_targets(text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut fenced = false;
+    for line in text.lines() {
+        if line.trim_start().starts_with("```") {
+            fenced = !fenced;
+            continue;
+        }
+        if fenced {
+            continue;
+        }
+        let unquoted: String = line.split('`').step_by(2).collect::<Vec<_>>().join("");
+        let mut rest = unquoted.as_str();
+        while let Some(i) = rest.find("](") {
+            rest = &rest[i + 2..];
+            let Some(end) = rest.find(')') else { break };
+            out.push(rest[..end].to_string());
+            rest = &rest[end..];
+        }
+    }
+    out
+}
+
+#[test]
+fn every_relative_link_in_the_docs_names_a_file_that_exists() {
+    let mut broken = Vec::new();
+    let mut seen = 0;
+    for file in markdown_files() {
+        for target in link_targets(&read(file.strip_prefix(root()).unwrap().to_str().unwrap())) {
+            let path = target.split('#').next().unwrap_or_default();
+            if path.is_empty() || path.contains("://") || path.starts_with("mailto:") {
+                continue;
+            }
+            seen += 1;
+            if !file.parent().unwrap().join(path).exists() {
+                broken.push(format!(
+                    "{}: {target}",
+                    file.strip_prefix(root()).unwrap().display()
+                ));
+            }
+        }
+    }
+    assert!(seen >= 20, "only {seen} relative links found");
+    assert!(broken.is_empty(), "broken links:\n{}", broken.join("\n"));
+}
+
+#[test]
+fn the_link_reader_finds_links_but_not_in_code() {
+    let text = "see [a](x.md) and [b](y.md#part)\n`[c](no.md)`\n```\n[d](no.md)\n```\n";
+    assert_eq!(link_targets(text), ["x.md", "y.md#part"]);
 }
