@@ -193,7 +193,7 @@ pub fn inflate(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::planner::test_maps::{s_bend_ends, s_bend_map, s_bend_touching};
+    use crate::planner::test_maps::{door_map, s_bend_ends, s_bend_map, s_bend_touching};
 
     #[test]
     fn a_bent_route_in_free_space_becomes_nearly_straight() {
@@ -408,5 +408,29 @@ mod tests {
                 assert!(map.polyline_clearance(&inflated).distance >= c);
             }
         }
+    }
+
+    #[test]
+    fn usable_segments_are_inside_the_box_free_and_keep_the_clearance() {
+        // The door map's box is [1, 16] × [−2, 8]; its wall fills x ∈ [6, 6.5].
+        let map = door_map(true);
+        let (a, b) = (Point::new(2.0, 0.0), Point::new(4.0, 0.0));
+        assert!(keeps(&map, a, b, 0.0) && keeps(&map, a, b, -1.0));
+        // (2, 0) to (4, 0) is 2 from the wall and 2 from the box's bottom (not an
+        // obstacle), but 1 from the box's left edge — which is no obstacle either.
+        let exact = map.segment_clearance(a, b).distance;
+        assert!(keeps(&map, a, b, exact) && !keeps(&map, a, b, exact + 1e-6));
+        assert!(
+            !keeps(&map, Point::new(0.5, 0.0), b, 0.0),
+            "a start outside the box"
+        );
+        assert!(
+            !keeps(&map, a, Point::new(4.0, 8.5), 0.0),
+            "an end outside the box"
+        );
+        assert!(
+            !keeps(&map, a, Point::new(10.0, 0.0), 0.0),
+            "through the wall"
+        );
     }
 }

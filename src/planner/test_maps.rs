@@ -2,20 +2,59 @@
 
 use imoabc_geometry::{ObstacleMap, Point};
 
+/// A `w × h` map at `resolution` from `origin` whose cell `(x, y)` is an obstacle where
+/// `blocked(x, y)`, with `y` counted up from the bottom row (the mask's row 0 is the top
+/// row: cell (x, row) covers y in [h − 1 − row, h − row]).
+pub(crate) fn map_where(
+    w: usize,
+    h: usize,
+    resolution: f64,
+    origin: [f64; 2],
+    blocked: impl Fn(usize, usize) -> bool,
+) -> ObstacleMap {
+    let mask: Vec<bool> = (0..w * h).map(|i| blocked(i % w, h - 1 - i / w)).collect();
+    ObstacleMap::from_mask(w, h, &mask, resolution, origin).unwrap()
+}
+
+/// A 30 × 20 map with a wall at column 10 and a door in rows 8..13 (5 cells, bottom-up),
+/// at resolution 0.5 from (1, −2).
+pub(crate) fn door_map(door: bool) -> ObstacleMap {
+    map_where(30, 20, 0.5, [1.0, -2.0], |x, y| {
+        x == 10 && !(door && (8..13).contains(&y))
+    })
+}
+
+/// A 30 × 20 map at resolution 0.5 from (1, −2) with a quarter of its cells blocked at
+/// random (a fixed generator).
+pub(crate) fn random_map() -> ObstacleMap {
+    random_map_of(0x2545_f491_4f6c_dd1d, 4, 1)
+}
+
+/// A 30 × 20 map at resolution 0.5 from (1, −2) with about `blocked / out_of` of its
+/// cells blocked, drawn from `seed`.
+pub(crate) fn random_map_of(seed: u64, out_of: u64, blocked: u64) -> ObstacleMap {
+    let mut state = seed;
+    let mask: Vec<bool> = (0..600)
+        .map(|_| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 33) % out_of < blocked
+        })
+        .collect();
+    ObstacleMap::from_mask(30, 20, &mask, 0.5, [1.0, -2.0]).unwrap()
+}
+
 /// An S-shaped corridor 4 cells wide (half-width 2) on a 40 × 26 map at resolution 1: a
 /// lower band (y ∈ [4, 8), x < 30), a riser (x ∈ [26, 30), y ∈ [4, 22)) and an upper
 /// band (y ∈ [18, 22), x ≥ 26). Start (1, 6) and goal (39, 20) lie on the bands' middle
 /// lines, 2 from the walls.
 pub(crate) fn s_bend_map() -> ObstacleMap {
-    let (w, h) = (40usize, 26usize);
-    let free = |x: usize, y: usize| {
-        ((4..8).contains(&y) && x < 30)
+    map_where(40, 26, 1.0, [0.0, 0.0], |x, y| {
+        !(((4..8).contains(&y) && x < 30)
             || ((26..30).contains(&x) && (4..22).contains(&y))
-            || ((18..22).contains(&y) && x >= 26)
-    };
-    // Row 0 is the top row: cell (x, row) covers y in [h - 1 - row, h - row].
-    let mask: Vec<bool> = (0..w * h).map(|i| !free(i % w, h - 1 - i / w)).collect();
-    ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+            || ((18..22).contains(&y) && x >= 26))
+    })
 }
 
 /// The start and goal of [`s_bend_map`].

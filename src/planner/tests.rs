@@ -7,6 +7,7 @@ use super::{
     Planner, Preset, Stall, DEFAULT_PATIENCE, FILL_ROUTES, PATIENCE_GAIN,
 };
 use crate::objectives::ObjectiveSet;
+use crate::planner::test_maps::map_where;
 use crate::planner::Encoding;
 use imoabc_core::pareto::pareto_dominates;
 use imoabc_core::{CycleReport, Solution};
@@ -265,15 +266,9 @@ fn pillar_routes(map: &ObstacleMap) -> (PathProblem<'_>, Vec<Measured>) {
 
 /// A 100 × 40 map with a pillar x in [40, 60], y in [15, 25].
 fn pillar_map() -> ObstacleMap {
-    let (w, h) = (100usize, 40usize);
-    // Row 0 is the top row: cell (x, row) covers y in [h - 1 - row, h - row].
-    let mask: Vec<bool> = (0..w * h)
-        .map(|i| {
-            let (x, y) = (i % w, h - 1 - i / w);
-            (40..60).contains(&x) && (15..25).contains(&y)
-        })
-        .collect();
-    ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+    map_where(100, 40, 1.0, [0.0, 0.0], |x, y| {
+        (40..60).contains(&x) && (15..25).contains(&y)
+    })
 }
 
 /// The (length, −safety) non-dominated routes, distinct by objectives.
@@ -372,14 +367,9 @@ fn replay_gap_choice(lo: (f64, f64), hi: (f64, f64), added: &[Measured]) -> Vec<
 /// would allow: 32 (measured), within the cap of twice FILL_ROUTES.
 #[test]
 fn fill_front_keeps_trying_after_failed_gaps() {
-    let (w, h) = (100usize, 40usize);
-    let mask: Vec<bool> = (0..w * h)
-        .map(|i| {
-            let (x, y) = (i % w, h - 1 - i / w);
-            ((40..60).contains(&x) && (18..28).contains(&y)) || ((30..70).contains(&x) && y < 14)
-        })
-        .collect();
-    let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
+    let map = map_where(100, 40, 1.0, [0.0, 0.0], |x, y| {
+        ((40..60).contains(&x) && (18..28).contains(&y)) || ((30..70).contains(&x) && y < 14)
+    });
     let problem = pillar_planner(&map).problem().unwrap();
     let route = |points: &[[f64; 2]]| {
         let points: Vec<Point> = points.iter().map(|q| Point::new(q[0], q[1])).collect();
@@ -468,14 +458,7 @@ fn with_a_turn_radius_the_untightened_route_is_offered_too() {
 /// segment; a route that truly enters the obstacle stays refused.
 #[test]
 fn a_route_that_only_touches_by_rounding_is_cleaned_not_dropped() {
-    let (w, h) = (60usize, 120usize);
-    let mask: Vec<bool> = (0..w * h)
-        .map(|i| {
-            let (cx, cy) = ((i % w) as i64, (h - 1 - i / w) as i64);
-            cy <= cx + 53
-        })
-        .collect();
-    let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
+    let map = map_where(60, 120, 1.0, [0.0, 0.0], |x, y| y <= x + 53);
     let (a, b) = (Point::new(44.0, 98.0), Point::new(37.0, 91.0));
     assert!(
         !map.segment_collides(a, b),
