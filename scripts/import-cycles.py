@@ -20,7 +20,6 @@ KNOWN = {
     ("imoabc-core", ("algorithms::operators", "driver")),
     ("imoabc-geometry", ("grid", "limits", "polygon")),
     ("imoabc-geometry", ("movingai", "world")),
-    ("imoabc", ("reference", "reference::visibility", "roadmap")),
 }
 
 

@@ -4,8 +4,8 @@
 use imoabc_geometry::Point;
 use rayon::prelude::*;
 
-use super::visibility::Context;
 use super::{ReferenceError, ReferencePoint};
+use crate::roadmap::tangent_graph::Context;
 use crate::roadmap::VisibilityGraph;
 
 /// Stop the search for the largest clearance when the bracket is narrower than this
@@ -27,6 +27,23 @@ pub(crate) fn context<'g, 'm>(
 }
 
 impl Context<'_, '_> {
+    /// The shortest route with clearance at least `c` (see [`super::shortest_path`]), as a point of the
+    /// reference front.
+    pub(crate) fn solve(&self, c: f64) -> Option<ReferencePoint> {
+        let waypoints = self.route(c)?;
+        let length = waypoints.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        let clearance = self
+            .map
+            .polyline_clearance(&waypoints)
+            .distance
+            .min(self.diagonal);
+        Some(ReferencePoint {
+            clearance,
+            length,
+            waypoints: waypoints.iter().map(|p| [p.x, p.y]).collect(),
+        })
+    }
+
     fn feasible(&self, c: f64) -> bool {
         self.solve(c).is_some()
     }

@@ -10,10 +10,11 @@
 //! tangents of the circles of radius `c` round the convex corners and arcs of those circles
 //! (L. P. Chew, "Planning the shortest path for a disc in O(n² log n) time", *Proc. ACM
 //! Symposium on Computational Geometry*, 1985). The search is A* over this tangent graph
-//! with lazily checked edges; see `visibility.rs`. Its candidate edges come from the map's
-//! [`VisibilityGraph`] (corner `i`'s circle only has tangents to the corners `i` sees),
-//! built once per [`reference_front`] call and shared by all levels and the search for the
-//! largest clearance; the `*_with` functions take a graph, to share it across queries.
+//! with lazily checked edges (`src/roadmap/tangent_graph.rs`). Its candidate edges come
+//! from the map's [`VisibilityGraph`] (corner `i`'s circle only has tangents to the corners
+//! `i` sees), built once per [`reference_front`] call and shared by all levels and the
+//! search for the largest clearance; the `*_with` functions take a graph, to share it
+//! across queries.
 //!
 //! ## What a reference route is
 //! * A polyline (`waypoints`) from start to goal whose every segment the geometry crate
@@ -54,9 +55,7 @@ use crate::roadmap::VisibilityGraph;
 
 mod front;
 mod grid_front;
-pub(crate) mod inflate;
 mod report;
-pub(crate) mod visibility;
 
 pub use report::{gap_summary, hypervolume_ratio, length_gap, path_hypervolume, GapSummary};
 

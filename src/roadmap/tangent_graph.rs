@@ -36,8 +36,8 @@ use imoabc_geometry::{ObstacleMap, Point};
 use super::inflate::{
     arc_bulge, arc_length, arc_vertices, cross, perp, tangent, turn, Obstacles, Vec2, TURN_EPS,
 };
-use super::ReferencePoint;
-use crate::roadmap::{segment_box_dist2, VisibilityGraph};
+use super::raster::segment_box_dist2;
+use super::VisibilityGraph;
 
 /// The circle radius used for clearance `c`: a hair more, so that tangent segments pass
 /// the geometry crate's "clearance >= c" test despite rounding.
@@ -174,23 +174,8 @@ impl<'g, 'm> Context<'g, 'm> {
         }
     }
 
-    /// The shortest route with clearance at least `c` (see [`super::shortest_path`]).
-    pub fn solve(&self, c: f64) -> Option<ReferencePoint> {
-        let waypoints = self.route(c)?;
-        let length = waypoints.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
-        let clearance = self
-            .map
-            .polyline_clearance(&waypoints)
-            .distance
-            .min(self.diagonal);
-        Some(ReferencePoint {
-            clearance,
-            length,
-            waypoints: waypoints.iter().map(|p| [p.x, p.y]).collect(),
-        })
-    }
-
-    /// The waypoints of the shortest route with clearance at least `c`.
+    /// The waypoints of the shortest route with clearance at least `c` (see
+    /// [`crate::reference::shortest_path`]).
     pub fn route(&self, c: f64) -> Option<Vec<Point>> {
         let r = inflated_radius(c);
         let n_nodes = 2 * self.graph.corners().len();

@@ -1,0 +1,230 @@
+//! The obstacle blocks found blocking segments from one point, by direction: what lets a
+//! scan of the corners skip those certainly hidden behind an obstacle.
+
+use imoabc_geometry::Point;
+
+use super::raster::{Block, Raster, WALK_GAP, WALK_MARGIN};
+
+/// Angular bins of [`Blockers`].
+const BINS: usize = 512;
+
+/// How far inside a block's angular span (in pseudo-angle, about radians) a bin must lie
+/// for [`Blockers::hide`] to count it hidden behind the block: far above rounding, so a
+/// direction in it crosses the block by a chord far longer than [`WALK_GAP`].
+const HIDE_MARGIN: f64 = 1e-3;
+
+/// The pseudo-angle of `(dx, dy)` in `[0, 4]`, increasing with the angle from the +x axis.
+#[inline]
+fn pseudo_angle(dx: f64, dy: f64) -> f64 {
+    let p = dx / (dx.abs() + dy.abs());
+    if dy >= 0.0 {
+        1.0 - p
+    } else {
+        3.0 + p
+    }
+}
+
+/// The pseudo-angle interval `[lo, hi]` the directions `angles` span, the shorter way
+/// round: when they straddle the +x axis (a spread of more than a half turn), the angles
+/// below 2 are moved up by a full turn, so `hi` may exceed 4 (bins are taken modulo).
+fn pseudo_span(angles: &mut [f64]) -> (f64, f64) {
+    let span = |a: &[f64]| {
+        a.iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &x| {
+                (lo.min(x), hi.max(x))
+            })
+    };
+    let (lo, hi) = span(angles);
+    if hi - lo <= 2.0 {
+        return (lo, hi);
+    }
+    for a in angles.iter_mut() {
+        if *a < 2.0 {
+            *a += 4.0;
+        }
+    }
+    span(angles)
+}
+
+#[inline]
+fn bin_of(a: f64) -> usize {
+    ((a * (BINS as f64 / 4.0)) as usize).min(BINS - 1)
+}
+
+/// The obstacle blocks found blocking segments from one point, by direction: per angular
+/// bin, the nearest block known to span (part of) it. A segment from the point that
+/// crosses its bin's block is blocked without a walk.
+pub(super) struct Blockers {
+    /// The point, cell units.
+    pub(super) o: (f64, f64),
+    /// Per bin: the block and its farthest corner's squared distance from `o`.
+    bins: Vec<Option<(Block, f64)>>,
+    /// Per bin: a squared distance from `o` beyond which every point whose direction lies
+    /// in the bin is certainly hidden (a known block spans the whole bin, and such a point
+    /// lies behind it); infinity where no block is known to.
+    hidden_beyond: Vec<f64>,
+}
+
+impl Blockers {
+    pub(super) fn new(raster: &Raster<'_>, p: Point) -> Self {
+        Blockers {
+            o: raster.cell(p),
+            bins: vec![None; BINS],
+            hidden_beyond: vec![f64::INFINITY; BINS],
+        }
+    }
+
+    /// Whether the segment from the point to `q` certainly crosses the open interior of
+    /// obstacle pixels: first against the block of its direction's bin, then by a walk
+    /// (whose blocking pixel's block is remembered).
+    pub(super) fn blocked(&mut self, raster: &Raster<'_>, q: Point) -> bool {
+        let (ou, ov) = self.o;
+        let (qu, qv) = raster.cell(q);
+        let (du, dv) = (qu - ou, qv - ov);
+        let bin = bin_of(pseudo_angle(du, dv));
+        if let Some((block, _)) = self.bins[bin] {
+            if crosses_block(self.o, (du, dv), &block) {
+                return true;
+            }
+        }
+        match raster.first_blocker(self.o, (qu, qv)) {
+            Some((x, y)) => {
+                self.remember(raster.block(x, y));
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Files `block` under every bin its directions span, where it is nearer than the
+    /// block there.
+    pub(super) fn remember(&mut self, block: Block) {
+        let (ou, ov) = self.o;
+        let mut angles = [0.0f64; 4];
+        let mut n = 0;
+        let mut far = 0.0f64;
+        for (x, y) in [
+            (block.x0, block.y0),
+            (block.x1, block.y0),
+            (block.x0, block.y1),
+            (block.x1, block.y1),
+        ] {
+            let (dx, dy) = (x - ou, y - ov);
+            far = far.max(dx * dx + dy * dy);
+            if dx != 0.0 || dy != 0.0 {
+                angles[n] = pseudo_angle(dx, dy);
+                n += 1;
+            }
+        }
+        let angles = &mut angles[..n];
+        // (When the point is on the block's boundary the span is at most a half turn and
+        // still a superset.)
+        let (lo, hi) = pseudo_span(angles);
+        self.hide(&block);
+        let (b0, b1) = (bin_of(lo), (hi * (BINS as f64 / 4.0)) as usize);
+        for b in b0..=b1.max(b0).min(b0 + BINS - 1) {
+            let slot = &mut self.bins[b % BINS];
+            if slot.is_none_or(|(_, f)| f > far) {
+                *slot = Some((block, far));
+            }
+        }
+    }
+
+    /// Marks the bins that `block`, shrunk by [`WALK_MARGIN`] (as [`crosses_block`]
+    /// shrinks it), spans with [`HIDE_MARGIN`] to spare on both sides: beyond the shrunk
+    /// block's farthest corner every direction in such a bin crosses it.
+    pub(super) fn hide(&mut self, block: &Block) {
+        let (ou, ov) = self.o;
+        let m = WALK_MARGIN;
+        let (x0, y0, x1, y1) = (block.x0 + m, block.y0 + m, block.x1 - m, block.y1 - m);
+        if ou > x0 && ou < x1 && ov > y0 && ov < y1 {
+            return;
+        }
+        let mut angles = [0.0f64; 4];
+        let mut far = 0.0f64;
+        for (k, (x, y)) in [(x0, y0), (x1, y0), (x0, y1), (x1, y1)]
+            .into_iter()
+            .enumerate()
+        {
+            let (dx, dy) = (x - ou, y - ov);
+            if dx == 0.0 && dy == 0.0 {
+                return;
+            }
+            far = far.max(dx * dx + dy * dy);
+            angles[k] = pseudo_angle(dx, dy);
+        }
+        let (lo, hi) = pseudo_span(&mut angles);
+        if hi - lo >= 2.0 {
+            return;
+        }
+        let per = BINS as f64 / 4.0;
+        let first = ((lo + HIDE_MARGIN) * per).ceil() as usize;
+        let end = ((hi - HIDE_MARGIN) * per).floor() as usize;
+        for b in first..end {
+            let slot = &mut self.hidden_beyond[b % BINS];
+            *slot = slot.min(far);
+        }
+    }
+
+    /// Whether every point of the cell-unit box `[min, max]` is certainly hidden: the box
+    /// is farther than each bin it spans is hidden beyond. `false` when the box holds or
+    /// touches the point.
+    pub(super) fn hides_box(&self, (u0, v0): (f64, f64), (u1, v1): (f64, f64)) -> bool {
+        let (ou, ov) = self.o;
+        if ou >= u0 && ou <= u1 && ov >= v0 && ov <= v1 {
+            return false;
+        }
+        let gx = (u0 - ou).max(ou - u1).max(0.0);
+        let gy = (v0 - ov).max(ov - v1).max(0.0);
+        let near2 = gx * gx + gy * gy;
+        let mut angles = [0.0f64; 4];
+        for (k, (x, y)) in [(u0, v0), (u1, v0), (u0, v1), (u1, v1)]
+            .into_iter()
+            .enumerate()
+        {
+            angles[k] = pseudo_angle(x - ou, y - ov);
+        }
+        let (lo, hi) = pseudo_span(&mut angles);
+        let per = BINS as f64 / 4.0;
+        let (b0, b1) = ((lo * per).floor() as usize, (hi * per).floor() as usize);
+        (b0..=b1).all(|b| self.hidden_beyond[b % BINS] < near2)
+    }
+
+    /// Whether the cell-unit point `(u, v)` is certainly hidden: farther than its
+    /// direction's bin is hidden beyond.
+    #[inline]
+    pub(super) fn hides(&self, (u, v): (f64, f64)) -> bool {
+        let (du, dv) = (u - self.o.0, v - self.o.1);
+        if du == 0.0 && dv == 0.0 {
+            return false;
+        }
+        self.hidden_beyond[bin_of(pseudo_angle(du, dv))] < du * du + dv * dv
+    }
+
+    /// The largest squared distance any bin is hidden beyond.
+    pub(super) fn hidden_everywhere_beyond(&self) -> f64 {
+        self.hidden_beyond.iter().copied().fold(0.0, f64::max)
+    }
+}
+
+/// Whether the segment `o + t·d`, `t ∈ [0, 1]` (cell units) certainly crosses the open
+/// interior of `block`: it meets the block shrunk by [`WALK_MARGIN`] in a piece of
+/// positive length (so at least `2·WALK_MARGIN` long inside the block).
+#[inline]
+fn crosses_block((ou, ov): (f64, f64), (du, dv): (f64, f64), block: &Block) -> bool {
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    for (o, d, a, b) in [(ou, du, block.x0, block.x1), (ov, dv, block.y0, block.y1)] {
+        let (min, max) = (a + WALK_MARGIN, b - WALK_MARGIN);
+        if d == 0.0 {
+            if !(min < o && o < max) {
+                return false;
+            }
+        } else {
+            let (t0, t1) = ((min - o) / d, (max - o) / d);
+            let (t0, t1) = if t0 < t1 { (t0, t1) } else { (t1, t0) };
+            lo = lo.max(t0);
+            hi = hi.min(t1);
+        }
+    }
+    hi - lo > WALK_GAP
+}

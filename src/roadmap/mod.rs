@@ -1,0 +1,303 @@
+//! Roadmaps over a map's obstacles, shared by the exact reference front
+//! ([`crate::reference`]) and the planner.
+//!
+//! [`VisibilityGraph`] holds the convex corners of the obstacle polygons and, computed on
+//! first use per corner and then cached, the corners each one sees: the classic reduced
+//! visibility graph (Lozano-Pérez & Wesley 1979) of the zero-clearance problem, which also
+//! bounds the tangent graphs of every clearance `c > 0` (see [`VisibilityGraph::visible_from`]).
+//!
+//! The parts: the obstacles' convex corners and the geometry of circles round them
+//! (`inflate`); on raster maps, the pixels in cell units (`raster`), the corners in tiles
+//! (`tiles`) and the obstacle blocks seen from a point (`blockers`), which let a scan skip
+//! corners certainly hidden; and the shortest route at a clearance `c` over the tangent
+//! graph (`tangent_graph`), which [`VisibilityGraph::shortest_path`] runs at `c = 0` and
+//! the reference front at every level. Nothing here depends on the reference front.
+//!
+//! ```
+//! use imoabc::geometry::{ObstacleMap, Point};
+//! use imoabc::roadmap::VisibilityGraph;
+//! // 20 x 20 map, one 4 x 4 block in the middle.
+//! let mask: Vec<bool> = (0..400).map(|i| (8..12).contains(&(i % 20)) && (8..12).contains(&(i / 20))).collect();
+//! let map = ObstacleMap::from_mask(20, 20, &mask, 1.0, [0.0, 0.0]).unwrap();
+//! let graph = VisibilityGraph::new(&map);
+//! assert_eq!(graph.corners().len(), 4);
+//! let route = graph.shortest_path(Point::new(0.0, 0.0), Point::new(20.0, 20.0)).unwrap();
+//! assert_eq!(route.len(), 3); // round one corner of the block
+//! ```
+
+mod blockers;
+pub(crate) mod inflate;
+mod raster;
+pub(crate) mod tangent_graph;
+mod tiles;
+
+use std::sync::OnceLock;
+
+use imoabc_geometry::{ObstacleMap, Point};
+
+use blockers::Blockers;
+use inflate::Obstacles;
+use raster::Raster;
+pub(crate) use raster::{segment_box_dist2, NearPixels};
+use tangent_graph::Context;
+use tiles::{ring_tiles, CornerTiles, TILE};
+
+/// The relative tolerance of [`inside_tolerance`].
+const INSIDE_TOLERANCE: f64 = 1e-12;
+
+/// The reduced visibility graph of a map's obstacles: convex corners, and for each corner
+/// the corners it sees (c = 0).
+///
+/// Building it is cheap (the corners only); each corner's visible list is computed on first
+/// use (`O(n)` segment tests, most rejected by cheap arithmetic and, on raster maps, a walk
+/// over the pixels) and cached in a [`OnceLock`], so one graph serves every clearance level
+/// and every start–goal query on the map, from any number of threads. The lists are a pure
+/// function of the map: which thread computed what first never changes them.
+pub struct VisibilityGraph<'m> {
+    map: &'m ObstacleMap,
+    obstacles: Obstacles,
+    points: Vec<Point>,
+    raster: Option<Raster<'m>>,
+    /// The corners bucketed by tile, on raster maps (see [`CornerTiles`]).
+    tiles: Option<CornerTiles>,
+    visible: Vec<OnceLock<Vec<usize>>>,
+    near: Vec<OnceLock<NearPixels>>,
+}
+
+impl<'m> VisibilityGraph<'m> {
+    /// The graph of `map`'s obstacles: the convex corners of all polygon rings (exteriors
+    /// and holes; a pinch point, where an outline touches itself, gives a corner per pass).
+    /// No visibility is computed yet.
+    pub fn new(map: &'m ObstacleMap) -> Self {
+        let obstacles = Obstacles::new(map);
+        let points: Vec<Point> = obstacles.corners.iter().map(|c| c.p).collect();
+        let visible = (0..points.len()).map(|_| OnceLock::new()).collect();
+        let near = (0..points.len()).map(|_| OnceLock::new()).collect();
+        let raster = map
+            .occupancy()
+            .map(Raster::new)
+            .filter(|r| r.trusted(map, INSIDE_TOLERANCE));
+        let tiles = raster.as_ref().map(|r| CornerTiles::new(r, &points));
+        VisibilityGraph {
+            map,
+            obstacles,
+            points,
+            raster,
+            tiles,
+            visible,
+            near,
+        }
+    }
+
+    /// The map the graph was built on.
+    pub fn map(&self) -> &'m ObstacleMap {
+        self.map
+    }
+
+    /// The convex corners, world coordinates; a corner's index is its position here.
+    pub fn corners(&self) -> &[Point] {
+        &self.points
+    }
+
+    /// The corners with their normal cones and rings (for the tangent searches).
+    pub(crate) fn obstacles(&self) -> &Obstacles {
+        &self.obstacles
+    }
+
+    /// The corners `j` that corner `corner` sees, by increasing index: every `j` whose
+    /// point differs from `corner`'s and whose segment to it does not enter the obstacles'
+    /// interior, i.e. has zero inside length by the geometry crate. Exactly: `j` is listed
+    /// when, for the segment `ab` from the lower index to the higher,
+    /// `!map.segment_collides(a, b)` or `map.segment_inside_length(a, b) <= 10⁻¹²·(|ab| +
+    /// |a|∞ + |b|∞)` (the crate's inside length of a segment that merely touches a corner
+    /// can come out a few ulps above zero when coordinates are not exact binary fractions,
+    /// e.g. on a 0.05 m grid). So every pair with zero inside length is listed, and every
+    /// pair listed has zero inside length up to rounding. Running along an edge and
+    /// touching corners is allowed; so is passing a pinch point (such a segment collides at
+    /// `c = 0`, where the searches reject it; a tangent beside it may be feasible for
+    /// `c > 0`). No bitangent filter is applied. The relation is symmetric. An index out of
+    /// range gets an empty list.
+    ///
+    /// # Why these are the only targets at every clearance level
+    /// Let the common tangent `T` of the circles of radius `c > 0` round corners `P_i` and
+    /// `P_j` have clearance at least `c`. Write the points of `P_iP_j` as
+    /// `P(λ) = P_i + λ(P_j − P_i)`, `λ ∈ [0, 1]`, and those of `T` as `T(λ)`, from the
+    /// tangent point on `P_i`'s circle to the one on `P_j`'s. For an outer tangent
+    /// `T(λ) = P(λ) + c·u` (one unit normal `u`), for an inner tangent
+    /// `T(λ) = P(λ) + c·(1 − 2λ)·u`, and for a tangent from a point (start or goal) to a
+    /// circle `T(λ) = P(λ) + λc·u`: in every case each point of `P_iP_j` is within `c` of
+    /// `T`. A point `q` of an obstacle's open interior, on the other hand, is more than `c`
+    /// from `T`: some disc `B(q, ε)` lies in the obstacle, and if `q` were within `c` of a
+    /// point `t` of `T`, the obstacle point `q + (ε/2)·(t − q)/|t − q|` would be closer
+    /// than `c` to `T`. So `P_iP_j` meets no interior point and has zero inside length.
+    ///
+    /// The searches use circles a hair bigger than the clearance they test
+    /// (`r = c·(1 + 10⁻⁹) + 10⁻⁹`): the same argument then shows that `P_iP_j` can only
+    /// enter the obstacles at points less than `r − c` deep (every point `ρ` deep gives an
+    /// obstacle point `ρ` closer to `T`). On a raster map a segment between grid vertices
+    /// that enters the obstacles has points at least `res / (2·max(W, H))` deep (`W × H`
+    /// cells of size `res`), far more than that hair.
+    pub fn visible_from(&self, corner: usize) -> &[usize] {
+        match self.visible.get(corner) {
+            Some(cell) => cell.get_or_init(|| self.compute_visible(corner)),
+            None => &[],
+        }
+    }
+
+    /// The corners that the point `p` sees, by increasing index: every corner `j` with
+    /// `P_j ≠ p` whose segment from `p` does not enter the obstacles' interior (the test of
+    /// [`visible_from`](Self::visible_from), on the segment from `p` to `P_j`). Computed
+    /// afresh, `O(n)`; a non-finite `p` sees nothing.
+    pub fn visible_from_point(&self, p: Point) -> Vec<usize> {
+        if !(p.x.is_finite() && p.y.is_finite()) {
+            return Vec::new();
+        }
+        self.scan(p, |j, blockers| {
+            let q = self.points[j];
+            if q == p || self.obstacles.corners[j].enters(p - q) {
+                return false;
+            }
+            if let (Some(r), Some(b)) = (self.raster.as_ref(), blockers) {
+                if b.blocked(r, q) {
+                    return false;
+                }
+            }
+            self.exact_clear(p, q)
+        })
+    }
+
+    /// The corners `j` for which `keep(j, blockers)` holds, by increasing index. On raster
+    /// maps the corners are visited tile by tile in rings round `p`, and a tile that the
+    /// blocks found so far hide from `p` ([`Blockers::hides_box`]) is skipped: each of its
+    /// corners' segments from `p` certainly crosses an obstacle, so `keep` (which must
+    /// reject such corners) would reject it. Elsewhere every corner is visited.
+    fn scan(
+        &self,
+        p: Point,
+        mut keep: impl FnMut(usize, Option<&mut Blockers>) -> bool,
+    ) -> Vec<usize> {
+        let (Some(r), Some(tiles)) = (self.raster.as_ref(), self.tiles.as_ref()) else {
+            return (0..self.points.len()).filter(|&j| keep(j, None)).collect();
+        };
+        let mut blockers = Blockers::new(r, p);
+        let mut out = Vec::new();
+        let (ou, ov) = blockers.o;
+        let (cx, cy) = tiles.tile_of(ou, ov);
+        let rings = tiles.tw.max(tiles.th) as i64;
+        for ring in 0..=rings {
+            // Every tile of this ring and beyond is at least (ring − 1) tiles away.
+            let near = ((ring - 1).max(0) as f64) * TILE;
+            if ring > 1 && blockers.hidden_everywhere_beyond() < near * near {
+                break;
+            }
+            for (tx, ty) in ring_tiles(cx, cy, ring) {
+                let Some(list) = tiles.list(tx, ty) else {
+                    continue;
+                };
+                if list.is_empty() {
+                    continue;
+                }
+                let (u0, v0) = (tx as f64 * TILE, ty as f64 * TILE);
+                if ring > 1 && blockers.hides_box((u0, v0), (u0 + TILE, v0 + TILE)) {
+                    continue;
+                }
+                for &j in list {
+                    if !blockers.hides(r.cell(self.points[j])) && keep(j, Some(&mut blockers)) {
+                        out.push(j);
+                    }
+                }
+            }
+        }
+        out.sort_unstable();
+        out
+    }
+
+    /// Whether the segment `ab` has zero length inside the obstacles' interior (on raster
+    /// maps, a pixel walk first rejects segments that certainly cross an obstacle pixel).
+    pub(crate) fn segment_clear(&self, a: Point, b: Point) -> bool {
+        if let Some(r) = &self.raster {
+            if r.first_blocker(r.cell(a), r.cell(b)).is_some() {
+                return false;
+            }
+        }
+        self.exact_clear(a, b)
+    }
+
+    /// Whether the segment `ab` has zero length inside the obstacles' interior by the
+    /// geometry crate, up to rounding: it does not collide, or its inside length is at most
+    /// [`inside_tolerance`]. (The crate's inside length of a segment that only touches an
+    /// obstacle can come out a few ulps above zero when the coordinates are not exact
+    /// binary fractions, e.g. a 0.05 m resolution.)
+    fn exact_clear(&self, a: Point, b: Point) -> bool {
+        let map = self.map;
+        !map.segment_collides(a, b) || map.segment_inside_length(a, b) <= inside_tolerance(a, b)
+    }
+
+    fn compute_visible(&self, i: usize) -> Vec<usize> {
+        let corners = &self.obstacles.corners;
+        let pi = self.points[i];
+        let ci = &corners[i];
+        self.scan(pi, |j, blockers| {
+            let cj = &corners[j];
+            let pj = cj.p;
+            if j == i || pj == pi {
+                return false;
+            }
+            // Cheap arithmetic first: a segment that starts into the obstacle at either end.
+            let d = pj - pi;
+            if ci.enters(d) || cj.enters(-d) {
+                return false;
+            }
+            // A list already made answers for the pair (the test is a function of the
+            // unordered pair).
+            if let Some(list) = self.visible[j].get() {
+                return list.binary_search(&i).is_ok();
+            }
+            if let (Some(r), Some(b)) = (self.raster.as_ref(), blockers) {
+                if b.blocked(r, pj) {
+                    return false;
+                }
+            }
+            let (a, b) = if i < j { (pi, pj) } else { (pj, pi) };
+            self.exact_clear(a, b)
+        })
+    }
+
+    /// The obstacle pixels near corner `i` (see [`NearPixels`]), computed on first use.
+    pub(crate) fn near_pixels(&self, i: usize) -> Option<&NearPixels> {
+        let raster = self.raster.as_ref()?;
+        let corner = self.obstacles.corners.get(i)?;
+        Some(self.near[i].get_or_init(|| raster.near_pixels(corner)))
+    }
+
+    /// The shortest collision-free route from `start` to `goal` (touching obstacles
+    /// allowed, squeezing through a pinch point not; see ARCHITECTURE.md, "Maps and geometry"), as its polyline: start,
+    /// the convex corners it bends round, goal. `None` when there is none, or when `start`
+    /// or `goal` is not a finite point of the map box or lies inside an obstacle.
+    /// `start == goal` gives the one-point route.
+    ///
+    /// Its length equals that of [`crate::reference::shortest_path`] at clearance 0 (the
+    /// same search, [`tangent_graph`], here over this graph's cached lists).
+    pub fn shortest_path(&self, start: Point, goal: Point) -> Option<Vec<Point>> {
+        let ok = |p: Point| {
+            p.x.is_finite()
+                && p.y.is_finite()
+                && self.map.point_in_box(p)
+                && !self.map.point_in_obstacle(p)
+        };
+        if !(ok(start) && ok(goal)) {
+            return None;
+        }
+        if start == goal {
+            return Some(vec![start]);
+        }
+        Context::new(self, start, goal).route(0.0)
+    }
+}
+
+/// The inside length up to which a segment counts as not entering the obstacles:
+/// `10⁻¹²·(|ab| + |a|∞ + |b|∞)`, thousands of times the rounding of the geometry crate's
+/// clipping and far below any real crossing of a pixel or polygon.
+pub(crate) fn inside_tolerance(a: Point, b: Point) -> f64 {
+    INSIDE_TOLERANCE * ((b - a).norm() + a.coords.amax() + b.coords.amax())
+}
