@@ -5,8 +5,8 @@
 //! robots" (IMOABC), and beyond it.
 //!
 //! This facade joins the optimizers of [`imoabc_core`] (re-exported as [`core`]) with the
-//! obstacle maps of [`imoabc_geometry`] (re-exported as [`geometry`]), and runs the
-//! paper's experiments.
+//! obstacle maps of [`imoabc_geometry`] (re-exported as [`geometry`]). The paper's
+//! experiments are in [`dev`], which is not part of the stable API.
 //!
 //! ## Cargo features
 //! | feature  | default | what it adds |
@@ -16,7 +16,7 @@
 //!
 //! A library user who wants neither writes `imoabc = { version = "0.1", default-features = false }`
 //! (or `cargo add imoabc --no-default-features`): the planner, the reference front and the
-//! experiments stay, without clap, indicatif or plotters in the build.
+//! experiments ([`dev`]) stay, without clap, indicatif or plotters in the build.
 //!
 //! ## Example
 //! ```no_run
@@ -41,7 +41,7 @@ pub use imoabc_core as core;
 pub use imoabc_geometry as geometry;
 
 pub mod algorithm;
-pub mod experiments;
+pub mod dev;
 pub mod objectives;
 pub mod planner;
 pub mod reference;

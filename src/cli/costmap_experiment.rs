@@ -2,10 +2,10 @@
 //! bundled maps (both cases) and on Moving AI maps (a top-bucket scenario each).
 
 use super::{progress_bar, write_json, write_text, CliError};
-use imoabc::experiments::costmap::{
+use imoabc::dev::experiments::costmap::{
     markdown, measure_case, CostCase, CostRow, INFLATION, NARROW_INFLATION,
 };
-use imoabc::experiments::paths::CASES;
+use imoabc::dev::experiments::paths::CASES;
 use imoabc::geometry::{load_scenarios, ObstacleMap};
 use std::path::{Path, PathBuf};
 

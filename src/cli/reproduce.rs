@@ -3,9 +3,9 @@
 use super::bundled::bundled_maps;
 use super::{progress_bar, write_json, write_text, CliError};
 use imoabc::algorithm::{AlgorithmKind, AlgorithmSettings};
-use imoabc::experiments::paths::{self, PathExperiment, CASES};
-use imoabc::experiments::stats::rank_sum_p_value;
-use imoabc::experiments::uf::{run_many, Stats, UfReport};
+use imoabc::dev::experiments::paths::{self, PathExperiment, CASES};
+use imoabc::dev::experiments::stats::rank_sum_p_value;
+use imoabc::dev::experiments::uf::{run_many, Stats, UfReport};
 use imoabc::geometry::ObstacleMap;
 use imoabc::planner::{Encoding, Planner, Preset};
 use imoabc_core::problems::{by_name, TestProblem};
@@ -142,7 +142,7 @@ pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
 }
 
 fn run_smooth(args: &SmoothArgs) -> Result<(), CliError> {
-    use imoabc::experiments::smooth::{self, SmoothCase, SmoothExperiment, ALGORITHMS};
+    use imoabc::dev::experiments::smooth::{self, SmoothCase, SmoothExperiment, ALGORITHMS};
     if args.runs == 0 {
         return Err("--runs must be at least 1".into());
     }

@@ -3,7 +3,7 @@
 
 use super::{progress_bar, write_json, CliError};
 use imoabc::algorithm::AlgorithmKind;
-use imoabc::experiments::paths::median;
+use imoabc::dev::experiments::paths::median;
 use imoabc::geometry::{load_scenarios, scenario_map_path, MapLookup, ObstacleMap, Scenario};
 use imoabc::planner::{Planner, Preset};
 use imoabc::reference::{hypervolume_ratio, reference_front};

@@ -2,7 +2,7 @@
 
 use super::{progress_bar, write_json, CliError};
 use imoabc::algorithm::{AlgorithmKind, AlgorithmSettings};
-use imoabc::experiments::uf::{run_many, Stats};
+use imoabc::dev::experiments::uf::{run_many, Stats};
 use imoabc_core::algorithms::ImoabcReading;
 use imoabc_core::problems::{by_name, TestProblem};
 use imoabc_core::Termination;
