@@ -2,6 +2,7 @@
 //! filleted path with a minimum turn radius) and the map, with the costly measures
 //! computed once and shared by every objective of the route.
 
+use crate::planner::polyline;
 use crate::planner::smooth::FilletedPath;
 use imoabc_geometry::{ObstacleMap, Point};
 use std::cell::OnceCell;
@@ -70,7 +71,7 @@ impl<'a> RouteView<'a> {
     pub fn length(&self) -> f64 {
         match self.fillet {
             Some(f) => f.length,
-            None => polyline_length(self.points),
+            None => polyline::length(self.points),
         }
     }
 
@@ -85,50 +86,11 @@ impl<'a> RouteView<'a> {
     pub fn clearance(&self) -> f64 {
         *self
             .clearance
-            .get_or_init(|| capped_clearance(self.map, self.driven(), self.safety_cap))
+            .get_or_init(|| polyline::clearance(self.map, self.driven(), self.safety_cap))
     }
 
     /// The clearance when something has computed it already.
     pub fn known_clearance(&self) -> Option<f64> {
         self.clearance.get().copied()
     }
-}
-
-/// The length of a polyline.
-pub(crate) fn polyline_length(points: &[Point]) -> f64 {
-    points.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
-}
-
-/// The clearance of the polyline through `points`, capped at `cap`.
-///
-/// On raster maps the first limit is the least [`ObstacleMap::clearance_upper_bound`] of
-/// the route's points (a little raised against rounding): a segment through that point is
-/// closer than it, so the minimum is found below it, and no search looks farther.
-pub(crate) fn capped_clearance(map: &ObstacleMap, points: &[Point], cap: f64) -> f64 {
-    let least = points
-        .iter()
-        .map(|&p| map.clearance_upper_bound(p))
-        .fold(f64::INFINITY, f64::min);
-    let limit = least * (1.0 + 1e-9) + 1e-12;
-    if limit < cap {
-        if let Some(d) = clearance_below(map, points, limit) {
-            return d;
-        }
-    }
-    clearance_below(map, points, cap).unwrap_or(cap)
-}
-
-/// The clearance of the route through `points` when it is below `limit`, else `None`.
-/// Each segment only searches for obstacles closer than the best so far.
-fn clearance_below(map: &ObstacleMap, points: &[Point], limit: f64) -> Option<f64> {
-    let mut best: Option<f64> = None;
-    for w in points.windows(2) {
-        if let Some(d) = map.segment_distance_below(w[0], w[1], best.unwrap_or(limit)) {
-            best = Some(d);
-            if d == 0.0 {
-                break;
-            }
-        }
-    }
-    best
 }

@@ -344,6 +344,7 @@ pub fn cost_guides(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::planner::polyline;
 
     /// A 9 × 5 corridor whose middle row is expensive: the shortest route crosses it, the
     /// cheapest goes round by the cheap rows.
@@ -476,7 +477,7 @@ mod tests {
         let route = shortcut(&map, &costs, &cheap, start, goal);
         assert_eq!((route[0], *route.last().unwrap()), (start, goal));
         assert_eq!(costs.polyline_integral(&route), 0.0);
-        let length: f64 = route.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        let length = polyline::length(&route);
         assert!(length < cheap.length - 0.3, "{length} vs {}", cheap.length);
     }
 
@@ -490,7 +491,7 @@ mod tests {
             let route = shortcut(&map, &costs, &p, start, goal);
             assert!(!map.polyline_collides(&route));
             let (wl, wc) = p.weights;
-            let length: f64 = route.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+            let length = polyline::length(&route);
             let value = wl * length + wc * costs.polyline_integral(&route);
             assert!(value <= wl * p.length + wc * p.cost + 1e-9, "{route:?}");
             assert!(route.len() < p.cells.len() + 2);

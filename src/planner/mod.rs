@@ -16,6 +16,7 @@ mod encoding;
 mod finish;
 pub mod guides;
 pub mod polish;
+pub mod polyline;
 mod preset;
 mod problem;
 mod result;

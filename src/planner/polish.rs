@@ -193,6 +193,7 @@ pub fn inflate(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::planner::polyline::length;
     use crate::planner::test_maps::{door_map, s_bend_ends, s_bend_map, s_bend_touching};
 
     #[test]
@@ -204,11 +205,10 @@ mod tests {
             Point::new(9.0, 1.0),
             Point::new(10.0, 10.0),
         ];
-        let len = |r: &[Point]| r.windows(2).map(|w| (w[1] - w[0]).norm()).sum::<f64>();
-        let before = len(&r);
+        let before = length(&r);
         assert!(tighten(&map, &mut r, 0.0) > 0);
-        assert!(len(&r) < before);
-        assert!(len(&r) < 200f64.sqrt() * 1.05, "{}", len(&r));
+        assert!(length(&r) < before);
+        assert!(length(&r) < 200f64.sqrt() * 1.05, "{}", length(&r));
     }
 
     #[test]
@@ -253,9 +253,9 @@ mod tests {
         ];
         let c = map.polyline_clearance(&r).distance;
         assert!(c > 2.0, "{c}");
-        let before: f64 = r.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        let before = length(&r);
         tighten(&map, &mut r, c);
-        let after: f64 = r.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        let after = length(&r);
         assert!(after < before);
         assert!(!map.polyline_collides(&r));
         assert!(map.polyline_clearance(&r).distance >= c);

@@ -375,7 +375,7 @@ mod tests {
                 .fillet(&route)
                 .expect("a radius")
                 .expect("room for it");
-            let polyline: f64 = route.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+            let polyline = crate::planner::polyline::length(&route);
             assert!(
                 path.length < polyline - 1e-3,
                 "{} vs {polyline}",

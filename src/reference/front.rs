@@ -5,6 +5,7 @@ use imoabc_geometry::Point;
 use rayon::prelude::*;
 
 use super::{ReferenceError, ReferencePoint};
+use crate::planner::polyline;
 use crate::roadmap::tangent_graph::Context;
 use crate::roadmap::VisibilityGraph;
 
@@ -31,7 +32,7 @@ impl Context<'_, '_> {
     /// reference front.
     pub(crate) fn solve(&self, c: f64) -> Option<ReferencePoint> {
         let waypoints = self.route(c)?;
-        let length = waypoints.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        let length = polyline::length(&waypoints);
         let clearance = self
             .map
             .polyline_clearance(&waypoints)

@@ -319,7 +319,7 @@ mod tests {
         let mut pts = vec![Point::new(10.0, 0.0)];
         pts.extend(v);
         pts.push(Point::new(0.0, 10.0));
-        let poly: f64 = pts.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        let poly = crate::planner::polyline::length(&pts);
         assert!((poly - len).abs() < 1e-12);
     }
 }

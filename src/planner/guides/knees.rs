@@ -6,7 +6,8 @@ use rayon::prelude::*;
 use imoabc_geometry::ObstacleMap;
 
 use super::corridor::inflate_to_top;
-use super::{polyline_length, Guide};
+use super::Guide;
+use crate::planner::polyline;
 
 /// A guide is the top of its corridor when the next safer guide is this much longer
 /// (relative): the front's knee, where routes switch to a longer corridor.
@@ -44,7 +45,7 @@ fn knees(guides: &[Guide]) -> Vec<(f64, usize, f64)> {
     let mut by_clearance: Vec<(f64, f64, usize)> = guides
         .iter()
         .enumerate()
-        .map(|(i, g)| (g.clearance, polyline_length(&g.points), i))
+        .map(|(i, g)| (g.clearance, polyline::length(&g.points), i))
         .collect();
     by_clearance.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.1.total_cmp(&a.1)));
     // Only the guides' own non-dominated set: from the safest down, each shorter than

@@ -160,10 +160,5 @@ fn end_clearance(map: &ObstacleMap, start: Point, goal: Point) -> f64 {
         .min(map.segment_clearance(goal, goal).distance)
 }
 
-/// The length of a polyline.
-pub(crate) fn polyline_length(points: &[Point]) -> f64 {
-    points.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
-}
-
 #[cfg(test)]
 mod tests;

@@ -6,17 +6,6 @@ use super::*;
 use crate::planner::test_maps::{map_where, perfect_maze, random_map, s_bend_ends, s_bend_map};
 
 #[test]
-fn polyline_length_adds_the_segments() {
-    let pts = [
-        Point::new(1.0, -1.0),
-        Point::new(4.0, 3.0),
-        Point::new(4.0, 9.0),
-    ];
-    assert_eq!(polyline_length(&pts), 11.0);
-    assert_eq!(polyline_length(&pts[..1]), 0.0);
-}
-
-#[test]
 fn guides_start_with_the_shortest_route_and_keep_their_clearances() {
     let s_bend = s_bend_map();
     let (start, goal) = s_bend_ends();
