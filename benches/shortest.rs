@@ -12,6 +12,7 @@ use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use imoabc::geometry::{load_scenarios, ObstacleMap, OccupancyGrid, Point};
+use imoabc::planner::polyline::length;
 use imoabc::roadmap::VisibilityGraph;
 use pathfinding::directed::astar::astar;
 
@@ -57,10 +58,6 @@ fn grid_astar(g: &OccupancyGrid, start: (i64, i64), goal: (i64, i64)) -> Option<
         out
     };
     astar(&start, successors, heuristic, |&p| p == goal).map(|(_, cost)| cost)
-}
-
-fn length(route: &[Point]) -> f64 {
-    route.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
 }
 
 fn shortest_route(c: &mut Criterion) {

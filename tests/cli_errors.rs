@@ -24,6 +24,27 @@ fn write(name: &str, contents: &[u8]) -> String {
     path.display().to_string()
 }
 
+/// Writes `contents` to the file `name` and runs `imoabc map` on it, which must fail as
+/// [`assert_fails`] says; returns the error line.
+fn map_file_fails(name: &str, contents: &[u8], words: &str) -> String {
+    let path = write(name, contents);
+    assert_fails(&imoabc(&["map", &path]), words)
+}
+
+/// Exit status 0; returns stdout.
+fn assert_succeeds(out: &Output) -> String {
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// Exit status 2, clap's for a usage error; returns stderr.
+fn assert_usage_error(out: &Output) -> String {
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    stderr
+}
+
 /// Exit status 1 and exactly one stderr line that starts with `imoabc: error: ` and
 /// contains `words`; returns that line.
 fn assert_fails(out: &Output, words: &str) -> String {
@@ -44,88 +65,78 @@ fn missing_map_file() {
 
 #[test]
 fn unsupported_map_format() {
-    let path = write("map.gif", b"GIF89a");
-    assert_fails(&imoabc(&["map", &path]), "unsupported map format");
+    map_file_fails("map.gif", b"GIF89a", "unsupported map format");
 }
 
 #[test]
 fn corrupt_image() {
-    let path = write("corrupt.png", b"\x89PNG\r\n\x1a\nthis is not a png");
-    assert_fails(&imoabc(&["map", &path]), "cannot decode image");
+    map_file_fails(
+        "corrupt.png",
+        b"\x89PNG\r\n\x1a\nthis is not a png",
+        "cannot decode image",
+    );
 }
 
 #[test]
 fn image_too_large() {
-    let path = write("huge.pgm", b"P5\n20000 20000\n255\n");
-    assert_fails(
-        &imoabc(&["map", &path]),
+    map_file_fails(
+        "huge.pgm",
+        b"P5\n20000 20000\n255\n",
         "(20000 x 20000) has 400000000 pixels, more than the limit of 268435456",
     );
 }
 
 #[test]
 fn bow_tie_polygon() {
-    let path = write(
+    map_file_fails(
         "bowtie.json",
         br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[5,5],[5,1],[1,5]]}]}"#,
-    );
-    assert_fails(
-        &imoabc(&["map", &path]),
         "obstacle polygon 0 is invalid: its exterior crosses or touches itself at (3, 3)",
     );
 }
 
 #[test]
 fn degenerate_polygon() {
-    let path = write(
+    map_file_fails(
         "degenerate.json",
         br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[5,5],[1,1]]}]}"#,
-    );
-    assert_fails(
-        &imoabc(&["map", &path]),
         "obstacle polygon 0 is invalid: its exterior has 2 distinct vertices",
     );
-    let path = write(
+    map_file_fails(
         "collinear.json",
         br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[2,2],[3,3]]}]}"#,
+        "zero area",
     );
-    assert_fails(&imoabc(&["map", &path]), "zero area");
 }
 
 #[test]
 fn huge_polygon_coordinates() {
-    let path = write(
+    map_file_fails(
         "huge.json",
         br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1e308,1e308],[-1e308,1e308],[-1e308,-1e308]]}]}"#,
+        "beyond ±1e15",
     );
-    assert_fails(&imoabc(&["map", &path]), "beyond ±1e15");
-    let path = write(
+    map_file_fails(
         "far.json",
         br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[1e9,1],[1,3]]}]}"#,
+        "more than 10 map sizes outside",
     );
-    assert_fails(&imoabc(&["map", &path]), "more than 10 map sizes outside");
 }
 
 #[test]
 fn overlapping_polygons() {
-    let path = write(
+    map_file_fails(
         "overlap.json",
         br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[3,1],[3,3],[1,3]]}, {"exterior": [[2,2],[4,2],[4,4],[2,4]]}]}"#,
-    );
-    assert_fails(
-        &imoabc(&["map", &path]),
         "obstacle polygons 0 and 1 overlap",
     );
 }
 
 #[test]
 fn hole_outside_its_exterior() {
-    let path = write(
+    map_file_fails(
         "hole.json",
         br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[3,1],[3,3],[1,3]], "holes": [[[5,5],[6,5],[6,6]]]}]}"#,
-    );
-    assert_fails(
-        &imoabc(&["map", &path]),
         "hole 0 is not inside its exterior",
     );
 }
@@ -142,14 +153,13 @@ fn ros_yaml_bad_fields() {
         ("origin.yaml", "image: ros.pgm\nresolution: 1\norigin: [.nan, 0, 0]\n", "map origin [NaN, 0] is not a finite point"),
     ];
     for (name, yaml, words) in cases {
-        let path = write(name, yaml.as_bytes());
-        assert_fails(&imoabc(&["map", &path]), words);
+        map_file_fails(name, yaml.as_bytes(), words);
     }
-    let path = write(
+    map_file_fails(
         "gone.yaml",
         b"image: gone.pgm\nresolution: 1\norigin: [0, 0, 0]\n",
+        "gone.pgm, which does not exist",
     );
-    assert_fails(&imoabc(&["map", &path]), "gone.pgm, which does not exist");
 }
 
 #[test]
@@ -245,13 +255,7 @@ fn no_feasible_route_is_reported() {
         "--iterations",
         "3",
     ]);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let stdout = assert_succeeds(&out);
     assert!(stdout.contains("no feasible route found"), "{stdout}");
 }
 
@@ -262,27 +266,24 @@ fn a_misspelt_obstacle_list_is_refused_not_lost() {
     let line = assert_fails(&imoabc(&["plan", &path]), "unknown field `polygons`");
     assert!(line.contains("`obstacles`"), "{line}");
     // No obstacle list at all: refused too; an empty one is a map without obstacles.
-    let path = write("no-list.json", br#"{"width": 10, "height": 10}"#);
-    assert_fails(&imoabc(&["map", &path]), "missing field `obstacles`");
+    map_file_fails(
+        "no-list.json",
+        br#"{"width": 10, "height": 10}"#,
+        "missing field `obstacles`",
+    );
     let path = write(
         "empty-list.json",
         br#"{"width": 10, "height": 10, "obstacles": []}"#,
     );
     let out = imoabc(&["map", &path]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_succeeds(&out);
 }
 
 #[test]
 fn negative_colony_is_a_usage_error() {
     // clap's own usage errors exit with status 2.
     let out = imoabc(&["plan", "--colony=-1"]);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    let stderr = assert_usage_error(&out);
     assert!(
         stderr.contains("invalid value '-1' for '--colony <COLONY>'"),
         "{stderr}"
@@ -350,12 +351,7 @@ fn a_reference_front_without_area_is_reported_as_such_not_nan() {
         "3",
         "--reference",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stdout = assert_succeeds(&out);
     let line = stdout
         .lines()
         .find(|l| l.starts_with("reference:"))
@@ -392,8 +388,7 @@ fn negative_counts_are_invalid_values() {
         &["reproduce", "paths", "--runs", "-1"][..],
     ] {
         let out = imoabc(args);
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        let stderr = assert_usage_error(&out);
         assert!(
             stderr.starts_with("error: invalid value '-"),
             "{args:?}: {stderr}"
@@ -415,8 +410,7 @@ fn uf_single_objective_problem() {
 #[test]
 fn uf_single_objective_algorithm_lists_the_six() {
     let out = imoabc(&["uf", "--algorithm", "abc"]);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    let stderr = assert_usage_error(&out);
     let names =
         imoabc::algorithm::AlgorithmKind::names(&imoabc::algorithm::AlgorithmKind::MULTI_OBJECTIVE);
     assert!(
@@ -425,8 +419,7 @@ fn uf_single_objective_algorithm_lists_the_six() {
     );
     // `reproduce uf --algorithms` uses the same parser; its error lists the six too.
     let out = imoabc(&["reproduce", "uf", "--algorithms", "imoabc,abc"]);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    let stderr = assert_usage_error(&out);
     assert!(stderr.contains(&names), "{stderr}");
 }
 
@@ -440,8 +433,7 @@ fn usage_errors_are_claps_few_lines() {
         &["plan", "--colony", "many"][..],
     ] {
         let out = imoabc(args);
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{stderr}");
+        let stderr = assert_usage_error(&out);
         let lines: Vec<&str> = stderr.lines().filter(|l| !l.trim().is_empty()).collect();
         assert!(lines[0].starts_with("error: "), "{stderr}");
         assert_eq!(
@@ -472,13 +464,7 @@ fn the_grid_front_of_a_cost_map_and_its_bad_input() {
         "length,cost",
     ];
     let out = imoabc(&base);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let stdout = assert_succeeds(&out);
     assert!(stdout.contains("grid front (length, cost)"), "{stdout}");
     // Bad inflation, a cost map of another size, --svg with the cost front.
     let with = |extra: &[&str]| {
@@ -532,13 +518,7 @@ fn a_cost_plan_reports_each_route_cost_and_its_bad_input() {
     let json_arg = json.to_string_lossy().into_owned();
     args.extend_from_slice(&["--reference", "--json", &json_arg]);
     let out = imoabc(&args);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let stdout = assert_succeeds(&out);
     assert!(
         stdout.starts_with("rank       length         cost  membership"),
         "{stdout}"

@@ -13,9 +13,8 @@ use imoabc::route_set::RouteSet;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-fn bundled(n: usize) -> ObstacleMap {
-    ObstacleMap::load(format!("{}/maps/map{n}.bmp", env!("CARGO_MANIFEST_DIR"))).unwrap()
-}
+mod common;
+use common::bundled;
 
 /// FNV-1a (64 bit) of `bytes`.
 fn fnv1a(bytes: &[u8]) -> u64 {

@@ -22,6 +22,9 @@ use imoabc::planner::{PlanError, Planner};
 use imoabc::reference::shortest_path;
 use proptest::prelude::*;
 
+mod common;
+use common::free_ends;
+
 /// The octile length over the Euclidean one at its largest (at 22.5°): √(4 − 2√2) = 1.0824.
 const OCTILE_EXCESS: f64 = 1.082_392_200_292_394;
 
@@ -264,16 +267,8 @@ proptest! {
         (w, h, mask) in random_map(),
         u in (0.0f64..1.0, 0.0f64..1.0, 0.0f64..1.0, 0.0f64..1.0),
     ) {
-        let pick = |fx: f64, fy: f64| {
-            let (x, y) = (((fx * w as f64) as usize).min(w - 1), ((fy * h as f64) as usize).min(h - 1));
-            (x, y, [x as f64 + 0.5, y as f64 + 0.5])
-        };
-        let (sx, sy, start) = pick(u.0, u.1);
-        let (gx, gy, goal) = pick(u.2, u.3);
+        let (mask, start, goal) = free_ends(w, h, mask, u);
         prop_assume!(start != goal);
-        let mut mask = mask;
-        mask[(h - 1 - sy) * w + sx] = false;
-        mask[(h - 1 - gy) * w + gx] = false;
         let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
         let cells = Cells::new(w, h, &mask);
         let exact = check_bounds(&cells, &map, start, goal);

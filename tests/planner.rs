@@ -6,19 +6,8 @@ use imoabc::geometry::raster_reference::segment_meets_interior;
 use imoabc::geometry::{EndpointError, ObstacleMap, Point};
 use imoabc::planner::{Encoding, PlanError, Planner};
 
-fn bundled(n: usize) -> ObstacleMap {
-    let path = format!("{}/maps/map{n}.bmp", env!("CARGO_MANIFEST_DIR"));
-    ObstacleMap::load(&path).expect("bundled map loads")
-}
-
-fn mask_map(w: usize, h: usize, obstacle: impl Fn(usize, usize) -> bool) -> ObstacleMap {
-    // Row 0 is the top row; (col, row) -> obstacle.
-    let mask: Vec<bool> = (0..h)
-        .flat_map(|row| (0..w).map(move |col| (col, row)))
-        .map(|(c, r)| obstacle(c, r))
-        .collect();
-    ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
-}
+mod common;
+use common::{bundled, mask_map};
 
 /// The independent check: every segment against the raw pixel squares, and inside the box.
 fn assert_route_free(map: &ObstacleMap, waypoints: &[[f64; 2]], what: &str) {

@@ -13,22 +13,11 @@ use imoabc::reference::{
     ReferenceError, ReferenceFront, ReferencePoint,
 };
 
+mod common;
+use common::{bundled, length, mask_map, points, pt};
+
 const CASES: [([f64; 2], [f64; 2]); 2] =
     [([0.0, 0.0], [100.0, 100.0]), ([0.0, 100.0], [100.0, 0.0])];
-
-fn bundled(n: usize) -> ObstacleMap {
-    let path = format!("{}/maps/map{n}.bmp", env!("CARGO_MANIFEST_DIR"));
-    ObstacleMap::load(&path).expect("bundled map loads")
-}
-
-/// A raster map; `obstacle(col, row)` with row 0 the top row.
-fn mask_map(w: usize, h: usize, obstacle: impl Fn(usize, usize) -> bool) -> ObstacleMap {
-    let mask: Vec<bool> = (0..h)
-        .flat_map(|row| (0..w).map(move |col| (col, row)))
-        .map(|(c, r)| obstacle(c, r))
-        .collect();
-    ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
-}
 
 /// 100 x 100 with the square [40, 60]² blocked.
 fn square_map() -> ObstacleMap {
@@ -37,12 +26,8 @@ fn square_map() -> ObstacleMap {
     })
 }
 
-fn pt(p: [f64; 2]) -> Point {
-    Point::new(p[0], p[1])
-}
-
 fn polyline_length(w: &[[f64; 2]]) -> f64 {
-    w.windows(2).map(|s| (pt(s[1]) - pt(s[0])).norm()).sum()
+    length(&points(w))
 }
 
 /// The route joins start and goal, stays in the box, has the stated length, and is free

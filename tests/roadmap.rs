@@ -11,25 +11,15 @@ use imoabc::reference::{
 use imoabc::roadmap::VisibilityGraph;
 use proptest::prelude::*;
 
+mod common;
+use common::{bundled, length, pt};
+
 const CASES: [([f64; 2], [f64; 2]); 2] =
     [([0.0, 0.0], [100.0, 100.0]), ([0.0, 100.0], [100.0, 0.0])];
-
-fn bundled(n: usize) -> ObstacleMap {
-    let path = format!("{}/maps/map{n}.bmp", env!("CARGO_MANIFEST_DIR"));
-    ObstacleMap::load(&path).expect("bundled map loads")
-}
 
 /// A raster map from a row-major mask (row 0 the top row).
 fn mask_map(w: usize, h: usize, mask: &[bool], resolution: f64, origin: [f64; 2]) -> ObstacleMap {
     ObstacleMap::from_mask(w, h, mask, resolution, origin).unwrap()
-}
-
-fn pt(p: [f64; 2]) -> Point {
-    Point::new(p[0], p[1])
-}
-
-fn length(route: &[Point]) -> f64 {
-    route.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
 }
 
 fn close(a: f64, b: f64) -> bool {

@@ -9,14 +9,8 @@ use imoabc::geometry::{ObstacleMap, Point};
 use imoabc::objectives::{Builtins, ObjectiveError, ObjectiveSet};
 use imoabc::planner::{turning, Decoder, Encoding, PathProblem, PlanResult, Planner, Route};
 
-fn bundled(n: usize) -> ObstacleMap {
-    let path = format!("{}/maps/map{n}.bmp", env!("CARGO_MANIFEST_DIR"));
-    ObstacleMap::load(&path).expect("bundled map loads")
-}
-
-fn points(w: &[[f64; 2]]) -> Vec<Point> {
-    w.iter().map(|p| Point::new(p[0], p[1])).collect()
-}
+mod common;
+use common::{bundled, points};
 
 fn plan(map: &ObstacleMap, objectives: ObjectiveSet, radius: f64, threads: usize) -> PlanResult {
     Planner::new(map)

@@ -9,6 +9,9 @@ use imoabc::planner::{PlanError, PlanResult, Planner, Preset};
 use imoabc::reference::shortest_path;
 use proptest::prelude::*;
 
+mod common;
+use common::free_ends;
+
 fn repo(path: &str) -> String {
     format!("{}/{path}", env!("CARGO_MANIFEST_DIR"))
 }
@@ -67,6 +70,24 @@ fn plan(map: &ObstacleMap, start: [f64; 2], goal: [f64; 2], seed: u64) -> PlanRe
         .unwrap()
 }
 
+/// The reference's shortest route from `s` to `g` has the analytic length `want`, and the
+/// shortest route of `result` is within a relative 10⁻⁶ of it.
+fn assert_known_shortest(
+    map: &ObstacleMap,
+    result: &PlanResult,
+    s: [f64; 2],
+    g: [f64; 2],
+    want: f64,
+) {
+    let exact = shortest_path(map, s, g, 0.0).unwrap();
+    assert!((exact.length - want).abs() < 1e-9, "the analytic answer");
+    assert!(
+        (shortest(result) - want).abs() < 1e-6 * want,
+        "{} vs {want}",
+        shortest(result)
+    );
+}
+
 fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
@@ -87,13 +108,7 @@ fn a_room_with_a_door_known_shortest_length() {
     let result = plan(&map, s, g, 1);
     assert_routes_free(&map, &result, "room");
     let want = dist(s, [23.0, 18.0]) + 2.0 + dist([25.0, 18.0], g);
-    let exact = shortest_path(&map, s, g, 0.0).unwrap();
-    assert!((exact.length - want).abs() < 1e-9, "the analytic answer");
-    assert!(
-        (shortest(&result) - want).abs() < 1e-6 * want,
-        "{} vs {want}",
-        shortest(&result)
-    );
+    assert_known_shortest(&map, &result, s, g, want);
     assert!(result.routes.len() >= 5, "{} routes", result.routes.len());
 }
 
@@ -114,13 +129,7 @@ fn an_s_shaped_corridor_known_shortest_length() {
     assert_routes_free(&map, &result, "s-corridor");
     let want =
         dist(s, [9.0, 21.0]) + 2.0 + dist([11.0, 21.0], [18.0, 9.0]) + 2.0 + dist([20.0, 9.0], g);
-    let exact = shortest_path(&map, s, g, 0.0).unwrap();
-    assert!((exact.length - want).abs() < 1e-9, "the analytic answer");
-    assert!(
-        (shortest(&result) - want).abs() < 1e-6 * want,
-        "{} vs {want}",
-        shortest(&result)
-    );
+    assert_known_shortest(&map, &result, s, g, want);
     // Safe routes too: some route keeps at least 1.5 from every wall.
     assert!(result.routes.iter().any(|r| r.safety >= 1.5));
 }
@@ -260,16 +269,8 @@ proptest! {
         seed in 0u64..1000,
     ) {
         // Start and goal at cell centres whose cells are made free (no rejection).
-        let cell = |fx: f64, fy: f64| {
-            let (cx, cy) = (((fx * w as f64) as usize).min(w - 1), ((fy * h as f64) as usize).min(h - 1));
-            (cx, cy, [cx as f64 + 0.5, cy as f64 + 0.5])
-        };
-        let (sx, sy, start) = cell(u.0, u.1);
-        let (gx, gy, goal) = cell(u.2, u.3);
+        let (mask, start, goal) = free_ends(w, h, mask, u);
         prop_assume!(start != goal);
-        let mut mask = mask;
-        mask[(h - 1 - sy) * w + sx] = false;
-        mask[(h - 1 - gy) * w + gx] = false;
         let map = ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap();
         let exact = shortest_path(&map, start, goal, 0.0);
         let planned = Planner::new(&map)

@@ -1,6 +1,7 @@
 //! Helpers shared by the facade's integration tests (`mod common;` in each).
 #![allow(dead_code)]
 
+use imoabc::geometry::{ObstacleMap, Point};
 use serde_json::Value;
 
 /// Checks `value` against `schema` (the JSON Schema keywords the route-set schema uses;
@@ -128,4 +129,56 @@ pub fn route_set_schema() -> Value {
     let path =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(imoabc::route_set::SCHEMA_PATH);
     serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap()
+}
+
+/// The paper's map `n` (1 to 4), `maps/map{n}.bmp`.
+pub fn bundled(n: usize) -> ObstacleMap {
+    let path = format!("{}/maps/map{n}.bmp", env!("CARGO_MANIFEST_DIR"));
+    ObstacleMap::load(&path).expect("bundled map loads")
+}
+
+/// A raster map at resolution 1 from the origin; `obstacle(col, row)` with row 0 the top
+/// row.
+pub fn mask_map(w: usize, h: usize, obstacle: impl Fn(usize, usize) -> bool) -> ObstacleMap {
+    let mask: Vec<bool> = (0..h)
+        .flat_map(|row| (0..w).map(move |col| (col, row)))
+        .map(|(c, r)| obstacle(c, r))
+        .collect();
+    ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+}
+
+/// The point of a coordinate pair.
+pub fn pt(p: [f64; 2]) -> Point {
+    Point::new(p[0], p[1])
+}
+
+/// The points of coordinate pairs (a route's waypoints).
+pub fn points(w: &[[f64; 2]]) -> Vec<Point> {
+    w.iter().map(|&p| pt(p)).collect()
+}
+
+/// The length of the polyline through `route`, written out here so that the tests check
+/// the crate's own lengths against it.
+pub fn length(route: &[Point]) -> f64 {
+    route.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
+}
+
+/// Start and goal at the centres of two cells of a `w × h` row-major mask (row 0 the top
+/// row), picked by the fractions `u` (x and y of the start, then of the goal), with both
+/// cells made free: the mask, the start and the goal.
+pub fn free_ends(
+    w: usize,
+    h: usize,
+    mut mask: Vec<bool>,
+    u: (f64, f64, f64, f64),
+) -> (Vec<bool>, [f64; 2], [f64; 2]) {
+    let mut cell = |fx: f64, fy: f64| {
+        let x = ((fx * w as f64) as usize).min(w - 1);
+        let y = ((fy * h as f64) as usize).min(h - 1);
+        mask[(h - 1 - y) * w + x] = false;
+        [x as f64 + 0.5, y as f64 + 0.5]
+    };
+    let start = cell(u.0, u.1);
+    let goal = cell(u.2, u.3);
+    (mask, start, goal)
 }
