@@ -98,15 +98,8 @@ impl fmt::Display for AlgorithmKind {
 impl FromStr for AlgorithmKind {
     type Err = String;
     fn from_str(s: &str) -> std::result::Result<Self, String> {
-        Self::EVERY
-            .into_iter()
-            .find(|k| k.name().eq_ignore_ascii_case(s))
-            .ok_or_else(|| {
-                format!(
-                    "unknown algorithm '{s}' (expected one of: {})",
-                    Self::names(&Self::EVERY)
-                )
-            })
+        let expected = format!("one of: {}", Self::names(&Self::EVERY));
+        crate::named::parse(&Self::EVERY, Self::name, s, "algorithm", &expected)
     }
 }
 

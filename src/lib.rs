@@ -42,6 +42,7 @@ pub use imoabc_geometry as geometry;
 
 pub mod algorithm;
 pub mod dev;
+mod named;
 pub mod objectives;
 pub mod planner;
 pub mod reference;

@@ -359,6 +359,17 @@ mod tests {
         (costs, map)
     }
 
+    /// The centres of the striped map's opposite corner cells, (0.5, 0.5) and (8.5, 4.5),
+    /// and those cells.
+    fn corners(costs: &CostMap) -> ((Point, Point), (usize, usize)) {
+        let (start, goal) = (Point::new(0.5, 0.5), Point::new(8.5, 4.5));
+        let cells = (
+            costs.grid_cell(start).unwrap(),
+            costs.grid_cell(goal).unwrap(),
+        );
+        ((start, goal), cells)
+    }
+
     #[test]
     fn weighted_paths_trade_length_for_cost() {
         let (costs, _) = striped();
@@ -378,8 +389,7 @@ mod tests {
     #[test]
     fn supported_paths_are_mutually_non_dominated_and_sorted() {
         let (costs, _) = striped();
-        let from = costs.grid_cell(Point::new(0.5, 0.5)).unwrap();
-        let to = costs.grid_cell(Point::new(8.5, 4.5)).unwrap();
+        let (_, (from, to)) = corners(&costs);
         let paths = supported_paths(&costs, from, to);
         assert!(paths.len() >= 2, "{paths:?}");
         for w in paths.windows(2) {
@@ -461,9 +471,7 @@ mod tests {
     #[test]
     fn shortcuts_join_start_and_goal_straight_when_that_is_cheaper() {
         let (costs, map) = striped();
-        let (start, goal) = (Point::new(0.5, 0.5), Point::new(8.5, 4.5));
-        let from = costs.grid_cell(start).unwrap();
-        let to = costs.grid_cell(goal).unwrap();
+        let ((start, goal), (from, to)) = corners(&costs);
         // For length (cost a tie-break) the straight segment is the route.
         let short = weighted_path(&costs, from, to, 1.0, 1e-6).unwrap();
         assert_eq!(
@@ -484,9 +492,7 @@ mod tests {
     #[test]
     fn shortcuts_never_raise_the_weighted_sum_and_stay_collision_free() {
         let (costs, map) = striped();
-        let (start, goal) = (Point::new(0.5, 0.5), Point::new(8.5, 4.5));
-        let from = costs.grid_cell(start).unwrap();
-        let to = costs.grid_cell(goal).unwrap();
+        let ((start, goal), (from, to)) = corners(&costs);
         for p in supported_paths(&costs, from, to) {
             let route = shortcut(&map, &costs, &p, start, goal);
             assert!(!map.polyline_collides(&route));

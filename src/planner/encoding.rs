@@ -49,10 +49,13 @@ impl fmt::Display for Encoding {
 impl FromStr for Encoding {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        Self::ALL
-            .into_iter()
-            .find(|e| e.name().eq_ignore_ascii_case(s))
-            .ok_or_else(|| format!("unknown encoding '{s}' (expected line, free or guided)"))
+        crate::named::parse(
+            &Self::ALL,
+            Self::name,
+            s,
+            "encoding",
+            "line, free or guided",
+        )
     }
 }
 
@@ -362,18 +365,12 @@ mod tests {
 
     #[test]
     fn line_encoding_points_lie_on_their_perpendiculars() {
-        let d = Decoder::new(
-            Encoding::Line,
-            Point::new(0.0, 0.0),
-            Point::new(100.0, 100.0),
-            3,
-            unit_box(),
-        );
+        let (start, goal) = (Point::new(0.0, 0.0), Point::new(100.0, 100.0));
+        let d = Decoder::new(Encoding::Line, start, goal, 3, unit_box());
         let x = [1.0, -2.0, 0.5];
         let route = d.route(&x);
         assert_eq!(route.len(), 5);
-        assert_eq!(route[0], Point::new(0.0, 0.0));
-        assert_eq!(route[4], Point::new(100.0, 100.0));
+        assert_eq!((route[0], route[4]), (start, goal));
         // Waypoint 2 is the midpoint shifted by -2 along the left normal (-1, 1)/√2.
         let s = 2f64.sqrt();
         assert!((route[2].x - (50.0 + 2.0 / s)).abs() < 1e-12);
@@ -385,13 +382,8 @@ mod tests {
 
     #[test]
     fn free_encoding_is_coordinates() {
-        let d = Decoder::new(
-            Encoding::Free,
-            Point::new(0.0, 0.0),
-            Point::new(10.0, 0.0),
-            2,
-            unit_box(),
-        );
+        let (start, goal) = (Point::new(0.0, 0.0), Point::new(10.0, 0.0));
+        let d = Decoder::new(Encoding::Free, start, goal, 2, unit_box());
         assert_eq!(d.dimension(), 4);
         let route = d.route(&[1.0, 2.0, 3.0, 4.0]);
         assert_eq!(route[1], Point::new(1.0, 2.0));

@@ -53,10 +53,7 @@ impl std::fmt::Display for Preset {
 impl std::str::FromStr for Preset {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        Self::ALL
-            .into_iter()
-            .find(|p| p.name().eq_ignore_ascii_case(s))
-            .ok_or_else(|| format!("unknown preset '{s}' (expected guided or paper)"))
+        crate::named::parse(&Self::ALL, Self::name, s, "preset", "guided or paper")
     }
 }
 

@@ -469,41 +469,30 @@ impl Search<'_, '_, '_> {
                 self.tangents_from(a, s * self.r, Some((i, s)), targets, to_goal)
             }),
         };
-        if v == self.start_node {
-            for (e, o) in outs.list.iter().enumerate() {
-                Self::push(
-                    &mut self.cands,
-                    &mut self.heap,
-                    goal,
-                    idx,
-                    v,
-                    &outs,
-                    e,
-                    0.0,
-                    o.len,
-                );
-            }
-        } else {
-            let (_, s) = self.node(v);
-            let r = self.r;
-            for (e, o) in outs.list.iter().enumerate() {
-                if s * cross(cand.u_in, o.u_out) < -TURN_EPS {
-                    continue;
-                }
+        let at_start = v == self.start_node;
+        let s = if at_start { 0.0 } else { self.node(v).1 };
+        for (e, o) in outs.list.iter().enumerate() {
+            // From the start a tangent leaves straight; at a corner it follows the arc from
+            // the arrival, turning the corner's way.
+            let (delta, g) = if at_start {
+                (0.0, o.len)
+            } else if s * cross(cand.u_in, o.u_out) < -TURN_EPS {
+                continue;
+            } else {
                 let delta = turn(cand.u_in, o.u_out, s);
-                let g = cand.g + arc_length(r, delta) + o.len;
-                Self::push(
-                    &mut self.cands,
-                    &mut self.heap,
-                    goal,
-                    idx,
-                    v,
-                    &outs,
-                    e,
-                    delta,
-                    g,
-                );
-            }
+                (delta, cand.g + arc_length(self.r, delta) + o.len)
+            };
+            Self::push(
+                &mut self.cands,
+                &mut self.heap,
+                goal,
+                idx,
+                v,
+                &outs,
+                e,
+                delta,
+                g,
+            );
         }
         self.outs[v] = Some(outs);
     }
