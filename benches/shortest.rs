@@ -37,18 +37,10 @@ fn grid_astar(g: &OccupancyGrid, start: (i64, i64), goal: (i64, i64)) -> Option<
     };
     let successors = |&(x, y): &(i64, i64)| {
         let mut out = Vec::with_capacity(8);
-        for (dx, dy) in [
-            (1, 0),
-            (-1, 0),
-            (0, 1),
-            (0, -1),
-            (1, 1),
-            (1, -1),
-            (-1, 1),
-            (-1, -1),
-        ] {
+        for (dx, dy) in (-1i64..=1).flat_map(|dx| (-1i64..=1).map(move |dy| (dx, dy))) {
             let diagonal = dx != 0 && dy != 0;
-            if free(x + dx, y + dy) && (!diagonal || (free(x + dx, y) && free(x, y + dy))) {
+            let open = free(x + dx, y + dy) && (!diagonal || (free(x + dx, y) && free(x, y + dy)));
+            if (dx, dy) != (0, 0) && open {
                 out.push((
                     (x + dx, y + dy),
                     if diagonal { DIAGONAL } else { ORTHOGONAL },

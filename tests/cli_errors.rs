@@ -24,6 +24,11 @@ fn write(name: &str, contents: &[u8]) -> String {
     path.display().to_string()
 }
 
+/// A polygon map file of 10 × 10 with the `obstacles` (JSON objects, comma separated).
+fn polygons(obstacles: &str) -> Vec<u8> {
+    format!(r#"{{"width": 10, "height": 10, "obstacles": [{obstacles}]}}"#).into_bytes()
+}
+
 /// Writes `contents` to the file `name` and runs `imoabc map` on it, which must fail as
 /// [`assert_fails`] says; returns the error line.
 fn map_file_fails(name: &str, contents: &[u8], words: &str) -> String {
@@ -38,8 +43,9 @@ fn assert_succeeds(out: &Output) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
-/// Exit status 2, clap's for a usage error; returns stderr.
-fn assert_usage_error(out: &Output) -> String {
+/// `imoabc args` exits with status 2, clap's for a usage error; returns stderr.
+fn usage_error(args: &[&str]) -> String {
+    let out = imoabc(args);
     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
     assert_eq!(out.status.code(), Some(2), "{stderr}");
     stderr
@@ -90,7 +96,7 @@ fn image_too_large() {
 fn bow_tie_polygon() {
     map_file_fails(
         "bowtie.json",
-        br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[5,5],[5,1],[1,5]]}]}"#,
+        &polygons(r#"{"exterior": [[1,1],[5,5],[5,1],[1,5]]}"#),
         "obstacle polygon 0 is invalid: its exterior crosses or touches itself at (3, 3)",
     );
 }
@@ -99,12 +105,12 @@ fn bow_tie_polygon() {
 fn degenerate_polygon() {
     map_file_fails(
         "degenerate.json",
-        br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[5,5],[1,1]]}]}"#,
+        &polygons(r#"{"exterior": [[1,1],[5,5],[1,1]]}"#),
         "obstacle polygon 0 is invalid: its exterior has 2 distinct vertices",
     );
     map_file_fails(
         "collinear.json",
-        br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[2,2],[3,3]]}]}"#,
+        &polygons(r#"{"exterior": [[1,1],[2,2],[3,3]]}"#),
         "zero area",
     );
 }
@@ -113,12 +119,12 @@ fn degenerate_polygon() {
 fn huge_polygon_coordinates() {
     map_file_fails(
         "huge.json",
-        br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1e308,1e308],[-1e308,1e308],[-1e308,-1e308]]}]}"#,
+        &polygons(r#"{"exterior": [[1e308,1e308],[-1e308,1e308],[-1e308,-1e308]]}"#),
         "beyond ±1e15",
     );
     map_file_fails(
         "far.json",
-        br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[1e9,1],[1,3]]}]}"#,
+        &polygons(r#"{"exterior": [[1,1],[1e9,1],[1,3]]}"#),
         "more than 10 map sizes outside",
     );
 }
@@ -127,7 +133,9 @@ fn huge_polygon_coordinates() {
 fn overlapping_polygons() {
     map_file_fails(
         "overlap.json",
-        br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[3,1],[3,3],[1,3]]}, {"exterior": [[2,2],[4,2],[4,4],[2,4]]}]}"#,
+        &polygons(
+            r#"{"exterior": [[1,1],[3,1],[3,3],[1,3]]}, {"exterior": [[2,2],[4,2],[4,4],[2,4]]}"#,
+        ),
         "obstacle polygons 0 and 1 overlap",
     );
 }
@@ -136,7 +144,7 @@ fn overlapping_polygons() {
 fn hole_outside_its_exterior() {
     map_file_fails(
         "hole.json",
-        br#"{"width": 10, "height": 10, "obstacles": [{"exterior": [[1,1],[3,1],[3,3],[1,3]], "holes": [[[5,5],[6,5],[6,6]]]}]}"#,
+        &polygons(r#"{"exterior": [[1,1],[3,1],[3,3],[1,3]], "holes": [[[5,5],[6,5],[6,6]]]}"#),
         "hole 0 is not inside its exterior",
     );
 }
@@ -271,10 +279,7 @@ fn a_misspelt_obstacle_list_is_refused_not_lost() {
         br#"{"width": 10, "height": 10}"#,
         "missing field `obstacles`",
     );
-    let path = write(
-        "empty-list.json",
-        br#"{"width": 10, "height": 10, "obstacles": []}"#,
-    );
+    let path = write("empty-list.json", &polygons(""));
     let out = imoabc(&["map", &path]);
     assert_succeeds(&out);
 }
@@ -282,8 +287,7 @@ fn a_misspelt_obstacle_list_is_refused_not_lost() {
 #[test]
 fn negative_colony_is_a_usage_error() {
     // clap's own usage errors exit with status 2.
-    let out = imoabc(&["plan", "--colony=-1"]);
-    let stderr = assert_usage_error(&out);
+    let stderr = usage_error(&["plan", "--colony=-1"]);
     assert!(
         stderr.contains("invalid value '-1' for '--colony <COLONY>'"),
         "{stderr}"
@@ -387,8 +391,7 @@ fn negative_counts_are_invalid_values() {
         &["reference", "--levels", "-2"][..],
         &["reproduce", "paths", "--runs", "-1"][..],
     ] {
-        let out = imoabc(args);
-        let stderr = assert_usage_error(&out);
+        let stderr = usage_error(args);
         assert!(
             stderr.starts_with("error: invalid value '-"),
             "{args:?}: {stderr}"
@@ -409,8 +412,7 @@ fn uf_single_objective_problem() {
 /// `uf --algorithm abc` names all six algorithms that would do.
 #[test]
 fn uf_single_objective_algorithm_lists_the_six() {
-    let out = imoabc(&["uf", "--algorithm", "abc"]);
-    let stderr = assert_usage_error(&out);
+    let stderr = usage_error(&["uf", "--algorithm", "abc"]);
     let names =
         imoabc::algorithm::AlgorithmKind::names(&imoabc::algorithm::AlgorithmKind::MULTI_OBJECTIVE);
     assert!(
@@ -418,8 +420,7 @@ fn uf_single_objective_algorithm_lists_the_six() {
         "{stderr}"
     );
     // `reproduce uf --algorithms` uses the same parser; its error lists the six too.
-    let out = imoabc(&["reproduce", "uf", "--algorithms", "imoabc,abc"]);
-    let stderr = assert_usage_error(&out);
+    let stderr = usage_error(&["reproduce", "uf", "--algorithms", "imoabc,abc"]);
     assert!(stderr.contains(&names), "{stderr}");
 }
 
@@ -432,8 +433,7 @@ fn usage_errors_are_claps_few_lines() {
         &["plan", "--colour", "red"][..],
         &["plan", "--colony", "many"][..],
     ] {
-        let out = imoabc(args);
-        let stderr = assert_usage_error(&out);
+        let stderr = usage_error(args);
         let lines: Vec<&str> = stderr.lines().filter(|l| !l.trim().is_empty()).collect();
         assert!(lines[0].starts_with("error: "), "{stderr}");
         assert_eq!(

@@ -12,11 +12,13 @@ use imoabc::objectives::{
 use imoabc::planner::{PlanError, PlanResult, Planner};
 use std::sync::Arc;
 
-/// Bundled map `n` with the cost map of the targets (R 1, I 8, K 0.5) and the map
-/// to plan on (its cells of cost 253 or more as obstacles).
+mod common;
+use common::{bundled, plan_error, same_on_one_and_two_threads};
+
+/// Bundled map `n` with its inflated cost map (robot radius 1, inflation radius 8, cost
+/// scaling 0.5) and the map to plan on (its cells of cost 253 or more as obstacles).
 fn costed(n: usize) -> (Arc<CostMap>, ObstacleMap) {
-    let path = format!("{}/maps/map{n}.bmp", env!("CARGO_MANIFEST_DIR"));
-    let map = ObstacleMap::load(&path).unwrap();
+    let map = bundled(n);
     let inflation = Inflation {
         robot_radius: 1.0,
         inflation_radius: 8.0,
@@ -34,12 +36,16 @@ fn length_cost(costs: &Arc<CostMap>) -> ObjectiveSet {
     ObjectiveSet::parse("length,cost", &builtins).unwrap()
 }
 
-fn plan(map: &ObstacleMap, objectives: ObjectiveSet, threads: usize) -> PlanResult {
+fn planner(map: &ObstacleMap, objectives: ObjectiveSet) -> Planner<'_, '_> {
     Planner::new(map)
         .objectives(objectives)
         .colony(30)
         .iterations(30)
         .seed(5)
+}
+
+fn plan(map: &ObstacleMap, objectives: ObjectiveSet, threads: usize) -> PlanResult {
+    planner(map, objectives)
         .threads(Some(threads))
         .plan()
         .unwrap()
@@ -95,9 +101,7 @@ fn cost_routes_avoid_untraversable_cells_and_report_the_exact_integral() {
 #[test]
 fn a_cost_plan_is_the_same_on_one_and_two_threads() {
     let (costs, map) = costed(2);
-    let one = plan(&map, length_cost(&costs), 1);
-    let two = plan(&map, length_cost(&costs), 2);
-    assert_eq!(one, two);
+    same_on_one_and_two_threads(|| planner(&map, length_cost(&costs)));
 }
 
 /// The integral of a cost map as a user would write it: another name, the same sum, and
@@ -212,11 +216,8 @@ fn bad_objectives_are_clear_errors() {
     assert!(err.to_string().contains("gave NaN for a route"), "{err}");
     // A cost map of another size than the map.
     let small = Arc::new(CostMap::new(10, 10, vec![0; 100], 1.0, [0.0, 0.0]).unwrap());
-    let err = Planner::new(&map)
-        .objectives(ObjectiveSet::new(vec![Arc::new(Length), Arc::new(Cost::new(small))]).unwrap())
-        .plan()
-        .unwrap_err()
-        .to_string();
+    let set = ObjectiveSet::new(vec![Arc::new(Length), Arc::new(Cost::new(small))]).unwrap();
+    let err = plan_error(Planner::new(&map).objectives(set));
     assert!(
         err.contains("the cost map is 10 x 10 cells, the map 100 x 100"),
         "{err}"
@@ -227,20 +228,12 @@ fn bad_objectives_are_clear_errors() {
         let moved = CostMap::new(100, 100, cells.clone(), resolution, origin).unwrap();
         let set = ObjectiveSet::new(vec![Arc::new(Length), Arc::new(Cost::new(Arc::new(moved)))])
             .unwrap();
-        let err = Planner::new(&map)
-            .objectives(set)
-            .plan()
-            .unwrap_err()
-            .to_string();
+        let err = plan_error(Planner::new(&map).objectives(set));
         assert!(err.contains("they must match"), "{err}");
     }
     // Planning on the map without the cost map's obstacles: refused by name.
-    let plain = ObstacleMap::load(format!("{}/maps/map1.bmp", env!("CARGO_MANIFEST_DIR"))).unwrap();
-    let err = Planner::new(&plain)
-        .objectives(length_cost(&costs))
-        .plan()
-        .unwrap_err()
-        .to_string();
+    let plain = bundled(1);
+    let err = plan_error(Planner::new(&plain).objectives(length_cost(&costs)));
     assert!(
         err.contains("not traversable") && err.contains("free in the map"),
         "{err}"

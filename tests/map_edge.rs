@@ -13,7 +13,6 @@
 //!   (The Moving AI optimum divided by 1.0824 is no lower bound: a route may pass a corner
 //!   diagonally where the grid may not cut it.)
 
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::path::PathBuf;
 
@@ -23,7 +22,7 @@ use imoabc::reference::shortest_path;
 use proptest::prelude::*;
 
 mod common;
-use common::free_ends;
+use common::{free_ends, MinItem};
 
 /// The octile length over the Euclidean one at its largest (at 22.5°): √(4 − 2√2) = 1.0824.
 const OCTILE_EXCESS: f64 = 1.082_392_200_292_394;
@@ -81,29 +80,16 @@ impl Cells {
         targets: &[(usize, f64)],
         moves: impl Fn(usize, &mut Vec<(usize, f64)>),
     ) -> Option<f64> {
-        #[derive(PartialEq)]
-        struct Item(f64, usize);
-        impl Eq for Item {}
-        impl Ord for Item {
-            fn cmp(&self, o: &Self) -> Ordering {
-                o.0.total_cmp(&self.0)
-            }
-        }
-        impl PartialOrd for Item {
-            fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-                Some(self.cmp(o))
-            }
-        }
         let mut dist = vec![f64::INFINITY; n];
         let mut heap = BinaryHeap::new();
         for &(s, c) in sources {
             if c < dist[s] {
                 dist[s] = c;
-                heap.push(Item(c, s));
+                heap.push(MinItem(c, s));
             }
         }
         let mut out = Vec::new();
-        while let Some(Item(d, v)) = heap.pop() {
+        while let Some(MinItem(d, v)) = heap.pop() {
             if d > dist[v] {
                 continue;
             }
@@ -112,7 +98,7 @@ impl Cells {
             for &(u, c) in &out {
                 if d + c < dist[u] {
                     dist[u] = d + c;
-                    heap.push(Item(d + c, u));
+                    heap.push(MinItem(d + c, u));
                 }
             }
         }
@@ -133,21 +119,12 @@ impl Cells {
             &[(id(g.0, g.1), 0.0)],
             |v, out| {
                 let (x, y) = (v as i64 % w, v as i64 / w);
-                for (dx, dy) in [
-                    (1, 0),
-                    (-1, 0),
-                    (0, 1),
-                    (0, -1),
-                    (1, 1),
-                    (1, -1),
-                    (-1, 1),
-                    (-1, -1),
-                ] {
+                for (dx, dy) in (-1i64..=1).flat_map(|dx| (-1i64..=1).map(move |dy| (dx, dy))) {
                     let (nx, ny) = (x + dx, y + dy);
-                    let diagonal_ok =
-                        dx == 0 || dy == 0 || (self.free(x + dx, y) && self.free(x, y + dy));
-                    if self.free(nx, ny) && diagonal_ok {
-                        let c = if dx != 0 && dy != 0 { 2f64.sqrt() } else { 1.0 };
+                    let diagonal = dx != 0 && dy != 0;
+                    let diagonal_ok = !diagonal || (self.free(x + dx, y) && self.free(x, y + dy));
+                    if (dx, dy) != (0, 0) && self.free(nx, ny) && diagonal_ok {
+                        let c = if diagonal { 2f64.sqrt() } else { 1.0 };
                         out.push((id(nx, ny), c));
                     }
                 }

@@ -7,7 +7,7 @@ use imoabc::geometry::{EndpointError, ObstacleMap, Point};
 use imoabc::planner::{Encoding, PlanError, Planner};
 
 mod common;
-use common::{bundled, mask_map};
+use common::{bundled, mask_map, plan_error, same_on_one_and_two_threads};
 
 /// The independent check: every segment against the raw pixel squares, and inside the box.
 fn assert_route_free(map: &ObstacleMap, waypoints: &[[f64; 2]], what: &str) {
@@ -130,17 +130,7 @@ fn safety_is_the_clearance_of_the_whole_polyline() {
 #[test]
 fn same_seed_same_routes_on_one_and_two_threads() {
     let map = bundled(2);
-    let plan = |threads| {
-        Planner::new(&map)
-            .seed(7)
-            .iterations(30)
-            .threads(Some(threads))
-            .plan()
-            .unwrap()
-    };
-    let (one, two) = (plan(1), plan(2));
-    assert_eq!(one.routes, two.routes);
-    assert_eq!(one.history, two.history);
+    let one = same_on_one_and_two_threads(|| Planner::new(&map).seed(7).iterations(30));
     assert!(!one.routes.is_empty());
 }
 
@@ -208,30 +198,16 @@ fn a_goal_walled_off_is_an_error_naming_both_regions() {
     assert!(e.to_string().contains("not connected"), "{e}");
     // A wall from the top edge to the bottom edge: the edge is no way round it.
     let wall = mask_map(100, 100, |c, _| c == 50);
-    let e = Planner::new(&wall)
-        .start([10.0, 50.0])
-        .goal([90.0, 50.0])
-        .plan();
-    assert!(
-        matches!(
-            e,
-            Err(PlanError::Endpoint(EndpointError::NotConnected { .. }))
-        ),
-        "{e:?}"
-    );
+    let refusal = |start, goal| match Planner::new(&wall).start(start).goal(goal).plan() {
+        Err(PlanError::Endpoint(e)) => e,
+        other => panic!("{start:?} -> {goal:?}: {other:?}"),
+    };
+    let e = refusal([10.0, 50.0], [90.0, 50.0]);
+    assert!(matches!(e, EndpointError::NotConnected { .. }), "{e:?}");
     // A start on the edge beside that wall: on the wall itself.
-    let e = Planner::new(&wall)
-        .start([50.5, 100.0])
-        .goal([90.0, 50.0])
-        .plan();
+    let e = refusal([50.5, 100.0], [90.0, 50.0]);
     assert!(
-        matches!(
-            e,
-            Err(PlanError::Endpoint(EndpointError::OnWall {
-                which: "start",
-                ..
-            }))
-        ),
+        matches!(e, EndpointError::OnWall { which: "start", .. }),
         "{e:?}"
     );
 }
@@ -321,14 +297,10 @@ fn a_route_through_a_pinch_corner_is_infeasible_to_the_optimizer() {
 #[test]
 fn huge_sizes_are_errors_not_aborts() {
     let map = bundled(1);
-    let colony = Planner::new(&map).colony(1_000_000_000).plan();
-    let msg = colony.unwrap_err().to_string();
+    let msg = plan_error(Planner::new(&map).colony(1_000_000_000));
     assert!(msg.contains("colony 1000000000 is too large"), "{msg}");
-    let waypoints = Planner::new(&map).waypoints(1 << 40).plan();
-    assert!(waypoints
-        .unwrap_err()
-        .to_string()
-        .contains("waypoints must be at most"));
+    let msg = plan_error(Planner::new(&map).waypoints(1 << 40));
+    assert!(msg.contains("waypoints must be at most"), "{msg}");
     // A huge iteration count reserves nothing up front (the guided plan stops by patience).
     let long = Planner::new(&map)
         .colony(10)
@@ -354,23 +326,12 @@ fn huge_sizes_are_errors_not_aborts() {
 fn patience_applies_to_the_guided_encoding_only() {
     use imoabc::planner::{Preset, DEFAULT_PATIENCE};
     let map = bundled(2);
-    let line = Planner::new(&map)
-        .encoding(Encoding::Line)
-        .colony(20)
-        .iterations(80)
-        .seed(3)
-        .plan()
-        .unwrap();
+    let run = |p: Planner<'_, '_>| p.colony(20).iterations(80).seed(3).plan().unwrap();
+    let line = run(Planner::new(&map).encoding(Encoding::Line));
     assert_eq!(line.cycles, 80);
     // The line encoding reports its decoded routes as they are (it does not tighten).
     assert!(!line.routes.is_empty());
-    let paper = Planner::new(&map)
-        .preset(Preset::Paper)
-        .colony(20)
-        .iterations(80)
-        .seed(3)
-        .plan()
-        .unwrap();
+    let paper = run(Planner::new(&map).preset(Preset::Paper));
     assert_eq!(paper, line);
     let guided = Planner::new(&map)
         .colony(20)

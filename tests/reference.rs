@@ -2,7 +2,6 @@
 //! geometry crate and by the independent raster reference, monotonicity, an upper bound
 //! from a brute-force grid search on the bundled maps, errors, JSON and the report helpers.
 
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::f64::consts::PI;
 
@@ -14,7 +13,7 @@ use imoabc::reference::{
 };
 
 mod common;
-use common::{bundled, length, mask_map, points, pt};
+use common::{bundled, length, mask_map, on_one_thread, points, pt, MinItem};
 
 const CASES: [([f64; 2], [f64; 2]); 2] =
     [([0.0, 0.0], [100.0, 100.0]), ([0.0, 100.0], [100.0, 0.0])];
@@ -28,6 +27,16 @@ fn square_map() -> ObstacleMap {
 
 fn polyline_length(w: &[[f64; 2]]) -> f64 {
     length(&points(w))
+}
+
+/// `length` is `exact` or up to 0.03 % longer (the circumscribed polylines of the arcs;
+/// see `imoabc::reference`), at clearance `c`.
+fn assert_within_arc_error(length: f64, exact: f64, c: f64) {
+    let rel = (length - exact) / exact;
+    assert!(
+        (-1e-9..3e-4).contains(&rel),
+        "c = {c}: {length} vs exact {exact} ({rel:e})"
+    );
 }
 
 /// The route joins start and goal, stays in the box, has the stated length, and is free
@@ -135,12 +144,7 @@ fn square_on_the_diagonal_at_positive_clearance_matches_the_tangent_and_arc_leng
     for c in [0.5, 2.0, 5.0, 10.0, 20.0, 30.0, 39.0] {
         let p = shortest_path(&map, s, g, c).unwrap();
         let exact = square_length(c);
-        let rel = (p.length - exact) / exact;
-        assert!(
-            (-1e-9..3e-4).contains(&rel),
-            "c = {c}: {} vs exact {exact} ({rel:e})",
-            p.length
-        );
+        assert_within_arc_error(p.length, exact, c);
         assert_route_ok(&map, &p, s, g, c, &format!("square c={c}"));
     }
     // The top: the gaps between the square and the left/top (or bottom/right) walls are 40.
@@ -181,12 +185,7 @@ fn diamond_polygon_known_lengths() {
     for c in [1.0, 5.0, 10.0] {
         let exact = 2.0 * (sa * sa - c * c).sqrt() + ab + 2.0 * c * (theta0 + (c / sa).asin());
         let p = shortest_path(&map, s, g, c).unwrap();
-        let rel = (p.length - exact) / exact;
-        assert!(
-            (-1e-9..3e-4).contains(&rel),
-            "c = {c}: {} vs exact {exact} ({rel:e})",
-            p.length
-        );
+        assert_within_arc_error(p.length, exact, c);
         assert_route_ok(&map, &p, s, g, c, &format!("diamond c={c}"));
     }
 }
@@ -239,20 +238,6 @@ fn bundled_fronts_are_feasible_monotone_and_non_dominated() {
     }
 }
 
-#[derive(PartialEq)]
-struct Item(f64, usize);
-impl Eq for Item {}
-impl Ord for Item {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
-    }
-}
-impl PartialOrd for Item {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-
 /// Dijkstra over the pixel corners of a W x H raster map, 16-connected (king and knight
 /// moves), edges that pass the given test: an upper bound on the shortest route.
 fn grid_shortest(
@@ -266,7 +251,7 @@ fn grid_shortest(
     let mut dist = vec![f64::INFINITY; ((w + 1) * (h + 1)) as usize];
     let (si, gi) = (id(s[0] as i64, s[1] as i64), id(g[0] as i64, g[1] as i64));
     dist[si] = 0.0;
-    let mut heap = BinaryHeap::from([Item(0.0, si)]);
+    let mut heap = BinaryHeap::from([MinItem(0.0, si)]);
     let moves = [
         (1, 0),
         (0, 1),
@@ -285,7 +270,7 @@ fn grid_shortest(
         (-1, -2),
         (-2, -1),
     ];
-    while let Some(Item(d, i)) = heap.pop() {
+    while let Some(MinItem(d, i)) = heap.pop() {
         if i == gi {
             return Some(d);
         }
@@ -307,7 +292,7 @@ fn grid_shortest(
                 )
             {
                 dist[j] = nd;
-                heap.push(Item(nd, j));
+                heap.push(MinItem(nd, j));
             }
         }
     }
@@ -458,11 +443,7 @@ fn one_level_is_the_zero_clearance_route_and_levels_are_deterministic() {
     assert_eq!(one.points.len(), 1);
     assert_eq!(one.points[0], shortest_path(&map, s, g, 0.0).unwrap());
     let a = reference_front(&map, s, g, 20).unwrap();
-    let b = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .unwrap()
-        .install(|| reference_front(&map, s, g, 20).unwrap());
+    let b = on_one_thread(|| reference_front(&map, s, g, 20).unwrap());
     assert_eq!(a, b);
 }
 

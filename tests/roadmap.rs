@@ -12,7 +12,7 @@ use imoabc::roadmap::VisibilityGraph;
 use proptest::prelude::*;
 
 mod common;
-use common::{bundled, length, pt};
+use common::{bundled, length, on_one_thread, pt};
 
 const CASES: [([f64; 2], [f64; 2]); 2] =
     [([0.0, 0.0], [100.0, 100.0]), ([0.0, 100.0], [100.0, 0.0])];
@@ -171,11 +171,7 @@ fn a_graph_reused_across_queries_gives_the_fronts_of_fresh_ones() {
         let reused = reference_front_with(&graph, s, g, 12).unwrap();
         assert_eq!(fresh, reused, "{s:?}->{g:?}");
         // And on one thread, with the cache now full.
-        let one = rayon::ThreadPoolBuilder::new()
-            .num_threads(1)
-            .build()
-            .unwrap()
-            .install(|| reference_front_with(&graph, s, g, 12).unwrap());
+        let one = on_one_thread(|| reference_front_with(&graph, s, g, 12).unwrap());
         assert_eq!(fresh, one);
         assert_eq!(max_clearance(&map, s, g), max_clearance_with(&graph, s, g));
         assert_eq!(

@@ -5,9 +5,8 @@
 use imoabc::geometry::{ObstacleMap, Point};
 use imoabc::planner::{PlanResult, Planner};
 
-fn map1() -> ObstacleMap {
-    ObstacleMap::load(format!("{}/maps/map1.bmp", env!("CARGO_MANIFEST_DIR"))).unwrap()
-}
+mod common;
+use common::{bundled, points};
 
 fn plan(map: &ObstacleMap, cap: Option<f64>) -> PlanResult {
     Planner::new(map)
@@ -21,13 +20,12 @@ fn plan(map: &ObstacleMap, cap: Option<f64>) -> PlanResult {
 
 /// The clearance of a route's polyline, measured by the map (not by the planner).
 fn clearance(map: &ObstacleMap, waypoints: &[[f64; 2]]) -> f64 {
-    let points: Vec<Point> = waypoints.iter().map(|w| Point::new(w[0], w[1])).collect();
-    map.polyline_clearance(&points).distance
+    map.polyline_clearance(&points(waypoints)).distance
 }
 
 #[test]
 fn safety_is_the_clearance_capped_at_the_safe_distance() {
-    let map = map1();
+    let map = bundled(1);
     let free = plan(&map, None);
     // Uncapped, the safety is the clearance itself, and the front reaches well past 3.
     for r in &free.routes {
@@ -64,7 +62,7 @@ fn safety_is_the_clearance_capped_at_the_safe_distance() {
 fn a_cap_above_every_clearance_changes_nothing() {
     // Map 1's widest route keeps well under 60 from every obstacle: a cap of 60 never
     // binds, so the run is the uncapped one bit for bit.
-    let map = map1();
+    let map = bundled(1);
     let free = plan(&map, None);
     let loose = plan(&map, Some(60.0));
     assert_eq!(free.routes, loose.routes);

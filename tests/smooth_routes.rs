@@ -10,9 +10,9 @@ use imoabc::objectives::{Builtins, ObjectiveError, ObjectiveSet};
 use imoabc::planner::{turning, Decoder, Encoding, PathProblem, PlanResult, Planner, Route};
 
 mod common;
-use common::{bundled, points};
+use common::{bundled, plan_error, points, same_on_one_and_two_threads};
 
-fn plan(map: &ObstacleMap, objectives: ObjectiveSet, radius: f64, threads: usize) -> PlanResult {
+fn planner(map: &ObstacleMap, objectives: ObjectiveSet, radius: f64) -> Planner<'_, '_> {
     Planner::new(map)
         .start([0.0, 0.0])
         .goal([100.0, 100.0])
@@ -21,6 +21,10 @@ fn plan(map: &ObstacleMap, objectives: ObjectiveSet, radius: f64, threads: usize
         .iterations(40)
         .colony(30)
         .seed(3)
+}
+
+fn plan(map: &ObstacleMap, objectives: ObjectiveSet, radius: f64, threads: usize) -> PlanResult {
+    planner(map, objectives, radius)
         .threads(Some(threads))
         .plan()
         .unwrap()
@@ -248,9 +252,9 @@ fn three_objective_fronts_are_non_dominated_and_ranked() {
 #[test]
 fn smooth_plans_are_the_same_on_one_and_two_threads() {
     let map = bundled(4);
-    let a = plan(&map, ObjectiveSet::length_safety_smoothness(), 2.0, 1);
-    let b = plan(&map, ObjectiveSet::length_safety_smoothness(), 2.0, 2);
-    assert_eq!(a, b);
+    let a = same_on_one_and_two_threads(|| {
+        planner(&map, ObjectiveSet::length_safety_smoothness(), 2.0)
+    });
     assert!(!a.routes.is_empty());
     assert_drivable(&map, &a.routes, 2.0);
 }
@@ -258,19 +262,14 @@ fn smooth_plans_are_the_same_on_one_and_two_threads() {
 #[test]
 fn bad_smoothness_settings_are_clear_errors() {
     let map = bundled(1);
-    let abc = Planner::new(&map)
-        .algorithm(AlgorithmKind::Abc)
-        .objectives(ObjectiveSet::length_safety_smoothness())
-        .plan()
-        .unwrap_err()
-        .to_string();
+    let abc = plan_error(
+        Planner::new(&map)
+            .algorithm(AlgorithmKind::Abc)
+            .objectives(ObjectiveSet::length_safety_smoothness()),
+    );
     assert!(abc.contains("abc optimises one objective"), "{abc}");
     for r in [-1.0, f64::NAN, f64::INFINITY] {
-        let msg = Planner::new(&map)
-            .min_turn_radius(r)
-            .plan()
-            .unwrap_err()
-            .to_string();
+        let msg = plan_error(Planner::new(&map).min_turn_radius(r));
         assert!(msg.contains("minimum turn radius"), "{msg}");
     }
     // A radius no corner of the map can take leaves no route, which is not an error.

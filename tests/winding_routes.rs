@@ -10,7 +10,7 @@ use imoabc::reference::shortest_path;
 use proptest::prelude::*;
 
 mod common;
-use common::free_ends;
+use common::{free_ends, same_on_one_and_two_threads};
 
 fn repo(path: &str) -> String {
     format!("{}/{path}", env!("CARGO_MANIFEST_DIR"))
@@ -70,15 +70,13 @@ fn plan(map: &ObstacleMap, start: [f64; 2], goal: [f64; 2], seed: u64) -> PlanRe
         .unwrap()
 }
 
-/// The reference's shortest route from `s` to `g` has the analytic length `want`, and the
+/// A start and a goal.
+type Ends = ([f64; 2], [f64; 2]);
+
+/// The reference's shortest route from `s` to `g` (`ends`) has the analytic length `want`, and the
 /// shortest route of `result` is within a relative 10⁻⁶ of it.
-fn assert_known_shortest(
-    map: &ObstacleMap,
-    result: &PlanResult,
-    s: [f64; 2],
-    g: [f64; 2],
-    want: f64,
-) {
+fn assert_known_shortest(map: &ObstacleMap, result: &PlanResult, ends: Ends, want: f64) {
+    let (s, g) = ends;
     let exact = shortest_path(map, s, g, 0.0).unwrap();
     assert!((exact.length - want).abs() < 1e-9, "the analytic answer");
     assert!(
@@ -108,7 +106,7 @@ fn a_room_with_a_door_known_shortest_length() {
     let result = plan(&map, s, g, 1);
     assert_routes_free(&map, &result, "room");
     let want = dist(s, [23.0, 18.0]) + 2.0 + dist([25.0, 18.0], g);
-    assert_known_shortest(&map, &result, s, g, want);
+    assert_known_shortest(&map, &result, (s, g), want);
     assert!(result.routes.len() >= 5, "{} routes", result.routes.len());
 }
 
@@ -129,7 +127,7 @@ fn an_s_shaped_corridor_known_shortest_length() {
     assert_routes_free(&map, &result, "s-corridor");
     let want =
         dist(s, [9.0, 21.0]) + 2.0 + dist([11.0, 21.0], [18.0, 9.0]) + 2.0 + dist([20.0, 9.0], g);
-    assert_known_shortest(&map, &result, s, g, want);
+    assert_known_shortest(&map, &result, (s, g), want);
     // Safe routes too: some route keeps at least 1.5 from every wall.
     assert!(result.routes.iter().any(|r| r.safety >= 1.5));
 }
@@ -193,20 +191,15 @@ fn a_sparse_front_is_filled_to_the_minimum_number_of_routes() {
 #[test]
 fn guided_plans_are_the_same_on_one_and_two_threads() {
     let map = ObstacleMap::load(repo("maps/map3.bmp")).unwrap();
-    let run = |threads| {
+    let one = same_on_one_and_two_threads(|| {
         Planner::new(&map)
             .start([0.0, 100.0])
             .goal([100.0, 0.0])
             .colony(30)
             .iterations(30)
             .seed(5)
-            .threads(Some(threads))
-            .plan()
-            .unwrap()
-    };
-    let (one, two) = (run(1), run(2));
+    });
     assert!(!one.routes.is_empty());
-    assert_eq!(one, two);
 }
 
 /// `Preset::Paper` is the configuration of the README's bundled-map table: the median

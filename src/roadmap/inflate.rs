@@ -219,13 +219,15 @@ pub(crate) fn turn(u0: Vec2, u1: Vec2, s: f64) -> f64 {
     (s * cross(u0, u1)).atan2(u0.dot(&u1)).max(0.0)
 }
 
-/// Number of polyline pieces for an arc turning by `delta`.
+/// The number of polyline pieces for an arc turning by `delta` and the angle each spans;
+/// `None` when it does not turn.
 #[inline]
-fn arc_pieces(delta: f64) -> usize {
+fn arc_pieces(delta: f64) -> Option<(usize, f64)> {
     if delta > 0.0 {
-        (delta / ARC_STEP).ceil() as usize
+        let k = (delta / ARC_STEP).ceil() as usize;
+        Some((k, delta / k as f64))
     } else {
-        0
+        None
     }
 }
 
@@ -234,22 +236,18 @@ fn arc_pieces(delta: f64) -> usize {
 /// the chord segment.
 #[inline]
 pub(crate) fn arc_bulge(r: f64, delta: f64) -> f64 {
-    let k = arc_pieces(delta);
-    if k == 0 {
+    let Some((_, th)) = arc_pieces(delta) else {
         return 0.0;
-    }
-    let th = delta / k as f64;
+    };
     r / (0.5 * th).cos() - r * (0.5 * delta).cos()
 }
 
 /// Length of the circumscribed polyline of an arc of radius `r` turning by `delta`.
 #[inline]
 pub(crate) fn arc_length(r: f64, delta: f64) -> f64 {
-    let k = arc_pieces(delta);
-    if k == 0 {
+    let Some((k, th)) = arc_pieces(delta) else {
         return 0.0;
-    }
-    let th = delta / k as f64;
+    };
     2.0 * k as f64 * r * (0.5 * th).tan()
 }
 
@@ -267,11 +265,9 @@ pub(crate) fn arc_vertices(
     delta: f64,
     out: &mut Vec<Point>,
 ) {
-    let k = arc_pieces(delta);
-    if k == 0 {
+    let Some((k, th)) = arc_pieces(delta) else {
         return;
-    }
-    let th = delta / k as f64;
+    };
     let rr = r / (0.5 * th).cos();
     for j in 0..k {
         let (sn, cs) = (s * (j as f64 + 0.5) * th).sin_cos();

@@ -1,7 +1,10 @@
 //! Helpers shared by the facade's integration tests (`mod common;` in each).
 #![allow(dead_code)]
 
+use std::cmp::Ordering;
+
 use imoabc::geometry::{ObstacleMap, Point};
+use imoabc::planner::{PlanResult, Planner};
 use serde_json::Value;
 
 /// Checks `value` against `schema` (the JSON Schema keywords the route-set schema uses;
@@ -181,4 +184,44 @@ pub fn free_ends(
     let start = cell(u.0, u.1);
     let goal = cell(u.2, u.3);
     (mask, start, goal)
+}
+
+/// A Dijkstra heap entry (distance, index): `BinaryHeap` pops the smallest distance first,
+/// then the smaller index.
+#[derive(PartialEq)]
+pub struct MinItem(pub f64, pub usize);
+impl Eq for MinItem {}
+impl Ord for MinItem {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
+    }
+}
+impl PartialOrd for MinItem {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+/// `f` run on a rayon pool of one thread.
+pub fn on_one_thread<T: Send>(f: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(f)
+}
+
+/// The plan of `planner()` on one thread and on two: the same result, bit for bit (a run
+/// is a pure function of problem, configuration and seed; ARCHITECTURE.md, "Invariants").
+/// Returns it.
+pub fn same_on_one_and_two_threads<'m, 'o>(planner: impl Fn() -> Planner<'m, 'o>) -> PlanResult {
+    let plan = |threads| planner().threads(Some(threads)).plan().unwrap();
+    let one = plan(1);
+    assert_eq!(one, plan(2), "one thread against two");
+    one
+}
+
+/// The error `planner` refuses to plan with, as the user reads it.
+pub fn plan_error(planner: Planner<'_, '_>) -> String {
+    planner.plan().unwrap_err().to_string()
 }
