@@ -29,9 +29,6 @@ use imoabc_core::StopReason;
 use imoabc_geometry::ObstacleMap;
 use serde::{Deserialize, Serialize};
 
-/// Where the schema of [`RouteSet`] lives, relative to the repository root.
-pub const SCHEMA_PATH: &str = "docs/route-set.schema.json";
-
 /// One plan's routes and what they were planned on (world coordinates throughout).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

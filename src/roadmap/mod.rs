@@ -277,7 +277,7 @@ impl<'m> VisibilityGraph<'m> {
     /// `start == goal` gives the one-point route.
     ///
     /// Its length equals that of [`crate::reference::shortest_path`] at clearance 0 (the
-    /// same search, [`tangent_graph`], here over this graph's cached lists).
+    /// same search, `tangent_graph`, here over this graph's cached lists).
     pub fn shortest_path(&self, start: Point, goal: Point) -> Option<Vec<Point>> {
         let ok = |p: Point| {
             p.x.is_finite()

@@ -130,7 +130,7 @@ pub fn validate(root: &Value, schema: &Value, value: &Value, at: &str) -> Result
 /// The route-set schema, `docs/route-set.schema.json`.
 pub fn route_set_schema() -> Value {
     let path =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(imoabc::route_set::SCHEMA_PATH);
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(imoabc::dev::ROUTE_SET_SCHEMA_PATH);
     serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap()
 }
 
