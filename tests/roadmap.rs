@@ -11,25 +11,15 @@ use imoabc::reference::{
 use imoabc::roadmap::VisibilityGraph;
 use proptest::prelude::*;
 
+mod common;
+use common::{bundled, length, on_one_thread, pt};
+
 const CASES: [([f64; 2], [f64; 2]); 2] =
     [([0.0, 0.0], [100.0, 100.0]), ([0.0, 100.0], [100.0, 0.0])];
-
-fn bundled(n: usize) -> ObstacleMap {
-    let path = format!("{}/maps/map{n}.bmp", env!("CARGO_MANIFEST_DIR"));
-    ObstacleMap::load(&path).expect("bundled map loads")
-}
 
 /// A raster map from a row-major mask (row 0 the top row).
 fn mask_map(w: usize, h: usize, mask: &[bool], resolution: f64, origin: [f64; 2]) -> ObstacleMap {
     ObstacleMap::from_mask(w, h, mask, resolution, origin).unwrap()
-}
-
-fn pt(p: [f64; 2]) -> Point {
-    Point::new(p[0], p[1])
-}
-
-fn length(route: &[Point]) -> f64 {
-    route.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
 }
 
 fn close(a: f64, b: f64) -> bool {
@@ -181,11 +171,7 @@ fn a_graph_reused_across_queries_gives_the_fronts_of_fresh_ones() {
         let reused = reference_front_with(&graph, s, g, 12).unwrap();
         assert_eq!(fresh, reused, "{s:?}->{g:?}");
         // And on one thread, with the cache now full.
-        let one = rayon::ThreadPoolBuilder::new()
-            .num_threads(1)
-            .build()
-            .unwrap()
-            .install(|| reference_front_with(&graph, s, g, 12).unwrap());
+        let one = on_one_thread(|| reference_front_with(&graph, s, g, 12).unwrap());
         assert_eq!(fresh, one);
         assert_eq!(max_clearance(&map, s, g), max_clearance_with(&graph, s, g));
         assert_eq!(

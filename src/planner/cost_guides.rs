@@ -344,6 +344,7 @@ pub fn cost_guides(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::planner::polyline;
 
     /// A 9 × 5 corridor whose middle row is expensive: the shortest route crosses it, the
     /// cheapest goes round by the cheap rows.
@@ -356,6 +357,17 @@ mod tests {
         let costs = CostMap::new(w, h, cells, 1.0, [0.0, 0.0]).unwrap();
         let map = ObstacleMap::from_cost_map(&costs).unwrap();
         (costs, map)
+    }
+
+    /// The centres of the striped map's opposite corner cells, (0.5, 0.5) and (8.5, 4.5),
+    /// and those cells.
+    fn corners(costs: &CostMap) -> ((Point, Point), (usize, usize)) {
+        let (start, goal) = (Point::new(0.5, 0.5), Point::new(8.5, 4.5));
+        let cells = (
+            costs.grid_cell(start).unwrap(),
+            costs.grid_cell(goal).unwrap(),
+        );
+        ((start, goal), cells)
     }
 
     #[test]
@@ -377,8 +389,7 @@ mod tests {
     #[test]
     fn supported_paths_are_mutually_non_dominated_and_sorted() {
         let (costs, _) = striped();
-        let from = costs.grid_cell(Point::new(0.5, 0.5)).unwrap();
-        let to = costs.grid_cell(Point::new(8.5, 4.5)).unwrap();
+        let (_, (from, to)) = corners(&costs);
         let paths = supported_paths(&costs, from, to);
         assert!(paths.len() >= 2, "{paths:?}");
         for w in paths.windows(2) {
@@ -460,9 +471,7 @@ mod tests {
     #[test]
     fn shortcuts_join_start_and_goal_straight_when_that_is_cheaper() {
         let (costs, map) = striped();
-        let (start, goal) = (Point::new(0.5, 0.5), Point::new(8.5, 4.5));
-        let from = costs.grid_cell(start).unwrap();
-        let to = costs.grid_cell(goal).unwrap();
+        let ((start, goal), (from, to)) = corners(&costs);
         // For length (cost a tie-break) the straight segment is the route.
         let short = weighted_path(&costs, from, to, 1.0, 1e-6).unwrap();
         assert_eq!(
@@ -476,21 +485,19 @@ mod tests {
         let route = shortcut(&map, &costs, &cheap, start, goal);
         assert_eq!((route[0], *route.last().unwrap()), (start, goal));
         assert_eq!(costs.polyline_integral(&route), 0.0);
-        let length: f64 = route.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        let length = polyline::length(&route);
         assert!(length < cheap.length - 0.3, "{length} vs {}", cheap.length);
     }
 
     #[test]
     fn shortcuts_never_raise_the_weighted_sum_and_stay_collision_free() {
         let (costs, map) = striped();
-        let (start, goal) = (Point::new(0.5, 0.5), Point::new(8.5, 4.5));
-        let from = costs.grid_cell(start).unwrap();
-        let to = costs.grid_cell(goal).unwrap();
+        let ((start, goal), (from, to)) = corners(&costs);
         for p in supported_paths(&costs, from, to) {
             let route = shortcut(&map, &costs, &p, start, goal);
             assert!(!map.polyline_collides(&route));
             let (wl, wc) = p.weights;
-            let length: f64 = route.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+            let length = polyline::length(&route);
             let value = wl * length + wc * costs.polyline_integral(&route);
             assert!(value <= wl * p.length + wc * p.cost + 1e-9, "{route:?}");
             assert!(route.len() < p.cells.len() + 2);

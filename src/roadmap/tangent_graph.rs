@@ -36,8 +36,8 @@ use imoabc_geometry::{ObstacleMap, Point};
 use super::inflate::{
     arc_bulge, arc_length, arc_vertices, cross, perp, tangent, turn, Obstacles, Vec2, TURN_EPS,
 };
-use super::ReferencePoint;
-use crate::roadmap::{segment_box_dist2, VisibilityGraph};
+use super::raster::segment_box_dist2;
+use super::VisibilityGraph;
 
 /// The circle radius used for clearance `c`: a hair more, so that tangent segments pass
 /// the geometry crate's "clearance >= c" test despite rounding.
@@ -174,23 +174,8 @@ impl<'g, 'm> Context<'g, 'm> {
         }
     }
 
-    /// The shortest route with clearance at least `c` (see [`super::shortest_path`]).
-    pub fn solve(&self, c: f64) -> Option<ReferencePoint> {
-        let waypoints = self.route(c)?;
-        let length = waypoints.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
-        let clearance = self
-            .map
-            .polyline_clearance(&waypoints)
-            .distance
-            .min(self.diagonal);
-        Some(ReferencePoint {
-            clearance,
-            length,
-            waypoints: waypoints.iter().map(|p| [p.x, p.y]).collect(),
-        })
-    }
-
-    /// The waypoints of the shortest route with clearance at least `c`.
+    /// The waypoints of the shortest route with clearance at least `c` (see
+    /// [`crate::reference::shortest_path`]).
     pub fn route(&self, c: f64) -> Option<Vec<Point>> {
         let r = inflated_radius(c);
         let n_nodes = 2 * self.graph.corners().len();
@@ -484,41 +469,30 @@ impl Search<'_, '_, '_> {
                 self.tangents_from(a, s * self.r, Some((i, s)), targets, to_goal)
             }),
         };
-        if v == self.start_node {
-            for (e, o) in outs.list.iter().enumerate() {
-                Self::push(
-                    &mut self.cands,
-                    &mut self.heap,
-                    goal,
-                    idx,
-                    v,
-                    &outs,
-                    e,
-                    0.0,
-                    o.len,
-                );
-            }
-        } else {
-            let (_, s) = self.node(v);
-            let r = self.r;
-            for (e, o) in outs.list.iter().enumerate() {
-                if s * cross(cand.u_in, o.u_out) < -TURN_EPS {
-                    continue;
-                }
+        let at_start = v == self.start_node;
+        let s = if at_start { 0.0 } else { self.node(v).1 };
+        for (e, o) in outs.list.iter().enumerate() {
+            // From the start a tangent leaves straight; at a corner it follows the arc from
+            // the arrival, turning the corner's way.
+            let (delta, g) = if at_start {
+                (0.0, o.len)
+            } else if s * cross(cand.u_in, o.u_out) < -TURN_EPS {
+                continue;
+            } else {
                 let delta = turn(cand.u_in, o.u_out, s);
-                let g = cand.g + arc_length(r, delta) + o.len;
-                Self::push(
-                    &mut self.cands,
-                    &mut self.heap,
-                    goal,
-                    idx,
-                    v,
-                    &outs,
-                    e,
-                    delta,
-                    g,
-                );
-            }
+                (delta, cand.g + arc_length(self.r, delta) + o.len)
+            };
+            Self::push(
+                &mut self.cands,
+                &mut self.heap,
+                goal,
+                idx,
+                v,
+                &outs,
+                e,
+                delta,
+                g,
+            );
         }
         self.outs[v] = Some(outs);
     }
