@@ -52,6 +52,8 @@ fn main() {
         libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
     let cli = parse();
+    // Every PNG this run writes names the command that drew it.
+    imoabc::render::set_png_command(cli::command_line(std::env::args_os().skip(1)));
     let outcome = cli::limits::from_env().and_then(|()| match &cli.command {
         Command::Plan(args) => cli::plan::run(args),
         Command::Reference(args) => cli::reference::run(args),

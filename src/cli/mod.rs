@@ -45,6 +45,25 @@ pub fn allow_negative_numbers(command: clap::Command) -> clap::Command {
         .mut_subcommands(allow_negative_numbers)
 }
 
+/// `imoabc` followed by `args`, each quoted for a POSIX shell where it needs it: the
+/// command line that the PNGs of this run carry (`imoabc::render::set_png_command`).
+pub fn command_line(args: impl IntoIterator<Item = std::ffi::OsString>) -> String {
+    let plain = |c: char| c.is_ascii_alphanumeric() || "-_./,:=+@%".contains(c);
+    let mut line = String::from("imoabc");
+    for arg in args {
+        let arg = arg.to_string_lossy();
+        line.push(' ');
+        if !arg.is_empty() && arg.chars().all(plain) {
+            line.push_str(&arg);
+        } else {
+            line.push('\'');
+            line.push_str(&arg.replace('\'', "'\\''"));
+            line.push('\'');
+        }
+    }
+    line
+}
+
 /// A progress bar on stderr (drawn only when stderr is a terminal).
 pub fn progress_bar(total: u64, unit: &str) -> ProgressBar {
     let bar = ProgressBar::new(total);
@@ -74,4 +93,27 @@ pub fn create_parent(path: &Path) -> Result<(), CliError> {
             .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::command_line;
+
+    #[test]
+    fn command_lines_quote_what_a_shell_would_split_or_expand() {
+        let args = [
+            "plan",
+            "--png",
+            "docs/plan-map1.png",
+            "--start",
+            "1.5,2",
+            "a b",
+            "it's",
+            "",
+        ];
+        assert_eq!(
+            command_line(args.map(std::ffi::OsString::from)),
+            "imoabc plan --png docs/plan-map1.png --start 1.5,2 'a b' 'it'\\''s' ''"
+        );
+    }
 }

@@ -381,7 +381,16 @@ fn run_uf(args: &ReproduceUfArgs) -> Result<(), CliError> {
     write_text(&args.out.join("uf.md"), &md)?;
     write_text(&args.out.join("uf.csv"), &uf_csv(&reports))?;
     write_json(&args.out.join("uf-runs.json"), &reports)?;
-    write_uf_figures(&args.out, &reports, &problems, &algorithms)?;
+    let budget = format!(
+        "{} of {} evaluations",
+        if args.runs == 1 {
+            "1 run".to_string()
+        } else {
+            format!("{} runs", args.runs)
+        },
+        thousands(args.evaluations)
+    );
+    write_uf_figures(&args.out, &reports, &problems, &algorithms, &budget)?;
     println!(
         "wrote {}/uf.md, uf.csv, uf-runs.json, boxplot-*.svg / .png and fronts-*.svg / .png",
         args.out.display()
@@ -508,11 +517,27 @@ fn uf_csv(reports: &[UfReport]) -> String {
     s
 }
 
+/// `n` with a comma between groups of three digits ("50,000").
+fn thousands(n: u64) -> String {
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i) % 3 == 0 {
+            out.push(',');
+        }
+        out.push(c);
+    }
+    out
+}
+
+/// The box plot and, for 2 objectives, the median-IGD fronts of each problem; their
+/// titles name the `budget` ("20 runs of 500,000 evaluations").
 fn write_uf_figures(
     out: &Path,
     reports: &[UfReport],
     problems: &[Box<dyn TestProblem>],
     algorithms: &[AlgorithmKind],
+    budget: &str,
 ) -> Result<(), CliError> {
     for p in problems {
         let name = p.name();
@@ -520,7 +545,7 @@ fn write_uf_figures(
             .iter()
             .filter_map(|&a| find(reports, &name, a).map(|r| (a.name(), igds(r))))
             .collect();
-        let title = format!("{}: IGD over runs", name.to_uppercase());
+        let title = format!("{}: IGD over {budget}", name.to_uppercase());
         write_text(
             &out.join(format!("boxplot-{name}.svg")),
             &imoabc::render::boxplot_svg(&title, "IGD (eq. 14)", &groups, true)?,
@@ -546,7 +571,7 @@ fn write_uf_figures(
             })
             .collect();
         let front = p.pareto_front(1000);
-        let title = format!("{}: median-IGD fronts", name.to_uppercase());
+        let title = format!("{}: median-IGD fronts, {budget}", name.to_uppercase());
         write_text(
             &out.join(format!("fronts-{name}.svg")),
             &imoabc::render::fronts_svg(&title, Some(&front), &series)?,
@@ -559,4 +584,21 @@ fn write_uf_figures(
         )?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::thousands;
+
+    #[test]
+    fn thousands_are_separated_by_commas() {
+        let shown: Vec<String> = [0, 999, 1000, 50_000, 500_000, 1_234_567]
+            .into_iter()
+            .map(thousands)
+            .collect();
+        assert_eq!(
+            shown,
+            ["0", "999", "1,000", "50,000", "500,000", "1,234,567"]
+        );
+    }
 }

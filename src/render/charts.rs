@@ -8,6 +8,7 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::data::{count, Drawn};
 use super::map::{panel_size, MARGIN_BOTTOM, MARGIN_LEFT, MARGIN_RIGHT, MARGIN_TOP};
 use super::map::{X_LABEL_AREA, Y_LABEL_AREA};
 use super::style::{
@@ -161,6 +162,9 @@ const CHART_PLOT: (u32, u32) = (560, 420);
 struct FrontsFigure {
     title: String,
     panel: ScatterPanel,
+    /// The fronts' data, kept for the PNG's text chunks.
+    data: serde_json::Value,
+    summary: String,
 }
 
 impl Figure for FrontsFigure {
@@ -172,6 +176,13 @@ impl Figure for FrontsFigure {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), RenderError> {
         let area = title_strip(root, &self.title)?;
         self.panel.draw(&area)
+    }
+
+    fn drawn(&self) -> Drawn {
+        Drawn {
+            data: self.data.clone(),
+            summary: self.summary.clone(),
+        }
     }
 }
 
@@ -257,8 +268,25 @@ fn fronts_figure(
         });
     }
     let empty = lines.is_empty() && points.iter().all(|p| p.points.is_empty());
+    let named: Vec<String> = series
+        .iter()
+        .map(|(name, pts)| format!("{name} {}", count(pts.len(), "point")))
+        .collect();
+    let against = true_front.map_or(String::new(), |tf| {
+        format!(" against a true front of {}", count(tf.len(), "point"))
+    });
     Ok(FrontsFigure {
         title: title.to_string(),
+        data: serde_json::json!({
+            "figure": "fronts",
+            "title": title,
+            "true_front": true_front,
+            "series": series
+                .iter()
+                .map(|(name, pts)| serde_json::json!({ "name": name, "points": pts }))
+                .collect::<Vec<_>>(),
+        }),
+        summary: format!("{}{against}", named.join(", ")),
         panel: ScatterPanel {
             caption: None,
             x_desc: "f1".into(),
@@ -419,6 +447,9 @@ pub(crate) fn log_ticks(lo: f64, hi: f64) -> (Vec<f64>, Vec<f64>) {
 
 /// The figure of [`boxplot_svg`].
 struct BoxFigure {
+    /// The groups' data, kept for the PNG's text chunks.
+    data: serde_json::Value,
+    summary: String,
     title: String,
     y_label: String,
     names: Vec<String>,
@@ -430,6 +461,13 @@ struct BoxFigure {
 const BOX_SLOT: u32 = 90;
 
 impl Figure for BoxFigure {
+    fn drawn(&self) -> Drawn {
+        Drawn {
+            data: self.data.clone(),
+            summary: self.summary.clone(),
+        }
+    }
+
     fn size(&self) -> (u32, u32) {
         let plot_w = (BOX_SLOT * self.names.len() as u32).clamp(360, 1400);
         let (w, h) = panel_size((plot_w, CHART_PLOT.1));
@@ -598,7 +636,22 @@ fn box_figure(
             }
         }
     }
+    let named: Vec<String> = groups
+        .iter()
+        .map(|(name, values)| format!("{name} {}", count(values.len(), "value")))
+        .collect();
     Ok(BoxFigure {
+        data: serde_json::json!({
+            "figure": "boxplot",
+            "title": title,
+            "y_label": y_label,
+            "log_scale": log_scale,
+            "groups": groups
+                .iter()
+                .map(|(name, values)| serde_json::json!({ "name": name, "values": values }))
+                .collect::<Vec<_>>(),
+        }),
+        summary: named.join(", "),
         title: title.to_string(),
         y_label: y_label.to_string(),
         names: groups.iter().map(|(n, _)| (*n).to_string()).collect(),

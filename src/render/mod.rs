@@ -4,7 +4,10 @@
 //! Every figure is available as SVG text (`*_svg`, no fonts needed) and as a PNG file
 //! (`*_png`). PNG text is drawn with the DejaVu Sans font that the crate carries
 //! (`assets/fonts/DejaVuSans.ttf`, through plotters' `ab_glyph` feature), so no system
-//! font, fontconfig or freetype is needed. PNGs are encoded with the `image` crate.
+//! font, fontconfig or freetype is needed. PNGs are encoded with the `png` crate and say
+//! what they draw in text chunks: the SHA-256 of the data drawn ([`DATA_KEY`]), a summary
+//! of it ([`SUMMARY_KEY`]) and the command that drew them ([`COMMAND_KEY`], see
+//! [`set_png_command`]).
 //!
 //! - [`plan_svg`] / [`plan_png`]: one plan, the map with its routes beside its Pareto front.
 //! - [`compare_svg`] / [`compare_png`]: several algorithms on one map, one map panel each
@@ -38,6 +41,7 @@
 //! as [`RenderError`].
 
 mod charts;
+mod data;
 mod map;
 mod plan;
 mod style;
@@ -52,6 +56,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 pub use charts::{boxplot_png, boxplot_svg, fronts_png, fronts_svg, BoxStats};
+pub use data::{set_png_command, COMMAND_KEY, DATA_KEY, SUMMARY_KEY};
 pub use plan::{compare_png, compare_svg, plan_png, plan_svg, PlanFigure};
 
 /// Why a picture could not be drawn or written.
@@ -127,6 +132,8 @@ pub(crate) trait Figure {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), RenderError>
     where
         DB::ErrorType: 'static;
+    /// The data the figure draws (hashed into the PNG's [`DATA_KEY`] chunk).
+    fn drawn(&self) -> data::Drawn;
 }
 
 /// Renders a figure as SVG text.
@@ -143,7 +150,8 @@ pub(crate) fn to_svg<F: Figure>(fig: &F) -> Result<String, RenderError> {
     Ok(text)
 }
 
-/// Renders a figure as a PNG file.
+/// Renders a figure as a PNG file (8-bit RGB, the `image` crate's default compression and
+/// filter) with the text chunks of [`data`]: the data hash, the summary and the command.
 pub(crate) fn to_png<F: Figure>(fig: &F, path: &Path) -> Result<(), RenderError> {
     ensure_font()?;
     let (w, h) = fig.size();
@@ -154,16 +162,35 @@ pub(crate) fn to_png<F: Figure>(fig: &F, path: &Path) -> Result<(), RenderError>
         fig.draw(&root)?;
         root.present()?;
     }
-    image::save_buffer_with_format(
-        path,
-        &buf,
-        w,
-        h,
-        image::ExtendedColorType::Rgb8,
-        image::ImageFormat::Png,
-    )
-    .map_err(|source| RenderError::Png {
+    let drawn = fig.drawn();
+    let png_error = |e: png::EncodingError| RenderError::Png {
         path: path.to_path_buf(),
-        source,
-    })
+        source: match e {
+            png::EncodingError::IoError(io) => image::ImageError::IoError(io),
+            other => image::ImageError::Encoding(image::error::EncodingError::new(
+                image::ImageFormat::Png.into(),
+                other,
+            )),
+        },
+    };
+    let file = std::fs::File::create(path).map_err(|e| png_error(e.into()))?;
+    let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), w, h);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_compression(png::Compression::Balanced);
+    encoder.set_filter(png::Filter::Adaptive);
+    encoder
+        .add_text_chunk(DATA_KEY.into(), drawn.digest())
+        .map_err(png_error)?;
+    encoder
+        .add_itxt_chunk(SUMMARY_KEY.into(), drawn.summary)
+        .map_err(png_error)?;
+    if let Some(command) = data::png_command() {
+        encoder
+            .add_itxt_chunk(COMMAND_KEY.into(), command.into())
+            .map_err(png_error)?;
+    }
+    let mut writer = encoder.write_header().map_err(png_error)?;
+    writer.write_image_data(&buf).map_err(png_error)?;
+    writer.finish().map_err(png_error)
 }

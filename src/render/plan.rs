@@ -9,6 +9,7 @@ use plotters::prelude::*;
 use imoabc_geometry::ObstacleMap;
 
 use super::charts::{LineSpec, PointSpec, ScatterPanel};
+use super::data::{count, map_data, routes_data, Drawn};
 use super::map::{
     map_panel_size, map_plot_size, muted_line, panel_size, LegendKey, MapPanel, RouteLine,
 };
@@ -428,6 +429,35 @@ impl Figure for PlanDrawing<'_> {
         self.projection_panel(2, 1)
             .draw(&b.split_horizontally(front_w).0)
     }
+
+    fn drawn(&self) -> Drawn {
+        let fig = self.fig;
+        let reference = fig.reference_front.map_or(String::new(), |f| {
+            format!(" against a reference front of {}", count(f.len(), "point"))
+        });
+        Drawn {
+            data: serde_json::json!({
+                "figure": "plan",
+                "title": fig.title,
+                "start": fig.start,
+                "goal": fig.goal,
+                "map": map_data(fig.map),
+                "cost_map": fig.cost_map.map(super::data::cost_map_data),
+                "plan": routes_data(fig.result),
+                "reference_front": fig.reference_front,
+            }),
+            summary: format!(
+                "{} on a {}{reference}",
+                count(fig.result.routes.len(), "route"),
+                map_summary(fig.map)
+            ),
+        }
+    }
+}
+
+/// "60 × 60 map" (world units).
+fn map_summary(map: &ObstacleMap) -> String {
+    format!("{} × {} map", fmt_num(map.width()), fmt_num(map.height()))
 }
 
 fn plan_drawing<'a>(fig: &'a PlanFigure<'a>) -> PlanDrawing<'a> {
@@ -599,6 +629,30 @@ impl Figure for CompareDrawing<'_> {
                 .draw(&panel, self.map_plot)?;
         }
         self.front_panel().draw(&cell(self.panels.len()))
+    }
+
+    fn drawn(&self) -> Drawn {
+        let panels: Vec<_> = self
+            .panels
+            .iter()
+            .map(|(name, result)| serde_json::json!({ "name": name, "plan": routes_data(result) }))
+            .collect();
+        let counts: Vec<String> = self
+            .panels
+            .iter()
+            .map(|(name, result)| format!("{name} {}", count(result.routes.len(), "route")))
+            .collect();
+        Drawn {
+            data: serde_json::json!({
+                "figure": "compare",
+                "title": self.title,
+                "start": self.start,
+                "goal": self.goal,
+                "map": map_data(self.map),
+                "panels": panels,
+            }),
+            summary: format!("{} on a {}", counts.join(", "), map_summary(self.map)),
+        }
     }
 }
 
