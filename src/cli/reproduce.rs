@@ -192,7 +192,7 @@ fn run_smooth(args: &SmoothArgs) -> Result<(), CliError> {
         if args.real { " --real" } else { "" }
     );
     let mut md = format!(
-        "# Smooth routes (issue 13): (length, safety, smoothness)\n\nIMOABC, MOABC and NSGA-II, guided encoding, colony {}, {} evaluations per run (patience off), {} runs per cell (seeds 1..={}), medians over runs. HV: 3-D hypervolume of (length, −safety, smoothness), reference point (2 × straight length (2 × the exact shortest where that is longer than twice the straight line), 0, π × interior waypoints); IMOABC: {} reading, colony {}; p: two-sided Wilcoxon rank-sum of IMOABC's hypervolumes against the other's; (length, safety) / exact: hypervolume of the front's (length, safety) projection over the exact 2-D front's ({} levels).\nCommand: `imoabc reproduce smooth --runs {} --evaluations {}{}`. Wall time {:.1} s.\n\n",
+        "# Smooth routes: (length, safety, smoothness)\n\nIMOABC, MOABC and NSGA-II, guided encoding, colony {}, {} evaluations per run (patience off), {} runs per cell (seeds 1..={}), medians over runs. HV: 3-D hypervolume of (length, −safety, smoothness), reference point (2 × straight length (2 × the exact shortest where that is longer than twice the straight line), 0, π × interior waypoints); IMOABC: {} reading, colony {}; p: two-sided Wilcoxon rank-sum of IMOABC's hypervolumes against the other's; (length, safety) / exact: hypervolume of the front's (length, safety) projection over the exact 2-D front's ({} levels).\nCommand: `imoabc reproduce smooth --runs {} --evaluations {}{}`. Wall time {:.1} s.\n\n",
         args.colony,
         args.evaluations,
         args.runs,

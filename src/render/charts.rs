@@ -3,17 +3,16 @@
 
 use std::path::Path;
 
-use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint};
+use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, ValueFormatter};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::data::{count, Drawn};
-use super::map::{panel_size, MARGIN_BOTTOM, MARGIN_LEFT, MARGIN_RIGHT, MARGIN_TOP};
-use super::map::{X_LABEL_AREA, Y_LABEL_AREA};
+use super::map::{panel_chart, panel_size};
 use super::style::{
-    caption_strip, centred, fmt_num, linear_range, marker, min_max, series_color, series_marker,
-    text, title_strip, Marker, DESC_PX, NOTE, TICK_PX, TITLE_H,
+    caption_strip, centred, fmt_num, grid_mesh, linear_range, marker, min_max, series_color,
+    series_marker, text, title_strip, Marker, DESC_PX, NOTE, TICK_PX, TITLE_H,
 };
 use super::{to_png, to_svg, Figure, RenderError};
 
@@ -72,25 +71,13 @@ impl ScatterPanel {
             .map(|p| p.1);
         let (x0, x1) = linear_range(xs.collect::<Vec<_>>(), (0.0, 1.0));
         let (y0, y1) = linear_range(ys.collect::<Vec<_>>(), (0.0, 1.0));
-        let mut chart = ChartBuilder::on(&area)
-            .margin_top(MARGIN_TOP)
-            .margin_bottom(MARGIN_BOTTOM)
-            .margin_left(MARGIN_LEFT)
-            .margin_right(MARGIN_RIGHT)
-            .x_label_area_size(X_LABEL_AREA)
-            .y_label_area_size(Y_LABEL_AREA)
-            .build_cartesian_2d(x0..x1, y0..y1)?;
+        let mut chart = panel_chart(&area).build_cartesian_2d(x0..x1, y0..y1)?;
         let fmt = |v: &f64| fmt_num(*v);
-        chart
-            .configure_mesh()
+        grid_mesh(&mut chart.configure_mesh())
             .x_labels(6)
             .y_labels(6)
             .x_label_formatter(&fmt)
             .y_label_formatter(&fmt)
-            .label_style(text(TICK_PX))
-            .axis_desc_style(text(DESC_PX))
-            .light_line_style(RGBColor(240, 240, 240))
-            .bold_line_style(RGBColor(215, 215, 215))
             .x_desc(self.x_desc.as_str())
             .y_desc(self.y_desc.as_str())
             .draw()?;
@@ -488,25 +475,7 @@ impl Figure for BoxFigure {
             bold: (0..n).map(|i| i as f64).collect(),
             light: Vec::new(),
         };
-        let names = &self.names;
-        let x_fmt = move |v: &f64| {
-            let i = v.round();
-            if (v - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < names.len() {
-                names[i as usize].clone()
-            } else {
-                String::new()
-            }
-        };
-        let y_fmt = |v: &f64| fmt_num(*v);
-        let mut builder = ChartBuilder::on(&area);
-        builder
-            .margin_top(MARGIN_TOP)
-            .margin_bottom(MARGIN_BOTTOM)
-            .margin_left(MARGIN_LEFT)
-            .margin_right(MARGIN_RIGHT)
-            .x_label_area_size(X_LABEL_AREA)
-            .y_label_area_size(Y_LABEL_AREA);
-        let empty = self.stats.iter().all(Option::is_none);
+        let mut builder = panel_chart(&area);
         if self.log_scale {
             let (lo, hi) = match min_max(all) {
                 Some((lo, hi)) if hi > lo => (lo / 1.25, hi * 1.25),
@@ -519,46 +488,13 @@ impl Figure for BoxFigure {
                 bold,
                 light,
             };
-            let mut chart = builder.build_cartesian_2d(xr, yr)?;
-            chart
-                .configure_mesh()
-                .disable_x_mesh()
-                .x_labels(n)
-                .y_labels(8)
-                .x_label_formatter(&x_fmt)
-                .y_label_formatter(&y_fmt)
-                .label_style(text(TICK_PX))
-                .axis_desc_style(text(DESC_PX))
-                .light_line_style(RGBColor(240, 240, 240))
-                .bold_line_style(RGBColor(215, 215, 215))
-                .y_desc(format!("{} (log scale)", self.y_label))
-                .draw()?;
-            self.draw_boxes(&mut chart)?;
-            if empty {
-                note(&mut chart, ((n as f64 - 1.0) / 2.0, (lo * hi).sqrt()))?;
-            }
+            let y_desc = format!("{} (log scale)", self.y_label);
+            self.draw_chart(&mut builder, xr, yr, &y_desc, (lo * hi).sqrt())
         } else {
             let (lo, hi) = linear_range(all.collect::<Vec<_>>(), (0.0, 1.0));
-            let mut chart = builder.build_cartesian_2d(xr, lo..hi)?;
-            chart
-                .configure_mesh()
-                .disable_x_mesh()
-                .x_labels(n)
-                .y_labels(8)
-                .x_label_formatter(&x_fmt)
-                .y_label_formatter(&y_fmt)
-                .label_style(text(TICK_PX))
-                .axis_desc_style(text(DESC_PX))
-                .light_line_style(RGBColor(240, 240, 240))
-                .bold_line_style(RGBColor(215, 215, 215))
-                .y_desc(self.y_label.as_str())
-                .draw()?;
-            self.draw_boxes(&mut chart)?;
-            if empty {
-                note(&mut chart, ((n as f64 - 1.0) / 2.0, (lo + hi) / 2.0))?;
-            }
+            let yr = RangedCoordf64::from(lo..hi);
+            self.draw_chart(&mut builder, xr, yr, &self.y_label, (lo + hi) / 2.0)
         }
-        Ok(())
     }
 }
 
@@ -575,6 +511,45 @@ fn note<DB: DrawingBackend, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f6
 }
 
 impl BoxFigure {
+    /// The chart of the box plots: the group names under the boxes, `yr` described as
+    /// `y_desc`, and "no data" at height `note_y` when no group has a value.
+    fn draw_chart<DB: DrawingBackend, Y>(
+        &self,
+        builder: &mut ChartBuilder<'_, '_, DB>,
+        xr: Ticked<RangedCoordf64>,
+        yr: Y,
+        y_desc: &str,
+        note_y: f64,
+    ) -> Result<(), RenderError>
+    where
+        Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    {
+        let n = self.names.len().max(1);
+        let names = &self.names;
+        let x_fmt = move |v: &f64| {
+            let i = v.round();
+            if (v - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < names.len() {
+                names[i as usize].clone()
+            } else {
+                String::new()
+            }
+        };
+        let y_fmt = |v: &f64| fmt_num(*v);
+        let mut chart = builder.build_cartesian_2d(xr, yr)?;
+        grid_mesh(chart.configure_mesh().disable_x_mesh())
+            .x_labels(n)
+            .y_labels(8)
+            .x_label_formatter(&x_fmt)
+            .y_label_formatter(&y_fmt)
+            .y_desc(y_desc)
+            .draw()?;
+        self.draw_boxes(&mut chart)?;
+        if self.stats.iter().all(Option::is_none) {
+            note(&mut chart, ((n as f64 - 1.0) / 2.0, note_y))?;
+        }
+        Ok(())
+    }
+
     fn draw_boxes<DB: DrawingBackend, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64>>(
         &self,
         chart: &mut ChartContext<'_, DB, Cartesian2d<X, Y>>,

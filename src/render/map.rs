@@ -28,6 +28,21 @@ pub(crate) const X_LABEL_AREA: u32 = 46;
 /// Room for the y tick labels and description.
 pub(crate) const Y_LABEL_AREA: u32 = 66;
 
+/// A chart builder on a panel's `area` with the panels' margins and label areas.
+pub(crate) fn panel_chart<'a, 'b, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+) -> ChartBuilder<'a, 'b, DB> {
+    let mut builder = ChartBuilder::on(area);
+    builder
+        .margin_top(MARGIN_TOP)
+        .margin_bottom(MARGIN_BOTTOM)
+        .margin_left(MARGIN_LEFT)
+        .margin_right(MARGIN_RIGHT)
+        .x_label_area_size(X_LABEL_AREA)
+        .y_label_area_size(Y_LABEL_AREA);
+    builder
+}
+
 /// Height of the legend strip under a map panel.
 pub(crate) const LEGEND_H: u32 = 26;
 
@@ -229,14 +244,7 @@ impl MapPanel<'_> {
         let (area, legend) = area.split_vertically(h.saturating_sub(LEGEND_H));
         draw_legend(&legend, &self.legend)?;
         let ((x0, x1), (y0, y1)) = equal_aspect_ranges(self.map, plot);
-        let mut chart = ChartBuilder::on(&area)
-            .margin_top(MARGIN_TOP)
-            .margin_bottom(MARGIN_BOTTOM)
-            .margin_left(MARGIN_LEFT)
-            .margin_right(MARGIN_RIGHT)
-            .x_label_area_size(X_LABEL_AREA)
-            .y_label_area_size(Y_LABEL_AREA)
-            .build_cartesian_2d(x0..x1, y0..y1)?;
+        let mut chart = panel_chart(&area).build_cartesian_2d(x0..x1, y0..y1)?;
 
         // The map box on a grey surround (the surround shows only for padded maps).
         let b = self.map.bounds();

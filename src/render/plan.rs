@@ -106,6 +106,15 @@ fn unbounded_note(routes: &[&Route]) -> Option<String> {
     })
 }
 
+/// A front panel's caption: `label`, with the note of [`unbounded_note`] (in the note
+/// colour) when some of `routes` cannot be shown.
+fn front_caption(label: &str, routes: &[&Route]) -> (String, RGBColor) {
+    match unbounded_note(routes) {
+        Some(n) => (format!("{label} ({n})"), NOTE),
+        None => (label.to_string(), BLACK),
+    }
+}
+
 const X_DESC: &str = "path length (world units)";
 const Y_DESC: &str = "safety: clearance (world units)";
 const S_DESC: &str = "smoothness: total turning (rad)";
@@ -257,12 +266,8 @@ impl PlanDrawing<'_> {
             "best compromise: fuzzy membership (eq. 12)",
         );
         let all: Vec<&Route> = routes.iter().collect();
-        let (caption, color) = match unbounded_note(&all) {
-            Some(n) => (format!("Pareto front ({n})"), NOTE),
-            None => ("Pareto front".to_string(), BLACK),
-        };
         ScatterPanel {
-            caption: Some((caption, color)),
+            caption: Some(front_caption("Pareto front", &all)),
             x_desc: X_DESC.into(),
             y_desc: Y_DESC.into(),
             lines,
@@ -529,12 +534,8 @@ impl CompareDrawing<'_> {
             size: 6,
             outline: true,
         });
-        let (caption, color) = match unbounded_note(&all) {
-            Some(n) => (format!("Pareto fronts ({n})"), NOTE),
-            None => ("Pareto fronts".to_string(), BLACK),
-        };
         ScatterPanel {
-            caption: Some((caption, color)),
+            caption: Some(front_caption("Pareto fronts", &all)),
             x_desc: X_DESC.into(),
             y_desc: Y_DESC.into(),
             lines: Vec::new(),

@@ -1,5 +1,6 @@
 //! Shared look: colours, text styles, number formatting, axis ranges, markers.
 
+use plotters::chart::MeshStyle;
 use plotters::coord::Shift;
 use plotters::element::{Drawable, PointCollection};
 use plotters::prelude::*;
@@ -278,4 +279,20 @@ pub(crate) fn min_max(values: impl IntoIterator<Item = f64>) -> Option<(f64, f64
             None => Some((v, v)),
             Some((lo, hi)) => Some((lo.min(v), hi.max(v))),
         })
+}
+
+/// The style of a chart's mesh with a grid: tick labels and axis descriptions in the
+/// figures' text sizes, grid lines light grey.
+pub(crate) fn grid_mesh<'m, 'a, 'b, X, Y, DB>(
+    mesh: &'m mut MeshStyle<'a, 'b, X, Y, DB>,
+) -> &'m mut MeshStyle<'a, 'b, X, Y, DB>
+where
+    X: Ranged,
+    Y: Ranged,
+    DB: DrawingBackend,
+{
+    mesh.label_style(text(TICK_PX))
+        .axis_desc_style(text(DESC_PX))
+        .light_line_style(RGBColor(240, 240, 240))
+        .bold_line_style(RGBColor(215, 215, 215))
 }
