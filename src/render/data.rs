@@ -1,6 +1,6 @@
 //! What a picture draws, as data, and the text chunks that carry it in a PNG.
 //!
-//! Every figure describes the data it draws as JSON ([`Figure::data`](super::Figure)):
+//! Every figure describes the data it draws as JSON ([`Figure::drawn`](super::Figure)):
 //! the routes, points and values plotted, the map's obstacles, the titles. A PNG written
 //! by [`to_png`](super::to_png) carries the SHA-256 of that JSON's compact text as the
 //! `tEXt` chunk [`DATA_KEY`], a one-line summary of it as the `iTXt` chunk

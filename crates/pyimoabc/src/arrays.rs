@@ -1,10 +1,12 @@
 //! numpy in, numpy out: conversions of Python array-likes into owned `ndarray` arrays with
 //! shape and dtype checks that raise ValueError with a message naming the argument.
 
+use imoabc_core::Solution;
 use numpy::ndarray::{Array1, Array2, ArrayD, IxDyn};
-use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
+use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
 /// `numpy.asarray(obj)`, with a ValueError naming `what` when numpy cannot make an array.
 fn asarray<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Bound<'py, PyAny>> {
@@ -168,4 +170,31 @@ pub fn seed(obj: Option<&Bound<'_, PyAny>>) -> PyResult<u64> {
             ))
         }),
     }
+}
+
+/// The decision vectors of `set`, an (n, d) float64 array.
+pub fn xs(set: &[Solution], d: usize) -> Array2<f64> {
+    matrix(set.iter().map(|s| s.x.as_slice()), d)
+}
+
+/// The objective values of `set`, an (n, m) float64 array.
+pub fn fs(set: &[Solution], m: usize) -> Array2<f64> {
+    matrix(set.iter().map(|s| s.objectives.as_slice()), m)
+}
+
+/// A dict of 1-D arrays, one per column: the int64 columns `ints`, then the float64
+/// columns `floats`, in order (the `history` of a result).
+pub fn columns<'py>(
+    py: Python<'py>,
+    ints: &[(&str, Vec<i64>)],
+    floats: &[(&str, Vec<f64>)],
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (name, values) in ints {
+        d.set_item(name, PyArray1::from_slice(py, values))?;
+    }
+    for (name, values) in floats {
+        d.set_item(name, PyArray1::from_slice(py, values))?;
+    }
+    Ok(d)
 }

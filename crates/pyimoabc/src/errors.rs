@@ -56,3 +56,8 @@ pub fn no_panic<T>(f: impl FnOnce() -> Result<T, PyErr>) -> Result<T, PyErr> {
     std::panic::catch_unwind(std::panic::AssertUnwindSafe(f))
         .unwrap_or_else(|p| Err(panic_error(p)))
 }
+
+/// A ValueError with `msg`.
+pub fn value_error(msg: String) -> PyErr {
+    PyValueError::new_err(msg)
+}

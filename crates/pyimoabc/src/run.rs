@@ -9,6 +9,8 @@
 
 use crate::errors::panic_error;
 use pyo3::prelude::*;
+use pyo3::types::PyBool;
+use std::ops::ControlFlow;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Condvar, Mutex};
 use std::time::Duration;
@@ -71,4 +73,35 @@ pub fn interruptible<T: Send>(
 /// Whether the cancel flag is set.
 pub fn cancelled(flag: &AtomicBool) -> bool {
     flag.load(Ordering::SeqCst)
+}
+
+/// Whether a callback's return value lets the run go on: anything but `False` does (None,
+/// what a function without `return` gives, goes on).
+pub fn goes_on(returned: &Bound<'_, PyAny>) -> PyResult<bool> {
+    Ok(!returned.is_instance_of::<PyBool>() || returned.extract::<bool>()?)
+}
+
+/// What showing a cycle to the user means for the run: Continue when `outcome` is
+/// `Ok(true)`; Break when it is `Ok(false)` (the callback returned False) or an error (the
+/// callback raised; the exception is kept in `failure` and re-raised after the run).
+pub fn callback_flow(outcome: PyResult<bool>, failure: &mut Option<PyErr>) -> ControlFlow<()> {
+    match outcome {
+        Ok(true) => ControlFlow::Continue(()),
+        Ok(false) => ControlFlow::Break(()),
+        Err(e) => {
+            *failure = Some(e);
+            ControlFlow::Break(())
+        }
+    }
+}
+
+/// Why a run stopped, as the Python results say it: "cycles", "evaluations" or
+/// "observer" (a callback asked to stop).
+pub fn stop_reason(r: imoabc_core::StopReason) -> String {
+    match r {
+        imoabc_core::StopReason::Cycles => "cycles",
+        imoabc_core::StopReason::Evaluations => "evaluations",
+        imoabc_core::StopReason::Observer => "observer",
+    }
+    .to_string()
 }

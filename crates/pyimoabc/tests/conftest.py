@@ -1,5 +1,6 @@
-"""Shared helpers of the pyimoabc tests: paths, an independent BMP reader and an exact
-segment-versus-pixel-square collision test written in numpy (no code of the library)."""
+"""Shared helpers of the pyimoabc tests: paths, an independent BMP reader, an exact
+segment-versus-pixel-square collision test written in numpy (no code of the library) and a
+fixture that checks that `Map.load` refuses a file."""
 
 from __future__ import annotations
 
@@ -129,3 +130,22 @@ def ticks_during(run, at_least: float = 0.3) -> int:
 @pytest.fixture(scope="session")
 def map1_path() -> Path:
     return MAPS / "map1.bmp"
+
+
+@pytest.fixture
+def refused_map_file(tmp_path):
+    """``refused_map_file(name, content, error, match)`` writes ``content`` (str or bytes)
+    to ``tmp_path / name`` and checks that ``Map.load`` of it raises ``error`` whose message
+    matches ``match``."""
+    from pyimoabc import Map
+
+    def check(name: str, content, error: type[Exception], match: str) -> None:
+        path = tmp_path / name
+        if isinstance(content, bytes):
+            path.write_bytes(content)
+        else:
+            path.write_text(content)
+        with pytest.raises(error, match=match):
+            Map.load(path)
+
+    return check

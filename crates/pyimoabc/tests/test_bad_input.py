@@ -80,27 +80,35 @@ def test_overlapping_polygons_are_a_value_error():
         Map.from_polygons([a, a + 1.0], 10, 10)
 
 
-def test_ros_yaml_bad_threshold_and_missing_image(tmp_path):
+def test_ros_yaml_bad_threshold_and_missing_image(tmp_path, refused_map_file):
     (tmp_path / "m.pgm").write_bytes(b"P5\n2 1\n255\n\x00\xff")
-    bad = tmp_path / "bad.yaml"
-    bad.write_text("image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 1.5\n")
-    with pytest.raises(ValueError, match=r"invalid threshold occupied_thresh = 1.5: it must lie in \[0, 1\]"):
-        Map.load(bad)
-    self_ref = tmp_path / "self.yaml"
-    self_ref.write_text("image: self.yaml\nresolution: 0.05\norigin: [0, 0, 0]\n")
-    with pytest.raises(ValueError, match="names this YAML file itself"):
-        Map.load(self_ref)
-    gone = tmp_path / "gone.yaml"
-    gone.write_text("image: gone.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")
-    with pytest.raises(FileNotFoundError, match="gone.pgm, which does not exist"):
-        Map.load(gone)
+    refused_map_file(
+        "bad.yaml",
+        "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\noccupied_thresh: 1.5\n",
+        ValueError,
+        r"invalid threshold occupied_thresh = 1.5: it must lie in \[0, 1\]",
+    )
+    refused_map_file(
+        "self.yaml",
+        "image: self.yaml\nresolution: 0.05\norigin: [0, 0, 0]\n",
+        ValueError,
+        "names this YAML file itself",
+    )
+    refused_map_file(
+        "gone.yaml",
+        "image: gone.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n",
+        FileNotFoundError,
+        "gone.pgm, which does not exist",
+    )
 
 
-def test_image_too_large_is_a_value_error(tmp_path):
-    huge = tmp_path / "huge.pgm"
-    huge.write_bytes(b"P5\n20000 20000\n255\n")
-    with pytest.raises(ValueError, match=r"\(20000 x 20000\) has 400000000 pixels, more than the limit of 268435456"):
-        Map.load(huge)
+def test_image_too_large_is_a_value_error(refused_map_file):
+    refused_map_file(
+        "huge.pgm",
+        b"P5\n20000 20000\n255\n",
+        ValueError,
+        r"\(20000 x 20000\) has 400000000 pixels, more than the limit of 268435456",
+    )
 
 
 def test_from_array_wrong_dtype_shape_and_resolution():

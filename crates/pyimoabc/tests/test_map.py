@@ -41,15 +41,9 @@ def test_missing_file_is_file_not_found(tmp_path):
         Map.load(tmp_path / "nope.bmp")
 
 
-def test_bad_files_are_value_errors(tmp_path):
-    bad = tmp_path / "bad.png"
-    bad.write_bytes(b"not a png")
-    with pytest.raises(ValueError, match="decode"):
-        Map.load(bad)
-    other = tmp_path / "map.txt"
-    other.write_text("x")
-    with pytest.raises(ValueError, match="unsupported"):
-        Map.load(other)
+def test_bad_files_are_value_errors(refused_map_file):
+    refused_map_file("bad.png", b"not a png", ValueError, "decode")
+    refused_map_file("map.txt", "x", ValueError, "unsupported")
 
 
 @pytest.mark.parametrize("dtype", [np.bool_, np.uint8, np.int32, np.int64])
