@@ -11,7 +11,7 @@
 # and a minimum turn radius (plan-map1-smooth.png), the Boston plan against the exact front
 # (plan-boston.png), one `reproduce paths` comparison (paths-map4-case2.png) and the UF3
 # box plot and median-IGD fronts of `reproduce uf` at the budget below (uf-boxplot-uf3.png,
-# uf-fronts-uf3.png). About 40 s on 2 cores after the build.
+# uf-fronts-uf3.png). About 30 s on 2 cores after the build.
 #
 # Every PNG that imoabc writes carries, in text chunks, the SHA-256 of the data it draws
 # (the routes, points and values plotted, the map's obstacles, the titles: `imoabc:data`),
