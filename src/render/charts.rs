@@ -57,20 +57,15 @@ impl ScatterPanel {
             Some((c, color)) => caption_strip(area, c, *color)?,
             None => area.clone(),
         };
-        let xs = self
+        let all: Vec<(f64, f64)> = self
             .lines
             .iter()
             .flat_map(|l| l.pieces.iter().flatten())
             .chain(self.points.iter().flat_map(|p| p.points.iter()))
-            .map(|p| p.0);
-        let ys = self
-            .lines
-            .iter()
-            .flat_map(|l| l.pieces.iter().flatten())
-            .chain(self.points.iter().flat_map(|p| p.points.iter()))
-            .map(|p| p.1);
-        let (x0, x1) = linear_range(xs.collect::<Vec<_>>(), (0.0, 1.0));
-        let (y0, y1) = linear_range(ys.collect::<Vec<_>>(), (0.0, 1.0));
+            .copied()
+            .collect();
+        let (x0, x1) = linear_range(all.iter().map(|p| p.0), (0.0, 1.0));
+        let (y0, y1) = linear_range(all.iter().map(|p| p.1), (0.0, 1.0));
         let mut chart = panel_chart(&area).build_cartesian_2d(x0..x1, y0..y1)?;
         let fmt = |v: &f64| fmt_num(*v);
         grid_mesh(&mut chart.configure_mesh())
