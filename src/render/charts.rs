@@ -8,7 +8,7 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::data::{count, Drawn};
+use super::data::{count, named_series, Drawn};
 use super::map::{panel_chart, panel_size};
 use super::style::{
     caption_strip, centred, fmt_num, grid_mesh, linear_range, marker, min_max, series_color,
@@ -145,8 +145,7 @@ struct FrontsFigure {
     title: String,
     panel: ScatterPanel,
     /// The fronts' data, kept for the PNG's text chunks.
-    data: serde_json::Value,
-    summary: String,
+    drawn: Drawn,
 }
 
 impl Figure for FrontsFigure {
@@ -161,10 +160,7 @@ impl Figure for FrontsFigure {
     }
 
     fn drawn(&self) -> Drawn {
-        Drawn {
-            data: self.data.clone(),
-            summary: self.summary.clone(),
-        }
+        self.drawn.clone()
     }
 }
 
@@ -250,25 +246,21 @@ fn fronts_figure(
         });
     }
     let empty = lines.is_empty() && points.iter().all(|p| p.points.is_empty());
-    let named: Vec<String> = series
-        .iter()
-        .map(|(name, pts)| format!("{name} {}", count(pts.len(), "point")))
-        .collect();
+    let (series_data, named) = named_series(series, "points", "point");
     let against = true_front.map_or(String::new(), |tf| {
         format!(" against a true front of {}", count(tf.len(), "point"))
     });
     Ok(FrontsFigure {
         title: title.to_string(),
-        data: serde_json::json!({
-            "figure": "fronts",
-            "title": title,
-            "true_front": true_front,
-            "series": series
-                .iter()
-                .map(|(name, pts)| serde_json::json!({ "name": name, "points": pts }))
-                .collect::<Vec<_>>(),
-        }),
-        summary: format!("{}{against}", named.join(", ")),
+        drawn: Drawn {
+            data: serde_json::json!({
+                "figure": "fronts",
+                "title": title,
+                "true_front": true_front,
+                "series": series_data,
+            }),
+            summary: format!("{named}{against}"),
+        },
         panel: ScatterPanel {
             caption: None,
             x_desc: "f1".into(),
@@ -430,8 +422,7 @@ pub(crate) fn log_ticks(lo: f64, hi: f64) -> (Vec<f64>, Vec<f64>) {
 /// The figure of [`boxplot_svg`].
 struct BoxFigure {
     /// The groups' data, kept for the PNG's text chunks.
-    data: serde_json::Value,
-    summary: String,
+    drawn: Drawn,
     title: String,
     y_label: String,
     names: Vec<String>,
@@ -444,10 +435,7 @@ const BOX_SLOT: u32 = 90;
 
 impl Figure for BoxFigure {
     fn drawn(&self) -> Drawn {
-        Drawn {
-            data: self.data.clone(),
-            summary: self.summary.clone(),
-        }
+        self.drawn.clone()
     }
 
     fn size(&self) -> (u32, u32) {
@@ -606,22 +594,18 @@ fn box_figure(
             }
         }
     }
-    let named: Vec<String> = groups
-        .iter()
-        .map(|(name, values)| format!("{name} {}", count(values.len(), "value")))
-        .collect();
+    let (groups_data, summary) = named_series(groups, "values", "value");
     Ok(BoxFigure {
-        data: serde_json::json!({
-            "figure": "boxplot",
-            "title": title,
-            "y_label": y_label,
-            "log_scale": log_scale,
-            "groups": groups
-                .iter()
-                .map(|(name, values)| serde_json::json!({ "name": name, "values": values }))
-                .collect::<Vec<_>>(),
-        }),
-        summary: named.join(", "),
+        drawn: Drawn {
+            data: serde_json::json!({
+                "figure": "boxplot",
+                "title": title,
+                "y_label": y_label,
+                "log_scale": log_scale,
+                "groups": groups_data,
+            }),
+            summary,
+        },
         title: title.to_string(),
         y_label: y_label.to_string(),
         names: groups.iter().map(|(n, _)| (*n).to_string()).collect(),

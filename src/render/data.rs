@@ -45,6 +45,7 @@ pub(crate) fn png_command() -> Option<&'static str> {
 }
 
 /// What a figure draws: the JSON that its hash is taken of, and a one-line summary.
+#[derive(Clone, Debug)]
 pub(crate) struct Drawn {
     /// The data, as built by the figure.
     pub(crate) data: Value,
@@ -70,6 +71,30 @@ fn hex(bytes: &[u8]) -> String {
 /// "1 route" / "3 routes".
 pub(crate) fn count(n: usize, what: &str) -> String {
     format!("{n} {what}{}", if n == 1 { "" } else { "s" })
+}
+
+/// Named series as drawn, `[{"name": name, key: values}, ...]`, and their summary
+/// ("imoabc 3 points, moabc 1 point", each counted as `what`).
+pub(crate) fn named_series<T: serde::Serialize>(
+    items: &[(&str, Vec<T>)],
+    key: &str,
+    what: &str,
+) -> (Value, String) {
+    let data = items
+        .iter()
+        .map(|(name, values)| {
+            let mut entry = serde_json::Map::new();
+            entry.insert("name".into(), json!(name));
+            entry.insert(key.into(), json!(values));
+            Value::Object(entry)
+        })
+        .collect();
+    let summary = items
+        .iter()
+        .map(|(name, values)| format!("{name} {}", count(values.len(), what)))
+        .collect::<Vec<_>>()
+        .join(", ");
+    (data, summary)
 }
 
 /// The map as drawn: its box and its obstacles (the occupancy grid's cells merged into

@@ -47,6 +47,8 @@ mod plan;
 mod style;
 
 #[cfg(test)]
+mod data_tests;
+#[cfg(test)]
 mod tests;
 
 use std::path::{Path, PathBuf};
