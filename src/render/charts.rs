@@ -3,16 +3,16 @@
 
 use std::path::Path;
 
-use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint};
+use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, ValueFormatter};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::map::{panel_size, MARGIN_BOTTOM, MARGIN_LEFT, MARGIN_RIGHT, MARGIN_TOP};
-use super::map::{X_LABEL_AREA, Y_LABEL_AREA};
+use super::data::{count, named_series, Drawn};
+use super::map::{panel_chart, panel_size};
 use super::style::{
-    caption_strip, centred, fmt_num, linear_range, marker, min_max, series_color, series_marker,
-    text, title_strip, Marker, DESC_PX, NOTE, TICK_PX, TITLE_H,
+    caption_strip, centred, fmt_num, grid_mesh, linear_range, marker, min_max, series_color,
+    series_marker, text, title_strip, Marker, DESC_PX, NOTE, TICK_PX, TITLE_H,
 };
 use super::{to_png, to_svg, Figure, RenderError};
 
@@ -57,39 +57,22 @@ impl ScatterPanel {
             Some((c, color)) => caption_strip(area, c, *color)?,
             None => area.clone(),
         };
-        let xs = self
+        let all: Vec<(f64, f64)> = self
             .lines
             .iter()
             .flat_map(|l| l.pieces.iter().flatten())
             .chain(self.points.iter().flat_map(|p| p.points.iter()))
-            .map(|p| p.0);
-        let ys = self
-            .lines
-            .iter()
-            .flat_map(|l| l.pieces.iter().flatten())
-            .chain(self.points.iter().flat_map(|p| p.points.iter()))
-            .map(|p| p.1);
-        let (x0, x1) = linear_range(xs.collect::<Vec<_>>(), (0.0, 1.0));
-        let (y0, y1) = linear_range(ys.collect::<Vec<_>>(), (0.0, 1.0));
-        let mut chart = ChartBuilder::on(&area)
-            .margin_top(MARGIN_TOP)
-            .margin_bottom(MARGIN_BOTTOM)
-            .margin_left(MARGIN_LEFT)
-            .margin_right(MARGIN_RIGHT)
-            .x_label_area_size(X_LABEL_AREA)
-            .y_label_area_size(Y_LABEL_AREA)
-            .build_cartesian_2d(x0..x1, y0..y1)?;
+            .copied()
+            .collect();
+        let (x0, x1) = linear_range(all.iter().map(|p| p.0), (0.0, 1.0));
+        let (y0, y1) = linear_range(all.iter().map(|p| p.1), (0.0, 1.0));
+        let mut chart = panel_chart(&area).build_cartesian_2d(x0..x1, y0..y1)?;
         let fmt = |v: &f64| fmt_num(*v);
-        chart
-            .configure_mesh()
+        grid_mesh(&mut chart.configure_mesh())
             .x_labels(6)
             .y_labels(6)
             .x_label_formatter(&fmt)
             .y_label_formatter(&fmt)
-            .label_style(text(TICK_PX))
-            .axis_desc_style(text(DESC_PX))
-            .light_line_style(RGBColor(240, 240, 240))
-            .bold_line_style(RGBColor(215, 215, 215))
             .x_desc(self.x_desc.as_str())
             .y_desc(self.y_desc.as_str())
             .draw()?;
@@ -161,6 +144,8 @@ const CHART_PLOT: (u32, u32) = (560, 420);
 struct FrontsFigure {
     title: String,
     panel: ScatterPanel,
+    /// The fronts' data, kept for the PNG's text chunks.
+    drawn: Drawn,
 }
 
 impl Figure for FrontsFigure {
@@ -172,6 +157,10 @@ impl Figure for FrontsFigure {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), RenderError> {
         let area = title_strip(root, &self.title)?;
         self.panel.draw(&area)
+    }
+
+    fn drawn(&self) -> Drawn {
+        self.drawn.clone()
     }
 }
 
@@ -257,8 +246,21 @@ fn fronts_figure(
         });
     }
     let empty = lines.is_empty() && points.iter().all(|p| p.points.is_empty());
+    let (series_data, named) = named_series(series, "points", "point");
+    let against = true_front.map_or(String::new(), |tf| {
+        format!(" against a true front of {}", count(tf.len(), "point"))
+    });
     Ok(FrontsFigure {
         title: title.to_string(),
+        drawn: Drawn {
+            data: serde_json::json!({
+                "figure": "fronts",
+                "title": title,
+                "true_front": true_front,
+                "series": series_data,
+            }),
+            summary: format!("{named}{against}"),
+        },
         panel: ScatterPanel {
             caption: None,
             x_desc: "f1".into(),
@@ -419,6 +421,8 @@ pub(crate) fn log_ticks(lo: f64, hi: f64) -> (Vec<f64>, Vec<f64>) {
 
 /// The figure of [`boxplot_svg`].
 struct BoxFigure {
+    /// The groups' data, kept for the PNG's text chunks.
+    drawn: Drawn,
     title: String,
     y_label: String,
     names: Vec<String>,
@@ -430,6 +434,10 @@ struct BoxFigure {
 const BOX_SLOT: u32 = 90;
 
 impl Figure for BoxFigure {
+    fn drawn(&self) -> Drawn {
+        self.drawn.clone()
+    }
+
     fn size(&self) -> (u32, u32) {
         let plot_w = (BOX_SLOT * self.names.len() as u32).clamp(360, 1400);
         let (w, h) = panel_size((plot_w, CHART_PLOT.1));
@@ -450,25 +458,7 @@ impl Figure for BoxFigure {
             bold: (0..n).map(|i| i as f64).collect(),
             light: Vec::new(),
         };
-        let names = &self.names;
-        let x_fmt = move |v: &f64| {
-            let i = v.round();
-            if (v - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < names.len() {
-                names[i as usize].clone()
-            } else {
-                String::new()
-            }
-        };
-        let y_fmt = |v: &f64| fmt_num(*v);
-        let mut builder = ChartBuilder::on(&area);
-        builder
-            .margin_top(MARGIN_TOP)
-            .margin_bottom(MARGIN_BOTTOM)
-            .margin_left(MARGIN_LEFT)
-            .margin_right(MARGIN_RIGHT)
-            .x_label_area_size(X_LABEL_AREA)
-            .y_label_area_size(Y_LABEL_AREA);
-        let empty = self.stats.iter().all(Option::is_none);
+        let mut builder = panel_chart(&area);
         if self.log_scale {
             let (lo, hi) = match min_max(all) {
                 Some((lo, hi)) if hi > lo => (lo / 1.25, hi * 1.25),
@@ -481,46 +471,13 @@ impl Figure for BoxFigure {
                 bold,
                 light,
             };
-            let mut chart = builder.build_cartesian_2d(xr, yr)?;
-            chart
-                .configure_mesh()
-                .disable_x_mesh()
-                .x_labels(n)
-                .y_labels(8)
-                .x_label_formatter(&x_fmt)
-                .y_label_formatter(&y_fmt)
-                .label_style(text(TICK_PX))
-                .axis_desc_style(text(DESC_PX))
-                .light_line_style(RGBColor(240, 240, 240))
-                .bold_line_style(RGBColor(215, 215, 215))
-                .y_desc(format!("{} (log scale)", self.y_label))
-                .draw()?;
-            self.draw_boxes(&mut chart)?;
-            if empty {
-                note(&mut chart, ((n as f64 - 1.0) / 2.0, (lo * hi).sqrt()))?;
-            }
+            let y_desc = format!("{} (log scale)", self.y_label);
+            self.draw_chart(&mut builder, xr, yr, &y_desc, (lo * hi).sqrt())
         } else {
             let (lo, hi) = linear_range(all.collect::<Vec<_>>(), (0.0, 1.0));
-            let mut chart = builder.build_cartesian_2d(xr, lo..hi)?;
-            chart
-                .configure_mesh()
-                .disable_x_mesh()
-                .x_labels(n)
-                .y_labels(8)
-                .x_label_formatter(&x_fmt)
-                .y_label_formatter(&y_fmt)
-                .label_style(text(TICK_PX))
-                .axis_desc_style(text(DESC_PX))
-                .light_line_style(RGBColor(240, 240, 240))
-                .bold_line_style(RGBColor(215, 215, 215))
-                .y_desc(self.y_label.as_str())
-                .draw()?;
-            self.draw_boxes(&mut chart)?;
-            if empty {
-                note(&mut chart, ((n as f64 - 1.0) / 2.0, (lo + hi) / 2.0))?;
-            }
+            let yr = RangedCoordf64::from(lo..hi);
+            self.draw_chart(&mut builder, xr, yr, &self.y_label, (lo + hi) / 2.0)
         }
-        Ok(())
     }
 }
 
@@ -537,6 +494,45 @@ fn note<DB: DrawingBackend, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f6
 }
 
 impl BoxFigure {
+    /// The chart of the box plots: the group names under the boxes, `yr` described as
+    /// `y_desc`, and "no data" at height `note_y` when no group has a value.
+    fn draw_chart<DB: DrawingBackend, Y>(
+        &self,
+        builder: &mut ChartBuilder<'_, '_, DB>,
+        xr: Ticked<RangedCoordf64>,
+        yr: Y,
+        y_desc: &str,
+        note_y: f64,
+    ) -> Result<(), RenderError>
+    where
+        Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    {
+        let n = self.names.len().max(1);
+        let names = &self.names;
+        let x_fmt = move |v: &f64| {
+            let i = v.round();
+            if (v - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < names.len() {
+                names[i as usize].clone()
+            } else {
+                String::new()
+            }
+        };
+        let y_fmt = |v: &f64| fmt_num(*v);
+        let mut chart = builder.build_cartesian_2d(xr, yr)?;
+        grid_mesh(chart.configure_mesh().disable_x_mesh())
+            .x_labels(n)
+            .y_labels(8)
+            .x_label_formatter(&x_fmt)
+            .y_label_formatter(&y_fmt)
+            .y_desc(y_desc)
+            .draw()?;
+        self.draw_boxes(&mut chart)?;
+        if self.stats.iter().all(Option::is_none) {
+            note(&mut chart, ((n as f64 - 1.0) / 2.0, note_y))?;
+        }
+        Ok(())
+    }
+
     fn draw_boxes<DB: DrawingBackend, X: Ranged<ValueType = f64>, Y: Ranged<ValueType = f64>>(
         &self,
         chart: &mut ChartContext<'_, DB, Cartesian2d<X, Y>>,
@@ -598,7 +594,18 @@ fn box_figure(
             }
         }
     }
+    let (groups_data, summary) = named_series(groups, "values", "value");
     Ok(BoxFigure {
+        drawn: Drawn {
+            data: serde_json::json!({
+                "figure": "boxplot",
+                "title": title,
+                "y_label": y_label,
+                "log_scale": log_scale,
+                "groups": groups_data,
+            }),
+            summary,
+        },
         title: title.to_string(),
         y_label: y_label.to_string(),
         names: groups.iter().map(|(n, _)| (*n).to_string()).collect(),

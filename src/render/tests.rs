@@ -8,7 +8,7 @@ use super::*;
 use crate::planner::{PlanResult, Route};
 
 /// 20 × 20 with a 6 × 6 block in the middle and a 1 × 3 bar at the top left.
-fn small_map() -> ObstacleMap {
+pub(super) fn small_map() -> ObstacleMap {
     let mut mask = vec![false; 400];
     for row in 7..13 {
         for col in 7..13 {
@@ -55,7 +55,7 @@ fn result(routes: Vec<Route>) -> PlanResult {
     }
 }
 
-fn three_routes() -> PlanResult {
+pub(super) fn three_routes() -> PlanResult {
     result(vec![
         route(1, vec![[1.0, 1.0], [6.0, 14.0], [19.0, 19.0]], 1.0, 0.4),
         route(2, vec![[1.0, 1.0], [14.0, 6.0], [19.0, 19.0]], 1.0, 0.35),
@@ -68,7 +68,7 @@ fn three_routes() -> PlanResult {
     ])
 }
 
-fn figure<'a>(map: &'a ObstacleMap, result: &'a PlanResult) -> PlanFigure<'a> {
+pub(super) fn figure<'a>(map: &'a ObstacleMap, result: &'a PlanResult) -> PlanFigure<'a> {
     PlanFigure {
         map,
         result,
@@ -108,7 +108,7 @@ fn check_svg(svg: &str) {
 }
 
 /// A path `name` in a fresh folder that is removed with the returned guard.
-fn tmp(name: &str) -> (tempfile::TempDir, PathBuf) {
+pub(super) fn tmp(name: &str) -> (tempfile::TempDir, PathBuf) {
     let dir = tempfile::Builder::new()
         .prefix("imoabc-render-")
         .tempdir()
