@@ -7,13 +7,11 @@ use crate::pareto::fuzzy::fuzzy_membership;
 use crate::problem::{validated_bounds, Problem};
 use crate::solution::Solution;
 use rand::SeedableRng;
-use rand_pcg::Pcg64;
 use serde::{Deserialize, Serialize};
 use std::ops::ControlFlow;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// The random number generator of every run: PCG-64, seeded from the run's seed.
-pub type Rng = Pcg64;
+pub use crate::rng::Rng;
 
 /// When a run stops: after `max_cycles` cycles, or before spending more than
 /// `max_evaluations` objective evaluations, whichever comes first.

@@ -18,6 +18,7 @@ pub mod indicators;
 pub mod pareto;
 pub mod problem;
 pub mod problems;
+mod rng;
 pub mod solution;
 
 pub use driver::{

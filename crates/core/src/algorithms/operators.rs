@@ -1,6 +1,6 @@
 //! Variation operators and random draws shared by the optimizers.
 
-use crate::driver::Rng;
+use crate::rng::Rng;
 use rand::RngExt;
 
 /// A uniformly random point in the box (paper eq. 1): `x_j = lo_j + U(0,1) (hi_j − lo_j)`.
