@@ -17,9 +17,6 @@ CRATES = {"imoabc": ROOT / "src", "imoabc-core": ROOT / "crates/core/src",
           "imoabc-geometry": ROOT / "crates/geometry/src", "pyimoabc": ROOT / "crates/pyimoabc/src"}
 # The cycles that predate this check, each as its sorted modules.
 KNOWN = {
-    ("imoabc-core", ("algorithms::operators", "driver")),
-    ("imoabc-geometry", ("grid", "limits", "polygon")),
-    ("imoabc-geometry", ("movingai", "world")),
     ("imoabc", ("reference", "reference::visibility", "roadmap")),
 }
 

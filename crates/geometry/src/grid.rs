@@ -3,13 +3,6 @@
 use crate::error::MapError;
 use crate::Point;
 
-/// The largest map accepted, in cells (`width × height`): 2^28 = 268,435,456, e.g.
-/// 16384 × 16384 pixels. Images, ROS maps, Moving AI maps and masks over this are refused
-/// with [`MapError::TooLarge`] before any buffer of that size is allocated (for images,
-/// from the header alone, before decoding). A default: [`limits::set`](crate::limits::set)
-/// changes it.
-pub const MAX_CELLS: usize = 1 << 28;
-
 /// A boolean occupancy grid with its placement in the world.
 ///
 /// Cells are stored row-major with row 0 the **top** image row. Cell `(col, row)` covers
@@ -181,7 +174,7 @@ pub(crate) fn check_resolution(resolution: f64) -> Result<(), MapError> {
     }
 }
 
-/// Checks that `width × height` cells are within the cell limit ([`MAX_CELLS`] unless
+/// Checks that `width × height` cells are within the cell limit ([`MAX_CELLS`](crate::MAX_CELLS) unless
 /// [raised](crate::limits)); `subject` names the map in
 /// the error (made only on failure).
 pub(crate) fn check_cells(

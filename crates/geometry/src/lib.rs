@@ -50,6 +50,7 @@ pub mod distance;
 mod edge;
 mod error;
 mod grid;
+mod grid_walk;
 pub mod limits;
 mod load;
 pub mod movingai;
@@ -59,11 +60,9 @@ mod polygonize;
 mod prim;
 mod query;
 pub mod raster_reference;
-mod reach;
 mod regions;
 mod ros;
 mod ros_mode;
-mod svg;
 mod world;
 
 /// A point in world coordinates.
@@ -71,22 +70,17 @@ pub type Point = nalgebra::Point2<f64>;
 
 pub use costmap::{CostMap, Inflation, INSCRIBED, LETHAL, MAX_GRADED, UNKNOWN};
 pub use error::MapError;
-pub use grid::{OccupancyGrid, MAX_CELLS};
-pub use limits::{current as limits, Limits};
+pub use grid::OccupancyGrid;
+pub use limits::{current as limits, Limits, MAX_CELLS, MAX_POLYGONS, MAX_POLYGON_VERTICES};
 pub use load::{map_kind, LoadOptions, MapKind, Unknown};
 pub use movingai::{
     load_scenarios, parse_movingai_map, parse_scenarios, scenario_map_path, MapLookup, Scenario,
 };
 pub use pieces::Bounds;
-pub use polygon::{
-    ring_area, MapJson, Polygon, PolygonJson, EXTENT_MARGIN, MAX_COORDINATE, MAX_POLYGONS,
-    MAX_POLYGON_VERTICES,
-};
-pub use query::Clearance;
-pub use reach::EndpointError;
+pub use polygon::{ring_area, MapJson, Polygon, PolygonJson, EXTENT_MARGIN, MAX_COORDINATE};
 pub use regions::FreeRegions;
 pub use ros::{parse_ros_yaml, RosMapMeta, RosMode};
-pub use world::{MapStats, ObstacleMap};
+pub use world::{Clearance, EndpointError, MapStats, ObstacleMap};
 
 /// Re-export of the parry2d crate used for the pieces and the BVH.
 pub use parry2d_f64;

@@ -21,8 +21,19 @@
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use crate::grid::MAX_CELLS;
-use crate::polygon::{MAX_POLYGONS, MAX_POLYGON_VERTICES};
+/// The largest map accepted, in cells (`width × height`): 2^28 = 268,435,456, e.g.
+/// 16384 × 16384 pixels. Images, ROS maps, Moving AI maps and masks over this are refused
+/// with [`MapError::TooLarge`](crate::MapError::TooLarge) before any buffer of that size
+/// is allocated (for images, from the header alone, before decoding). A default: [`set`]
+/// changes it.
+pub const MAX_CELLS: usize = 1 << 28;
+
+/// The most obstacle polygons a polygon map may have: 2^20 = 1,048,576.
+pub const MAX_POLYGONS: usize = 1 << 20;
+
+/// The most vertices a polygon map may have, over all rings of all polygons:
+/// 2^24 = 16,777,216.
+pub const MAX_POLYGON_VERTICES: usize = 1 << 24;
 
 /// The size limits of map loading (see the [module docs](self)).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -8,7 +8,7 @@ use image::{DynamicImage, GenericImageView};
 use crate::error::{memory_path, MapError};
 use crate::grid::OccupancyGrid;
 #[cfg(doc)]
-use crate::grid::MAX_CELLS;
+use crate::limits::MAX_CELLS;
 
 /// What the *unknown* cells of a ROS map_server map are: those whose occupancy lies
 /// between `free_thresh` and `occupied_thresh` (the grey of unexplored space).

@@ -48,9 +48,9 @@
 use std::path::{Path, PathBuf};
 
 use crate::error::{memory_path, MapError};
-use crate::grid::{OccupancyGrid, MAX_CELLS};
+use crate::grid::OccupancyGrid;
+use crate::limits::MAX_CELLS;
 use crate::load::read_file;
-use crate::world::ObstacleMap;
 use crate::Point;
 
 /// The largest Moving AI map accepted by default, in cells (`width * height`): 2^28, the
@@ -236,16 +236,6 @@ pub(crate) fn parse_map_at(text: &str, path: &Path) -> Result<OccupancyGrid, Map
         ));
     }
     OccupancyGrid::new(w, h, cells, 1.0, [0.0, 0.0])
-}
-
-impl ObstacleMap {
-    /// Builds a map from the text of a Moving AI octile `.map` file (see the [`movingai`]
-    /// module for the format and the cell convention).
-    ///
-    /// [`movingai`]: crate::movingai
-    pub fn from_movingai_str(text: &str) -> Result<Self, MapError> {
-        Ok(Self::from_grid(parse_movingai_map(text)?))
-    }
 }
 
 /// One Moving AI scenario: a start and a goal cell on a map, with the length of the

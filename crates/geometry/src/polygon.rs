@@ -8,13 +8,6 @@ use serde::{Deserialize, Serialize};
 use crate::error::MapError;
 use crate::Point;
 
-/// The most obstacle polygons a polygon map may have: 2^20 = 1,048,576.
-pub const MAX_POLYGONS: usize = 1 << 20;
-
-/// The most vertices a polygon map may have, over all rings of all polygons:
-/// 2^24 = 16,777,216.
-pub const MAX_POLYGON_VERTICES: usize = 1 << 24;
-
 /// The largest absolute world coordinate accepted for polygon vertices, map origins and
 /// map box corners: 1e15. Beyond it neighbouring `f64` values are more than 0.125 apart and
 /// exact geometric predicates lose their meaning.
@@ -30,7 +23,8 @@ pub const EXTENT_MARGIN: f64 = 10.0;
 /// this crate have the exterior counter-clockwise and holes clockwise (y up).
 ///
 /// # What a valid polygon map is
-/// * At most [`MAX_POLYGONS`] polygons and [`MAX_POLYGON_VERTICES`] vertices over all rings.
+/// * At most [`MAX_POLYGONS`](crate::MAX_POLYGONS) polygons and
+///   [`MAX_POLYGON_VERTICES`](crate::MAX_POLYGON_VERTICES) vertices over all rings.
 /// * Every coordinate is finite, within ±[`MAX_COORDINATE`], and within the map box grown by
 ///   [`EXTENT_MARGIN`] times its larger side on every side (obstacles may stick out of the
 ///   map, but not by absurd amounts).
@@ -148,8 +142,9 @@ impl From<&PolygonJson> for Polygon {
 }
 
 /// Checks the polygon and vertex counts against the [limits](crate::limits) in force
-/// ([`MAX_POLYGONS`] and [`MAX_POLYGON_VERTICES`] by default); `vertices` is the total over
-/// all rings.
+/// ([`MAX_POLYGONS`](crate::MAX_POLYGONS) and
+/// [`MAX_POLYGON_VERTICES`](crate::MAX_POLYGON_VERTICES) by default); `vertices` is the
+/// total over all rings.
 pub(crate) fn check_counts(polygons: usize, vertices: usize) -> Result<(), MapError> {
     let limits = crate::limits::current();
     for (got, limit, unit) in [

@@ -1,8 +1,8 @@
 //! The free regions of a raster map: free cells joined over shared edges (a route between
 //! free cells that only touch at a corner needs one of the other two cells free, else the
 //! corner is a pinch, and then the cells are joined through it). The box's edge joins
-//! nothing: it is a wall. A leaf module over the grid; `reach.rs` uses it for the checks
-//! of start and goal.
+//! nothing: it is a wall. A leaf module over the grid; `world/endpoints.rs` uses it for
+//! the checks of start and goal.
 
 use crate::grid::OccupancyGrid;
 use crate::Point;

@@ -5,8 +5,8 @@
 
 use std::fmt::Write as _;
 
+use super::ObstacleMap;
 use crate::regions::{cell_centre, FreeRegions};
-use crate::world::ObstacleMap;
 use crate::Point;
 
 /// A default endpoint's cell needs at least this fraction of the largest clearance in its

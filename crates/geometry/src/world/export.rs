@@ -1,9 +1,11 @@
-//! SVG drawing of a map: obstacle pixels as grey squares (merged into horizontal runs), with
-//! the traced polygons drawn over them.
+//! Export and description: the map as polygon JSON, as SVG (obstacle pixels as grey
+//! squares merged into horizontal runs, the traced polygons drawn over them), and as a
+//! summary for the command line.
 
 use std::fmt::Write;
 
-use crate::world::ObstacleMap;
+use super::ObstacleMap;
+use crate::polygon::{MapJson, PolygonJson};
 use crate::Point;
 
 /// Appends one ring as an SVG path fragment, flipping y so that north is up.
@@ -33,6 +35,48 @@ fn fmt(v: f64) -> String {
 }
 
 impl ObstacleMap {
+    /// The map in the JSON format of `imoabc map --json` (world coordinates).
+    pub fn to_json(&self) -> MapJson {
+        MapJson {
+            width: self.width_cells,
+            height: self.height_cells,
+            resolution: self.resolution,
+            origin: self.origin,
+            obstacles: self.polygons.iter().map(PolygonJson::from).collect(),
+        }
+    }
+
+    /// [`to_json`](Self::to_json) as pretty-printed JSON text.
+    pub fn to_json_string(&self) -> String {
+        serde_json::to_string_pretty(&self.to_json()).unwrap_or_default()
+    }
+
+    /// A one-paragraph description for the CLI: size, resolution, regions, vertices, pieces.
+    pub fn summary(&self) -> String {
+        let s = self.stats;
+        let kind = if self.grid.is_some() {
+            "cells"
+        } else {
+            "units (polygon map)"
+        };
+        format!(
+            "size: {} x {} {kind}, resolution {} ({} x {} world units, origin [{}, {}])\n\
+             regions: {} ({} holes)\nvertices: {}\nconvex pieces: {}\npinch points: {}",
+            self.width_cells,
+            self.height_cells,
+            self.resolution,
+            self.width(),
+            self.height(),
+            self.origin[0],
+            self.origin[1],
+            s.regions,
+            s.holes,
+            s.vertices,
+            s.pieces,
+            s.pinches
+        )
+    }
+
     /// Draws the map as standalone SVG text: white map box, obstacle pixels as grey squares
     /// (merged into runs), and the obstacle polygons (exterior and holes) outlined in red
     /// over them. Coordinates are world coordinates with y pointing up.
@@ -98,5 +142,11 @@ impl ObstacleMap {
         }
         out.push_str("</g>\n</svg>\n");
         out
+    }
+}
+
+impl std::fmt::Display for ObstacleMap {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.summary())
     }
 }

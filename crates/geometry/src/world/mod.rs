@@ -1,23 +1,29 @@
-//! [`ObstacleMap`]: the obstacle world built from a grid or from polygons, with its
-//! constructors and accessors. The queries live in `query.rs`.
+//! [`ObstacleMap`], the obstacle world, and [`MapStats`]. Its methods live in the files
+//! of this folder, one kind of query a file (the table is on [`ObstacleMap`]).
 
-use std::path::Path;
 use std::sync::OnceLock;
 
-use parry2d_f64::bounding_volume::Aabb;
-use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
+use parry2d_f64::partitioning::Bvh;
 use parry2d_f64::shape::ConvexPolygon;
 
-use crate::decompose::{polygon_pieces, raster_rects};
+use crate::distance::ClearanceBound;
 use crate::edge::BoxWalls;
-use crate::error::{memory_path, MapError};
-use crate::grid::{check_origin, check_resolution, OccupancyGrid};
-use crate::load::{grid_from_image_bytes, map_kind, read_file, LoadOptions, MapKind};
-pub use crate::pieces::Bounds;
-pub(crate) use crate::pieces::Pieces;
-use crate::polygon::{MapJson, Polygon, PolygonJson, MAX_COORDINATE};
-use crate::polygonize::trace;
+use crate::grid::OccupancyGrid;
+use crate::pieces::{Bounds, Pieces};
+use crate::polygon::Polygon;
+use crate::regions::FreeRegions;
 use crate::Point;
+
+mod access;
+mod build;
+mod clearance;
+mod collision;
+mod endpoints;
+mod export;
+mod load;
+
+pub use clearance::Clearance;
+pub use endpoints::EndpointError;
 
 /// Counts that describe a map's polygonization.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -52,6 +58,21 @@ pub struct MapStats {
 ///
 /// The map is immutable, `Send + Sync`, and queries allocate nothing: share one across
 /// rayon threads.
+///
+/// Its methods, by kind, and the file of `crates/geometry/src/world/` that holds each group:
+///
+/// | group | methods | file |
+/// | --- | --- | --- |
+/// | loading | [`load`](Self::load), [`load_with`](Self::load_with), `from_image_bytes`, `from_json_str`, `from_ros_yaml_bytes`, `from_movingai_str` | `load.rs` |
+/// | construction | [`from_grid`](Self::from_grid), [`from_mask`](Self::from_mask), [`from_polygons`](Self::from_polygons), `from_map_json`, `from_cost_map`, `with_cost_map_obstacles` | `build.rs` |
+/// | collision and inside length | [`point_in_obstacle`](Self::point_in_obstacle), `point_on_wall`, [`segment_collides`](Self::segment_collides), `segment_inside_length`, `segment_touches_pinch`, `polyline_collides`, `polyline_inside_length`, the map box: `point_in_box`, `segment_leaves_box`, `segment_outside_box_length` | `collision.rs` |
+/// | clearance and distance | [`segment_clearance`](Self::segment_clearance), `segment_clearance_within`, `segment_distance_below`, `segment_clearance_at_least`, `polyline_clearance`, `clearance_upper_bound` | `clearance.rs` |
+/// | endpoints and free regions | [`check_endpoint`](Self::check_endpoint), `check_endpoints`, `default_endpoints`, `free_regions`, `describe_free_regions` | `endpoints.rs` |
+/// | accessors | `width`, `height`, `width_cells`, `height_cells`, `resolution`, `origin`, `bounds`, `polygons`, `pieces`, `bvh`, `pinch_points`, `stats`, `occupancy` | `access.rs` |
+/// | export and description | [`to_json`](Self::to_json), `to_json_string`, `render_svg`, `summary`, `Display` | `export.rs` |
+///
+/// The piece-level kernels the collision and clearance queries run are in `query.rs`, the
+/// grid walks of raster maps in `grid_walk.rs`.
 #[derive(Clone, Debug)]
 pub struct ObstacleMap {
     pub(crate) width_cells: f64,
@@ -76,501 +97,7 @@ pub struct ObstacleMap {
     pub(crate) walls: BoxWalls,
     pub(crate) stats: MapStats,
     /// Clearance upper bounds from the grid's distance transform, made on first use.
-    pub(crate) clearance_bound: OnceLock<Option<crate::distance::ClearanceBound>>,
-    /// The free regions of a raster map (`reach.rs`), made on first use.
-    pub(crate) free_regions: OnceLock<Option<crate::regions::FreeRegions>>,
-}
-
-/// Vertices that occur more than once over all rings: where a weakly simple outline touches
-/// itself (or two polygons touch at a corner). They are pinch points.
-fn repeated_vertices(polygons: &[Polygon]) -> Vec<Point> {
-    let mut count: std::collections::HashMap<(u64, u64), usize> = std::collections::HashMap::new();
-    for poly in polygons {
-        for ring in std::iter::once(&poly.exterior).chain(poly.holes.iter()) {
-            let n = if ring.len() > 1 && ring.first() == ring.last() {
-                ring.len() - 1
-            } else {
-                ring.len()
-            };
-            for p in &ring[..n] {
-                *count.entry((p.x.to_bits(), p.y.to_bits())).or_default() += 1;
-            }
-        }
-    }
-    let mut out: Vec<Point> = count
-        .into_iter()
-        .filter(|&(_, c)| c > 1)
-        .map(|((x, y), _)| Point::new(f64::from_bits(x), f64::from_bits(y)))
-        .collect();
-    out.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
-    out
-}
-
-/// The convex pieces as parry shapes, in BVH leaf order.
-fn parry_pieces_of(pieces: &Pieces) -> Vec<ConvexPolygon> {
-    match pieces {
-        Pieces::Rects(r) => r
-            .iter()
-            .filter_map(|&(a, b)| {
-                ConvexPolygon::from_convex_polyline_unmodified(vec![
-                    a,
-                    Point::new(b.x, a.y),
-                    b,
-                    Point::new(a.x, b.y),
-                ])
-            })
-            .collect(),
-        Pieces::Convex(c) => c
-            .iter()
-            .filter_map(|p| ConvexPolygon::from_convex_polyline_unmodified(p.clone()))
-            .collect(),
-    }
-}
-
-fn bvh_of(aabbs: impl Iterator<Item = Aabb>) -> Bvh {
-    Bvh::from_iter(BvhBuildStrategy::Binned, aabbs.enumerate())
-}
-
-fn aabb_of(points: &[Point]) -> Aabb {
-    let mut min = points[0];
-    let mut max = points[0];
-    for p in points {
-        min = min.inf(p);
-        max = max.sup(p);
-    }
-    Aabb::new(min, max)
-}
-
-impl ObstacleMap {
-    /// Loads a map file, choosing the reader by extension: `.bmp`, `.png`, `.pgm` (image with
-    /// default [`LoadOptions`]), `.yaml`/`.yml` (ROS map_server), `.json` (polygons, see [`MapJson`]),
-    /// `.map` (Moving AI octile grid, see [`movingai`](crate::movingai)).
-    pub fn load(path: impl AsRef<Path>) -> Result<Self, MapError> {
-        Self::load_with(path, &LoadOptions::default())
-    }
-
-    /// Like [`load`](Self::load), with options for images (ignored by YAML, JSON and Moving AI
-    /// maps, which carry their own, except [`LoadOptions::unknown`] for ROS YAML maps).
-    pub fn load_with(path: impl AsRef<Path>, options: &LoadOptions) -> Result<Self, MapError> {
-        let path = path.as_ref();
-        match map_kind(path)? {
-            MapKind::Image => {
-                let bytes = read_file(path)?;
-                Ok(Self::from_grid(grid_from_image_bytes(
-                    &bytes,
-                    options,
-                    Some(path),
-                )?))
-            }
-            MapKind::RosYaml => Ok(Self::from_grid(crate::ros::load_ros(
-                path,
-                options.unknown,
-            )?)),
-            MapKind::MovingAi => Ok(Self::from_grid(crate::movingai::load_movingai_map(path)?)),
-            MapKind::PolygonJson => {
-                let bytes = read_file(path)?;
-                let json: MapJson =
-                    serde_json::from_slice(&bytes).map_err(|source| MapError::Json {
-                        path: path.to_path_buf(),
-                        source,
-                    })?;
-                Self::from_map_json(&json)
-            }
-        }
-    }
-
-    /// Builds a map from image bytes (BMP, PNG or PGM, detected from the content), e.g. from
-    /// `include_bytes!`.
-    pub fn from_image_bytes(bytes: &[u8], options: &LoadOptions) -> Result<Self, MapError> {
-        Ok(Self::from_grid(grid_from_image_bytes(
-            bytes, options, None,
-        )?))
-    }
-
-    /// Builds a map from polygon JSON text (the format of [`MapJson`]).
-    pub fn from_json_str(text: &str) -> Result<Self, MapError> {
-        let json: MapJson = serde_json::from_str(text).map_err(|source| MapError::Json {
-            path: memory_path(),
-            source,
-        })?;
-        Self::from_map_json(&json)
-    }
-
-    /// Builds a map from a boolean mask, row-major with row 0 the top row (`true` = obstacle).
-    pub fn from_mask(
-        width: usize,
-        height: usize,
-        mask: &[bool],
-        resolution: f64,
-        origin: [f64; 2],
-    ) -> Result<Self, MapError> {
-        Ok(Self::from_grid(OccupancyGrid::new(
-            width,
-            height,
-            mask.to_vec(),
-            resolution,
-            origin,
-        )?))
-    }
-
-    /// The obstacles of a cost map: every cell of cost
-    /// [`INSCRIBED`](crate::costmap::INSCRIBED) or more (inscribed, lethal, unknown), at the
-    /// cost map's resolution and origin.
-    pub fn from_cost_map(costs: &crate::CostMap) -> Result<Self, MapError> {
-        Self::from_mask(
-            costs.width(),
-            costs.height(),
-            &costs.obstacle_mask(),
-            costs.resolution(),
-            costs.origin(),
-        )
-    }
-
-    /// The obstacles of `grid` together with those of a cost map on the same grid (cells
-    /// of cost [`INSCRIBED`](crate::costmap::INSCRIBED) or more); `None` when the sizes
-    /// differ.
-    pub fn with_cost_map_obstacles(grid: &OccupancyGrid, costs: &crate::CostMap) -> Option<Self> {
-        if (grid.width(), grid.height()) != (costs.width(), costs.height()) {
-            return None;
-        }
-        let mask: Vec<bool> = grid
-            .cells()
-            .iter()
-            .zip(costs.obstacle_mask())
-            .map(|(&a, b)| a || b)
-            .collect();
-        Self::from_mask(
-            grid.width(),
-            grid.height(),
-            &mask,
-            costs.resolution(),
-            costs.origin(),
-        )
-        .ok()
-    }
-
-    /// Builds a map from an occupancy grid: traces the outlines, decomposes into rectangles.
-    pub fn from_grid(grid: OccupancyGrid) -> Self {
-        let traced = trace(&grid);
-        let (rects, seams) = raster_rects(&grid);
-        let rects: Vec<(Point, Point)> = rects
-            .iter()
-            .map(|r| (grid.world(r.x0, r.y0), grid.world(r.x1, r.y1)))
-            .collect();
-        let seams: Vec<[Point; 2]> = seams
-            .iter()
-            .map(|&(y, x0, x1)| [grid.world(x0, y), grid.world(x1, y)])
-            .collect();
-        let bounds = Bounds {
-            min: grid.world(0, 0),
-            max: grid.world(grid.width() as i64, grid.height() as i64),
-        };
-        // The parry shapes of the rectangles are made on first use (`pieces()`): the queries
-        // work on the rectangles themselves, and a big noisy map has hundreds of thousands.
-        let parry_pieces = OnceLock::new();
-        let obstacle_cells = grid.obstacle_count();
-        Self::assemble(
-            grid.width() as f64,
-            grid.height() as f64,
-            grid.resolution(),
-            grid.origin(),
-            bounds,
-            traced.polygons,
-            Pieces::Rects(rects),
-            parry_pieces,
-            seams,
-            true,
-            traced.pinches,
-            obstacle_cells,
-            Some(grid),
-        )
-    }
-
-    /// Builds a map of `width × height` world units (origin `[0, 0]`, resolution 1) whose
-    /// obstacles are the given polygons.
-    ///
-    /// The polygons are validated by the rules of [`Polygon`]'s module: rings with at least
-    /// 3 distinct vertices, not all on one line; finite coordinates within ±1e15 and within
-    /// [`EXTENT_MARGIN`](crate::EXTENT_MARGIN) map sizes of the box; edges that meet only at
-    /// shared vertices (no bow-ties); holes inside the exterior (even-odd rule; ring
-    /// orientation does not matter); pairwise disjoint polygons; at most
-    /// [`MAX_POLYGONS`](crate::MAX_POLYGONS) polygons and
-    /// [`MAX_POLYGON_VERTICES`](crate::MAX_POLYGON_VERTICES) vertices. A polygon that breaks
-    /// one is an error naming it ([`MapError::BadPolygon`], [`MapError::PolygonsOverlap`],
-    /// [`MapError::TooLarge`]).
-    pub fn from_polygons(
-        width: f64,
-        height: f64,
-        polygons: Vec<Polygon>,
-    ) -> Result<Self, MapError> {
-        Self::from_polygons_placed(width, height, 1.0, [0.0, 0.0], polygons)
-    }
-
-    /// Builds a map from a ROS map_server YAML text and the bytes of its image (PGM, PNG or
-    /// BMP), without the file system: the YAML's `image` field must be present but is not
-    /// opened. The same checks as [`load`](Self::load) of a `.yaml` file apply.
-    pub fn from_ros_yaml_bytes(yaml: &str, image: &[u8]) -> Result<Self, MapError> {
-        Ok(Self::from_grid(crate::ros::grid_from_ros_bytes(
-            yaml, image,
-        )?))
-    }
-
-    /// Builds a polygon map from the JSON format.
-    ///
-    /// The polygons are validated by the rules on [`Polygon`]: a bad polygon is an error
-    /// naming it, never a map without it.
-    pub fn from_map_json(json: &MapJson) -> Result<Self, MapError> {
-        let vertices = json.obstacles.iter().fold(0usize, |n, p| {
-            n.saturating_add(p.exterior.len()).saturating_add(
-                p.holes
-                    .iter()
-                    .fold(0usize, |m, h| m.saturating_add(h.len())),
-            )
-        });
-        crate::polygon::check_counts(json.obstacles.len(), vertices)?;
-        let polys = json.obstacles.iter().map(Polygon::from).collect();
-        Self::from_polygons_placed(json.width, json.height, json.resolution, json.origin, polys)
-    }
-
-    fn from_polygons_placed(
-        width: f64,
-        height: f64,
-        resolution: f64,
-        origin: [f64; 2],
-        polygons: Vec<Polygon>,
-    ) -> Result<Self, MapError> {
-        if !(width.is_finite() && height.is_finite() && width > 0.0 && height > 0.0) {
-            return Err(MapError::BadSize {
-                width,
-                height,
-                reason: "width and height must be finite and positive",
-            });
-        }
-        check_resolution(resolution)?;
-        check_origin(origin)?;
-        let bounds = Bounds {
-            min: Point::new(origin[0], origin[1]),
-            max: Point::new(
-                origin[0] + width * resolution,
-                origin[1] + height * resolution,
-            ),
-        };
-        if !(bounds.max.x.abs() <= MAX_COORDINATE && bounds.max.y.abs() <= MAX_COORDINATE) {
-            return Err(MapError::BadSize {
-                width,
-                height,
-                reason: "the map box must lie within ±1e15 world units",
-            });
-        }
-        let decomposed = polygon_pieces(&polygons, bounds.min, bounds.max)?;
-        let parry_pieces = OnceLock::new();
-        let seams_horizontal = decomposed.seams.iter().all(|s| s[0].y == s[1].y);
-        let pinches = repeated_vertices(&polygons);
-        Ok(Self::assemble(
-            width,
-            height,
-            resolution,
-            origin,
-            bounds,
-            polygons,
-            Pieces::Convex(decomposed.pieces),
-            parry_pieces,
-            decomposed.seams,
-            seams_horizontal,
-            pinches,
-            0,
-            None,
-        ))
-    }
-
-    #[allow(clippy::too_many_arguments)]
-    fn assemble(
-        width_cells: f64,
-        height_cells: f64,
-        resolution: f64,
-        origin: [f64; 2],
-        bounds: Bounds,
-        polygons: Vec<Polygon>,
-        pieces: Pieces,
-        parry_pieces: OnceLock<Vec<ConvexPolygon>>,
-        seams: Vec<[Point; 2]>,
-        seams_horizontal: bool,
-        pinches: Vec<Point>,
-        obstacle_cells: usize,
-        grid: Option<OccupancyGrid>,
-    ) -> Self {
-        let piece_bvh = match &pieces {
-            Pieces::Rects(r) => bvh_of(r.iter().map(|&(a, b)| Aabb::new(a, b))),
-            Pieces::Convex(c) => bvh_of(c.iter().map(|p| aabb_of(p))),
-        };
-        let n_pieces = match &pieces {
-            Pieces::Rects(r) => r.len(),
-            Pieces::Convex(c) => c.len(),
-        };
-        // Horizontal seams (rasters) are searched by y in a sorted list, not through a BVH.
-        let mut seams = seams;
-        if seams_horizontal {
-            seams.sort_by(|a, b| a[0].y.total_cmp(&b[0].y).then(a[0].x.total_cmp(&b[0].x)));
-        }
-        let seam_bvh = if seams_horizontal {
-            Bvh::new()
-        } else {
-            bvh_of(seams.iter().map(|s| aabb_of(s)))
-        };
-        let (walls, edge_pinches) = BoxWalls::new(bounds, &pieces);
-        let mut pinches = pinches;
-        let new: Vec<Point> = edge_pinches
-            .into_iter()
-            .filter(|p| !pinches.contains(p))
-            .collect();
-        pinches.extend(new);
-        let pinch_bvh = bvh_of(pinches.iter().map(|&p| Aabb::new(p, p)));
-        let stats = MapStats {
-            regions: polygons.len(),
-            holes: polygons.iter().map(|p| p.holes.len()).sum(),
-            vertices: polygons.iter().map(Polygon::vertex_count).sum(),
-            pieces: n_pieces,
-            seams: seams.len(),
-            pinches: pinches.len(),
-            obstacle_cells,
-        };
-        Self {
-            width_cells,
-            height_cells,
-            resolution,
-            origin,
-            bounds,
-            grid,
-            polygons,
-            pieces,
-            parry_pieces,
-            piece_bvh,
-            seams,
-            seam_bvh,
-            seams_horizontal,
-            pinches,
-            pinch_bvh,
-            walls,
-            stats,
-            clearance_bound: OnceLock::new(),
-            free_regions: OnceLock::new(),
-        }
-    }
-
-    /// Width of the map box in world units.
-    pub fn width(&self) -> f64 {
-        self.bounds.max.x - self.bounds.min.x
-    }
-
-    /// Height of the map box in world units.
-    pub fn height(&self) -> f64 {
-        self.bounds.max.y - self.bounds.min.y
-    }
-
-    /// Width in cells (pixels); for polygon maps, the width as given.
-    pub fn width_cells(&self) -> f64 {
-        self.width_cells
-    }
-
-    /// Height in cells (pixels); for polygon maps, as given.
-    pub fn height_cells(&self) -> f64 {
-        self.height_cells
-    }
-
-    /// World units per cell.
-    pub fn resolution(&self) -> f64 {
-        self.resolution
-    }
-
-    /// World position of the map's bottom-left corner.
-    pub fn origin(&self) -> [f64; 2] {
-        self.origin
-    }
-
-    /// The map box.
-    pub fn bounds(&self) -> Bounds {
-        self.bounds
-    }
-
-    /// The obstacle polygons (exterior and holes), in world coordinates.
-    pub fn polygons(&self) -> &[Polygon] {
-        &self.polygons
-    }
-
-    /// The convex pieces as parry2d shapes (world coordinates, identity pose), in BVH leaf order.
-    ///
-    /// They are made on the first call (the queries work on the pieces directly).
-    pub fn pieces(&self) -> &[ConvexPolygon] {
-        self.parry_pieces
-            .get_or_init(|| parry_pieces_of(&self.pieces))
-    }
-
-    /// The parry2d BVH over the convex pieces (leaf `i` is `pieces()[i]`).
-    pub fn bvh(&self) -> &Bvh {
-        &self.piece_bvh
-    }
-
-    /// The pinch points (diagonal corner contacts between obstacle cells, and points where an
-    /// obstacle touches the map box's edge at one point only), world coordinates.
-    pub fn pinch_points(&self) -> &[Point] {
-        &self.pinches
-    }
-
-    /// Counts of regions, holes, vertices, pieces, seams and pinch points.
-    pub fn stats(&self) -> MapStats {
-        self.stats
-    }
-
-    /// The raw occupancy grid for raster maps (`None` for polygon maps).
-    pub fn occupancy(&self) -> Option<&OccupancyGrid> {
-        self.grid.as_ref()
-    }
-
-    /// The map in the JSON format of `imoabc map --json` (world coordinates).
-    pub fn to_json(&self) -> MapJson {
-        MapJson {
-            width: self.width_cells,
-            height: self.height_cells,
-            resolution: self.resolution,
-            origin: self.origin,
-            obstacles: self.polygons.iter().map(PolygonJson::from).collect(),
-        }
-    }
-
-    /// [`to_json`](Self::to_json) as pretty-printed JSON text.
-    pub fn to_json_string(&self) -> String {
-        serde_json::to_string_pretty(&self.to_json()).unwrap_or_default()
-    }
-
-    /// A one-paragraph description for the CLI: size, resolution, regions, vertices, pieces.
-    pub fn summary(&self) -> String {
-        let s = self.stats;
-        let kind = if self.grid.is_some() {
-            "cells"
-        } else {
-            "units (polygon map)"
-        };
-        format!(
-            "size: {} x {} {kind}, resolution {} ({} x {} world units, origin [{}, {}])\n\
-             regions: {} ({} holes)\nvertices: {}\nconvex pieces: {}\npinch points: {}",
-            self.width_cells,
-            self.height_cells,
-            self.resolution,
-            self.width(),
-            self.height(),
-            self.origin[0],
-            self.origin[1],
-            s.regions,
-            s.holes,
-            s.vertices,
-            s.pieces,
-            s.pinches
-        )
-    }
-}
-
-impl std::fmt::Display for ObstacleMap {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(&self.summary())
-    }
+    pub(crate) clearance_bound: OnceLock<Option<ClearanceBound>>,
+    /// The free regions of a raster map (`endpoints.rs`), made on first use.
+    pub(crate) free_regions: OnceLock<Option<FreeRegions>>,
 }

@@ -1,0 +1,188 @@
+//! Clearance: the distance from a segment or polyline to the nearest obstacle (the map
+//! box's edge is no obstacle here), exact, with bounds from the grid's distance transform
+//! to cut the search short.
+
+use super::ObstacleMap;
+use crate::distance::ClearanceBound;
+use crate::pieces::Pieces;
+use crate::query::{clearance_at_least_with, clearance_with};
+use crate::Point;
+
+/// Where (as fractions of the way from `a` to `b`) an unbounded segment clearance query
+/// looks up the distance-transform bound before its search: the least of them is its
+/// first limit. On the bundled maps, ends and middle made the query 1.0–1.3× faster than
+/// the ends alone; five points were no faster than three.
+const SEGMENT_BOUND_SAMPLES: [f64; 3] = [0.0, 0.5, 1.0];
+/// The distance from a segment (or polyline) to the nearest obstacle, with the two nearest points.
+///
+/// With no obstacles, `distance` is `f64::INFINITY` and both points are the query's first point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Clearance {
+    /// Euclidean distance to the nearest obstacle (0 when touching or inside).
+    pub distance: f64,
+    /// The nearest point on the query segment or polyline.
+    pub on_segment: Point,
+    /// The nearest point on an obstacle.
+    pub on_obstacle: Point,
+}
+
+impl ObstacleMap {
+    /// Distance from the closed segment `ab` to the nearest obstacle (0 when it touches or
+    /// enters one), with the nearest points. `f64::INFINITY` when the map has no obstacles.
+    pub fn segment_clearance(&self, a: Point, b: Point) -> Clearance {
+        self.segment_clearance_below(a, b, f64::MAX)
+            .unwrap_or(Clearance {
+                distance: f64::INFINITY,
+                on_segment: a,
+                on_obstacle: a,
+            })
+    }
+
+    /// The clearance of `ab`, with its nearest points, when it is below `limit`, else `None`
+    /// (the same answer as [`ObstacleMap::segment_clearance`] for segments closer than
+    /// `limit`, faster: pieces farther than `limit` are never visited).
+    pub fn segment_clearance_within(&self, a: Point, b: Point, limit: f64) -> Option<Clearance> {
+        if limit.is_nan() || limit <= 0.0 {
+            return None;
+        }
+        let limit2 = if limit.is_finite() {
+            limit * limit
+        } else {
+            f64::MAX
+        };
+        self.segment_clearance_below(a, b, limit2)
+    }
+
+    /// The distance from `ab` to the nearest obstacle when it is below `limit`, else `None`
+    /// (faster than [`ObstacleMap::segment_clearance`] when a bound is known: pieces
+    /// farther than `limit` are never visited). For the minimum over a polyline, pass the
+    /// best distance found so far.
+    pub fn segment_distance_below(&self, a: Point, b: Point, limit: f64) -> Option<f64> {
+        self.segment_clearance_within(a, b, limit)
+            .map(|c| c.distance)
+    }
+
+    /// Whether the segment's clearance is at least `c` (faster than computing it: stops at
+    /// the first piece closer than `c`).
+    pub fn segment_clearance_at_least(&self, a: Point, b: Point, c: f64) -> bool {
+        if c <= 0.0 || c.is_nan() {
+            return true;
+        }
+        // The segment is no farther from the obstacles than either end (the bound raised a
+        // little against rounding, so that it never falls below the exact clearance).
+        if let Some(bound) = self.clearance_bound() {
+            if bound.at(a).min(bound.at(b)) * (1.0 + 1e-9) + 1e-12 < c {
+                return false;
+            }
+        }
+        let d = b - a;
+        let c2 = c * c;
+        match &self.pieces {
+            Pieces::Rects(r) => clearance_at_least_with(&self.piece_bvh, r.as_slice(), a, d, c2),
+            Pieces::Convex(cv) => clearance_at_least_with(&self.piece_bvh, cv.as_slice(), a, d, c2),
+        }
+    }
+
+    /// The minimum clearance over the polyline's segments (a single point: its own clearance;
+    /// empty: infinite).
+    pub fn polyline_clearance(&self, points: &[Point]) -> Clearance {
+        let Some(&first) = points.first() else {
+            return Clearance {
+                distance: f64::INFINITY,
+                on_segment: Point::origin(),
+                on_obstacle: Point::origin(),
+            };
+        };
+        if points.len() == 1 {
+            return self.segment_clearance(first, first);
+        }
+        let mut best = Clearance {
+            distance: f64::INFINITY,
+            on_segment: first,
+            on_obstacle: first,
+        };
+        let mut limit2 = f64::MAX;
+        for w in points.windows(2) {
+            if let Some(c) = self.segment_clearance_below(w[0], w[1], limit2) {
+                if c.distance < best.distance {
+                    limit2 = c.distance * c.distance;
+                    best = c;
+                }
+                if best.distance == 0.0 {
+                    break;
+                }
+            }
+        }
+        best
+    }
+
+    /// An upper bound of the clearance of `p` (its distance to the nearest obstacle), from
+    /// the occupancy grid's distance transform ([`distance::ClearanceBound`], made on the
+    /// first call): at most about two cells above the exact clearance inside the map box,
+    /// valid everywhere. `f64::INFINITY` for polygon maps and maps without obstacles.
+    ///
+    /// [`distance::ClearanceBound`]: crate::distance::ClearanceBound
+    pub fn clearance_upper_bound(&self, p: Point) -> f64 {
+        self.clearance_bound()
+            .map_or(f64::INFINITY, |bound| bound.at(p))
+    }
+
+    fn clearance_bound(&self) -> Option<&ClearanceBound> {
+        self.clearance_bound
+            .get_or_init(|| {
+                let g = self.grid.as_ref()?;
+                ClearanceBound::new(g, self.bounds.min)
+            })
+            .as_ref()
+    }
+
+    /// The clearance of `ab` if it is below `limit` (squared internally), else `None`.
+    ///
+    /// Unbounded on a raster map (`limit2` = `f64::MAX`), the search first looks only
+    /// below the least clearance bound of a few of the segment's points
+    /// ([`SEGMENT_BOUND_SAMPLES`]; a little raised against rounding): the segment is no
+    /// farther from the obstacles than any of its points, so the nearest piece
+    /// lies within it, and the pieces farther away are never visited. (A caller with a
+    /// finite limit usually has a tighter one already: the best over a route so far.)
+    fn segment_clearance_below(&self, a: Point, b: Point, limit2: f64) -> Option<Clearance> {
+        if limit2 == f64::MAX {
+            self.segment_clearance_bounded(a, b)
+        } else {
+            self.segment_clearance_search(a, b, limit2)
+        }
+    }
+
+    /// [`segment_clearance_below`](Self::segment_clearance_below) without a limit.
+    fn segment_clearance_bounded(&self, a: Point, b: Point) -> Option<Clearance> {
+        let limit2 = f64::MAX;
+        if let Some(bound) = self.clearance_bound() {
+            let u = SEGMENT_BOUND_SAMPLES
+                .iter()
+                .map(|&t| bound.at(a + (b - a) * t))
+                .fold(f64::INFINITY, f64::min)
+                * (1.0 + 1e-9)
+                + 1e-12;
+            let u2 = u * u;
+            if u2 < limit2 {
+                if let Some(found) = self.segment_clearance_search(a, b, u2) {
+                    return Some(found);
+                }
+            }
+        }
+        self.segment_clearance_search(a, b, limit2)
+    }
+
+    /// The nearest piece of the obstacles to `ab` closer than `limit2` (squared).
+    fn segment_clearance_search(&self, a: Point, b: Point, limit2: f64) -> Option<Clearance> {
+        let d = b - a;
+        let found = match &self.pieces {
+            Pieces::Rects(r) => clearance_with(&self.piece_bvh, r.as_slice(), a, d, limit2),
+            Pieces::Convex(c) => clearance_with(&self.piece_bvh, c.as_slice(), a, d, limit2),
+        };
+        found.map(|(d2, ps, po)| Clearance {
+            distance: d2.sqrt(),
+            on_segment: ps,
+            on_obstacle: po,
+        })
+    }
+}
