@@ -200,7 +200,8 @@ pub(crate) fn dedup_ring(r: &[Point]) -> Vec<Point> {
     out
 }
 
-fn cross(o: Point, a: Point, b: Point) -> f64 {
+/// The cross product `(a − o) × (b − o)`: positive when `o, a, b` turn counter-clockwise.
+pub(crate) fn cross(o: Point, a: Point, b: Point) -> f64 {
     (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x)
 }
 
