@@ -242,6 +242,16 @@ impl<'p, P: Problem + ?Sized> Context<'p, P> {
         let x = crate::algorithms::operators::random_point(&self.bounds, &mut self.rng);
         Solution::unevaluated(x, self.problem.n_objectives())
     }
+
+    /// `n` [`random_solution`](Self::random_solution)s, evaluated: an initial colony,
+    /// swarm or population. Fewer than `n` when the budget runs out first (only the
+    /// evaluated ones are kept).
+    pub fn random_evaluated(&mut self, n: usize) -> Result<Vec<Solution>> {
+        let mut batch: Vec<Solution> = (0..n).map(|_| self.random_solution()).collect();
+        let evaluated = self.evaluate(&mut batch)?;
+        batch.truncate(evaluated);
+        Ok(batch)
+    }
 }
 
 /// What one cycle of an optimizer does; the loop around it is [`optimize`]'s.

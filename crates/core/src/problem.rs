@@ -85,24 +85,32 @@ pub fn validated_bounds<P: Problem + ?Sized>(problem: &P) -> Result<Vec<(f64, f6
     Ok(bounds)
 }
 
-impl<P: Problem + ?Sized> Problem for &P {
-    fn dimension(&self) -> usize {
-        (**self).dimension()
-    }
-    fn n_objectives(&self) -> usize {
-        (**self).n_objectives()
-    }
-    fn bounds(&self) -> Vec<(f64, f64)> {
-        (**self).bounds()
-    }
-    fn evaluate(&self, x: &[f64], objectives: &mut [f64]) -> f64 {
-        (**self).evaluate(x, objectives)
-    }
-    fn evaluate_batch(
-        &self,
-        batch: &mut [Solution],
-        parallel: bool,
-    ) -> std::result::Result<(), ProblemError> {
-        (**self).evaluate_batch(batch, parallel)
-    }
+/// Implements [`Problem`] for pointers to a problem (`&P`, `Box<P>`) by calling the
+/// pointee's methods; `initial_solutions` keeps its default.
+macro_rules! forward_problem {
+    ($($pointer:ty),+) => {$(
+        impl<P: Problem + ?Sized> Problem for $pointer {
+            fn dimension(&self) -> usize {
+                (**self).dimension()
+            }
+            fn n_objectives(&self) -> usize {
+                (**self).n_objectives()
+            }
+            fn bounds(&self) -> Vec<(f64, f64)> {
+                (**self).bounds()
+            }
+            fn evaluate(&self, x: &[f64], objectives: &mut [f64]) -> f64 {
+                (**self).evaluate(x, objectives)
+            }
+            fn evaluate_batch(
+                &self,
+                batch: &mut [Solution],
+                parallel: bool,
+            ) -> std::result::Result<(), ProblemError> {
+                (**self).evaluate_batch(batch, parallel)
+            }
+        }
+    )+};
 }
+
+forward_problem!(&P, Box<P>);

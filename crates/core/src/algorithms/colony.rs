@@ -41,9 +41,7 @@ pub struct FoodSources {
 impl FoodSources {
     /// `n` random food sources (paper eq. 1), evaluated.
     pub fn random<P: Problem + ?Sized>(n: usize, ctx: &mut Context<'_, P>) -> Result<Self> {
-        let mut sources: Vec<Solution> = (0..n).map(|_| ctx.random_solution()).collect();
-        let evaluated = ctx.evaluate(&mut sources)?;
-        sources.truncate(evaluated);
+        let sources = ctx.random_evaluated(n)?;
         let trials = vec![0; sources.len()];
         Ok(Self { sources, trials })
     }

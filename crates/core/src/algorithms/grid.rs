@@ -13,9 +13,10 @@
 //! members are deleted one at a time by a roulette with weights `exp(gamma · count)`
 //! (crowded cells first).
 
+use super::checks::check_non_negative;
 use crate::driver::{Context, Rng};
 use crate::error::{Error, Result};
-use crate::pareto::dominance::{constrained_dominance, Dominance};
+use crate::pareto::dominance::{constrained_dominance, may_join, Dominance};
 use crate::problem::Problem;
 use crate::solution::Solution;
 use rand::RngExt;
@@ -66,17 +67,9 @@ impl GridArchiveConfig {
                 "grid divisions must be positive".into(),
             ));
         }
-        for (name, v) in [
-            ("grid inflation alpha", self.inflation),
-            ("leader selection pressure beta", self.leader_pressure),
-            ("deletion selection pressure gamma", self.deletion_pressure),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(Error::InvalidConfig(format!(
-                    "{name} must be finite and >= 0, got {v}"
-                )));
-            }
-        }
+        check_non_negative("grid inflation alpha", self.inflation)?;
+        check_non_negative("leader selection pressure beta", self.leader_pressure)?;
+        check_non_negative("deletion selection pressure gamma", self.deletion_pressure)?;
         Ok(())
     }
 }
@@ -149,17 +142,8 @@ impl GridArchive {
     }
 
     fn offer(&mut self, candidate: &Solution) -> bool {
-        for m in &self.members {
-            match constrained_dominance(m, candidate) {
-                Dominance::First => return false,
-                Dominance::Neither
-                    if m.violation == candidate.violation
-                        && m.objectives == candidate.objectives =>
-                {
-                    return false
-                }
-                _ => {}
-            }
+        if !may_join(&self.members, candidate) {
+            return false;
         }
         self.members
             .retain(|m| constrained_dominance(candidate, m) != Dominance::First);

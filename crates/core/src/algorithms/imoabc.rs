@@ -7,14 +7,10 @@
 
 use super::colony::IncomparableRule;
 use super::mo_colony::{
-    self, ColonySettings, ColonyState, EmployedMove, GlobalForm, GuideSelection, OnlookerBase,
+    self, ColonySettings, EmployedMove, GlobalForm, GuideSelection, OnlookerBase,
     OnlookerNeighbour, OnlookerSelection, RateSchedule,
 };
-use crate::driver::{Algorithm, Context};
-use crate::error::Result;
 use crate::pareto::archive::{ArchiveConfig, Truncation};
-use crate::problem::Problem;
-use crate::solution::Solution;
 use serde::{Deserialize, Serialize};
 
 /// Configuration of [`Imoabc`]. `Default` is the **anytime** reading
@@ -335,34 +331,4 @@ impl Imoabc {
     }
 }
 
-impl Algorithm for Imoabc {
-    type State = ColonyState;
-
-    fn name(&self) -> &'static str {
-        "imoabc"
-    }
-
-    fn population(&self) -> usize {
-        self.config.colony
-    }
-
-    fn validate(&self) -> Result<()> {
-        self.settings().validate()
-    }
-
-    fn initialize<P: Problem + ?Sized>(&self, ctx: &mut Context<'_, P>) -> Result<ColonyState> {
-        mo_colony::initialize(&self.settings(), ctx)
-    }
-
-    fn cycle<P: Problem + ?Sized>(
-        &self,
-        state: &mut ColonyState,
-        ctx: &mut Context<'_, P>,
-    ) -> Result<()> {
-        mo_colony::cycle(&self.settings(), state, ctx)
-    }
-
-    fn front<'s>(&self, state: &'s ColonyState) -> &'s [Solution] {
-        state.archive().members()
-    }
-}
+mo_colony::colony_algorithm!(Imoabc, "imoabc");

@@ -291,6 +291,49 @@ impl ColonyState {
     }
 }
 
+/// Implements [`Algorithm`](crate::Algorithm) for a bee colony run by this module: `$ty`
+/// has a `config.colony` (the number of food sources) and a `settings()` that gives its
+/// [`ColonySettings`]; a run is [`initialize`] then [`cycle`]s, its front the archive.
+macro_rules! colony_algorithm {
+    ($ty:ty, $name:literal) => {
+        impl $crate::driver::Algorithm for $ty {
+            type State = $crate::algorithms::mo_colony::ColonyState;
+
+            fn name(&self) -> &'static str {
+                $name
+            }
+
+            fn population(&self) -> usize {
+                self.config.colony
+            }
+
+            fn validate(&self) -> $crate::error::Result<()> {
+                self.settings().validate()
+            }
+
+            fn initialize<P: $crate::problem::Problem + ?Sized>(
+                &self,
+                ctx: &mut $crate::driver::Context<'_, P>,
+            ) -> $crate::error::Result<Self::State> {
+                $crate::algorithms::mo_colony::initialize(&self.settings(), ctx)
+            }
+
+            fn cycle<P: $crate::problem::Problem + ?Sized>(
+                &self,
+                state: &mut Self::State,
+                ctx: &mut $crate::driver::Context<'_, P>,
+            ) -> $crate::error::Result<()> {
+                $crate::algorithms::mo_colony::cycle(&self.settings(), state, ctx)
+            }
+
+            fn front<'s>(&self, state: &'s Self::State) -> &'s [$crate::solution::Solution] {
+                state.archive().members()
+            }
+        }
+    };
+}
+pub(crate) use colony_algorithm;
+
 /// Creates the colony (eq. 1), evaluates it and fills the archive (steps 1–2).
 pub fn initialize<P: Problem + ?Sized>(
     s: &ColonySettings,

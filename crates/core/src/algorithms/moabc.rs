@@ -4,14 +4,10 @@
 
 use super::colony::IncomparableRule;
 use super::mo_colony::{
-    self, ColonySettings, ColonyState, EmployedMove, GuideSelection, OnlookerBase,
-    OnlookerNeighbour, OnlookerSelection,
+    self, ColonySettings, EmployedMove, GuideSelection, OnlookerBase, OnlookerNeighbour,
+    OnlookerSelection,
 };
-use crate::driver::{Algorithm, Context};
-use crate::error::Result;
 use crate::pareto::archive::ArchiveConfig;
-use crate::problem::Problem;
-use crate::solution::Solution;
 use serde::{Deserialize, Serialize};
 
 /// Configuration of [`Moabc`]. `Default` is the paper's (colony 100, limit 100; Table 1)
@@ -77,34 +73,4 @@ impl Moabc {
     }
 }
 
-impl Algorithm for Moabc {
-    type State = ColonyState;
-
-    fn name(&self) -> &'static str {
-        "moabc"
-    }
-
-    fn population(&self) -> usize {
-        self.config.colony
-    }
-
-    fn validate(&self) -> Result<()> {
-        self.settings().validate()
-    }
-
-    fn initialize<P: Problem + ?Sized>(&self, ctx: &mut Context<'_, P>) -> Result<ColonyState> {
-        mo_colony::initialize(&self.settings(), ctx)
-    }
-
-    fn cycle<P: Problem + ?Sized>(
-        &self,
-        state: &mut ColonyState,
-        ctx: &mut Context<'_, P>,
-    ) -> Result<()> {
-        mo_colony::cycle(&self.settings(), state, ctx)
-    }
-
-    fn front<'s>(&self, state: &'s ColonyState) -> &'s [Solution] {
-        state.archive().members()
-    }
-}
+mo_colony::colony_algorithm!(Moabc, "moabc");

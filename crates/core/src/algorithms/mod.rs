@@ -1,6 +1,7 @@
 //! The optimizers: the bee colonies of the paper and the comparison algorithms.
 
 pub mod abc;
+mod checks;
 pub mod colony;
 pub mod grid;
 pub mod imoabc;

@@ -22,7 +22,7 @@
 //! vanished after ~50 cycles, after which only the mutation explores: MOFA then stalls
 //! early (on ZDT1 a slower damping such as 0.995 converges much further).
 
-use super::nsga2::check_probability;
+use super::checks::{check_non_negative, check_probability};
 use crate::driver::{Algorithm, Context};
 use crate::error::{Error, Result};
 use crate::pareto::archive::{Archive, ArchiveConfig};
@@ -74,17 +74,9 @@ impl MofaConfig {
             return Err(Error::InvalidConfig("MOFA swarm must be positive".into()));
         }
         ArchiveConfig::with_capacity(self.archive_capacity).validate()?;
-        for (name, v) in [
-            ("gamma", self.gamma),
-            ("beta0", self.beta0),
-            ("alpha", self.alpha),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(Error::InvalidConfig(format!(
-                    "MOFA {name} must be finite and >= 0, got {v}"
-                )));
-            }
-        }
+        check_non_negative("MOFA gamma", self.gamma)?;
+        check_non_negative("MOFA beta0", self.beta0)?;
+        check_non_negative("MOFA alpha", self.alpha)?;
         check_probability("MOFA alpha_damp", self.alpha_damp)?;
         check_probability("MOFA mutation rate mu", self.mutation_rate)
     }
@@ -140,11 +132,7 @@ impl Algorithm for Mofa {
     }
 
     fn initialize<P: Problem + ?Sized>(&self, ctx: &mut Context<'_, P>) -> Result<MofaState> {
-        let mut fireflies: Vec<Solution> = (0..self.config.swarm)
-            .map(|_| ctx.random_solution())
-            .collect();
-        let n = ctx.evaluate(&mut fireflies)?;
-        fireflies.truncate(n);
+        let fireflies = ctx.random_evaluated(self.config.swarm)?;
         let mut archive = Archive::new(ArchiveConfig::with_capacity(self.config.archive_capacity));
         archive.update(fireflies.iter());
         Ok(MofaState {

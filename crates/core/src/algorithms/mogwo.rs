@@ -118,11 +118,7 @@ impl Algorithm for Mogwo {
         if run_progress(0, self.config.max_cycles_hint, ctx).is_none() {
             return Err(no_horizon("MOGWO"));
         }
-        let mut wolves: Vec<Solution> = (0..self.config.pack)
-            .map(|_| ctx.random_solution())
-            .collect();
-        let n = ctx.evaluate(&mut wolves)?;
-        wolves.truncate(n);
+        let wolves = ctx.random_evaluated(self.config.pack)?;
         let mut archive = GridArchive::new(self.config.archive);
         archive.update(wolves.iter(), &mut ctx.rng);
         Ok(MogwoState {

@@ -18,8 +18,8 @@
 //! Then the particles are offered to the repository and `w` is damped. Dominance is
 //! Deb's constrained dominance throughout.
 
+use super::checks::{check_non_negative, check_probability};
 use super::grid::{no_horizon, run_progress, GridArchive, GridArchiveConfig};
-use super::nsga2::check_probability;
 use crate::driver::{Algorithm, Context};
 use crate::error::{Error, Result};
 use crate::pareto::dominance::{constrained_dominance, Dominance};
@@ -75,17 +75,9 @@ impl MopsoConfig {
             return Err(Error::InvalidConfig("MOPSO swarm must be positive".into()));
         }
         self.archive.validate()?;
-        for (name, v) in [
-            ("inertia w", self.inertia),
-            ("c1", self.c1),
-            ("c2", self.c2),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(Error::InvalidConfig(format!(
-                    "MOPSO {name} must be finite and >= 0, got {v}"
-                )));
-            }
-        }
+        check_non_negative("MOPSO inertia w", self.inertia)?;
+        check_non_negative("MOPSO c1", self.c1)?;
+        check_non_negative("MOPSO c2", self.c2)?;
         check_probability("MOPSO inertia damping", self.inertia_damping)?;
         if !(self.mutation_rate > 0.0 && self.mutation_rate <= 1.0) {
             return Err(Error::InvalidConfig(format!(
@@ -172,11 +164,8 @@ impl Algorithm for Mopso {
         if run_progress(0, self.config.max_cycles_hint, ctx).is_none() {
             return Err(no_horizon("MOPSO"));
         }
-        let mut particles: Vec<Solution> = (0..self.config.swarm)
-            .map(|_| ctx.random_solution())
-            .collect();
-        let n = ctx.evaluate(&mut particles)?;
-        particles.truncate(n);
+        let particles = ctx.random_evaluated(self.config.swarm)?;
+        let n = particles.len();
         let mut repository = GridArchive::new(self.config.archive);
         repository.update(particles.iter(), &mut ctx.rng);
         Ok(MopsoState {

@@ -5,6 +5,7 @@
 //!
 //! The operators follow Deb's reference C implementation (`realcross`, `realmut`).
 
+use super::checks::{check_non_negative, check_probability};
 use crate::driver::{Algorithm, Context, Rng};
 use crate::error::{Error, Result};
 use crate::pareto::{crowding_distance, fast_non_dominated_sort};
@@ -55,28 +56,9 @@ impl Nsga2Config {
         if let Some(p) = self.mutation_probability {
             check_probability("NSGA-II mutation probability", p)?;
         }
-        for (name, v) in [
-            ("SBX eta_c", self.crossover_eta),
-            ("mutation eta_m", self.mutation_eta),
-        ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(Error::InvalidConfig(format!(
-                    "NSGA-II {name} must be finite and >= 0, got {v}"
-                )));
-            }
-        }
+        check_non_negative("NSGA-II SBX eta_c", self.crossover_eta)?;
+        check_non_negative("NSGA-II mutation eta_m", self.mutation_eta)?;
         Ok(())
-    }
-}
-
-/// `Ok` when `p` is in `[0, 1]` (NaN is not), an `InvalidConfig` naming `name` otherwise.
-pub(crate) fn check_probability(name: &str, p: f64) -> Result<()> {
-    if (0.0..=1.0).contains(&p) {
-        Ok(())
-    } else {
-        Err(Error::InvalidConfig(format!(
-            "{name} must be in [0, 1], got {p}"
-        )))
     }
 }
 
@@ -196,11 +178,8 @@ impl Algorithm for Nsga2 {
     }
 
     fn initialize<P: Problem + ?Sized>(&self, ctx: &mut Context<'_, P>) -> Result<Nsga2State> {
-        let mut population: Vec<Solution> = (0..self.config.population)
-            .map(|_| ctx.random_solution())
-            .collect();
-        let n = ctx.evaluate(&mut population)?;
-        population.truncate(n);
+        let population = ctx.random_evaluated(self.config.population)?;
+        let n = population.len();
         Ok(Nsga2State::survive(population, n))
     }
 

@@ -15,7 +15,7 @@
 
 use super::contribution::truncate_by_hypervolume;
 use super::crowding::crowding_distance;
-use super::dominance::{constrained_dominance, Dominance};
+use super::dominance::{constrained_dominance, may_join, Dominance};
 use crate::error::{Error, Result};
 use crate::solution::Solution;
 use serde::{Deserialize, Serialize};
@@ -162,17 +162,8 @@ impl Archive {
 
     /// The general O(n) offer (any number of objectives, constraints).
     fn offer_general(&mut self, candidate: &Solution) -> bool {
-        for m in &self.members {
-            match constrained_dominance(m, candidate) {
-                Dominance::First => return false,
-                Dominance::Neither
-                    if m.violation == candidate.violation
-                        && m.objectives == candidate.objectives =>
-                {
-                    return false
-                }
-                _ => {}
-            }
+        if !may_join(&self.members, candidate) {
+            return false;
         }
         self.members
             .retain(|m| constrained_dominance(candidate, m) != Dominance::First);

@@ -74,6 +74,21 @@ pub fn constrained_dominates(a: &Solution, b: &Solution) -> bool {
     constrained_dominance(a, b) == Dominance::First
 }
 
+/// Whether `candidate` may join `members`, a set of mutually non-dominated solutions
+/// under [`constrained_dominance`]: no member dominates it, and none has the same
+/// objective vector and violation.
+pub(crate) fn may_join(members: &[Solution], candidate: &Solution) -> bool {
+    members
+        .iter()
+        .all(|m| match constrained_dominance(m, candidate) {
+            Dominance::First => false,
+            Dominance::Neither => {
+                !(m.violation == candidate.violation && m.objectives == candidate.objectives)
+            }
+            Dominance::Second => true,
+        })
+}
+
 /// For every member of `set`, how many members of `set` it constrained-dominates
 /// (`dom(i)` of paper eq. 3), written to `counts`.
 ///

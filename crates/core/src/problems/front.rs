@@ -24,6 +24,21 @@ pub enum Piece {
     },
 }
 
+/// The front curve `f2 = 1 − √f1`, parametrised by `t = √f1` (smooth at `f1 = 0`).
+pub(crate) fn sqrt_curve(t: f64) -> [f64; 2] {
+    [t * t, 1.0 - t]
+}
+
+/// The front curve `f2 = 1 − f1²`, parametrised by `t = f1`.
+pub(crate) fn square_curve(t: f64) -> [f64; 2] {
+    [t, 1.0 - t * t]
+}
+
+/// The front line `f2 = 1 − f1`, parametrised by `t = f1`.
+pub(crate) fn line_curve(t: f64) -> [f64; 2] {
+    [t, 1.0 - t]
+}
+
 /// Resolution of the arc-length tables (polyline segments per curve piece).
 const ARC_TABLE: usize = 4096;
 

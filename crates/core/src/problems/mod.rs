@@ -26,9 +26,8 @@ pub use single::{Rastrigin, Rosenbrock, Sphere};
 pub use uf::Uf;
 pub use zdt::Zdt;
 
-use crate::error::{Error, ProblemError, Result};
+use crate::error::{Error, Result};
 use crate::problem::Problem;
-use crate::solution::Solution;
 
 /// The number of front points used by [`TestProblem::reference_front`].
 pub const DEFAULT_FRONT_POINTS: usize = 1000;
@@ -62,51 +61,25 @@ pub(crate) fn invalid_call(objectives: &mut [f64]) -> f64 {
     f64::INFINITY
 }
 
-impl Problem for Box<dyn TestProblem> {
-    fn dimension(&self) -> usize {
-        (**self).dimension()
-    }
-    fn n_objectives(&self) -> usize {
-        (**self).n_objectives()
-    }
-    fn bounds(&self) -> Vec<(f64, f64)> {
-        (**self).bounds()
-    }
-    fn evaluate(&self, x: &[f64], objectives: &mut [f64]) -> f64 {
-        (**self).evaluate(x, objectives)
-    }
-    fn evaluate_batch(
-        &self,
-        batch: &mut [Solution],
-        parallel: bool,
-    ) -> std::result::Result<(), ProblemError> {
-        (**self).evaluate_batch(batch, parallel)
-    }
+/// Implements [`TestProblem`] for pointers to a test problem (`&T`, `Box<T>`) by calling
+/// the pointee's methods.
+macro_rules! forward_test_problem {
+    ($($pointer:ty),+) => {$(
+        impl<T: TestProblem + ?Sized> TestProblem for $pointer {
+            fn name(&self) -> String {
+                (**self).name()
+            }
+            fn pareto_front(&self, n: usize) -> Vec<Vec<f64>> {
+                (**self).pareto_front(n)
+            }
+            fn reference_front(&self) -> Vec<Vec<f64>> {
+                (**self).reference_front()
+            }
+        }
+    )+};
 }
 
-impl TestProblem for Box<dyn TestProblem> {
-    fn name(&self) -> String {
-        (**self).name()
-    }
-    fn pareto_front(&self, n: usize) -> Vec<Vec<f64>> {
-        (**self).pareto_front(n)
-    }
-    fn reference_front(&self) -> Vec<Vec<f64>> {
-        (**self).reference_front()
-    }
-}
-
-impl<T: TestProblem + ?Sized> TestProblem for &T {
-    fn name(&self) -> String {
-        (**self).name()
-    }
-    fn pareto_front(&self, n: usize) -> Vec<Vec<f64>> {
-        (**self).pareto_front(n)
-    }
-    fn reference_front(&self) -> Vec<Vec<f64>> {
-        (**self).reference_front()
-    }
-}
+forward_test_problem!(&T, Box<T>);
 
 /// The test problem called `name` (case-insensitive, surrounding spaces ignored) with its
 /// standard dimension: `"uf1"`…`"uf10"` (30 variables, CEC 2009), `"zdt1"`, `"zdt2"`,
@@ -155,6 +128,7 @@ pub fn by_name(name: &str) -> Result<Box<dyn TestProblem>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::solution::Solution;
 
     #[test]
     fn by_name_round_trips() {

@@ -7,7 +7,9 @@
 //! which matches the report (jMetalPy's UF2 and UF3 are known to differ from it); the
 //! values agree with pygmo's to about `1e-15` relative.
 
-use super::front::{sample_pieces_2d, simplex_lattice, sphere_octant, Piece};
+use super::front::{
+    line_curve, sample_pieces_2d, simplex_lattice, sphere_octant, sqrt_curve, square_curve, Piece,
+};
 use super::{invalid_call, TestProblem};
 use crate::error::{Error, Result};
 use crate::problem::Problem;
@@ -239,21 +241,6 @@ impl Problem for Uf {
         }
         0.0
     }
-}
-
-fn sqrt_curve(t: f64) -> [f64; 2] {
-    // f2 = 1 - sqrt(f1), parametrised by t = sqrt(f1) (smooth at f1 = 0).
-    [t * t, 1.0 - t]
-}
-
-fn square_curve(t: f64) -> [f64; 2] {
-    // f2 = 1 - f1².
-    [t, 1.0 - t * t]
-}
-
-fn line_curve(t: f64) -> [f64; 2] {
-    // f2 = 1 - f1.
-    [t, 1.0 - t]
 }
 
 /// UF9's front: the plane `f1 + f2 + f3 = 1` where `f1 <= (1 - f3)/4` or

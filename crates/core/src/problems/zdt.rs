@@ -4,7 +4,7 @@
 //! algorithms: empirical results", Evolutionary Computation 8(2), 173–195, 2000.
 //! (ZDT5 is binary-coded and not provided.)
 
-use super::front::{sample_pieces_2d, Piece};
+use super::front::{sample_pieces_2d, sqrt_curve, square_curve, Piece};
 use super::{invalid_call, TestProblem};
 use crate::error::{Error, Result};
 use crate::problem::Problem;
@@ -140,15 +140,6 @@ impl Problem for Zdt {
         objectives[1] = g * h;
         0.0
     }
-}
-
-fn sqrt_curve(t: f64) -> [f64; 2] {
-    // f2 = 1 - sqrt(f1), parametrised by t = sqrt(f1).
-    [t * t, 1.0 - t]
-}
-
-fn square_curve(t: f64) -> [f64; 2] {
-    [t, 1.0 - t * t]
 }
 
 fn zdt3_curve(t: f64) -> [f64; 2] {
