@@ -13,18 +13,9 @@ use imoabc_core::pareto::sorting::fast_non_dominated_sort;
 use imoabc_core::problems::Uf;
 use imoabc_core::{optimize, Problem, RunOptions, Solution, Termination};
 
-/// SplitMix64, for fixed inputs.
-struct Rng(u64);
-
-impl Rng {
-    fn unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+#[path = "../crates/geometry/examples/support/mod.rs"]
+mod support;
+use support::Rng;
 
 /// `n` evaluated UF1 solutions near the Pareto set (x_j = sin(6π x1 + jπ/n) + noise).
 fn uf1_set(n: usize, seed: u64) -> Vec<Solution> {

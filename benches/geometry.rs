@@ -2,8 +2,8 @@
 //! maps (and the brute-force pixel reference, for the ratio), and polygonization time (up to
 //! 2048 x 2048 cells, and the Moving AI Boston and made-up office maps).
 //!
-//! The `clearance_vs_naive/naive_compound` rows are the baseline of issue 11: the obvious
-//! parry2d construction (one `Compound` of the row-merged obstacle rectangles, queried with
+//! The `clearance_vs_naive/naive_compound` rows are the baseline: the obvious parry2d
+//! construction (one `Compound` of the row-merged obstacle rectangles, queried with
 //! `parry2d::query::distance` against a `Segment`), on the same segments in the same run,
 //! so the ratio to `bvh` (our query) is measured side by side.
 //!
@@ -19,18 +19,9 @@ use imoabc_geometry::parry2d_f64;
 use imoabc_geometry::raster_reference::PixelReference;
 use imoabc_geometry::{ObstacleMap, Point};
 
-/// SplitMix64, for a fixed set of segments.
-struct Rng(u64);
-
-impl Rng {
-    fn unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+#[path = "../crates/geometry/examples/support/mod.rs"]
+mod support;
+use support::{big_mask, Rng};
 
 /// Planner-like segments: a uniform start in the map, a direction and a length up to 30.
 fn segments(n: usize, seed: u64) -> Vec<(Point, Point)> {
@@ -241,40 +232,6 @@ fn queries(c: &mut Criterion) {
     g.finish();
 }
 
-/// A deterministic `n × n` mask of random discs and rotated rectangles (about 25 % cover).
-fn big_mask(n: usize) -> Vec<bool> {
-    let mut rng = Rng(42);
-    let shapes: Vec<(f64, f64, f64, f64, f64)> = (0..(n * n) / 2500)
-        .map(|_| {
-            let s = n as f64;
-            (
-                s * rng.unit(),
-                s * rng.unit(),
-                s * (0.005 + 0.02 * rng.unit()),
-                s * (0.005 + 0.02 * rng.unit()),
-                rng.unit() * 3.0,
-            )
-        })
-        .collect();
-    let mut mask = vec![false; n * n];
-    for &(cx, cy, w, h, ang) in &shapes {
-        let (sn, cs) = ang.sin_cos();
-        let r = w.max(h) * 1.5;
-        let (x0, x1) = ((cx - r).max(0.0) as usize, ((cx + r) as usize).min(n - 1));
-        let (y0, y1) = ((cy - r).max(0.0) as usize, ((cy + r) as usize).min(n - 1));
-        for y in y0..=y1 {
-            for x in x0..=x1 {
-                let (dx, dy) = (x as f64 + 0.5 - cx, y as f64 + 0.5 - cy);
-                let (u, v) = (dx * cs + dy * sn, -dx * sn + dy * cs);
-                if (u.abs() <= w && v.abs() <= h) || (ang > 2.0 && u * u + v * v <= w * w) {
-                    mask[y * n + x] = true;
-                }
-            }
-        }
-    }
-    mask
-}
-
 fn polygonize(c: &mut Criterion) {
     let mut g = c.benchmark_group("polygonize");
     g.sample_size(10);
@@ -284,7 +241,7 @@ fn polygonize(c: &mut Criterion) {
     g.bench_function("map4_100x100", |b| {
         b.iter(|| ObstacleMap::from_mask(100, 100, black_box(&m4), 1.0, [0.0, 0.0]).expect("map"))
     });
-    let big = big_mask(1000);
+    let big = big_mask(1000, 1000.0);
     let stats = ObstacleMap::from_mask(1000, 1000, &big, 1.0, [0.0, 0.0])
         .expect("map")
         .stats();
@@ -301,7 +258,7 @@ fn polygonize(c: &mut Criterion) {
     // (its cover grows with the size: about 33 % and 80 %), and 20 % independent random cells
     // at 2048, the worst case for outline tracing (300 k regions).
     for n in [1024, 2048] {
-        let mask = big_mask(n);
+        let mask = big_mask(n, n as f64);
         g.bench_function(format!("random_{n}x{n}"), |b| {
             b.iter(|| ObstacleMap::from_mask(n, n, black_box(&mask), 1.0, [0.0, 0.0]).expect("map"))
         });

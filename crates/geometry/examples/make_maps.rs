@@ -13,6 +13,9 @@ use std::path::Path;
 
 use imoabc_geometry::{LoadOptions, ObstacleMap, Point};
 
+mod support;
+use support::neighbours4;
+
 /// A ring of vertices (x, y), y up.
 type Ring = Vec<(f64, f64)>;
 
@@ -199,23 +202,11 @@ fn connected(mask: &[bool], from: (usize, usize), to: (usize, usize)) -> bool {
         if (x, y) == to {
             return true;
         }
-        let mut push = |nx: usize, ny: usize| {
+        for (nx, ny) in neighbours4(x, y, N, N) {
             if !mask[idx(nx, ny)] && !seen[idx(nx, ny)] {
                 seen[idx(nx, ny)] = true;
                 queue.push_back((nx, ny));
             }
-        };
-        if x > 0 {
-            push(x - 1, y);
-        }
-        if x + 1 < N {
-            push(x + 1, y);
-        }
-        if y > 0 {
-            push(x, y - 1);
-        }
-        if y + 1 < N {
-            push(x, y + 1);
         }
     }
     false

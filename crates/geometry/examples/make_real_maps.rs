@@ -31,6 +31,9 @@ use std::path::Path;
 
 use imoabc_geometry::{ObstacleMap, Point};
 
+mod support;
+use support::{neighbours4, HeapEntry, Rng};
+
 /// Grey value of a free cell.
 pub const FREE: u8 = 255;
 /// Grey value of an obstacle cell.
@@ -78,24 +81,6 @@ impl Raster {
             .rev()
             .flat_map(|y| self.v[y * self.w..(y + 1) * self.w].iter().copied())
             .collect()
-    }
-}
-
-/// SplitMix64: a tiny deterministic generator.
-struct Rng(u64);
-
-impl Rng {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `lo..hi` (`hi > lo`).
-    fn range(&mut self, lo: usize, hi: usize) -> usize {
-        lo + (self.next_u64() % (hi - lo) as u64) as usize
     }
 }
 
@@ -257,7 +242,7 @@ fn carve_perfect_maze(
             stack.pop();
             continue;
         }
-        let (a, b) = next[rng.range(0, next.len())];
+        let (a, b) = next[rng.range_usize(0, next.len())];
         seen[b * cols + a] = true;
         // Knock out the wall between (i, j) and (a, b).
         let (x0, y0) = (lo(i.min(a)), lo(j.min(b)));
@@ -343,11 +328,11 @@ fn office_row(
             r.fill(b, y0, b + T, y1, WALL);
         }
         // Door, off-centre: anywhere that keeps 8 cells (0.4 m) from the partitions.
-        let d = rng.range(a + 8, b - 8 - 20);
+        let d = rng.range_usize(a + 8, b - 8 - 20);
         r.fill(d, door_y, d + 20, door_y + T, ROS_FREE);
         // Desk 1.6 m x 0.8 m against the back wall (the side away from the door).
         let back_is_top = door_y < y0;
-        let dx = rng.range(a + 6, b - 6 - 32);
+        let dx = rng.range_usize(a + 6, b - 6 - 32);
         let (dy0, dy1) = if back_is_top {
             (y1 - 10 - 16, y1 - 10)
         } else {
@@ -406,8 +391,8 @@ pub fn office() -> Made {
     // Open-plan area: two rows of desk clusters (3 m x 1.6 m) and a few pillars.
     for row in 0..2 {
         for c in 0..8 {
-            let x = 110 + 135 * c + rng.range(0, 12);
-            let y = 780 + 90 * row + rng.range(0, 8);
+            let x = 110 + 135 * c + rng.range_usize(0, 12);
+            let y = 780 + 90 * row + rng.range_usize(0, 8);
             r.fill(x, y, x + 60, y + 32, WALL);
         }
     }
@@ -445,40 +430,14 @@ pub fn connected(m: &Made, from: (usize, usize), to: (usize, usize)) -> bool {
         if (x, y) == to {
             return true;
         }
-        let mut push = |nx: usize, ny: usize| {
+        for (nx, ny) in neighbours4(x, y, w, h) {
             if !m.blocked(nx, ny) && !seen[ny * w + nx] {
                 seen[ny * w + nx] = true;
                 queue.push_back((nx, ny));
             }
-        };
-        if x > 0 {
-            push(x - 1, y);
-        }
-        if x + 1 < w {
-            push(x + 1, y);
-        }
-        if y > 0 {
-            push(x, y - 1);
-        }
-        if y + 1 < h {
-            push(x, y + 1);
         }
     }
     false
-}
-
-#[derive(PartialEq)]
-struct State(f64, usize);
-impl Eq for State {}
-impl PartialOrd for State {
-    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for State {
-    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-        other.0.total_cmp(&self.0).then(other.1.cmp(&self.1))
-    }
 }
 
 /// Octile grid length (cells; 8-connected, no corner cutting, diagonal √2) between two cells.
@@ -489,8 +448,8 @@ pub fn octile_length(m: &Made, from: (usize, usize), to: (usize, usize)) -> Opti
     let mut dist = vec![f64::INFINITY; (w * h) as usize];
     let (s, t) = (from.1 * w as usize + from.0, to.1 * w as usize + to.0);
     dist[s] = 0.0;
-    let mut heap = BinaryHeap::from([State(0.0, s)]);
-    while let Some(State(d, i)) = heap.pop() {
+    let mut heap = BinaryHeap::from([HeapEntry(0.0, s)]);
+    while let Some(HeapEntry(d, i)) = heap.pop() {
         if i == t {
             return Some(d);
         }
@@ -520,7 +479,7 @@ pub fn octile_length(m: &Made, from: (usize, usize), to: (usize, usize)) -> Opti
             let j = (ny * w + nx) as usize;
             if nd < dist[j] {
                 dist[j] = nd;
-                heap.push(State(nd, j));
+                heap.push(HeapEntry(nd, j));
             }
         }
     }

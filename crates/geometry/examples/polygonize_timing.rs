@@ -14,54 +14,8 @@ use std::time::Instant;
 
 use imoabc_geometry::ObstacleMap;
 
-/// SplitMix64.
-struct Rng(u64);
-
-impl Rng {
-    fn unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
-/// A deterministic `n × n` mask of `n² / 2500` random discs and rotated rectangles, the
-/// generator of `big_mask` in `benches/geometry.rs`, with the shape sizes scaled by `size`
-/// (the bench uses `size = n`; `size = 1000` keeps the cover near 30 % at every `n`).
-fn big_mask(n: usize, size: f64) -> Vec<bool> {
-    let mut rng = Rng(42);
-    let shapes: Vec<(f64, f64, f64, f64, f64)> = (0..(n * n) / 2500)
-        .map(|_| {
-            let s = n as f64;
-            (
-                s * rng.unit(),
-                s * rng.unit(),
-                size * (0.005 + 0.02 * rng.unit()),
-                size * (0.005 + 0.02 * rng.unit()),
-                rng.unit() * 3.0,
-            )
-        })
-        .collect();
-    let mut mask = vec![false; n * n];
-    for &(cx, cy, w, h, ang) in &shapes {
-        let (sn, cs) = ang.sin_cos();
-        let r = w.max(h) * 1.5;
-        let (x0, x1) = ((cx - r).max(0.0) as usize, ((cx + r) as usize).min(n - 1));
-        let (y0, y1) = ((cy - r).max(0.0) as usize, ((cy + r) as usize).min(n - 1));
-        for y in y0..=y1 {
-            for x in x0..=x1 {
-                let (dx, dy) = (x as f64 + 0.5 - cx, y as f64 + 0.5 - cy);
-                let (u, v) = (dx * cs + dy * sn, -dx * sn + dy * cs);
-                if (u.abs() <= w && v.abs() <= h) || (ang > 2.0 && u * u + v * v <= w * w) {
-                    mask[y * n + x] = true;
-                }
-            }
-        }
-    }
-    mask
-}
+mod support;
+use support::{big_mask, Rng};
 
 fn time(name: &str, w: usize, h: usize, mask: &[bool], repeats: usize) {
     if let Some(filter) = std::env::args().nth(2) {

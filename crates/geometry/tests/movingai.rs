@@ -4,11 +4,10 @@
 
 mod common;
 
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::path::{Path, PathBuf};
 
-use common::maps_dir;
+use common::{maps_dir, HeapEntry};
 use imoabc_geometry::movingai::{load_movingai_map, scenario_path_for, MAX_MOVINGAI_CELLS};
 use imoabc_geometry::{load_scenarios, parse_scenarios, MapError, ObstacleMap, Point, Scenario};
 
@@ -154,41 +153,69 @@ fn map_error(text: &str) -> (usize, String) {
     }
 }
 
+/// A bad input: its text, the line the error must name (if checked), and words its
+/// message must hold.
+type ErrorCase = (&'static str, Option<usize>, &'static [&'static str]);
+
+/// Checks each case against `error` (the line and message of the error its text gives).
+fn assert_errors(cases: &[ErrorCase], error: fn(&str) -> (usize, String)) {
+    for &(text, line, words) in cases {
+        let (got, msg) = error(text);
+        if let Some(line) = line {
+            assert_eq!(got, line, "{text:?}");
+        }
+        for word in words {
+            assert!(msg.contains(word), "{msg}");
+        }
+    }
+}
+
 #[test]
 fn bad_maps_are_errors_naming_the_line() {
-    let (line, msg) = map_error("height 3\nwidth 4\nmap\n....\n");
-    assert_eq!(line, 1);
-    assert!(msg.contains("type octile"), "{msg}");
-    let (line, msg) = map_error("type octile\nheight 3\nwidth 4\nmap\n....\n...\n....\n");
-    assert_eq!(line, 6);
-    assert!(msg.contains("3 cells") && msg.contains("width 4"), "{msg}");
-    let (line, msg) = map_error("type octile\nheight 2\nwidth 4\nmap\n.....\n....\n");
-    assert_eq!(line, 5);
-    assert!(msg.contains("5 cells"), "{msg}");
-    let (line, msg) = map_error("type octile\nheight 2\nwidth 4\nmap\n....\n..x.\n");
-    assert_eq!(line, 6);
-    assert!(msg.contains("column 3") && msg.contains("'x'"), "{msg}");
-    let (_, msg) = map_error("type octile\nheight 3\nwidth 4\nmap\n....\n....\n");
-    assert!(msg.contains("too few rows"), "{msg}");
-    let (line, msg) = map_error("type octile\nheight 1\nwidth 2\nmap\n..\n..\n");
-    assert_eq!(line, 6);
-    assert!(msg.contains("after"), "{msg}");
-    let (line, _) = map_error("type octile\nheight 0\nwidth 2\nmap\n");
-    assert_eq!(line, 2);
-    let (line, _) = map_error("type octile\nheight two\nwidth 2\nmap\n..\n..\n");
-    assert_eq!(line, 2);
-    let (line, msg) = map_error("type octile\nwidth 2\nmap\n..\n");
-    assert_eq!(line, 3);
-    assert!(msg.contains("height"), "{msg}");
-    let (line, _) = map_error("type octile\nheight 1\nheight 1\nwidth 1\nmap\n.\n");
-    assert_eq!(line, 3);
-    let (line, msg) = map_error("type hex\nheight 1\nwidth 1\nmap\n.\n");
-    assert_eq!(line, 1);
-    assert!(msg.contains("hex"), "{msg}");
-    let (_, msg) = map_error("");
-    assert!(msg.contains("type octile"), "{msg}");
-    let (_, msg) = map_error("type octile\nheight 2\nwidth 2\n");
-    assert!(msg.contains("ends before"), "{msg}");
+    let cases: &[ErrorCase] = &[
+        ("height 3\nwidth 4\nmap\n....\n", Some(1), &["type octile"]),
+        (
+            "type octile\nheight 3\nwidth 4\nmap\n....\n...\n....\n",
+            Some(6),
+            &["3 cells", "width 4"],
+        ),
+        (
+            "type octile\nheight 2\nwidth 4\nmap\n.....\n....\n",
+            Some(5),
+            &["5 cells"],
+        ),
+        (
+            "type octile\nheight 2\nwidth 4\nmap\n....\n..x.\n",
+            Some(6),
+            &["column 3", "'x'"],
+        ),
+        (
+            "type octile\nheight 3\nwidth 4\nmap\n....\n....\n",
+            None,
+            &["too few rows"],
+        ),
+        (
+            "type octile\nheight 1\nwidth 2\nmap\n..\n..\n",
+            Some(6),
+            &["after"],
+        ),
+        ("type octile\nheight 0\nwidth 2\nmap\n", Some(2), &[]),
+        (
+            "type octile\nheight two\nwidth 2\nmap\n..\n..\n",
+            Some(2),
+            &[],
+        ),
+        ("type octile\nwidth 2\nmap\n..\n", Some(3), &["height"]),
+        (
+            "type octile\nheight 1\nheight 1\nwidth 1\nmap\n.\n",
+            Some(3),
+            &[],
+        ),
+        ("type hex\nheight 1\nwidth 1\nmap\n.\n", Some(1), &["hex"]),
+        ("", None, &["type octile"]),
+        ("type octile\nheight 2\nwidth 2\n", None, &["ends before"]),
+    ];
+    assert_errors(cases, map_error);
     // Non-ASCII and invalid UTF-8 cells are reported, not panicked on.
     let (line, msg) = map_error("type octile\nheight 1\nwidth 2\nmap\n.é\n");
     assert_eq!(line, 5);
@@ -247,46 +274,29 @@ fn scenario_lines_parse_and_bad_ones_are_errors_naming_the_line() {
     assert_eq!(s.len(), 2);
     assert!(parse_scenarios("version 1.0\n").unwrap().is_empty());
 
-    let (line, msg) = scen_error("0 m.map 10 8 1 2 9 7 12.5\n");
-    assert_eq!(line, 1);
-    assert!(msg.contains("version 1"), "{msg}");
-    let (line, _) = scen_error("");
-    assert_eq!(line, 1);
-    let (line, msg) = scen_error("version 1\n0 m.map 10 8 1 2 9 7 1\n0 m.map 10 8 1 2 9\n");
-    assert_eq!(line, 3);
-    assert!(msg.contains("9 fields"), "{msg}");
-    let (line, msg) = scen_error("version 1\n0 m.map 10 8 1 x 9 7 1\n");
-    assert_eq!(line, 2);
-    assert!(msg.contains("start_y"), "{msg}");
-    let (line, msg) = scen_error("version 1\n0 m.map 10 8 1 2 10 7 1\n");
-    assert_eq!(line, 2);
-    assert!(msg.contains("outside"), "{msg}");
-    let (_, msg) = scen_error("version 1\n0 m.map 10 8 1 2 9 7 nan\n");
-    assert!(msg.contains("finite"), "{msg}");
-    let (_, msg) = scen_error("version 1\n0 m.map 10 8 1 2 9 7 -1\n");
-    assert!(msg.contains("finite"), "{msg}");
-    let (_, msg) = scen_error("version 1\n0 m.map 0 8 0 0 0 0 0\n");
-    assert!(msg.contains("no cells"), "{msg}");
-    let (_, msg) = scen_error("version 1\n-1 m.map 10 8 1 2 9 7 1\n");
-    assert!(msg.contains("bucket"), "{msg}");
-    let (_, _) = scen_error("version 2\n");
+    let cases: &[ErrorCase] = &[
+        ("0 m.map 10 8 1 2 9 7 12.5\n", Some(1), &["version 1"]),
+        ("", Some(1), &[]),
+        (
+            "version 1\n0 m.map 10 8 1 2 9 7 1\n0 m.map 10 8 1 2 9\n",
+            Some(3),
+            &["9 fields"],
+        ),
+        ("version 1\n0 m.map 10 8 1 x 9 7 1\n", Some(2), &["start_y"]),
+        (
+            "version 1\n0 m.map 10 8 1 2 10 7 1\n",
+            Some(2),
+            &["outside"],
+        ),
+        ("version 1\n0 m.map 10 8 1 2 9 7 nan\n", None, &["finite"]),
+        ("version 1\n0 m.map 10 8 1 2 9 7 -1\n", None, &["finite"]),
+        ("version 1\n0 m.map 0 8 0 0 0 0 0\n", None, &["no cells"]),
+        ("version 1\n-1 m.map 10 8 1 2 9 7 1\n", None, &["bucket"]),
+        ("version 2\n", None, &[]),
+    ];
+    assert_errors(cases, scen_error);
     let e = load_scenarios("no/such/file.scen").unwrap_err();
     assert!(matches!(e, MapError::NotFound { .. }), "{e}");
-}
-
-/// A Dijkstra state: distance and cell, ordered as a min-heap.
-#[derive(PartialEq)]
-struct State(f64, usize);
-impl Eq for State {}
-impl PartialOrd for State {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for State {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other.0.total_cmp(&self.0).then(other.1.cmp(&self.1))
-    }
 }
 
 /// Shortest 8-connected path between cell centres that never cuts a blocked cell's corner
@@ -299,8 +309,8 @@ fn octile_dijkstra(cells: &[Vec<bool>], start: [usize; 2], goal: [usize; 2]) -> 
     let s = start[1] * w as usize + start[0];
     let t = goal[1] * w as usize + goal[0];
     dist[s] = 0.0;
-    let mut heap = BinaryHeap::from([State(0.0, s)]);
-    while let Some(State(d, i)) = heap.pop() {
+    let mut heap = BinaryHeap::from([HeapEntry(0.0, s)]);
+    while let Some(HeapEntry(d, i)) = heap.pop() {
         if i == t {
             return Some(d);
         }
@@ -325,7 +335,7 @@ fn octile_dijkstra(cells: &[Vec<bool>], start: [usize; 2], goal: [usize; 2]) -> 
                 let j = (ny * w + nx) as usize;
                 if d + step < dist[j] {
                     dist[j] = d + step;
-                    heap.push(State(d + step, j));
+                    heap.push(HeapEntry(d + step, j));
                 }
             }
         }

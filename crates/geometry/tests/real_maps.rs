@@ -5,6 +5,8 @@
 
 mod common;
 
+// The generator and `common` each load the examples' helpers (`examples/support`).
+#[allow(clippy::duplicate_mod)]
 #[path = "../examples/make_real_maps.rs"]
 mod make_real_maps;
 

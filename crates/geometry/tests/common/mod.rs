@@ -3,11 +3,30 @@
 
 use std::path::PathBuf;
 
-use imoabc_geometry::{ObstacleMap, Point};
+use imoabc_geometry::{MapError, ObstacleMap, Point};
 
 /// The bundled maps folder.
 pub fn maps_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../maps")
+}
+
+/// A scratch folder of the target's temporary directory, one per test file.
+pub struct Scratch(pub &'static str);
+
+impl Scratch {
+    /// The path of the scratch file `name` (the folder is made if needed).
+    pub fn path(&self, name: &str) -> PathBuf {
+        let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(self.0);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir.join(name)
+    }
+
+    /// Writes `contents` to the scratch file `name` and loads it as a map.
+    pub fn load(&self, name: &str, contents: impl AsRef<[u8]>) -> Result<ObstacleMap, MapError> {
+        let path = self.path(name);
+        std::fs::write(&path, contents).unwrap();
+        ObstacleMap::load(&path)
+    }
 }
 
 /// The four bundled maps.
@@ -21,21 +40,15 @@ pub fn bundled() -> Vec<(String, ObstacleMap)> {
         .collect()
 }
 
-/// A tiny deterministic PRNG (SplitMix64).
-pub struct Rng(pub u64);
+#[path = "../../examples/support/mod.rs"]
+mod support;
+/// The Dijkstra heap entry of the examples.
+#[allow(unused_imports)] // not every test file runs a Dijkstra
+pub use support::HeapEntry;
+/// A tiny deterministic PRNG (SplitMix64), the examples' generator.
+pub use support::Rng;
 
 impl Rng {
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [0, 1).
-    pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
     /// Uniform in [lo, hi).
     pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
         lo + (hi - lo) * self.unit()
