@@ -5,9 +5,7 @@
 mod common;
 use common::in_pool;
 
-use imoabc_core::algorithms::{
-    Mofa, MofaConfig, Mogwo, MogwoConfig, Mopso, MopsoConfig, Nsga2, Nsga2Config,
-};
+use imoabc_core::algorithms::{Mofa, MofaConfig, Mogwo, MogwoConfig, Mopso, MopsoConfig, Nsga2};
 use imoabc_core::indicators::igd;
 use imoabc_core::pareto::dominance::constrained_dominates;
 use imoabc_core::problems::{TestProblem, Uf, Zdt};
@@ -133,131 +131,59 @@ fn assert_invalid<A: Algorithm>(alg: &A, what: &str) {
     }
 }
 
+/// A name, and a change that makes a configuration `C` invalid.
+type Spoil<C> = (&'static str, fn(&mut C));
+
+/// Each of `spoils` (a name, and a change that makes the default configuration invalid)
+/// makes `new` an algorithm that [`assert_invalid`] refuses.
+fn assert_each_invalid<C: Default, A: Algorithm>(new: fn(C) -> A, spoils: &[Spoil<C>]) {
+    for &(what, spoil) in spoils {
+        let mut config = C::default();
+        spoil(&mut config);
+        assert_invalid(&new(config), what);
+    }
+}
+
 #[test]
 fn invalid_configurations_are_errors() {
-    let n = Nsga2Config::default();
-    assert_invalid(
-        &Nsga2::new(Nsga2Config {
-            population: 0,
-            ..n.clone()
-        }),
-        "population 0",
+    assert_each_invalid(
+        Nsga2::new,
+        &[
+            ("population 0", |c| c.population = 0),
+            ("NaN p_c", |c| c.crossover_probability = f64::NAN),
+            ("p_m 2", |c| c.mutation_probability = Some(2.0)),
+            ("eta_c < 0", |c| c.crossover_eta = -1.0),
+        ],
     );
-    assert_invalid(
-        &Nsga2::new(Nsga2Config {
-            crossover_probability: f64::NAN,
-            ..n.clone()
-        }),
-        "NaN p_c",
+    assert_each_invalid(
+        Mopso::new,
+        &[
+            ("swarm 0", |c| c.swarm = 0),
+            ("NaN w", |c| c.inertia = f64::NAN),
+            ("mu 0", |c| c.mutation_rate = 0.0),
+            ("damping 1.5", |c| c.inertia_damping = 1.5),
+            ("nGrid 0", |c| c.archive.divisions = 0),
+            ("repository 0", |c| c.archive.capacity = 0),
+            ("hint 0", |c| c.max_cycles_hint = Some(0)),
+        ],
     );
-    assert_invalid(
-        &Nsga2::new(Nsga2Config {
-            mutation_probability: Some(2.0),
-            ..n.clone()
-        }),
-        "p_m 2",
+    assert_each_invalid(
+        Mogwo::new,
+        &[
+            ("pack 0", |c| c.pack = 0),
+            ("NaN beta", |c| c.archive.leader_pressure = f64::NAN),
+            ("infinite alpha", |c| c.archive.inflation = f64::INFINITY),
+        ],
     );
-    assert_invalid(
-        &Nsga2::new(Nsga2Config {
-            crossover_eta: -1.0,
-            ..n
-        }),
-        "eta_c < 0",
-    );
-
-    let p = MopsoConfig::default();
-    assert_invalid(
-        &Mopso::new(MopsoConfig {
-            swarm: 0,
-            ..p.clone()
-        }),
-        "swarm 0",
-    );
-    assert_invalid(
-        &Mopso::new(MopsoConfig {
-            inertia: f64::NAN,
-            ..p.clone()
-        }),
-        "NaN w",
-    );
-    assert_invalid(
-        &Mopso::new(MopsoConfig {
-            mutation_rate: 0.0,
-            ..p.clone()
-        }),
-        "mu 0",
-    );
-    assert_invalid(
-        &Mopso::new(MopsoConfig {
-            inertia_damping: 1.5,
-            ..p.clone()
-        }),
-        "damping 1.5",
-    );
-    let mut bad_grid = p.clone();
-    bad_grid.archive.divisions = 0;
-    assert_invalid(&Mopso::new(bad_grid), "nGrid 0");
-    let mut bad_archive = p.clone();
-    bad_archive.archive.capacity = 0;
-    assert_invalid(&Mopso::new(bad_archive), "repository 0");
-    assert_invalid(
-        &Mopso::new(MopsoConfig {
-            max_cycles_hint: Some(0),
-            ..p
-        }),
-        "hint 0",
-    );
-
-    let g = MogwoConfig::default();
-    assert_invalid(
-        &Mogwo::new(MogwoConfig {
-            pack: 0,
-            ..g.clone()
-        }),
-        "pack 0",
-    );
-    let mut bad_beta = g.clone();
-    bad_beta.archive.leader_pressure = f64::NAN;
-    assert_invalid(&Mogwo::new(bad_beta), "NaN beta");
-    let mut bad_alpha = g;
-    bad_alpha.archive.inflation = f64::INFINITY;
-    assert_invalid(&Mogwo::new(bad_alpha), "infinite alpha");
-
-    let f = MofaConfig::default();
-    assert_invalid(
-        &Mofa::new(MofaConfig {
-            swarm: 0,
-            ..f.clone()
-        }),
-        "swarm 0",
-    );
-    assert_invalid(
-        &Mofa::new(MofaConfig {
-            archive_capacity: 0,
-            ..f.clone()
-        }),
-        "archive 0",
-    );
-    assert_invalid(
-        &Mofa::new(MofaConfig {
-            gamma: f64::NAN,
-            ..f.clone()
-        }),
-        "NaN gamma",
-    );
-    assert_invalid(
-        &Mofa::new(MofaConfig {
-            alpha_damp: 1.1,
-            ..f.clone()
-        }),
-        "alpha_damp 1.1",
-    );
-    assert_invalid(
-        &Mofa::new(MofaConfig {
-            mutation_rate: -0.5,
-            ..f
-        }),
-        "mu < 0",
+    assert_each_invalid(
+        Mofa::new,
+        &[
+            ("swarm 0", |c| c.swarm = 0),
+            ("archive 0", |c| c.archive_capacity = 0),
+            ("NaN gamma", |c| c.gamma = f64::NAN),
+            ("alpha_damp 1.1", |c| c.alpha_damp = 1.1),
+            ("mu < 0", |c| c.mutation_rate = -0.5),
+        ],
     );
 }
 

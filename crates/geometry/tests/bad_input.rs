@@ -2,18 +2,16 @@
 //! its own typed error and a message that names the culprit, and no obstacle is ever
 //! dropped silently.
 
-use std::path::PathBuf;
+mod common;
 
+use common::Scratch;
 use imoabc_geometry::{
     LoadOptions, MapError, ObstacleMap, Point, Polygon, MAX_CELLS, MAX_POLYGONS,
     MAX_POLYGON_VERTICES,
 };
 
-fn tmp(name: &str) -> PathBuf {
-    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("bad-input");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
+/// The scratch folder of these tests.
+const SCRATCH: Scratch = Scratch("bad-input");
 
 fn json_err(obstacles: &str) -> MapError {
     let text = format!(r#"{{"width": 10, "height": 10, "obstacles": [{obstacles}]}}"#);
@@ -125,22 +123,20 @@ fn holes_must_lie_inside_the_exterior() {
     assert_bad_polygon(&e, 0, "its exterior and its hole 0 cross or touch at");
 }
 
+/// `e` is the overlap of polygons `first` and `second`.
+fn assert_overlap(e: &MapError, first: usize, second: usize) {
+    assert!(
+        matches!(e, MapError::PolygonsOverlap { first: f, second: s, .. } if (*f, *s) == (first, second)),
+        "{e}"
+    );
+}
+
 #[test]
 fn overlapping_polygons_are_refused() {
     let e = json_err(
         r#"{"exterior": [[1,1],[3,1],[3,3],[1,3]]}, {"exterior": [[2,2],[4,2],[4,4],[2,4]]}"#,
     );
-    assert!(
-        matches!(
-            e,
-            MapError::PolygonsOverlap {
-                first: 0,
-                second: 1,
-                ..
-            }
-        ),
-        "{e}"
-    );
+    assert_overlap(&e, 0, 1);
     assert!(
         e.to_string()
             .starts_with("obstacle polygons 0 and 1 overlap: their boundaries cross"),
@@ -154,17 +150,7 @@ fn overlapping_polygons_are_refused() {
     // One inside the other.
     let e =
         json_err(r#"{"exterior": [[2,2],[3,2],[3,3]]}, {"exterior": [[1,1],[8,1],[8,8],[1,8]]}"#);
-    assert!(
-        matches!(
-            e,
-            MapError::PolygonsOverlap {
-                first: 0,
-                second: 1,
-                ..
-            }
-        ),
-        "{e}"
-    );
+    assert_overlap(&e, 0, 1);
     assert!(
         e.to_string().contains("polygon 0 lies inside polygon 1"),
         "{e}"
@@ -432,51 +418,48 @@ fn ros_bad_origin() {
 
 #[test]
 fn ros_image_that_is_not_an_image() {
-    let yaml = tmp("self.yaml");
-    std::fs::write(
-        &yaml,
-        "image: self.yaml\nresolution: 1\norigin: [0, 0, 0]\n",
-    )
-    .unwrap();
-    let e = ObstacleMap::load(&yaml).unwrap_err();
+    let e = SCRATCH
+        .load(
+            "self.yaml",
+            "image: self.yaml\nresolution: 1\norigin: [0, 0, 0]\n",
+        )
+        .unwrap_err();
     assert!(matches!(e, MapError::Yaml { .. }), "{e}");
     assert!(e.to_string().contains("names this YAML file itself"), "{e}");
 
-    let other = tmp("other.yaml");
-    std::fs::write(
-        &other,
-        "image: self.yaml\nresolution: 1\norigin: [0, 0, 0]\n",
-    )
-    .unwrap();
-    let e = ObstacleMap::load(&other).unwrap_err();
-    assert!(e.to_string().contains("names a YAML file"), "{e}");
+    // (file, its text, words of the error)
+    for (name, yaml, words) in [
+        (
+            "other.yaml",
+            "image: self.yaml\nresolution: 1\norigin: [0, 0, 0]\n",
+            "names a YAML file",
+        ),
+        (
+            "dot.yaml",
+            "image: ./dot.yaml\nresolution: 1\norigin: [0, 0, 0]\n",
+            "YAML file",
+        ),
+        (
+            "folder.yaml",
+            "image: .\nresolution: 1\norigin: [0, 0, 0]\n",
+            "is a folder",
+        ),
+        (
+            "empty_image.yaml",
+            "image: ''\nresolution: 1\norigin: [0, 0, 0]\n",
+            "`image` is empty",
+        ),
+    ] {
+        let e = SCRATCH.load(name, yaml).unwrap_err();
+        assert!(e.to_string().contains(words), "{name}: {e}");
+    }
 
-    let dot = tmp("dot.yaml");
-    std::fs::write(
-        &dot,
-        "image: ./dot.yaml\nresolution: 1\norigin: [0, 0, 0]\n",
-    )
-    .unwrap();
-    let e = ObstacleMap::load(&dot).unwrap_err();
-    assert!(e.to_string().contains("YAML file"), "{e}");
-
-    let dir = tmp("folder.yaml");
-    std::fs::write(&dir, "image: .\nresolution: 1\norigin: [0, 0, 0]\n").unwrap();
-    let e = ObstacleMap::load(&dir).unwrap_err();
-    assert!(e.to_string().contains("is a folder"), "{e}");
-
-    let empty = tmp("empty_image.yaml");
-    std::fs::write(&empty, "image: ''\nresolution: 1\norigin: [0, 0, 0]\n").unwrap();
-    let e = ObstacleMap::load(&empty).unwrap_err();
-    assert!(e.to_string().contains("`image` is empty"), "{e}");
-
-    let missing = tmp("missing.yaml");
-    std::fs::write(
-        &missing,
-        "image: gone.pgm\nresolution: 1\norigin: [0, 0, 0]\n",
-    )
-    .unwrap();
-    let e = ObstacleMap::load(&missing).unwrap_err();
+    let e = SCRATCH
+        .load(
+            "missing.yaml",
+            "image: gone.pgm\nresolution: 1\norigin: [0, 0, 0]\n",
+        )
+        .unwrap_err();
     assert!(matches!(e, MapError::MissingRosImage { .. }), "{e}");
     assert!(
         e.to_string().contains("gone.pgm, which does not exist"),
@@ -537,7 +520,7 @@ fn ros_cells(
     yaml_tail: &str,
     unknown: imoabc_geometry::Unknown,
 ) -> Vec<bool> {
-    let dir = tmp(name);
+    let dir = SCRATCH.path(name);
     std::fs::create_dir_all(&dir).unwrap();
     let mut pgm = format!("P5\n{} 1\n255\n", values.len()).into_bytes();
     pgm.extend_from_slice(values);
@@ -583,7 +566,7 @@ fn ros_maps_follow_map_servers_trinary_rule_at_every_threshold_edge() {
 
 #[test]
 fn ros_images_that_are_not_8_bit_are_refused_by_name() {
-    let dir = tmp("ros-16bit");
+    let dir = SCRATCH.path("ros-16bit");
     std::fs::create_dir_all(&dir).unwrap();
     let mut pgm = b"P5\n2 1\n65535\n".to_vec();
     pgm.extend_from_slice(&[0, 0, 255, 255]);

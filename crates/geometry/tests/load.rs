@@ -2,16 +2,11 @@
 
 mod common;
 
-use std::path::PathBuf;
-
-use common::maps_dir;
+use common::{maps_dir, Scratch};
 use imoabc_geometry::{LoadOptions, MapError, ObstacleMap, Point};
 
-fn tmp(name: &str) -> PathBuf {
-    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("geometry-load");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
+/// The scratch folder of these tests.
+const SCRATCH: Scratch = Scratch("geometry-load");
 
 #[test]
 fn bundled_files_load_with_every_reader() {
@@ -38,12 +33,12 @@ fn bundled_files_load_with_every_reader() {
 
 #[test]
 fn ros_yaml_places_the_map_like_map_server() {
-    let img = tmp("ros.pgm");
+    let img = SCRATCH.path("ros.pgm");
     // 3 x 2 PGM: top row black, white, mid-grey (unknown); bottom row all white.
     let mut pgm = b"P5\n3 2\n255\n".to_vec();
     pgm.extend_from_slice(&[0, 255, 128, 255, 255, 255]);
     std::fs::write(&img, &pgm).unwrap();
-    let yaml = tmp("ros.yaml");
+    let yaml = SCRATCH.path("ros.yaml");
     std::fs::write(
         &yaml,
         "image: ros.pgm\nresolution: 0.05\norigin: [-10.0, -5.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
@@ -81,7 +76,7 @@ fn image_formats_and_threshold() {
         2 => image::Rgba([100, 100, 100, 255]),
         _ => image::Rgba([200, 200, 200, 255]),
     });
-    let path = tmp("rgba.png");
+    let path = SCRATCH.path("rgba.png");
     img.save(&path).unwrap();
     let map = ObstacleMap::load(&path).unwrap();
     assert_eq!(
@@ -108,7 +103,7 @@ fn image_formats_and_threshold() {
             image::Rgb([255, 255, 255])
         }
     });
-    let path = tmp("rgb.bmp");
+    let path = SCRATCH.path("rgb.bmp");
     rgb.save(&path).unwrap();
     let map = ObstacleMap::load(&path).unwrap();
     assert_eq!(
@@ -162,9 +157,9 @@ fn errors_are_typed_with_clear_messages() {
         "{unsupported}"
     );
 
-    let corrupt = tmp("corrupt.png");
-    std::fs::write(&corrupt, b"\x89PNG\r\n\x1a\nthis is not a png").unwrap();
-    let e = ObstacleMap::load(&corrupt).unwrap_err();
+    let e = SCRATCH
+        .load("corrupt.png", b"\x89PNG\r\n\x1a\nthis is not a png")
+        .unwrap_err();
     assert!(matches!(e, MapError::Image { .. }), "{e}");
     assert!(e.to_string().contains("corrupt.png"));
 
@@ -180,28 +175,27 @@ fn errors_are_typed_with_clear_messages() {
         "{zero:?}"
     );
 
-    let bad_yaml = tmp("bad.yaml");
-    std::fs::write(&bad_yaml, "image: [unclosed\nresolution: : :\n").unwrap();
-    let e = ObstacleMap::load(&bad_yaml).unwrap_err();
+    let e = SCRATCH
+        .load("bad.yaml", "image: [unclosed\nresolution: : :\n")
+        .unwrap_err();
     assert!(matches!(e, MapError::Yaml { .. }), "{e}");
 
-    let no_res = tmp("nores.yaml");
-    std::fs::write(&no_res, "image: x.pgm\norigin: [0, 0, 0]\n").unwrap();
-    let e = ObstacleMap::load(&no_res).unwrap_err();
+    let e = SCRATCH
+        .load("nores.yaml", "image: x.pgm\norigin: [0, 0, 0]\n")
+        .unwrap_err();
     assert!(e.to_string().contains("resolution"), "{e}");
 
-    let missing_img = tmp("missing_img.yaml");
-    std::fs::write(
-        &missing_img,
-        "image: nowhere.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n",
-    )
-    .unwrap();
-    let e = ObstacleMap::load(&missing_img).unwrap_err();
+    let e = SCRATCH
+        .load(
+            "missing_img.yaml",
+            "image: nowhere.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n",
+        )
+        .unwrap_err();
     assert!(matches!(e, MapError::MissingRosImage { .. }), "{e}");
     assert!(e.to_string().contains("nowhere.pgm"));
 
     for res in ["0", "-1", ".nan", "1e300"] {
-        let y = tmp("badres.yaml");
+        let y = SCRATCH.path("badres.yaml");
         std::fs::write(
             &y,
             format!("image: nowhere.pgm\nresolution: {res}\norigin: [0, 0, 0]\n"),
@@ -215,7 +209,7 @@ fn errors_are_typed_with_clear_messages() {
         Err(MapError::BadResolution { .. })
     ));
 
-    let rotated = tmp("rot.yaml");
+    let rotated = SCRATCH.path("rot.yaml");
     std::fs::write(
         &rotated,
         "image: ros.pgm\nresolution: 0.05\norigin: [0, 0, 0.5]\n",

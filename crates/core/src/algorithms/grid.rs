@@ -310,6 +310,25 @@ pub(crate) fn no_horizon(name: &str) -> Error {
     ))
 }
 
+/// The start of an annealed grid-archive algorithm (MOPSO, MOGWO) named `name`: its
+/// horizon checked ([`no_horizon`] without one), `n` evaluated random solutions, and the
+/// grid archive of them.
+pub(crate) fn annealed_start<P: Problem + ?Sized>(
+    name: &str,
+    max_cycles_hint: Option<usize>,
+    n: usize,
+    archive: GridArchiveConfig,
+    ctx: &mut Context<'_, P>,
+) -> Result<(Vec<Solution>, GridArchive)> {
+    if run_progress(0, max_cycles_hint, ctx).is_none() {
+        return Err(no_horizon(name));
+    }
+    let population = ctx.random_evaluated(n)?;
+    let mut grid = GridArchive::new(archive);
+    grid.update(population.iter(), &mut ctx.rng);
+    Ok((population, grid))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -19,7 +19,7 @@
 //! progress before the cycle ([`run_progress`]: `max_cycles_hint` if given, else the
 //! evaluation budget). The wolves are then offered to the archive.
 
-use super::grid::{no_horizon, run_progress, GridArchive, GridArchiveConfig};
+use super::grid::{annealed_start, no_horizon, run_progress, GridArchive, GridArchiveConfig};
 use crate::driver::{Algorithm, Context};
 use crate::error::{Error, Result};
 use crate::problem::Problem;
@@ -115,12 +115,8 @@ impl Algorithm for Mogwo {
     }
 
     fn initialize<P: Problem + ?Sized>(&self, ctx: &mut Context<'_, P>) -> Result<MogwoState> {
-        if run_progress(0, self.config.max_cycles_hint, ctx).is_none() {
-            return Err(no_horizon("MOGWO"));
-        }
-        let wolves = ctx.random_evaluated(self.config.pack)?;
-        let mut archive = GridArchive::new(self.config.archive);
-        archive.update(wolves.iter(), &mut ctx.rng);
+        let c = &self.config;
+        let (wolves, archive) = annealed_start("MOGWO", c.max_cycles_hint, c.pack, c.archive, ctx)?;
         Ok(MogwoState {
             wolves,
             archive,

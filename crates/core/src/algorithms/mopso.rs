@@ -19,7 +19,7 @@
 //! Deb's constrained dominance throughout.
 
 use super::checks::{check_non_negative, check_probability};
-use super::grid::{no_horizon, run_progress, GridArchive, GridArchiveConfig};
+use super::grid::{annealed_start, no_horizon, run_progress, GridArchive, GridArchiveConfig};
 use crate::driver::{Algorithm, Context};
 use crate::error::{Error, Result};
 use crate::pareto::dominance::{constrained_dominance, Dominance};
@@ -161,13 +161,10 @@ impl Algorithm for Mopso {
     }
 
     fn initialize<P: Problem + ?Sized>(&self, ctx: &mut Context<'_, P>) -> Result<MopsoState> {
-        if run_progress(0, self.config.max_cycles_hint, ctx).is_none() {
-            return Err(no_horizon("MOPSO"));
-        }
-        let particles = ctx.random_evaluated(self.config.swarm)?;
+        let c = &self.config;
+        let (particles, repository) =
+            annealed_start("MOPSO", c.max_cycles_hint, c.swarm, c.archive, ctx)?;
         let n = particles.len();
-        let mut repository = GridArchive::new(self.config.archive);
-        repository.update(particles.iter(), &mut ctx.rng);
         Ok(MopsoState {
             velocities: vec![vec![0.0; ctx.dimension()]; n],
             personal_best: particles.clone(),

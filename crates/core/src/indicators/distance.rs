@@ -36,6 +36,37 @@ fn edge_cases<A: AsRef<[f64]>, B: AsRef<[f64]>>(front: &[A], set: &[B]) -> Resul
     Ok(())
 }
 
+/// How the nearest distances are averaged over the points they start from.
+#[derive(Clone, Copy)]
+enum Average {
+    /// `(1/n) Σ d`.
+    Mean,
+    /// `sqrt(Σ d²) / n`.
+    RootSumSquares,
+}
+
+/// The average (by `average`) over the points of `from` of the distance to the nearest
+/// point of `to`, after the shared edge cases of `reference_front` and `set` (`from` and
+/// `to` are the two of them, in either order).
+fn average_nearest<A: AsRef<[f64]>, B: AsRef<[f64]>, F: AsRef<[f64]>, T: AsRef<[f64]>>(
+    reference_front: &[A],
+    set: &[B],
+    from: &[F],
+    to: &[T],
+    average: Average,
+) -> f64 {
+    if let Err(v) = edge_cases(reference_front, set) {
+        return v;
+    }
+    match nearest_distances(from, to) {
+        Some(d) => match average {
+            Average::Mean => d.iter().sum::<f64>() / d.len() as f64,
+            Average::RootSumSquares => d.iter().map(|x| x * x).sum::<f64>().sqrt() / d.len() as f64,
+        },
+        None => f64::NAN,
+    }
+}
+
 /// Inverted generational distance, **exactly the paper's eq. 14**:
 ///
 /// `IGD(P*, A) = (1/|P*|) Σ_{v ∈ P*} d(v, A)`,
@@ -49,13 +80,7 @@ fn edge_cases<A: AsRef<[f64]>, B: AsRef<[f64]>>(front: &[A], set: &[B]) -> Resul
 /// an empty `set` gives `f64::INFINITY`; an empty `reference_front`, or vectors of
 /// different lengths, give NaN.
 pub fn igd<A: AsRef<[f64]>, B: AsRef<[f64]>>(reference_front: &[A], set: &[B]) -> f64 {
-    if let Err(v) = edge_cases(reference_front, set) {
-        return v;
-    }
-    match nearest_distances(reference_front, set) {
-        Some(d) => d.iter().sum::<f64>() / d.len() as f64,
-        None => f64::NAN,
-    }
+    average_nearest(reference_front, set, reference_front, set, Average::Mean)
 }
 
 /// The root-of-sum-of-squares IGD variant, `sqrt(Σ_{v ∈ P*} d(v, A)²) / |P*|`
@@ -65,13 +90,13 @@ pub fn igd_root_sum_squares<A: AsRef<[f64]>, B: AsRef<[f64]>>(
     reference_front: &[A],
     set: &[B],
 ) -> f64 {
-    if let Err(v) = edge_cases(reference_front, set) {
-        return v;
-    }
-    match nearest_distances(reference_front, set) {
-        Some(d) => d.iter().map(|x| x * x).sum::<f64>().sqrt() / d.len() as f64,
-        None => f64::NAN,
-    }
+    average_nearest(
+        reference_front,
+        set,
+        reference_front,
+        set,
+        Average::RootSumSquares,
+    )
 }
 
 /// Generational distance with the mean convention (the mirror of [`igd`]):
@@ -84,13 +109,7 @@ pub fn igd_root_sum_squares<A: AsRef<[f64]>, B: AsRef<[f64]>>(
 /// gives `f64::INFINITY`; an empty `reference_front`, or vectors of different lengths,
 /// give NaN.
 pub fn gd<A: AsRef<[f64]>, B: AsRef<[f64]>>(reference_front: &[A], set: &[B]) -> f64 {
-    if let Err(v) = edge_cases(reference_front, set) {
-        return v;
-    }
-    match nearest_distances(set, reference_front) {
-        Some(d) => d.iter().sum::<f64>() / d.len() as f64,
-        None => f64::NAN,
-    }
+    average_nearest(reference_front, set, set, reference_front, Average::Mean)
 }
 
 /// Van Veldhuizen's generational distance `sqrt(Σ_{a ∈ A} d(a, P*)²) / |A|`. Same edge
@@ -99,13 +118,13 @@ pub fn gd_root_sum_squares<A: AsRef<[f64]>, B: AsRef<[f64]>>(
     reference_front: &[A],
     set: &[B],
 ) -> f64 {
-    if let Err(v) = edge_cases(reference_front, set) {
-        return v;
-    }
-    match nearest_distances(set, reference_front) {
-        Some(d) => d.iter().map(|x| x * x).sum::<f64>().sqrt() / d.len() as f64,
-        None => f64::NAN,
-    }
+    average_nearest(
+        reference_front,
+        set,
+        set,
+        reference_front,
+        Average::RootSumSquares,
+    )
 }
 
 #[cfg(test)]

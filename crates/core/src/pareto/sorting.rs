@@ -304,6 +304,25 @@ mod tests {
         fronts
     }
 
+    /// `rc` holds the brute force's ranks of `set`, and in each front the crowding distances
+    /// of that front alone, to the bit.
+    fn rank_crowding_is_the_brute_force_one(
+        rc: &RankCrowding,
+        set: &[Solution],
+    ) -> Result<(), TestCaseError> {
+        for (r, front) in brute_force_fronts(set).iter().enumerate() {
+            let pts: Vec<&[f64]> = front
+                .iter()
+                .map(|&i| set[i].objectives.as_slice())
+                .collect();
+            for (&i, d) in front.iter().zip(crowding_distance(&pts)) {
+                prop_assert_eq!(rc.rank()[i], r);
+                prop_assert_eq!(rc.crowding()[i].to_bits(), d.to_bits());
+            }
+        }
+        Ok(())
+    }
+
     #[test]
     fn hand_made_fronts() {
         let set = set_from(&[
@@ -365,13 +384,7 @@ mod tests {
             let mut rc = RankCrowding::new();
             rc.compute(&set);
             prop_assert_eq!(rc.rank().to_vec(), ranks(&set));
-            for (r, front) in brute_force_fronts(&set).iter().enumerate() {
-                let pts: Vec<&[f64]> = front.iter().map(|&i| set[i].objectives.as_slice()).collect();
-                for (&i, d) in front.iter().zip(crowding_distance(&pts)) {
-                    prop_assert_eq!(rc.rank()[i], r);
-                    prop_assert_eq!(rc.crowding()[i].to_bits(), d.to_bits());
-                }
-            }
+            rank_crowding_is_the_brute_force_one(&rc, &set)?;
         }
 
         /// Three objectives take the general path (the two-objective sweep would ignore
@@ -386,13 +399,7 @@ mod tests {
             }).collect();
             let mut rc = RankCrowding::new();
             rc.compute(&set);
-            for (r, front) in brute_force_fronts(&set).iter().enumerate() {
-                let pts: Vec<&[f64]> = front.iter().map(|&i| set[i].objectives.as_slice()).collect();
-                for (&i, d) in front.iter().zip(crowding_distance(&pts)) {
-                    prop_assert_eq!(rc.rank()[i], r);
-                    prop_assert_eq!(rc.crowding()[i].to_bits(), d.to_bits());
-                }
-            }
+            rank_crowding_is_the_brute_force_one(&rc, &set)?;
         }
 
         #[test]
