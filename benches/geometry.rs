@@ -124,28 +124,39 @@ fn naive_compound(map: &ObstacleMap) -> NaiveCompound {
 }
 
 const BATCH: usize = 1000;
+
+/// The criterion group `group`: `batch` (a run over the [`BATCH`] segments) timed on
+/// each map, as its `bvh` row.
+fn per_map<T>(
+    c: &mut Criterion,
+    group: &str,
+    maps: &[(String, ObstacleMap)],
+    batch: impl Fn(&ObstacleMap) -> T,
+) {
+    let mut g = c.benchmark_group(group);
+    g.throughput(Throughput::Elements(BATCH as u64));
+    for (name, map) in maps {
+        g.bench_with_input(BenchmarkId::new("bvh", name), map, |b, m| {
+            b.iter(|| batch(m))
+        });
+    }
+    g.finish();
+}
 const REF_BATCH: usize = 50;
 
 fn queries(c: &mut Criterion) {
     let segs = segments(BATCH, 1);
     let ref_segs = &segs[..REF_BATCH];
     let maps = maps();
-    let mut g = c.benchmark_group("segment_clearance");
-    g.throughput(Throughput::Elements(BATCH as u64));
-    for (name, map) in &maps {
-        g.bench_with_input(BenchmarkId::new("bvh", name), map, |b, m| {
-            b.iter(|| {
-                let mut s = 0.0;
-                for &(p, q) in &segs {
-                    s += m.segment_clearance(black_box(p), black_box(q)).distance;
-                }
-                s
-            })
-        });
-    }
-    g.finish();
+    per_map(c, "segment_clearance", &maps, |m| {
+        let mut s = 0.0;
+        for &(p, q) in &segs {
+            s += m.segment_clearance(black_box(p), black_box(q)).distance;
+        }
+        s
+    });
 
-    // Issue 11's anchor: our clearance against the naive parry2d compound, on segments of
+    // The anchor: our clearance against the naive parry2d compound, on segments of
     // length 15 (clipped to the map), both in this group.
     let segs15 = fixed_segments(BATCH, 15.0, 3);
     let mut g = c.benchmark_group("clearance_vs_naive");
@@ -181,31 +192,16 @@ fn queries(c: &mut Criterion) {
     }
     g.finish();
 
-    let mut g = c.benchmark_group("segment_collision");
-    g.throughput(Throughput::Elements(BATCH as u64));
-    for (name, map) in &maps {
-        g.bench_with_input(BenchmarkId::new("bvh", name), map, |b, m| {
-            b.iter(|| {
-                segs.iter()
-                    .filter(|&&(p, q)| m.segment_collides(black_box(p), black_box(q)))
-                    .count()
-            })
-        });
-    }
-    g.finish();
-
-    let mut g = c.benchmark_group("segment_inside_length");
-    g.throughput(Throughput::Elements(BATCH as u64));
-    for (name, map) in &maps {
-        g.bench_with_input(BenchmarkId::new("bvh", name), map, |b, m| {
-            b.iter(|| {
-                segs.iter()
-                    .map(|&(p, q)| m.segment_inside_length(black_box(p), black_box(q)))
-                    .sum::<f64>()
-            })
-        });
-    }
-    g.finish();
+    per_map(c, "segment_collision", &maps, |m| {
+        segs.iter()
+            .filter(|&&(p, q)| m.segment_collides(black_box(p), black_box(q)))
+            .count()
+    });
+    per_map(c, "segment_inside_length", &maps, |m| {
+        segs.iter()
+            .map(|&(p, q)| m.segment_inside_length(black_box(p), black_box(q)))
+            .sum::<f64>()
+    });
 
     let mut g = c.benchmark_group("reference");
     g.throughput(Throughput::Elements(REF_BATCH as u64));

@@ -122,8 +122,7 @@ fn eq13_changes_the_forced_coordinate_and_each_other_with_the_rate() {
 fn onlookers_prefer_sources_of_low_rank() {
     let config = ImoabcConfig::one_coordinate();
     let sn = config.colony;
-    let (mut rank_sum, mut picks) = (0.0, 0usize);
-    for seed in 0..6 {
+    let mean = mean_over_seeds(|seed| {
         let seen = first_cycle(config.clone(), seed);
         // The sources after the employed phase's greedy selection.
         let sources: Vec<&Vec<f64>> = (0..sn)
@@ -136,14 +135,10 @@ fn onlookers_prefer_sources_of_low_rank() {
                 }
             })
             .collect();
-        for onlooker in &seen[2 * sn..3 * sn] {
-            let source = source_of(&sources, onlooker);
-            let rank = sources.iter().filter(|s| s[0] < sources[source][0]).count();
-            rank_sum += rank as f64 / (sn - 1) as f64;
-            picks += 1;
-        }
-    }
-    let mean = rank_sum / picks as f64;
+        onlooker_source_orders(&seen, &sources, |i| {
+            sources.iter().filter(|s| s[0] < sources[i][0]).count()
+        })
+    });
     // Tournament winners: about 1/3 (measured 0.336; uniform picks, 0.493). 600 picks give a
     // standard deviation of about 0.012.
     assert!(
@@ -161,12 +156,32 @@ fn source_of(sources: &[&Vec<f64>], onlooker: &[f64]) -> usize {
         .expect("an onlooker's candidate differs from its source in one coordinate")
 }
 
+/// The mean of all `orders(seed)` for the seeds 0 to 5.
+fn mean_over_seeds(orders: impl FnMut(u64) -> Vec<f64>) -> f64 {
+    let all: Vec<f64> = (0..6).flat_map(orders).collect();
+    all.iter().sum::<f64>() / all.len() as f64
+}
+
+/// For each onlooker candidate of a cycle's record `seen` (sources, employed candidates,
+/// onlooker candidates), how many of the `sources` beat the source it was made from
+/// (`beaten(i)` for source `i`), as a fraction of the other sources.
+fn onlooker_source_orders(
+    seen: &[Vec<f64>],
+    sources: &[&Vec<f64>],
+    beaten: impl Fn(usize) -> usize,
+) -> Vec<f64> {
+    let sn = sources.len();
+    seen[2 * sn..3 * sn]
+        .iter()
+        .map(|onlooker| beaten(source_of(sources, onlooker)) as f64 / (sn - 1) as f64)
+        .collect()
+}
+
 #[test]
 fn onlookers_prefer_less_crowded_sources_of_equal_rank() {
     let config = ImoabcConfig::one_coordinate();
     let sn = config.colony;
-    let (mut order_sum, mut picks) = (0.0, 0usize);
-    for seed in 0..6 {
+    let mean = mean_over_seeds(|seed| {
         let problem = Recording::trade_off();
         let seen = cycle_on(problem, config.clone(), seed);
         // No candidate dominates a source on the line (m, 1 − m): the sources stay.
@@ -180,14 +195,10 @@ fn onlookers_prefer_less_crowded_sources_of_equal_rank() {
         for w in by_m.windows(3) {
             crowding[w[1]] = m[w[2]] - m[w[0]];
         }
-        for onlooker in &seen[2 * sn..3 * sn] {
-            let i = source_of(&sources, onlooker);
-            let larger = crowding.iter().filter(|&&c| c > crowding[i]).count();
-            order_sum += larger as f64 / (sn - 1) as f64;
-            picks += 1;
-        }
-    }
-    let mean = order_sum / picks as f64;
+        onlooker_source_orders(&seen, &sources, |i| {
+            crowding.iter().filter(|&&c| c > crowding[i]).count()
+        })
+    });
     // Tournament winners: about 1/3 (measured 0.355; uniform picks, 0.53): 600 picks, sd
     // about 0.012.
     assert!(

@@ -1,6 +1,6 @@
 //! `Problem::evaluate` of every test problem allocates nothing (ARCHITECTURE.md, "Performance").
 
-use imoabc_core::problems::{by_name, Rosenbrock, Uf, Zdt};
+use imoabc_core::problems::{by_name, Rosenbrock, Uf, Zdt, NAMES};
 use imoabc_core::Problem;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -35,27 +35,7 @@ fn allocations_during(f: impl FnOnce()) -> usize {
 
 #[test]
 fn evaluate_does_not_allocate() {
-    let names = [
-        "uf1",
-        "uf2",
-        "uf3",
-        "uf4",
-        "uf5",
-        "uf6",
-        "uf7",
-        "uf8",
-        "uf9",
-        "uf10",
-        "zdt1",
-        "zdt2",
-        "zdt3",
-        "zdt4",
-        "zdt6",
-        "sphere",
-        "rastrigin",
-        "rosenbrock",
-    ];
-    for name in names {
+    for name in NAMES {
         let p = by_name(name).unwrap();
         let x: Vec<f64> = p
             .bounds()

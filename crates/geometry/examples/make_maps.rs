@@ -14,7 +14,7 @@ use std::path::Path;
 use imoabc_geometry::{LoadOptions, ObstacleMap, Point};
 
 mod support;
-use support::neighbours4;
+use support::{neighbours4, stats_line};
 
 /// A ring of vertices (x, y), y up.
 type Ring = Vec<(f64, f64)>;
@@ -272,16 +272,10 @@ fn main() {
         let grid = map.occupancy().expect("raster map");
         assert_eq!(grid.cells(), &mask[..], "{name}: BMP round trip");
         std::fs::write(preview.join(format!("{name}.svg")), map.render_svg()).expect("write SVG");
-        let s = map.stats();
         println!(
-            "{name}: {} shapes, {} obstacle pixels, {} regions, {} holes, {} vertices, {} pieces, {} pinches",
+            "{name}: {} shapes, {}",
             shapes.len(),
-            s.obstacle_cells,
-            s.regions,
-            s.holes,
-            s.vertices,
-            s.pieces,
-            s.pinches
+            stats_line(map.stats(), "obstacle pixels")
         );
     }
     // A ROS map_server YAML for map 1.

@@ -26,13 +26,13 @@
 
 #![allow(dead_code)]
 
-use std::collections::{BinaryHeap, VecDeque};
+use std::collections::VecDeque;
 use std::path::Path;
 
 use imoabc_geometry::{ObstacleMap, Point};
 
 mod support;
-use support::{neighbours4, HeapEntry, Rng};
+use support::{neighbours4, octile_distance, Rng};
 
 /// Grey value of a free cell.
 pub const FREE: u8 = 255;
@@ -442,48 +442,8 @@ pub fn connected(m: &Made, from: (usize, usize), to: (usize, usize)) -> bool {
 
 /// Octile grid length (cells; 8-connected, no corner cutting, diagonal √2) between two cells.
 pub fn octile_length(m: &Made, from: (usize, usize), to: (usize, usize)) -> Option<f64> {
-    let (w, h) = (m.raster.w as i64, m.raster.h as i64);
-    let free =
-        |x: i64, y: i64| x >= 0 && y >= 0 && x < w && y < h && !m.blocked(x as usize, y as usize);
-    let mut dist = vec![f64::INFINITY; (w * h) as usize];
-    let (s, t) = (from.1 * w as usize + from.0, to.1 * w as usize + to.0);
-    dist[s] = 0.0;
-    let mut heap = BinaryHeap::from([HeapEntry(0.0, s)]);
-    while let Some(HeapEntry(d, i)) = heap.pop() {
-        if i == t {
-            return Some(d);
-        }
-        if d > dist[i] {
-            continue;
-        }
-        let (x, y) = (i as i64 % w, i as i64 / w);
-        for (dx, dy) in [
-            (1, 0),
-            (-1, 0),
-            (0, 1),
-            (0, -1),
-            (1, 1),
-            (1, -1),
-            (-1, 1),
-            (-1, -1),
-        ] {
-            let (nx, ny) = (x + dx, y + dy);
-            if !free(nx, ny) || (dx != 0 && dy != 0 && !(free(x + dx, y) && free(x, y + dy))) {
-                continue;
-            }
-            let nd = d + if dx != 0 && dy != 0 {
-                std::f64::consts::SQRT_2
-            } else {
-                1.0
-            };
-            let j = (ny * w + nx) as usize;
-            if nd < dist[j] {
-                dist[j] = nd;
-                heap.push(HeapEntry(nd, j));
-            }
-        }
-    }
-    None
+    let (w, h) = (m.raster.w, m.raster.h);
+    octile_distance(w, h, |x, y| !m.blocked(x, y), from, to)
 }
 
 /// Free cells needed around the suggested start and goal (in cells, each way), on every

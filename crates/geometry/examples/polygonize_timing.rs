@@ -15,7 +15,7 @@ use std::time::Instant;
 use imoabc_geometry::ObstacleMap;
 
 mod support;
-use support::{big_mask, Rng};
+use support::{big_mask, stats_line, Rng};
 
 fn time(name: &str, w: usize, h: usize, mask: &[bool], repeats: usize) {
     if let Some(filter) = std::env::args().nth(2) {
@@ -34,18 +34,12 @@ fn time(name: &str, w: usize, h: usize, mask: &[bool], repeats: usize) {
     times.sort_by(f64::total_cmp);
     let s = stats.expect("at least one run");
     println!(
-        "{name:<22} {w:>5} x {h:<5} median {:>8.1} ms  (min {:>7.1}, max {:>7.1}; {} runs)  \
-         {} obstacle cells, {} regions, {} holes, {} vertices, {} pieces, {} pinches",
+        "{name:<22} {w:>5} x {h:<5} median {:>8.1} ms  (min {:>7.1}, max {:>7.1}; {} runs)  {}",
         1e3 * times[times.len() / 2],
         1e3 * times[0],
         1e3 * times[times.len() - 1],
         repeats,
-        s.obstacle_cells,
-        s.regions,
-        s.holes,
-        s.vertices,
-        s.pieces,
-        s.pinches
+        stats_line(s, "obstacle cells")
     );
 }
 

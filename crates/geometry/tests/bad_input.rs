@@ -418,12 +418,10 @@ fn ros_bad_origin() {
 
 #[test]
 fn ros_image_that_is_not_an_image() {
-    let e = SCRATCH
-        .load(
-            "self.yaml",
-            "image: self.yaml\nresolution: 1\norigin: [0, 0, 0]\n",
-        )
-        .unwrap_err();
+    let e = SCRATCH.load_error(
+        "self.yaml",
+        "image: self.yaml\nresolution: 1\norigin: [0, 0, 0]\n",
+    );
     assert!(matches!(e, MapError::Yaml { .. }), "{e}");
     assert!(e.to_string().contains("names this YAML file itself"), "{e}");
 
@@ -450,16 +448,14 @@ fn ros_image_that_is_not_an_image() {
             "`image` is empty",
         ),
     ] {
-        let e = SCRATCH.load(name, yaml).unwrap_err();
+        let e = SCRATCH.load_error(name, yaml);
         assert!(e.to_string().contains(words), "{name}: {e}");
     }
 
-    let e = SCRATCH
-        .load(
-            "missing.yaml",
-            "image: gone.pgm\nresolution: 1\norigin: [0, 0, 0]\n",
-        )
-        .unwrap_err();
+    let e = SCRATCH.load_error(
+        "missing.yaml",
+        "image: gone.pgm\nresolution: 1\norigin: [0, 0, 0]\n",
+    );
     assert!(matches!(e, MapError::MissingRosImage { .. }), "{e}");
     assert!(
         e.to_string().contains("gone.pgm, which does not exist"),

@@ -22,7 +22,7 @@ fn regressions(target: &str) -> Vec<PathBuf> {
     files
 }
 
-fn replay(target: &str, body: fn(&[u8])) {
+fn replay(target: &str, body: Body) {
     for path in regressions(target) {
         let data = std::fs::read(&path).unwrap();
         let name = path.display().to_string();
@@ -31,36 +31,29 @@ fn replay(target: &str, body: fn(&[u8])) {
     }
 }
 
-#[test]
-fn image_map_regressions() {
-    replay("image_map", geometry_inputs::image_map);
-}
+/// The body a fuzz target runs on one input.
+type Body = fn(&[u8]);
+
+/// The geometry fuzz targets, with the body each runs.
+const TARGETS: [(&str, Body); 4] = [
+    ("image_map", geometry_inputs::image_map),
+    ("ros_yaml", geometry_inputs::ros_yaml),
+    ("polygon_json", geometry_inputs::polygon_json),
+    ("movingai", geometry_inputs::movingai),
+];
 
 #[test]
-fn ros_yaml_regressions() {
-    replay("ros_yaml", geometry_inputs::ros_yaml);
-}
-
-#[test]
-fn polygon_json_regressions() {
-    replay("polygon_json", geometry_inputs::polygon_json);
-}
-
-#[test]
-fn movingai_regressions() {
-    replay("movingai", geometry_inputs::movingai);
+fn regressions_replay() {
+    for (target, body) in TARGETS {
+        replay(target, body);
+    }
 }
 
 /// The seed corpora replay too: they are the smallest known-good inputs of each target.
 #[test]
 fn seed_corpora_load() {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/corpus");
-    for (target, body) in [
-        ("image_map", geometry_inputs::image_map as fn(&[u8])),
-        ("ros_yaml", geometry_inputs::ros_yaml),
-        ("polygon_json", geometry_inputs::polygon_json),
-        ("movingai", geometry_inputs::movingai),
-    ] {
+    for (target, body) in TARGETS {
         for entry in std::fs::read_dir(dir.join(target)).unwrap() {
             let path = entry.unwrap().path();
             if path

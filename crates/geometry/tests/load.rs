@@ -5,6 +5,12 @@ mod common;
 use common::{maps_dir, Scratch};
 use imoabc_geometry::{LoadOptions, MapError, ObstacleMap, Point};
 
+/// The obstacle cells of the map file at `path`.
+fn cells_of(path: &std::path::Path) -> Vec<bool> {
+    let map = ObstacleMap::load(path).unwrap();
+    map.occupancy().unwrap().cells().to_vec()
+}
+
 /// The scratch folder of these tests.
 const SCRATCH: Scratch = Scratch("geometry-load");
 
@@ -78,11 +84,7 @@ fn image_formats_and_threshold() {
     });
     let path = SCRATCH.path("rgba.png");
     img.save(&path).unwrap();
-    let map = ObstacleMap::load(&path).unwrap();
-    assert_eq!(
-        map.occupancy().unwrap().cells(),
-        &[true, false, true, false]
-    );
+    assert_eq!(cells_of(&path), [true, false, true, false]);
     let strict = ObstacleMap::load_with(
         &path,
         &LoadOptions {
@@ -105,12 +107,8 @@ fn image_formats_and_threshold() {
     });
     let path = SCRATCH.path("rgb.bmp");
     rgb.save(&path).unwrap();
-    let map = ObstacleMap::load(&path).unwrap();
-    assert_eq!(
-        map.occupancy().unwrap().cells(),
-        &[true, false, false, true]
-    );
-    assert_eq!(map.stats().regions, 1);
+    assert_eq!(cells_of(&path), [true, false, false, true]);
+    assert_eq!(ObstacleMap::load(&path).unwrap().stats().regions, 1);
     // A 1-bit BMP (palette black/white), 2 x 2: top row "#.", bottom row ".#".
     let mut bmp = Vec::new();
     let row_bytes = 4u32; // padded
@@ -175,22 +173,16 @@ fn errors_are_typed_with_clear_messages() {
         "{zero:?}"
     );
 
-    let e = SCRATCH
-        .load("bad.yaml", "image: [unclosed\nresolution: : :\n")
-        .unwrap_err();
+    let e = SCRATCH.load_error("bad.yaml", "image: [unclosed\nresolution: : :\n");
     assert!(matches!(e, MapError::Yaml { .. }), "{e}");
 
-    let e = SCRATCH
-        .load("nores.yaml", "image: x.pgm\norigin: [0, 0, 0]\n")
-        .unwrap_err();
+    let e = SCRATCH.load_error("nores.yaml", "image: x.pgm\norigin: [0, 0, 0]\n");
     assert!(e.to_string().contains("resolution"), "{e}");
 
-    let e = SCRATCH
-        .load(
-            "missing_img.yaml",
-            "image: nowhere.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n",
-        )
-        .unwrap_err();
+    let e = SCRATCH.load_error(
+        "missing_img.yaml",
+        "image: nowhere.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n",
+    );
     assert!(matches!(e, MapError::MissingRosImage { .. }), "{e}");
     assert!(e.to_string().contains("nowhere.pgm"));
 

@@ -4,10 +4,9 @@
 
 mod common;
 
-use std::collections::BinaryHeap;
 use std::path::{Path, PathBuf};
 
-use common::{maps_dir, HeapEntry};
+use common::{maps_dir, octile_distance};
 use imoabc_geometry::movingai::{load_movingai_map, scenario_path_for, MAX_MOVINGAI_CELLS};
 use imoabc_geometry::{load_scenarios, parse_scenarios, MapError, ObstacleMap, Point, Scenario};
 
@@ -300,47 +299,12 @@ fn scenario_lines_parse_and_bad_ones_are_errors_naming_the_line() {
 }
 
 /// Shortest 8-connected path between cell centres that never cuts a blocked cell's corner
-/// (a diagonal step needs both orthogonal neighbours free), written here independently of
-/// the crate.
+/// (a diagonal step needs both orthogonal neighbours free), by the examples' Dijkstra,
+/// which is independent of the crate.
 fn octile_dijkstra(cells: &[Vec<bool>], start: [usize; 2], goal: [usize; 2]) -> Option<f64> {
-    let (h, w) = (cells.len() as i64, cells[0].len() as i64);
-    let free = |x: i64, y: i64| x >= 0 && y >= 0 && x < w && y < h && cells[y as usize][x as usize];
-    let mut dist = vec![f64::INFINITY; (w * h) as usize];
-    let s = start[1] * w as usize + start[0];
-    let t = goal[1] * w as usize + goal[0];
-    dist[s] = 0.0;
-    let mut heap = BinaryHeap::from([HeapEntry(0.0, s)]);
-    while let Some(HeapEntry(d, i)) = heap.pop() {
-        if i == t {
-            return Some(d);
-        }
-        if d > dist[i] {
-            continue;
-        }
-        let (x, y) = ((i as i64) % w, (i as i64) / w);
-        for dy in -1..=1 {
-            for dx in -1..=1 {
-                let (nx, ny) = (x + dx, y + dy);
-                if (dx, dy) == (0, 0) || !free(nx, ny) {
-                    continue;
-                }
-                if dx != 0 && dy != 0 && !(free(x + dx, y) && free(x, y + dy)) {
-                    continue;
-                }
-                let step = if dx != 0 && dy != 0 {
-                    std::f64::consts::SQRT_2
-                } else {
-                    1.0
-                };
-                let j = (ny * w + nx) as usize;
-                if d + step < dist[j] {
-                    dist[j] = d + step;
-                    heap.push(HeapEntry(d + step, j));
-                }
-            }
-        }
-    }
-    None
+    let (h, w) = (cells.len(), cells[0].len());
+    let free = |x: usize, y: usize| cells[y][x];
+    octile_distance(w, h, free, (start[0], start[1]), (goal[0], goal[1]))
 }
 
 #[test]

@@ -81,6 +81,29 @@ macro_rules! forward_test_problem {
 
 forward_test_problem!(&T, Box<T>);
 
+/// The name of every test problem [`by_name`] knows.
+pub const NAMES: [&str; 19] = [
+    "uf1",
+    "uf2",
+    "uf3",
+    "uf4",
+    "uf5",
+    "uf6",
+    "uf7",
+    "uf8",
+    "uf9",
+    "uf10",
+    "zdt1",
+    "zdt2",
+    "zdt3",
+    "zdt4",
+    "zdt6",
+    "dtlz2",
+    "sphere",
+    "rastrigin",
+    "rosenbrock",
+];
+
 /// The test problem called `name` (case-insensitive, surrounding spaces ignored) with its
 /// standard dimension: `"uf1"`…`"uf10"` (30 variables, CEC 2009), `"zdt1"`, `"zdt2"`,
 /// `"zdt3"` (30), `"zdt4"`, `"zdt6"` (10), and `"sphere"`, `"rastrigin"`, `"rosenbrock"`
@@ -132,26 +155,7 @@ mod tests {
 
     #[test]
     fn by_name_round_trips() {
-        for name in [
-            "uf1",
-            "uf2",
-            "uf3",
-            "uf4",
-            "uf5",
-            "uf6",
-            "uf7",
-            "uf8",
-            "uf9",
-            "uf10",
-            "zdt1",
-            "zdt2",
-            "zdt3",
-            "zdt4",
-            "zdt6",
-            "sphere",
-            "rastrigin",
-            "rosenbrock",
-        ] {
+        for name in NAMES {
             let p = by_name(name).unwrap();
             assert_eq!(p.name(), name);
             assert!(crate::problem::validated_bounds(&p).is_ok(), "{name}");

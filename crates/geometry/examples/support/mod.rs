@@ -3,6 +3,10 @@
 //! the random block maps of the polygonization timings.
 #![allow(dead_code)]
 
+use std::collections::BinaryHeap;
+
+use imoabc_geometry::MapStats;
+
 /// The 4-connected neighbours of cell `(x, y)` in a `w × h` grid: left, right, below
 /// (`y − 1`), above (`y + 1`), those inside the grid.
 pub fn neighbours4(x: usize, y: usize, w: usize, h: usize) -> impl Iterator<Item = (usize, usize)> {
@@ -16,7 +20,7 @@ pub fn neighbours4(x: usize, y: usize, w: usize, h: usize) -> impl Iterator<Item
 /// An entry of a Dijkstra heap: a distance and a cell index, ordered so that a
 /// `BinaryHeap` (a max-heap) pops the smallest distance first, ties by the smallest index.
 #[derive(PartialEq)]
-pub struct HeapEntry(pub f64, pub usize);
+struct HeapEntry(f64, usize);
 
 impl Eq for HeapEntry {}
 
@@ -30,6 +34,69 @@ impl Ord for HeapEntry {
     fn cmp(&self, other: &Self) -> std::cmp::Ordering {
         other.0.total_cmp(&self.0).then(other.1.cmp(&self.1))
     }
+}
+
+/// The octile distance between cells `from` and `to` (`(x, y)`) of a `w × h` grid whose
+/// cells `free(x, y)` can be entered: the shortest 8-connected path between their centres
+/// that never cuts a blocked cell's corner (a diagonal step needs both orthogonal
+/// neighbours free; it costs √2), by Dijkstra. `None` when no path joins them.
+pub fn octile_distance(
+    w: usize,
+    h: usize,
+    free: impl Fn(usize, usize) -> bool,
+    from: (usize, usize),
+    to: (usize, usize),
+) -> Option<f64> {
+    let (w, h) = (w as i64, h as i64);
+    let free = |x: i64, y: i64| x >= 0 && y >= 0 && x < w && y < h && free(x as usize, y as usize);
+    let mut dist = vec![f64::INFINITY; (w * h) as usize];
+    let (s, t) = (from.1 * w as usize + from.0, to.1 * w as usize + to.0);
+    dist[s] = 0.0;
+    let mut heap = BinaryHeap::from([HeapEntry(0.0, s)]);
+    while let Some(HeapEntry(d, i)) = heap.pop() {
+        if i == t {
+            return Some(d);
+        }
+        if d > dist[i] {
+            continue;
+        }
+        let (x, y) = (i as i64 % w, i as i64 / w);
+        for (dx, dy) in [
+            (1, 0),
+            (-1, 0),
+            (0, 1),
+            (0, -1),
+            (1, 1),
+            (1, -1),
+            (-1, 1),
+            (-1, -1),
+        ] {
+            let (nx, ny) = (x + dx, y + dy);
+            if !free(nx, ny) || (dx != 0 && dy != 0 && !(free(x + dx, y) && free(x, y + dy))) {
+                continue;
+            }
+            let nd = d + if dx != 0 && dy != 0 {
+                std::f64::consts::SQRT_2
+            } else {
+                1.0
+            };
+            let j = (ny * w + nx) as usize;
+            if nd < dist[j] {
+                dist[j] = nd;
+                heap.push(HeapEntry(nd, j));
+            }
+        }
+    }
+    None
+}
+
+/// A map's polygonization counts for a report line: "`N` `cells`, `R` regions, `H` holes,
+/// `V` vertices, `P` pieces, `Q` pinches" (`cells` names the obstacle cells).
+pub fn stats_line(s: MapStats, cells: &str) -> String {
+    format!(
+        "{} {cells}, {} regions, {} holes, {} vertices, {} pieces, {} pinches",
+        s.obstacle_cells, s.regions, s.holes, s.vertices, s.pieces, s.pinches
+    )
 }
 
 /// SplitMix64: a tiny deterministic generator, for fixed inputs.

@@ -27,6 +27,12 @@ impl Scratch {
         std::fs::write(&path, contents).unwrap();
         ObstacleMap::load(&path)
     }
+
+    /// The error of [`load`](Self::load), which must refuse the map.
+    pub fn load_error(&self, name: &str, contents: impl AsRef<[u8]>) -> MapError {
+        self.load(name, contents)
+            .expect_err("the map must be refused")
+    }
 }
 
 /// The four bundled maps.
@@ -42,9 +48,9 @@ pub fn bundled() -> Vec<(String, ObstacleMap)> {
 
 #[path = "../../examples/support/mod.rs"]
 mod support;
-/// The Dijkstra heap entry of the examples.
+/// The examples' octile Dijkstra.
 #[allow(unused_imports)] // not every test file runs a Dijkstra
-pub use support::HeapEntry;
+pub use support::octile_distance;
 /// A tiny deterministic PRNG (SplitMix64), the examples' generator.
 pub use support::Rng;
 

@@ -290,21 +290,12 @@ fn radius_pruning_in_three_objectives_by_hand() {
 /// rest in lexicographic order, keep a member unless it is within `radius` of one kept.
 fn reference_radius_pruning(members: &[Solution], radius: f64) -> Vec<Vec<f64>> {
     let m = members[0].objectives.len();
+    let objective = |k: usize| members.iter().map(move |s| s.objectives[k]);
     let lo: Vec<f64> = (0..m)
-        .map(|k| {
-            members
-                .iter()
-                .map(|s| s.objectives[k])
-                .fold(f64::INFINITY, f64::min)
-        })
+        .map(|k| objective(k).fold(f64::INFINITY, f64::min))
         .collect();
     let hi: Vec<f64> = (0..m)
-        .map(|k| {
-            members
-                .iter()
-                .map(|s| s.objectives[k])
-                .fold(f64::NEG_INFINITY, f64::max)
-        })
+        .map(|k| objective(k).fold(f64::NEG_INFINITY, f64::max))
         .collect();
     let unit = |s: &Solution| -> Vec<f64> {
         (0..m)
