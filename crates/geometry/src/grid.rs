@@ -174,9 +174,9 @@ pub(crate) fn check_resolution(resolution: f64) -> Result<(), MapError> {
     }
 }
 
-/// Checks that `width × height` cells are within the cell limit ([`MAX_CELLS`](crate::MAX_CELLS) unless
-/// [raised](crate::limits)); `subject` names the map in
-/// the error (made only on failure).
+/// Checks that `width × height` cells are within the cell limit
+/// ([`MAX_CELLS`](crate::MAX_CELLS) unless [raised](crate::limits)); `subject` names the
+/// map in the error (made only on failure).
 pub(crate) fn check_cells(
     width: u64,
     height: u64,

@@ -1,4 +1,5 @@
 use super::*;
+use crate::pareto::archive::ArchiveConfig;
 
 /// Eq. 13 in both readings, by hand.
 #[test]
