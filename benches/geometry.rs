@@ -2,8 +2,8 @@
 //! maps (and the brute-force pixel reference, for the ratio), and polygonization time (up to
 //! 2048 x 2048 cells, and the Moving AI Boston and made-up office maps).
 //!
-//! The `clearance_vs_naive/naive_compound` rows are the baseline of issue 11: the obvious
-//! parry2d construction (one `Compound` of the row-merged obstacle rectangles, queried with
+//! The `clearance_vs_naive/naive_compound` rows are the baseline: the obvious parry2d
+//! construction (one `Compound` of the row-merged obstacle rectangles, queried with
 //! `parry2d::query::distance` against a `Segment`), on the same segments in the same run,
 //! so the ratio to `bvh` (our query) is measured side by side.
 //!
@@ -19,18 +19,9 @@ use imoabc_geometry::parry2d_f64;
 use imoabc_geometry::raster_reference::PixelReference;
 use imoabc_geometry::{ObstacleMap, Point};
 
-/// SplitMix64, for a fixed set of segments.
-struct Rng(u64);
-
-impl Rng {
-    fn unit(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+#[path = "../crates/geometry/examples/support/mod.rs"]
+mod support;
+use support::{big_mask, Rng};
 
 /// Planner-like segments: a uniform start in the map, a direction and a length up to 30.
 fn segments(n: usize, seed: u64) -> Vec<(Point, Point)> {
@@ -133,28 +124,39 @@ fn naive_compound(map: &ObstacleMap) -> NaiveCompound {
 }
 
 const BATCH: usize = 1000;
+
+/// The criterion group `group`: `batch` (a run over the [`BATCH`] segments) timed on
+/// each map, as its `bvh` row.
+fn per_map<T>(
+    c: &mut Criterion,
+    group: &str,
+    maps: &[(String, ObstacleMap)],
+    batch: impl Fn(&ObstacleMap) -> T,
+) {
+    let mut g = c.benchmark_group(group);
+    g.throughput(Throughput::Elements(BATCH as u64));
+    for (name, map) in maps {
+        g.bench_with_input(BenchmarkId::new("bvh", name), map, |b, m| {
+            b.iter(|| batch(m))
+        });
+    }
+    g.finish();
+}
 const REF_BATCH: usize = 50;
 
 fn queries(c: &mut Criterion) {
     let segs = segments(BATCH, 1);
     let ref_segs = &segs[..REF_BATCH];
     let maps = maps();
-    let mut g = c.benchmark_group("segment_clearance");
-    g.throughput(Throughput::Elements(BATCH as u64));
-    for (name, map) in &maps {
-        g.bench_with_input(BenchmarkId::new("bvh", name), map, |b, m| {
-            b.iter(|| {
-                let mut s = 0.0;
-                for &(p, q) in &segs {
-                    s += m.segment_clearance(black_box(p), black_box(q)).distance;
-                }
-                s
-            })
-        });
-    }
-    g.finish();
+    per_map(c, "segment_clearance", &maps, |m| {
+        let mut s = 0.0;
+        for &(p, q) in &segs {
+            s += m.segment_clearance(black_box(p), black_box(q)).distance;
+        }
+        s
+    });
 
-    // Issue 11's anchor: our clearance against the naive parry2d compound, on segments of
+    // The anchor: our clearance against the naive parry2d compound, on segments of
     // length 15 (clipped to the map), both in this group.
     let segs15 = fixed_segments(BATCH, 15.0, 3);
     let mut g = c.benchmark_group("clearance_vs_naive");
@@ -190,31 +192,16 @@ fn queries(c: &mut Criterion) {
     }
     g.finish();
 
-    let mut g = c.benchmark_group("segment_collision");
-    g.throughput(Throughput::Elements(BATCH as u64));
-    for (name, map) in &maps {
-        g.bench_with_input(BenchmarkId::new("bvh", name), map, |b, m| {
-            b.iter(|| {
-                segs.iter()
-                    .filter(|&&(p, q)| m.segment_collides(black_box(p), black_box(q)))
-                    .count()
-            })
-        });
-    }
-    g.finish();
-
-    let mut g = c.benchmark_group("segment_inside_length");
-    g.throughput(Throughput::Elements(BATCH as u64));
-    for (name, map) in &maps {
-        g.bench_with_input(BenchmarkId::new("bvh", name), map, |b, m| {
-            b.iter(|| {
-                segs.iter()
-                    .map(|&(p, q)| m.segment_inside_length(black_box(p), black_box(q)))
-                    .sum::<f64>()
-            })
-        });
-    }
-    g.finish();
+    per_map(c, "segment_collision", &maps, |m| {
+        segs.iter()
+            .filter(|&&(p, q)| m.segment_collides(black_box(p), black_box(q)))
+            .count()
+    });
+    per_map(c, "segment_inside_length", &maps, |m| {
+        segs.iter()
+            .map(|&(p, q)| m.segment_inside_length(black_box(p), black_box(q)))
+            .sum::<f64>()
+    });
 
     let mut g = c.benchmark_group("reference");
     g.throughput(Throughput::Elements(REF_BATCH as u64));
@@ -241,40 +228,6 @@ fn queries(c: &mut Criterion) {
     g.finish();
 }
 
-/// A deterministic `n × n` mask of random discs and rotated rectangles (about 25 % cover).
-fn big_mask(n: usize) -> Vec<bool> {
-    let mut rng = Rng(42);
-    let shapes: Vec<(f64, f64, f64, f64, f64)> = (0..(n * n) / 2500)
-        .map(|_| {
-            let s = n as f64;
-            (
-                s * rng.unit(),
-                s * rng.unit(),
-                s * (0.005 + 0.02 * rng.unit()),
-                s * (0.005 + 0.02 * rng.unit()),
-                rng.unit() * 3.0,
-            )
-        })
-        .collect();
-    let mut mask = vec![false; n * n];
-    for &(cx, cy, w, h, ang) in &shapes {
-        let (sn, cs) = ang.sin_cos();
-        let r = w.max(h) * 1.5;
-        let (x0, x1) = ((cx - r).max(0.0) as usize, ((cx + r) as usize).min(n - 1));
-        let (y0, y1) = ((cy - r).max(0.0) as usize, ((cy + r) as usize).min(n - 1));
-        for y in y0..=y1 {
-            for x in x0..=x1 {
-                let (dx, dy) = (x as f64 + 0.5 - cx, y as f64 + 0.5 - cy);
-                let (u, v) = (dx * cs + dy * sn, -dx * sn + dy * cs);
-                if (u.abs() <= w && v.abs() <= h) || (ang > 2.0 && u * u + v * v <= w * w) {
-                    mask[y * n + x] = true;
-                }
-            }
-        }
-    }
-    mask
-}
-
 fn polygonize(c: &mut Criterion) {
     let mut g = c.benchmark_group("polygonize");
     g.sample_size(10);
@@ -284,7 +237,7 @@ fn polygonize(c: &mut Criterion) {
     g.bench_function("map4_100x100", |b| {
         b.iter(|| ObstacleMap::from_mask(100, 100, black_box(&m4), 1.0, [0.0, 0.0]).expect("map"))
     });
-    let big = big_mask(1000);
+    let big = big_mask(1000, 1000.0);
     let stats = ObstacleMap::from_mask(1000, 1000, &big, 1.0, [0.0, 0.0])
         .expect("map")
         .stats();
@@ -301,7 +254,7 @@ fn polygonize(c: &mut Criterion) {
     // (its cover grows with the size: about 33 % and 80 %), and 20 % independent random cells
     // at 2048, the worst case for outline tracing (300 k regions).
     for n in [1024, 2048] {
-        let mask = big_mask(n);
+        let mask = big_mask(n, n as f64);
         g.bench_function(format!("random_{n}x{n}"), |b| {
             b.iter(|| ObstacleMap::from_mask(n, n, black_box(&mask), 1.0, [0.0, 0.0]).expect("map"))
         });

@@ -7,13 +7,11 @@ use crate::pareto::fuzzy::fuzzy_membership;
 use crate::problem::{validated_bounds, Problem};
 use crate::solution::Solution;
 use rand::SeedableRng;
-use rand_pcg::Pcg64;
 use serde::{Deserialize, Serialize};
 use std::ops::ControlFlow;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-/// The random number generator of every run: PCG-64, seeded from the run's seed.
-pub type Rng = Pcg64;
+pub use crate::rng::Rng;
 
 /// When a run stops: after `max_cycles` cycles, or before spending more than
 /// `max_evaluations` objective evaluations, whichever comes first.
@@ -243,6 +241,16 @@ impl<'p, P: Problem + ?Sized> Context<'p, P> {
         }
         let x = crate::algorithms::operators::random_point(&self.bounds, &mut self.rng);
         Solution::unevaluated(x, self.problem.n_objectives())
+    }
+
+    /// `n` [`random_solution`](Self::random_solution)s, evaluated: an initial colony,
+    /// swarm or population. Fewer than `n` when the budget runs out first (only the
+    /// evaluated ones are kept).
+    pub fn random_evaluated(&mut self, n: usize) -> Result<Vec<Solution>> {
+        let mut batch: Vec<Solution> = (0..n).map(|_| self.random_solution()).collect();
+        let evaluated = self.evaluate(&mut batch)?;
+        batch.truncate(evaluated);
+        Ok(batch)
     }
 }
 

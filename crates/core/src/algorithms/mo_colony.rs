@@ -7,262 +7,21 @@ use super::operators::{
     abc_move, abc_move_rate, clamp_to_bounds, index_other_than, roulette, simplex3,
 };
 use crate::driver::Context;
-use crate::error::{Error, Result};
-use crate::pareto::archive::{Archive, ArchiveConfig};
+use crate::error::Result;
+use crate::pareto::archive::Archive;
 use crate::pareto::crowding::{crowding_distance, crowding_distance_sorted2};
 use crate::pareto::dominance::domination_counts;
 use crate::pareto::sorting::RankCrowding;
 use crate::problem::Problem;
 use crate::solution::Solution;
 use rand::RngExt;
-use serde::{Deserialize, Serialize};
 
-/// The employed bees' move.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum EmployedMove {
-    /// MOABC (§2.1): eq. 2 with the neighbour x_k drawn from the external archive.
-    ArchiveGuided,
-    /// IMOABC (§3.1.4): the global neighbourhood search operator of eq. 13,
-    /// `v = r1 x_i + r2 x_gbest + r3 (x_a − x_b)`, with (r1, r2, r3) uniform on the
-    /// simplex, drawn once per bee update and shared by every coordinate it changes.
-    GlobalNeighbourhood {
-        /// The form of eq. 13 (see [`GlobalForm`]).
-        form: GlobalForm,
-        /// Probability that a coordinate takes the eq.-13 value besides the one that
-        /// always does; `1` changes every coordinate, as printed in the paper.
-        rate: f64,
-    },
-}
+mod settings;
 
-/// How eq. 13 is read.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum GlobalForm {
-    /// Exactly as printed: `r1 x_i + r2 x_gbest + r3 (x_a − x_b)`. With
-    /// `r1 + r2 + r3 = 1` this equals `x_i + r2 (x_gbest − x_i) + r3 (x_a − x_b − x_i)`:
-    /// it pulls every coordinate towards 0 by the factor `1 − r3`, so it is not
-    /// invariant under a shift of the coordinates.
-    AsPrinted,
-    /// The shift-invariant reading: `x_i + r2 (x_gbest − x_i) + r3 (x_a − x_b)`, the
-    /// same weights without the pull towards the origin.
-    ShiftInvariant,
-}
-
-/// How a guide (x_k of eq. 2 in MOABC, x_gbest of eq. 13 in IMOABC) is drawn from the
-/// archive.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum GuideSelection {
-    /// Uniformly among the archive's members.
-    Uniform,
-    /// Binary tournament on crowding distance: of two random members the less crowded one
-    /// (sparse regions of the front guide more bees, which spreads the front).
-    CrowdingTournament,
-}
-
-/// How the onlooker bees choose the food source they exploit (step 4).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum OnlookerSelection {
-    /// Roulette wheel on eq. 3, `P_i ∝ dom(i) + 1` (MOABC §2.1; ARCHITECTURE.md, "Reading the paper").
-    #[default]
-    DominanceCount,
-    /// Binary tournament on (non-dominated rank, crowding distance) of the colony: of two
-    /// random sources the one of lower rank wins, and of equal rank the less crowded
-    /// (§3.1.2: "x is superior to y iff x_rank < y_rank or x_rank = y_rank and
-    /// x_dist > y_dist", so that "top-performing individuals have a higher probability
-    /// of survival").
-    RankCrowding,
-}
-
-/// Where the onlookers' eq.-2 neighbour x_k comes from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum OnlookerNeighbour {
-    /// A random other food source, `k ≠ i` (eq. 2 as printed).
-    #[default]
-    Colony,
-    /// An archive member, drawn like the employed bees' guide.
-    Archive,
-}
-
-/// Where an onlooker's move starts (the x_i of its eq.-2 move).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum OnlookerBase {
-    /// The food source it chose (eq. 2 as printed).
-    #[default]
-    Source,
-    /// An archive member drawn like the employed bees' guide (archive-guided onlookers,
-    /// in the spirit of "ABC/best" moves): the onlookers search around the best points
-    /// found so far, and the candidate replaces the chosen food source when it dominates
-    /// it (greedy selection as usual).
-    Archive,
-}
-
-/// A modification rate that changes over the run (the "modification rate" MR of Akay &
-/// Karaboga 2012, made to decay with the budget spent): the probability that a move
-/// changes a coordinate besides the one it always changes. Early in a run a move changes
-/// many coordinates (fast progress in many dimensions), late in the run one (eq. 2's
-/// fine one-coordinate steps):
-///
-/// `rate(u) = end + (start − end) · (1 − u)^power` for `u < 1`, and `end` after, where
-/// `u = max(t / horizon, e / (per_dimension · D))`: `t` in `[0, 1]` is the fraction of the
-/// budget spent ([`Context::progress`]), `e` the evaluations spent and `D` the number of
-/// decision variables. The second term (when `per_dimension` is set) ends the
-/// multi-coordinate phase after a number of evaluations proportional to the dimension,
-/// whatever the budget: a long run spends only its start there.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct RateSchedule {
-    /// The rate at the start of the run, in `[0, 1]`.
-    pub start: f64,
-    /// The rate from `horizon` on, in `[0, 1]` (0: one coordinate per move).
-    pub end: f64,
-    /// The shape of the decay (1 linear, larger decays faster at first); positive.
-    pub power: f64,
-    /// The fraction of the budget, in `(0, 1]`, at which the rate reaches `end`.
-    pub horizon: f64,
-    /// Evaluations per decision variable after which the rate is `end` at the latest
-    /// (`None`: only `horizon` counts).
-    #[serde(default)]
-    pub per_dimension: Option<f64>,
-}
-
-impl RateSchedule {
-    /// The rate after the fraction `t` of the budget and `evaluations` evaluations, on a
-    /// problem of `dimension` variables.
-    #[inline]
-    pub fn rate(&self, t: f64, evaluations: u64, dimension: usize) -> f64 {
-        let mut u = t / self.horizon;
-        if let Some(k) = self.per_dimension {
-            u = u.max(evaluations as f64 / (k * dimension.max(1) as f64));
-        }
-        if u >= 1.0 {
-            return self.end;
-        }
-        self.end + (self.start - self.end) * (1.0 - u).powf(self.power)
-    }
-
-    /// Checks that the rates lie in `[0, 1]`, the power is positive and the horizon in
-    /// `(0, 1]`.
-    pub fn validate(&self) -> Result<()> {
-        let unit = |v: f64| (0.0..=1.0).contains(&v);
-        if !unit(self.start) || !unit(self.end) {
-            return Err(Error::InvalidConfig(format!(
-                "rate schedule: start and end must be in [0, 1], got {} and {}",
-                self.start, self.end
-            )));
-        }
-        if !(self.power.is_finite() && self.power > 0.0) {
-            return Err(Error::InvalidConfig(format!(
-                "rate schedule: power must be positive, got {}",
-                self.power
-            )));
-        }
-        if self
-            .per_dimension
-            .is_some_and(|k| !(k.is_finite() && k > 0.0))
-        {
-            return Err(Error::InvalidConfig(
-                "rate schedule: per_dimension must be positive".into(),
-            ));
-        }
-        if !(self.horizon > 0.0 && self.horizon <= 1.0) {
-            return Err(Error::InvalidConfig(format!(
-                "rate schedule: horizon must be in (0, 1], got {}",
-                self.horizon
-            )));
-        }
-        Ok(())
-    }
-}
-
-/// Everything that distinguishes one multi-objective bee colony from another.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct ColonySettings {
-    /// Number of food sources SN (= employed bees = onlooker bees).
-    pub colony: usize,
-    /// Trials without improvement before a source is abandoned to a scout.
-    pub limit: usize,
-    /// The external archive's capacity and neighbourhood radius.
-    pub archive: ArchiveConfig,
-    /// The employed bees' move.
-    pub employed: EmployedMove,
-    /// How archive guides are drawn.
-    pub guide: GuideSelection,
-    /// Coordinates changed by an eq.-2 move.
-    pub dims_per_move: usize,
-    /// Greedy selection when neither source nor candidate dominates.
-    pub incomparable: IncomparableRule,
-    /// How onlookers choose a source.
-    pub onlooker_selection: OnlookerSelection,
-    /// Where the onlookers' neighbour comes from.
-    pub onlooker_neighbour: OnlookerNeighbour,
-    /// Where the onlookers' move starts.
-    pub onlooker_base: OnlookerBase,
-    /// A decaying rate for the employed bees' eq.-13 move, replacing its fixed `rate`
-    /// (`None`: the fixed rate).
-    pub employed_schedule: Option<RateSchedule>,
-    /// A decaying rate for the onlookers' eq.-2 move, replacing `dims_per_move`: the
-    /// move changes one random coordinate and each other with the scheduled probability,
-    /// each with its own φ (`None`: `dims_per_move` coordinates).
-    pub onlooker_schedule: Option<RateSchedule>,
-    /// Probability that a scout restarts on the archive's front instead of by eq. 1: at
-    /// `x_g + φ (x_g − x_h)` for an archive member x_g (drawn like the guides), its
-    /// nearest archive neighbour x_h and one `φ ~ U(−1, 1)` (0: always eq. 1).
-    pub scout_line: f64,
-    /// Probability that the employed bees' x_gbest is the archive member nearest to the
-    /// source in objective space (other than itself) instead of a tournament's (0: never).
-    pub employed_near: f64,
-    /// A schedule for `employed_near` (the probability follows it; `None`: fixed).
-    pub employed_near_schedule: Option<RateSchedule>,
-}
-
-impl ColonySettings {
-    /// Checks every parameter; an error names the bad one.
-    pub fn validate(&self) -> Result<()> {
-        if self.colony < 4 {
-            return Err(Error::InvalidConfig(format!(
-                "colony must hold at least 4 food sources, got {}",
-                self.colony
-            )));
-        }
-        if let EmployedMove::GlobalNeighbourhood { rate, .. } = self.employed {
-            if !(0.0..=1.0).contains(&rate) {
-                return Err(Error::InvalidConfig(format!(
-                    "eq. 13 rate must be in [0, 1], got {rate}"
-                )));
-            }
-        }
-        for schedule in [
-            self.employed_schedule,
-            self.onlooker_schedule,
-            self.employed_near_schedule,
-        ]
-        .into_iter()
-        .flatten()
-        {
-            schedule.validate()?;
-        }
-        for (name, p) in [
-            ("scout_line", self.scout_line),
-            ("employed_near", self.employed_near),
-        ] {
-            if !(0.0..=1.0).contains(&p) {
-                return Err(Error::InvalidConfig(format!(
-                    "{name} must be in [0, 1], got {p}"
-                )));
-            }
-        }
-        if self.dims_per_move == 0 {
-            return Err(Error::InvalidConfig(
-                "dims_per_move must be positive".into(),
-            ));
-        }
-        self.archive.validate()
-    }
-}
+pub use settings::{
+    ColonySettings, EmployedMove, GlobalForm, GuideSelection, OnlookerBase, OnlookerNeighbour,
+    OnlookerSelection, RateSchedule,
+};
 
 /// The state of a multi-objective bee colony run.
 #[derive(Clone, Debug)]
@@ -290,6 +49,49 @@ impl ColonyState {
         &self.food.sources
     }
 }
+
+/// Implements [`Algorithm`](crate::Algorithm) for a bee colony run by this module: `$ty`
+/// has a `config.colony` (the number of food sources) and a `settings()` that gives its
+/// [`ColonySettings`]; a run is [`initialize`] then [`cycle`]s, its front the archive.
+macro_rules! colony_algorithm {
+    ($ty:ty, $name:literal) => {
+        impl $crate::driver::Algorithm for $ty {
+            type State = $crate::algorithms::mo_colony::ColonyState;
+
+            fn name(&self) -> &'static str {
+                $name
+            }
+
+            fn population(&self) -> usize {
+                self.config.colony
+            }
+
+            fn validate(&self) -> $crate::error::Result<()> {
+                self.settings().validate()
+            }
+
+            fn initialize<P: $crate::problem::Problem + ?Sized>(
+                &self,
+                ctx: &mut $crate::driver::Context<'_, P>,
+            ) -> $crate::error::Result<Self::State> {
+                $crate::algorithms::mo_colony::initialize(&self.settings(), ctx)
+            }
+
+            fn cycle<P: $crate::problem::Problem + ?Sized>(
+                &self,
+                state: &mut Self::State,
+                ctx: &mut $crate::driver::Context<'_, P>,
+            ) -> $crate::error::Result<()> {
+                $crate::algorithms::mo_colony::cycle(&self.settings(), state, ctx)
+            }
+
+            fn front<'s>(&self, state: &'s Self::State) -> &'s [$crate::solution::Solution] {
+                state.archive().members()
+            }
+        }
+    };
+}
+pub(crate) use colony_algorithm;
 
 /// Creates the colony (eq. 1), evaluates it and fills the archive (steps 1–2).
 pub fn initialize<P: Problem + ?Sized>(
@@ -675,324 +477,4 @@ fn pick_guide(rule: GuideSelection, crowding: &[f64], rng: &mut crate::driver::R
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Eq. 13 in both readings, by hand.
-    #[test]
-    fn eq13_by_hand() {
-        let r = [0.2, 0.3, 0.5];
-        // As printed: 0.2·2 + 0.3·4 + 0.5·(7 − 3) = 3.6.
-        assert!((eq13(GlobalForm::AsPrinted, r, 2.0, 4.0, 7.0, 3.0) - 3.6).abs() < 1e-12);
-        // Shift-invariant: 2 + 0.3·(4 − 2) + 0.5·(7 − 3) = 4.6.
-        assert!((eq13(GlobalForm::ShiftInvariant, r, 2.0, 4.0, 7.0, 3.0) - 4.6).abs() < 1e-12);
-    }
-
-    /// The nearest other member, and the member nearest to a point, in a general
-    /// (three-objective) archive, against scans written here; on the sorted two-objective
-    /// archive, the nearest other member is a neighbour along the front.
-    /// The Euclidean distance, written independently of the code under test.
-    fn euclid(a: &[f64], b: &[f64]) -> f64 {
-        a.iter()
-            .zip(b)
-            .map(|(x, y)| (x - y).powi(2))
-            .sum::<f64>()
-            .sqrt()
-    }
-
-    #[test]
-    fn nearest_member_is_the_nearest_other() {
-        let mut rng = Rng::seed_from_u64(3);
-        for _ in 0..50 {
-            let mut archive = Archive::new(ArchiveConfig::with_capacity(100));
-            for _ in 0..12 {
-                let a: f64 = rng.random();
-                let b: f64 = rng.random::<f64>() * (1.0 - a);
-                let f = vec![a, b, 1.0 - a - b];
-                archive.offer(&Solution {
-                    x: vec![],
-                    objectives: f,
-                    violation: 0.0,
-                });
-            }
-            let m = archive.members();
-            // nearest_to: the nearest member to a point, a member's own point excluded.
-            for f in m
-                .iter()
-                .map(|s| s.objectives.clone())
-                .chain([vec![0.3, 0.3, 0.3]])
-            {
-                let h = nearest_to(&archive, &f).unwrap();
-                let d = |k: usize| euclid(&m[k].objectives, &f);
-                assert!(d(h) > 0.0);
-                assert!((0..m.len()).filter(|&k| d(k) > 0.0).all(|k| d(h) <= d(k)));
-            }
-            for g in 0..m.len() {
-                let h = nearest_member(&archive, g, &mut rng);
-                assert_ne!(h, g);
-                let d = |k: usize| euclid(&m[k].objectives, &m[g].objectives);
-                assert!((0..m.len()).filter(|&k| k != g).all(|k| d(h) <= d(k)));
-            }
-        }
-        let mut sorted = Archive::new(ArchiveConfig::with_capacity(100));
-        for i in 0..5 {
-            sorted.offer(&Solution {
-                x: vec![],
-                objectives: vec![i as f64, 4.0 - i as f64],
-                violation: 0.0,
-            });
-        }
-        assert_eq!(nearest_member(&sorted, 0, &mut rng), 1);
-        assert_eq!(nearest_member(&sorted, 4, &mut rng), 3);
-        let both: std::collections::BTreeSet<usize> = (0..40)
-            .map(|_| nearest_member(&sorted, 2, &mut rng))
-            .collect();
-        assert_eq!(both, [1, 3].into());
-    }
-
-    /// Eq. 3's weights are the domination counts plus one.
-    #[test]
-    fn onlooker_weights_are_domination_counts_plus_one() {
-        let sol = |f: [f64; 2]| Solution {
-            x: vec![],
-            objectives: f.to_vec(),
-            violation: 0.0,
-        };
-        // (0,0) dominates the three others, (1,1) dominates (2,2) and (1,3), and these
-        // two dominate nothing.
-        let set = [
-            sol([0.0, 0.0]),
-            sol([1.0, 1.0]),
-            sol([2.0, 2.0]),
-            sol([1.0, 3.0]),
-        ];
-        let mut w = Vec::new();
-        onlooker_weights(&set, &mut w);
-        assert_eq!(w, vec![4.0, 3.0, 1.0, 1.0]);
-    }
-
-    /// `rate(u) = end + (start − end)(1 − u)^power`, u the larger of the budget's and the
-    /// evaluations' clocks, computed by hand.
-    #[test]
-    fn rate_schedule_by_hand() {
-        let s = RateSchedule {
-            start: 0.8,
-            end: 0.2,
-            power: 2.0,
-            horizon: 0.5,
-            per_dimension: Some(10.0),
-        };
-        let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
-        assert!(close(s.rate(0.0, 0, 5), 0.8));
-        // u = 0.1 / 0.5 = 0.2: 0.2 + 0.6 · 0.8² = 0.584.
-        assert!(close(s.rate(0.1, 0, 5), 0.584), "{}", s.rate(0.1, 0, 5));
-        // u = 25 / (10 · 5) = 0.5 beats 0.1 / 0.5: 0.2 + 0.6 · 0.25 = 0.35.
-        assert!(close(s.rate(0.1, 25, 5), 0.35), "{}", s.rate(0.1, 25, 5));
-        assert!(close(s.rate(0.5, 0, 5), 0.2));
-        assert!(close(s.rate(0.0, 50, 5), 0.2));
-        assert!(close(s.rate(0.3, 0, 5), 0.2 + 0.6 * 0.4f64.powi(2)));
-        let budget_only = RateSchedule {
-            per_dimension: None,
-            ..s
-        };
-        assert!(close(budget_only.rate(0.1, 1_000_000, 5), 0.584));
-    }
-
-    #[test]
-    fn rate_schedule_validation() {
-        let ok = RateSchedule {
-            start: 0.8,
-            end: 0.0,
-            power: 1.0,
-            horizon: 1.0,
-            per_dimension: Some(1000.0),
-        };
-        assert!(ok.validate().is_ok());
-        for bad in [
-            RateSchedule { start: 1.5, ..ok },
-            RateSchedule { end: -0.1, ..ok },
-            RateSchedule { power: 0.0, ..ok },
-            RateSchedule {
-                power: f64::INFINITY,
-                ..ok
-            },
-            RateSchedule {
-                power: f64::NAN,
-                ..ok
-            },
-            RateSchedule { horizon: 0.0, ..ok },
-            RateSchedule { horizon: 1.5, ..ok },
-            RateSchedule {
-                per_dimension: Some(0.0),
-                ..ok
-            },
-            RateSchedule {
-                per_dimension: Some(f64::INFINITY),
-                ..ok
-            },
-        ] {
-            assert!(bad.validate().is_err(), "{bad:?}");
-        }
-    }
-
-    /// The sorted fast path of `nearest_to` gives the linear scan's answer, ties and
-    /// exact matches (ignored) included.
-    #[test]
-    fn nearest_in_sorted_equals_the_scan() {
-        let scan = |keys: &[[f64; 2]], f: [f64; 2]| {
-            let mut best: Option<(f64, usize)> = None;
-            for (h, k) in keys.iter().enumerate() {
-                let d: f64 = k.iter().zip(&f).map(|(a, b)| (a - b) * (a - b)).sum();
-                if d > 0.0 && best.is_none_or(|(bd, _)| d < bd) {
-                    best = Some((d, h));
-                }
-            }
-            best.map(|(_, h)| h)
-        };
-        let mut rng = Rng::seed_from_u64(7);
-        for n in [1usize, 2, 3, 10, 100] {
-            for _ in 0..200 {
-                // A front on a coarse grid, so that ties and exact matches happen.
-                let mut xs: Vec<f64> = (0..n).map(|_| rng.random_range(0..20) as f64).collect();
-                xs.sort_by(f64::total_cmp);
-                xs.dedup();
-                let keys: Vec<[f64; 2]> = xs.iter().map(|&x| [x, 20.0 - x]).collect();
-                let f = [
-                    rng.random_range(-2..22) as f64 * 0.5,
-                    rng.random_range(-2..42) as f64 * 0.5,
-                ];
-                assert_eq!(
-                    nearest_in_sorted(&keys, f),
-                    scan(&keys, f),
-                    "{keys:?} {f:?}"
-                );
-            }
-        }
-        // Continuous convex fronts, with points near the front and far from it (where
-        // the outward scan's stopping rule decides).
-        for n in [2usize, 5, 30, 100] {
-            for _ in 0..300 {
-                let mut xs: Vec<f64> = (0..n).map(|_| rng.random::<f64>()).collect();
-                xs.sort_by(f64::total_cmp);
-                let keys: Vec<[f64; 2]> =
-                    xs.iter().map(|&x| [x, (1.0 - x.sqrt()).powi(2)]).collect();
-                let f = [rng.random_range(-0.3..1.3), rng.random_range(-0.3..1.3)];
-                assert_eq!(
-                    nearest_in_sorted(&keys, f),
-                    scan(&keys, f),
-                    "{keys:?} {f:?}"
-                );
-            }
-        }
-    }
-    use crate::algorithms::operators::abc_move_rate;
-    use crate::driver::Rng;
-    use rand::SeedableRng;
-
-    /// What each eq.-13 form does. Both move towards the guide by r2 and along
-    /// the difference of two sources by r3; only the shift-invariant form commutes with a
-    /// translation of the search space (as printed, r1 + r2 < 1 pulls every coordinate
-    /// towards 0, which is why it failed on UF1).
-    #[test]
-    fn eq13_forms_have_their_known_consequences() {
-        let r = [0.2, 0.5, 0.3];
-        let (x, g, xa, xb) = (1.0, 3.0, 2.0, 1.5);
-        // x + 0.5 (3 - 1) + 0.3 (2 - 1.5) = 2.15; 0.2 + 1.5 + 0.15 = 1.85.
-        assert!((eq13(GlobalForm::ShiftInvariant, r, x, g, xa, xb) - 2.15).abs() < 1e-12);
-        assert!((eq13(GlobalForm::AsPrinted, r, x, g, xa, xb) - 1.85).abs() < 1e-12);
-        let t = 100.0;
-        let shifted = |form| eq13(form, r, x + t, g + t, xa + t, xb + t) - t;
-        assert!((shifted(GlobalForm::ShiftInvariant) - 2.15).abs() < 1e-9);
-        assert!((shifted(GlobalForm::AsPrinted) - 1.85).abs() > 10.0);
-        // At the guide with equal sources, the shift-invariant move stays put.
-        assert_eq!(eq13(GlobalForm::ShiftInvariant, r, g, g, xa, xa), g);
-    }
-
-    /// The x_gbest tournament must prefer the less crowded member (larger
-    /// crowding distance). With distinct distances, a binary tournament picks the member of
-    /// rank r (0 = most crowded) with probability (2r + 1) / n², so the least crowded of 4
-    /// wins 7/16 of the draws and the most crowded 1/16; uniform picking gives 1/4 each.
-    #[test]
-    fn the_guide_tournament_prefers_the_least_crowded() {
-        let crowding = [0.5, f64::INFINITY, 0.1, 2.0];
-        let draws = 16_000;
-        let count = |rule: GuideSelection| {
-            let mut rng = Rng::seed_from_u64(5);
-            let mut hits = [0usize; 4];
-            for _ in 0..draws {
-                hits[pick_guide(rule, &crowding, &mut rng)] += 1;
-            }
-            hits.map(|h| h as f64 / draws as f64)
-        };
-        let t = count(GuideSelection::CrowdingTournament);
-        // Ranks by crowding: index 2 (0.1) < 0 (0.5) < 3 (2.0) < 1 (inf, an extreme).
-        for (i, want) in [
-            (2, 1.0 / 16.0),
-            (0, 3.0 / 16.0),
-            (3, 5.0 / 16.0),
-            (1, 7.0 / 16.0),
-        ] {
-            assert!(
-                (t[i] - want).abs() < 0.015,
-                "member {i}: {} against {want}",
-                t[i]
-            );
-        }
-        let u = count(GuideSelection::Uniform);
-        assert!(u.iter().all(|&p| (p - 0.25).abs() < 0.015), "{u:?}");
-    }
-
-    fn anytime() -> RateSchedule {
-        crate::algorithms::ImoabcConfig::anytime()
-            .onlooker_schedule
-            .expect("the anytime reading has an onlooker schedule")
-    }
-
-    /// Mean number of coordinates an onlooker move changes at rate `rate` in 30 dimensions.
-    fn mean_changed(rate: f64) -> f64 {
-        let mut rng = Rng::seed_from_u64(9);
-        let bounds = vec![(-10.0, 10.0); 30];
-        let x: Vec<f64> = (0..30).map(|j| j as f64 * 0.1).collect();
-        let k: Vec<f64> = (0..30).map(|j| -(j as f64) * 0.1 - 1.0).collect();
-        let mut total = 0;
-        for _ in 0..2000 {
-            let mut v = x.clone();
-            let n = abc_move_rate(&mut v, &x, &k, rate, &bounds, &mut rng);
-            assert_eq!(n, v.iter().zip(&x).filter(|(a, b)| a != b).count());
-            total += n;
-        }
-        total as f64 / 2000.0
-    }
-
-    #[test]
-    fn the_default_schedule_moves_many_coordinates_early_and_one_late() {
-        let s = anytime();
-        // 30 variables, 30,000 evaluations.
-        let early = s.rate(0.0, 0, 30);
-        let middle = s.rate(0.5, 15_000, 30);
-        let late = s.rate(0.99, 29_700, 30);
-        assert!(early > middle && middle > late, "{early} {middle} {late}");
-        assert!(
-            mean_changed(early) > 8.0,
-            "early moves change ~1 + 0.3 * 29 coordinates"
-        );
-        assert!((mean_changed(s.rate(1.0, 30_000, 30)) - 1.0).abs() < 1e-12);
-        // A long run leaves the multi-coordinate phase after 1,000 evaluations per variable.
-        assert_eq!(s.rate(0.06, 30_000, 30), 0.0);
-        assert!(s.rate(0.03, 15_000, 30) > 0.1);
-    }
-
-    #[test]
-    fn schedules_are_validated() {
-        let mut s = anytime();
-        assert!(s.validate().is_ok());
-        s.start = 1.5;
-        assert!(s.validate().is_err());
-        s = anytime();
-        s.horizon = 0.0;
-        assert!(s.validate().is_err());
-        s = anytime();
-        s.per_dimension = Some(-1.0);
-        assert!(s.validate().is_err());
-    }
-}
+mod tests;
