@@ -2,9 +2,11 @@
 """Fails on a file-level import cycle inside any crate of the workspace.
 
 A module is a source file (`a/b.rs` and `a/b/mod.rs` are module `a::b`). Module A imports
-module B when a `use crate::...` (or `use super::...`) line of A names B, or a module
-inside B. A cycle is a strongly connected set of two or more modules. Cycles listed in
-KNOWN are reported but do not fail the check (they are to be broken); any other fails it.
+module B when a `use crate::...`, `use super::...` or `use self::...` line of A, a
+`use` of A's own child module (other than a re-export), or a `crate::` / `super::` path in
+A's code names B, or a module inside B (unit tests, `mod tests`, left out). A cycle is a
+strongly connected set of two or more modules. Cycles listed in KNOWN are reported but do
+not fail the check; any other fails it.
 
 Usage: scripts/import-cycles.py   (from anywhere; exit 1 on a new cycle)
 """
@@ -15,7 +17,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 CRATES = {"imoabc": ROOT / "src", "imoabc-core": ROOT / "crates/core/src",
           "imoabc-geometry": ROOT / "crates/geometry/src", "pyimoabc": ROOT / "crates/pyimoabc/src"}
-# The cycles that predate this check, each as its sorted modules.
+# Cycles tolerated for now, each as its sorted modules (none: every cycle fails the check).
 KNOWN = {
 }
 
@@ -28,13 +30,14 @@ def module_of(src: Path, f: Path) -> str:
 
 
 def uses(text: str):
-    """The paths a file names: its `use` statements (which may span lines and hold braces)
-    and every `crate::` or `super::` path in its code (comments and doc comments left out)."""
+    """The paths a file names, each with whether it is re-exported: its `use` statements
+    (which may span lines and hold braces) and every `crate::` or `super::` path in its
+    code (comments and doc comments left out)."""
     code = "\n".join(line.split("//")[0] for line in text.splitlines())
-    for m in re.finditer(r"^\s*(?:pub(?:\([^)]*\))?\s+)?use\s+([^;]+);", code, re.M):
-        yield re.sub(r"\s+", "", m.group(1))
+    for m in re.finditer(r"^\s*(pub(?:\([^)]*\))?\s+)?use\s+([^;]+);", code, re.M):
+        yield re.sub(r"\s+", "", m.group(2)), m.group(1) is not None
     for m in re.finditer(r"\b((?:crate|super)(?:::(?:super|[A-Za-z_][A-Za-z0-9_]*))+)", code):
-        yield m.group(1)
+        yield m.group(1), False
 
 
 def expand(path: str):
@@ -63,9 +66,11 @@ def graph(src: Path):
     edges = {m: set() for m in mods}
     for m, f in mods.items():
         text = f.read_text(encoding="utf-8")
-        # Only the file's own code, not its unit tests (a trailing `mod tests { ... }`).
+        # Only the file's own code, not its unit tests (`mod tests;` in a file of their own,
+        # or a trailing `mod tests { ... }`).
+        text = text.replace("#[cfg(test)]\nmod tests;", "")
         text = text.split("#[cfg(test)]\nmod tests")[0]
-        for u in uses(text):
+        for u, reexported in uses(text):
             for p in expand(u):
                 segs = p.split("::")
                 if segs[0] == "crate":
@@ -79,6 +84,12 @@ def graph(src: Path):
                         segs = segs[1:]
                         base = base[:-1]
                     segs = base + segs
+                elif segs[0] == "self":
+                    segs = (m.split("::") if m else []) + segs[1:]
+                elif ("::".join([m, segs[0]]) if m else segs[0]) in mods and not reexported:
+                    # A path relative to this module, into a child module (a child's items
+                    # that the parent only re-exports are not a dependency of the parent).
+                    segs = (m.split("::") if m else []) + segs
                 else:
                     continue
                 # The longest prefix that is a module.

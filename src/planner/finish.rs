@@ -1,7 +1,10 @@
 //! From the optimizer's feasible set to ranked routes: tightening, measuring, filling
 //! the front's clearance gaps, merging and ranking by fuzzy membership.
 
-use super::{guides, polish, turning, FilletedPath, PathProblem, Route};
+use super::problem::PathProblem;
+use super::result::Route;
+use super::smooth::{turning, FilletedPath};
+use super::{guides, polish};
 use imoabc_core::pareto::fuzzy_membership;
 use imoabc_core::Solution;
 use imoabc_geometry::{ObstacleMap, Point};
@@ -139,6 +142,11 @@ pub(super) fn fill_front(problem: &PathProblem<'_>, routes: &mut Vec<Measured>) 
 /// of zero on every segment: waypoints on a guide's segment between obstacle corners lie
 /// a few ulps off it), the route without its waypoints that lie within rounding of the
 /// segment between their neighbours, if that is collision-free; else `None`.
+///
+/// Waypoints are dropped one at a time while the segment that replaces them is
+/// collision-free; when that leaves a collision (a run of waypoints along a segment that
+/// grazes obstacle corners, where every shorter replacement grazes them too), the whole
+/// run is dropped at once, which gives back the segment between the guide's own corners.
 pub(super) fn touching_free(map: &ObstacleMap, route: Vec<Point>) -> Option<Vec<Point>> {
     if !map.polyline_collides(&route) {
         return Some(route);
@@ -149,11 +157,22 @@ pub(super) fn touching_free(map: &ObstacleMap, route: Vec<Point>) -> Option<Vec<
     if !grazes {
         return None;
     }
+    [true, false]
+        .into_iter()
+        .map(|checked| without_rounding_bends(map, &route, checked))
+        .find(|kept| !map.polyline_collides(kept))
+}
+
+/// `route` without the waypoints that lie within rounding of the segment between their
+/// kept neighbours; with `checked`, only where that segment is collision-free.
+fn without_rounding_bends(map: &ObstacleMap, route: &[Point], checked: bool) -> Vec<Point> {
     let mut kept: Vec<Point> = Vec::with_capacity(route.len());
-    for &q in &route {
+    for &q in route {
         while let [.., a, m] = kept[..] {
             let off = crate::roadmap::segment_box_dist2(a, q, m, m).sqrt();
-            if off <= crate::roadmap::inside_tolerance(a, q) && !map.segment_collides(a, q) {
+            if off <= crate::roadmap::inside_tolerance(a, q)
+                && !(checked && map.segment_collides(a, q))
+            {
                 kept.pop();
             } else {
                 break;
@@ -161,7 +180,7 @@ pub(super) fn touching_free(map: &ObstacleMap, route: Vec<Point>) -> Option<Vec<
         }
         kept.push(q);
     }
-    (!map.polyline_collides(&kept)).then_some(kept)
+    kept
 }
 
 /// `points` subdivided (midpoints inserted) until it has at least `least` points; as it is

@@ -35,8 +35,3 @@ pub use preset::{default_patience, Preset, DEFAULT_PATIENCE, PATIENCE_GAIN};
 pub use problem::{PathProblem, PINCH_VIOLATION};
 pub use result::{HistoryPoint, PlanError, PlanResult, Progress, Route};
 pub use smooth::{turning, Arc, FilletedPath};
-
-#[cfg(test)]
-use finish::{fill_front, measure, routes_of, touching_free, with_least_points, Measured};
-#[cfg(test)]
-use stall::{history_point, Stall};

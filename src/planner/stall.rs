@@ -1,7 +1,8 @@
 //! When a plan stops early: the stagnation rule of [`Planner::patience`](super::Planner::patience),
 //! and the history point of each cycle.
 
-use super::{HistoryPoint, PATIENCE_GAIN};
+use super::preset::PATIENCE_GAIN;
+use super::result::HistoryPoint;
 use crate::objectives::ObjectiveSet;
 use imoabc_core::CycleReport;
 

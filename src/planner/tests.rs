@@ -2,9 +2,11 @@
 //! [`Planner::patience`](super::Planner::patience) and the history points, on fronts
 //! written by hand.
 
+use super::finish::{fill_front, measure, routes_of, Measured};
+use super::stall::{history_point, Stall};
 use super::{
-    fill_front, history_point, measure, polish, routes_of, HistoryPoint, Measured, PathProblem,
-    Planner, Preset, Stall, DEFAULT_PATIENCE, FILL_ROUTES, PATIENCE_GAIN,
+    polish, HistoryPoint, PathProblem, Planner, Preset, DEFAULT_PATIENCE, FILL_ROUTES,
+    PATIENCE_GAIN,
 };
 use crate::objectives::ObjectiveSet;
 use crate::planner::test_maps::map_where;
@@ -476,14 +478,42 @@ fn a_route_that_only_touches_by_rounding_is_cleaned_not_dropped() {
         map.polyline_collides(&route),
         "rounding puts a waypoint inside"
     );
-    let cleaned = super::touching_free(&map, route).expect("cleaned");
+    let cleaned = super::finish::touching_free(&map, route).expect("cleaned");
     assert_eq!(cleaned, vec![Point::new(50.0, 110.0), a, b]);
     // Into the obstacle for real: refused.
     let deep = vec![a, Point::new(44.0, 90.0), b];
-    assert!(super::touching_free(&map, deep).is_none());
+    assert!(super::finish::touching_free(&map, deep).is_none());
     // A free route is returned as it is.
     let free = vec![Point::new(10.0, 100.0), Point::new(20.0, 110.0)];
-    assert_eq!(super::touching_free(&map, free.clone()), Some(free));
+    assert_eq!(super::finish::touching_free(&map, free.clone()), Some(free));
+}
+
+/// The same on a staircase of slope −2 (steps one cell wide and two high), where the
+/// segment between two waypoints a third of the way along grazes the corners too: the
+/// waypoints cannot go one at a time, only the whole run at once, which gives back the
+/// segment between the staircase's own corners.
+#[test]
+fn a_run_of_waypoints_that_grazes_corners_goes_at_once() {
+    let map = map_where(400, 400, 1.0, [0.0, 0.0], |x, y| y + 2 * x <= 97);
+    let (a, b) = (Point::new(20.0, 60.0), Point::new(6.0, 88.0));
+    assert!(
+        !map.segment_collides(a, b),
+        "the segment touches corners only"
+    );
+    let third = |t: f64| a + (b - a) * t;
+    let (p, q) = (third(1.0 / 3.0), third(2.0 / 3.0));
+    let start = Point::new(30.0, 90.0);
+    let route = vec![start, a, p, q, b];
+    assert!(
+        map.polyline_collides(&route),
+        "rounding puts a piece inside"
+    );
+    assert!(
+        map.segment_collides(a, q) && map.segment_collides(p, b),
+        "dropping either waypoint alone leaves a grazing segment"
+    );
+    let cleaned = super::finish::touching_free(&map, route).expect("cleaned");
+    assert_eq!(cleaned, vec![start, a, b]);
 }
 
 /// A route that touches an obstacle's corner keeps its points when the midpoints that
@@ -499,9 +529,12 @@ fn midpoints_are_added_only_where_they_stay_collision_free() {
     let b = Point::new(0.2684724785796688, 1.1416966045310983);
     assert!(!map.segment_collides(a, b));
     assert!(map.polyline_collides(&super::polish::subdivide(&[a, b])));
-    assert_eq!(super::with_least_points(&map, vec![a, b], 5), vec![a, b]);
+    assert_eq!(
+        super::finish::with_least_points(&map, vec![a, b], 5),
+        vec![a, b]
+    );
     let (c, d) = (Point::new(0.5, 0.5), Point::new(3.5, 0.5));
-    let more = super::with_least_points(&map, vec![c, d], 5);
+    let more = super::finish::with_least_points(&map, vec![c, d], 5);
     assert_eq!(more.len(), 5);
     assert_eq!((more[0], more[2], more[4]), (c, Point::new(2.0, 0.5), d));
 }

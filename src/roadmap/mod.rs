@@ -39,7 +39,6 @@ use blockers::Blockers;
 use inflate::Obstacles;
 use raster::Raster;
 pub(crate) use raster::{segment_box_dist2, NearPixels};
-use tangent_graph::Context;
 use tiles::{ring_tiles, CornerTiles, TILE};
 
 /// The relative tolerance of [`inside_tolerance`].
@@ -268,30 +267,6 @@ impl<'m> VisibilityGraph<'m> {
         let raster = self.raster.as_ref()?;
         let corner = self.obstacles.corners.get(i)?;
         Some(self.near[i].get_or_init(|| raster.near_pixels(corner)))
-    }
-
-    /// The shortest collision-free route from `start` to `goal` (touching obstacles
-    /// allowed, squeezing through a pinch point not; see ARCHITECTURE.md, "Maps and geometry"), as its polyline: start,
-    /// the convex corners it bends round, goal. `None` when there is none, or when `start`
-    /// or `goal` is not a finite point of the map box or lies inside an obstacle.
-    /// `start == goal` gives the one-point route.
-    ///
-    /// Its length equals that of [`crate::reference::shortest_path`] at clearance 0 (the
-    /// same search, `tangent_graph`, here over this graph's cached lists).
-    pub fn shortest_path(&self, start: Point, goal: Point) -> Option<Vec<Point>> {
-        let ok = |p: Point| {
-            p.x.is_finite()
-                && p.y.is_finite()
-                && self.map.point_in_box(p)
-                && !self.map.point_in_obstacle(p)
-        };
-        if !(ok(start) && ok(goal)) {
-            return None;
-        }
-        if start == goal {
-            return Some(vec![start]);
-        }
-        Context::new(self, start, goal).route(0.0)
     }
 }
 

@@ -50,6 +50,32 @@ pub(crate) fn inflated_radius(c: f64) -> f64 {
     }
 }
 
+impl VisibilityGraph<'_> {
+    /// The shortest collision-free route from `start` to `goal` (touching obstacles
+    /// allowed, squeezing through a pinch point not; see ARCHITECTURE.md, "Maps and geometry"), as its
+    /// polyline: start, the convex corners it bends round, goal. `None` when there is none, or when `start`
+    /// or `goal` is not a finite point of the map box or lies inside an obstacle.
+    /// `start == goal` gives the one-point route.
+    ///
+    /// Its length equals that of [`crate::reference::shortest_path`] at clearance 0 (the
+    /// same search, `tangent_graph`, here over this graph's cached lists).
+    pub fn shortest_path(&self, start: Point, goal: Point) -> Option<Vec<Point>> {
+        let ok = |p: Point| {
+            p.x.is_finite()
+                && p.y.is_finite()
+                && self.map.point_in_box(p)
+                && !self.map.point_in_obstacle(p)
+        };
+        if !(ok(start) && ok(goal)) {
+            return None;
+        }
+        if start == goal {
+            return Some(vec![start]);
+        }
+        Context::new(self, start, goal).route(0.0)
+    }
+}
+
 /// A map's visibility graph and a checked start and goal: what every level shares.
 pub(crate) struct Context<'g, 'm> {
     pub map: &'m ObstacleMap,

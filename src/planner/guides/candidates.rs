@@ -3,9 +3,9 @@
 
 use imoabc_geometry::{ObstacleMap, Point};
 
+use super::guide::Guide;
 use super::lattice::ClearanceLattice;
 use super::pull::pull;
-use super::Guide;
 use crate::planner::polish::{inflate, keeps};
 
 /// One lattice's candidate guides, from its highest threshold down (before near-duplicates

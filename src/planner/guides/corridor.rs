@@ -4,8 +4,8 @@
 
 use imoabc_geometry::{ObstacleMap, Point};
 
+use super::guide::Guide;
 use super::pull::pull;
-use super::Guide;
 use crate::planner::polish::inflate;
 
 /// Clearance levels at which the shortest guide's corridor is inflated.

@@ -6,7 +6,7 @@ use rayon::prelude::*;
 use imoabc_geometry::ObstacleMap;
 
 use super::corridor::inflate_to_top;
-use super::Guide;
+use super::guide::Guide;
 use crate::planner::polyline;
 
 /// A guide is the top of its corridor when the next safer guide is this much longer

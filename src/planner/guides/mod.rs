@@ -26,6 +26,7 @@
 
 mod candidates;
 mod corridor;
+mod guide;
 mod knees;
 mod lattice;
 mod pull;
@@ -38,6 +39,7 @@ use imoabc_geometry::{ObstacleMap, Point};
 use crate::roadmap::VisibilityGraph;
 use candidates::{add_distinct, lattice_candidates};
 use corridor::{inflate_to_top, shortest_corridor, INFLATE_LEVELS};
+pub use guide::{Guide, Guides};
 use knees::corridor_tops;
 use lattice::ClearanceLattice;
 pub(crate) use pull::pull;
@@ -53,24 +55,6 @@ const MAX_CORNER_LATTICE_SIDE: usize = 256;
 /// corridors) the shortest guide has 330 points and the only safe one, through the
 /// corridors' middles, 374: a fixed 256 left the front at safety 0.
 const MAX_GUIDE_POINTS: usize = 256;
-
-/// One guide: a polyline from start to goal and the clearance it was built for.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Guide {
-    /// Start, bends, goal (world coordinates).
-    pub points: Vec<Point>,
-    /// The clearance the guide keeps (0 for the shortest guide).
-    pub clearance: f64,
-}
-
-/// The guides of a start–goal pair, and the largest clearance a lattice route has.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Guides {
-    /// The guides, shortest first; empty when no collision-free route was found.
-    pub guides: Vec<Guide>,
-    /// The lattice bottleneck clearance `B` (0 when only clearance-0 routes exist).
-    pub bottleneck: f64,
-}
 
 /// Finds up to `1 + levels` guides from `start` to `goal` (both checked by the caller):
 /// the shortest guide, then clearance guides at `levels` thresholds (see the module docs).

@@ -3,7 +3,7 @@
 
 use imoabc_geometry::{ObstacleMap, Point};
 
-use super::Guide;
+use super::guide::Guide;
 use crate::planner::polish::keeps;
 
 /// Greedy string pulling: from each kept point, jump to the farthest later point the
