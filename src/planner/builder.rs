@@ -353,13 +353,10 @@ impl<'m, 'o> Planner<'m, 'o> {
             problem.objectives(),
             problem.decoder().waypoints(),
         );
-        let positions = (
-            problem.objectives().position("length"),
-            problem.objectives().position("safety"),
-        );
+        let objectives = problem.objectives().clone();
         let mut watch = |r: &CycleReport<'_>| {
-            let point = history_point(r, positions);
-            history.push(point);
+            let point = history_point(r, &objectives);
+            history.push(point.clone());
             if stall.stagnant(r) {
                 return ControlFlow::Break(());
             }

@@ -66,18 +66,18 @@ pub struct Route {
     pub fillet: Option<FilletedPath>,
 }
 
-/// The archive's best length and best safety after one cycle.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+/// The archive's best value of each objective after one cycle.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct HistoryPoint {
     /// Cycle (0 = after initialisation).
     pub cycle: usize,
     /// Evaluations spent so far.
     pub evaluations: u64,
-    /// Shortest feasible length in the archive (`None` while nothing feasible is known).
-    pub best_length: Option<f64>,
-    /// Largest feasible safety in the archive.
-    pub best_safety: Option<f64>,
+    /// Per objective, by name, the best value among the archive's feasible members in the
+    /// objective's own direction (the shortest length, the largest safety, ...); empty
+    /// while nothing feasible is known.
+    pub best: BTreeMap<String, f64>,
 }
 
 /// What [`Planner::plan`](super::Planner::plan) returns.
@@ -142,7 +142,7 @@ impl PlanResult {
 }
 
 /// A progress report shown to a planner observer after each cycle.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Progress {
     /// Cycles done.
     pub cycle: usize,

@@ -5,6 +5,7 @@ use super::preset::PATIENCE_GAIN;
 use super::result::HistoryPoint;
 use crate::objectives::ObjectiveSet;
 use imoabc_core::CycleReport;
+use std::collections::BTreeMap;
 
 /// The stagnation rule of [`Planner::patience`]: the hypervolume of the archive's feasible
 /// front, against a reference point fixed from the first feasible front
@@ -76,26 +77,27 @@ impl Stall {
     }
 }
 
-/// The archive's best length and safety, where `positions` (of length, of safety) says
-/// which objectives they are.
-pub(super) fn history_point(
-    r: &CycleReport<'_>,
-    positions: (Option<usize>, Option<usize>),
-) -> HistoryPoint {
-    let feasible = r.front.iter().filter(|s| s.is_feasible());
-    let (mut best_length, mut best_safety) = (None::<f64>, None::<f64>);
-    for s in feasible {
-        if let Some(&length) = positions.0.and_then(|k| s.objectives.get(k)) {
-            best_length = Some(best_length.map_or(length, |b| b.min(length)));
-        }
-        if let Some(&neg) = positions.1.and_then(|k| s.objectives.get(k)) {
-            best_safety = Some(best_safety.map_or(-neg, |b| b.max(-neg)));
+/// The archive's best value of each of the plan's `objectives` (the front holds them
+/// minimised; the history reports each in its own direction).
+pub(super) fn history_point(r: &CycleReport<'_>, objectives: &ObjectiveSet) -> HistoryPoint {
+    let mut best = BTreeMap::new();
+    for (k, objective) in objectives.iter().enumerate() {
+        let least = r
+            .front
+            .iter()
+            .filter(|s| s.is_feasible())
+            .filter_map(|s| s.objectives.get(k).copied())
+            .reduce(f64::min);
+        if let Some(least) = least {
+            best.insert(
+                objective.name().to_string(),
+                objective.direction().minimised(least),
+            );
         }
     }
     HistoryPoint {
         cycle: r.cycle,
         evaluations: r.evaluations,
-        best_length,
-        best_safety,
+        best,
     }
 }

@@ -181,7 +181,7 @@ fn three_objective_fronts_use_pi_per_waypoint_as_the_reference_turning() {
 }
 
 #[test]
-fn history_points_report_the_feasible_best_length_and_safety() {
+fn history_points_report_each_objectives_feasible_best_in_its_direction() {
     // The safest member first: the first value seen must be read as it is, too.
     let front = [
         feasible(&[15.0, -3.0]),
@@ -195,36 +195,43 @@ fn history_points_report_the_feasible_best_length_and_safety() {
         evaluations: 700,
         front: &front,
     };
+    let best = |pairs: &[(&str, f64)]| -> std::collections::BTreeMap<String, f64> {
+        pairs.iter().map(|&(n, v)| (n.to_string(), v)).collect()
+    };
     assert_eq!(
-        history_point(&report, (Some(0), Some(1))),
+        history_point(&report, &ObjectiveSet::length_safety()),
         HistoryPoint {
             cycle: 7,
             evaluations: 700,
-            best_length: Some(10.0),
-            best_safety: Some(3.0),
+            best: best(&[("length", 10.0), ("safety", 3.0)]),
         }
     );
-    // Length alone (ABC): no safety; nothing feasible: neither.
-    let single = [feasible(&[11.0]), feasible(&[9.0])];
-    let nothing = [member(&[4.0, -9.0], 1.0)];
-    let point = |front: &[Solution]| {
+    // Objectives by their names and directions, in any order: (safety, length).
+    let swapped = ObjectiveSet::from_names(&["safety", "length"], &Default::default()).unwrap();
+    let front_swapped = [feasible(&[-3.0, 15.0]), feasible(&[-0.5, 10.0])];
+    let point = |front: &[Solution], objectives: &ObjectiveSet| {
         history_point(
             &CycleReport {
                 cycle: 1,
                 evaluations: 1,
                 front,
             },
-            (Some(0), Some(1)),
+            objectives,
         )
+        .best
     };
     assert_eq!(
-        (point(&single).best_length, point(&single).best_safety),
-        (Some(9.0), None)
+        point(&front_swapped, &swapped),
+        best(&[("length", 10.0), ("safety", 3.0)])
     );
+    // Length alone (ABC); nothing feasible: nothing reported.
+    let single = [feasible(&[11.0]), feasible(&[9.0])];
     assert_eq!(
-        (point(&nothing).best_length, point(&nothing).best_safety),
-        (None, None)
+        point(&single, &ObjectiveSet::length_only()),
+        best(&[("length", 9.0)])
     );
+    let nothing = [member(&[4.0, -9.0], 1.0)];
+    assert!(point(&nothing, &ObjectiveSet::length_safety()).is_empty());
 }
 
 #[test]

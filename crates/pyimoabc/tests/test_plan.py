@@ -49,7 +49,18 @@ def test_result_types_and_shapes(result1, map1):
     assert set(h) == {"cycle", "evaluations", "best_length", "best_safety"}
     assert h["cycle"].tolist() == list(range(FAST["iterations"] + 1))
     assert h["evaluations"].dtype == np.int64 and h["best_length"].dtype == np.float64
+    # The last cycle's best values are the archive's: the reported routes' extremes.
+    assert min(x.length for x in r.routes) <= h["best_length"][-1] + 1e-9
+    assert h["best_safety"][-1] <= max(x.safety for x in r.routes) + 1e-9
     assert "PlanResult" in repr(r) and "Route" in repr(r.best)
+
+
+def test_history_has_a_column_per_objective(map1):
+    r = pyimoabc.plan(map1, objectives=["smoothness", "length"], seed=1, **FAST)
+    h = r.history
+    assert set(h) == {"cycle", "evaluations", "best_smoothness", "best_length"}
+    assert np.all(np.diff(h["best_smoothness"]) <= 1e-12)  # an archive's best only improves
+    assert min(x.objectives["smoothness"] for x in r.routes) <= h["best_smoothness"][-1] + 1e-9
 
 
 def test_routes_are_collision_free_against_the_raw_mask(result1, map1):
@@ -164,12 +175,13 @@ def test_progress_callback_sees_every_cycle_and_can_stop(map1):
     seen = []
 
     def watch(p):
-        seen.append((p.cycle, p.cycles, p.evaluations, p.best_length))
+        seen.append((p.cycle, p.cycles, p.evaluations, p.best))
         return None if p.cycle < 5 else False
 
     r = pyimoabc.plan(map1, seed=1, progress=watch, **FAST)
     assert [s[0] for s in seen] == list(range(6))
     assert all(s[1] == FAST["iterations"] for s in seen)
+    assert all(set(s[3]) == {"length", "safety"} for s in seen)
     assert r.stop_reason == "observer" and r.cycles == 5
 
 

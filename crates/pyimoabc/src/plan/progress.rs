@@ -5,6 +5,7 @@ use crate::run::{callback_flow, goes_on};
 use imoabc::planner;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use std::collections::BTreeMap;
 use std::ops::ControlFlow;
 
 /// The progress of a plan, shown to a `progress` callback after every cycle.
@@ -19,20 +20,18 @@ pub struct Progress {
     /// Evaluations spent so far.
     #[pyo3(get)]
     evaluations: u64,
-    /// Shortest feasible length in the archive (None while nothing feasible is known).
+    /// Per objective, by name, the best value among the archive's feasible members in
+    /// the objective's own direction (empty while nothing feasible is known).
     #[pyo3(get)]
-    best_length: Option<f64>,
-    /// Largest feasible safety in the archive (None while nothing feasible is known).
-    #[pyo3(get)]
-    best_safety: Option<f64>,
+    best: BTreeMap<String, f64>,
 }
 
 #[pymethods]
 impl Progress {
     fn __repr__(&self) -> String {
         format!(
-            "Progress(cycle={}/{}, evaluations={}, best_length={:?}, best_safety={:?})",
-            self.cycle, self.cycles, self.evaluations, self.best_length, self.best_safety
+            "Progress(cycle={}/{}, evaluations={}, best={:?})",
+            self.cycle, self.cycles, self.evaluations, self.best
         )
     }
 }
@@ -73,15 +72,19 @@ pub(super) fn show(
     let outcome: PyResult<bool> = (|| match report {
         Report::None => Ok(true),
         Report::Bar => {
-            let best = p
+            let best: Vec<String> = p
                 .history
-                .best_length
-                .map_or("-".to_string(), |l| format!("{l:.3}"));
+                .best
+                .iter()
+                .map(|(name, v)| format!("{name} {v:.3}"))
+                .collect();
+            let best = if best.is_empty() {
+                "-".to_string()
+            } else {
+                best.join(", ")
+            };
             let end = if p.cycle >= p.cycles { "\n" } else { "" };
-            let line = format!(
-                "\rimoabc: cycle {}/{}  best length {best}{end}",
-                p.cycle, p.cycles
-            );
+            let line = format!("\rimoabc: cycle {}/{}  best {best}{end}", p.cycle, p.cycles);
             let stderr = py.import("sys")?.getattr("stderr")?;
             stderr.call_method1("write", (line,))?;
             stderr.call_method0("flush")?;
@@ -92,8 +95,7 @@ pub(super) fn show(
                 cycle: p.cycle,
                 cycles: p.cycles,
                 evaluations: p.history.evaluations,
-                best_length: p.history.best_length,
-                best_safety: p.history.best_safety,
+                best: p.history.best.clone(),
             };
             goes_on(&f.bind(py).call1((arg,))?)
         }

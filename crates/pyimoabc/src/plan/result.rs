@@ -6,7 +6,7 @@ use crate::run::stop_reason;
 use imoabc::algorithm::AlgorithmKind;
 use imoabc::planner;
 use imoabc::route_set::RouteSet;
-use numpy::{IntoPyArray, PyArray2};
+use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
 use std::sync::Arc;
@@ -215,13 +215,13 @@ impl PlanResult {
     }
 
     /// One entry per cycle (0 = after initialisation) as a dict of 1-D arrays: "cycle",
-    /// "evaluations" (int64), "best_length", "best_safety" (float64, NaN while no feasible
-    /// route was known).
+    /// "evaluations" (int64), and for each objective `name` of the plan "best_<name>"
+    /// (float64: the best feasible value in the archive in the objective's own direction,
+    /// NaN while no feasible route was known).
     #[getter]
     fn history<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let h = &self.inner.history;
-        let opt = |v: Option<f64>| v.unwrap_or(f64::NAN);
-        arrays::columns(
+        let d = arrays::columns(
             py,
             &[
                 ("cycle", h.iter().map(|p| p.cycle as i64).collect()),
@@ -230,17 +230,16 @@ impl PlanResult {
                     h.iter().map(|p| p.evaluations as i64).collect(),
                 ),
             ],
-            &[
-                (
-                    "best_length",
-                    h.iter().map(|p| opt(p.best_length)).collect(),
-                ),
-                (
-                    "best_safety",
-                    h.iter().map(|p| opt(p.best_safety)).collect(),
-                ),
-            ],
-        )
+            &[],
+        )?;
+        for name in &self.inner.objectives {
+            let best: Vec<f64> = h
+                .iter()
+                .map(|p| p.best.get(name).copied().unwrap_or(f64::NAN))
+                .collect();
+            d.set_item(format!("best_{name}"), PyArray1::from_vec(py, best))?;
+        }
+        Ok(d)
     }
 
     /// The whole result as route-set JSON text, the schema `imoabc plan --json` writes
