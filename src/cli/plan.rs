@@ -59,7 +59,7 @@ pub struct PlanArgs {
     /// Cap safety at this distance (the paper's safe distance).
     #[arg(long)]
     pub safe_distance: Option<f64>,
-    /// Objectives, comma separated, 2 or 3 of length, safety, smoothness (total turning)
+    /// Objectives, comma separated, 1 to 3 of length, safety, smoothness (total turning)
     /// and cost (the cost map's line integral); abc optimises length alone [default:
     /// length,safety].
     #[arg(long)]

@@ -82,8 +82,10 @@ pub fn as_plan_result(front: &ReferenceFront) -> PlanResult {
         r.rank = i + 1;
     }
     let history: Vec<HistoryPoint> = Vec::new();
+    let objectives = imoabc::objectives::ObjectiveSet::length_safety();
     PlanResult {
-        objectives: vec!["length".into(), "safety".into()],
+        objectives: objectives.names(),
+        labels: objectives.labels(),
         min_turn_radius: 0.0,
         routes,
         evaluations: 0,

@@ -1,6 +1,6 @@
 //! The cost objective: the exact line integral of a cost map along the route.
 
-use super::{RouteObjective, RouteView};
+use super::{Labels, RouteObjective, RouteView};
 use imoabc_geometry::{CostMap, ObstacleMap, INSCRIBED};
 use std::sync::Arc;
 
@@ -26,6 +26,13 @@ impl Cost {
 impl RouteObjective for Cost {
     fn name(&self) -> &str {
         "cost"
+    }
+
+    fn labels(&self) -> Labels {
+        Labels {
+            axis: "cost: integral of cell cost along the route".into(),
+            ..Labels::named(self.name())
+        }
     }
 
     fn evaluate(&self, route: &RouteView<'_>) -> f64 {

@@ -1,6 +1,6 @@
 //! The length objective (eq. 8).
 
-use super::{RouteObjective, RouteView};
+use super::{Labels, RouteObjective, RouteView};
 
 /// The length of the driven path (eq. 8): the sum of the segment lengths, or with a
 /// minimum turn radius the filleted path's straight parts and arcs. Minimised.
@@ -10,6 +10,13 @@ pub struct Length;
 impl RouteObjective for Length {
     fn name(&self) -> &str {
         "length"
+    }
+
+    fn labels(&self) -> Labels {
+        Labels {
+            axis: "path length (world units)".into(),
+            ..Labels::named(self.name())
+        }
     }
 
     fn evaluate(&self, route: &RouteView<'_>) -> f64 {

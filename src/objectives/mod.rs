@@ -56,6 +56,33 @@ impl Direction {
     }
 }
 
+/// How pictures name an objective: its axis, the two ends of a colour ramp over it, and
+/// the unit its values are printed with there.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Labels {
+    /// The axis description, e.g. "path length (world units)".
+    pub axis: String,
+    /// The low end of a ramp, e.g. "least cost" or "smoothest".
+    pub least: String,
+    /// The high end of a ramp, e.g. "most cost" or "most turning".
+    pub most: String,
+    /// The unit after a value in a legend ("" for none), e.g. "rad".
+    pub unit: String,
+}
+
+impl Labels {
+    /// The labels of an objective known only by its name: the name on the axis, "least
+    /// NAME" and "most NAME" at the ends, no unit.
+    pub fn named(name: &str) -> Self {
+        Labels {
+            axis: name.to_string(),
+            least: format!("least {name}"),
+            most: format!("most {name}"),
+            unit: String::new(),
+        }
+    }
+}
+
 /// One thing a route is scored on (OMPL's `OptimizationObjective` is the model): a name,
 /// a direction and the evaluation of a route.
 ///
@@ -129,6 +156,11 @@ pub trait RouteObjective: Send + Sync {
     /// guides search the grid for it); `None` for any other objective.
     fn cost_map(&self) -> Option<&CostMap> {
         None
+    }
+
+    /// How pictures name the objective; [`Labels::named`] by default.
+    fn labels(&self) -> Labels {
+        Labels::named(self.name())
     }
 
     /// Whether the objective can score routes on `map`; an error names what does not fit

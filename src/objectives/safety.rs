@@ -1,6 +1,6 @@
 //! The safety objective (eq. 6–7).
 
-use super::{Direction, RouteObjective, RouteView};
+use super::{Direction, Labels, RouteObjective, RouteView};
 
 /// Safety (eq. 6–7): the least distance from the whole driven path (every segment, not
 /// only its nodes) to the obstacles, capped at the planner's safe distance (eq. 6's
@@ -12,6 +12,13 @@ pub struct Safety;
 impl RouteObjective for Safety {
     fn name(&self) -> &str {
         "safety"
+    }
+
+    fn labels(&self) -> Labels {
+        Labels {
+            axis: "safety: clearance (world units)".into(),
+            ..Labels::named(self.name())
+        }
     }
 
     fn direction(&self) -> Direction {

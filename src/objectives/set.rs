@@ -1,6 +1,6 @@
 //! The objectives of one plan, in order.
 
-use super::{Cost, Direction, Length, RouteObjective, RouteView, Safety, Smoothness};
+use super::{Cost, Direction, Labels, Length, RouteObjective, RouteView, Safety, Smoothness};
 use imoabc_geometry::CostMap;
 use std::sync::Arc;
 
@@ -149,6 +149,11 @@ impl ObjectiveSet {
     /// Objective `k`.
     pub fn get(&self, k: usize) -> Option<&Arc<dyn RouteObjective>> {
         self.items.get(k)
+    }
+
+    /// How pictures name each objective, in order ([`RouteObjective::labels`]).
+    pub fn labels(&self) -> Vec<Labels> {
+        self.items.iter().map(|o| o.labels()).collect()
     }
 
     /// The names, in order.

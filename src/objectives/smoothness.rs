@@ -1,6 +1,6 @@
 //! The smoothness objective: total turning.
 
-use super::{RouteObjective, RouteView};
+use super::{Labels, RouteObjective, RouteView};
 use crate::planner::smooth::turning;
 
 /// Smoothness: the total turning of the waypoint polyline in radians (the sum of the
@@ -11,6 +11,15 @@ pub struct Smoothness;
 impl RouteObjective for Smoothness {
     fn name(&self) -> &str {
         "smoothness"
+    }
+
+    fn labels(&self) -> Labels {
+        Labels {
+            axis: "smoothness: total turning (rad)".into(),
+            least: "smoothest".into(),
+            most: "most turning".into(),
+            unit: "rad".into(),
+        }
     }
 
     fn evaluate(&self, route: &RouteView<'_>) -> f64 {

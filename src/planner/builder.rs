@@ -380,6 +380,7 @@ impl<'m, 'o> Planner<'m, 'o> {
         }
         Ok(PlanResult {
             objectives: problem.objectives().names(),
+            labels: problem.objectives().labels(),
             min_turn_radius: problem.min_turn_radius(),
             routes,
             evaluations: result.evaluations,

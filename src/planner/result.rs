@@ -1,7 +1,7 @@
 //! What a plan returns: its routes, the per-cycle history, the progress shown to an
 //! observer, and why a plan could not be made.
 
-use crate::objectives::ObjectiveSet;
+use crate::objectives::{Labels, ObjectiveSet};
 use imoabc_core::StopReason;
 use imoabc_geometry::EndpointError;
 use serde::{Deserialize, Serialize};
@@ -86,6 +86,11 @@ pub struct PlanResult {
     /// The names of the objectives the routes were optimised for, in order.
     #[serde(default = "default_objective_names")]
     pub objectives: Vec<String>,
+    /// How pictures name each objective, in the order of `objectives`
+    /// ([`RouteObjective::labels`](crate::objectives::RouteObjective::labels)); not part of
+    /// the JSON (a result read back names its objectives by name alone).
+    #[serde(skip)]
+    pub labels: Vec<Labels>,
     /// The minimum turn radius the routes were filleted with (0: none).
     #[serde(default)]
     pub min_turn_radius: f64,

@@ -17,6 +17,7 @@ use super::style::{
     fmt_num, series_color, series_marker, title_strip, Marker, BEST, MUTED, NOTE, TITLE_H,
 };
 use super::{to_png, to_svg, Figure, RenderError};
+use crate::objectives::{Labels, Length, RouteObjective, Safety};
 use crate::planner::{PlanResult, Route};
 
 /// What [`plan_svg`] and [`plan_png`] draw: one plan on its map.
@@ -115,10 +116,6 @@ fn front_caption(label: &str, routes: &[&Route]) -> (String, RGBColor) {
     }
 }
 
-const X_DESC: &str = "path length (world units)";
-const Y_DESC: &str = "safety: clearance (world units)";
-const S_DESC: &str = "smoothness: total turning (rad)";
-
 /// Colours of the least and the most turning route when routes are coloured by
 /// smoothness (Okabe–Ito blue and reddish purple; the best route stays orange).
 pub(crate) const SMOOTHEST_COLOR: RGBColor = RGBColor(0, 114, 178);
@@ -139,27 +136,19 @@ fn smoothness_color(s: f64, lo: f64, hi: f64) -> RGBColor {
     )
 }
 
-/// The objective called `name` of a route, in its own direction (a route set written
-/// without per-objective values falls back on its measured length, safety and smoothness).
-fn objective_value(r: &Route, name: &str) -> f64 {
-    match (r.objectives.get(name), name) {
-        (Some(&v), _) => v,
-        (None, "length") => r.length,
-        (None, "safety") => r.safety,
-        (None, "smoothness") => r.smoothness,
-        (None, _) => f64::NAN,
+/// A legend's end of a colour ramp: "smoothest (1.2 rad)", "least cost (30)".
+fn ramp_end(label: &str, value: f64, unit: &str) -> String {
+    if unit.is_empty() {
+        format!("{label} ({})", fmt_num(value))
+    } else {
+        format!("{label} ({} {unit})", fmt_num(value))
     }
 }
 
-/// The axis description of the objective called `name`.
-fn objective_desc(name: &str) -> String {
-    match name {
-        "length" => X_DESC.into(),
-        "safety" => Y_DESC.into(),
-        "smoothness" => S_DESC.into(),
-        "cost" => "cost: integral of cell cost along the route".into(),
-        other => other.into(),
-    }
+/// The objective called `name` of a route, in its own direction (NaN when the route does
+/// not carry it).
+fn objective_value(r: &Route, name: &str) -> f64 {
+    r.objectives.get(name).copied().unwrap_or(f64::NAN)
 }
 
 /// The smallest and largest value of the objective called `name` over `routes`.
@@ -246,13 +235,20 @@ impl PlanDrawing<'_> {
         (lines, points)
     }
 
-    /// The name of objective `k` of the plan.
+    /// The name of objective `k` of the plan ("" past the last).
     fn name(&self, k: usize) -> &str {
+        self.fig.result.objectives.get(k).map_or("", String::as_str)
+    }
+
+    /// How the pictures name objective `k` (by its name alone when the result does not
+    /// carry its labels).
+    fn labels(&self, k: usize) -> Labels {
         self.fig
             .result
-            .objectives
+            .labels
             .get(k)
-            .map_or(["length", "safety", "smoothness"][k.min(2)], String::as_str)
+            .cloned()
+            .unwrap_or_else(|| Labels::named(self.name(k)))
     }
 
     fn front_panel(&self) -> ScatterPanel {
@@ -268,8 +264,8 @@ impl PlanDrawing<'_> {
         let all: Vec<&Route> = routes.iter().collect();
         ScatterPanel {
             caption: Some(front_caption("Pareto front", &all)),
-            x_desc: X_DESC.into(),
-            y_desc: Y_DESC.into(),
+            x_desc: self.labels(0).axis,
+            y_desc: self.labels(1).axis,
             lines,
             points,
             legend: SeriesLabelPosition::LowerRight,
@@ -305,8 +301,8 @@ impl PlanDrawing<'_> {
                 format!("Pareto front: {} against {}", self.name(y), self.name(x)),
                 BLACK,
             )),
-            x_desc: objective_desc(self.name(x)),
-            y_desc: objective_desc(self.name(y)),
+            x_desc: self.labels(x).axis,
+            y_desc: self.labels(y).axis,
             lines,
             points,
             legend: if y == 1 {
@@ -358,25 +354,20 @@ impl PlanDrawing<'_> {
         let mut legend = map_legend(BEST, routes.len());
         if three && routes.len() > 1 {
             // The other routes are coloured by the third objective: name the ramp's ends.
+            let third = self.labels(2);
             legend.retain(|(k, _)| !matches!(k, LegendKey::Line(c, 1) if *c == MUTED));
             legend.insert(
                 1,
                 (
                     LegendKey::Line(SMOOTHEST_COLOR, 2),
-                    match self.name(2) {
-                        "smoothness" => format!("smoothest ({} rad)", fmt_num(lo)),
-                        other => format!("least {other} ({})", fmt_num(lo)),
-                    },
+                    ramp_end(&third.least, lo, &third.unit),
                 ),
             );
             legend.insert(
                 2,
                 (
                     LegendKey::Line(MOST_TURNING_COLOR, 2),
-                    match self.name(2) {
-                        "smoothness" => format!("most turning ({} rad)", fmt_num(hi)),
-                        other => format!("most {other} ({})", fmt_num(hi)),
-                    },
+                    ramp_end(&third.most, hi, &third.unit),
                 ),
             );
         }
@@ -536,8 +527,8 @@ impl CompareDrawing<'_> {
         });
         ScatterPanel {
             caption: Some(front_caption("Pareto fronts", &all)),
-            x_desc: X_DESC.into(),
-            y_desc: Y_DESC.into(),
+            x_desc: Length.labels().axis,
+            y_desc: Safety.labels().axis,
             lines: Vec::new(),
             points,
             legend: SeriesLabelPosition::LowerRight,

@@ -46,6 +46,7 @@ fn route(rank: usize, waypoints: Vec<[f64; 2]>, safety: f64, membership: f64) ->
 fn result(routes: Vec<Route>) -> PlanResult {
     PlanResult {
         objectives: vec!["length".into(), "safety".into()],
+        labels: crate::objectives::ObjectiveSet::length_safety().labels(),
         min_turn_radius: 0.0,
         routes,
         evaluations: 100,
@@ -662,6 +663,7 @@ fn three_objective_plans_draw_three_projections_and_routes_by_smoothness() {
     let map = small_map();
     let mut plan = three_routes();
     plan.objectives = ObjectiveSet::length_safety_smoothness().names();
+    plan.labels = ObjectiveSet::length_safety_smoothness().labels();
     for (r, s) in plan.routes.iter_mut().zip([0.5, 0.2, 1.4]) {
         r.smoothness = s;
         r.objectives.insert("smoothness".into(), s);
@@ -763,6 +765,7 @@ fn cost_plans_draw_the_heat_layer_and_name_their_axes() {
     let map = small_map();
     let mut res = three_routes();
     res.objectives = vec!["length".into(), "cost".into()];
+
     for (r, c) in res.routes.iter_mut().zip([300.0, 200.0, 100.0]) {
         r.objectives.remove("safety");
         r.objectives.insert("cost".into(), c);
@@ -774,6 +777,13 @@ fn cost_plans_draw_the_heat_layer_and_name_their_axes() {
         cost_scaling_factor: 0.5,
     };
     let costs = imoabc_geometry::CostMap::inflate(grid, &inflation).unwrap();
+    res.labels = {
+        use crate::objectives::{Cost, Length, RouteObjective};
+        vec![
+            Length.labels(),
+            Cost::new(std::sync::Arc::new(costs.clone())).labels(),
+        ]
+    };
     let mut fig = figure(&map, &res);
     let plain = plan_svg(&fig).unwrap();
     fig.cost_map = Some(&costs);
@@ -791,5 +801,38 @@ fn cost_plans_draw_the_heat_layer_and_name_their_axes() {
         "{} vs {}",
         svg.len(),
         plain.len()
+    );
+}
+
+/// The pictures name an objective by its labels ([`RouteObjective::labels`]): a user's
+/// objective with labels of its own gets its axis and ramp ends, one without gets its name.
+#[test]
+fn pictures_name_objectives_by_their_labels() {
+    use crate::objectives::{Labels, Length, RouteObjective, Safety};
+    let map = small_map();
+    let mut plan = three_routes();
+    plan.objectives = vec!["length".into(), "safety".into(), "energy".into()];
+    for (r, e) in plan.routes.iter_mut().zip([5.0, 7.0, 9.0]) {
+        r.objectives.insert("energy".into(), e);
+    }
+    plan.labels = vec![
+        Length.labels(),
+        Safety.labels(),
+        Labels {
+            axis: "energy: battery drawn (Wh)".into(),
+            least: "thriftiest".into(),
+            most: "hungriest".into(),
+            unit: "Wh".into(),
+        },
+    ];
+    let svg = plan_svg(&figure(&map, &plan)).unwrap();
+    assert!(svg.contains("energy: battery drawn (Wh)"));
+    assert!(svg.contains("thriftiest (5 Wh)") && svg.contains("hungriest (9 Wh)"));
+    plan.labels.clear();
+    let svg = plan_svg(&figure(&map, &plan)).unwrap();
+    assert!(svg.contains("least energy (5)") && svg.contains("most energy (9)"));
+    assert!(
+        !svg.contains("path length (world units)"),
+        "no labels: names only"
     );
 }

@@ -5,7 +5,7 @@ Numpy in, numpy out:
 - :class:`Map` -- obstacle maps from images (BMP/PNG/PGM), ROS map YAML, polygon JSON,
   polygons or a numpy mask, with vectorised clearance and collision queries;
 - :func:`plan` -- ranked, collision-free Pareto routes on a map, for (length, safety) by
-  default, any 2 or 3 of the built-ins ("length", "safety", "smoothness", "cost" over a
+  default, any 1 to 3 of the built-ins ("length", "safety", "smoothness", "cost" over a
   :class:`CostMap`) and objectives of your own (:class:`RouteObjective`);
 - :func:`minimize` -- a bee colony on your own Python objective, a Rust test problem or a
   pymoo ``Problem``, returning pymoo-style ``X``, ``F``, ``CV`` arrays (``to_pymoo()`` for
