@@ -30,33 +30,13 @@ pub(crate) fn grid_inside_length(g: &OccupancyGrid, bounds: Bounds, a: Point, b:
     if d.y == 0.0 {
         let (cy, on) = locate(a.y, oy, res, wy);
         if on {
-            let (x0, x1) = (a.x.min(b.x), a.x.max(b.x));
-            let (c0, _) = locate(x0, ox, res, wx);
-            let mut sum = 0.0;
-            let mut c = c0;
-            while wx(c) < x1 {
-                if g.occ(c, cy) && g.occ(c, cy - 1) {
-                    sum += (x1.min(wx(c + 1)) - x0.max(wx(c))).max(0.0);
-                }
-                c += 1;
-            }
-            return sum;
+            return along_grid_line(a.x, b.x, ox, res, wx, |c| g.occ(c, cy) && g.occ(c, cy - 1));
         }
     }
     if d.x == 0.0 {
         let (cx, on) = locate(a.x, ox, res, wx);
         if on {
-            let (y0, y1) = (a.y.min(b.y), a.y.max(b.y));
-            let (c0, _) = locate(y0, oy, res, wy);
-            let mut sum = 0.0;
-            let mut c = c0;
-            while wy(c) < y1 {
-                if g.occ(cx, c) && g.occ(cx - 1, c) {
-                    sum += (y1.min(wy(c + 1)) - y0.max(wy(c))).max(0.0);
-                }
-                c += 1;
-            }
-            return sum;
+            return along_grid_line(a.y, b.y, oy, res, wy, |c| g.occ(cx, c) && g.occ(cx - 1, c));
         }
     }
     // The next crossing parameter of the vertical (x) and horizontal (y) grid lines.
@@ -66,22 +46,8 @@ pub(crate) fn grid_inside_length(g: &OccupancyGrid, bounds: Bounds, a: Point, b:
     let (mut cy, _) = locate(p0.y, oy, res, wy);
     let step_x: i64 = if d.x > 0.0 { 1 } else { -1 };
     let step_y: i64 = if d.y > 0.0 { 1 } else { -1 };
-    let next_x = |cx: i64| {
-        if d.x == 0.0 {
-            f64::INFINITY
-        } else {
-            let line = if d.x > 0.0 { wx(cx + 1) } else { wx(cx) };
-            (line - a.x) / d.x
-        }
-    };
-    let next_y = |cy: i64| {
-        if d.y == 0.0 {
-            f64::INFINITY
-        } else {
-            let line = if d.y > 0.0 { wy(cy + 1) } else { wy(cy) };
-            (line - a.y) / d.y
-        }
-    };
+    let next_x = |cx: i64| next_crossing(a.x, d.x, cx, wx);
+    let next_y = |cy: i64| next_crossing(a.y, d.y, cy, wy);
     // A start exactly on a line the segment moves back across belongs to the cell behind it.
     if d.x < 0.0 && wx(cx) == p0.x {
         cx -= 1;
@@ -116,6 +82,41 @@ pub(crate) fn grid_inside_length(g: &OccupancyGrid, bounds: Bounds, a: Point, b:
         }
     }
     inside * len
+}
+
+/// The length of the span from `from` to `to` on one axis (`origin`, `res` and `line` as
+/// for [`locate`]) that lies on open edges shared by two obstacle cells: `shared(c)` says
+/// whether the edge of cell `c` on the grid line the span runs along is one.
+fn along_grid_line(
+    from: f64,
+    to: f64,
+    origin: f64,
+    res: f64,
+    line: impl Fn(i64) -> f64,
+    shared: impl Fn(i64) -> bool,
+) -> f64 {
+    let (lo, hi) = (from.min(to), from.max(to));
+    let (mut c, _) = locate(lo, origin, res, &line);
+    let mut sum = 0.0;
+    while line(c) < hi {
+        if shared(c) {
+            sum += (hi.min(line(c + 1)) - lo.max(line(c))).max(0.0);
+        }
+        c += 1;
+    }
+    sum
+}
+
+/// The parameter `t` at which `a + d t` (one coordinate of the segment) leaves cell `c`
+/// across the next grid line of that axis (`line` as for [`locate`]); infinity when `d`
+/// is 0.
+fn next_crossing(a: f64, d: f64, c: i64, line: impl Fn(i64) -> f64) -> f64 {
+    if d == 0.0 {
+        f64::INFINITY
+    } else {
+        let next = if d > 0.0 { line(c + 1) } else { line(c) };
+        (next - a) / d
+    }
 }
 
 /// Locates `v` between grid lines: returns the cell index `c` with `line(c) <= v < line(c+1)`
