@@ -27,35 +27,13 @@ pub(crate) fn raster_rects(g: &OccupancyGrid) -> (Vec<CellRect>, Vec<(i64, i64, 
         rects.push(CellRect { x0, x1, y0, y1 });
         if y1 < h {
             // Seams on the top line: columns where the row above is obstacle too.
-            let mut c = x0;
-            while c < x1 {
-                if g.occ(c, y1) {
-                    let s = c;
-                    while c < x1 && g.occ(c, y1) {
-                        c += 1;
-                    }
-                    seams.push((y1, s, c));
-                } else {
-                    c += 1;
-                }
-            }
+            obstacle_runs(g, y1, x0, x1, |s, e| seams.push((y1, s, e)));
         }
     };
     for cy in 0..=h {
         runs.clear();
         if cy < h {
-            let mut c = 0;
-            while c < w {
-                if g.occ(c, cy) {
-                    let s = c;
-                    while c < w && g.occ(c, cy) {
-                        c += 1;
-                    }
-                    runs.push((s, c));
-                } else {
-                    c += 1;
-                }
-            }
+            obstacle_runs(g, cy, 0, w, |s, e| runs.push((s, e)));
         }
         next.clear();
         let (mut i, mut j) = (0, 0);
@@ -87,4 +65,21 @@ pub(crate) fn raster_rects(g: &OccupancyGrid) -> (Vec<CellRect>, Vec<(i64, i64, 
         std::mem::swap(&mut active, &mut next);
     }
     (rects, seams)
+}
+
+/// Hands `run` the maximal runs `[s, e)` of obstacle cells of row `y` within the columns
+/// `x0..x1`, left to right.
+fn obstacle_runs(g: &OccupancyGrid, y: i64, x0: i64, x1: i64, mut run: impl FnMut(i64, i64)) {
+    let mut c = x0;
+    while c < x1 {
+        if g.occ(c, y) {
+            let s = c;
+            while c < x1 && g.occ(c, y) {
+                c += 1;
+            }
+            run(s, c);
+        } else {
+            c += 1;
+        }
+    }
 }
