@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::Scratch;
+use common::{mask_map, Scratch};
 use imoabc_geometry::{
     LoadOptions, MapError, ObstacleMap, Point, Polygon, MAX_CELLS, MAX_POLYGONS,
     MAX_POLYGON_VERTICES,
@@ -201,12 +201,7 @@ fn self_touching_rings_follow_the_even_odd_rule() {
 /// touches the hole's outline at a pinch lost the island in the JSON round trip.
 #[test]
 fn island_touching_a_hole_survives_the_json_round_trip() {
-    let rows = ["######", "##...#", "#.#..#", "#....#", "######"];
-    let mask: Vec<bool> = rows
-        .iter()
-        .flat_map(|r| r.chars().map(|c| c == '#'))
-        .collect();
-    let raster = ObstacleMap::from_mask(6, 5, &mask, 1.0, [0.0, 0.0]).unwrap();
+    let raster = mask_map(&["######", "##...#", "#.#..#", "#....#", "######"]);
     let back = ObstacleMap::from_json_str(&raster.to_json_string()).unwrap();
     assert!(
         back.point_in_obstacle(Point::new(2.5, 2.5)),

@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{bundled, maps_dir, Rng};
+use common::{bundled, maps_dir, mask_map, Rng};
 use imoabc_geometry::raster_reference::PixelReference;
 use imoabc_geometry::{ring_area, ObstacleMap, Point, Polygon};
 
@@ -61,16 +61,6 @@ fn check_coverage(map: &ObstacleMap) {
         assert!(ring_area(&poly.exterior) > 0.0);
         assert!(poly.holes.iter().all(|h| ring_area(h) < 0.0));
     }
-}
-
-fn mask_map(rows: &[&str]) -> ObstacleMap {
-    let h = rows.len();
-    let w = rows[0].len();
-    let mask: Vec<bool> = rows
-        .iter()
-        .flat_map(|r| r.chars().map(|c| c == '#'))
-        .collect();
-    ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
 }
 
 #[test]

@@ -5,6 +5,18 @@ use std::path::PathBuf;
 
 use imoabc_geometry::{MapError, ObstacleMap, Point};
 
+/// A map from rows of text, top row first: `#` an obstacle cell, any other character a
+/// free one; unit cells from the origin.
+pub fn mask_map(rows: &[&str]) -> ObstacleMap {
+    let h = rows.len();
+    let w = rows[0].len();
+    let mask: Vec<bool> = rows
+        .iter()
+        .flat_map(|r| r.chars().map(|c| c == '#'))
+        .collect();
+    ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+}
+
 /// The bundled maps folder.
 pub fn maps_dir() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../maps")
