@@ -23,41 +23,55 @@ const SIZE: f64 = 100.0;
 /// Up to nine star-shaped polygons, each in its own cell of a 3 x 3 grid (so they are
 /// disjoint), about half of them with a small square hole around their centre.
 fn random_regions(rng: &mut Rng) -> Vec<Region> {
-    let cell = SIZE / 3.0;
+    grid_of_regions(rng, 3, 0.2, 2.0, |rng, c| {
+        // 4..=9 vertices at sorted angles (gaps below 180 degrees: the centre is in the
+        // kernel) and radii in [3, 14] (inside the cell).
+        let n = 4 + (rng.next_u64() % 6) as usize;
+        let phase = rng.range(0.0, std::f64::consts::TAU);
+        let exterior: Ring = (0..n)
+            .map(|k| {
+                let a = phase + (k as f64 + rng.range(0.0, 0.8)) * std::f64::consts::TAU / n as f64;
+                let r = rng.range(3.0, 14.0);
+                [c[0] + r * a.cos(), c[1] + r * a.sin()]
+            })
+            .collect();
+        let mut holes = Vec::new();
+        if rng.unit() < 0.5 {
+            // Every edge is at least `d` from the centre, so the disc of radius d is
+            // inside; a square of half-diagonal d / 2 fits.
+            let d = edges(&exterior)
+                .map(|(p, q)| point_segment_distance(c, p, q))
+                .fold(f64::INFINITY, f64::min);
+            let h = 0.5 * d;
+            let t = rng.range(0.0, 1.0);
+            holes.push(square(c, h, t));
+        }
+        Region { exterior, holes }
+    })
+}
+
+/// One region per cell of an `n × n` grid over the map, each cell skipped with
+/// probability `skip`: `region` makes it from the rng and the cell's centre, moved by up to
+/// `jitter` along each axis.
+fn grid_of_regions(
+    rng: &mut Rng,
+    n: usize,
+    skip: f64,
+    jitter: f64,
+    mut region: impl FnMut(&mut Rng, [f64; 2]) -> Region,
+) -> Vec<Region> {
+    let cell = SIZE / n as f64;
     let mut regions = Vec::new();
-    for gx in 0..3 {
-        for gy in 0..3 {
-            if rng.unit() < 0.2 {
+    for gx in 0..n {
+        for gy in 0..n {
+            if rng.unit() < skip {
                 continue;
             }
             let c = [
-                (gx as f64 + 0.5) * cell + rng.range(-2.0, 2.0),
-                (gy as f64 + 0.5) * cell + rng.range(-2.0, 2.0),
+                (gx as f64 + 0.5) * cell + rng.range(-jitter, jitter),
+                (gy as f64 + 0.5) * cell + rng.range(-jitter, jitter),
             ];
-            // 4..=9 vertices at sorted angles (gaps below 180 degrees: the centre is in
-            // the kernel) and radii in [3, 14] (inside the cell).
-            let n = 4 + (rng.next_u64() % 6) as usize;
-            let phase = rng.range(0.0, std::f64::consts::TAU);
-            let exterior: Ring = (0..n)
-                .map(|k| {
-                    let a =
-                        phase + (k as f64 + rng.range(0.0, 0.8)) * std::f64::consts::TAU / n as f64;
-                    let r = rng.range(3.0, 14.0);
-                    [c[0] + r * a.cos(), c[1] + r * a.sin()]
-                })
-                .collect();
-            let mut holes = Vec::new();
-            if rng.unit() < 0.5 {
-                // Every edge is at least `d` from the centre, so the disc of radius d is
-                // inside; a square of half-diagonal d / 2 fits.
-                let d = edges(&exterior)
-                    .map(|(p, q)| point_segment_distance(c, p, q))
-                    .fold(f64::INFINITY, f64::min);
-                let h = 0.5 * d;
-                let t = rng.range(0.0, 1.0);
-                holes.push(square(c, h, t));
-            }
-            regions.push(Region { exterior, holes });
+            regions.push(region(rng, c));
         }
     }
     regions
@@ -310,25 +324,13 @@ fn a_polygon_json_file_loads_like_the_string() {
 /// above have at most nine obstacles): a segment passes near dozens of them, so the
 /// nearest-piece search has deep BVH nodes to prune, at distances below one unit.
 fn crowd_of_squares(rng: &mut Rng) -> Vec<Region> {
-    let cell = SIZE / 25.0;
-    let mut regions = Vec::new();
-    for gx in 0..25 {
-        for gy in 0..25 {
-            if rng.unit() < 0.35 {
-                continue;
-            }
-            let c = [
-                (gx as f64 + 0.5) * cell + rng.range(-1.0, 1.0),
-                (gy as f64 + 0.5) * cell + rng.range(-1.0, 1.0),
-            ];
-            let (h, t) = (rng.range(0.1, 0.7), rng.range(0.0, std::f64::consts::TAU));
-            regions.push(Region {
-                exterior: square(c, h, t),
-                holes: Vec::new(),
-            });
+    grid_of_regions(rng, 25, 0.35, 1.0, |rng, c| {
+        let (h, t) = (rng.range(0.1, 0.7), rng.range(0.0, std::f64::consts::TAU));
+        Region {
+            exterior: square(c, h, t),
+            holes: Vec::new(),
         }
-    }
-    regions
+    })
 }
 
 #[test]
