@@ -161,14 +161,20 @@ impl RankCrowding {
         }
     }
 
-    /// The general path: fronts by [`fast_non_dominated_sort`], distances by
-    /// [`crowding_distance`] on each front's points in increasing member order.
+    /// The general path: fronts by [`fast_non_dominated_sort`] (members in increasing order).
     fn compute_general(&mut self, set: &[Solution]) {
+        self.assign_fronts(set, &fast_non_dominated_sort(set));
+    }
+
+    /// Ranks and crowding distances from the `fronts` of `set` (best first, together
+    /// holding every member once): a member's rank is its front's index, its distance
+    /// [`crowding_distance`]'s on that front's points in the front's member order.
+    fn assign_fronts(&mut self, set: &[Solution], fronts: &[Vec<usize>]) {
         self.rank.clear();
         self.rank.resize(set.len(), 0);
         self.crowding.clear();
         self.crowding.resize(set.len(), 0.0);
-        for (r, front) in fast_non_dominated_sort(set).iter().enumerate() {
+        for (r, front) in fronts.iter().enumerate() {
             let points: Vec<&[f64]> = front
                 .iter()
                 .map(|&i| set[i].objectives.as_slice())
@@ -310,16 +316,11 @@ mod tests {
         rc: &RankCrowding,
         set: &[Solution],
     ) -> Result<(), TestCaseError> {
-        for (r, front) in brute_force_fronts(set).iter().enumerate() {
-            let pts: Vec<&[f64]> = front
-                .iter()
-                .map(|&i| set[i].objectives.as_slice())
-                .collect();
-            for (&i, d) in front.iter().zip(crowding_distance(&pts)) {
-                prop_assert_eq!(rc.rank()[i], r);
-                prop_assert_eq!(rc.crowding()[i].to_bits(), d.to_bits());
-            }
-        }
+        let mut want = RankCrowding::new();
+        want.assign_fronts(set, &brute_force_fronts(set));
+        prop_assert_eq!(rc.rank(), want.rank());
+        let bits = |d: &[f64]| d.iter().map(|d| d.to_bits()).collect::<Vec<_>>();
+        prop_assert_eq!(bits(rc.crowding()), bits(want.crowding()));
         Ok(())
     }
 
