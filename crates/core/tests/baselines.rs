@@ -297,22 +297,25 @@ fn median_zdt1_igd<A: Algorithm>(alg: &A, budget: u64) -> f64 {
     v[1]
 }
 
+/// The median ZDT1 IGD of `alg` at 20,000 evaluations is below `bound`.
+fn assert_converges_on_zdt1<A: Algorithm>(alg: &A, bound: f64) {
+    let igd = median_zdt1_igd(alg, 20_000);
+    assert!(igd < bound, "{} IGD {igd}", alg.name());
+}
+
 #[test]
 fn nsga2_converges_on_zdt1() {
-    let igd = median_zdt1_igd(&Nsga2::default(), 20_000);
-    assert!(igd < NSGA2_ZDT1, "NSGA-II IGD {igd}");
+    assert_converges_on_zdt1(&Nsga2::default(), NSGA2_ZDT1);
 }
 
 #[test]
 fn mopso_converges_on_zdt1() {
-    let igd = median_zdt1_igd(&Mopso::default(), 20_000);
-    assert!(igd < MOPSO_ZDT1, "MOPSO IGD {igd}");
+    assert_converges_on_zdt1(&Mopso::default(), MOPSO_ZDT1);
 }
 
 #[test]
 fn mogwo_converges_on_zdt1() {
-    let igd = median_zdt1_igd(&Mogwo::default(), 20_000);
-    assert!(igd < MOGWO_ZDT1, "MOGWO IGD {igd}");
+    assert_converges_on_zdt1(&Mogwo::default(), MOGWO_ZDT1);
 }
 
 #[test]
