@@ -9,6 +9,10 @@ use imoabc_core::problems::Uf;
 use imoabc_core::{optimize, Algorithm, Context, Problem, RunOptions, Termination};
 use std::hint::black_box;
 
+#[path = "../crates/geometry/examples/support/mod.rs"]
+mod support;
+use support::Rng;
+
 fn map1() -> ObstacleMap {
     ObstacleMap::load(concat!(env!("CARGO_MANIFEST_DIR"), "/maps/map1.bmp")).expect("map 1")
 }
@@ -17,20 +21,14 @@ fn path_evaluation(c: &mut Criterion) {
     let map = map1();
     let planner = Planner::new(&map);
     let problem = planner.problem().unwrap();
-    // A fixed set of random decision vectors inside the bounds (xorshift, no allocation in the loop).
+    // A fixed set of random decision vectors inside the bounds, drawn before the timing.
     let bounds = problem.bounds();
-    let mut state = 0x9E37_79B9_7F4A_7C15u64;
-    let mut next = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
     let xs: Vec<Vec<f64>> = (0..256)
         .map(|_| {
             bounds
                 .iter()
-                .map(|&(lo, hi)| lo + next() * (hi - lo))
+                .map(|&(lo, hi)| lo + rng.unit() * (hi - lo))
                 .collect()
         })
         .collect();

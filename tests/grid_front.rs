@@ -7,26 +7,18 @@ use std::collections::VecDeque;
 use imoabc::geometry::CostMap;
 use imoabc::reference::grid_front;
 
-/// xorshift64.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-}
+mod common;
+use common::XorShift;
 
 /// A random cost map: about a fifth of the cells lethal, the rest graded 0-252.
-fn random_costs(rng: &mut Rng, w: usize, h: usize) -> CostMap {
+fn random_costs(rng: &mut XorShift, w: usize, h: usize) -> CostMap {
     let cells = (0..w * h)
         .map(|_| {
-            let r = rng.next() % 100;
+            let r = rng.next_u64() % 100;
             if r < 20 {
                 254
             } else {
-                (rng.next() % 253) as u8
+                (rng.next_u64() % 253) as u8
             }
         })
         .collect();
@@ -161,18 +153,18 @@ fn front_of(m: &CostMap, s: (i64, i64), g: (i64, i64)) -> Option<Vec<(f64, f64)>
 
 #[test]
 fn the_grid_front_is_every_simple_paths_pareto_set_on_tiny_grids() {
-    let mut rng = Rng(0x5EED);
+    let mut rng = XorShift(0x5EED);
     let mut fronts = 0;
     for case in 0..300 {
         let (w, h) = [(4, 3), (3, 4), (6, 2), (2, 6)][case % 4];
         let m = random_costs(&mut rng, w, h);
         let s = (
-            (rng.next() % w as u64) as i64,
-            (rng.next() % h as u64) as i64,
+            (rng.next_u64() % w as u64) as i64,
+            (rng.next_u64() % h as u64) as i64,
         );
         let g = (
-            (rng.next() % w as u64) as i64,
-            (rng.next() % h as u64) as i64,
+            (rng.next_u64() % w as u64) as i64,
+            (rng.next_u64() % h as u64) as i64,
         );
         let want = if m.cost(s.0, s.1).unwrap() < 253 && m.cost(g.0, g.1).unwrap() < 253 {
             brute_force(&m, s, g)
@@ -192,7 +184,7 @@ fn the_grid_front_is_every_simple_paths_pareto_set_on_tiny_grids() {
 
 #[test]
 fn the_grid_front_equals_a_label_setting_search_on_small_grids() {
-    let mut rng = Rng(0xC0FFEE);
+    let mut rng = XorShift(0xC0FFEE);
     for case in 0..12 {
         let m = random_costs(&mut rng, 12, 10);
         let (s, g) = ((0, 0), (11, 9));

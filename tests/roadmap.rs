@@ -12,7 +12,7 @@ use imoabc::roadmap::VisibilityGraph;
 use proptest::prelude::*;
 
 mod common;
-use common::{bundled, length, on_one_thread, pt};
+use common::{bundled, length, on_one_thread, pt, XorShift};
 
 const CASES: [([f64; 2], [f64; 2]); 2] =
     [([0.0, 0.0], [100.0, 100.0]), ([0.0, 100.0], [100.0, 0.0])];
@@ -357,15 +357,9 @@ fn hidden_tiles_skip_no_visible_corner_on_large_maps() {
         (3, 0.45, 0.05, [-3.3, 1.7]),
     ] {
         let (w, h) = (112usize, 96usize);
-        let mut state = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15);
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state
-        };
+        let mut rng = XorShift(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15));
         let mask: Vec<bool> = (0..w * h)
-            .map(|_| (next() % 1000) as f64 / 1000.0 < density)
+            .map(|_| (rng.next_u64() % 1000) as f64 / 1000.0 < density)
             .collect();
         let map = mask_map(w, h, &mask, res, origin);
         let graph = VisibilityGraph::new(&map);
@@ -392,7 +386,7 @@ fn hidden_tiles_skip_no_visible_corner_on_large_maps() {
         };
         let mut far_visible = 0;
         for k in 0..24 {
-            let i = (next() as usize) % n;
+            let i = (rng.next_u64() as usize) % n;
             let list = graph.visible_from(i);
             far_visible += list
                 .iter()
@@ -401,8 +395,8 @@ fn hidden_tiles_skip_no_visible_corner_on_large_maps() {
             listed_exactly(corners[i], list, Some(i));
             if k % 3 == 0 {
                 let p = Point::new(
-                    origin[0] + (next() % (w as u64 * 100)) as f64 / 100.0 * res,
-                    origin[1] + (next() % (h as u64 * 100)) as f64 / 100.0 * res,
+                    origin[0] + (rng.next_u64() % (w as u64 * 100)) as f64 / 100.0 * res,
+                    origin[1] + (rng.next_u64() % (h as u64 * 100)) as f64 / 100.0 * res,
                 );
                 if !map.point_in_obstacle(p) {
                     let list = graph.visible_from_point(p);

@@ -10,7 +10,7 @@ use imoabc::objectives::{Builtins, ObjectiveError, ObjectiveSet};
 use imoabc::planner::{turning, Decoder, Encoding, PathProblem, PlanResult, Planner, Route};
 
 mod common;
-use common::{bundled, plan_error, points, same_on_one_and_two_threads};
+use common::{bundled, plan_error, points, same_on_one_and_two_threads, XorShift};
 
 fn planner(map: &ObstacleMap, objectives: ObjectiveSet, radius: f64) -> Planner<'_, '_> {
     Planner::new(map)
@@ -153,16 +153,10 @@ fn the_optimizers_constraint_sees_fillets_that_fail() {
     let radius = 4.0;
     let filleted = PathProblem::new(&map, decoder(), None, ObjectiveSet::length_safety())
         .with_min_turn_radius(radius);
-    let mut rng = 0x2545F4914F6CDD1Du64;
-    let mut next = || {
-        rng ^= rng << 13;
-        rng ^= rng >> 7;
-        rng ^= rng << 17;
-        (rng >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = XorShift(0x2545F4914F6CDD1D);
     let (mut feasible, mut refused) = (0, 0);
     for _ in 0..3000 {
-        let x: Vec<f64> = (0..6).map(|_| 100.0 * next()).collect();
+        let x: Vec<f64> = (0..6).map(|_| 100.0 * rng.unit()).collect();
         let (mut a, mut b) = ([0.0; 2], [0.0; 2]);
         let v_plain = plain.evaluate(&x, &mut a);
         let v_fillet = filleted.evaluate(&x, &mut b);

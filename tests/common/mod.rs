@@ -186,6 +186,25 @@ pub fn free_ends(
     (mask, start, goal)
 }
 
+/// xorshift64 (Marsaglia): a tiny deterministic generator for the tests' random inputs.
+/// The state must not start at 0.
+pub struct XorShift(pub u64);
+
+impl XorShift {
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+
+    /// Uniform in `[0, 1)` (the top 53 bits).
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
 /// A Dijkstra heap entry (distance, index): `BinaryHeap` pops the smallest distance first,
 /// then the smaller index.
 #[derive(PartialEq)]

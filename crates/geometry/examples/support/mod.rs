@@ -1,6 +1,6 @@
-//! Helpers shared by the geometry examples and by the `core` and `geometry` benches of the
-//! root crate (which include this file by its path): a tiny deterministic generator and
-//! the random block maps of the polygonization timings.
+//! Helpers shared by the geometry examples and by the `core`, `geometry` and `planner`
+//! benches of the root crate (which include this file by its path): a tiny deterministic
+//! generator and the random block maps of the polygonization timings.
 #![allow(dead_code)]
 
 use std::collections::BinaryHeap;
