@@ -2,11 +2,11 @@
 //! is the route's true clearance capped at the safe distance, and the cap changes the
 //! front (routes at or beyond it are equally safe, so only the shortest of them is kept).
 
-use imoabc::geometry::{ObstacleMap, Point};
+use imoabc::geometry::ObstacleMap;
 use imoabc::planner::{PlanResult, Planner};
 
 mod common;
-use common::{bundled, points};
+use common::{bundled, one_corner_cell, points};
 
 fn plan(map: &ObstacleMap, cap: Option<f64>) -> PlanResult {
     Planner::new(map)
@@ -75,14 +75,8 @@ fn a_cap_above_every_clearance_changes_nothing() {
 fn the_optimizers_safety_objective_is_capped() {
     use imoabc::core::Problem;
     use imoabc::objectives::ObjectiveSet;
-    use imoabc::planner::{Decoder, Encoding, PathProblem};
-    // One blocked cell in a corner of an empty 40 × 40 map: a route across the middle
-    // keeps more than 10 from it.
-    let mut mask = vec![false; 40 * 40];
-    mask[0] = true;
-    let map = ObstacleMap::from_mask(40, 40, &mask, 1.0, [0.0, 0.0]).unwrap();
-    let (start, goal) = (Point::new(10.0, 20.0), Point::new(30.0, 20.0));
-    let decoder = Decoder::new(Encoding::Line, start, goal, 2, map.bounds());
+    use imoabc::planner::PathProblem;
+    let (map, decoder) = one_corner_cell();
     let x = decoder.straight_line();
     let clearance = map.polyline_clearance(&decoder.route(&x)).distance;
     assert!(clearance > 10.0, "{clearance}");

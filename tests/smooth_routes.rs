@@ -10,7 +10,7 @@ use imoabc::objectives::{Builtins, ObjectiveError, ObjectiveSet};
 use imoabc::planner::{turning, Decoder, Encoding, PathProblem, PlanResult, Planner, Route};
 
 mod common;
-use common::{bundled, plan_error, points, same_on_one_and_two_threads, XorShift};
+use common::{bundled, one_corner_cell, plan_error, points, same_on_one_and_two_threads, XorShift};
 
 fn planner(map: &ObstacleMap, objectives: ObjectiveSet, radius: f64) -> Planner<'_, '_> {
     Planner::new(map)
@@ -189,6 +189,36 @@ fn the_optimizers_constraint_sees_fillets_that_fail() {
         feasible > 20 && refused > 20,
         "feasible {feasible}, refused {refused}"
     );
+}
+
+/// With a minimum turn radius the objectives are the filleted path's: its length, and its
+/// clearance as safety (negated, capped).
+#[test]
+fn filleted_routes_are_scored_by_their_filleted_path() {
+    let (map, decoder) = one_corner_cell();
+    let x = [3.0, 3.0];
+    for cap in [None, Some(2.0)] {
+        let problem = PathProblem::new(&map, decoder.clone(), cap, ObjectiveSet::length_safety())
+            .with_min_turn_radius(1.0);
+        let route = problem.route(&x);
+        let path = problem
+            .fillet(&route)
+            .expect("a radius")
+            .expect("room for it");
+        let polyline = imoabc::planner::polyline::length(&route);
+        assert!(
+            path.length < polyline - 1e-3,
+            "{} vs {polyline}",
+            path.length
+        );
+        let mut f = [0.0; 2];
+        assert_eq!(problem.evaluate(&x, &mut f), 0.0);
+        assert!((f[0] - path.length).abs() < 1e-12, "{f:?}");
+        let clearance = map.polyline_clearance(&path.points()).distance;
+        assert!(clearance > 10.0, "{clearance}");
+        let expected = cap.map_or(clearance, |c| clearance.min(c));
+        assert!((f[1] + expected).abs() < 1e-9, "cap {cap:?}: {f:?}");
+    }
 }
 
 fn dominates(a: &[f64], b: &[f64]) -> bool {

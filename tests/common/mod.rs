@@ -4,7 +4,7 @@
 use std::cmp::Ordering;
 
 use imoabc::geometry::{ObstacleMap, Point};
-use imoabc::planner::{PlanResult, Planner};
+use imoabc::planner::{Decoder, Encoding, PlanResult, Planner};
 use serde_json::Value;
 
 /// Checks `value` against `schema` (the JSON Schema keywords the route-set schema uses;
@@ -184,6 +184,18 @@ pub fn free_ends(
     let start = cell(u.0, u.1);
     let goal = cell(u.2, u.3);
     (mask, start, goal)
+}
+
+/// An empty 40 × 40 map (unit cells) but for its top-left cell, blocked, and the line
+/// decoder with two waypoints from (10, 20) to (30, 20): a route across the middle keeps
+/// more than 10 from the obstacle, so only the sign and the cap decide its safety.
+pub fn one_corner_cell() -> (ObstacleMap, Decoder) {
+    let mut mask = vec![false; 40 * 40];
+    mask[0] = true;
+    let map = ObstacleMap::from_mask(40, 40, &mask, 1.0, [0.0, 0.0]).unwrap();
+    let (start, goal) = (Point::new(10.0, 20.0), Point::new(30.0, 20.0));
+    let decoder = Decoder::new(Encoding::Line, start, goal, 2, map.bounds());
+    (map, decoder)
 }
 
 /// xorshift64 (Marsaglia): a tiny deterministic generator for the tests' random inputs.
