@@ -264,10 +264,7 @@ fn reference_writes_its_front() {
         "--svg",
         &s(&svg),
     ]);
-    assert!(
-        stdout.contains("reference front of") && stdout.contains("4 points from 4 levels"),
-        "{stdout}"
-    );
+    assert_says(&stdout, &["reference front of", "4 points from 4 levels"]);
     let doc = json(&j);
     assert_eq!(keys(&doc), set(&["start", "goal", "points"]));
     let points = doc["points"].as_array().unwrap();
@@ -291,8 +288,7 @@ fn reference_writes_its_front() {
 
 #[test]
 fn scen_reports_each_scenario() {
-    let d = dir("scen");
-    let j = d.join("scen.json");
+    let j = dir("scen").join("scen.json");
     let stdout = ok(&[
         "scen",
         &repo("maps/movingai/Boston_0_256.map.scen"),
@@ -307,7 +303,7 @@ fn scen_reports_each_scenario() {
         "--json",
         &s(&j),
     ]);
-    assert!(stdout.contains("| bucket | scenarios |"), "{stdout}");
+    assert_says(&stdout, &["| bucket | scenarios |"]);
     let doc = json(&j);
     let rows = doc.as_array().unwrap();
     assert_eq!(rows.len(), 2, "one scenario per bucket, buckets 0 and 1");
@@ -341,8 +337,7 @@ fn scen_reports_each_scenario() {
 
 #[test]
 fn uf_writes_every_run_and_the_summary() {
-    let d = dir("uf");
-    let j = d.join("uf.json");
+    let j = dir("uf").join("uf.json");
     let stdout = ok(&[
         "uf",
         "--problem",
@@ -358,10 +353,7 @@ fn uf_writes_every_run_and_the_summary() {
         "--json",
         &s(&j),
     ]);
-    assert!(
-        stdout.contains("IGD (eq.14)") && stdout.contains("seeds 5..6"),
-        "{stdout}"
-    );
+    assert_says(&stdout, &["IGD (eq.14)", "seeds 5..6"]);
     let doc = json(&j);
     assert_eq!(
         keys(&doc),
@@ -403,10 +395,7 @@ fn map_writes_polygons_that_load_again() {
     let (j, svg) = (d.join("polygons.json"), d.join("polygons.svg"));
     let map = repo("maps/polygons.json");
     let stdout = ok(&["map", &map, "--json", &s(&j), "--svg", &s(&svg)]);
-    assert!(
-        stdout.contains("size: 100 x 100") && stdout.contains("regions: 11 (1 holes)"),
-        "{stdout}"
-    );
+    assert_says(&stdout, &["size: 100 x 100", "regions: 11 (1 holes)"]);
     let doc = json(&j);
     assert_eq!(
         keys(&doc),
@@ -447,7 +436,7 @@ fn reproduce_paths_writes_its_tables_and_pictures() {
         "--out",
         &s(&d),
     ]);
-    assert!(stdout.contains("wrote"), "{stdout}");
+    assert_says(&stdout, &["wrote"]);
     let out = d.join("paper");
     let csv = std::fs::read_to_string(out.join("paths.csv")).unwrap();
     let mut lines = csv.lines();
@@ -553,6 +542,13 @@ impl Outputs {
             .map(|e| e.unwrap().path())
             .collect();
         assert!(left.is_empty(), "{what}: wrote {left:?}");
+    }
+}
+
+/// `stdout` says every one of `words`.
+fn assert_says(stdout: &str, words: &[&str]) {
+    for w in words {
+        assert!(stdout.contains(w), "{w:?} not in {stdout}");
     }
 }
 
