@@ -19,10 +19,12 @@ fn check_dimension(name: &str, dimension: usize, minimum: usize) -> Result<()> {
 }
 
 macro_rules! single_objective_common {
-    ($ty:ident, $name:literal, $lo:expr, $hi:expr) => {
+    ($ty:ident, $name:literal, min_dimension: $min:expr, bounds: ($lo:expr, $hi:expr)) => {
         impl $ty {
             /// The box bound of every variable.
             pub const BOUNDS: (f64, f64) = ($lo, $hi);
+
+            const MIN_DIMENSION: usize = $min;
 
             /// The function in `dimension` variables.
             ///
@@ -82,11 +84,7 @@ pub struct Sphere {
     dimension: usize,
 }
 
-impl Sphere {
-    const MIN_DIMENSION: usize = 1;
-}
-
-single_objective_common!(Sphere, "sphere", -5.12, 5.12);
+single_objective_common!(Sphere, "sphere", min_dimension: 1, bounds: (-5.12, 5.12));
 problem_impl!(Sphere, |x| x.iter().map(|v| v * v).sum());
 
 /// The Rastrigin function `f(x) = 10n + Σ (x_i² − 10 cos(2π x_i))` on `[−5.12, 5.12]ⁿ`;
@@ -96,11 +94,7 @@ pub struct Rastrigin {
     dimension: usize,
 }
 
-impl Rastrigin {
-    const MIN_DIMENSION: usize = 1;
-}
-
-single_objective_common!(Rastrigin, "rastrigin", -5.12, 5.12);
+single_objective_common!(Rastrigin, "rastrigin", min_dimension: 1, bounds: (-5.12, 5.12));
 problem_impl!(Rastrigin, |x| {
     10.0 * x.len() as f64
         + x.iter()
@@ -117,11 +111,7 @@ pub struct Rosenbrock {
     dimension: usize,
 }
 
-impl Rosenbrock {
-    const MIN_DIMENSION: usize = 2;
-}
-
-single_objective_common!(Rosenbrock, "rosenbrock", -5.0, 10.0);
+single_objective_common!(Rosenbrock, "rosenbrock", min_dimension: 2, bounds: (-5.0, 10.0));
 problem_impl!(Rosenbrock, |x| {
     x.windows(2)
         .map(|w| {
