@@ -69,12 +69,10 @@ fn cost_routes_avoid_untraversable_cells_and_report_the_exact_integral() {
         let pixels = PixelReference::new(&costs.obstacle_grid());
         for r in &result.routes {
             let p = points(r);
-            for w in p.windows(2) {
-                assert!(
-                    !pixels.segment_meets_interior(w[0], w[1]),
-                    "map {n}: {w:?} touches a cell of cost 253 or more"
-                );
-            }
+            assert!(
+                !pixels.polyline_meets_interior(&p),
+                "map {n}: {p:?} touches a cell of cost 253 or more"
+            );
             let exact: f64 = p
                 .windows(2)
                 .map(|w| cost_integral(&costs, w[0], w[1]))

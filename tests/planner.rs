@@ -519,9 +519,7 @@ fn the_path_problem_agrees_with_the_pixel_reference_on_random_maps() {
                 let mut f = [0.0; 2];
                 let violation = problem.evaluate(&x, &mut f);
                 let route = problem.route(&x);
-                let meets = route
-                    .windows(2)
-                    .any(|s| reference.segment_meets_interior(s[0], s[1]));
+                let meets = reference.polyline_meets_interior(&route);
                 let clearance = route
                     .windows(2)
                     .map(|s| reference.segment_distance(s[0], s[1]))

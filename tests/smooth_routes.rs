@@ -100,14 +100,10 @@ fn assert_drivable(map: &ObstacleMap, routes: &[Route], radius: f64) {
         let line = points(&path.polyline);
         assert_eq!(line.first(), points(&r.waypoints).first());
         assert_eq!(line.last(), points(&r.waypoints).last());
-        for w in line.windows(2) {
-            assert!(
-                !pixels.segment_meets_interior(w[0], w[1]),
-                "{} -> {} meets an obstacle pixel",
-                w[0],
-                w[1]
-            );
-        }
+        assert!(
+            !pixels.polyline_meets_interior(&line),
+            "{line:?} meets an obstacle pixel"
+        );
         let clearance = pixel_clearance(&pixels, &line);
         assert!(
             clearance > path.tolerance,
@@ -164,9 +160,7 @@ fn the_optimizers_constraint_sees_fillets_that_fail() {
         match filleted.fillet(&route).unwrap() {
             Ok(path) if v_plain == 0.0 => {
                 let line = path.points();
-                let free = line
-                    .windows(2)
-                    .all(|w| !pixels.segment_meets_interior(w[0], w[1]));
+                let free = !pixels.polyline_meets_interior(&line);
                 let clear = free && pixel_clearance(&pixels, &line) > path.tolerance;
                 assert_eq!(v_fillet == 0.0, clear, "route {x:?}");
                 if clear {

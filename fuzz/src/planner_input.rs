@@ -105,13 +105,9 @@ pub fn planner(data: &[u8]) {
                 "route leaves the map box at {p}: {route:?}"
             );
         }
-        for s in pts.windows(2) {
-            assert!(
-                !reference.segment_meets_interior(s[0], s[1]),
-                "segment {} -> {} of a returned route meets an obstacle: {route:?}",
-                s[0],
-                s[1]
-            );
-        }
+        assert!(
+            !reference.polyline_meets_interior(&pts),
+            "a segment of a returned route meets an obstacle: {route:?}"
+        );
     }
 }

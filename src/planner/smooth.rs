@@ -472,9 +472,7 @@ mod tests {
         assert_tangent(&arc, r[0], r[1], r[2]);
         let pixels = PixelReference::new(map.occupancy().unwrap());
         let samples = path.points();
-        assert!(samples
-            .windows(2)
-            .all(|w| !pixels.segment_meets_interior(w[0], w[1])));
+        assert!(!pixels.polyline_meets_interior(&samples));
         // The largest radius would have collided (so the shrinking did something).
         let (largest, _) = arc_at(r[0], r[1], r[2], 8.0);
         assert!(map.polyline_collides(&largest.samples(0.01)));

@@ -191,6 +191,14 @@ impl PixelReference {
             || self.pinches.iter().any(|&q| on_segment(q, a, b))
     }
 
+    /// Whether a segment of the polyline `points` meets the obstacles' interior (by
+    /// [`PixelReference::segment_meets_interior`]; none does for fewer than two points).
+    pub fn polyline_meets_interior(&self, points: &[Point]) -> bool {
+        points
+            .windows(2)
+            .any(|s| self.segment_meets_interior(s[0], s[1]))
+    }
+
     /// Length of the segment `ab` inside the obstacles' interior within the closed box (the
     /// part outside the box is not counted).
     pub fn segment_inside_length(&self, a: Point, b: Point) -> f64 {

@@ -161,9 +161,7 @@ fn polyline_clearance_is_min_over_segments() {
                 "{name}: {} vs {want}",
                 c.distance
             );
-            let collides = pts
-                .windows(2)
-                .any(|w| reference.segment_meets_interior(w[0], w[1]));
+            let collides = reference.polyline_meets_interior(&pts);
             let inside: f64 = pts
                 .windows(2)
                 .map(|w| reference.segment_inside_length(w[0], w[1]))

@@ -115,9 +115,7 @@ pub struct CostRow {
 pub fn routes_check(result: &PlanResult, costs: &CostMap, pixels: &PixelReference) -> bool {
     result.routes.iter().all(|r| {
         let p: Vec<Point> = r.waypoints.iter().map(|w| Point::new(w[0], w[1])).collect();
-        let free = p
-            .windows(2)
-            .all(|w| !pixels.segment_meets_interior(w[0], w[1]));
+        let free = !pixels.polyline_meets_interior(&p);
         let exact: f64 = p.windows(2).map(|w| cost_integral(costs, w[0], w[1])).sum();
         let cost = r.objectives.get("cost").copied().unwrap_or(f64::NAN);
         free && (cost - exact).abs() <= 1e-6 * exact.max(1.0)
