@@ -10,7 +10,7 @@ use imoabc::objectives::{Builtins, ObjectiveError, ObjectiveSet};
 use imoabc::planner::{turning, Decoder, Encoding, PathProblem, PlanResult, Planner, Route};
 
 mod common;
-use common::{bundled, plan_error, points, same_on_one_and_two_threads};
+use common::{bundled, one_corner_cell, plan_error, points, same_on_one_and_two_threads, XorShift};
 
 fn planner(map: &ObstacleMap, objectives: ObjectiveSet, radius: f64) -> Planner<'_, '_> {
     Planner::new(map)
@@ -100,14 +100,10 @@ fn assert_drivable(map: &ObstacleMap, routes: &[Route], radius: f64) {
         let line = points(&path.polyline);
         assert_eq!(line.first(), points(&r.waypoints).first());
         assert_eq!(line.last(), points(&r.waypoints).last());
-        for w in line.windows(2) {
-            assert!(
-                !pixels.segment_meets_interior(w[0], w[1]),
-                "{} -> {} meets an obstacle pixel",
-                w[0],
-                w[1]
-            );
-        }
+        assert!(
+            !pixels.polyline_meets_interior(&line),
+            "{line:?} meets an obstacle pixel"
+        );
         let clearance = pixel_clearance(&pixels, &line);
         assert!(
             clearance > path.tolerance,
@@ -153,16 +149,10 @@ fn the_optimizers_constraint_sees_fillets_that_fail() {
     let radius = 4.0;
     let filleted = PathProblem::new(&map, decoder(), None, ObjectiveSet::length_safety())
         .with_min_turn_radius(radius);
-    let mut rng = 0x2545F4914F6CDD1Du64;
-    let mut next = || {
-        rng ^= rng << 13;
-        rng ^= rng >> 7;
-        rng ^= rng << 17;
-        (rng >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = XorShift(0x2545F4914F6CDD1D);
     let (mut feasible, mut refused) = (0, 0);
     for _ in 0..3000 {
-        let x: Vec<f64> = (0..6).map(|_| 100.0 * next()).collect();
+        let x: Vec<f64> = (0..6).map(|_| 100.0 * rng.unit()).collect();
         let (mut a, mut b) = ([0.0; 2], [0.0; 2]);
         let v_plain = plain.evaluate(&x, &mut a);
         let v_fillet = filleted.evaluate(&x, &mut b);
@@ -170,9 +160,7 @@ fn the_optimizers_constraint_sees_fillets_that_fail() {
         match filleted.fillet(&route).unwrap() {
             Ok(path) if v_plain == 0.0 => {
                 let line = path.points();
-                let free = line
-                    .windows(2)
-                    .all(|w| !pixels.segment_meets_interior(w[0], w[1]));
+                let free = !pixels.polyline_meets_interior(&line);
                 let clear = free && pixel_clearance(&pixels, &line) > path.tolerance;
                 assert_eq!(v_fillet == 0.0, clear, "route {x:?}");
                 if clear {
@@ -195,6 +183,36 @@ fn the_optimizers_constraint_sees_fillets_that_fail() {
         feasible > 20 && refused > 20,
         "feasible {feasible}, refused {refused}"
     );
+}
+
+/// With a minimum turn radius the objectives are the filleted path's: its length, and its
+/// clearance as safety (negated, capped).
+#[test]
+fn filleted_routes_are_scored_by_their_filleted_path() {
+    let (map, decoder) = one_corner_cell();
+    let x = [3.0, 3.0];
+    for cap in [None, Some(2.0)] {
+        let problem = PathProblem::new(&map, decoder.clone(), cap, ObjectiveSet::length_safety())
+            .with_min_turn_radius(1.0);
+        let route = problem.route(&x);
+        let path = problem
+            .fillet(&route)
+            .expect("a radius")
+            .expect("room for it");
+        let polyline = imoabc::planner::polyline::length(&route);
+        assert!(
+            path.length < polyline - 1e-3,
+            "{} vs {polyline}",
+            path.length
+        );
+        let mut f = [0.0; 2];
+        assert_eq!(problem.evaluate(&x, &mut f), 0.0);
+        assert!((f[0] - path.length).abs() < 1e-12, "{f:?}");
+        let clearance = map.polyline_clearance(&path.points()).distance;
+        assert!(clearance > 10.0, "{clearance}");
+        let expected = cap.map_or(clearance, |c| clearance.min(c));
+        assert!((f[1] + expected).abs() < 1e-9, "cap {cap:?}: {f:?}");
+    }
 }
 
 fn dominates(a: &[f64], b: &[f64]) -> bool {
