@@ -28,13 +28,6 @@ impl RouteObjective for Cost {
         "cost"
     }
 
-    fn labels(&self) -> Labels {
-        Labels {
-            axis: "cost: integral of cell cost along the route".into(),
-            ..Labels::named(self.name())
-        }
-    }
-
     fn evaluate(&self, route: &RouteView<'_>) -> f64 {
         self.map.polyline_integral(route.driven())
     }
@@ -85,5 +78,9 @@ impl RouteObjective for Cost {
             ));
         }
         Ok(())
+    }
+
+    fn labels(&self) -> Labels {
+        Labels::named(self.name()).with_axis("cost: integral of cell cost along the route")
     }
 }

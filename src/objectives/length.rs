@@ -12,13 +12,6 @@ impl RouteObjective for Length {
         "length"
     }
 
-    fn labels(&self) -> Labels {
-        Labels {
-            axis: "path length (world units)".into(),
-            ..Labels::named(self.name())
-        }
-    }
-
     fn evaluate(&self, route: &RouteView<'_>) -> f64 {
         route.length()
     }
@@ -30,5 +23,9 @@ impl RouteObjective for Length {
 
     fn kept_by_tightening(&self) -> bool {
         true
+    }
+
+    fn labels(&self) -> Labels {
+        Labels::named(self.name()).with_axis("path length (world units)")
     }
 }

@@ -81,6 +81,14 @@ impl Labels {
             unit: String::new(),
         }
     }
+
+    /// These labels with the axis description `axis`.
+    pub fn with_axis(self, axis: &str) -> Self {
+        Labels {
+            axis: axis.to_string(),
+            ..self
+        }
+    }
 }
 
 /// One thing a route is scored on (OMPL's `OptimizationObjective` is the model): a name,

@@ -14,13 +14,6 @@ impl RouteObjective for Safety {
         "safety"
     }
 
-    fn labels(&self) -> Labels {
-        Labels {
-            axis: "safety: clearance (world units)".into(),
-            ..Labels::named(self.name())
-        }
-    }
-
     fn direction(&self) -> Direction {
         Direction::Maximise
     }
@@ -40,5 +33,9 @@ impl RouteObjective for Safety {
 
     fn kept_by_tightening(&self) -> bool {
         true
+    }
+
+    fn labels(&self) -> Labels {
+        Labels::named(self.name()).with_axis("safety: clearance (world units)")
     }
 }

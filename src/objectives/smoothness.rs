@@ -13,15 +13,6 @@ impl RouteObjective for Smoothness {
         "smoothness"
     }
 
-    fn labels(&self) -> Labels {
-        Labels {
-            axis: "smoothness: total turning (rad)".into(),
-            least: "smoothest".into(),
-            most: "most turning".into(),
-            unit: "rad".into(),
-        }
-    }
-
     fn evaluate(&self, route: &RouteView<'_>) -> f64 {
         turning(route.points())
     }
@@ -29,5 +20,14 @@ impl RouteObjective for Smoothness {
     /// π per interior waypoint: every waypoint turning back on itself.
     fn patience_reference(&self, _best: f64, _worst: f64, waypoints: usize) -> f64 {
         std::f64::consts::PI * waypoints as f64
+    }
+
+    fn labels(&self) -> Labels {
+        Labels {
+            axis: "smoothness: total turning (rad)".into(),
+            least: "smoothest".into(),
+            most: "most turning".into(),
+            unit: "rad".into(),
+        }
     }
 }
