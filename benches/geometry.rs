@@ -15,8 +15,8 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use imoabc_geometry::dev::raster_reference::PixelReference;
 use imoabc_geometry::parry2d_f64;
-use imoabc_geometry::raster_reference::PixelReference;
 use imoabc_geometry::{ObstacleMap, Point};
 
 #[path = "../crates/geometry/examples/support/mod.rs"]

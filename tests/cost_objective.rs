@@ -4,7 +4,7 @@
 //! independent clipping code, a run is the same on 1 and 2 threads, and a user objective
 //! that computes the integral gives the built-in's front.
 
-use imoabc::geometry::raster_reference::{cost_integral, PixelReference};
+use imoabc::geometry::dev::raster_reference::{cost_integral, PixelReference};
 use imoabc::geometry::{CostMap, Inflation, ObstacleMap, Point};
 use imoabc::objectives::{
     Builtins, Cost, Length, ObjectiveError, ObjectiveSet, RouteObjective, RouteView,

@@ -2,7 +2,7 @@
 //! independent raster test, known answers on hand-made maps, determinism, errors.
 
 use imoabc::algorithm::AlgorithmKind;
-use imoabc::geometry::raster_reference::segment_meets_interior;
+use imoabc::geometry::dev::raster_reference::segment_meets_interior;
 use imoabc::geometry::{EndpointError, ObstacleMap, Point};
 use imoabc::planner::{Encoding, PlanError, Planner};
 
@@ -480,7 +480,7 @@ fn guides_find_the_widest_door_when_its_width_is_even() {
 #[test]
 fn the_path_problem_agrees_with_the_pixel_reference_on_random_maps() {
     use imoabc::core::Problem;
-    use imoabc::geometry::raster_reference::PixelReference;
+    use imoabc::geometry::dev::raster_reference::PixelReference;
     use imoabc::objectives::ObjectiveSet;
     use imoabc::planner::{Decoder, PathProblem};
     let mut state = 11u64;

@@ -5,7 +5,7 @@
 use std::collections::BinaryHeap;
 use std::f64::consts::PI;
 
-use imoabc::geometry::raster_reference::{segment_distance, segment_meets_interior};
+use imoabc::geometry::dev::raster_reference::{segment_distance, segment_meets_interior};
 use imoabc::geometry::{EndpointError, ObstacleMap, Point, Polygon};
 use imoabc::reference::{
     gap_summary, hypervolume_ratio, length_gap, max_clearance, reference_front, shortest_path,

@@ -4,7 +4,7 @@
 
 use imoabc::algorithm::AlgorithmKind;
 use imoabc::core::Problem;
-use imoabc::geometry::raster_reference::PixelReference;
+use imoabc::geometry::dev::raster_reference::PixelReference;
 use imoabc::geometry::{ObstacleMap, Point};
 use imoabc::objectives::{Builtins, ObjectiveError, ObjectiveSet};
 use imoabc::planner::{turning, Decoder, Encoding, PathProblem, PlanResult, Planner, Route};

@@ -3,7 +3,7 @@
 //! scenarios, a property test against the exact reference on random maps, determinism,
 //! and the paper preset still reproducing the bundled-map table.
 
-use imoabc::geometry::raster_reference::PixelReference;
+use imoabc::geometry::dev::raster_reference::PixelReference;
 use imoabc::geometry::{load_scenarios, EndpointError, ObstacleMap, Point};
 use imoabc::planner::{PlanError, PlanResult, Planner, Preset};
 use imoabc::reference::shortest_path;

@@ -5,7 +5,7 @@
 //! Only the `imoabc` facade is used, so the root tests can include this file by path.
 
 use imoabc::algorithm::AlgorithmKind;
-use imoabc::geometry::raster_reference::PixelReference;
+use imoabc::geometry::dev::raster_reference::PixelReference;
 use imoabc::geometry::{ObstacleMap, Point};
 use imoabc::planner::{Encoding, Planner};
 

@@ -333,7 +333,7 @@ impl FilletedPath {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use imoabc_geometry::raster_reference::PixelReference;
+    use imoabc_geometry::dev::raster_reference::PixelReference;
     use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
     fn pts(v: &[[f64; 2]]) -> Vec<Point> {

@@ -46,6 +46,7 @@
 
 pub mod costmap;
 mod decompose;
+pub mod dev;
 pub mod distance;
 mod edge;
 mod error;
@@ -59,7 +60,6 @@ mod polygon;
 mod polygonize;
 mod prim;
 mod query;
-pub mod raster_reference;
 mod regions;
 mod ros;
 mod ros_mode;

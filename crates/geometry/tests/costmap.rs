@@ -8,7 +8,7 @@ use imoabc_geometry::{CostMap, Inflation, MapError, ObstacleMap, OccupancyGrid, 
 
 mod common;
 use common::Rng;
-use imoabc_geometry::raster_reference::cost_integral;
+use imoabc_geometry::dev::raster_reference::cost_integral;
 
 /// A random mask (row 0 the top row) of about `density` obstacles.
 fn mask(rng: &mut Rng, w: usize, h: usize, density: f64) -> Vec<bool> {

@@ -3,7 +3,7 @@
 mod common;
 
 use common::{bundled, Rng};
-use imoabc_geometry::raster_reference::PixelReference;
+use imoabc_geometry::dev::raster_reference::PixelReference;
 use imoabc_geometry::{ObstacleMap, Point};
 use proptest::prelude::*;
 

@@ -3,7 +3,7 @@
 mod common;
 
 use common::{bundled, maps_dir, mask_map, Rng};
-use imoabc_geometry::raster_reference::PixelReference;
+use imoabc_geometry::dev::raster_reference::PixelReference;
 use imoabc_geometry::{ring_area, ObstacleMap, Point, Polygon};
 
 /// Even-odd point-in-polygon over all rings (independent of the pieces).

@@ -7,7 +7,7 @@
 
 use super::paths::median;
 use crate::algorithm::AlgorithmKind;
-use crate::geometry::raster_reference::{cost_integral, PixelReference};
+use crate::geometry::dev::raster_reference::{cost_integral, PixelReference};
 use crate::geometry::{CostMap, Inflation, ObstacleMap, Point};
 use crate::objectives::{Builtins, ObjectiveSet};
 use crate::planner::{PlanError, PlanResult, Planner};
