@@ -339,7 +339,7 @@ fn mofa_converges_on_zdt1() {
 
 // Thresholds: the measured medians of 3 seeds (debug and release give the same numbers:
 // runs are deterministic) plus about a third, so that a change that costs an algorithm a
-// third of its quality fails (they were 2-3x the medians before issue 15). Measured
+// third of its quality fails. Measured
 // (seeds 0-2, 20,000 evaluations): NSGA-II 5.52e-3, MOPSO 7.79e-3, MOGWO 2.04e-2, MOFA
 // 1.95 (random start 2.08: with Table 1's damping MOFA barely moves, so its own test is
 // the slow-damping run), MOFA with alpha_damp 0.995 0.333.

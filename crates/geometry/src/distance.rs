@@ -112,7 +112,7 @@ const MAX_SIDE: usize = 1024;
 
 /// Per-cell clearance upper bounds of a raster map.
 ///
-/// Up to [`MAX_SIDE`] cells a side, each cell keeps the obstacle cell nearest to its centre
+/// Up to 1,024 cells a side (`MAX_SIDE`), each cell keeps the obstacle cell nearest to its centre
 /// (the distance transform's feature), and the bound of a point `p` is the exact distance
 /// from `p` to that obstacle cell: a distance to one obstacle, so never below the
 /// clearance, and at most three half cell diagonals above it (2.2 cells; usually far

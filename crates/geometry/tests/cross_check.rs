@@ -236,7 +236,7 @@ fn free_polyline_clearance_is_min_over_segments() {
 /// An empty polyline collides with nothing; a single point collides where it is inside.
 #[test]
 fn polylines_of_no_segment() {
-    let map = issue10_map();
+    let map = pinch_at_10_1_map();
     assert!(!map.polyline_collides(&[]));
     assert_eq!(map.polyline_inside_length(&[]), 0.0);
     let (inside, free) = (Point::new(7.5, 1.5), Point::new(2.5, 1.5));
@@ -271,9 +271,9 @@ fn config() -> ProptestConfig {
     c
 }
 
-/// The 11 x 2 mask of issue 10 (row 0 first): the corner (10, 1) is a pinch between the
+/// An 11 x 2 mask (row 0 first) whose corner (10, 1) is a pinch between the
 /// obstacle cells (9, row 0) and (10, row 1).
-fn issue10_map() -> ObstacleMap {
+fn pinch_at_10_1_map() -> ObstacleMap {
     let t = true;
     let f = false;
     #[rustfmt::skip]
@@ -316,7 +316,7 @@ fn long_segments_along_raster_seams_match_reference() {
 /// every segment's clearance is at least it, even a segment through an obstacle.
 #[test]
 fn limits_at_or_below_zero_and_nan_ask_for_nothing() {
-    let map = issue10_map();
+    let map = pinch_at_10_1_map();
     let reference = PixelReference::new(map.occupancy().unwrap());
     let (a, b) = (Point::new(0.5, 1.5), Point::new(10.5, 1.5));
     assert!(reference.segment_meets_interior(a, b));
@@ -342,7 +342,7 @@ fn limits_at_or_below_zero_and_nan_ask_for_nothing() {
 /// pinch corner collides, even when rebuilding its end as `a + (b − a)` rounds off it.
 #[test]
 fn segment_ending_exactly_on_a_pinch_corner_collides() {
-    let map = issue10_map();
+    let map = pinch_at_10_1_map();
     let reference = PixelReference::new(map.occupancy().unwrap());
     let a = Point::new(7.0, -0.6561993166647443);
     let b = Point::new(10.0, 1.0);
@@ -357,7 +357,7 @@ fn segment_ending_exactly_on_a_pinch_corner_collides() {
 /// polyline collides, has no inside length, and each half collides too.
 #[test]
 fn polyline_through_a_pinch_corner_collides() {
-    let map = issue10_map();
+    let map = pinch_at_10_1_map();
     let reference = PixelReference::new(map.occupancy().unwrap());
     let route = [
         Point::new(9.5, 0.2),
