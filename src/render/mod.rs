@@ -41,6 +41,7 @@
 //! as [`RenderError`].
 
 mod charts;
+mod compare;
 mod data;
 mod map;
 mod plan;
@@ -58,8 +59,9 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 pub use charts::{boxplot_png, boxplot_svg, fronts_png, fronts_svg, BoxStats};
+pub use compare::{compare_png, compare_svg};
 pub use data::{set_png_command, COMMAND_KEY, DATA_KEY, SUMMARY_KEY};
-pub use plan::{compare_png, compare_svg, plan_png, plan_svg, PlanFigure};
+pub use plan::{plan_png, plan_svg, PlanFigure};
 
 /// Why a picture could not be drawn or written.
 #[derive(Debug, thiserror::Error)]

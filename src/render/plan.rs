@@ -1,5 +1,5 @@
-//! Plan figures: a map with its routes beside the routes' Pareto front, for one plan or
-//! for several algorithms on the same map.
+//! Plan figures: a map with its routes beside the routes' Pareto front, for one plan (the
+//! comparison of several algorithms' plans is `compare.rs`).
 
 use std::path::Path;
 
@@ -13,11 +13,9 @@ use super::data::{count, map_data, routes_data, Drawn};
 use super::map::{
     map_panel_size, map_plot_size, muted_line, panel_size, LegendKey, MapPanel, RouteLine,
 };
-use super::style::{
-    fmt_num, series_color, series_marker, title_strip, Marker, BEST, MUTED, NOTE, TITLE_H,
-};
+use super::style::{fmt_num, title_strip, Marker, BEST, MUTED, NOTE, TITLE_H};
 use super::{to_png, to_svg, Figure, RenderError};
-use crate::objectives::{Labels, Length, RouteObjective, Safety};
+use crate::objectives::Labels;
 use crate::planner::{PlanResult, Route};
 
 /// What [`plan_svg`] and [`plan_png`] draw: one plan on its map.
@@ -43,23 +41,23 @@ pub struct PlanFigure<'a> {
 /// Long side of a map's plotting area in a plan figure, pixels.
 const PLAN_MAP_LONG: u32 = 500;
 /// Long side of each map's plotting area in a comparison, pixels.
-const COMPARE_MAP_LONG: u32 = 400;
+pub(super) const COMPARE_MAP_LONG: u32 = 400;
 
 /// The front panel's plotting area beside a map panel whose plotting area is `map_plot`.
-fn front_plot(map_plot: (u32, u32)) -> (u32, u32) {
+pub(super) fn front_plot(map_plot: (u32, u32)) -> (u32, u32) {
     let h = map_plot.1.max(300);
     (((h as f64) * 1.15).round().clamp(400.0, 560.0) as u32, h)
 }
 
 /// The panels are as tall as the taller of the two.
-fn row_height(map_plot: (u32, u32)) -> u32 {
+pub(super) fn row_height(map_plot: (u32, u32)) -> u32 {
     map_panel_size(map_plot)
         .1
         .max(panel_size(front_plot(map_plot)).1)
 }
 
 /// The part of a row-high `area` that a map panel takes: its own height, centred.
-fn centred_panel<DB: DrawingBackend>(
+pub(super) fn centred_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     map_plot: (u32, u32),
 ) -> DrawingArea<DB, Shift> {
@@ -71,13 +69,13 @@ fn centred_panel<DB: DrawingBackend>(
 }
 
 /// A route's (length, safety) as a chart point, when both are finite.
-fn objective_point(r: &Route) -> Option<(f64, f64)> {
+pub(super) fn objective_point(r: &Route) -> Option<(f64, f64)> {
     (r.length.is_finite() && r.safety.is_finite()).then_some((r.length, r.safety))
 }
 
 /// "length 12.3, safety 4.56": the route's values of the objectives `names` (its length
 /// and safety when it has no value by that name).
-fn route_summary(r: &Route, names: &[String]) -> String {
+pub(super) fn route_summary(r: &Route, names: &[String]) -> String {
     names
         .iter()
         .map(|n| {
@@ -109,7 +107,7 @@ fn unbounded_note(routes: &[&Route]) -> Option<String> {
 
 /// A front panel's caption: `label`, with the note of [`unbounded_note`] (in the note
 /// colour) when some of `routes` cannot be shown.
-fn front_caption(label: &str, routes: &[&Route]) -> (String, RGBColor) {
+pub(super) fn front_caption(label: &str, routes: &[&Route]) -> (String, RGBColor) {
     match unbounded_note(routes) {
         Some(n) => (format!("{label} ({n})"), NOTE),
         None => (label.to_string(), BLACK),
@@ -163,7 +161,7 @@ fn value_range(routes: &[Route], name: &str) -> (f64, f64) {
 }
 
 /// The legend row of a map panel: the best route in `best`, the others, start and goal.
-fn map_legend(best: RGBColor, routes: usize) -> Vec<(LegendKey, String)> {
+pub(super) fn map_legend(best: RGBColor, routes: usize) -> Vec<(LegendKey, String)> {
     let mut legend = Vec::new();
     if routes > 0 {
         legend.push((LegendKey::Line(best, 3), "best compromise".to_string()));
@@ -452,7 +450,7 @@ impl Figure for PlanDrawing<'_> {
 }
 
 /// "60 × 60 map" (world units).
-fn map_summary(map: &ObstacleMap) -> String {
+pub(super) fn map_summary(map: &ObstacleMap) -> String {
     format!("{} × {} map", fmt_num(map.width()), fmt_num(map.height()))
 }
 
@@ -475,226 +473,6 @@ pub fn plan_svg(fig: &PlanFigure) -> Result<String, RenderError> {
 /// [`plan_svg`] as a PNG file at `path`.
 pub fn plan_png(fig: &PlanFigure, path: &Path) -> Result<(), RenderError> {
     to_png(&plan_drawing(fig), path)
-}
-
-struct CompareDrawing<'a> {
-    map: &'a ObstacleMap,
-    panels: &'a [(&'a str, &'a PlanResult)],
-    start: [f64; 2],
-    goal: [f64; 2],
-    title: &'a str,
-    map_plot: (u32, u32),
-}
-
-impl CompareDrawing<'_> {
-    fn front_panel(&self) -> ScatterPanel {
-        let mut points = Vec::new();
-        let mut all: Vec<&Route> = Vec::new();
-        for (i, (name, result)) in self.panels.iter().enumerate() {
-            let (color, marker) = (series_color(i), series_marker(i));
-            all.extend(result.routes.iter());
-            points.push(PointSpec {
-                name: Some((*name).to_string()),
-                points: result.routes.iter().filter_map(objective_point).collect(),
-                color,
-                marker,
-                size: 4,
-                outline: false,
-            });
-        }
-        // The best of each on top, outlined.
-        for (i, (_, result)) in self.panels.iter().enumerate() {
-            points.push(PointSpec {
-                name: None,
-                points: result
-                    .best()
-                    .and_then(objective_point)
-                    .into_iter()
-                    .collect(),
-                color: series_color(i),
-                marker: series_marker(i),
-                size: 7,
-                outline: true,
-            });
-        }
-        points.push(PointSpec {
-            name: Some("best compromise (outlined)".into()),
-            points: Vec::new(),
-            color: RGBColor(200, 200, 200),
-            marker: Marker::Circle,
-            size: 6,
-            outline: true,
-        });
-        ScatterPanel {
-            caption: Some(front_caption("Pareto fronts", &all)),
-            x_desc: Length.labels().axis,
-            y_desc: Safety.labels().axis,
-            lines: Vec::new(),
-            points,
-            legend: SeriesLabelPosition::LowerRight,
-            note: all
-                .is_empty()
-                .then(|| "no feasible route found".to_string()),
-        }
-    }
-
-    fn map_panel<'b>(&'b self, i: usize, name: &str, result: &'b PlanResult) -> MapPanel<'b> {
-        let routes = &result.routes;
-        let mut lines: Vec<RouteLine> = routes.iter().skip(1).map(muted_line).collect();
-        let (caption, caption_color) = match routes.first() {
-            Some(best) => {
-                lines.push(RouteLine {
-                    route: best,
-                    color: series_color(i),
-                    width: 3,
-                    waypoints: true,
-                });
-                (
-                    format!(
-                        "{name}: {} route{}; best {}",
-                        routes.len(),
-                        if routes.len() == 1 { "" } else { "s" },
-                        route_summary(best, &result.objectives)
-                    ),
-                    BLACK,
-                )
-            }
-            None => (format!("{name}: no feasible route found"), NOTE),
-        };
-        MapPanel {
-            map: self.map,
-            routes: lines,
-            start: self.start,
-            goal: self.goal,
-            caption,
-            caption_color,
-            legend: map_legend(series_color(i), routes.len()),
-            costs: None,
-        }
-    }
-}
-
-impl CompareDrawing<'_> {
-    /// Columns of the grid of panels (the maps, then the front): two from three panels
-    /// on, so that the figure stays near its README width and its text readable.
-    fn columns(&self) -> u32 {
-        let cells = self.panels.len() as u32 + 1;
-        if cells >= 3 {
-            2
-        } else {
-            cells
-        }
-    }
-
-    /// Width and height of one grid cell.
-    fn cell(&self) -> (u32, u32) {
-        let w = map_panel_size(self.map_plot)
-            .0
-            .max(panel_size(front_plot(self.map_plot)).0);
-        (w, row_height(self.map_plot))
-    }
-}
-
-impl Figure for CompareDrawing<'_> {
-    fn size(&self) -> (u32, u32) {
-        let cols = self.columns();
-        let rows = (self.panels.len() as u32 + 1).div_ceil(cols);
-        let (cw, ch) = self.cell();
-        let h = ch * rows + if self.title.is_empty() { 0 } else { TITLE_H };
-        (cw * cols, h)
-    }
-
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), RenderError> {
-        let area = title_strip(root, self.title)?;
-        let cols = self.columns() as usize;
-        let (cw, ch) = self.cell();
-        let (map_w, _) = map_panel_size(self.map_plot);
-        let cell = |k: usize| {
-            let (x, y) = ((k % cols) as u32 * cw, (k / cols) as u32 * ch);
-            area.clone().shrink((x, y), (cw, ch))
-        };
-        for (i, (name, result)) in self.panels.iter().enumerate() {
-            let c = cell(i);
-            let panel = c.shrink(((cw - map_w) / 2, 0), (map_w, ch));
-            let panel = centred_panel(&panel, self.map_plot);
-            self.map_panel(i, name, result)
-                .draw(&panel, self.map_plot)?;
-        }
-        self.front_panel().draw(&cell(self.panels.len()))
-    }
-
-    fn drawn(&self) -> Drawn {
-        let panels: Vec<_> = self
-            .panels
-            .iter()
-            .map(|(name, result)| serde_json::json!({ "name": name, "plan": routes_data(result) }))
-            .collect();
-        let counts: Vec<String> = self
-            .panels
-            .iter()
-            .map(|(name, result)| format!("{name} {}", count(result.routes.len(), "route")))
-            .collect();
-        Drawn {
-            data: serde_json::json!({
-                "figure": "compare",
-                "title": self.title,
-                "start": self.start,
-                "goal": self.goal,
-                "map": map_data(self.map),
-                "panels": panels,
-            }),
-            summary: format!("{} on a {}", counts.join(", "), map_summary(self.map)),
-        }
-    }
-}
-
-fn compare_drawing<'a>(
-    map: &'a ObstacleMap,
-    panels: &'a [(&'a str, &'a PlanResult)],
-    start: [f64; 2],
-    goal: [f64; 2],
-    title: &'a str,
-) -> Result<CompareDrawing<'a>, RenderError> {
-    if panels.is_empty() {
-        return Err(RenderError::InvalidInput(
-            "a comparison needs at least one result".into(),
-        ));
-    }
-    Ok(CompareDrawing {
-        map,
-        panels,
-        start,
-        goal,
-        title,
-        map_plot: map_plot_size(map, COMPARE_MAP_LONG),
-    })
-}
-
-/// Several algorithms' plans on one map as SVG: one map panel per algorithm (its best
-/// route thick in the algorithm's colour, the others thin, a legend row under each), then
-/// one shared front panel with a series per algorithm (legend; each algorithm's best
-/// route outlined). From three panels on they are laid out two to a row. Used by
-/// `imoabc reproduce paths`, one picture per map and case.
-pub fn compare_svg(
-    map: &ObstacleMap,
-    panels: &[(&str, &PlanResult)],
-    start: [f64; 2],
-    goal: [f64; 2],
-    title: &str,
-) -> Result<String, RenderError> {
-    to_svg(&compare_drawing(map, panels, start, goal, title)?)
-}
-
-/// [`compare_svg`] as a PNG file at `path`.
-pub fn compare_png(
-    map: &ObstacleMap,
-    panels: &[(&str, &PlanResult)],
-    start: [f64; 2],
-    goal: [f64; 2],
-    title: &str,
-    path: &Path,
-) -> Result<(), RenderError> {
-    to_png(&compare_drawing(map, panels, start, goal, title)?, path)
 }
 
 /// The pixel size of [`plan_svg`]'s and [`plan_png`]'s picture.
