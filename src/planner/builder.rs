@@ -353,9 +353,9 @@ impl<'m, 'o> Planner<'m, 'o> {
             problem.objectives(),
             problem.decoder().waypoints(),
         );
-        let objectives = problem.objectives().clone();
+        let objectives = problem.objectives();
         let mut watch = |r: &CycleReport<'_>| {
-            let point = history_point(r, &objectives);
+            let point = history_point(r, objectives);
             history.push(point.clone());
             if stall.stagnant(r) {
                 return ControlFlow::Break(());
