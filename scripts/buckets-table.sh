@@ -7,22 +7,15 @@
 # release binary: cargo build --release)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin=./target/release/imoabc
 data="${1:-../shared/testdata}"
-export RAYON_NUM_THREADS=1
-timing="$(mktemp)"
-trap 'rm -f "$timing"' EXIT
 echo "| map | bucket | routes | shortest / octile | shortest / exact − 1 | hypervolume ratio | plan CPU s | reference CPU s | peak MB |"
 echo "|---|---|---|---|---|---|---|---|---|"
 for name in maze512-2-0 random512-20-0 lak303d 32room_000 Boston_0_256; do
-  scen="$data/movingai/$name.map.scen"
-  mapfile -t buckets < <(awk 'NR > 1 { print $1 }' "$scen" | sort -n | uniq)
+  mapfile -t buckets < <(awk 'NR > 1 { print $1 }' "$data/movingai/$name.map.scen" | sort -n | uniq)
   n=${#buckets[@]}
+  picked=()
   for k in 0 1 2 3 4; do
-    bucket=${buckets[$(( (n - 1) * k / 4 ))]}
-    out=$(/usr/bin/time -o "$timing" -f "PEAK %M" "$bin" scen "$scen" --buckets "$bucket" 2>/dev/null)
-    row=$(echo "$out" | grep -E "^\| $bucket \|")
-    peak=$(grep PEAK "$timing" | awk '{printf "%.0f", $2 / 1024}')
-    echo "$row" | awk -F'|' -v n="$name" -v p="$peak" '{printf "| %s |%s|%s|%s|%s|%s|%s|%s| %s |\n", n, $2, $4, $5, $6, $7, $8, $9, p}'
+    picked+=("${buckets[$(( (n - 1) * k / 4 ))]}")
   done
+  scripts/scen-rows.sh "$data" "$name" "${picked[@]}"
 done

@@ -13,10 +13,7 @@ echo "| map | bucket | routes | shortest / octile | shortest / exact − 1 | hyp
 echo "|---|---|---|---|---|---|---|---|---|"
 for spec in "maze512-2-0 1108" "random512-20-0 178" "lak303d 105" "32room_000 190" "Boston_0_256 94"; do
   read -r name bucket <<<"$spec"
-  out=$(/usr/bin/time -o /tmp/imoabc-time-$$ -f "PEAK %M" "$bin" scen "$data/movingai/$name.map.scen" --buckets "$bucket" 2>/dev/null)
-  row=$(echo "$out" | grep -E "^\| $bucket \|")
-  peak=$(grep PEAK /tmp/imoabc-time-$$ | awk '{printf "%.0f", $2 / 1024}')
-  echo "$row" | awk -F'|' -v n="$name" -v p="$peak" '{printf "| %s |%s|%s|%s|%s|%s|%s|%s| %s |\n", n, $2, $4, $5, $6, $7, $8, $9, p}'
+  scripts/scen-rows.sh "$data" "$name" "$bucket"
 done
 for yaml in turtlebot3_map_office.local.yaml turtlebot3_map_office_raw.local.yaml; do
   out=$(/usr/bin/time -o /tmp/imoabc-time-$$ -f "TIME %U %S PEAK %M" "$bin" plan "$data/ros/$yaml" --reference 2>/dev/null)
