@@ -53,15 +53,24 @@ pub fn subdivide(route: &[Point]) -> Vec<Point> {
 
 /// Tightens `route` (start, waypoints, goal; the ends never move) while keeping its
 /// clearance at least `clearance` (0: collision-free). Returns the number of waypoint
-/// moves made.
+/// moves that changed a waypoint.
+///
+/// A move depends only on the waypoint and its two neighbours, so a sweep skips the
+/// waypoints none of whose three points changed since it last looked at them: the route
+/// comes out as if every waypoint were moved in every sweep, and the sweeps end as soon as
+/// one changes nothing.
 pub fn tighten(map: &ObstacleMap, route: &mut [Point], clearance: f64) -> usize {
     let mut moves = 0;
     if route.len() < 3 {
         return 0;
     }
+    let mut stale = vec![true; route.len()];
     for _ in 0..SWEEPS {
         let before = moves;
         for i in 1..route.len() - 1 {
+            if !std::mem::take(&mut stale[i]) {
+                continue;
+            }
             let (prev, at, next) = (route[i - 1], route[i], route[i + 1]);
             let target = Point::new(0.5 * (prev.x + next.x), 0.5 * (prev.y + next.y));
             let ok = |t: f64| {
@@ -82,9 +91,11 @@ pub fn tighten(map: &ObstacleMap, route: &mut [Point], clearance: f64) -> usize 
                 }
                 lo
             };
-            if best > 0.0 {
-                route[i] = at + (target - at) * best;
+            let moved = at + (target - at) * best;
+            if best > 0.0 && moved != at {
+                route[i] = moved;
                 moves += 1;
+                stale[i - 1..=i + 1].fill(true);
             }
         }
         if moves == before {
@@ -139,7 +150,12 @@ pub fn inflate(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec
     }
     let mut r = subdivide(&subdivide(route));
     let n = r.len();
-    let ok = |r: &[Point]| r.windows(2).all(|w| keeps(map, w[0], w[1], clearance));
+    // What is known of each segment with its current ends: `clear`, that it was at least
+    // a round's target from the obstacles (targets only fall, so it stays so until an end
+    // moves); `keeps`, the result of `keeps` at `clearance`. Each known fact is what the
+    // test would answer again, so skipping it changes nothing but the time.
+    let mut clear = vec![false; n - 1];
+    let mut kept: Vec<Option<bool>> = vec![None; n - 1];
     let mut done = false;
     // Progress: the fewest segments below `clearance` and the largest least distance seen.
     let (mut least_bad, mut most_worst, mut stalled) = (usize::MAX, f64::NEG_INFINITY, 0);
@@ -150,7 +166,11 @@ pub fn inflate(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec
         // Every segment closer than the target pushes its movable ends away from its
         // nearest obstacle point (along the outward bisector when it touches one).
         for i in 0..n - 1 {
+            if clear[i] {
+                continue;
+            }
             let Some(c) = map.segment_clearance_within(r[i], r[i + 1], target) else {
+                clear[i] = true;
                 continue;
             };
             worst = worst.min(c.distance);
@@ -165,6 +185,10 @@ pub fn inflate(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec
             for j in [i, i + 1] {
                 if j > 0 && j < n - 1 {
                     r[j] += push;
+                    for k in [j - 1, j] {
+                        clear[k] = false;
+                        kept[k] = None;
+                    }
                 }
             }
         }
@@ -175,7 +199,8 @@ pub fn inflate(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec
         }
         least_bad = least_bad.min(bad);
         most_worst = most_worst.max(worst);
-        if ok(&r) {
+        if (0..n - 1).all(|i| *kept[i].get_or_insert_with(|| keeps(map, r[i], r[i + 1], clearance)))
+        {
             done = true;
             break;
         }
@@ -187,7 +212,8 @@ pub fn inflate(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec
         return None;
     }
     tighten(map, &mut r, clearance);
-    ok(&r).then_some(r)
+    let ok = r.windows(2).all(|w| keeps(map, w[0], w[1], clearance));
+    ok.then_some(r)
 }
 
 #[cfg(test)]
@@ -270,6 +296,49 @@ mod tests {
             .map(|i| (8..12).contains(&(i / 20)) && i % 20 < 10)
             .collect();
         ObstacleMap::from_mask(20, 20, &mask, 1.0, [0.0, 0.0]).unwrap()
+    }
+
+    /// Tightening as its docs define it: every waypoint moved in every sweep.
+    fn tighten_every_waypoint(map: &ObstacleMap, route: &mut [Point], clearance: f64) {
+        for _ in 0..SWEEPS {
+            for i in 1..route.len().saturating_sub(1) {
+                let (prev, at, next) = (route[i - 1], route[i], route[i + 1]);
+                let target = Point::new(0.5 * (prev.x + next.x), 0.5 * (prev.y + next.y));
+                let ok = |t: f64| {
+                    let p = at + (target - at) * t;
+                    keeps(map, prev, p, clearance) && keeps(map, p, next, clearance)
+                };
+                let (mut lo, mut hi) = (0.0, 1.0);
+                if ok(1.0) {
+                    lo = 1.0;
+                } else {
+                    for _ in 0..STEPS {
+                        let mid = 0.5 * (lo + hi);
+                        *(if ok(mid) { &mut lo } else { &mut hi }) = mid;
+                    }
+                }
+                route[i] = at + (target - at) * lo;
+            }
+        }
+    }
+
+    proptest::proptest! {
+        /// Skipping the waypoints whose neighbourhood did not change gives the route that
+        /// moving every waypoint in every sweep gives, on cluttered maps at several
+        /// clearances.
+        #[test]
+        fn tightening_skips_only_what_would_not_change(
+            seed in 0u64..1000,
+            points in proptest::collection::vec((1.0f64..16.0, -2.0f64..8.0), 3..12),
+            clearance in proptest::sample::select(vec![0.0, 0.1, 0.3]),
+        ) {
+            let map = crate::planner::test_maps::random_map_of(seed, 8, 1);
+            let route: Vec<Point> = points.iter().map(|&(x, y)| Point::new(x, y)).collect();
+            let (mut fast, mut every) = (route.clone(), route);
+            tighten(&map, &mut fast, clearance);
+            tighten_every_waypoint(&map, &mut every, clearance);
+            proptest::prop_assert_eq!(fast, every);
+        }
     }
 
     #[test]

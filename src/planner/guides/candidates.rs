@@ -91,9 +91,8 @@ pub(super) fn add_distinct(guides: &mut Vec<Guide>, candidates: Vec<Guide>, tol:
     for candidate in candidates {
         if candidate.clearance <= safest
             && guides.iter().any(|o| {
-                vertex_distance(&candidate.points, &o.points)
-                    .max(vertex_distance(&o.points, &candidate.points))
-                    < tol
+                vertices_within(&candidate.points, &o.points, tol)
+                    && vertices_within(&o.points, &candidate.points, tol)
             })
         {
             continue;
@@ -103,25 +102,45 @@ pub(super) fn add_distinct(guides: &mut Vec<Guide>, candidates: Vec<Guide>, tol:
     }
 }
 
-/// The largest distance from any vertex of `a` to the polyline `b` (one side of the
-/// Hausdorff distance, on vertices).
-fn vertex_distance(a: &[Point], b: &[Point]) -> f64 {
-    a.iter()
-        .map(|p| {
-            b.windows(2)
-                .map(|w| {
-                    let d = w[1] - w[0];
-                    let dd = d.norm_squared();
-                    let t = if dd > 0.0 {
-                        ((p - w[0]).dot(&d) / dd).clamp(0.0, 1.0)
-                    } else {
-                        0.0
-                    };
-                    (w[0] + d * t - p).norm()
-                })
-                .fold(f64::INFINITY, f64::min)
-        })
-        .fold(0.0, f64::max)
+/// Whether every vertex of `a` is closer than `tol` to the polyline `b` (one side of the
+/// Hausdorff distance, on vertices, below `tol`).
+///
+/// Linear in practice: a vertex's search for a near segment starts at the segment the
+/// vertex before found and widens both ways from there, stops at the first segment within
+/// `tol`, and the first vertex that has none ends the whole test.
+fn vertices_within(a: &[Point], b: &[Point], tol: f64) -> bool {
+    let segments = b.len().saturating_sub(1);
+    let near = |p: Point, i: usize| point_segment_distance(p, b[i], b[i + 1]) < tol;
+    let mut hint = 0;
+    for &p in a {
+        // Segments hint, hint + 1, hint − 1, hint + 2, hint − 2, …: each index once.
+        let found = (0..segments).find_map(|r| {
+            let up = Some(hint + r).filter(|&i| i < segments && near(p, i));
+            let down = || {
+                (r > 0 && r <= hint)
+                    .then(|| hint - r)
+                    .filter(|&i| near(p, i))
+            };
+            up.or_else(down)
+        });
+        match found {
+            Some(i) => hint = i,
+            None => return false,
+        }
+    }
+    true
+}
+
+/// The distance from `p` to the segment `ab` (to `a` when the segment is a point).
+fn point_segment_distance(p: Point, a: Point, b: Point) -> f64 {
+    let d = b - a;
+    let dd = d.norm_squared();
+    let t = if dd > 0.0 {
+        ((p - a).dot(&d) / dd).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (a + d * t - p).norm()
 }
 
 #[cfg(test)]
@@ -132,6 +151,39 @@ mod tests {
     use crate::planner::guides::{end_clearance, find_guides};
     use crate::planner::test_maps::{door_map, map_where, random_map, s_bend_ends, s_bend_map};
     use crate::roadmap::VisibilityGraph;
+
+    /// The largest distance from any vertex of `a` to the polyline `b`, over every
+    /// vertex and segment (the oracle of [`vertices_within`]).
+    fn vertex_distance(a: &[Point], b: &[Point]) -> f64 {
+        a.iter()
+            .map(|&p| {
+                b.windows(2)
+                    .map(|w| point_segment_distance(p, w[0], w[1]))
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .fold(0.0, f64::max)
+    }
+
+    proptest::proptest! {
+        /// The widening search answers as the exhaustive one does, on polylines that
+        /// wander, double back and repeat points (on a coarse grid, so that distances
+        /// equal to the tolerance occur).
+        #[test]
+        fn vertices_within_agrees_with_the_farthest_vertex_distance(
+            a in proptest::collection::vec((0i32..12, 0i32..12), 0..14),
+            b in proptest::collection::vec((0i32..12, 0i32..12), 0..14),
+            tol in 1u32..8,
+        ) {
+            let pts = |v: &[(i32, i32)]| -> Vec<Point> {
+                v.iter().map(|&(x, y)| Point::new(0.5 * x as f64, 0.5 * y as f64)).collect()
+            };
+            let (a, b, tol) = (pts(&a), pts(&b), 0.5 * tol as f64);
+            proptest::prop_assert_eq!(
+                vertices_within(&a, &b, tol),
+                vertex_distance(&a, &b) < tol
+            );
+        }
+    }
 
     #[test]
     fn vertex_distance_is_the_farthest_vertex_from_the_polyline() {
