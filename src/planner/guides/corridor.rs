@@ -94,11 +94,32 @@ pub(super) fn inflate_to_top(
     out
 }
 
+/// The top of `guide`'s corridor where it is expected near the guide: [`inflate_to_top`]
+/// up to `bound` (capped at `end_clearance`, the endpoints' clearance, above which no
+/// route holds) with `levels` guides, and when the top reaches 95 % of that bound, on up
+/// to `end_clearance` with `levels` more (the top lies further above than expected). A
+/// bisection over the narrow bracket first finds a top just above the guide that one over
+/// the whole bracket up to `end_clearance` steps over.
+pub(super) fn inflate_to_top_near(
+    map: &ObstacleMap,
+    guide: &Guide,
+    bound: f64,
+    end_clearance: f64,
+    levels: usize,
+) -> Vec<Guide> {
+    let bound = end_clearance.min(bound);
+    let mut tops = inflate_to_top(map, guide, bound, levels);
+    if let Some(reached) = tops.last().filter(|t| t.clearance > 0.95 * bound).cloned() {
+        tops.extend(inflate_to_top(map, &reached, end_clearance, levels));
+    }
+    tops
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::planner::guides::tests::assert_keep_their_clearances;
-    use crate::planner::test_maps::{s_bend_ends, s_bend_map, s_bend_touching};
+    use crate::planner::test_maps::{map_where, s_bend_ends, s_bend_map, s_bend_touching};
     use crate::roadmap::VisibilityGraph;
 
     #[test]
@@ -211,5 +232,62 @@ mod tests {
             assert_eq!((g.points[0], g.points[g.points.len() - 1]), (start, goal));
             assert!(map.polyline_clearance(&g.points).distance >= g.clearance);
         }
+    }
+
+    /// A knee's corridor top by hand: two open rooms joined by a corridor 4 wide
+    /// (y ∈ [13, 17), x ∈ [20, 40), half-width 2) on a 60 × 30 map; start and goal in the
+    /// rooms, √229 from the corridor's mouth. The knee guide hugs the corridor's lower wall at 0.5.
+    #[test]
+    fn a_top_near_the_guide_is_sought_past_its_bound_only_when_it_reaches_it() {
+        let (w, h) = (60usize, 30usize);
+        let map = map_where(w, h, 1.0, [0.0, 0.0], |x, y| {
+            (20..40).contains(&x) && !(13..17).contains(&y)
+        });
+        let (start, goal) = (Point::new(5.0, 15.0), Point::new(55.0, 15.0));
+        let knee = Guide {
+            points: vec![start, Point::new(20.0, 13.5), Point::new(40.0, 13.5), goal],
+            clearance: 0.5,
+        };
+        assert_eq!(map.polyline_clearance(&knee.points).distance, 0.5);
+        // The ends' clearance: to the corridor's mouth corners (20, 13) and (20, 17).
+        let end = map.segment_clearance(start, start).distance;
+        assert!((end - 229f64.sqrt()).abs() < 1e-12, "{end}");
+        let top = |tops: &[Guide]| tops.last().map_or(0.0, |t| t.clearance);
+        for t in [1.5, 2.5] {
+            let tops = inflate_to_top_near(&map, &knee, t, end, 2);
+            assert_keep_their_clearances(&map, &tops);
+            assert!(tops
+                .iter()
+                .all(|g| g.points[0] == start && g.points[g.points.len() - 1] == goal));
+        }
+        // Above the top (bound 2.5) the first stage nears the corridor's top, 2: its six
+        // bisections over [0.5, 2.5] give 1.5, then 2 fails (the exact middle does not
+        // hold), then 1.75, 1.875, 1.9375, 1.96875 hold. Below it (1.5) the second stage
+        // goes past the bound towards the top: six bisections over [1.48, 15.13] end at 1.91.
+        let t25 = inflate_to_top_near(&map, &knee, 2.5, end, 2);
+        assert!((0.98 * 2.0..=2.0).contains(&top(&t25)), "{t25:?}");
+        assert!((1.9..=2.0).contains(&top(&inflate_to_top_near(&map, &knee, 1.5, end, 2))));
+        // Below the top (bound 1.5), every bisection of the first stage holds: it ends at
+        // 0.5 + 63/64, above 95 % of the bound, and the second stage goes on. Above it
+        // (2.5), the first stage stops below the top and is all there is.
+        let first = inflate_to_top(&map, &knee, 1.5, 2);
+        assert_eq!(top(&first), 0.5 + 63.0 / 64.0);
+        assert!(inflate_to_top_near(&map, &knee, 1.5, end, 2).len() > first.len());
+        assert_eq!(
+            inflate_to_top_near(&map, &knee, 2.5, end, 2),
+            inflate_to_top(&map, &knee, 2.5, 2)
+        );
+        // The bound is capped at the endpoints' clearance: with ends at 1.5, a bound of 2.5
+        // is one of 1.5, and nothing goes above it.
+        let capped = inflate_to_top_near(&map, &knee, 2.5, 1.5, 2);
+        assert_eq!(capped, inflate_to_top_near(&map, &knee, 1.5, 1.5, 2));
+        assert!(capped.iter().all(|g| g.clearance <= 1.5), "{capped:?}");
+        // A first stage that ends below 95 % of its bound is final: capped at 2.1, it ends
+        // at 1.975 (2 fails, as above), under 0.95 · 2.1 = 1.995; a second stage over
+        // [1.975, 2.1] would add 1.98 and 1.99.
+        assert_eq!(
+            inflate_to_top_near(&map, &knee, 2.5, 2.1, 2),
+            inflate_to_top(&map, &knee, 2.1, 2)
+        );
     }
 }

@@ -25,6 +25,7 @@ const POLYGON_LATTICE_SIDE: usize = 160;
 /// centre (0 for cells that hold an obstacle): on raster maps the distance to the nearest
 /// obstacle cell's centre less half a cell, which is never below the exact clearance and
 /// at most 0.21 cells above it.
+#[derive(Clone)]
 pub(crate) struct ClearanceLattice {
     pub(super) w: usize,
     pub(super) h: usize,

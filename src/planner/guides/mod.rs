@@ -24,6 +24,7 @@
 //! `pull` string-pulls routes; `corridor` raises a guide within its corridor and `knees`
 //! finds the corridors whose tops are worth raising to.
 
+mod beside;
 mod candidates;
 mod corridor;
 mod guide;
@@ -37,8 +38,9 @@ use rayon::prelude::*;
 use imoabc_geometry::{ObstacleMap, Point};
 
 use crate::roadmap::VisibilityGraph;
+use beside::corridors_beside_widest;
 use candidates::{add_distinct, lattice_candidates};
-use corridor::{inflate_to_top, shortest_corridor, INFLATE_LEVELS};
+use corridor::{inflate_to_top_near, shortest_corridor, INFLATE_LEVELS};
 pub use guide::{Guide, Guides};
 use knees::corridor_tops;
 use lattice::ClearanceLattice;
@@ -117,16 +119,35 @@ pub fn find_guides(
     // Above the lattice's bottleneck (which diagonal streets and pooled blocks cost up to a
     // cell): inflate the widest guide's corridor as far as it goes (at most to the
     // endpoints' clearance), with guides evenly up to there.
-    if let Some(top) = guides
-        .iter()
-        .max_by(|a, b| a.clearance.total_cmp(&b.clearance))
-        .filter(|g| g.clearance > 0.0)
-        .cloned()
-    {
-        guides.extend(inflate_to_top(map, &top, end_clearance, INFLATE_LEVELS / 2));
+    let coarsest = lattices.iter().map(|l| l.cell).fold(0.0, f64::max);
+    let safest = |guides: &[Guide]| {
+        guides
+            .iter()
+            .max_by(|a, b| a.clearance.total_cmp(&b.clearance))
+            .filter(|g| g.clearance > 0.0)
+            .cloned()
+    };
+    if let Some(top) = safest(&guides) {
+        let bound = top.clearance + coarsest;
+        let levels = INFLATE_LEVELS / 2;
+        guides.extend(inflate_to_top_near(map, &top, bound, end_clearance, levels));
+    }
+    // A corridor the lattice takes for no wider than the widest may be wider in truth:
+    // those beside it (see `beside`), each raised to its own top.
+    let top = safest(&guides).map_or(0.0, |g| g.clearance);
+    if top < end_clearance {
+        let (widest, _) = lattices
+            .iter()
+            .zip(&bottlenecks)
+            .max_by(|a, b| a.1.total_cmp(b.1))
+            .expect("the cell lattice");
+        for beside in corridors_beside_widest(map, widest, start, goal, top) {
+            let bound = beside.clearance + coarsest;
+            guides.extend(inflate_to_top_near(map, &beside, bound, end_clearance, 2));
+            guides.push(beside);
+        }
     }
     // The same for the top of every other corridor (see `knees`).
-    let coarsest = lattices.iter().map(|l| l.cell).fold(0.0, f64::max);
     let tops = corridor_tops(map, &guides, coarsest, end_clearance);
     guides.extend(tops);
     let limit = MAX_GUIDE_POINTS.max(2 * guides.first().map_or(0, |g| g.points.len()));

@@ -68,7 +68,14 @@ impl ClearanceLattice {
     /// cell's clearance at least `c` (maximin Dijkstra); `None` when `s` and `g` are not
     /// connected through cells of positive clearance.
     pub(super) fn bottleneck(&self, s: usize, g: usize) -> Option<f64> {
+        self.widest_route(s, g).map(|(b, _)| b)
+    }
+
+    /// The widest route of [`bottleneck`](Self::bottleneck): its bottleneck and its cells
+    /// from `s` to `g`.
+    pub(super) fn widest_route(&self, s: usize, g: usize) -> Option<(f64, Vec<usize>)> {
         let mut best = vec![-1.0f64; self.clear.len()];
+        let mut parent = vec![usize::MAX; self.clear.len()];
         let mut heap = BinaryHeap::new();
         best[s] = self.clear[s];
         heap.push(Key(self.clear[s], s));
@@ -78,7 +85,15 @@ impl ClearanceLattice {
                 continue;
             }
             if k == g {
-                return (b > 0.0).then_some(b);
+                if b <= 0.0 {
+                    return None;
+                }
+                let mut cells = vec![g];
+                while let Some(&at) = cells.last().filter(|&&at| at != s) {
+                    cells.push(parent[at]);
+                }
+                cells.reverse();
+                return Some((b, cells));
             }
             self.neighbours(
                 k,
@@ -87,6 +102,7 @@ impl ClearanceLattice {
                     let nb = b.min(gate);
                     if nb > best[n] {
                         best[n] = nb;
+                        parent[n] = k;
                         heap.push(Key(nb, n));
                     }
                 },
