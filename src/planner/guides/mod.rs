@@ -133,7 +133,8 @@ pub fn find_guides(
         guides.extend(inflate_to_top_near(map, &top, bound, end_clearance, levels));
     }
     // A corridor the lattice takes for no wider than the widest may be wider in truth:
-    // those beside it (see `beside`), each raised to its own top.
+    // those beside it (see `beside`), raised to their own tops, give the guides above the
+    // safest so far (the rest are longer and no safer than guides there are).
     let top = safest(&guides).map_or(0.0, |g| g.clearance);
     if top < end_clearance {
         let (widest, _) = lattices
@@ -143,8 +144,8 @@ pub fn find_guides(
             .expect("the cell lattice");
         for beside in corridors_beside_widest(map, widest, start, goal, top) {
             let bound = beside.clearance + coarsest;
-            guides.extend(inflate_to_top_near(map, &beside, bound, end_clearance, 2));
-            guides.push(beside);
+            let tops = inflate_to_top_near(map, &beside, bound, end_clearance, 2);
+            guides.extend(tops.into_iter().filter(|g| g.clearance > top));
         }
     }
     // The same for the top of every other corridor (see `knees`).
