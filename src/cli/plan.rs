@@ -6,6 +6,7 @@ use imoabc::algorithm::AlgorithmKind;
 use imoabc::geometry::{LoadOptions, ObstacleMap, Unknown};
 use imoabc::objectives::{Builtins, ObjectiveSet};
 use imoabc::planner::{Encoding, PlanResult, Planner, Preset, DEFAULT_WAYPOINTS};
+use imoabc::reference::Yardstick;
 use imoabc::route_set::RouteSet;
 use std::ops::ControlFlow;
 use std::path::PathBuf;
@@ -200,7 +201,8 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
     if result.routes.is_empty() {
         println!("no feasible route found: try more iterations, more waypoints or --encoding free");
     }
-    let reference = if args.reference && result.objectives == ["length", "cost"] {
+    let yardstick = Yardstick::of(&result.objectives);
+    let reference = if args.reference && yardstick == Some(Yardstick::LengthCost) {
         let costs = costs.as_deref().ok_or("no cost map")?;
         let started = std::time::Instant::now();
         let front = imoabc::reference::grid_front(costs, start, goal)?;
@@ -211,9 +213,10 @@ pub fn run(args: &PlanArgs) -> Result<(), CliError> {
             front.len()
         );
         None
-    } else if args.reference && result.objectives != ["length", "safety"] {
+    } else if args.reference && yardstick.is_none() {
         return Err(format!(
-            "--reference compares length,safety or length,cost plans with their exact front, not {}",
+            "--reference compares {} plans with their exact front, not {}",
+            Yardstick::listed(),
             result.objectives.join(",")
         )
         .into());
@@ -294,7 +297,7 @@ fn planning_map(
     let wants_cost = args
         .objectives
         .as_deref()
-        .is_some_and(|o| o.split(',').any(|n| n.trim().eq_ignore_ascii_case("cost")));
+        .is_some_and(|o| o.split(',').any(Builtins::needs_cost_map));
     if !wants_cost && args.costs.costmap.is_none() {
         let (map, name) = load_map(args.map.as_ref(), args.unknown)?;
         return Ok((map, name, None));

@@ -36,9 +36,20 @@ pub struct Builtins {
 }
 
 impl Builtins {
+    /// Whether the built-in objective called `name` (trimmed, any case) is made from the
+    /// cost map, so that [`get`](Self::get) needs [`Builtins::cost_map`].
+    pub fn needs_cost_map(name: &str) -> bool {
+        matches!(Self::key(name).as_str(), "cost")
+    }
+
+    /// A name as the built-ins are looked up: trimmed, lower case.
+    fn key(name: &str) -> String {
+        name.trim().to_ascii_lowercase()
+    }
+
     /// The built-in objective called `name` (trimmed, any case).
     pub fn get(&self, name: &str) -> Result<Arc<dyn RouteObjective>, ObjectiveError> {
-        match name.trim().to_ascii_lowercase().as_str() {
+        match Self::key(name).as_str() {
             "length" => Ok(Arc::new(Length)),
             "safety" => Ok(Arc::new(Safety)),
             "smoothness" => Ok(Arc::new(Smoothness)),
@@ -237,6 +248,20 @@ mod tests {
             ObjectiveSet::parse("safety,length", &b).unwrap().names(),
             ["safety", "length"]
         );
+    }
+
+    #[test]
+    fn only_cost_needs_the_cost_map_and_only_it_fails_without_one() {
+        let b = Builtins::default();
+        for name in ["length", "safety", "smoothness", "cost", " Cost ", "speed"] {
+            let needs = Builtins::needs_cost_map(name);
+            assert_eq!(needs, name.trim().eq_ignore_ascii_case("cost"), "{name}");
+            assert_eq!(
+                needs,
+                matches!(b.get(name), Err(ObjectiveError::NoCostMap)),
+                "{name}"
+            );
+        }
     }
 
     #[test]

@@ -56,8 +56,10 @@ use crate::roadmap::VisibilityGraph;
 mod front;
 mod grid_front;
 mod report;
+mod yardstick;
 
 pub use report::{gap_summary, hypervolume_ratio, length_gap, path_hypervolume, GapSummary};
+pub use yardstick::Yardstick;
 
 /// One point of the reference front: the shortest route found with at least some
 /// clearance, with its measured clearance and length.

@@ -17,6 +17,7 @@ use super::style::{fmt_num, title_strip, Marker, BEST, MUTED, NOTE, TITLE_H};
 use super::{to_png, to_svg, Figure, RenderError};
 use crate::objectives::Labels;
 use crate::planner::{PlanResult, Route};
+use crate::reference::Yardstick;
 
 /// What [`plan_svg`] and [`plan_png`] draw: one plan on its map.
 #[derive(Clone, Debug)]
@@ -250,7 +251,11 @@ impl PlanDrawing<'_> {
     }
 
     fn front_panel(&self) -> ScatterPanel {
-        if self.name(0) != "length" || self.name(1) != "safety" {
+        // The first two objectives against their exact front when they have one (a third,
+        // smoothness, is projected away).
+        let objectives = &self.fig.result.objectives;
+        let pair = &objectives[..objectives.len().min(2)];
+        if Yardstick::of(pair) != Some(Yardstick::LengthSafety) {
             return self.projection_panel(0, 1);
         }
         let routes = &self.fig.result.routes;
