@@ -56,6 +56,8 @@ use crate::roadmap::VisibilityGraph;
 mod front;
 mod grid_front;
 mod report;
+#[cfg(test)]
+mod tests;
 
 pub use report::{gap_summary, hypervolume_ratio, length_gap, path_hypervolume, GapSummary};
 

@@ -173,6 +173,8 @@ struct Search<'c, 'g, 'm> {
     outs: Vec<Option<Outs>>,
     cands: Vec<Cand>,
     heap: BinaryHeap<Item>,
+    /// Candidates whose `f` exceeds this are not pushed (infinity: every one is).
+    bound: f64,
 }
 
 impl<'g, 'm> Context<'g, 'm> {
@@ -203,6 +205,20 @@ impl<'g, 'm> Context<'g, 'm> {
     /// The waypoints of the shortest route with clearance at least `c` (see
     /// [`crate::reference::shortest_path`]).
     pub fn route(&self, c: f64) -> Option<Vec<Point>> {
+        self.route_within(c, f64::INFINITY)
+    }
+
+    /// [`route`](Self::route)`(c)` when the search finds it no longer than `bound`, else
+    /// `None`.
+    ///
+    /// The search leaves out the candidates whose `f` (cost so far plus the straight
+    /// distance to the goal, a lower bound on every route through them) exceeds `bound`.
+    /// A* pops candidates by increasing `(f, insertion order)` and stops at the goal, whose
+    /// `f` is the route's length; when that length is at most `bound`, no candidate left
+    /// out would have been popped before it, and the others keep their relative order, so
+    /// the search pops, accepts and returns exactly what the unbounded one does. A bound
+    /// below the length only makes the search give up (`None`).
+    pub fn route_within(&self, c: f64, bound: f64) -> Option<Vec<Point>> {
         let r = inflated_radius(c);
         let n_nodes = 2 * self.graph.corners().len();
         let mut s = Search {
@@ -216,6 +232,7 @@ impl<'g, 'm> Context<'g, 'm> {
             outs: (0..=n_nodes).map(|_| None).collect(),
             cands: Vec::new(),
             heap: BinaryHeap::new(),
+            bound,
         };
         let goal_idx = s.run()?;
         Some(s.waypoints(goal_idx))
@@ -451,6 +468,7 @@ impl Search<'_, '_, '_> {
         cands: &mut Vec<Cand>,
         heap: &mut BinaryHeap<Item>,
         goal: Point,
+        bound: f64,
         parent: usize,
         from: usize,
         outs: &Outs,
@@ -462,6 +480,10 @@ impl Search<'_, '_, '_> {
             return;
         }
         let o = &outs.list[edge];
+        let f = g + (goal - o.t_in).norm();
+        if f > bound {
+            return;
+        }
         let idx = cands.len();
         cands.push(Cand {
             g,
@@ -474,7 +496,6 @@ impl Search<'_, '_, '_> {
             t_in: o.t_in,
             delta,
         });
-        let f = g + (goal - o.t_in).norm();
         heap.push(Item { f, idx });
     }
 
@@ -502,7 +523,11 @@ impl Search<'_, '_, '_> {
             // the arrival, turning the corner's way.
             let (delta, g) = if at_start {
                 (0.0, o.len)
-            } else if s * cross(cand.u_in, o.u_out) < -TURN_EPS {
+            } else if s * cross(cand.u_in, o.u_out) < -TURN_EPS
+                || cand.g + o.len + (goal - o.t_in).norm() > self.bound
+            {
+                // (The arc only adds to `f`: a candidate already over the bound is left
+                // out before its turn is measured.)
                 continue;
             } else {
                 let delta = turn(cand.u_in, o.u_out, s);
@@ -512,6 +537,7 @@ impl Search<'_, '_, '_> {
                 &mut self.cands,
                 &mut self.heap,
                 goal,
+                self.bound,
                 idx,
                 v,
                 &outs,

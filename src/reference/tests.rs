@@ -1,0 +1,144 @@
+//! The front of `Context::front` (bounded searches, routes shared with the
+//! search for the largest clearance) against the plain one: every level searched on its
+//! own by the plain, unbounded search, on random raster maps.
+
+use imoabc_geometry::ObstacleMap;
+
+use super::front::{clearance_levels, context, non_dominated};
+use super::ReferencePoint;
+use crate::roadmap::VisibilityGraph;
+
+/// A small deterministic generator (SplitMix64).
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+}
+
+/// A `side × side` map with about `percent` % obstacle pixels and a start and goal at
+/// free cell centres of one free region; `None` when the draw gave none.
+fn random_problem(
+    seed: u64,
+    side: usize,
+    percent: usize,
+) -> Option<(ObstacleMap, [f64; 2], [f64; 2])> {
+    let mut rng = Rng(seed);
+    let mask: Vec<bool> = (0..side * side).map(|_| rng.below(100) < percent).collect();
+    let map = ObstacleMap::from_mask(side, side, &mask, 1.0, [0.0, 0.0]).ok()?;
+    let free_cell = |rng: &mut Rng| loop {
+        let i = rng.below(side * side);
+        if !mask[i] {
+            let (col, row) = (i % side, i / side);
+            return [col as f64 + 0.5, (side - 1 - row) as f64 + 0.5];
+        }
+    };
+    for _ in 0..20 {
+        let (s, g) = (free_cell(&mut rng), free_cell(&mut rng));
+        if s != g && map.check_endpoints(s, g).is_ok() {
+            return Some((map, s, g));
+        }
+    }
+    None
+}
+
+/// The front with every level searched on its own, unbounded.
+fn plain_front(
+    graph: &VisibilityGraph<'_>,
+    s: [f64; 2],
+    g: [f64; 2],
+    levels: usize,
+) -> Vec<ReferencePoint> {
+    let ctx = context(graph, s, g).unwrap();
+    let top = ctx.max_clearance();
+    let found = clearance_levels(top, levels)
+        .into_iter()
+        .filter_map(|c| ctx.solve(c))
+        .collect();
+    non_dominated(found)
+}
+
+fn assert_same_front(a: &[ReferencePoint], b: &[ReferencePoint], what: &str) {
+    assert_eq!(
+        a.len(),
+        b.len(),
+        "{what}: {} against {} points",
+        a.len(),
+        b.len()
+    );
+    for (p, q) in a.iter().zip(b) {
+        assert!(
+            (p.length - q.length).abs() <= 1e-9 && (p.clearance - q.clearance).abs() <= 1e-9,
+            "{what}: ({}, {}) against ({}, {})",
+            p.length,
+            p.clearance,
+            q.length,
+            q.clearance
+        );
+        assert_eq!(p.waypoints, q.waypoints, "{what}: the routes differ");
+    }
+}
+
+#[test]
+fn the_front_equals_independent_unbounded_levels_on_random_maps() {
+    let mut compared = 0;
+    for seed in 0..40u64 {
+        let (side, percent) = (
+            16 + (seed as usize % 3) * 8,
+            [10, 20, 30][seed as usize % 3],
+        );
+        let Some((map, s, g)) = random_problem(seed, side, percent) else {
+            continue;
+        };
+        let graph = VisibilityGraph::new(&map);
+        let levels = 9 + (seed as usize % 4);
+        let fast = context(&graph, s, g).unwrap().front(levels).unwrap();
+        // A fresh graph, so the cached visibility of the first run plays no part.
+        let plain = plain_front(&VisibilityGraph::new(&map), s, g, levels);
+        assert_same_front(&fast, &plain, &format!("seed {seed}, {s:?} -> {g:?}"));
+        compared += 1;
+    }
+    assert!(
+        compared >= 30,
+        "only {compared} random problems had a route"
+    );
+}
+
+#[test]
+fn a_bounded_search_gives_the_route_or_gives_up() {
+    for seed in 100..120u64 {
+        let Some((map, s, g)) = random_problem(seed, 20, 20) else {
+            continue;
+        };
+        let graph = VisibilityGraph::new(&map);
+        let ctx = context(&graph, s, g).unwrap();
+        let top = ctx.max_clearance();
+        for c in clearance_levels(top, 5) {
+            let plain = ctx.route(c);
+            let Some(route) = &plain else {
+                assert_eq!(ctx.route_within(c, f64::INFINITY), None);
+                continue;
+            };
+            let length = crate::planner::polyline::length(route);
+            for bound in [length * (1.0 + 1e-9) + 1e-9, length + 1.0, f64::INFINITY] {
+                assert_eq!(
+                    ctx.route_within(c, bound).as_ref(),
+                    Some(route),
+                    "seed {seed}, c {c}"
+                );
+            }
+            for bound in [length * (1.0 - 1e-6), 0.5 * length] {
+                assert_eq!(ctx.route_within(c, bound), None, "seed {seed}, c {c}");
+            }
+        }
+    }
+}
