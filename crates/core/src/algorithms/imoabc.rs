@@ -8,7 +8,7 @@
 use super::colony::IncomparableRule;
 use super::mo_colony::{
     self, ColonySettings, EmployedMove, GlobalForm, GuideSelection, OnlookerBase,
-    OnlookerNeighbour, OnlookerSelection, RateSchedule,
+    OnlookerNeighbour, OnlookerSelection, RateSchedule, RunMoves,
 };
 use crate::pareto::archive::{ArchiveConfig, Truncation};
 use serde::{Deserialize, Serialize};
@@ -96,6 +96,11 @@ pub struct ImoabcConfig {
     /// A schedule for that probability, replacing `employed_near` (`None`: fixed).
     #[serde(default)]
     pub employed_near_schedule: Option<RateSchedule>,
+    /// Moves on contiguous runs of coordinates, for problems whose coordinates are
+    /// ordered (see [`RunMoves`]; `None` in every reading: the moves pick coordinates
+    /// one by one).
+    #[serde(default)]
+    pub run_moves: Option<RunMoves>,
 }
 
 impl Default for ImoabcConfig {
@@ -200,6 +205,7 @@ impl ImoabcConfig {
             scout_line: 0.0,
             employed_near: 0.0,
             employed_near_schedule: None,
+            run_moves: None,
         }
     }
 
@@ -327,6 +333,7 @@ impl Imoabc {
             scout_line: c.scout_line,
             employed_near: c.employed_near,
             employed_near_schedule: c.employed_near_schedule,
+            run_moves: c.run_moves,
         }
     }
 }

@@ -4,7 +4,8 @@
 
 use super::colony::{FoodSources, IncomparableRule};
 use super::operators::{
-    abc_move, abc_move_rate, clamp_to_bounds, index_other_than, roulette, simplex3,
+    abc_move, abc_move_rate, abc_run_move, clamp_to_bounds, draw_run, index_other_than, roulette,
+    simplex3,
 };
 use crate::driver::Context;
 use crate::error::Result;
@@ -20,7 +21,7 @@ mod settings;
 
 pub use settings::{
     ColonySettings, EmployedMove, GlobalForm, GuideSelection, OnlookerBase, OnlookerNeighbour,
-    OnlookerSelection, RateSchedule,
+    OnlookerSelection, RateSchedule, RunMoves,
 };
 
 /// The state of a multi-objective bee colony run.
@@ -145,9 +146,13 @@ pub fn cycle<P: Problem + ?Sized>(
         let x = &st.food.sources[i].x;
         let v = &mut st.candidates[c].x;
         v.copy_from_slice(x);
+        let taper = s.run_moves.map(|r| r.taper).unwrap_or_default();
         match s.employed {
             EmployedMove::ArchiveGuided => {
-                abc_move(v, x, guide, s.dims_per_move, &bounds, &mut ctx.rng)
+                match maybe_run(s.run_moves, |r| r.employed, v.len(), &mut ctx.rng) {
+                    Some(run) => abc_run_move(v, x, guide, run, taper, &bounds, &mut ctx.rng),
+                    None => abc_move(v, x, guide, s.dims_per_move, &bounds, &mut ctx.rng),
+                }
             }
             EmployedMove::GlobalNeighbourhood { form, rate } => {
                 let rate = s
@@ -160,8 +165,16 @@ pub fn cycle<P: Problem + ?Sized>(
                 }
                 let [r1, r2, r3] = simplex3(&mut ctx.rng);
                 let (xa, xb) = (&st.food.sources[a].x, &st.food.sources[b].x);
-                let forced = ctx.rng.random_range(0..v.len());
                 let moved = |j: usize| eq13(form, [r1, r2, r3], x[j], guide[j], xa[j], xb[j]);
+                if let Some(run) = maybe_run(s.run_moves, |r| r.employed, v.len(), &mut ctx.rng) {
+                    let len = run.len();
+                    for (i, j) in run.enumerate() {
+                        v[j] = x[j] + taper.weight(i, len) * (moved(j) - x[j]);
+                    }
+                    clamp_to_bounds(v, &bounds);
+                    continue;
+                }
+                let forced = ctx.rng.random_range(0..v.len());
                 if rate <= 0.0 {
                     // Only the forced coordinate changes, and no draw is made per coordinate.
                     v[forced] = moved(forced);
@@ -227,6 +240,11 @@ pub fn cycle<P: Problem + ?Sized>(
                 &st.archive.members()[pick_guide(s.guide, &st.guide_crowding, &mut ctx.rng)].x
             }
         };
+        if let Some(run) = maybe_run(s.run_moves, |r| r.onlooker, v.len(), &mut ctx.rng) {
+            let taper = s.run_moves.map(|r| r.taper).unwrap_or_default();
+            abc_run_move(v, x, neighbour, run, taper, &bounds, &mut ctx.rng);
+            continue;
+        }
         match onlooker_rate {
             None => abc_move(v, x, neighbour, s.dims_per_move, &bounds, &mut ctx.rng),
             Some(rate) => {
@@ -247,6 +265,23 @@ pub fn cycle<P: Problem + ?Sized>(
     }
     st.archive.prune();
     Ok(())
+}
+
+/// The run of a coupled move ([`RunMoves`]) with the probability `share(r)`, for a
+/// vector of `d` coordinates; `None` without a draw when there are no run moves (or the
+/// probability is 0), so a colony without them draws exactly as before.
+fn maybe_run(
+    runs: Option<RunMoves>,
+    share: impl Fn(&RunMoves) -> f64,
+    d: usize,
+    rng: &mut crate::driver::Rng,
+) -> Option<std::ops::Range<usize>> {
+    let r = runs?;
+    let p = share(&r);
+    if p <= 0.0 || rng.random::<f64>() >= p {
+        return None;
+    }
+    draw_run(r.first, d, r.longest, rng)
 }
 
 /// Scouts (step 6) that restart with probability `s.scout_line` on a line through two
@@ -478,3 +513,6 @@ fn pick_guide(rule: GuideSelection, crowding: &[f64], rng: &mut crate::driver::R
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod run_tests;

@@ -69,6 +69,7 @@ impl Moabc {
             scout_line: 0.0,
             employed_near: 0.0,
             employed_near_schedule: None,
+            run_moves: None,
         }
     }
 }

@@ -17,9 +17,12 @@ pub use abc::{Abc, AbcConfig};
 pub use colony::IncomparableRule;
 pub use grid::{GridArchive, GridArchiveConfig};
 pub use imoabc::{Imoabc, ImoabcConfig, ImoabcReading};
-pub use mo_colony::{EmployedMove, GlobalForm, GuideSelection, OnlookerBase, RateSchedule};
+pub use mo_colony::{
+    EmployedMove, GlobalForm, GuideSelection, OnlookerBase, RateSchedule, RunMoves,
+};
 pub use moabc::{Moabc, MoabcConfig};
 pub use mofa::{Mofa, MofaConfig};
 pub use mogwo::{Mogwo, MogwoConfig};
 pub use mopso::{Mopso, MopsoConfig};
 pub use nsga2::{Nsga2, Nsga2Config};
+pub use operators::RunTaper;

@@ -3,6 +3,10 @@
 use crate::rng::Rng;
 use rand::RngExt;
 
+mod runs;
+
+pub use runs::{abc_run_move, draw_run, RunTaper};
+
 /// A uniformly random point in the box (paper eq. 1): `x_j = lo_j + U(0,1) (hi_j − lo_j)`.
 pub fn random_point(bounds: &[(f64, f64)], rng: &mut Rng) -> Vec<f64> {
     bounds

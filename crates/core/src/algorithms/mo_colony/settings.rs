@@ -3,6 +3,7 @@
 //! schedules, and their validation.
 
 use crate::algorithms::colony::IncomparableRule;
+use crate::algorithms::operators::RunTaper;
 use crate::error::{Error, Result};
 use crate::pareto::archive::ArchiveConfig;
 use serde::{Deserialize, Serialize};
@@ -169,6 +170,59 @@ impl RateSchedule {
     }
 }
 
+/// Coupled moves for problems whose coordinates are ordered, so that neighbouring
+/// coordinates act together (a route's waypoints, one after another): with a given
+/// probability a bee's move changes a contiguous run of coordinates
+/// ([`draw_run`](crate::algorithms::operators::draw_run): a log-uniform length up to
+/// `longest` of the ordered coordinates) instead of the coordinates its move would pick
+/// one by one.
+///
+/// - An employed bee's eq.-13 move on a run: `v_j = x_j + w_i (e_j − x_j)` for the run's
+///   coordinates, `e_j` the eq.-13 value with the bee's one (r1, r2, r3); with eq. 2 (MOABC),
+///   as for the onlookers.
+/// - An onlooker's eq.-2 move on a run: `v_j = x_j + w_i φ (x_j − k_j)` with one
+///   `φ ~ U(−1, 1)` for the whole run
+///   ([`abc_run_move`](crate::algorithms::operators::abc_run_move)).
+///
+/// `w_i` is the [`RunTaper`]'s weight. `None` in [`ColonySettings::coupled`] (the default
+/// of every reading) makes no draw for it, so a run without coupled moves is the same
+/// sequence of draws as before they existed.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunMoves {
+    /// Probability, in `[0, 1]`, that an employed bee's move is made on a run.
+    pub employed: f64,
+    /// Probability, in `[0, 1]`, that an onlooker's move is made on a run.
+    pub onlooker: f64,
+    /// The longest run as a share, in `(0, 1]`, of the ordered coordinates.
+    pub longest: f64,
+    /// The first ordered coordinate: coordinates before it are never in a run (a
+    /// route's choice of guide, say).
+    pub first: usize,
+    /// How a run's step is spread over it.
+    #[serde(default)]
+    pub taper: RunTaper,
+}
+
+impl RunMoves {
+    /// Checks that the probabilities lie in `[0, 1]` and `longest` in `(0, 1]`.
+    pub fn validate(&self) -> Result<()> {
+        for (name, p) in [("employed", self.employed), ("onlooker", self.onlooker)] {
+            if !(0.0..=1.0).contains(&p) {
+                return Err(Error::InvalidConfig(format!(
+                    "run moves: {name} must be in [0, 1], got {p}"
+                )));
+            }
+        }
+        if !(self.longest > 0.0 && self.longest <= 1.0) {
+            return Err(Error::InvalidConfig(format!(
+                "run moves: longest must be in (0, 1], got {}",
+                self.longest
+            )));
+        }
+        Ok(())
+    }
+}
+
 /// Everything that distinguishes one multi-objective bee colony from another.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ColonySettings {
@@ -208,6 +262,8 @@ pub struct ColonySettings {
     pub employed_near: f64,
     /// A schedule for `employed_near` (the probability follows it; `None`: fixed).
     pub employed_near_schedule: Option<RateSchedule>,
+    /// Moves on contiguous runs of coordinates ([`RunMoves`]; `None`: none).
+    pub run_moves: Option<RunMoves>,
 }
 
 impl ColonySettings {
@@ -245,6 +301,9 @@ impl ColonySettings {
                     "{name} must be in [0, 1], got {p}"
                 )));
             }
+        }
+        if let Some(c) = &self.run_moves {
+            c.validate()?;
         }
         if self.dims_per_move == 0 {
             return Err(Error::InvalidConfig(
