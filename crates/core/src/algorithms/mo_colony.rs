@@ -269,7 +269,7 @@ pub fn cycle<P: Problem + ?Sized>(
 
 /// The run of a coupled move ([`RunMoves`]) with the probability `share(r)`, for a
 /// vector of `d` coordinates; `None` without a draw when there are no run moves (or the
-/// probability is 0), so a colony without them draws exactly as before.
+/// probability is 0), so a colony without them draws only what its other moves draw.
 fn maybe_run(
     runs: Option<RunMoves>,
     share: impl Fn(&RunMoves) -> f64,

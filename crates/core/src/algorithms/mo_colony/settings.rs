@@ -170,7 +170,7 @@ impl RateSchedule {
     }
 }
 
-/// Coupled moves for problems whose coordinates are ordered, so that neighbouring
+/// Run moves (coupled moves) for problems whose coordinates are ordered, so that neighbouring
 /// coordinates act together (a route's waypoints, one after another): with a given
 /// probability a bee's move changes a contiguous run of coordinates
 /// ([`draw_run`](crate::algorithms::operators::draw_run): a log-uniform length up to
@@ -184,9 +184,9 @@ impl RateSchedule {
 ///   `φ ~ U(−1, 1)` for the whole run
 ///   ([`abc_run_move`](crate::algorithms::operators::abc_run_move)).
 ///
-/// `w_i` is the [`RunTaper`]'s weight. `None` in [`ColonySettings::coupled`] (the default
-/// of every reading) makes no draw for it, so a run without coupled moves is the same
-/// sequence of draws as before they existed.
+/// `w_i` is the [`RunTaper`]'s weight. `None` in [`ColonySettings::run_moves`] (the default
+/// of every reading) makes no draw for them: the colony draws only what its other moves
+/// draw. A probability of 0 makes no draw either.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunMoves {
     /// Probability, in `[0, 1]`, that an employed bee's move is made on a run.
