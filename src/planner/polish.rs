@@ -33,10 +33,12 @@ const INFLATE_DECAY: f64 = 0.8;
 /// Whether segment `ab` is inside the box, collision-free and (for `c > 0`) at least `c`
 /// from the obstacles: the test every pushed, tightened or string-pulled segment passes.
 pub(crate) fn keeps(map: &ObstacleMap, a: Point, b: Point, c: f64) -> bool {
+    // The clearance test first: the moves that fail, fail it more often than the collision
+    // test, which it then spares.
     map.point_in_box(a)
         && map.point_in_box(b)
-        && !map.segment_collides(a, b)
         && (c <= 0.0 || map.segment_clearance_at_least(a, b, c))
+        && !map.segment_collides(a, b)
 }
 
 /// Inserts the midpoint of every segment (the route itself does not change), so that
