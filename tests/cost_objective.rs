@@ -182,6 +182,34 @@ fn a_batched_objective_gives_the_same_front_as_one_scored_route_by_route() {
     }
 }
 
+#[test]
+fn a_batched_objective_of_a_filleted_plan_gives_the_same_front_as_one_route_by_route() {
+    let (costs, map) = costed(1);
+    let plan_with = |set: ObjectiveSet, threads: usize| {
+        planner(&map, set)
+            .min_turn_radius(2.0)
+            .iterations(10)
+            .threads(Some(threads))
+            .plan()
+            .unwrap()
+    };
+    let one = plan_with(
+        ObjectiveSet::new(vec![Arc::new(Length), Arc::new(MyCost(costs.clone()))]).unwrap(),
+        2,
+    );
+    assert!(!one.routes.is_empty());
+    for threads in [1, 2] {
+        let batched = Arc::new(BatchedCost(costs.clone(), Default::default()));
+        let set = ObjectiveSet::new(vec![Arc::new(Length), batched.clone()]).unwrap();
+        assert_eq!(plan_with(set, threads), one, "{threads} threads");
+        let calls = batched.1.load(std::sync::atomic::Ordering::Relaxed);
+        assert!(
+            calls > 5 && (calls as u64) < one.evaluations / 10,
+            "{calls} batches"
+        );
+    }
+}
+
 /// Returns NaN for routes longer than 150.
 struct Broken;
 

@@ -235,8 +235,9 @@ impl Problem for PathProblem<'_> {
     /// Objectives that want whole batches ([`RouteObjective::batched`]) score the batch's
     /// routes with one call each; the others, and the violation, per route as in
     /// [`evaluate`](Self::evaluate), in parallel when `parallel` is set. The same values as
-    /// route by route, whatever the thread count. With a minimum turn radius, route by
-    /// route.
+    /// route by route, whatever the thread count; with a minimum turn radius, each route's
+    /// filleted path is made first and the objectives score it (see
+    /// [`evaluate_filleted`](Self::evaluate_filleted)).
     ///
     /// [`RouteObjective::batched`]: crate::objectives::RouteObjective::batched
     fn evaluate_batch(
@@ -249,7 +250,7 @@ impl Problem for PathProblem<'_> {
             .filter(|&k| self.objectives.get(k).is_some_and(|o| o.batched()))
             .collect();
         let parallel = parallel && batch.len() > 1;
-        if batched.is_empty() || self.min_turn_radius > 0.0 {
+        if batched.is_empty() {
             let one = |s: &mut imoabc_core::Solution| {
                 s.violation = self.evaluate(&s.x, &mut s.objectives);
             };
@@ -265,9 +266,22 @@ impl Problem for PathProblem<'_> {
         } else {
             batch.iter().map(|s| self.decoder.route(&s.x)).collect()
         };
+        // With a minimum turn radius each route is scored on its filleted path or, while it
+        // collides or cannot be filleted, on its polyline (`fillet_route`).
+        let fillet_route =
+            |p: &Vec<Point>| (self.min_turn_radius > 0.0).then(|| self.fillet_or_violation(p));
+        let filleted: Vec<Option<Filleted>> = if parallel {
+            routes.par_iter().map(fillet_route).collect()
+        } else {
+            routes.iter().map(fillet_route).collect()
+        };
         let mut given = vec![vec![None; self.objectives.len()]; batch.len()];
         for &k in &batched {
-            let views: Vec<RouteView<'_>> = routes.iter().map(|p| self.view(p)).collect();
+            let views: Vec<RouteView<'_>> = routes
+                .iter()
+                .zip(&filleted)
+                .map(|(p, f)| self.view_of(p, f.as_ref()))
+                .collect();
             let mut out = vec![f64::NAN; batch.len()];
             if let Some(o) = self.objectives.get(k) {
                 o.evaluate_batch(&views, &mut out);
@@ -276,25 +290,41 @@ impl Problem for PathProblem<'_> {
                 g[k] = Some(v);
             }
         }
-        let one = |(s, (points, given)): (
+        let one = |(s, ((points, filleted), given)): (
             &mut imoabc_core::Solution,
-            (&Vec<Point>, &Vec<Option<f64>>),
+            ((&Vec<Point>, &Option<Filleted>), &Vec<Option<f64>>),
         )| {
-            s.violation = self.evaluate_polyline(points, given, &mut s.objectives);
+            s.violation = match filleted {
+                Some(f) => self.score_filleted(points, f, given, &mut s.objectives),
+                None => self.evaluate_polyline(points, given, &mut s.objectives),
+            };
         };
         if parallel {
             batch
                 .par_iter_mut()
-                .zip(routes.par_iter().zip(given.par_iter()))
+                .zip(
+                    routes
+                        .par_iter()
+                        .zip(filleted.par_iter())
+                        .zip(given.par_iter()),
+                )
                 .for_each(one);
         } else {
             batch
                 .iter_mut()
-                .zip(routes.iter().zip(given.iter()))
+                .zip(routes.iter().zip(filleted.iter()).zip(given.iter()))
                 .for_each(one);
         }
         Ok(())
     }
+}
+
+/// What a route under a minimum turn radius is scored on.
+enum Filleted {
+    /// Its polyline, which collides or cannot be filleted: the violation.
+    Not(f64),
+    /// Its filleted path.
+    Path(FilletedPath),
 }
 
 impl PathProblem<'_> {
@@ -321,31 +351,49 @@ impl PathProblem<'_> {
     /// A filleted path counts as colliding unless its samples keep a clearance above the
     /// sampling tolerance (so the exact arcs are collision-free).
     fn evaluate_filleted(&self, points: &[Point], objectives: &mut [f64]) -> f64 {
-        let violation = self.violation(points);
-        if violation > 0.0 {
-            return self.score_infeasible(points, objectives, violation);
-        }
-        let path = match fillet(self.map, points, self.min_turn_radius, self.tolerance) {
-            Ok(path) => path,
-            Err(failure) => return self.score_infeasible(points, objectives, failure.violation()),
-        };
-        let view = self.view(points).with_fillet(&path);
-        if !self.score(&view, objectives) {
-            return f64::MAX;
-        }
-        if view.clearance() <= self.tolerance {
-            return PINCH_VIOLATION;
-        }
-        0.0
+        let filleted = self.fillet_or_violation(points);
+        self.score_filleted(points, &filleted, &[], objectives)
     }
 
-    /// The objectives of an infeasible polyline and its `violation` (or [`f64::MAX`] when
-    /// an objective is not finite on it).
-    fn score_infeasible(&self, points: &[Point], objectives: &mut [f64], violation: f64) -> f64 {
-        if self.score(&self.view(points), objectives) {
-            violation
-        } else {
-            f64::MAX
+    /// What a route under a minimum turn radius is scored on (see
+    /// [`evaluate_filleted`](Self::evaluate_filleted)).
+    fn fillet_or_violation(&self, points: &[Point]) -> Filleted {
+        let violation = self.violation(points);
+        if violation > 0.0 {
+            return Filleted::Not(violation);
+        }
+        match fillet(self.map, points, self.min_turn_radius, self.tolerance) {
+            Ok(path) => Filleted::Path(path),
+            Err(failure) => Filleted::Not(failure.violation()),
+        }
+    }
+
+    /// The view objectives score a route on: its filleted path when it has one.
+    fn view_of<'a>(&'a self, points: &'a [Point], filleted: Option<&'a Filleted>) -> RouteView<'a> {
+        match filleted {
+            Some(Filleted::Path(path)) => self.view(points).with_fillet(path),
+            _ => self.view(points),
+        }
+    }
+
+    /// The objectives and violation of a route under a minimum turn radius, taking
+    /// `given[k]` for objective `k` where it is `Some` ([`f64::MAX`] when an objective is
+    /// not finite on it).
+    fn score_filleted(
+        &self,
+        points: &[Point],
+        filleted: &Filleted,
+        given: &[Option<f64>],
+        objectives: &mut [f64],
+    ) -> f64 {
+        let view = self.view_of(points, Some(filleted));
+        if !self.score_given(&view, given, objectives) {
+            return f64::MAX;
+        }
+        match filleted {
+            Filleted::Not(violation) => *violation,
+            Filleted::Path(_) if view.clearance() <= self.tolerance => PINCH_VIOLATION,
+            Filleted::Path(_) => 0.0,
         }
     }
 }
