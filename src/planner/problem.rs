@@ -290,30 +290,17 @@ impl Problem for PathProblem<'_> {
                 g[k] = Some(v);
             }
         }
-        let one = |(s, ((points, filleted), given)): (
-            &mut imoabc_core::Solution,
-            ((&Vec<Point>, &Option<Filleted>), &Vec<Option<f64>>),
-        )| {
-            s.violation = match filleted {
+        let one = |(i, s): (usize, &mut imoabc_core::Solution)| {
+            let (points, given) = (&routes[i], &given[i]);
+            s.violation = match &filleted[i] {
                 Some(f) => self.score_filleted(points, f, given, &mut s.objectives),
                 None => self.evaluate_polyline(points, given, &mut s.objectives),
             };
         };
         if parallel {
-            batch
-                .par_iter_mut()
-                .zip(
-                    routes
-                        .par_iter()
-                        .zip(filleted.par_iter())
-                        .zip(given.par_iter()),
-                )
-                .for_each(one);
+            batch.par_iter_mut().enumerate().for_each(one);
         } else {
-            batch
-                .iter_mut()
-                .zip(routes.iter().zip(filleted.iter()).zip(given.iter()))
-                .for_each(one);
+            batch.iter_mut().enumerate().for_each(one);
         }
         Ok(())
     }
