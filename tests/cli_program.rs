@@ -236,14 +236,11 @@ fn plan_json_is_byte_identical_for_a_seed_and_any_thread_count() {
     let two = plan("t2.json", &["--seed", "3", "--threads", "2"]);
     assert_eq!(one, two, "--threads 1 vs --threads 2");
     assert_eq!(first, one, "default threads vs one");
-    // The seed must matter for the routes themselves (not only the "seed" field): from a
-    // uniform colony (the paper preset) at this budget. (The guided preset's routes after
-    // 4 iterations of 12 bees are its guides' and finishing steps', whatever the seed.)
+    // The seed must matter for the routes themselves (not only the "seed" field).
     let routes = |bytes: &[u8]| serde_json::from_slice::<Value>(bytes).unwrap()["routes"].clone();
-    let paper = |name: &str, seed: &str| plan(name, &["--seed", seed, "--preset", "paper"]);
     assert_ne!(
-        routes(&paper("c.json", "3")),
-        routes(&paper("d.json", "4")),
+        routes(&first),
+        routes(&plan("c.json", &["--seed", "4"])),
         "the seed must matter"
     );
 }

@@ -9,7 +9,7 @@ use super::{
 };
 use crate::algorithm::{AlgorithmKind, AlgorithmSettings};
 use crate::objectives::ObjectiveSet;
-use imoabc_core::algorithms::{Imoabc, ImoabcConfig, ImoabcReading, RunMoves, RunTaper};
+use imoabc_core::algorithms::ImoabcReading;
 use imoabc_core::{CycleReport, RunOptions, Termination};
 use imoabc_geometry::{ObstacleMap, Point};
 use std::ops::ControlFlow;
@@ -369,21 +369,7 @@ impl<'m, 'o> Planner<'m, 'o> {
                 None => ControlFlow::Continue(()),
             }
         };
-        // IMOABC with run moves is configured here; everything else as `settings` runs it.
-        let runs = run_moves(problem.decoder().encoding(), reading)
-            .filter(|_| self.algorithm == AlgorithmKind::Imoabc);
-        let result = match runs {
-            Some(runs) => {
-                let mut config = ImoabcConfig {
-                    colony: settings.colony,
-                    run_moves: Some(runs),
-                    ..reading.config()
-                };
-                config.archive.capacity = settings.archive_capacity;
-                imoabc_core::optimize(&Imoabc::new(config), &problem, &options, Some(&mut watch))?
-            }
-            None => settings.run(&problem, &options, Some(&mut watch))?,
-        };
+        let result = settings.run(&problem, &options, Some(&mut watch))?;
         let tighten = problem.decoder().encoding() == Encoding::Guided;
         let routes = routes_of(&problem, &result.solutions, tighten);
         if let Some((name, value)) = problem.failure() {
@@ -446,25 +432,4 @@ pub fn default_reading(objectives: &ObjectiveSet) -> ImoabcReading {
     } else {
         ImoabcReading::CoupledArchive
     }
-}
-
-/// The run moves of a plan's IMOABC colony for `encoding` and `reading`: with the guided
-/// encoding and the one-coordinate reading (length and safety), half of the employed
-/// bees' eq.-13 moves and half of the onlookers' eq.-2 moves change a contiguous stretch
-/// of the decision vector instead of single coordinates ([`RunMoves`]: a log-uniform
-/// length up to half of it, one step factor for the whole stretch). The guided vector is
-/// the guide's number, then each waypoint's (offset, shift) in route order, so a stretch
-/// moves consecutive waypoints together and never changes the guide (`first` = 1). On the
-/// bundled maps' guided length × safety plans (seeds 1–20) the median hypervolume ratio
-/// rises on 7 of the 8 cases and stays on the eighth; on (length, cost) plans they did
-/// not help (book, "Cost maps", "Run moves"). `None` for the line and free encodings (the
-/// paper's experiments run as printed) and for the other readings.
-pub fn run_moves(encoding: Encoding, reading: ImoabcReading) -> Option<RunMoves> {
-    (encoding == Encoding::Guided && reading == ImoabcReading::OneCoordinate).then_some(RunMoves {
-        employed: 0.5,
-        onlooker: 0.5,
-        longest: 0.5,
-        first: 1,
-        taper: RunTaper::Flat,
-    })
 }

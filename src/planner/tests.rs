@@ -545,27 +545,3 @@ fn midpoints_are_added_only_where_they_stay_collision_free() {
     assert_eq!(more.len(), 5);
     assert_eq!((more[0], more[2], more[4]), (c, Point::new(2.0, 0.5), d));
 }
-
-/// Run moves are the guided length × safety plans' only: every other reading and
-/// encoding keeps the colony's moves as they were, and the guide's number (coordinate 0 of
-/// the guided vector) is never in a run.
-#[test]
-fn run_moves_are_for_guided_one_coordinate_plans_only() {
-    use imoabc_core::algorithms::ImoabcReading;
-    let on = super::builder::run_moves(Encoding::Guided, ImoabcReading::OneCoordinate)
-        .expect("guided length × safety plans make run moves");
-    assert_eq!(on.first, 1);
-    assert!(on.employed > 0.0 && on.onlooker > 0.0 && on.longest <= 1.0);
-    for reading in ImoabcReading::ALL {
-        for encoding in Encoding::ALL {
-            let runs = super::builder::run_moves(encoding, reading);
-            let expected = encoding == Encoding::Guided && reading == ImoabcReading::OneCoordinate;
-            assert_eq!(runs.is_some(), expected, "{encoding} {reading}");
-        }
-    }
-    // The default reading of length and safety is the one that makes them.
-    assert_eq!(
-        super::default_reading(&ObjectiveSet::length_safety()),
-        ImoabcReading::OneCoordinate
-    );
-}
