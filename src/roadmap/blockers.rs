@@ -3,6 +3,7 @@
 
 use imoabc_geometry::Point;
 
+use super::inflate::Vec2;
 use super::raster::{Block, Raster, WALK_GAP, WALK_MARGIN};
 
 /// Angular bins of [`Blockers`].
@@ -13,6 +14,10 @@ const BINS: usize = 512;
 /// direction in it crosses the block by a chord far longer than [`WALK_GAP`].
 const HIDE_MARGIN: f64 = 1e-3;
 
+/// How far inside a corner's wedge (relative to the 1-norm) both ends of a bin must lie for
+/// [`Blockers::hide_wedge`] to hide the bin.
+const WEDGE_MARGIN: f64 = 1e-6;
+
 /// The pseudo-angle of `(dx, dy)` in `[0, 4]`, increasing with the angle from the +x axis.
 #[inline]
 fn pseudo_angle(dx: f64, dy: f64) -> f64 {
@@ -21,6 +26,18 @@ fn pseudo_angle(dx: f64, dy: f64) -> f64 {
         1.0 - p
     } else {
         3.0 + p
+    }
+}
+
+/// A direction whose pseudo-angle is `a` (`0 ≤ a ≤ 4`), of 1-norm 1.
+#[inline]
+fn direction(a: f64) -> Vec2 {
+    if a <= 2.0 {
+        let p = 1.0 - a;
+        Vec2::new(p, 1.0 - p.abs())
+    } else {
+        let p = a - 3.0;
+        Vec2::new(p, p.abs() - 1.0)
     }
 }
 
@@ -74,20 +91,22 @@ impl Blockers {
         }
     }
 
-    /// Whether the segment from the point to `q` certainly crosses the open interior of
-    /// obstacle pixels: first against the block of its direction's bin, then by a walk
-    /// (whose blocking pixel's block is remembered).
-    pub(super) fn blocked(&mut self, raster: &Raster<'_>, q: Point) -> bool {
-        let (ou, ov) = self.o;
-        let (qu, qv) = raster.cell(q);
-        let (du, dv) = (qu - ou, qv - ov);
-        let bin = bin_of(pseudo_angle(du, dv));
-        if let Some((block, _)) = self.bins[bin] {
-            if crosses_block(self.o, (du, dv), &block) {
-                return true;
-            }
+    /// Whether the segment from the point to the cell-unit point `q` certainly crosses the
+    /// block filed under its direction's bin (cheap; `false` proves nothing).
+    #[inline]
+    pub(super) fn blocked_by_known(&self, (qu, qv): (f64, f64)) -> bool {
+        let (du, dv) = (qu - self.o.0, qv - self.o.1);
+        match self.bins[bin_of(pseudo_angle(du, dv))] {
+            Some((block, _)) => crosses_block(self.o, (du, dv), &block),
+            None => false,
         }
-        match raster.first_blocker(self.o, (qu, qv)) {
+    }
+
+    /// Whether a pixel walk proves that the segment from the point to the cell-unit point
+    /// `q` crosses the open interior of obstacle pixels; the blocking pixel's block is
+    /// remembered.
+    pub(super) fn walk_blocked(&mut self, raster: &Raster<'_>, q: (f64, f64)) -> bool {
+        match raster.first_blocker(self.o, q) {
             Some((x, y)) => {
                 self.remember(raster.block(x, y));
                 true
@@ -163,6 +182,26 @@ impl Blockers {
         for b in first..end {
             let slot = &mut self.hidden_beyond[b % BINS];
             *slot = slot.min(far);
+        }
+    }
+
+    /// Marks as hidden at every distance the bins whose directions all start into the
+    /// obstacle at a corner with outward edge normals `n0` and `n1` (the point being that
+    /// corner): both ends of such a bin satisfy [`Corner::enters`](super::inflate::Corner::enters)
+    /// with a margin of [`WEDGE_MARGIN`] (relative to the direction's 1-norm), so every
+    /// direction between them does, far beyond that test's slack and rounding.
+    pub(super) fn hide_wedge(&mut self, n0: Vec2, n1: Vec2) {
+        let inside = |d: Vec2| {
+            let m = -WEDGE_MARGIN * (d.x.abs() + d.y.abs());
+            n0.dot(&d) < m && n1.dot(&d) < m
+        };
+        let mut lo_in = inside(direction(0.0));
+        for b in 0..BINS {
+            let hi_in = inside(direction((b + 1) as f64 * (4.0 / BINS as f64)));
+            if lo_in && hi_in {
+                self.hidden_beyond[b] = 0.0;
+            }
+            lo_in = hi_in;
         }
     }
 

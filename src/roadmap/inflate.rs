@@ -73,9 +73,21 @@ impl Corner {
     /// obstacle's interior. `false` proves nothing.
     #[inline]
     pub fn enters(&self, d: Vec2) -> bool {
-        let slack = 1e-12 * (d.x.abs() + d.y.abs());
-        self.n0.dot(&d) < -slack && self.n1.dot(&d) < -slack
+        enters(self.n0, self.n1, d)
     }
+
+    /// The outward unit normals of the arriving and the leaving edge.
+    #[inline]
+    pub fn normals(&self) -> (Vec2, Vec2) {
+        (self.n0, self.n1)
+    }
+}
+
+/// [`Corner::enters`] for a corner with outward edge normals `n0` and `n1`.
+#[inline]
+pub(crate) fn enters(n0: Vec2, n1: Vec2, d: Vec2) -> bool {
+    let slack = 1e-12 * (d.x.abs() + d.y.abs());
+    n0.dot(&d) < -slack && n1.dot(&d) < -slack
 }
 
 #[inline]

@@ -36,10 +36,10 @@ use std::sync::OnceLock;
 use imoabc_geometry::{ObstacleMap, Point};
 
 use blockers::Blockers;
-use inflate::Obstacles;
+use inflate::{Corner, Obstacles};
 use raster::Raster;
 pub(crate) use raster::{segment_box_dist2, NearPixels};
-use tiles::{ring_tiles, CornerTiles, TILE};
+use tiles::{ring_tiles, CornerTiles, TileCorner, TILE};
 
 /// The relative tolerance of [`inside_tolerance`].
 const INSIDE_TOLERANCE: f64 = 1e-12;
@@ -76,7 +76,9 @@ impl<'m> VisibilityGraph<'m> {
             .occupancy()
             .map(Raster::new)
             .filter(|r| r.trusted(map, INSIDE_TOLERANCE));
-        let tiles = raster.as_ref().map(|r| CornerTiles::new(r, &points));
+        let tiles = raster
+            .as_ref()
+            .and_then(|r| CornerTiles::new(r, &obstacles.corners));
         VisibilityGraph {
             map,
             obstacles,
@@ -151,13 +153,13 @@ impl<'m> VisibilityGraph<'m> {
         if !(p.x.is_finite() && p.y.is_finite()) {
             return Vec::new();
         }
-        self.scan(p, |j, blockers| {
-            let q = self.points[j];
-            if q == p || self.obstacles.corners[j].enters(p - q) {
+        self.scan(p, None, |c, blockers| {
+            let q = c.p;
+            if q == p || c.enters(p - q) {
                 return false;
             }
             if let (Some(r), Some(b)) = (self.raster.as_ref(), blockers) {
-                if b.blocked(r, q) {
+                if b.blocked_by_known(c.cell) || b.walk_blocked(r, c.cell) {
                     return false;
                 }
             }
@@ -165,20 +167,32 @@ impl<'m> VisibilityGraph<'m> {
         })
     }
 
-    /// The corners `j` for which `keep(j, blockers)` holds, by increasing index. On raster
+    /// The corners `c` for which `keep(c, blockers)` holds, by increasing index. On raster
     /// maps the corners are visited tile by tile in rings round `p`, and a tile that the
     /// blocks found so far hide from `p` ([`Blockers::hides_box`]) is skipped: each of its
     /// corners' segments from `p` certainly crosses an obstacle, so `keep` (which must
-    /// reject such corners) would reject it. Elsewhere every corner is visited.
+    /// reject such corners) would reject it. When `p` is the corner `wedge`, the
+    /// directions that start into its obstacle ([`Corner::enters`]) are hidden from the
+    /// start (`keep` must reject those corners too). Elsewhere every corner is visited.
     fn scan(
         &self,
         p: Point,
-        mut keep: impl FnMut(usize, Option<&mut Blockers>) -> bool,
+        wedge: Option<&Corner>,
+        mut keep: impl FnMut(&TileCorner, Option<&mut Blockers>) -> bool,
     ) -> Vec<usize> {
         let (Some(r), Some(tiles)) = (self.raster.as_ref(), self.tiles.as_ref()) else {
-            return (0..self.points.len()).filter(|&j| keep(j, None)).collect();
+            let nan = (f64::NAN, f64::NAN);
+            let corners = self.obstacles.corners.iter().enumerate();
+            return corners
+                .filter(|&(j, c)| keep(&TileCorner::new(j as u32, c, nan), None))
+                .map(|(j, _)| j)
+                .collect();
         };
         let mut blockers = Blockers::new(r, p);
+        if let Some(corner) = wedge {
+            let (n0, n1) = corner.normals();
+            blockers.hide_wedge(n0, n1);
+        }
         let mut out = Vec::new();
         let (ou, ov) = blockers.o;
         let (cx, cy) = tiles.tile_of(ou, ov);
@@ -200,9 +214,9 @@ impl<'m> VisibilityGraph<'m> {
                 if ring > 1 && blockers.hides_box((u0, v0), (u0 + TILE, v0 + TILE)) {
                     continue;
                 }
-                for &j in list {
-                    if !blockers.hides(r.cell(self.points[j])) && keep(j, Some(&mut blockers)) {
-                        out.push(j);
+                for c in list {
+                    if !blockers.hides(c.cell) && keep(c, Some(&mut blockers)) {
+                        out.push(c.j as usize);
                     }
                 }
             }
@@ -232,20 +246,28 @@ impl<'m> VisibilityGraph<'m> {
         !map.segment_collides(a, b) || map.segment_inside_length(a, b) <= inside_tolerance(a, b)
     }
 
+    /// The list of [`visible_from`](Self::visible_from)`(i)`. Every test before the exact
+    /// one only rejects, and only pairs whose segment certainly enters the obstacles (or,
+    /// for the partner's list, exactly as the exact test would), so their order changes the
+    /// cost, never the list: the cheap arithmetic on data at hand comes first.
     fn compute_visible(&self, i: usize) -> Vec<usize> {
-        let corners = &self.obstacles.corners;
         let pi = self.points[i];
-        let ci = &corners[i];
-        self.scan(pi, |j, blockers| {
-            let cj = &corners[j];
-            let pj = cj.p;
+        let ci = &self.obstacles.corners[i];
+        self.scan(pi, Some(ci), |c, blockers| {
+            let (j, pj) = (c.j as usize, c.p);
             if j == i || pj == pi {
                 return false;
             }
-            // Cheap arithmetic first: a segment that starts into the obstacle at either end.
+            // A segment that starts into the obstacle at either end.
             let d = pj - pi;
-            if ci.enters(d) || cj.enters(-d) {
+            if ci.enters(d) || c.enters(-d) {
                 return false;
+            }
+            let mut blockers = blockers;
+            if let Some(b) = blockers.as_deref_mut() {
+                if b.blocked_by_known(c.cell) {
+                    return false;
+                }
             }
             // A list already made answers for the pair (the test is a function of the
             // unordered pair).
@@ -253,7 +275,7 @@ impl<'m> VisibilityGraph<'m> {
                 return list.binary_search(&i).is_ok();
             }
             if let (Some(r), Some(b)) = (self.raster.as_ref(), blockers) {
-                if b.blocked(r, pj) {
+                if b.walk_blocked(r, c.cell) {
                     return false;
                 }
             }
@@ -276,3 +298,6 @@ impl<'m> VisibilityGraph<'m> {
 pub(crate) fn inside_tolerance(a: Point, b: Point) -> f64 {
     INSIDE_TOLERANCE * ((b - a).norm() + a.coords.amax() + b.coords.amax())
 }
+
+#[cfg(test)]
+mod tests;

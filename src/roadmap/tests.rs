@@ -1,0 +1,115 @@
+//! The visible lists against the documented test by brute force over every pair, on random
+//! raster maps with walls running in from the map's edge.
+
+use imoabc_geometry::{ObstacleMap, Point};
+
+use super::{inside_tolerance, VisibilityGraph};
+
+/// A small xorshift generator, so the maps are the same on every run.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n as u64) as usize
+    }
+
+    fn unit(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// A `w × h` mask (row 0 the top row) with about `density` of its pixels blocked at random,
+/// plus a few straight walls that start at the map's edge and run inwards.
+fn random_mask(rng: &mut Rng, w: usize, h: usize, density: f64) -> Vec<bool> {
+    let mut mask: Vec<bool> = (0..w * h).map(|_| rng.unit() < density).collect();
+    for _ in 0..4 {
+        let len = 1 + rng.below(w.min(h) / 2);
+        let (row, col) = (rng.below(h), rng.below(w));
+        for k in 0..len {
+            let (r, c) = match rng.below(4) {
+                0 => (row, k),
+                1 => (row, w - 1 - k),
+                2 => (k, col),
+                _ => (h - 1 - k, col),
+            };
+            mask[r * w + c] = true;
+        }
+    }
+    mask
+}
+
+/// Whether the segment from `a` to `b` has zero inside length by the documented test.
+fn clear(map: &ObstacleMap, a: Point, b: Point) -> bool {
+    !map.segment_collides(a, b) || map.segment_inside_length(a, b) <= inside_tolerance(a, b)
+}
+
+/// Every corner's list (computed in a scrambled order, so that some are answered from
+/// their partners' lists) equals the documented test over all pairs; the lists from a few
+/// points equal it over all corners.
+fn check_map(map: &ObstacleMap, rng: &mut Rng, what: &str) {
+    let graph = VisibilityGraph::new(map);
+    let corners = graph.corners();
+    let n = corners.len();
+    let mut order: Vec<usize> = (0..n).collect();
+    for k in (1..n).rev() {
+        order.swap(k, rng.below(k + 1));
+    }
+    for &i in &order {
+        graph.visible_from(i);
+    }
+    for i in 0..n {
+        let brute: Vec<usize> = (0..n)
+            .filter(|&j| {
+                let (a, b) = if i < j {
+                    (corners[i], corners[j])
+                } else {
+                    (corners[j], corners[i])
+                };
+                j != i && a != b && clear(map, a, b)
+            })
+            .collect();
+        assert_eq!(graph.visible_from(i), &brute[..], "{what}: corner {i}");
+    }
+    let b = map.bounds();
+    for _ in 0..6 {
+        let p = Point::new(
+            b.min.x + rng.unit() * (b.max.x - b.min.x),
+            b.min.y + rng.unit() * (b.max.y - b.min.y),
+        );
+        if map.point_in_obstacle(p) {
+            continue;
+        }
+        let brute: Vec<usize> = (0..n)
+            .filter(|&j| corners[j] != p && clear(map, p, corners[j]))
+            .collect();
+        assert_eq!(graph.visible_from_point(p), brute, "{what}: from {p}");
+    }
+}
+
+#[test]
+fn visible_lists_equal_brute_force_on_random_raster_maps() {
+    let cases = [
+        (20, 20, 0.20),
+        (64, 23, 0.25),
+        (37, 64, 0.30),
+        (64, 64, 0.20),
+        (50, 41, 0.35),
+        (64, 64, 0.40),
+    ];
+    for (seed, &(w, h, density)) in cases.iter().enumerate() {
+        let mut rng = Rng(0x9E37_79B9_7F4A_7C15 ^ ((seed as u64 + 1) * 0x1234_5678_9ABC));
+        let mask = random_mask(&mut rng, w, h, density);
+        for (res, origin) in [(1.0, [0.0, 0.0]), (0.05, [-1.3, 2.7])] {
+            let map = ObstacleMap::from_mask(w, h, &mask, res, origin).unwrap();
+            let what = format!("{w}x{h} at {density}, resolution {res}");
+            check_map(&map, &mut rng, &what);
+        }
+    }
+}
