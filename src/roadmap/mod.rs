@@ -263,9 +263,9 @@ impl<'m> VisibilityGraph<'m> {
             if ci.enters(d) || c.enters(-d) {
                 return false;
             }
-            let mut blockers = blockers;
-            if let Some(b) = blockers.as_deref_mut() {
-                if b.blocked_by_known(c.cell) {
+            // A pixel walk settles most blocked pairs more cheaply than the partner's list.
+            if let (Some(r), Some(b)) = (self.raster.as_ref(), blockers) {
+                if b.blocked_by_known(c.cell) || b.walk_blocked(r, c.cell) {
                     return false;
                 }
             }
@@ -273,11 +273,6 @@ impl<'m> VisibilityGraph<'m> {
             // unordered pair).
             if let Some(list) = self.visible[j].get() {
                 return list.binary_search(&i).is_ok();
-            }
-            if let (Some(r), Some(b)) = (self.raster.as_ref(), blockers) {
-                if b.walk_blocked(r, c.cell) {
-                    return false;
-                }
             }
             let (a, b) = if i < j { (pi, pj) } else { (pj, pi) };
             self.exact_clear(a, b)
