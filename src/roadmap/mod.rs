@@ -27,6 +27,7 @@
 
 mod blockers;
 pub(crate) mod inflate;
+mod lattice;
 mod raster;
 pub(crate) mod tangent_graph;
 mod tiles;
@@ -184,7 +185,7 @@ impl<'m> VisibilityGraph<'m> {
             let nan = (f64::NAN, f64::NAN);
             let corners = self.obstacles.corners.iter().enumerate();
             return corners
-                .filter(|&(j, c)| keep(&TileCorner::new(j as u32, c, nan), None))
+                .filter(|&(j, c)| keep(&TileCorner::new(j as u32, c, nan, None), None))
                 .map(|(j, _)| j)
                 .collect();
         };
@@ -246,13 +247,16 @@ impl<'m> VisibilityGraph<'m> {
         !map.segment_collides(a, b) || map.segment_inside_length(a, b) <= inside_tolerance(a, b)
     }
 
-    /// The list of [`visible_from`](Self::visible_from)`(i)`. Every test before the exact
-    /// one only rejects, and only pairs whose segment certainly enters the obstacles (or,
-    /// for the partner's list, exactly as the exact test would), so their order changes the
-    /// cost, never the list: the cheap arithmetic on data at hand comes first.
+    /// The list of [`visible_from`](Self::visible_from)`(i)`. The tests before the
+    /// geometry crate's only reject pairs whose segment certainly enters the obstacles,
+    /// except two that decide exactly as it does: the partner's list, and between grid
+    /// vertices of a raster map the integer walk ([`Raster::lattice_blocker`]: zero inside
+    /// length is within the tolerance, a positive one far above it). So their order changes
+    /// the cost, never the list: the cheap arithmetic on data at hand comes first.
     fn compute_visible(&self, i: usize) -> Vec<usize> {
         let pi = self.points[i];
         let ci = &self.obstacles.corners[i];
+        let lattice = self.raster.as_ref().and_then(|r| r.lattice(pi));
         self.scan(pi, Some(ci), |c, blockers| {
             let (j, pj) = (c.j as usize, c.p);
             if j == i || pj == pi {
@@ -263,9 +267,23 @@ impl<'m> VisibilityGraph<'m> {
             if ci.enters(d) || c.enters(-d) {
                 return false;
             }
-            // A pixel walk settles most blocked pairs more cheaply than the partner's list.
             if let (Some(r), Some(b)) = (self.raster.as_ref(), blockers) {
-                if b.blocked_by_known(c.cell) || b.walk_blocked(r, c.cell) {
+                if b.blocked_by_known(c.cell) {
+                    return false;
+                }
+                // Between grid vertices the exact integer walk decides.
+                if let (Some(a), Some(q)) = (lattice, c.lattice) {
+                    return match r.lattice_blocker(a, q) {
+                        Some((x, y)) => {
+                            b.remember(r.block(x, y));
+                            false
+                        }
+                        None => true,
+                    };
+                }
+                // A pixel walk settles most blocked pairs more cheaply than the partner's
+                // list.
+                if b.walk_blocked(r, c.cell) {
                     return false;
                 }
             }

@@ -18,17 +18,25 @@ pub(super) struct TileCorner {
     /// The outward unit normals of the corner's two edges (see [`Corner::normals`]).
     n0: Vec2,
     n1: Vec2,
+    /// The grid vertex that is the corner, if it is one ([`Raster::lattice`]).
+    pub(super) lattice: Option<(i64, i64)>,
     /// The corner's index.
     pub(super) j: u32,
 }
 
 impl TileCorner {
-    /// Corner `j`, at cell-unit point `cell`.
-    pub(super) fn new(j: u32, corner: &Corner, cell: (f64, f64)) -> Self {
+    /// Corner `j`, at cell-unit point `cell` and grid vertex `lattice`.
+    pub(super) fn new(
+        j: u32,
+        corner: &Corner,
+        cell: (f64, f64),
+        lattice: Option<(i64, i64)>,
+    ) -> Self {
         let (n0, n1) = corner.normals();
         TileCorner {
             p: corner.p,
             cell,
+            lattice,
             n0,
             n1,
             j,
@@ -82,7 +90,10 @@ impl CornerTiles {
         let mut next: Vec<u32> = tiles.starts[..tw * th].to_vec();
         let mut slots: Vec<Option<TileCorner>> = vec![None; n as usize];
         for (j, (c, &t)) in corners.iter().zip(&tile).enumerate() {
-            slots[next[t] as usize] = Some(TileCorner::new(j as u32, c, raster.cell(c.p)));
+            slots[next[t] as usize] = {
+                let (cell, lattice) = (raster.cell(c.p), raster.lattice(c.p));
+                Some(TileCorner::new(j as u32, c, cell, lattice))
+            };
             next[t] += 1;
         }
         tiles.corners = slots.into_iter().flatten().collect();
