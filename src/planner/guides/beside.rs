@@ -110,12 +110,14 @@ mod tests {
     use super::*;
     use crate::planner::test_maps::map_where;
 
-    /// A 60 × 40 wall at x 28..32 with a 7-cell gap on the start–goal line (y 17..24) and
+    /// A 60 × 40 wall at x 28..32 with a 6-cell gap on the start–goal line (y 17..23) and
     /// a 5-cell gap near the top (y 33..38): the widest route takes the middle gap; with
-    /// its pinch closed, the next corridor is the top gap.
+    /// its pinch closed, the next corridor is the top gap. (An even gap has its lattice
+    /// pinch a half cell off its middle: closing only the pinch's clearance round it would
+    /// leave the far row open.)
     fn two_gaps() -> ObstacleMap {
         map_where(60, 40, 1.0, [0.0, 0.0], |x, y| {
-            (28..32).contains(&x) && !(17..24).contains(&y) && !(33..38).contains(&y)
+            (28..32).contains(&x) && !(17..23).contains(&y) && !(33..38).contains(&y)
         })
     }
 
@@ -135,7 +137,7 @@ mod tests {
         assert_eq!(Some(widest), lattice.bottleneck(s, g));
         // The pinch is in the middle gap (x 28..32), where the widest route is narrowest.
         let pinch = lattice.centre(lattice.pinch(&cells));
-        assert!((28.0..32.0).contains(&pinch.x) && (17.0..24.0).contains(&pinch.y));
+        assert!((28.0..32.0).contains(&pinch.x) && (17.0..23.0).contains(&pinch.y));
         let beside = corridors_beside_widest(&map, &lattice, start, goal, 0.0);
         assert!(!beside.is_empty());
         assert!(through_top_gap(&beside[0]), "{:?}", beside[0].points);
@@ -143,9 +145,13 @@ mod tests {
             assert!(map.polyline_clearance(&guide.points).distance >= guide.clearance);
             assert!(guide.clearance > 0.0);
         }
-        // Guides already as safe as the top gap can be: nothing beside is worth a guide.
+        // Guides a cell safer than the top gap's bottleneck: nothing beside is worth a
+        // guide; half a cell safer: the top gap may still be wider in truth.
         let top_gap = lattice_bottleneck_through_top(&lattice, s, g);
-        assert!(corridors_beside_widest(&map, &lattice, start, goal, top_gap + 1.0).is_empty());
+        let cell = lattice.cell;
+        assert!(corridors_beside_widest(&map, &lattice, start, goal, top_gap + cell).is_empty());
+        let beside = corridors_beside_widest(&map, &lattice, start, goal, top_gap + 0.5 * cell);
+        assert!(through_top_gap(&beside[0]));
     }
 
     /// The bottleneck with the middle gap closed, computed without `close_pinch`.
@@ -158,6 +164,42 @@ mod tests {
             }
         }
         only_top.bottleneck(s, g).unwrap()
+    }
+
+    #[test]
+    fn closing_a_pinch_closes_its_whole_corridor() {
+        // The middle gap of `two_gaps` alone: its lattice pinch lies half a cell off its
+        // middle, and closing the cells within the pinch's clearance alone would leave the
+        // row by the far wall open; with the margin nothing is left beside it.
+        let map = map_where(60, 40, 1.0, [0.0, 0.0], |x, y| {
+            (28..32).contains(&x) && !(17..23).contains(&y)
+        });
+        let (start, goal) = (Point::new(5.0, 20.5), Point::new(55.0, 20.5));
+        let lattice = ClearanceLattice::new(&map);
+        assert!(corridors_beside_widest(&map, &lattice, start, goal, 0.0).is_empty());
+    }
+
+    #[test]
+    fn the_pinch_counts_the_cells_a_diagonal_step_passes() {
+        // 3 × 3 cells of clearance 5, one of them lower; the route (0, 0) → (1, 1) → (2, 2).
+        let lattice_with = |low: usize| {
+            let mut clear = vec![5.0; 9];
+            clear[low] = 1.0;
+            ClearanceLattice {
+                w: 3,
+                h: 3,
+                cell: 1.0,
+                origin: Point::new(0.0, 0.0),
+                clear,
+            }
+        };
+        let route = [0, 4, 8];
+        // The orthogonal cells of the steps, (1, 0), (0, 1), (2, 1), (1, 2), and the cells.
+        for low in [1, 3, 5, 7, 0, 4, 8] {
+            assert_eq!(lattice_with(low).pinch(&route), low, "low cell {low}");
+        }
+        // Off the route and its steps: the first cell (ties go to the first).
+        assert_eq!(lattice_with(2).pinch(&route), 0);
     }
 
     #[test]
