@@ -177,9 +177,9 @@ impl Obstacles {
     }
 }
 
-/// Squared distance from `q` to the segment `ab`.
+/// Squared distance from `q` to the segment `ab` (to `a` when the segment is a point).
 #[inline]
-fn point_segment_dist2(q: Point, a: Point, b: Point) -> f64 {
+pub(crate) fn point_segment_dist2(q: Point, a: Point, b: Point) -> f64 {
     let d = b - a;
     let dd = d.norm_squared();
     let t = if dd > 0.0 {

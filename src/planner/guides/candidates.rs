@@ -7,6 +7,7 @@ use super::guide::Guide;
 use super::lattice::ClearanceLattice;
 use super::pull::pull;
 use crate::planner::polish::{inflate, keeps};
+use crate::roadmap::inflate::point_segment_dist2;
 
 /// One lattice's candidate guides, from its highest threshold down (before near-duplicates
 /// of other guides are dropped): the lattice route of each threshold `c_k = B·k/K`,
@@ -133,14 +134,7 @@ fn vertices_within(a: &[Point], b: &[Point], tol: f64) -> bool {
 
 /// The distance from `p` to the segment `ab` (to `a` when the segment is a point).
 fn point_segment_distance(p: Point, a: Point, b: Point) -> f64 {
-    let d = b - a;
-    let dd = d.norm_squared();
-    let t = if dd > 0.0 {
-        ((p - a).dot(&d) / dd).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (a + d * t - p).norm()
+    point_segment_dist2(p, a, b).sqrt()
 }
 
 #[cfg(test)]
