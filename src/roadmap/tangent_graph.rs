@@ -24,9 +24,12 @@
 //! `10⁻⁹` of `c`; then the crate decides.
 //!
 //! Compared with A* over all `n` corners (every expansion generating `O(n)` tangents and
-//! a heap of `O(expansions · n)` candidates, as before), these restrictions only drop
-//! candidate edges that would fail their lazy test; the others keep their order (ties on
-//! the heap go by insertion), so the search pops, accepts and returns the same route.
+//! a heap of `O(expansions · n)` candidates), these restrictions only drop candidate
+//! edges that would fail their lazy test; the others keep their order (ties on the heap go
+//! by insertion), so the search pops, accepts and returns the same route. Likewise an edge
+//! whose segment already failed is not pushed again when another arrival at its node is
+//! expanded (a node is reached along several edges, each arrival with its own arc, and
+//! would push every failed edge once per arrival).
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -175,6 +178,10 @@ struct Search<'c, 'g, 'm> {
     heap: BinaryHeap<Item>,
     /// Candidates whose `f` exceeds this are not pushed (infinity: every one is).
     bound: f64,
+    /// Whether an edge whose segment failed its test is left out when a later arrival
+    /// at its node would push it again (it would only be popped and dropped). `false`
+    /// only in the tests that compare the two.
+    skip_failed: bool,
 }
 
 impl<'g, 'm> Context<'g, 'm> {
@@ -219,6 +226,11 @@ impl<'g, 'm> Context<'g, 'm> {
     /// the search pops, accepts and returns exactly what the unbounded one does. A bound
     /// below the length only makes the search give up (`None`).
     pub fn route_within(&self, c: f64, bound: f64) -> Option<Vec<Point>> {
+        self.search(c, bound, true)
+    }
+
+    /// [`route_within`](Self::route_within), re-pushing failed edges unless `skip_failed`.
+    fn search(&self, c: f64, bound: f64, skip_failed: bool) -> Option<Vec<Point>> {
         let r = inflated_radius(c);
         let n_nodes = 2 * self.graph.corners().len();
         let mut s = Search {
@@ -233,6 +245,7 @@ impl<'g, 'm> Context<'g, 'm> {
             cands: Vec::new(),
             heap: BinaryHeap::new(),
             bound,
+            skip_failed,
         };
         let goal_idx = s.run()?;
         Some(s.waypoints(goal_idx))
@@ -463,8 +476,12 @@ impl Search<'_, '_, '_> {
         list
     }
 
+    /// Pushes the candidate of `from`'s edge `edge`, reached at cost `g` after turning by
+    /// `delta`, unless the edge is closed, or (with `skip_failed`) its segment already
+    /// failed its test, or its `f` exceeds `bound`.
     #[allow(clippy::too_many_arguments)]
     fn push(
+        skip_failed: bool,
         cands: &mut Vec<Cand>,
         heap: &mut BinaryHeap<Item>,
         goal: Point,
@@ -476,7 +493,8 @@ impl Search<'_, '_, '_> {
         delta: f64,
         g: f64,
     ) {
-        if outs.state[edge] & CLOSED != 0 {
+        let state = outs.state[edge];
+        if state & CLOSED != 0 || (skip_failed && state & (TESTED | SEG_OK) == TESTED) {
             return;
         }
         let o = &outs.list[edge];
@@ -534,6 +552,7 @@ impl Search<'_, '_, '_> {
                 (delta, cand.g + arc_length(self.r, delta) + o.len)
             };
             Self::push(
+                self.skip_failed,
                 &mut self.cands,
                 &mut self.heap,
                 goal,
@@ -576,5 +595,48 @@ impl Search<'_, '_, '_> {
         pts.push(self.ctx.goal);
         pts.dedup();
         pts
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Maps with about a sixth of their pixels blocked at random (xorshift, fixed seeds),
+    /// the 3 × 3 cells at two opposite corners free.
+    fn random_map(seed: u64, w: usize, h: usize) -> ObstacleMap {
+        let mut x = seed;
+        let mask: Vec<bool> = (0..w * h)
+            .map(|i| {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                let (col, row) = (i % w, i / w);
+                let corner = (col < 3 && row < 3) || (col + 3 >= w && row + 3 >= h);
+                !corner && x % 6 == 0
+            })
+            .collect();
+        ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+    }
+
+    /// Leaving out the edges whose segment already failed changes no route at any
+    /// clearance: the routes are those of the search that pushes them again.
+    #[test]
+    fn skipping_failed_edges_changes_no_route() {
+        let mut compared = 0;
+        for seed in 1..=6u64 {
+            let map = random_map(0x2545_F491_4F6C_DD1D ^ seed, 40, 40);
+            let graph = VisibilityGraph::new(&map);
+            let (start, goal) = (Point::new(1.5, 1.5), Point::new(38.5, 38.5));
+            let ctx = Context::new(&graph, start, goal);
+            for k in 0..8 {
+                let c = 0.06 * k as f64;
+                let skipping = ctx.search(c, f64::INFINITY, true);
+                let pushing = ctx.search(c, f64::INFINITY, false);
+                assert_eq!(skipping, pushing, "seed {seed}, clearance {c}");
+                compared += usize::from(skipping.is_some());
+            }
+        }
+        assert!(compared >= 20, "only {compared} routes compared");
     }
 }
