@@ -73,14 +73,14 @@ fn check_lists(map: &ObstacleMap, graph: &VisibilityGraph<'_>, what: &str) {
             } else {
                 (corners[j], corners[i])
             };
-            let listed = list.binary_search(&j).is_ok();
+            let listed = list.binary_search(&(j as u32)).is_ok();
             if i == j || a == b {
                 assert!(!listed, "{what}: {i} lists itself or its twin {j}");
                 continue;
             }
             assert_eq!(
                 listed,
-                graph.visible_from(j).binary_search(&i).is_ok(),
+                graph.visible_from(j).binary_search(&(i as u32)).is_ok(),
                 "{what}: {i} - {j} not symmetric"
             );
             // The documented test, by brute force.
@@ -147,7 +147,7 @@ fn visible_lists_are_symmetric_exact_and_complete_on_the_bundled_maps() {
                     && (!map.segment_collides(p, q)
                         || map.segment_inside_length(p, q) <= tolerance(p, q));
                 assert_eq!(
-                    from.binary_search(&j).is_ok(),
+                    from.binary_search(&(j as u32)).is_ok(),
                     clear,
                     "map{n}: {s:?} -> {q}"
                 );
@@ -365,10 +365,10 @@ fn hidden_tiles_skip_no_visible_corner_on_large_maps() {
         let graph = VisibilityGraph::new(&map);
         let corners = graph.corners();
         let n = corners.len();
-        let listed_exactly = |from: Point, list: &[usize], skip: Option<usize>| {
+        let listed_exactly = |from: Point, list: &[u32], skip: Option<usize>| {
             for (j, &q) in corners.iter().enumerate() {
                 if Some(j) == skip || q == from {
-                    assert!(list.binary_search(&j).is_err());
+                    assert!(list.binary_search(&(j as u32)).is_err());
                     continue;
                 }
                 let (a, b) = match skip {
@@ -378,7 +378,7 @@ fn hidden_tiles_skip_no_visible_corner_on_large_maps() {
                 let inside = map.segment_inside_length(a, b);
                 let clear = !map.segment_collides(a, b) || inside <= tolerance(a, b);
                 assert_eq!(
-                    list.binary_search(&j).is_ok(),
+                    list.binary_search(&(j as u32)).is_ok(),
                     clear,
                     "seed {seed}: {a} -> {b} (inside length {inside})"
                 );
@@ -390,7 +390,7 @@ fn hidden_tiles_skip_no_visible_corner_on_large_maps() {
             let list = graph.visible_from(i);
             far_visible += list
                 .iter()
-                .filter(|&&j| (corners[j] - corners[i]).norm() > 48.0 * res)
+                .filter(|&&j| (corners[j as usize] - corners[i]).norm() > 48.0 * res)
                 .count();
             listed_exactly(corners[i], list, Some(i));
             if k % 3 == 0 {

@@ -60,7 +60,7 @@ pub struct VisibilityGraph<'m> {
     raster: Option<Raster<'m>>,
     /// The corners bucketed by tile, on raster maps (see [`CornerTiles`]).
     tiles: Option<CornerTiles>,
-    visible: Vec<OnceLock<Vec<usize>>>,
+    visible: Vec<OnceLock<Box<[u32]>>>,
     near: Vec<OnceLock<NearPixels>>,
 }
 
@@ -139,7 +139,11 @@ impl<'m> VisibilityGraph<'m> {
     /// obstacle point `ρ` closer to `T`). On a raster map a segment between grid vertices
     /// that enters the obstacles has points at least `res / (2·max(W, H))` deep (`W × H`
     /// cells of size `res`), far more than that hair.
-    pub fn visible_from(&self, corner: usize) -> &[usize] {
+    ///
+    /// The indices are `u32`, which halves the lists' memory on 64-bit machines (the
+    /// lists of a cluttered 1,024² map take hundreds of megabytes); a map has fewer than
+    /// 2³² convex corners.
+    pub fn visible_from(&self, corner: usize) -> &[u32] {
         match self.visible.get(corner) {
             Some(cell) => cell.get_or_init(|| self.compute_visible(corner)),
             None => &[],
@@ -150,7 +154,7 @@ impl<'m> VisibilityGraph<'m> {
     /// `P_j ≠ p` whose segment from `p` does not enter the obstacles' interior (the test of
     /// [`visible_from`](Self::visible_from), on the segment from `p` to `P_j`). Computed
     /// afresh, `O(n)`; a non-finite `p` sees nothing.
-    pub fn visible_from_point(&self, p: Point) -> Vec<usize> {
+    pub fn visible_from_point(&self, p: Point) -> Vec<u32> {
         if !(p.x.is_finite() && p.y.is_finite()) {
             return Vec::new();
         }
@@ -180,13 +184,13 @@ impl<'m> VisibilityGraph<'m> {
         p: Point,
         wedge: Option<&Corner>,
         mut keep: impl FnMut(&TileCorner, Option<&mut Blockers>) -> bool,
-    ) -> Vec<usize> {
+    ) -> Vec<u32> {
         let (Some(r), Some(tiles)) = (self.raster.as_ref(), self.tiles.as_ref()) else {
             let nan = (f64::NAN, f64::NAN);
             let corners = self.obstacles.corners.iter().enumerate();
             return corners
                 .filter(|&(j, c)| keep(&TileCorner::new(j as u32, c, nan, None), None))
-                .map(|(j, _)| j)
+                .map(|(j, _)| j as u32)
                 .collect();
         };
         let mut blockers = Blockers::new(r, p);
@@ -217,7 +221,7 @@ impl<'m> VisibilityGraph<'m> {
                 }
                 for c in list {
                     if !blockers.hides(c.cell) && keep(c, Some(&mut blockers)) {
-                        out.push(c.j as usize);
+                        out.push(c.j);
                     }
                 }
             }
@@ -253,7 +257,7 @@ impl<'m> VisibilityGraph<'m> {
     /// vertices of a raster map the integer walk ([`Raster::lattice_blocker`]: zero inside
     /// length is within the tolerance, a positive one far above it). So their order changes
     /// the cost, never the list: the cheap arithmetic on data at hand comes first.
-    fn compute_visible(&self, i: usize) -> Vec<usize> {
+    fn compute_visible(&self, i: usize) -> Box<[u32]> {
         let pi = self.points[i];
         let ci = &self.obstacles.corners[i];
         let lattice = self.raster.as_ref().and_then(|r| r.lattice(pi));
@@ -290,11 +294,12 @@ impl<'m> VisibilityGraph<'m> {
             // A list already made answers for the pair (the test is a function of the
             // unordered pair).
             if let Some(list) = self.visible[j].get() {
-                return list.binary_search(&i).is_ok();
+                return list.binary_search(&(i as u32)).is_ok();
             }
             let (a, b) = if i < j { (pi, pj) } else { (pj, pi) };
             self.exact_clear(a, b)
         })
+        .into_boxed_slice()
     }
 
     /// The obstacle pixels near corner `i` (see [`NearPixels`]), computed on first use.

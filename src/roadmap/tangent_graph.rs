@@ -30,6 +30,15 @@
 //! whose segment already failed is not pushed again when another arrival at its node is
 //! expanded (a node is reached along several edges, each arrival with its own arc, and
 //! would push every failed edge once per arrival).
+//!
+//! At `c = 0` a corner node is expanded only on its first (cheapest) arrival. Every
+//! arrival is at the corner itself, so a later one costs at least as much; a departure
+//! that is taut after the later arrival but not after the first is a route through the
+//! first that turns the wrong way round the corner, which a shorter route beats, and the
+//! other departures the first already pushed at no more cost. Where a node is reached
+//! from many directions this halves the candidates (and the memory) of the zero-clearance
+//! search, which finds the shortest guide of every plan. For `c > 0` the arrivals lie at
+//! different points of the circle, and each is expanded.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -88,7 +97,7 @@ pub(crate) struct Context<'g, 'm> {
     /// Length of the map box's diagonal: the cap on reported clearances.
     pub diagonal: f64,
     /// The corners the start sees, by increasing index.
-    start_sees: Vec<usize>,
+    start_sees: Vec<u32>,
     /// Per corner, whether it sees the goal.
     goal_sees: Vec<bool>,
     /// Whether the segment from start to goal has zero inside length.
@@ -178,10 +187,10 @@ struct Search<'c, 'g, 'm> {
     heap: BinaryHeap<Item>,
     /// Candidates whose `f` exceeds this are not pushed (infinity: every one is).
     bound: f64,
-    /// Whether an edge whose segment failed its test is left out when a later arrival
-    /// at its node would push it again (it would only be popped and dropped). `false`
-    /// only in the tests that compare the two.
-    skip_failed: bool,
+    /// Whether the search takes two shortcuts that change no route (`false` only in the
+    /// tests that compare): an edge whose segment failed its test is not pushed again by
+    /// a later arrival at its node, and at `c = 0` a corner node is expanded only once.
+    shortcuts: bool,
 }
 
 impl<'g, 'm> Context<'g, 'm> {
@@ -194,7 +203,7 @@ impl<'g, 'm> Context<'g, 'm> {
         let start_sees = graph.visible_from_point(start);
         let mut goal_sees = vec![false; n];
         for j in graph.visible_from_point(goal) {
-            goal_sees[j] = true;
+            goal_sees[j as usize] = true;
         }
         let direct = graph.segment_clear(start, goal);
         Context {
@@ -229,8 +238,9 @@ impl<'g, 'm> Context<'g, 'm> {
         self.search(c, bound, true)
     }
 
-    /// [`route_within`](Self::route_within), re-pushing failed edges unless `skip_failed`.
-    fn search(&self, c: f64, bound: f64, skip_failed: bool) -> Option<Vec<Point>> {
+    /// [`route_within`](Self::route_within), with or without the search's shortcuts (see
+    /// [`Search::shortcuts`]).
+    fn search(&self, c: f64, bound: f64, shortcuts: bool) -> Option<Vec<Point>> {
         let r = inflated_radius(c);
         let n_nodes = 2 * self.graph.corners().len();
         let mut s = Search {
@@ -245,7 +255,7 @@ impl<'g, 'm> Context<'g, 'm> {
             cands: Vec::new(),
             heap: BinaryHeap::new(),
             bound,
-            skip_failed,
+            shortcuts,
         };
         let goal_idx = s.run()?;
         Some(s.waypoints(goal_idx))
@@ -404,7 +414,7 @@ impl Search<'_, '_, '_> {
         a: Point,
         sr: f64,
         own: Option<(usize, f64)>,
-        targets: &[usize],
+        targets: &[u32],
         to_goal: bool,
     ) -> Vec<Out> {
         let map = self.ctx.map;
@@ -428,6 +438,7 @@ impl Search<'_, '_, '_> {
             map.point_in_box(t).then_some((u, t))
         };
         for &k in targets {
+            let k = k as usize;
             if own.is_some_and(|(j, _)| j == k) {
                 continue;
             }
@@ -477,11 +488,11 @@ impl Search<'_, '_, '_> {
     }
 
     /// Pushes the candidate of `from`'s edge `edge`, reached at cost `g` after turning by
-    /// `delta`, unless the edge is closed, or (with `skip_failed`) its segment already
+    /// `delta`, unless the edge is closed, or (with `shortcuts`) its segment already
     /// failed its test, or its `f` exceeds `bound`.
     #[allow(clippy::too_many_arguments)]
     fn push(
-        skip_failed: bool,
+        shortcuts: bool,
         cands: &mut Vec<Cand>,
         heap: &mut BinaryHeap<Item>,
         goal: Point,
@@ -494,7 +505,7 @@ impl Search<'_, '_, '_> {
         g: f64,
     ) {
         let state = outs.state[edge];
-        if state & CLOSED != 0 || (skip_failed && state & (TESTED | SEG_OK) == TESTED) {
+        if state & CLOSED != 0 || (shortcuts && state & (TESTED | SEG_OK) == TESTED) {
             return;
         }
         let o = &outs.list[edge];
@@ -520,6 +531,9 @@ impl Search<'_, '_, '_> {
     fn expand(&mut self, idx: usize) {
         let cand = self.cands[idx];
         let v = cand.to;
+        if self.shortcuts && self.r == 0.0 && self.outs[v].is_some() {
+            return;
+        }
         let goal = self.ctx.goal;
         let outs = match self.outs[v].take() {
             Some(outs) => outs,
@@ -552,7 +566,7 @@ impl Search<'_, '_, '_> {
                 (delta, cand.g + arc_length(self.r, delta) + o.len)
             };
             Self::push(
-                self.skip_failed,
+                self.shortcuts,
                 &mut self.cands,
                 &mut self.heap,
                 goal,
@@ -619,24 +633,24 @@ mod tests {
         ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
     }
 
-    /// Leaving out the edges whose segment already failed changes no route at any
-    /// clearance: the routes are those of the search that pushes them again.
+    /// The shortcuts change no route at any clearance: the routes are those of the search
+    /// that pushes failed edges again and expands a node once per arrival at `c = 0`.
     #[test]
-    fn skipping_failed_edges_changes_no_route() {
+    fn the_shortcuts_change_no_route() {
         let mut compared = 0;
         for seed in 1..=6u64 {
-            let map = random_map(0x2545_F491_4F6C_DD1D ^ seed, 40, 40);
+            let map = random_map(0x2545_F491_4F6C_DD1D ^ seed, 64, 64);
             let graph = VisibilityGraph::new(&map);
-            let (start, goal) = (Point::new(1.5, 1.5), Point::new(38.5, 38.5));
+            let (start, goal) = (Point::new(1.5, 1.5), Point::new(62.5, 62.5));
             let ctx = Context::new(&graph, start, goal);
             for k in 0..8 {
                 let c = 0.06 * k as f64;
-                let skipping = ctx.search(c, f64::INFINITY, true);
-                let pushing = ctx.search(c, f64::INFINITY, false);
-                assert_eq!(skipping, pushing, "seed {seed}, clearance {c}");
-                compared += usize::from(skipping.is_some());
+                let with = ctx.search(c, f64::INFINITY, true);
+                let without = ctx.search(c, f64::INFINITY, false);
+                assert_eq!(with, without, "seed {seed}, clearance {c}");
+                compared += usize::from(with.is_some());
             }
         }
-        assert!(compared >= 20, "only {compared} routes compared");
+        assert!(compared >= 30, "only {compared} routes compared");
     }
 }

@@ -65,8 +65,9 @@ fn check_map(map: &ObstacleMap, rng: &mut Rng, what: &str) {
         graph.visible_from(i);
     }
     for i in 0..n {
-        let brute: Vec<usize> = (0..n)
+        let brute: Vec<u32> = (0..n as u32)
             .filter(|&j| {
+                let j = j as usize;
                 let (a, b) = if i < j {
                     (corners[i], corners[j])
                 } else {
@@ -86,8 +87,8 @@ fn check_map(map: &ObstacleMap, rng: &mut Rng, what: &str) {
         if map.point_in_obstacle(p) {
             continue;
         }
-        let brute: Vec<usize> = (0..n)
-            .filter(|&j| corners[j] != p && clear(map, p, corners[j]))
+        let brute: Vec<u32> = (0..n as u32)
+            .filter(|&j| corners[j as usize] != p && clear(map, p, corners[j as usize]))
             .collect();
         assert_eq!(graph.visible_from_point(p), brute, "{what}: from {p}");
     }
