@@ -146,7 +146,26 @@ mod nalgebra_vec {
 /// closer than `clearance`, collides or leaves the box (the corridor is too narrow, or
 /// start or goal is too close to an obstacle), and for fewer than two points or a
 /// clearance that is not positive (NaN included).
+///
+/// Tightening moves a waypoint only where both its segments pass [`keeps`], so the
+/// tightened route keeps `clearance` wherever the pushed one did: whether there is a
+/// route is decided by the pushes alone ([`inflates`]).
 pub fn inflate(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec<Point>> {
+    let mut r = pushed(map, route, clearance)?;
+    tighten(map, &mut r, clearance);
+    Some(r)
+}
+
+/// Whether [`inflate`] gives a route, without the tightening (which does not change the
+/// answer, and costs more than the pushes on a long route): what a search for the largest
+/// clearance a corridor holds asks.
+pub fn inflates(map: &ObstacleMap, route: &[Point], clearance: f64) -> bool {
+    pushed(map, route, clearance).is_some()
+}
+
+/// The pushes of [`inflate`]: the route subdivided twice and pushed until every segment
+/// passes [`keeps`] at `clearance`, untightened; `None` as for [`inflate`].
+fn pushed(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec<Point>> {
     if route.len() < 2 || clearance.is_nan() || clearance <= 0.0 {
         return None;
     }
@@ -210,12 +229,7 @@ pub fn inflate(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec
             break;
         }
     }
-    if !done {
-        return None;
-    }
-    tighten(map, &mut r, clearance);
-    let ok = r.windows(2).all(|w| keeps(map, w[0], w[1], clearance));
-    ok.then_some(r)
+    done.then_some(r)
 }
 
 #[cfg(test)]
@@ -341,6 +355,41 @@ mod tests {
             tighten_every_waypoint(&map, &mut every, clearance);
             proptest::prop_assert_eq!(fast, every);
         }
+    }
+
+    /// What lets [`inflates`] skip the tightening, and [`inflate`] the test after it:
+    /// every route `inflate` gives passes [`keeps`] on every segment, and there is one
+    /// exactly when `inflates` says so, on cluttered random maps from the shortest route
+    /// between far apart free cells at several clearances.
+    #[test]
+    fn inflated_routes_keep_their_clearance_without_a_test_after_tightening() {
+        use crate::planner::test_maps::random_map_of;
+        use crate::roadmap::VisibilityGraph;
+        let mut inflated = 0;
+        for seed in 0..24u64 {
+            let map = random_map_of(seed, 6, 1);
+            // The free cell centres (the map is 30 × 20 cells of 0.5 from (1, −2)).
+            let free: Vec<Point> = (0..600)
+                .map(|k| Point::new(1.25 + 0.5 * (k % 30) as f64, -1.75 + 0.5 * (k / 30) as f64))
+                .filter(|&p| map.segment_clearance(p, p).distance > 0.0)
+                .collect();
+            let graph = VisibilityGraph::new(&map);
+            let (start, goal) = (free[0], free[free.len() - 1]);
+            let Some(route) = graph.shortest_path(start, goal) else {
+                continue;
+            };
+            for c in [0.05, 0.1, 0.2, 0.3, 0.45] {
+                let r = inflate(&map, &route, c);
+                assert_eq!(r.is_some(), inflates(&map, &route, c), "seed {seed} at {c}");
+                let Some(r) = r else { continue };
+                inflated += 1;
+                assert_eq!((r[0], r[r.len() - 1]), (start, goal));
+                for w in r.windows(2) {
+                    assert!(keeps(&map, w[0], w[1], c), "seed {seed} at {c}: {w:?}");
+                }
+            }
+        }
+        assert!(inflated >= 40, "only {inflated} routes inflated");
     }
 
     #[test]

@@ -6,7 +6,7 @@ use imoabc_geometry::{ObstacleMap, Point};
 
 use super::guide::Guide;
 use super::pull::pull;
-use crate::planner::polish::inflate;
+use crate::planner::polish::{inflate, inflates};
 
 /// Clearance levels at which the shortest guide's corridor is inflated.
 pub(super) const INFLATE_LEVELS: usize = 12;
@@ -53,6 +53,10 @@ pub(super) fn shortest_corridor(
 /// Guides in `guide`'s corridor above its clearance: the largest clearance (at most `hi`)
 /// to which [`polish::inflate`](crate::planner::polish::inflate) can push it, found by bisection,
 /// and `levels − 1` more evenly between; empty when it cannot be raised at all.
+///
+/// The bisection only asks whether the guide inflates
+/// ([`polish::inflates`](crate::planner::polish::inflates)); the route is made (inflated,
+/// tightened and string-pulled) for the top it ends at and for the levels.
 pub(super) fn inflate_to_top(
     map: &ObstacleMap,
     guide: &Guide,
@@ -60,38 +64,34 @@ pub(super) fn inflate_to_top(
     levels: usize,
 ) -> Vec<Guide> {
     let (mut lo, mut hi) = (guide.clearance, hi);
-    let mut best: Option<(f64, Vec<Point>)> = None;
+    let mut top: Option<f64> = None;
     for _ in 0..INFLATE_BISECTIONS {
         if hi <= lo * 1.01 {
             break;
         }
         let mid = 0.5 * (lo + hi);
-        match inflate(map, &guide.points, mid).map(|p| pull(map, &p, mid)) {
-            Some(points) => {
-                lo = mid;
-                best = Some((mid, points));
-            }
-            None => hi = mid,
+        if inflates(map, &guide.points, mid) {
+            lo = mid;
+            top = Some(mid);
+        } else {
+            hi = mid;
         }
     }
-    let Some((cmax, points)) = best else {
+    let Some(cmax) = top else {
         return Vec::new();
     };
-    let mut out: Vec<Guide> = (1..levels)
-        .filter_map(|j| {
-            let c = guide.clearance + (cmax - guide.clearance) * j as f64 / levels as f64;
-            let points = inflate(map, &guide.points, c).map(|p| pull(map, &p, c))?;
-            Some(Guide {
-                points,
-                clearance: c,
-            })
+    let raise = |c: f64| {
+        let points = inflate(map, &guide.points, c).map(|p| pull(map, &p, c))?;
+        Some(Guide {
+            points,
+            clearance: c,
         })
-        .collect();
-    out.push(Guide {
-        points,
-        clearance: cmax,
-    });
-    out
+    };
+    (1..levels)
+        .map(|j| guide.clearance + (cmax - guide.clearance) * j as f64 / levels as f64)
+        .chain([cmax])
+        .filter_map(raise)
+        .collect()
 }
 
 /// The top of `guide`'s corridor where it is expected near the guide: [`inflate_to_top`]
@@ -121,6 +121,90 @@ mod tests {
     use crate::planner::guides::tests::assert_keep_their_clearances;
     use crate::planner::test_maps::{map_where, s_bend_ends, s_bend_map, s_bend_touching};
     use crate::roadmap::VisibilityGraph;
+
+    /// [`inflate_to_top`] as its docs read without the shortcut: every step of the
+    /// bisection makes the route (inflated, tightened, string-pulled), and the top's route
+    /// is the last one made that held.
+    fn inflate_to_top_every_step(
+        map: &ObstacleMap,
+        guide: &Guide,
+        hi: f64,
+        levels: usize,
+    ) -> Vec<Guide> {
+        let (mut lo, mut hi) = (guide.clearance, hi);
+        let raise = |c: f64| inflate(map, &guide.points, c).map(|p| pull(map, &p, c));
+        let mut best: Option<(f64, Vec<Point>)> = None;
+        for _ in 0..INFLATE_BISECTIONS {
+            if hi <= lo * 1.01 {
+                break;
+            }
+            let mid = 0.5 * (lo + hi);
+            match raise(mid) {
+                Some(points) => {
+                    lo = mid;
+                    best = Some((mid, points));
+                }
+                None => hi = mid,
+            }
+        }
+        let Some((cmax, points)) = best else {
+            return Vec::new();
+        };
+        let mut out: Vec<Guide> = (1..levels)
+            .filter_map(|j| {
+                let c = guide.clearance + (cmax - guide.clearance) * j as f64 / levels as f64;
+                Some(Guide {
+                    points: raise(c)?,
+                    clearance: c,
+                })
+            })
+            .collect();
+        out.push(Guide {
+            points,
+            clearance: cmax,
+        });
+        out
+    }
+
+    /// The bisection that only asks whether a guide inflates finds the tops, and makes the
+    /// routes, that one making the route at every step does: on cluttered random maps, from
+    /// the shortest route between far apart free cells, at several ceilings and levels.
+    /// Enough of the cases raise the guide over several steps that hold for a wrong top
+    /// (or a route made at another step) to show.
+    #[test]
+    fn the_bisection_asks_only_whether_the_guide_inflates() {
+        use crate::planner::guides::tests::free_centres;
+        use crate::planner::test_maps::random_map_of;
+        let mut raised = 0;
+        for seed in 0..24u64 {
+            let map = random_map_of(seed, 6, 1);
+            let free = free_centres(&map);
+            let graph = VisibilityGraph::new(&map);
+            let ends = [
+                (free[0], free[free.len() - 1]),
+                (free[free.len() / 4], free[3 * free.len() / 4]),
+            ];
+            for (start, goal) in ends {
+                let Some(points) = graph.shortest_path(start, goal) else {
+                    continue;
+                };
+                for (clearance, hi, levels) in [(0.0, 2.0, 2), (0.0, 0.6, 3), (0.05, 1.0, 1)] {
+                    let guide = Guide {
+                        points: points.clone(),
+                        clearance,
+                    };
+                    let tops = inflate_to_top(&map, &guide, hi, levels);
+                    assert_eq!(
+                        tops,
+                        inflate_to_top_every_step(&map, &guide, hi, levels),
+                        "seed {seed}, {start} to {goal}, from {clearance} up to {hi}"
+                    );
+                    raised += usize::from(!tops.is_empty());
+                }
+            }
+        }
+        assert!(raised >= 100, "only {raised} guides raised");
+    }
 
     #[test]
     fn inflating_to_the_top_bisects_the_corridor_width() {
