@@ -32,13 +32,20 @@ const INFLATE_DECAY: f64 = 0.8;
 
 /// Whether segment `ab` is inside the box, collision-free and (for `c > 0`) at least `c`
 /// from the obstacles: the test every pushed, tightened or string-pulled segment passes.
+///
+/// A segment inside the box and at least `c > 0` from every obstacle does not collide:
+/// every way to collide (an obstacle's interior, a pinch point, a wall or pinch of the
+/// box's edge, a seam) lies on an obstacle, at distance 0 (ARCHITECTURE.md, "Maps and
+/// geometry"; the evaluation's violation skips the collision test for a route of positive
+/// clearance likewise). So the collision test is only asked when `c` is within rounding of
+/// 0 ([`inside_tolerance`](crate::roadmap::inside_tolerance)).
 pub(crate) fn keeps(map: &ObstacleMap, a: Point, b: Point, c: f64) -> bool {
-    // The clearance test first: the moves that fail, fail it more often than the collision
-    // test, which it then spares.
+    // The clearance test (true for `c <= 0`) first: the moves that fail, fail it more
+    // often than the collision test, which it then spares.
     map.point_in_box(a)
         && map.point_in_box(b)
-        && (c <= 0.0 || map.segment_clearance_at_least(a, b, c))
-        && !map.segment_collides(a, b)
+        && map.segment_clearance_at_least(a, b, c)
+        && (c > crate::roadmap::inside_tolerance(a, b) || !map.segment_collides(a, b))
 }
 
 /// Inserts the midpoint of every segment (the route itself does not change), so that
@@ -75,9 +82,23 @@ pub fn tighten(map: &ObstacleMap, route: &mut [Point], clearance: f64) -> usize 
             }
             let (prev, at, next) = (route[i - 1], route[i], route[i + 1]);
             let target = Point::new(0.5 * (prev.x + next.x), 0.5 * (prev.y + next.y));
-            let ok = |t: f64| {
+            // Both segments must keep the clearance; the one that failed the last step is
+            // tested first (a failing test stops at the first obstacle it finds, a
+            // passing one must rule them all out), which changes nothing but the time.
+            let mut next_side_first = false;
+            let mut ok = |t: f64| {
                 let p = at + (target - at) * t;
-                keeps(map, prev, p, clearance) && keeps(map, p, next, clearance)
+                let (first, second) = if next_side_first {
+                    ((p, next), (prev, p))
+                } else {
+                    ((prev, p), (p, next))
+                };
+                if !keeps(map, first.0, first.1, clearance) {
+                    return false;
+                }
+                let kept = keeps(map, second.0, second.1, clearance);
+                next_side_first ^= !kept;
+                kept
             };
             let best = if ok(1.0) {
                 1.0
@@ -528,6 +549,67 @@ mod tests {
                 assert!(map.polyline_clearance(&inflated).distance >= c);
             }
         }
+    }
+
+    /// [`keeps`] as its first line reads, every test asked: the collision test at every
+    /// clearance.
+    fn keeps_every_test(map: &ObstacleMap, a: Point, b: Point, c: f64) -> bool {
+        map.point_in_box(a)
+            && map.point_in_box(b)
+            && (c <= 0.0 || map.segment_clearance_at_least(a, b, c))
+            && !map.segment_collides(a, b)
+    }
+
+    /// Sparing the collision test where the clearance test passed changes no answer: on
+    /// cluttered random maps (pinch points between diagonal cells, obstacles on the box's
+    /// edge), for segments between points of a quarter-cell grid (through cell corners,
+    /// along cell edges and the box's edge, and a little outside the box) at clearances
+    /// from 0 up, rounding-small ones included. Enough segments collide, and enough pass
+    /// without the collision test, for a wrong spare to show.
+    #[test]
+    fn a_segment_that_keeps_a_positive_clearance_needs_no_collision_test() {
+        use crate::planner::test_maps::random_map_of;
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = |n: u64| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 33) % n
+        };
+        let (mut colliding, mut spared) = (0, 0);
+        for seed in 0..12u64 {
+            // About a third blocked: many pinches and walls.
+            let map = random_map_of(seed, 3, 1);
+            for _ in 0..400 {
+                // The box is [1, 16] × [−2, 8]; points from a quarter cell outside it.
+                let point = |next: &mut dyn FnMut(u64) -> u64| {
+                    Point::new(
+                        0.875 + 0.125 * next(122) as f64,
+                        -2.125 + 0.125 * next(82) as f64,
+                    )
+                };
+                // Short segments (most cross a few cells), and some across the map.
+                let a = point(&mut next);
+                let b = if next(4) == 0 {
+                    point(&mut next)
+                } else {
+                    a + nalgebra_vec::V::new(
+                        0.125 * (next(33) as f64 - 16.0),
+                        0.125 * (next(33) as f64 - 16.0),
+                    )
+                };
+                for c in [0.0, 1e-13, 1e-6, 0.01, 0.1, 0.25, 0.5] {
+                    let expected = keeps_every_test(&map, a, b, c);
+                    assert_eq!(keeps(&map, a, b, c), expected, "{a} to {b} at {c}");
+                    colliding += usize::from(c == 0.0 && !expected && map.point_in_box(a));
+                    spared += usize::from(expected && c >= 0.01);
+                }
+            }
+        }
+        assert!(
+            colliding >= 500 && spared >= 500,
+            "{colliding} colliding, {spared} spared"
+        );
     }
 
     #[test]
