@@ -35,10 +35,13 @@
 //! arrival is at the corner itself, so a later one costs at least as much; a departure
 //! that is taut after the later arrival but not after the first is a route through the
 //! first that turns the wrong way round the corner, which a shorter route beats, and the
-//! other departures the first already pushed at no more cost. Where a node is reached
-//! from many directions this halves the candidates (and the memory) of the zero-clearance
-//! search, which finds the shortest guide of every plan. For `c > 0` the arrivals lie at
-//! different points of the circle, and each is expanded.
+//! other departures the first already pushed at no more cost. So the route's length is
+//! the same; only where two routes tie exactly, as when a corner lies on the segment
+//! between two others on a grid map's diagonal, may the route list that corner or not (the
+//! same polyline: rounding can let an arrival that is no longer expanded win the tie).
+//! Where a node is reached from many directions this halves the candidates (and the
+//! memory) of the zero-clearance search, which finds the shortest guide of every plan.
+//! For `c > 0` the arrivals lie at different points of the circle, and each is expanded.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -187,8 +190,8 @@ struct Search<'c, 'g, 'm> {
     heap: BinaryHeap<Item>,
     /// Candidates whose `f` exceeds this are not pushed (infinity: every one is).
     bound: f64,
-    /// Whether the search takes two shortcuts that change no route (`false` only in the
-    /// tests that compare): an edge whose segment failed its test is not pushed again by
+    /// Whether the search takes two shortcuts that change no route's length (`false` only
+    /// in the tests that compare): an edge whose segment failed its test is not pushed again by
     /// a later arrival at its node, and at `c = 0` a corner node is expanded only once.
     shortcuts: bool,
 }
@@ -633,7 +636,8 @@ mod tests {
         ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
     }
 
-    /// The shortcuts change no route at any clearance: the routes are those of the search
+    /// On random maps (no exact ties) the shortcuts change no route at any clearance: the
+    /// routes are those of the search
     /// that pushes failed edges again and expands a node once per arrival at `c = 0`.
     #[test]
     fn the_shortcuts_change_no_route() {
