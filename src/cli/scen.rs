@@ -17,9 +17,10 @@ pub struct ScenArgs {
     /// The Moving AI scenario file (`.scen`); its map is looked up as the scenarios name it
     /// (relative to this file), then by its file name beside this file.
     pub file: PathBuf,
-    /// Buckets to run, "A..B" (inclusive) or one number; default: all.
+    /// Buckets to run: a comma-separated list of ranges "A..B" (inclusive) and single
+    /// numbers, e.g. "70,94" or "0..10,50"; default: all.
     #[arg(long, value_parser = parse_buckets)]
-    pub buckets: Option<(u32, u32)>,
+    pub buckets: Option<Buckets>,
     /// Scenarios per bucket (spread evenly over the bucket's scenarios).
     #[arg(long, default_value_t = 1)]
     pub per_bucket: usize,
@@ -47,19 +48,38 @@ pub struct ScenArgs {
     pub json: Option<PathBuf>,
 }
 
-/// Parses "A..B" or "A".
-fn parse_buckets(s: &str) -> Result<(u32, u32), String> {
-    let bad = || format!("expected buckets as A..B or A, got '{s}'");
-    let (a, b) = match s.split_once("..") {
-        Some((a, b)) => (a.trim(), b.trim()),
-        None => (s.trim(), s.trim()),
-    };
-    let a: u32 = a.parse().map_err(|_| bad())?;
-    let b: u32 = b.parse().map_err(|_| bad())?;
-    if a > b {
-        return Err(bad());
+/// The buckets selected by `--buckets`: inclusive ranges.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Buckets(Vec<(u32, u32)>);
+
+impl Buckets {
+    /// Whether bucket `b` is in one of the ranges.
+    fn contains(&self, b: u32) -> bool {
+        self.0.iter().any(|&(lo, hi)| (lo..=hi).contains(&b))
     }
-    Ok((a, b))
+}
+
+/// Parses a comma-separated list of "A..B" and "A".
+fn parse_buckets(s: &str) -> Result<Buckets, String> {
+    let bad = |part: &str| {
+        format!("expected buckets as a comma-separated list of A..B (A <= B) and A, got '{part}' in '{s}'")
+    };
+    let ranges = s
+        .split(',')
+        .map(|part| {
+            let (a, b) = match part.split_once("..") {
+                Some((a, b)) => (a.trim(), b.trim()),
+                None => (part.trim(), part.trim()),
+            };
+            let a: u32 = a.parse().map_err(|_| bad(part))?;
+            let b: u32 = b.parse().map_err(|_| bad(part))?;
+            if a > b {
+                return Err(bad(part));
+            }
+            Ok((a, b))
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    Ok(Buckets(ranges))
 }
 
 /// One scenario's outcome.
@@ -88,13 +108,13 @@ pub struct ScenRow {
 }
 
 /// Picks `per` scenarios spread evenly over each selected bucket, in file order.
-fn select(all: &[Scenario], buckets: Option<(u32, u32)>, per: usize) -> Vec<Scenario> {
+fn select(all: &[Scenario], buckets: Option<&Buckets>, per: usize) -> Vec<Scenario> {
     let mut out = Vec::new();
     let mut ids: Vec<u32> = all.iter().map(|s| s.bucket).collect();
     ids.sort_unstable();
     ids.dedup();
     for b in ids {
-        if buckets.is_some_and(|(lo, hi)| b < lo || b > hi) {
+        if buckets.is_some_and(|set| !set.contains(b)) {
             continue;
         }
         let of: Vec<&Scenario> = all.iter().filter(|s| s.bucket == b).collect();
@@ -123,7 +143,7 @@ pub fn run(args: &ScenArgs) -> Result<(), CliError> {
         return Err("--per-bucket must be at least 1".into());
     }
     let all = load_scenarios(&args.file)?;
-    let chosen = select(&all, args.buckets, args.per_bucket);
+    let chosen = select(&all, args.buckets.as_ref(), args.per_bucket);
     if chosen.is_empty() {
         return Err(format!(
             "no scenarios in the selected buckets of {}",
@@ -229,10 +249,19 @@ mod tests {
 
     #[test]
     fn buckets_parse() {
-        assert_eq!(parse_buckets("3..7"), Ok((3, 7)));
-        assert_eq!(parse_buckets("5"), Ok((5, 5)));
+        assert_eq!(parse_buckets("3..7"), Ok(Buckets(vec![(3, 7)])));
+        assert_eq!(parse_buckets("5"), Ok(Buckets(vec![(5, 5)])));
+        assert_eq!(
+            parse_buckets("70, 94,0..2"),
+            Ok(Buckets(vec![(70, 70), (94, 94), (0, 2)]))
+        );
         assert!(parse_buckets("7..3").is_err());
         assert!(parse_buckets("a..b").is_err());
+        assert!(parse_buckets("5,").is_err());
+        assert!(parse_buckets("5,,6").is_err());
+        let set = parse_buckets("1..3,7").unwrap();
+        let hits: Vec<u32> = (0..10).filter(|&b| set.contains(b)).collect();
+        assert_eq!(hits, [1, 2, 3, 7]);
     }
 
     #[test]
