@@ -191,8 +191,9 @@ struct Search<'c, 'g, 'm> {
     /// Candidates whose `f` exceeds this are not pushed (infinity: every one is).
     bound: f64,
     /// Whether the search takes two shortcuts that change no route's length (`false` only
-    /// in the tests that compare): an edge whose segment failed its test is not pushed again by
-    /// a later arrival at its node, and at `c = 0` a corner node is expanded only once.
+    /// in the tests that compare): an edge whose segment failed its test is not pushed
+    /// again by a later arrival at its node, and at `c = 0` a corner node is expanded only
+    /// once.
     shortcuts: bool,
 }
 
