@@ -568,14 +568,9 @@ mod tests {
     /// without the collision test, for a wrong spare to show.
     #[test]
     fn a_segment_that_keeps_a_positive_clearance_needs_no_collision_test() {
-        use crate::planner::test_maps::random_map_of;
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = |n: u64| {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (state >> 33) % n
-        };
+        use crate::planner::test_maps::{random_map_of, Lcg};
+        let mut rng = Lcg(0x9e37_79b9_7f4a_7c15u64);
+        let mut next = |n: u64| rng.below(n);
         let (mut colliding, mut spared) = (0, 0);
         for seed in 0..12u64 {
             // About a third blocked: many pinches and walls.

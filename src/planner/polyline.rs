@@ -72,14 +72,9 @@ mod tests {
     /// left out to show.
     #[test]
     fn the_clearance_is_the_least_of_every_segment_in_any_order() {
-        use crate::planner::test_maps::random_map_of;
-        let mut state = 0x2545_f491_4f6c_dd1du64;
-        let mut next = |n: u64| {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (state >> 33) % n
-        };
+        use crate::planner::test_maps::{random_map_of, Lcg};
+        let mut rng = Lcg(0x2545_f491_4f6c_dd1du64);
+        let mut next = |n: u64| rng.below(n);
         let (mut free, mut colliding) = (0, 0);
         for seed in 0..12u64 {
             let map = random_map_of(seed, 8, 1);

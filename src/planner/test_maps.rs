@@ -24,6 +24,21 @@ pub(crate) fn door_map(door: bool) -> ObstacleMap {
     })
 }
 
+/// The planner tests' fixed random numbers: a 64-bit linear congruential generator
+/// (Knuth's MMIX constants), its high bits reduced modulo the range.
+pub(crate) struct Lcg(pub u64);
+
+impl Lcg {
+    /// The next number in `0..n`.
+    pub(crate) fn below(&mut self, n: u64) -> u64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 33) % n
+    }
+}
+
 /// A 30 × 20 map at resolution 0.5 from (1, −2) with a quarter of its cells blocked at
 /// random (a fixed generator).
 pub(crate) fn random_map() -> ObstacleMap {
@@ -33,15 +48,8 @@ pub(crate) fn random_map() -> ObstacleMap {
 /// A 30 × 20 map at resolution 0.5 from (1, −2) with about `blocked / out_of` of its
 /// cells blocked, drawn from `seed`.
 pub(crate) fn random_map_of(seed: u64, out_of: u64, blocked: u64) -> ObstacleMap {
-    let mut state = seed;
-    let mask: Vec<bool> = (0..600)
-        .map(|_| {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (state >> 33) % out_of < blocked
-        })
-        .collect();
+    let mut rng = Lcg(seed);
+    let mask: Vec<bool> = (0..600).map(|_| rng.below(out_of) < blocked).collect();
     ObstacleMap::from_mask(30, 20, &mask, 0.5, [1.0, -2.0]).unwrap()
 }
 
@@ -78,13 +86,8 @@ pub(crate) fn perfect_maze(cells_w: usize, cells_h: usize, seed: u64) -> Obstacl
     let (w, h) = (2 * cells_w + 1, 2 * cells_h + 1);
     // free[y * w + x], y upwards.
     let mut free = vec![false; w * h];
-    let mut state = seed;
-    let mut next = |n: usize| {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((state >> 33) % n as u64) as usize
-    };
+    let mut rng = Lcg(seed);
+    let mut next = |n: usize| rng.below(n as u64) as usize;
     let mut seen = vec![false; cells_w * cells_h];
     let mut stack = vec![(0usize, 0usize)];
     seen[0] = true;

@@ -619,19 +619,18 @@ impl Search<'_, '_, '_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::roadmap::tests::Rng;
 
     /// Maps with about a sixth of their pixels blocked at random (xorshift, fixed seeds),
     /// the 3 × 3 cells at two opposite corners free.
     fn random_map(seed: u64, w: usize, h: usize) -> ObstacleMap {
-        let mut x = seed;
+        let mut rng = Rng(seed);
         let mask: Vec<bool> = (0..w * h)
             .map(|i| {
-                x ^= x << 13;
-                x ^= x >> 7;
-                x ^= x << 17;
+                let blocked = rng.next() % 6 == 0;
                 let (col, row) = (i % w, i / w);
                 let corner = (col < 3 && row < 3) || (col + 3 >= w && row + 3 >= h);
-                !corner && x % 6 == 0
+                !corner && blocked
             })
             .collect();
         ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()

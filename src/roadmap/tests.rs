@@ -6,10 +6,11 @@ use imoabc_geometry::{ObstacleMap, Point};
 use super::{inside_tolerance, VisibilityGraph};
 
 /// A small xorshift generator, so the maps are the same on every run.
-struct Rng(u64);
+pub(super) struct Rng(pub(super) u64);
 
 impl Rng {
-    fn next(&mut self) -> u64 {
+    /// The next 64-bit number.
+    pub(super) fn next(&mut self) -> u64 {
         self.0 ^= self.0 << 13;
         self.0 ^= self.0 >> 7;
         self.0 ^= self.0 << 17;
