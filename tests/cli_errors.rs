@@ -465,13 +465,28 @@ fn the_grid_front_of_a_cost_map_and_its_bad_input() {
     ];
     let out = imoabc(&base);
     let stdout = assert_succeeds(&out);
-    assert!(stdout.contains("grid front (length, cost)"), "{stdout}");
-    // Bad inflation, a cost map of another size, --svg with the cost front.
+    assert!(
+        stdout.contains("grid front (length, cost, 8-connected)"),
+        "{stdout}"
+    );
+    // Bad inflation, a cost map of another size, --svg with the cost front, a grid
+    // neighbourhood that does not exist or with the clearance front.
     let with = |extra: &[&str]| {
         let mut args: Vec<&str> = base.to_vec();
         args.extend_from_slice(extra);
         imoabc(&args)
     };
+    let sixteen = assert_succeeds(&with(&["--neighbourhood", "16"]));
+    assert!(sixteen.contains("16-connected"), "{sixteen}");
+    let mut twelve = base.to_vec();
+    twelve.extend_from_slice(&["--neighbourhood", "12"]);
+    assert!(
+        usage_error(&twelve).contains("unknown grid neighbourhood \"12\": expected 8, 16 or 32")
+    );
+    assert_fails(
+        &imoabc(&["reference", &map, "--neighbourhood", "32"]),
+        "--neighbourhood is the grid of the length,cost front",
+    );
     assert_fails(
         &with(&["--robot-radius", "2", "--inflation-radius", "1"]),
         "inflation_radius = 1: it must be at least robot_radius",

@@ -1,11 +1,14 @@
 //! The exact grid front of a cost map (BOA*) against searches written here: every simple
 //! path on tiny grids, and a label-setting search (Martins') keeping every non-dominated
-//! label per cell on small ones.
+//! label per cell on small ones; for the 16- and 32-connected grids too, with this file's
+//! own move rule (a move touches only traversable cells, found by walking its segment) and
+//! the raster reference's clipping integral for a move's cost.
 
 use std::collections::VecDeque;
 
-use imoabc::geometry::CostMap;
-use imoabc::reference::grid_front;
+use imoabc::geometry::dev::raster_reference::cost_integral;
+use imoabc::geometry::{CostMap, Neighbourhood, Point};
+use imoabc::reference::{grid_front, grid_front_with};
 
 mod common;
 use common::XorShift;
@@ -25,11 +28,13 @@ fn random_costs(rng: &mut XorShift, w: usize, h: usize) -> CostMap {
     CostMap::new(w, h, cells, 1.0, [0.0, 0.0]).unwrap()
 }
 
-/// The moves of the test's own grid: (neighbour, length, cost) from bottom-up cell (x, y).
-fn moves(m: &CostMap, x: i64, y: i64) -> Vec<((i64, i64), f64, f64)> {
+/// The moves of the test's own grid: (neighbour, length, cost) from bottom-up cell (x, y);
+/// `reach` 1 is the 8-connected grid, 2 and 3 add the moves of the 16- and 32-connected
+/// ones ([`long_moves`]).
+fn moves(m: &CostMap, x: i64, y: i64, reach: i64) -> Vec<((i64, i64), f64, f64)> {
     let free = |x: i64, y: i64| m.cost(x, y).filter(|&c| c < 253).map(f64::from);
     let Some(c0) = free(x, y) else { return vec![] };
-    let mut out = vec![];
+    let mut out = long_moves(m, x, y, reach);
     for dx in -1..=1i64 {
         for dy in -1..=1i64 {
             if dx == 0 && dy == 0 {
@@ -44,6 +49,56 @@ fn moves(m: &CostMap, x: i64, y: i64) -> Vec<((i64, i64), f64, f64)> {
             }
             let len = if diagonal { 2f64.sqrt() } else { 1.0 };
             out.push(((x + dx, y + dy), len, len * (c0 + c1) / 2.0));
+        }
+    }
+    out
+}
+
+/// The moves from (x, y) to the cells up to `reach` away along each axis, beyond the 8
+/// nearest, with coprime offsets: allowed when every cell the closed segment between the
+/// centres meets is traversable. The cells met are found by stepping along the segment in
+/// 1/600 of its length and, where a step lands on a grid line, taking the cells on both
+/// sides (every crossing of a vertex lands on one: centres are half-integers). The cost is
+/// the raster reference's clipping integral.
+fn long_moves(m: &CostMap, x: i64, y: i64, reach: i64) -> Vec<((i64, i64), f64, f64)> {
+    let free = |x: i64, y: i64| m.cost(x, y).is_some_and(|c| c < 253);
+    let gcd = |mut a: i64, mut b: i64| {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    let mut out = vec![];
+    for dx in -reach..=reach {
+        for dy in -reach..=reach {
+            if (dx.abs() <= 1 && dy.abs() <= 1) || gcd(dx.abs(), dy.abs()) != 1 {
+                continue;
+            }
+            let steps = 600;
+            let clear = (0..=steps).all(|i| {
+                let t = i as f64 / steps as f64;
+                let (u, v) = (
+                    x as f64 + 0.5 + t * dx as f64,
+                    y as f64 + 0.5 + t * dy as f64,
+                );
+                let xs = if u == u.floor() {
+                    vec![u as i64 - 1, u as i64]
+                } else {
+                    vec![u.floor() as i64]
+                };
+                let ys = if v == v.floor() {
+                    vec![v as i64 - 1, v as i64]
+                } else {
+                    vec![v.floor() as i64]
+                };
+                xs.iter().all(|&cx| ys.iter().all(|&cy| free(cx, cy)))
+            });
+            if !clear {
+                continue;
+            }
+            let a = Point::new(x as f64 + 0.5, y as f64 + 0.5);
+            let b = Point::new(a.x + dx as f64, a.y + dy as f64);
+            out.push(((x + dx, y + dy), (b - a).norm(), cost_integral(m, a, b)));
         }
     }
     out
@@ -68,9 +123,11 @@ fn pareto(mut points: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     out
 }
 
-fn brute_force(m: &CostMap, s: (i64, i64), g: (i64, i64)) -> Vec<(f64, f64)> {
+fn brute_force(m: &CostMap, s: (i64, i64), g: (i64, i64), reach: i64) -> Vec<(f64, f64)> {
+    #[allow(clippy::too_many_arguments)]
     fn dfs(
         m: &CostMap,
+        reach: i64,
         at: (i64, i64),
         g: (i64, i64),
         seen: &mut Vec<(i64, i64)>,
@@ -82,22 +139,22 @@ fn brute_force(m: &CostMap, s: (i64, i64), g: (i64, i64)) -> Vec<(f64, f64)> {
             out.push((len, cost));
             return;
         }
-        for (n, l, c) in moves(m, at.0, at.1) {
+        for (n, l, c) in moves(m, at.0, at.1, reach) {
             if !seen.contains(&n) {
                 seen.push(n);
-                dfs(m, n, g, seen, len + l, cost + c, out);
+                dfs(m, reach, n, g, seen, len + l, cost + c, out);
                 seen.pop();
             }
         }
     }
     let mut out = vec![];
-    dfs(m, s, g, &mut vec![s], 0.0, 0.0, &mut out);
+    dfs(m, reach, s, g, &mut vec![s], 0.0, 0.0, &mut out);
     pareto(out)
 }
 
 /// Martins' label-setting search: every non-dominated label per cell, labels taken in
 /// lexicographic order; the goal's labels are the front.
-fn label_setting(m: &CostMap, s: (i64, i64), g: (i64, i64)) -> Vec<(f64, f64)> {
+fn label_setting(m: &CostMap, s: (i64, i64), g: (i64, i64), reach: i64) -> Vec<(f64, f64)> {
     let w = m.width() as i64;
     let id = |p: (i64, i64)| (p.1 * w + p.0) as usize;
     let mut permanent: Vec<Vec<(f64, f64)>> = vec![vec![]; m.width() * m.height()];
@@ -123,7 +180,7 @@ fn label_setting(m: &CostMap, s: (i64, i64), g: (i64, i64)) -> Vec<(f64, f64)> {
         if p == g {
             continue;
         }
-        let mut queue = VecDeque::from(moves(m, p.0, p.1));
+        let mut queue = VecDeque::from(moves(m, p.0, p.1, reach));
         while let Some((n, dl, dc)) = queue.pop_front() {
             let (nl, nc) = (l + dl, c + dc);
             if !dominated(&permanent[id(n)], nl, nc) {
@@ -145,8 +202,23 @@ fn assert_same(got: &[(f64, f64)], want: &[(f64, f64)], what: &str) {
 }
 
 fn front_of(m: &CostMap, s: (i64, i64), g: (i64, i64)) -> Option<Vec<(f64, f64)>> {
+    front_with(m, s, g, 1)
+}
+
+/// The front of the grid of `reach` (1, 2, 3: 8, 16, 32 neighbours).
+fn front_with(m: &CostMap, s: (i64, i64), g: (i64, i64), reach: i64) -> Option<Vec<(f64, f64)>> {
     let c = |p: (i64, i64)| [p.0 as f64 + 0.5, p.1 as f64 + 0.5];
-    grid_front(m, c(s), c(g))
+    let neighbourhood = [
+        Neighbourhood::Eight,
+        Neighbourhood::Sixteen,
+        Neighbourhood::ThirtyTwo,
+    ][reach as usize - 1];
+    let front = if reach == 1 {
+        grid_front(m, c(s), c(g))
+    } else {
+        grid_front_with(m, c(s), c(g), neighbourhood)
+    };
+    front
         .ok()
         .map(|f| f.iter().map(|p| (p.length, p.cost)).collect())
 }
@@ -167,7 +239,7 @@ fn the_grid_front_is_every_simple_paths_pareto_set_on_tiny_grids() {
             (rng.next_u64() % h as u64) as i64,
         );
         let want = if m.cost(s.0, s.1).unwrap() < 253 && m.cost(g.0, g.1).unwrap() < 253 {
-            brute_force(&m, s, g)
+            brute_force(&m, s, g, 1)
         } else {
             vec![]
         };
@@ -190,7 +262,7 @@ fn the_grid_front_equals_a_label_setting_search_on_small_grids() {
         let (s, g) = ((0, 0), (11, 9));
         let (ok_s, ok_g) = (m.cost(0, 0).unwrap() < 253, m.cost(11, 9).unwrap() < 253);
         let want = if ok_s && ok_g {
-            label_setting(&m, s, g)
+            label_setting(&m, s, g, 1)
         } else {
             vec![]
         };
@@ -218,4 +290,87 @@ fn a_front_route_walks_cell_centres_with_its_length_and_cost() {
         f[0].waypoints,
         vec![[0.5, 1.5], [0.5, 0.5], [1.5, 0.5], [2.5, 0.5], [2.5, 1.5]]
     );
+}
+
+#[test]
+fn the_16_and_32_connected_fronts_are_every_simple_paths_pareto_set_on_tiny_grids() {
+    let mut rng = XorShift(0x1632);
+    let mut fronts = 0;
+    for case in 0..96 {
+        // At most 9 cells: with up to 32 moves per cell, simple paths are many.
+        let (w, h) = [(3, 3), (4, 2), (2, 4), (3, 3)][case % 4];
+        let reach = 2 + (case as i64 / 4) % 2;
+        let m = random_costs(&mut rng, w, h);
+        let pick = |rng: &mut XorShift| {
+            (
+                (rng.next_u64() % w as u64) as i64,
+                (rng.next_u64() % h as u64) as i64,
+            )
+        };
+        let (s, g) = (pick(&mut rng), pick(&mut rng));
+        let want = if m.cost(s.0, s.1).unwrap() < 253 && m.cost(g.0, g.1).unwrap() < 253 {
+            brute_force(&m, s, g, reach)
+        } else {
+            vec![]
+        };
+        match front_with(&m, s, g, reach) {
+            Some(got) => {
+                assert_same(&got, &want, &format!("case {case}, reach {reach}"));
+                fronts += usize::from(got.len() > 1);
+            }
+            None => assert!(want.is_empty(), "case {case}: no front, but {want:?}"),
+        }
+    }
+    assert!(fronts > 10, "{fronts} cases with more than one front point");
+}
+
+#[test]
+fn the_16_and_32_connected_fronts_equal_a_label_setting_search_and_dominate_the_8_connected() {
+    let mut rng = XorShift(0xB0A5);
+    let mut compared = 0;
+    for case in 0..8 {
+        let m = random_costs(&mut rng, 10, 8);
+        let (s, g) = ((0, 0), (9, 7));
+        if m.cost(0, 0).unwrap() >= 253 || m.cost(9, 7).unwrap() >= 253 {
+            continue;
+        }
+        let mut coarser: Option<Vec<(f64, f64)>> = front_with(&m, s, g, 1);
+        for reach in 2..=3 {
+            let got = front_with(&m, s, g, reach);
+            match &got {
+                Some(got) => assert_same(
+                    got,
+                    &label_setting(&m, s, g, reach),
+                    &format!("case {case}, reach {reach}"),
+                ),
+                None => assert!(label_setting(&m, s, g, reach).is_empty()),
+            }
+            // More moves: every point of the coarser front is matched or beaten.
+            if let (Some(fine), Some(coarse)) = (&got, &coarser) {
+                for &(l, c) in coarse {
+                    assert!(
+                        fine.iter()
+                            .any(|&(fl, fc)| fl <= l + 1e-9 && fc <= c + 1e-9),
+                        "case {case}, reach {reach}: ({l}, {c}) not dominated"
+                    );
+                }
+                compared += 1;
+            }
+            coarser = got;
+        }
+    }
+    assert!(compared >= 6, "only {compared} fronts compared");
+}
+
+/// On a map of uniform cost the front is one point: the shortest route of the grid, which
+/// on the 16-connected grid from (0, 0) to (4, 2) is two knight moves, 2√5, against
+/// 2√2 + 2 on the 8-connected one; its cost is the uniform cost times its length.
+#[test]
+fn a_uniform_map_has_the_grids_shortest_route_as_its_front() {
+    let m = CostMap::new(6, 4, vec![7; 24], 1.0, [0.0, 0.0]).unwrap();
+    let eight = front_with(&m, (0, 0), (4, 2), 1).unwrap();
+    let sixteen = front_with(&m, (0, 0), (4, 2), 2).unwrap();
+    let (r2, r5) = (2f64.sqrt(), 5f64.sqrt());
+    assert_same(&eight, &[(2.0 * r2 + 2.0, 7.0 * (2.0 * r2 + 2.0))], "8");
+    assert_same(&sixteen, &[(2.0 * r5, 14.0 * r5)], "16");
 }

@@ -4,9 +4,10 @@
 use super::costmap::CostMapArgs;
 use super::plan::{load_map, parse_point};
 use super::{write_json, write_text, CliError};
+use imoabc::geometry::Neighbourhood;
 use imoabc::geometry::Unknown;
 use imoabc::planner::{HistoryPoint, PlanResult, Route};
-use imoabc::reference::{grid_front, reference_front, ReferenceFront};
+use imoabc::reference::{grid_front_with, reference_front, ReferenceFront};
 use imoabc_core::pareto::fuzzy_membership;
 use imoabc_core::StopReason;
 use std::path::PathBuf;
@@ -35,6 +36,11 @@ pub struct ReferenceArgs {
     /// Clearance levels from 0 to the largest clearance any route can have.
     #[arg(long, default_value_t = 40)]
     pub levels: usize,
+    /// With length,cost: the grid's moves, 8 (the nearest cells), 16 (also the knight
+    /// moves) or 32 (also the moves to cells 3 away), whose routes come within 8.2 %, 2.8 %
+    /// and 1.4 % of any-angle lengths.
+    #[arg(long, default_value = "8")]
+    pub neighbourhood: Neighbourhood,
     /// Write the front as JSON.
     #[arg(long)]
     pub json: Option<PathBuf>,
@@ -129,7 +135,7 @@ fn run_cost(
         return Err("--svg draws the length,safety front only".into());
     }
     let started = std::time::Instant::now();
-    let front = grid_front(cm, start, goal)?;
+    let front = grid_front_with(cm, start, goal, args.neighbourhood)?;
     let elapsed = started.elapsed();
     println!("{:>10} {:>12} {:>9}", "length", "cost", "cells");
     for p in &front {
@@ -141,7 +147,8 @@ fn run_cost(
         );
     }
     println!(
-        "grid front (length, cost) of {name}, ({}, {}) -> ({}, {}): {} points in {:.1} ms",
+        "grid front (length, cost, {}-connected) of {name}, ({}, {}) -> ({}, {}): {} points in {:.1} ms",
+        args.neighbourhood,
         start[0],
         start[1],
         goal[0],
@@ -159,6 +166,11 @@ fn run_cost(
 /// Runs `imoabc reference`.
 pub fn run(args: &ReferenceArgs) -> Result<(), CliError> {
     let (map, name) = load_map(args.map.as_ref(), args.unknown)?;
+    if args.objectives == FrontObjectives::LengthSafety
+        && args.neighbourhood != Neighbourhood::Eight
+    {
+        return Err("--neighbourhood is the grid of the length,cost front".into());
+    }
     let (default_start, default_goal) = map.default_endpoints();
     let start = args.start.unwrap_or(default_start);
     let goal = args.goal.unwrap_or(default_goal);

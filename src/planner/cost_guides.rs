@@ -1,5 +1,5 @@
 //! Guides that see a cost map (ARCHITECTURE.md, "Objectives"): the supported points of
-//! the (length, cost) front of the 8-connected grid, found as weighted-sum shortest paths
+//! the (length, cost) front of the 16-connected grid, found as weighted-sum shortest paths
 //! by dichotomic search over the weights (Aneja and Nair, "Bicriteria transportation
 //! problem", Management Science 1979), each then made any-angle by shortcuts that never
 //! raise its own weighted sum (the cost of a shortcut is its exact line integral).
@@ -8,7 +8,7 @@
 //! stays an independent yardstick that the planner never calls.
 
 use crate::objectives::{RouteObjective, RouteView};
-use imoabc_geometry::{CostMap, ObstacleMap, Point, LETHAL, MAX_GRADED};
+use imoabc_geometry::{CostMap, Neighbourhood, ObstacleMap, Point, LETHAL, MAX_GRADED};
 use rayon::prelude::*;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -19,6 +19,14 @@ pub const MAX_SEARCHES: usize = 24;
 /// A shortcut search from one waypoint gives up after this many grid steps that do not
 /// give a valid shortcut in a row.
 const PATIENCE: usize = 12;
+
+/// The grid the guides search: 16-connected (the 8 neighbours and the knight moves), whose
+/// routes come within 2.8 % of any-angle lengths where the 8-connected grid's are up to
+/// 8.2 % longer. Its weighted-sum routes keep to the middle of a corridor at a length the
+/// 8-connected grid reaches only along a wall, so the guides start nearer the any-angle
+/// front (the book's "Cost maps" page has the measurements; 32 neighbours gained no more
+/// on most maps at twice the time).
+const GUIDE_NEIGHBOURHOOD: Neighbourhood = Neighbourhood::Sixteen;
 
 /// A weighted-sum shortest path of the grid: its cells and its (length, cost).
 #[derive(Clone, Debug)]
@@ -75,7 +83,7 @@ fn weighted_path_avoiding(
         if k == to {
             break;
         }
-        costs.grid_moves(k, |m, len, cost| {
+        costs.neighbourhood_moves(k, GUIDE_NEIGHBOURHOOD, |m, len, cost| {
             let penalty = avoid.map_or(0.0, |(cells, p)| if cells[m] { p * len } else { 0.0 });
             let nd = d + wl * len + wc * cost + penalty;
             if nd < dist[m] {
@@ -98,7 +106,7 @@ fn weighted_path_avoiding(
     cells.reverse();
     let (mut length, mut cost) = (0.0, 0.0);
     for w in cells.windows(2) {
-        costs.grid_moves(w[0], |m, len, c| {
+        costs.neighbourhood_moves(w[0], GUIDE_NEIGHBOURHOOD, |m, len, c| {
             if m == w[1] {
                 length += len;
                 cost += c;
@@ -377,12 +385,14 @@ mod tests {
         let short = weighted_path(&costs, from, to, 1.0, 1e-6).unwrap();
         let cheap = weighted_path(&costs, from, to, 1e-6, 1.0).unwrap();
         assert!(short.length <= cheap.length && short.cost >= cheap.cost);
-        // From the centre of the expensive row to the corner (0, 0): the diagonal steps
-        // cost half of 200 · √2 on the first move, then nothing.
-        assert!(
-            (short.length - (2.0 * 2f64.sqrt() + 2.0)).abs() < 1e-12,
-            "{short:?}"
-        );
+        // From the centre of the expensive row (4.5, 2.5) to the corner cell (0, 0): two
+        // knight moves (−2, −1), the first with half its length in the dear row (cells
+        // (4, 2) and (3, 2), a quarter each): length 2√5, cost 200 · √5 / 2.
+        let r5 = 5f64.sqrt();
+        assert_eq!(short.cells, vec![from, 11, 0]);
+        assert!((short.length - 2.0 * r5).abs() < 1e-12, "{short:?}");
+        assert!((short.cost - 100.0 * r5).abs() < 1e-9, "{short:?}");
+        // The cheapest leaves the row straight down: half of one cell at 200.
         assert!((cheap.cost - 100.0).abs() < 1e-9, "{cheap:?}");
     }
 
@@ -478,15 +488,24 @@ mod tests {
             shortcut(&map, &costs, &short, start, goal),
             vec![start, goal]
         );
-        // For cost the route keeps off the dear row: cost 0, as the grid path's, and
-        // shorter than it.
+        // For cost the route keeps off the dear row: cost 0, as the grid path's. The grid
+        // path climbs column 0 to the free end of the dear row, steps diagonally onto the
+        // row above, runs along it and ends with a knight move: 2 + √2 + 5 + √5. The
+        // shortcuts join the diagonal's end to the goal straight: 2 + √2 + √50.
         let cheap = weighted_path(&costs, from, to, 1e-6, 1.0).unwrap();
         assert_eq!(cheap.cost, 0.0);
+        let (r2, r5) = (2f64.sqrt(), 5f64.sqrt());
+        assert!((cheap.length - (7.0 + r2 + r5)).abs() < 1e-12, "{cheap:?}");
         let route = shortcut(&map, &costs, &cheap, start, goal);
-        assert_eq!((route[0], *route.last().unwrap()), (start, goal));
+        let expected =
+            [(0.5, 0.5), (0.5, 2.5), (1.5, 3.5), (8.5, 4.5)].map(|(x, y)| Point::new(x, y));
+        assert_eq!(route, expected);
         assert_eq!(costs.polyline_integral(&route), 0.0);
         let length = polyline::length(&route);
-        assert!(length < cheap.length - 0.3, "{length} vs {}", cheap.length);
+        assert!(
+            (length - (2.0 + r2 + 50f64.sqrt())).abs() < 1e-12,
+            "{length}"
+        );
     }
 
     #[test]

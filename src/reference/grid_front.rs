@@ -21,7 +21,7 @@ use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 use imoabc_geometry::costmap::INSCRIBED;
-use imoabc_geometry::CostMap;
+use imoabc_geometry::{CostMap, Neighbourhood};
 
 use super::ReferenceError;
 
@@ -43,6 +43,7 @@ struct Grid<'c> {
     map: &'c CostMap,
     w: i64,
     h: i64,
+    neighbourhood: Neighbourhood,
 }
 
 impl Grid<'_> {
@@ -55,7 +56,7 @@ impl Grid<'_> {
 
     /// The moves out of cell `k` (bottom-up index): (neighbour, length, cost).
     fn moves(&self, k: usize, f: impl FnMut(usize, f64, f64)) {
-        self.map.grid_moves(k, f);
+        self.map.neighbourhood_moves(k, self.neighbourhood, f);
     }
 
     /// Single-objective Dijkstra from `goal` on objective `which` (0 length, 1 cost): the
@@ -124,10 +125,27 @@ pub fn grid_front(
     start: [f64; 2],
     goal: [f64; 2],
 ) -> Result<Vec<GridFrontPoint>, ReferenceError> {
+    grid_front_with(map, start, goal, Neighbourhood::Eight)
+}
+
+/// [`grid_front`] over the grid of `neighbourhood`: the 8 nearest cells, or also those 2
+/// or 3 cells away ([`Neighbourhood`]), whose routes come within 2.8 % or 1.4 % of
+/// any-angle lengths. A longer move is allowed when every cell its segment touches is
+/// traversable, and costs the exact line integral along it.
+///
+/// # Errors
+/// As [`grid_front`].
+pub fn grid_front_with(
+    map: &CostMap,
+    start: [f64; 2],
+    goal: [f64; 2],
+    neighbourhood: Neighbourhood,
+) -> Result<Vec<GridFrontPoint>, ReferenceError> {
     let grid = Grid {
         map,
         w: map.width() as i64,
         h: map.height() as i64,
+        neighbourhood,
     };
     let cell_of = |p: [f64; 2]| -> Option<usize> {
         let (res, o) = (map.resolution(), map.origin());
@@ -170,7 +188,7 @@ pub fn grid_front(
             found.push(li);
             continue;
         }
-        let mut next: Vec<(usize, f64, f64)> = Vec::with_capacity(8);
+        let mut next: Vec<(usize, f64, f64)> = Vec::with_capacity(neighbourhood.moves());
         grid.moves(cell, |m, len, cost| next.push((m, len, cost)));
         for (m, len, cost) in next {
             let (ng1, ng2) = (g1 + len, g2 + cost);

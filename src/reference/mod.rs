@@ -48,7 +48,9 @@
 
 use imoabc_geometry::{EndpointError, ObstacleMap};
 
-pub use grid_front::{grid_front, grid_hypervolume_ratio, grid_reference_point, GridFrontPoint};
+pub use grid_front::{
+    grid_front, grid_front_with, grid_hypervolume_ratio, grid_reference_point, GridFrontPoint,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::roadmap::VisibilityGraph;

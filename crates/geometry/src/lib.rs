@@ -55,6 +55,7 @@ mod grid_walk;
 pub mod limits;
 mod load;
 pub mod movingai;
+mod neighbourhood;
 mod pieces;
 mod polygon;
 mod polygonize;
@@ -76,6 +77,7 @@ pub use load::{map_kind, LoadOptions, MapKind, Unknown};
 pub use movingai::{
     load_scenarios, parse_movingai_map, parse_scenarios, scenario_map_path, MapLookup, Scenario,
 };
+pub use neighbourhood::Neighbourhood;
 pub use pieces::Bounds;
 pub use polygon::{ring_area, MapJson, Polygon, PolygonJson, EXTENT_MARGIN, MAX_COORDINATE};
 pub use regions::FreeRegions;
