@@ -8,10 +8,11 @@
 use super::paths::median;
 use crate::algorithm::AlgorithmKind;
 use crate::geometry::dev::raster_reference::{cost_integral, PixelReference};
+use crate::geometry::Neighbourhood;
 use crate::geometry::{CostMap, Inflation, ObstacleMap, Point};
 use crate::objectives::{Builtins, ObjectiveSet};
 use crate::planner::{PlanError, PlanResult, Planner};
-use crate::reference::{grid_front, grid_hypervolume_ratio, GridFrontPoint};
+use crate::reference::{grid_front, grid_front_with, grid_hypervolume_ratio, GridFrontPoint};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::sync::Arc;
@@ -89,6 +90,14 @@ pub struct CostRow {
     pub grid_points: usize,
     /// CPU seconds of the grid front (BOA*, one thread).
     pub grid_seconds: f64,
+    /// Points of the 16-connected grid's front.
+    pub fine_points: usize,
+    /// CPU seconds of the 16-connected grid's front (BOA*, one thread).
+    pub fine_seconds: f64,
+    /// The 16-connected grid's front, its routes extended from the start to its cell's
+    /// centre and from the goal cell's centre to the goal, by the same ratio as the plans:
+    /// a front of feasible any-angle-like routes to compare the plan with.
+    pub hv_fine: f64,
     /// Routes of the default plan.
     pub routes: f64,
     /// The default plan's hypervolume over the grid front's (reference point 1.1 × the
@@ -141,6 +150,31 @@ fn planner<'m>(case: &'m CostCase, seed: u64) -> Planner<'m, 'static> {
         .threads(Some(1))
 }
 
+/// The (length, cost) points of grid front routes extended to the true endpoints: from
+/// `start` to the first cell centre and from the last to `goal`, each piece's cost its
+/// exact line integral.
+fn extended(
+    costs: &CostMap,
+    front: &[GridFrontPoint],
+    start: [f64; 2],
+    goal: [f64; 2],
+) -> Vec<[f64; 2]> {
+    let (s, g) = (Point::new(start[0], start[1]), Point::new(goal[0], goal[1]));
+    front
+        .iter()
+        .map(|p| {
+            let first = p.waypoints.first().map_or(s, |w| Point::new(w[0], w[1]));
+            let last = p.waypoints.last().map_or(g, |w| Point::new(w[0], w[1]));
+            let route = [s, first, last, g];
+            let length = p.length + (first - s).norm() + (g - last).norm();
+            let cost = p.cost
+                + costs.segment_integral(route[0], route[1])
+                + costs.segment_integral(route[2], route[3]);
+            [length, cost]
+        })
+        .collect()
+}
+
 /// Measures `case` over seeds `1..=runs`; `None` when the grid has no route (start or goal
 /// in a cell of cost 253 or more, or not joined).
 pub fn measure_case(case: &CostCase, runs: usize) -> Result<Option<CostRow>, PlanError> {
@@ -152,6 +186,12 @@ pub fn measure_case(case: &CostCase, runs: usize) -> Result<Option<CostRow>, Pla
     if front.is_empty() {
         return Ok(None);
     }
+    let started = Instant::now();
+    let fine = grid_front_with(&case.costs, case.start, case.goal, Neighbourhood::Sixteen)
+        .unwrap_or_default();
+    let fine_seconds = started.elapsed().as_secs_f64();
+    let hv_fine =
+        grid_hypervolume_ratio(&extended(&case.costs, &fine, case.start, case.goal), &front);
     let pixels = PixelReference::new(&case.costs.obstacle_grid());
     let ratio =
         |r: &PlanResult, front: &[GridFrontPoint]| grid_hypervolume_ratio(&points(r), front);
@@ -186,6 +226,9 @@ pub fn measure_case(case: &CostCase, runs: usize) -> Result<Option<CostRow>, Pla
         name: case.name.clone(),
         grid_points: front.len(),
         grid_seconds,
+        fine_points: fine.len(),
+        fine_seconds,
+        hv_fine,
         routes: median(routes),
         hv: median(hv.iter().copied()),
         hv_min: hv.iter().copied().fold(f64::INFINITY, f64::min),
@@ -203,17 +246,20 @@ pub fn markdown(rows: &[(String, Option<CostRow>)], runs: usize) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "| case | grid front | BOA* s | routes | HV ratio (min) | plan s | 1 cycle | NSGA-II | MOABC | checked |"
+        "| case | grid front | BOA* s | routes | HV ratio (min) | plan s | 1 cycle | NSGA-II | MOABC | 16-grid front | checked |"
     );
-    let _ = writeln!(s, "|---|---:|---:|---:|---:|---:|---:|---:|---:|:---:|");
+    let _ = writeln!(
+        s,
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|:---:|"
+    );
     for (name, row) in rows {
         let Some(r) = row else {
-            let _ = writeln!(s, "| {name} | no grid route | | | | | | | | |");
+            let _ = writeln!(s, "| {name} | no grid route | | | | | | | | | |");
             continue;
         };
         let _ = writeln!(
             s,
-            "| {name} | {} | {:.3} | {:.0} | {:.4} ({:.4}) | {:.3} | {:.4} | {:.4} | {:.4} | {} |",
+            "| {name} | {} | {:.3} | {:.0} | {:.4} ({:.4}) | {:.3} | {:.4} | {:.4} | {:.4} | {:.4} ({}, {:.2} s) | {} |",
             r.grid_points,
             r.grid_seconds,
             r.routes,
@@ -223,6 +269,9 @@ pub fn markdown(rows: &[(String, Option<CostRow>)], runs: usize) -> String {
             r.hv_one_cycle,
             r.hv_nsga2,
             r.hv_moabc,
+            r.hv_fine,
+            r.fine_points,
+            r.fine_seconds,
             if r.checked { "yes" } else { "**no**" }
         );
     }
@@ -231,6 +280,8 @@ pub fn markdown(rows: &[(String, Option<CostRow>)], runs: usize) -> String {
         "\nMedians over seeds 1–{runs}; HV ratio: the plan's hypervolume over the exact grid \
          front's, reference point 1.1 × the grid front's largest length and cost; times are \
          CPU seconds on one thread; NSGA-II and MOABC get the default plan's evaluations; \
+         16-grid front: the exact front of the 16-connected grid (its points, BOA* seconds) \
+         with each route extended to the true start and goal, by the same ratio; \
          checked: every route avoids the cells of cost 253 or more (pixel reference) and \
          reports its exact cost (clipping integral, 1e-6 relative)."
     );
