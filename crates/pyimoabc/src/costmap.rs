@@ -137,21 +137,29 @@ impl CostMap {
 
 /// The exact (length, cost) Pareto front of the 8-connected grid of `costmap` between the
 /// cells holding `start` and `goal` (BOA*), by increasing length: a list of dicts with
-/// "length", "cost" and "waypoints" (an (n, 2) array of cell centres). Raises ValueError
-/// when start or goal lies outside the map or in a cell that is not traversable, or no
-/// route joins them.
+/// "length", "cost" and "waypoints" (an (n, 2) array of cell centres). `neighbourhood`
+/// 16 or 32 takes the grid with the moves to the cells 2 or 3 away too
+/// (`imoabc_geometry::Neighbourhood`). Raises ValueError when start or goal lies outside
+/// the map or in a cell that is not traversable, or no route joins them, or for another
+/// neighbourhood.
 #[pyfunction]
+#[pyo3(signature = (costmap, start, goal, neighbourhood = 8))]
 pub fn grid_front<'py>(
     py: Python<'py>,
     costmap: PyRef<'_, CostMap>,
     start: &Bound<'py, PyAny>,
     goal: &Bound<'py, PyAny>,
+    neighbourhood: u32,
 ) -> PyResult<Vec<Bound<'py, PyDict>>> {
     let (s, g) = (arrays::point(start, "start")?, arrays::point(goal, "goal")?);
+    let neighbourhood: imoabc::geometry::Neighbourhood = neighbourhood
+        .to_string()
+        .parse()
+        .map_err(|e: String| PyValueError::new_err(format!("grid_front: {e}")))?;
     let inner = costmap.inner.clone();
     let front = py.detach(|| {
         no_panic(|| {
-            imoabc::reference::grid_front(&inner, s, g)
+            imoabc::reference::grid_front_with(&inner, s, g, neighbourhood)
                 .map_err(|e| PyValueError::new_err(format!("grid_front: {e}")))
         })
     })?;

@@ -67,6 +67,24 @@ def test_grid_front_equals_an_exhaustive_search():
     assert front[0]["cost"] == pytest.approx(cm.route_cost(w))
 
 
+def test_finer_grids_shorten_the_front(tmp_path):
+    # Uniform cost 7 on 6 x 4 cells: from cell (0, 0) to (4, 2) the 8-connected grid's
+    # shortest route is 2 diagonals and 2 straight moves, the 16-connected one's two
+    # knight moves; the 32-connected grid has no shorter one.
+    path = tmp_path / "u.pgm"
+    path.write_bytes(b"P5\n6 4\n255\n" + bytes([7] * 24))
+    cm = CostMap.load(path)
+    fronts = {n: pyimoabc.grid_front(cm, (0.5, 0.5), (4.5, 2.5), neighbourhood=n) for n in (8, 16, 32)}
+    assert [len(f) for f in fronts.values()] == [1, 1, 1]
+    assert fronts[8][0]["length"] == pytest.approx(2 * math.sqrt(2) + 2)
+    assert fronts[16][0]["length"] == pytest.approx(2 * math.sqrt(5))
+    assert fronts[32][0]["length"] == pytest.approx(2 * math.sqrt(5))
+    assert fronts[16][0]["cost"] == pytest.approx(14 * math.sqrt(5))
+    assert fronts[16][0]["waypoints"].tolist() == [[0.5, 0.5], [2.5, 1.5], [4.5, 2.5]]
+    with pytest.raises(ValueError, match="expected 8, 16 or 32"):
+        pyimoabc.grid_front(cm, (0.5, 0.5), (4.5, 2.5), neighbourhood=12)
+
+
 def test_bad_cost_maps_and_parameters_raise_value_error(tmp_path):
     p = tmp_path / "c.ppm"
     p.write_bytes(b"P6\n1 1\n255\n\x01\x02\x03")

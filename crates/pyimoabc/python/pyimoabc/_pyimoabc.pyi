@@ -190,8 +190,11 @@ class CostMap:
     def resolution(self) -> float: ...
     def route_cost(self, waypoints: _Floats) -> float: ...
 
-def grid_front(costmap: CostMap, start: _Floats, goal: _Floats) -> List[Dict[str, Any]]:
-    """The exact (length, cost) front of the 8-connected grid (BOA*): [{"length", "cost", "waypoints"}]."""
+def grid_front(
+    costmap: CostMap, start: _Floats, goal: _Floats, neighbourhood: int = 8
+) -> List[Dict[str, Any]]:
+    """The exact (length, cost) front of the 8-connected grid, or of the 16- or 32-connected
+    one (BOA*): [{"length", "cost", "waypoints"}]."""
     ...
 
 class MinimizeProgress:
