@@ -298,6 +298,13 @@ mod tests {
             assert!(!offsets.contains(&(2, 2)) && !offsets.contains(&(0, 2)));
         }
         assert_eq!("16".parse::<Neighbourhood>(), Ok(Neighbourhood::Sixteen));
+        for nb in [
+            Neighbourhood::Eight,
+            Neighbourhood::Sixteen,
+            Neighbourhood::ThirtyTwo,
+        ] {
+            assert_eq!(nb.to_string().parse::<Neighbourhood>(), Ok(nb));
+        }
         assert!("12"
             .parse::<Neighbourhood>()
             .unwrap_err()
@@ -342,6 +349,19 @@ mod tests {
             .into_iter()
             .map(|m| (m.0 % 5, m.0 / 5))
             .collect()
+    }
+
+    /// An inscribed cell (253) blocks as a lethal one does; 252 does not.
+    #[test]
+    fn inscribed_cells_block_and_graded_ones_do_not() {
+        let mut cells = vec![0u8; 25];
+        cells[3 * 5 + 1] = 253; // bottom-up (1, 1)
+        let map = CostMap::new(5, 5, cells.clone(), 1.0, [0.0, 0.0]).unwrap();
+        assert_eq!(moves(&map, 0, Neighbourhood::Sixteen).len(), 2);
+        cells[3 * 5 + 1] = 252;
+        let map = CostMap::new(5, 5, cells, 1.0, [0.0, 0.0]).unwrap();
+        // (1, 0), (0, 1), (1, 1), (2, 1), (1, 2).
+        assert_eq!(moves(&map, 0, Neighbourhood::Sixteen).len(), 5);
     }
 
     /// A move may not touch a lethal cell, not even at a corner: (0.5, 0.5) -> (3.5, 1.5)
@@ -436,5 +456,17 @@ mod tests {
         assert!(!segment_meets_square(a, b, 0.0, 1.0)); // at x = 1 the segment is at y = 0.75
         assert!(!segment_meets_square(a, b, 2.0, 0.0)); // at x = 2 it is at y = 1.25
         assert!(segment_meets_square(a, b, 2.0, 1.0));
+        // Squares the segment's line crosses beyond either end, on each side: the
+        // segment itself stops short of them.
+        assert!(!segment_meets_square(a, b, 3.0, 1.0)); // the line at x = 3: y = 1.75
+        assert!(!segment_meets_square(a, b, -1.0, 0.0)); // at x = 0: y = 0.25
+        let (a, b) = (Point::new(0.5, 0.5), Point::new(1.5, 2.5));
+        assert!(!segment_meets_square(a, b, 1.0, 3.0)); // at y = 3: x = 1.75
+        assert!(!segment_meets_square(a, b, 0.0, -1.0)); // at y = 0: x = 0.25
+        assert!(segment_meets_square(a, b, 1.0, 2.0));
+        // Closed sets: a segment that ends on a square's corner meets it.
+        let (o, p) = (Point::new(0.0, 0.0), Point::new(1.0, 1.0));
+        assert!(segment_meets_square(o, p, 1.0, 1.0));
+        assert!(segment_meets_square(o, p, -1.0, -1.0));
     }
 }
