@@ -1,8 +1,12 @@
 //! Guides that see a cost map (ARCHITECTURE.md, "Objectives"): the supported points of
 //! the (length, cost) front of the 16-connected grid, found as weighted-sum shortest paths
 //! by dichotomic search over the weights (Aneja and Nair, "Bicriteria transportation
-//! problem", Management Science 1979), each then made any-angle by shortcuts that never
-//! raise its own weighted sum (the cost of a shortcut is its exact line integral).
+//! problem", Management Science 1979), then paths round the other side of them and
+//! via paths through the cells between them (the best path through a cell for a weighted
+//! sum, from the shortest-path trees of start and goal; the alternative-route method of
+//! road networks), which reach the front's unsupported points; each made any-angle by
+//! shortcuts that never raise its own weighted sum (the cost of a shortcut is its exact
+//! line integral).
 //!
 //! This is the planner's own search; the exact grid front (`reference::grid_front`, BOA*)
 //! stays an independent yardstick that the planner never calls.
@@ -15,6 +19,13 @@ use std::collections::BinaryHeap;
 
 /// The most weighted-sum searches a plan spends on guides.
 pub const MAX_SEARCHES: usize = 24;
+
+/// The weighted sums whose shortest-path trees give the via paths ([`via_paths`]): two
+/// full searches each.
+const VIA_WEIGHTS: usize = 3;
+
+/// The most via paths a plan's guides take.
+const VIA_PATHS: usize = 16;
 
 /// A shortcut search from one waypoint gives up after this many grid steps that do not
 /// give a valid shortcut in a row.
@@ -174,6 +185,147 @@ fn supported_paths(costs: &CostMap, from: usize, to: usize) -> Vec<GridPath> {
     }
     found.sort_by(|a, b| a.length.total_cmp(&b.length));
     found
+}
+
+/// A weighted-sum shortest-path tree from one cell (the moves are symmetric, so it serves
+/// paths to the cell too): per cell its weighted distance, the length and cost of its tree
+/// path, and its parent.
+struct Tree {
+    dist: Vec<f64>,
+    length: Vec<f64>,
+    cost: Vec<f64>,
+    parent: Vec<u32>,
+}
+
+impl Tree {
+    /// The tree of `wl·length + wc·cost` from `root` over the whole grid.
+    fn new(costs: &CostMap, root: usize, wl: f64, wc: f64) -> Self {
+        let n = costs.width() * costs.height();
+        let mut t = Tree {
+            dist: vec![f64::INFINITY; n],
+            length: vec![0.0; n],
+            cost: vec![0.0; n],
+            parent: vec![u32::MAX; n],
+        };
+        let mut heap = BinaryHeap::new();
+        t.dist[root] = 0.0;
+        heap.push(MinKey(0.0, root));
+        while let Some(MinKey(d, k)) = heap.pop() {
+            if d > t.dist[k] {
+                continue;
+            }
+            let (lk, ck) = (t.length[k], t.cost[k]);
+            costs.neighbourhood_moves(k, GUIDE_NEIGHBOURHOOD, |m, len, cost| {
+                let nd = d + wl * len + wc * cost;
+                if nd < t.dist[m] {
+                    t.dist[m] = nd;
+                    t.length[m] = lk + len;
+                    t.cost[m] = ck + cost;
+                    t.parent[m] = k as u32;
+                    heap.push(MinKey(nd, m));
+                }
+            });
+        }
+        t
+    }
+
+    /// The cells from `v` up the tree to its root.
+    fn path_up(&self, v: usize) -> Vec<usize> {
+        let mut cells = vec![v];
+        while let Some(&p) = self.parent.get(*cells.last().unwrap_or(&v)) {
+            if p == u32::MAX {
+                break;
+            }
+            cells.push(p as usize);
+        }
+        cells
+    }
+}
+
+/// The non-dominated `(length, cost, ...)` entries of `entries`, one per (length, cost)
+/// up to rounding, by increasing length; `keep` drops those some other path dominates.
+fn non_dominated<T: Copy>(
+    mut entries: Vec<(f64, f64, T)>,
+    keep: impl Fn(f64, f64) -> bool,
+    tie: impl Fn(&T, &T) -> Ordering,
+) -> Vec<(f64, f64, T)> {
+    entries.sort_by(|x, y| {
+        x.0.total_cmp(&y.0)
+            .then(x.1.total_cmp(&y.1))
+            .then_with(|| tie(&x.2, &y.2))
+    });
+    let mut out: Vec<(f64, f64, T)> = Vec::new();
+    for x in entries {
+        let clearer = out
+            .last()
+            .is_none_or(|f| x.1 < f.1 - 1e-9 * (1.0 + f.1.abs()));
+        if clearer && keep(x.0, x.1) {
+            out.push(x);
+        }
+    }
+    out
+}
+
+/// `n` entries spread evenly over `entries` (all of them when there are no more).
+fn spread<T: Clone>(entries: &[T], n: usize) -> Vec<T> {
+    if entries.len() <= n {
+        return entries.to_vec();
+    }
+    (0..n)
+        .map(|i| entries[i * entries.len() / n].clone())
+        .collect()
+}
+
+/// Up to `budget` via-cell paths: for a weighted sum, the best path from `from` through a
+/// cell `v` to `to`, joined from the two shortest-path trees at `v` (how alternative
+/// routes are found on road networks). Those whose (length, cost) no path of `found` and
+/// no other via path dominates are routes along other streets where the front is not
+/// convex, between the supported points that weighted sums alone find. The weights are
+/// those of `VIA_WEIGHTS` of `found`'s paths spread along it, one at a time (two trees in
+/// memory).
+fn via_paths(
+    costs: &CostMap,
+    from: usize,
+    to: usize,
+    found: &[GridPath],
+    budget: usize,
+) -> Vec<GridPath> {
+    let weights: Vec<(f64, f64)> = spread(found, VIA_WEIGHTS)
+        .iter()
+        .map(|p| p.weights)
+        .collect();
+    let beaten = |l: f64, c: f64| found.iter().any(|p| p.length <= l && p.cost <= c);
+    let mut candidates: Vec<(f64, f64, usize)> = Vec::new();
+    let mut paths: Vec<GridPath> = Vec::new();
+    for &(wl, wc) in &weights {
+        let (a, b) = rayon::join(
+            || Tree::new(costs, from, wl, wc),
+            || Tree::new(costs, to, wl, wc),
+        );
+        let via: Vec<(f64, f64, usize)> = (0..a.dist.len())
+            .filter(|&v| a.dist[v].is_finite() && b.dist[v].is_finite())
+            .map(|v| (a.length[v] + b.length[v], a.cost[v] + b.cost[v], v))
+            .collect();
+        for (length, cost, v) in spread(
+            &non_dominated(via, |l, c| !beaten(l, c), usize::cmp),
+            budget,
+        ) {
+            let mut cells = a.path_up(v);
+            cells.reverse();
+            cells.extend(b.path_up(v).into_iter().skip(1));
+            candidates.push((length, cost, paths.len()));
+            paths.push(GridPath {
+                cells,
+                length,
+                cost,
+                weights: (wl, wc),
+            });
+        }
+    }
+    spread(&non_dominated(candidates, |_, _| true, usize::cmp), budget)
+        .into_iter()
+        .map(|(_, _, i)| paths[i].clone())
+        .collect()
 }
 
 /// Up to `budget` paths that avoid the cells of the supported ones: between each pair of
@@ -342,6 +494,8 @@ pub fn cost_guides(
     }
     let alternatives = alternative_paths(costs, from, to, &paths, MAX_SEARCHES);
     paths.extend(alternatives);
+    let vias = via_paths(costs, from, to, &paths, VIA_PATHS);
+    paths.extend(vias);
     paths
         .par_iter()
         .map(|p| shortcut(map, costs, p, start, goal))
@@ -394,6 +548,65 @@ mod tests {
         assert!((short.cost - 100.0 * r5).abs() < 1e-9, "{short:?}");
         // The cheapest leaves the row straight down: half of one cell at 200.
         assert!((cheap.cost - 100.0).abs() < 1e-9, "{cheap:?}");
+    }
+
+    /// Three streets from the left column to the right one, walled apart: the middle row
+    /// (length 14, cost 200 a cell), row 6 (two cells up and back: longer, 120 a cell) and
+    /// row 8 (longer still, free). Row 6's route lies above the line through the other two
+    /// in the (length, cost) plane, so no weighted sum finds it; a via path does.
+    fn three_streets() -> (CostMap, usize, usize) {
+        let (w, h) = (15usize, 9usize);
+        let mut cells = vec![254u8; w * h];
+        for y in 4..h {
+            for x in 0..w {
+                let c = match y {
+                    4 => 200,
+                    6 => 120,
+                    8 => 0,
+                    _ if x == 0 || x == w - 1 => 0,
+                    _ => 254,
+                };
+                cells[(h - 1 - y) * w + x] = c;
+            }
+        }
+        let cost = CostMap::new(w, h, cells, 1.0, [0.0, 0.0]).unwrap();
+        (cost, 4 * w, 4 * w + w - 1)
+    }
+
+    /// The street a path runs along: the row of its middle cell.
+    fn street(costs: &CostMap, p: &GridPath) -> usize {
+        p.cells[p.cells.len() / 2] / costs.width()
+    }
+
+    #[test]
+    fn via_paths_find_the_street_no_weighted_sum_finds() {
+        let (costs, from, to) = three_streets();
+        let supported = supported_paths(&costs, from, to);
+        let streets: Vec<usize> = supported.iter().map(|p| street(&costs, p)).collect();
+        assert_eq!(streets, vec![4, 8], "{supported:?}");
+        let vias = via_paths(&costs, from, to, &supported, VIA_PATHS);
+        assert!(vias.iter().any(|p| street(&costs, p) == 6), "{vias:?}");
+        for p in &vias {
+            // A chain of moves from `from` to `to` whose sums are the reported values, that
+            // no supported path and no other via path dominates.
+            assert_eq!((p.cells[0], *p.cells.last().unwrap()), (from, to));
+            let (mut length, mut cost) = (0.0, 0.0);
+            for w in p.cells.windows(2) {
+                let mut step = None;
+                costs.neighbourhood_moves(w[0], GUIDE_NEIGHBOURHOOD, |m, l, c| {
+                    if m == w[1] {
+                        step = Some((l, c));
+                    }
+                });
+                let (l, c) = step.expect("consecutive cells are a move");
+                length += l;
+                cost += c;
+            }
+            assert!((length - p.length).abs() < 1e-9 && (cost - p.cost).abs() < 1e-6);
+            let beats =
+                |q: &GridPath| q.length <= p.length && q.cost <= p.cost && !std::ptr::eq(q, p);
+            assert!(!supported.iter().chain(&vias).any(beats), "{p:?}");
+        }
     }
 
     #[test]
