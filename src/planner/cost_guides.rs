@@ -579,6 +579,56 @@ mod tests {
     }
 
     #[test]
+    fn non_dominated_keeps_one_entry_per_pair_up_to_rounding() {
+        let entries = vec![
+            (4.0, 1.0, 'f'),
+            (1.0, 5.0, 'b'),
+            (1.0, 5.0, 'a'),
+            (2.0, 4.0, 'd'),
+            (2.0, 3.0, 'c'),
+            (3.0, 3.0, 'e'),
+            (5.0, 1.0 - 1e-9, 'g'),
+            (6.0, 0.5, 'h'),
+        ];
+        let got = non_dominated(entries.clone(), |_, _| true, char::cmp);
+        // 'b' ties 'a' (the tie-break keeps 'a'), 'd' and 'e' are dominated, 'g' is below
+        // 'f' by less than the rounding tolerance 1e-9 × (1 + 1).
+        assert_eq!(
+            got,
+            vec![
+                (1.0, 5.0, 'a'),
+                (2.0, 3.0, 'c'),
+                (4.0, 1.0, 'f'),
+                (6.0, 0.5, 'h')
+            ]
+        );
+        // `keep` drops entries; what follows is measured against what was kept ('e' is
+        // kept once 'c' is not).
+        let kept = non_dominated(entries, |l, _| l != 2.0, char::cmp);
+        assert_eq!(kept.iter().map(|e| e.2).collect::<String>(), "aefh");
+        // The tolerance is relative to 1 + |cost|: at cost 0.5 it is 1.5e-9.
+        let small = vec![
+            (1.0, 0.5, 'x'),
+            (2.0, 0.5 - 1e-9, 'y'),
+            (3.0, 0.5 - 2e-9, 'z'),
+        ];
+        let got = non_dominated(small, |_, _| true, char::cmp);
+        assert_eq!(got.iter().map(|e| e.2).collect::<String>(), "xz");
+        // At cost 0 it is 1e-9, and an entry exactly that much lower is within it.
+        let zero = vec![(1.0, 0.0, 'x'), (2.0, -1e-9, 'y')];
+        assert_eq!(non_dominated(zero, |_, _| true, char::cmp).len(), 1);
+    }
+
+    #[test]
+    fn spread_takes_evenly_spaced_entries() {
+        let ten: Vec<usize> = (0..10).collect();
+        assert_eq!(spread(&ten, 4), vec![0, 2, 5, 7]);
+        assert_eq!(spread(&ten, 10), ten);
+        assert_eq!(spread(&[1, 2], 4), vec![1, 2]);
+        assert_eq!(spread(&ten, 1), vec![0]);
+    }
+
+    #[test]
     fn via_paths_find_the_street_no_weighted_sum_finds() {
         let (costs, from, to) = three_streets();
         let supported = supported_paths(&costs, from, to);
