@@ -85,10 +85,17 @@ fn weighted_path_avoiding(
     let mut dist = vec![f64::INFINITY; n];
     let mut parent = vec![usize::MAX; n];
     let mut heap = BinaryHeap::new();
+    // A*: `wl` times the straight distance to `to` never exceeds the rest of the weighted
+    // sum (costs and penalties are not negative), and a move lowers it by no more than
+    // the move's own weighted length, so the first time `to` is taken its path is
+    // shortest.
+    let target = costs.grid_centre(to);
+    let h = |m: usize| wl * (costs.grid_centre(m) - target).norm();
     dist[from] = 0.0;
-    heap.push(MinKey(0.0, from));
-    while let Some(MinKey(d, k)) = heap.pop() {
-        if d > dist[k] {
+    heap.push(MinKey(h(from), from));
+    while let Some(MinKey(f, k)) = heap.pop() {
+        let d = dist[k];
+        if f > d + h(k) {
             continue;
         }
         if k == to {
@@ -100,7 +107,7 @@ fn weighted_path_avoiding(
             if nd < dist[m] {
                 dist[m] = nd;
                 parent[m] = k;
-                heap.push(MinKey(nd, m));
+                heap.push(MinKey(nd + h(m), m));
             }
         });
     }

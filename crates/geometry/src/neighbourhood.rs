@@ -211,11 +211,25 @@ impl CostMap {
             return;
         }
         let res = self.resolution();
+        let h = self.height() as i64;
+        // Away from the map's edge (3 cells, the longest reach) every cell a move meets is
+        // in the map: read the cells straight from the row-major array (row 0 the top, so a
+        // step up is a row back).
+        let cells = self.cells();
+        let interior = x >= 3 && y >= 3 && x + 3 < w && y + 3 < h;
+        let index = |cx: i64, cy: i64| ((h - 1 - cy) * w + cx) as usize;
+        let cost_of = |cx: i64, cy: i64| -> Option<u8> {
+            if interior {
+                Some(cells[index(cx, cy)])
+            } else {
+                self.cost(cx, cy)
+            }
+        };
         for mv in moves {
             if !mv
                 .touched
                 .iter()
-                .all(|&(tx, ty)| self.traversable(x + tx, y + ty))
+                .all(|&(tx, ty)| cost_of(x + tx, y + ty).is_some_and(|c| c < INSCRIBED))
             {
                 continue;
             }
@@ -230,7 +244,7 @@ impl CostMap {
                 .pieces
                 .iter()
                 .map(|&(px, py, share)| {
-                    share * self.cost(from.0 + px, from.1 + py).map_or(0.0, f64::from)
+                    share * cost_of(from.0 + px, from.1 + py).map_or(0.0, f64::from)
                 })
                 .sum();
             let length = mv.length * res;
