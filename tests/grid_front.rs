@@ -223,6 +223,26 @@ fn front_with(m: &CostMap, s: (i64, i64), g: (i64, i64), reach: i64) -> Option<V
         .map(|f| f.iter().map(|p| (p.length, p.cost)).collect())
 }
 
+/// Asserts that the front of the grid of `reach` from `s` to `g` is every simple path's
+/// Pareto set (or that neither exists); whether it has more than one point.
+fn matches_brute_force(m: &CostMap, s: (i64, i64), g: (i64, i64), reach: i64, what: &str) -> bool {
+    let want = if m.cost(s.0, s.1).unwrap() < 253 && m.cost(g.0, g.1).unwrap() < 253 {
+        brute_force(m, s, g, reach)
+    } else {
+        vec![]
+    };
+    match front_with(m, s, g, reach) {
+        Some(got) => {
+            assert_same(&got, &want, what);
+            got.len() > 1
+        }
+        None => {
+            assert!(want.is_empty(), "{what}: no front, but {want:?}");
+            false
+        }
+    }
+}
+
 #[test]
 fn the_grid_front_is_every_simple_paths_pareto_set_on_tiny_grids() {
     let mut rng = XorShift(0x5EED);
@@ -238,18 +258,7 @@ fn the_grid_front_is_every_simple_paths_pareto_set_on_tiny_grids() {
             (rng.next_u64() % w as u64) as i64,
             (rng.next_u64() % h as u64) as i64,
         );
-        let want = if m.cost(s.0, s.1).unwrap() < 253 && m.cost(g.0, g.1).unwrap() < 253 {
-            brute_force(&m, s, g, 1)
-        } else {
-            vec![]
-        };
-        match front_of(&m, s, g) {
-            Some(got) => {
-                assert_same(&got, &want, &format!("case {case}"));
-                fronts += usize::from(got.len() > 1);
-            }
-            None => assert!(want.is_empty(), "case {case}: no front, but {want:?}"),
-        }
+        fronts += usize::from(matches_brute_force(&m, s, g, 1, &format!("case {case}")));
     }
     assert!(fronts > 15, "{fronts} cases with more than one front point");
 }
@@ -308,18 +317,8 @@ fn the_16_and_32_connected_fronts_are_every_simple_paths_pareto_set_on_tiny_grid
             )
         };
         let (s, g) = (pick(&mut rng), pick(&mut rng));
-        let want = if m.cost(s.0, s.1).unwrap() < 253 && m.cost(g.0, g.1).unwrap() < 253 {
-            brute_force(&m, s, g, reach)
-        } else {
-            vec![]
-        };
-        match front_with(&m, s, g, reach) {
-            Some(got) => {
-                assert_same(&got, &want, &format!("case {case}, reach {reach}"));
-                fronts += usize::from(got.len() > 1);
-            }
-            None => assert!(want.is_empty(), "case {case}: no front, but {want:?}"),
-        }
+        let what = format!("case {case}, reach {reach}");
+        fronts += usize::from(matches_brute_force(&m, s, g, reach, &what));
     }
     assert!(fronts > 10, "{fronts} cases with more than one front point");
 }

@@ -239,11 +239,10 @@ impl Tree {
     /// The cells from `v` up the tree to its root.
     fn path_up(&self, v: usize) -> Vec<usize> {
         let mut cells = vec![v];
-        while let Some(&p) = self.parent.get(*cells.last().unwrap_or(&v)) {
-            if p == u32::MAX {
-                break;
-            }
-            cells.push(p as usize);
+        let mut k = v;
+        while self.parent[k] != u32::MAX {
+            k = self.parent[k] as usize;
+            cells.push(k);
         }
         cells
     }
