@@ -89,25 +89,29 @@ impl Context<'_, '_> {
             }
         }
         // Trisection: two probes per round, run in parallel; the probes are fixed by the
-        // bracket alone, so the result does not depend on the number of threads.
+        // bracket alone, so the result does not depend on the number of threads. A probe
+        // only asks whether a route exists (`reachable`, which answers as `solve` would),
+        // and the shortest route is searched once, at the end.
         let (mut lo, mut hi) = (0.0f64, hi0);
-        let mut at_lo = zero.clone();
         let tol = BRACKET_TOL * hi0;
         while hi - lo > tol {
             let a = lo + (hi - lo) / 3.0;
             let b = lo + 2.0 * (hi - lo) / 3.0;
-            let (fa, fb) = rayon::join(|| self.solve(a), || self.solve(b));
-            if let Some(p) = fb {
+            let (fa, fb) = rayon::join(|| self.reachable(a), || self.reachable(b));
+            if fb {
                 lo = b;
-                at_lo = p;
-            } else if let Some(p) = fa {
+            } else if fa {
                 lo = a;
                 hi = b;
-                at_lo = p;
             } else {
                 hi = a;
             }
         }
+        let at_lo = if lo == 0.0 {
+            zero.clone()
+        } else {
+            self.solve(lo)?
+        };
         Some(found(lo, at_lo))
     }
 

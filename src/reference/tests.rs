@@ -142,3 +142,54 @@ fn a_bounded_search_gives_the_route_or_gives_up() {
         }
     }
 }
+
+/// The search for the largest clearance, with every probe a full shortest-route search
+/// (`solve`) instead of `reachable`: the same trisection written out on its own.
+fn max_clearance_by_solving(ctx: &crate::roadmap::tangent_graph::Context<'_, '_>) -> f64 {
+    let clear = |p: imoabc_geometry::Point| ctx.map.segment_clearance(p, p).distance;
+    let hi0 = clear(ctx.start).min(clear(ctx.goal)).min(ctx.diagonal);
+    if hi0 <= 0.0 || ctx.solve(hi0).is_some() {
+        return hi0.max(0.0);
+    }
+    let just_below = hi0 * (1.0 - 1e-8) - 1e-8;
+    if just_below > 0.0 && ctx.solve(just_below).is_some() {
+        return just_below;
+    }
+    let (mut lo, mut hi) = (0.0f64, hi0);
+    while hi - lo > 1e-4 * hi0 {
+        let (a, b) = (lo + (hi - lo) / 3.0, lo + 2.0 * (hi - lo) / 3.0);
+        if ctx.solve(b).is_some() {
+            lo = b;
+        } else if ctx.solve(a).is_some() {
+            (lo, hi) = (a, b);
+        } else {
+            hi = a;
+        }
+    }
+    lo
+}
+
+#[test]
+fn reachable_answers_as_the_shortest_route_search_does() {
+    let (mut yes, mut no) = (0, 0);
+    for seed in 200..230u64 {
+        let Some((map, s, g)) = random_problem(seed, 20 + (seed as usize % 2) * 8, 25) else {
+            continue;
+        };
+        let graph = VisibilityGraph::new(&map);
+        let ctx = context(&graph, s, g).unwrap();
+        let top = max_clearance_by_solving(&ctx);
+        assert_eq!(ctx.max_clearance(), top, "seed {seed}");
+        let near_top = [0.999, 1.0, 1.0 + 1e-6, 1.001, 1.3].map(|f| top * f);
+        for c in clearance_levels(top, 4).into_iter().chain(near_top) {
+            let found = ctx.route(c).is_some();
+            assert_eq!(ctx.reachable(c), found, "seed {seed}, c {c}");
+            if found {
+                yes += 1;
+            } else {
+                no += 1;
+            }
+        }
+    }
+    assert!(yes >= 60 && no >= 30, "{yes} reachable and {no} not");
+}

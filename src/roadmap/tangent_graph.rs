@@ -195,6 +195,10 @@ struct Search<'c, 'g, 'm> {
     /// again by a later arrival at its node, and at `c = 0` a corner node is expanded only
     /// once.
     shortcuts: bool,
+    /// Whether candidates are popped by their straight distance to the goal alone (greedy
+    /// best-first), for [`Context::reachable`]: the first route found is then not the
+    /// shortest, but whether one is found does not depend on the order (see there).
+    greedy: bool,
 }
 
 impl<'g, 'm> Context<'g, 'm> {
@@ -239,12 +243,27 @@ impl<'g, 'm> Context<'g, 'm> {
     /// the search pops, accepts and returns exactly what the unbounded one does. A bound
     /// below the length only makes the search give up (`None`).
     pub fn route_within(&self, c: f64, bound: f64) -> Option<Vec<Point>> {
-        self.search(c, bound, true)
+        self.search(c, bound, true, false)
+    }
+
+    /// Whether a route with clearance at least `c` exists: exactly when
+    /// [`route`](Self::route)`(c)` is `Some`, found far sooner when it is.
+    ///
+    /// The search pops candidates by their straight distance to the goal alone and stops
+    /// at the first route. Whether the goal is reached does not depend on that order: an
+    /// edge is accepted when some candidate of it, from an accepted arrival at its node,
+    /// passes its tests (the segment's verdict is cached per edge, the arc's depends only
+    /// on that arrival), and an accepted edge fixes its arrival whichever candidate it
+    /// came from. So the accepted edges are the same closure in any order, and A* pops all
+    /// of them before it gives up. The zero-clearance shortcut of expanding a corner once
+    /// relies on A*'s order and is not taken.
+    pub fn reachable(&self, c: f64) -> bool {
+        self.search(c, f64::INFINITY, true, true).is_some()
     }
 
     /// [`route_within`](Self::route_within), with or without the search's shortcuts (see
-    /// [`Search::shortcuts`]).
-    fn search(&self, c: f64, bound: f64, shortcuts: bool) -> Option<Vec<Point>> {
+    /// [`Search::shortcuts`]), by A* or greedily (see [`Search::greedy`]).
+    fn search(&self, c: f64, bound: f64, shortcuts: bool, greedy: bool) -> Option<Vec<Point>> {
         let r = inflated_radius(c);
         let n_nodes = 2 * self.graph.corners().len();
         let mut s = Search {
@@ -260,6 +279,7 @@ impl<'g, 'm> Context<'g, 'm> {
             heap: BinaryHeap::new(),
             bound,
             shortcuts,
+            greedy,
         };
         let goal_idx = s.run()?;
         Some(s.waypoints(goal_idx))
@@ -493,10 +513,12 @@ impl Search<'_, '_, '_> {
 
     /// Pushes the candidate of `from`'s edge `edge`, reached at cost `g` after turning by
     /// `delta`, unless the edge is closed, or (with `shortcuts`) its segment already
-    /// failed its test, or its `f` exceeds `bound`.
+    /// failed its test, or its `f` exceeds `bound`. Its key on the heap is `f`, or with
+    /// `greedy` its straight distance to the goal.
     #[allow(clippy::too_many_arguments)]
     fn push(
         shortcuts: bool,
+        greedy: bool,
         cands: &mut Vec<Cand>,
         heap: &mut BinaryHeap<Item>,
         goal: Point,
@@ -513,7 +535,8 @@ impl Search<'_, '_, '_> {
             return;
         }
         let o = &outs.list[edge];
-        let f = g + (goal - o.t_in).norm();
+        let h = (goal - o.t_in).norm();
+        let f = g + h;
         if f > bound {
             return;
         }
@@ -529,13 +552,16 @@ impl Search<'_, '_, '_> {
             t_in: o.t_in,
             delta,
         });
-        heap.push(Item { f, idx });
+        heap.push(Item {
+            f: if greedy { h } else { f },
+            idx,
+        });
     }
 
     fn expand(&mut self, idx: usize) {
         let cand = self.cands[idx];
         let v = cand.to;
-        if self.shortcuts && self.r == 0.0 && self.outs[v].is_some() {
+        if self.shortcuts && !self.greedy && self.r == 0.0 && self.outs[v].is_some() {
             return;
         }
         let goal = self.ctx.goal;
@@ -571,6 +597,7 @@ impl Search<'_, '_, '_> {
             };
             Self::push(
                 self.shortcuts,
+                self.greedy,
                 &mut self.cands,
                 &mut self.heap,
                 goal,
@@ -649,8 +676,8 @@ mod tests {
             let ctx = Context::new(&graph, start, goal);
             for k in 0..8 {
                 let c = 0.06 * k as f64;
-                let with = ctx.search(c, f64::INFINITY, true);
-                let without = ctx.search(c, f64::INFINITY, false);
+                let with = ctx.search(c, f64::INFINITY, true, false);
+                let without = ctx.search(c, f64::INFINITY, false, false);
                 assert_eq!(with, without, "seed {seed}, clearance {c}");
                 compared += usize::from(with.is_some());
             }
