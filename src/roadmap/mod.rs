@@ -31,6 +31,7 @@ mod lattice;
 mod raster;
 pub(crate) mod tangent_graph;
 mod tiles;
+mod witness;
 
 use std::sync::OnceLock;
 
@@ -239,6 +240,28 @@ impl<'m> VisibilityGraph<'m> {
             }
         }
         self.exact_clear(a, b)
+    }
+
+    /// On raster maps, the first obstacle pixel (row-major index, rows from the bottom)
+    /// whose open interior the segment `ab` certainly crosses (see
+    /// [`Raster::first_blocker`]); `None` proves nothing.
+    pub(crate) fn crossed_pixel(&self, a: Point, b: Point) -> Option<u32> {
+        let r = self.raster.as_ref()?;
+        let (x, y) = r.first_blocker(r.cell(a), r.cell(b))?;
+        u32::try_from(y * r.width + x).ok()
+    }
+
+    /// Whether the segment `ab` certainly passes obstacle pixel `pixel` (an index of
+    /// [`crossed_pixel`](Self::crossed_pixel)) closer than `c`: its squared distance to
+    /// the pixel's closed box is below `c²·(1 − 10⁻⁹)`, so the geometry crate (whose pieces
+    /// cover every obstacle pixel) finds the segment's clearance below `c` too.
+    pub(crate) fn passes_pixel_within(&self, pixel: u32, a: Point, b: Point, c: f64) -> bool {
+        let Some(r) = self.raster.as_ref() else {
+            return false;
+        };
+        let (x, y) = (i64::from(pixel) % r.width, i64::from(pixel) / r.width);
+        let (lo, hi) = r.grid.cell_box(x, y);
+        segment_box_dist2(a, b, lo, hi) < c * c * (1.0 - 1e-9)
     }
 
     /// Whether the segment `ab` has zero length inside the obstacles' interior by the

@@ -52,6 +52,7 @@ use super::inflate::{
     arc_bulge, arc_length, arc_vertices, cross, perp, tangent, turn, Obstacles, Vec2, TURN_EPS,
 };
 use super::raster::segment_box_dist2;
+use super::witness::{Slots, Witnesses};
 use super::VisibilityGraph;
 
 /// The circle radius used for clearance `c`: a hair more, so that tangent segments pass
@@ -105,6 +106,8 @@ pub(crate) struct Context<'g, 'm> {
     goal_sees: Vec<bool>,
     /// Whether the segment from start to goal has zero inside length.
     direct: bool,
+    /// The pixels that proved corner nodes' edges blocked, shared by all levels.
+    witnesses: Witnesses,
 }
 
 /// One outgoing candidate edge of a node, independent of how the node was reached.
@@ -116,6 +119,9 @@ struct Out {
     u_in: Vec2,
     t_in: Point,
     len: f64,
+    /// The edge's slot among its node's [`Witnesses`] ([`NONE`] from the start and to
+    /// the goal).
+    slot: u32,
 }
 
 /// Edge state bits in [`Outs::state`].
@@ -123,17 +129,31 @@ const TESTED: u8 = 1;
 const SEG_OK: u8 = 2;
 /// The edge's far node was reached (A*'s closed set: an edge fixes the arrival point).
 const CLOSED: u8 = 4;
+/// A candidate of the edge failed on its arc: every later candidate goes on the heap.
+const ARC_FAILED: u8 = 8;
+
+/// No candidate (the end of a list of held-back candidates).
+const NONE: u32 = u32::MAX;
 
 /// A node's outgoing candidate edges at one level, with the state of each.
 struct Outs {
     list: Vec<Out>,
     state: Vec<u8>,
+    /// Per edge, the least `g` of its candidates on the heap.
+    least_g: Vec<f64>,
+    /// Per edge, the last of its held-back candidates (see [`Search::held_back`]).
+    held_back: Vec<u32>,
 }
 
 impl Outs {
     fn new(list: Vec<Out>) -> Self {
-        let state = vec![0; list.len()];
-        Outs { list, state }
+        let n = list.len();
+        Outs {
+            list,
+            state: vec![0; n],
+            least_g: vec![f64::INFINITY; n],
+            held_back: vec![NONE; n],
+        }
     }
 }
 
@@ -187,6 +207,19 @@ struct Search<'c, 'g, 'm> {
     /// it was expanded.
     outs: Vec<Option<Outs>>,
     cands: Vec<Cand>,
+    /// Per candidate, the edge's previous held-back candidate ([`NONE`] for those on the
+    /// heap and the first held back).
+    ///
+    /// A candidate of an edge that already has one on the heap at no greater `g` is held
+    /// back rather than pushed (with `shortcuts`). The edge's candidates share their
+    /// segment and their arrival, and the one on the heap pops first (lower `f`, or equal
+    /// `f` and inserted earlier); when it is accepted the edge is closed, and when its
+    /// segment fails so does every other's, so a held-back candidate would be popped only
+    /// to be dropped. Only when that candidate fails on its arc (which depends on its own
+    /// arrival) are the held-back ones pushed, with their own `f` and index, so they pop
+    /// exactly when they would have. About half of all candidates are held back on random
+    /// clutter at `c > 0`.
+    held_back: Vec<u32>,
     heap: BinaryHeap<Item>,
     /// Candidates whose `f` exceeds this are not pushed (infinity: every one is).
     bound: f64,
@@ -199,6 +232,8 @@ struct Search<'c, 'g, 'm> {
     /// best-first), for [`Context::reachable`]: the first route found is then not the
     /// shortest, but whether one is found does not depend on the order (see there).
     greedy: bool,
+    /// The number of edges whose held-back candidates were pushed.
+    released: usize,
 }
 
 impl<'g, 'm> Context<'g, 'm> {
@@ -223,6 +258,7 @@ impl<'g, 'm> Context<'g, 'm> {
             start_sees,
             goal_sees,
             direct,
+            witnesses: Witnesses::new(2 * n),
         }
     }
 
@@ -264,25 +300,45 @@ impl<'g, 'm> Context<'g, 'm> {
     /// [`route_within`](Self::route_within), with or without the search's shortcuts (see
     /// [`Search::shortcuts`]), by A* or greedily (see [`Search::greedy`]).
     fn search(&self, c: f64, bound: f64, shortcuts: bool, greedy: bool) -> Option<Vec<Point>> {
-        let r = inflated_radius(c);
-        let n_nodes = 2 * self.graph.corners().len();
-        let mut s = Search {
-            ctx: self,
-            obstacles: self.graph.obstacles(),
+        self.search_counting(c, bound, shortcuts, greedy).0
+    }
+
+    /// [`search`](Self::search), with the number of edges whose held-back candidates were
+    /// released (see [`Search::held_back`]).
+    fn search_counting(
+        &self,
+        c: f64,
+        bound: f64,
+        shortcuts: bool,
+        greedy: bool,
+    ) -> (Option<Vec<Point>>, usize) {
+        let mut s = Search::new(self, c, bound, shortcuts, greedy);
+        let route = s.run().map(|goal_idx| s.waypoints(goal_idx));
+        (route, s.released)
+    }
+}
+
+impl<'c, 'g, 'm> Search<'c, 'g, 'm> {
+    /// A search at clearance `c` with nothing pushed yet.
+    fn new(ctx: &'c Context<'g, 'm>, c: f64, bound: f64, shortcuts: bool, greedy: bool) -> Self {
+        let n_nodes = 2 * ctx.graph.corners().len();
+        Search {
+            ctx,
+            obstacles: ctx.graph.obstacles(),
             c,
-            r,
+            r: inflated_radius(c),
             n_nodes,
             start_node: n_nodes,
             goal_node: n_nodes + 1,
             outs: (0..=n_nodes).map(|_| None).collect(),
             cands: Vec::new(),
+            held_back: Vec::new(),
             heap: BinaryHeap::new(),
             bound,
             shortcuts,
             greedy,
-        };
-        let goal_idx = s.run()?;
-        Some(s.waypoints(goal_idx))
+            released: 0,
+        }
     }
 }
 
@@ -320,11 +376,18 @@ impl Search<'_, '_, '_> {
             t_in: start,
             delta: 0.0,
         });
+        self.held_back.push(NONE);
         self.expand(0);
         while let Some(Item { idx, .. }) = self.heap.pop() {
             let cand = self.cands[idx];
             let state = self.state(&cand);
-            if state & CLOSED != 0 || !self.edge_free(&cand, state) {
+            if state & CLOSED != 0 {
+                continue;
+            }
+            if !self.edge_free(&cand, state) {
+                if self.state(&cand) & SEG_OK != 0 {
+                    self.release_held_back(&cand);
+                }
                 continue;
             }
             if cand.to == self.goal_node {
@@ -350,6 +413,48 @@ impl Search<'_, '_, '_> {
         }
     }
 
+    /// For an edge between corner nodes at `c > 0`: whether the pixel walk finds its
+    /// segment `ab` crossing an obstacle pixel (so its clearance is 0 and the geometry
+    /// crate's test would fail it), keeping that pixel for the other levels (see
+    /// [`Witnesses`]).
+    fn crosses_pixel(&self, cand: &Cand, a: Point, b: Point) -> bool {
+        if self.c <= 0.0 || cand.from >= self.n_nodes {
+            return false;
+        }
+        let Some(pixel) = self.ctx.graph.crossed_pixel(a, b) else {
+            return false;
+        };
+        let slot = self.outs[cand.from]
+            .as_ref()
+            .map_or(NONE, |o| o.list[cand.edge].slot);
+        if slot != NONE {
+            let edges = 2 * self.ctx.graph.visible_from(cand.from / 2).len();
+            self.ctx
+                .witnesses
+                .of(cand.from, edges)
+                .set(slot as usize, pixel);
+        }
+        true
+    }
+
+    /// After a candidate of an edge failed on its arc: pushes the edge's held-back
+    /// candidates and holds none back from then on.
+    fn release_held_back(&mut self, cand: &Cand) {
+        let Some(outs) = self.outs[cand.from].as_mut() else {
+            return;
+        };
+        outs.state[cand.edge] |= ARC_FAILED;
+        let mut i = std::mem::replace(&mut outs.held_back[cand.edge], NONE);
+        self.released += usize::from(i != NONE);
+        while i != NONE {
+            let held = &self.cands[i as usize];
+            let h = (self.ctx.goal - held.t_in).norm();
+            let f = if self.greedy { h } else { held.g + h };
+            self.heap.push(Item { f, idx: i as usize });
+            i = self.held_back[i as usize];
+        }
+    }
+
     /// The lazy test of a popped edge: the arc on the parent's circle, then the segment.
     fn edge_free(&mut self, cand: &Cand, state: u8) -> bool {
         let seg = if state & TESTED != 0 {
@@ -358,7 +463,10 @@ impl Search<'_, '_, '_> {
             let obstacles = self.obstacles;
             let (a, b, c) = (cand.t_out, cand.t_in, self.c);
             let near = |v: usize| v < self.n_nodes && obstacles.locally_blocked(v / 2, a, b, c);
-            let ok = !near(cand.from) && !near(cand.to) && self.segment_free(a, b);
+            let ok = !near(cand.from)
+                && !near(cand.to)
+                && !self.crosses_pixel(cand, a, b)
+                && self.segment_free(a, b);
             self.set_state(cand, if ok { TESTED | SEG_OK } else { TESTED });
             ok
         };
@@ -440,6 +548,7 @@ impl Search<'_, '_, '_> {
         own: Option<(usize, f64)>,
         targets: &[u32],
         to_goal: bool,
+        witness: Option<Slots<'_>>,
     ) -> Vec<Out> {
         let map = self.ctx.map;
         let r = self.r;
@@ -461,7 +570,8 @@ impl Search<'_, '_, '_> {
             let t = a + u * r;
             map.point_in_box(t).then_some((u, t))
         };
-        for &k in targets {
+        let use_witnesses = self.c > 0.0 && self.shortcuts;
+        for (j, &k) in targets.iter().enumerate() {
             let k = k as usize;
             if own.is_some_and(|(j, _)| j == k) {
                 continue;
@@ -483,6 +593,12 @@ impl Search<'_, '_, '_> {
                 if !(map.point_in_box(t_in) && map.point_in_box(t_out)) {
                     continue;
                 }
+                let slot = 2 * j + si;
+                let kept = witness.filter(|_| use_witnesses).and_then(|w| w.get(slot));
+                if kept.is_some_and(|p| self.ctx.graph.passes_pixel_within(p, t_out, t_in, self.c))
+                {
+                    continue;
+                }
                 list.push(Out {
                     to: 2 * k + si,
                     u_out,
@@ -490,6 +606,7 @@ impl Search<'_, '_, '_> {
                     u_in,
                     t_in,
                     len,
+                    slot: slot as u32,
                 });
             }
         }
@@ -504,6 +621,7 @@ impl Search<'_, '_, '_> {
                         u_in: Vec2::zeros(),
                         t_in: goal,
                         len,
+                        slot: NONE,
                     });
                 }
             }
@@ -513,35 +631,31 @@ impl Search<'_, '_, '_> {
 
     /// Pushes the candidate of `from`'s edge `edge`, reached at cost `g` after turning by
     /// `delta`, unless the edge is closed, or (with `shortcuts`) its segment already
-    /// failed its test, or its `f` exceeds `bound`. Its key on the heap is `f`, or with
-    /// `greedy` its straight distance to the goal.
-    #[allow(clippy::too_many_arguments)]
+    /// failed its test, or its `f` exceeds `bound`; with `shortcuts` it is held back
+    /// instead when the edge has a candidate on the heap at no greater `g` (see
+    /// [`Search::held_back`]). Its key on the heap is `f`, or with `greedy` its straight
+    /// distance to the goal.
     fn push(
-        shortcuts: bool,
-        greedy: bool,
-        cands: &mut Vec<Cand>,
-        heap: &mut BinaryHeap<Item>,
-        goal: Point,
-        bound: f64,
+        &mut self,
+        outs: &mut Outs,
         parent: usize,
         from: usize,
-        outs: &Outs,
         edge: usize,
         delta: f64,
         g: f64,
     ) {
         let state = outs.state[edge];
-        if state & CLOSED != 0 || (shortcuts && state & (TESTED | SEG_OK) == TESTED) {
+        if state & CLOSED != 0 || (self.shortcuts && state & (TESTED | SEG_OK) == TESTED) {
             return;
         }
         let o = &outs.list[edge];
-        let h = (goal - o.t_in).norm();
+        let h = (self.ctx.goal - o.t_in).norm();
         let f = g + h;
-        if f > bound {
+        if f > self.bound {
             return;
         }
-        let idx = cands.len();
-        cands.push(Cand {
+        let idx = self.cands.len();
+        self.cands.push(Cand {
             g,
             parent,
             from,
@@ -552,8 +666,15 @@ impl Search<'_, '_, '_> {
             t_in: o.t_in,
             delta,
         });
-        heap.push(Item {
-            f: if greedy { h } else { f },
+        if self.shortcuts && state & ARC_FAILED == 0 && g >= outs.least_g[edge] {
+            self.held_back.push(outs.held_back[edge]);
+            outs.held_back[edge] = idx as u32;
+            return;
+        }
+        outs.least_g[edge] = outs.least_g[edge].min(g);
+        self.held_back.push(NONE);
+        self.heap.push(Item {
+            f: if self.greedy { h } else { f },
             idx,
         });
     }
@@ -565,22 +686,24 @@ impl Search<'_, '_, '_> {
             return;
         }
         let goal = self.ctx.goal;
-        let outs = match self.outs[v].take() {
+        let mut outs = match self.outs[v].take() {
             Some(outs) => outs,
             None => Outs::new(if v == self.start_node {
                 let ctx = self.ctx;
-                self.tangents_from(ctx.start, 0.0, None, &ctx.start_sees, ctx.direct)
+                self.tangents_from(ctx.start, 0.0, None, &ctx.start_sees, ctx.direct, None)
             } else {
                 let (a, s) = self.node(v);
                 let i = v / 2;
                 let targets = self.ctx.graph.visible_from(i);
                 let to_goal = self.ctx.goal_sees[i];
-                self.tangents_from(a, s * self.r, Some((i, s)), targets, to_goal)
+                let witness = self.ctx.witnesses.of(v, 2 * targets.len());
+                self.tangents_from(a, s * self.r, Some((i, s)), targets, to_goal, Some(witness))
             }),
         };
         let at_start = v == self.start_node;
         let s = if at_start { 0.0 } else { self.node(v).1 };
-        for (e, o) in outs.list.iter().enumerate() {
+        for e in 0..outs.list.len() {
+            let o = outs.list[e];
             // From the start a tangent leaves straight; at a corner it follows the arc from
             // the arrival, turning the corner's way.
             let (delta, g) = if at_start {
@@ -595,20 +718,7 @@ impl Search<'_, '_, '_> {
                 let delta = turn(cand.u_in, o.u_out, s);
                 (delta, cand.g + arc_length(self.r, delta) + o.len)
             };
-            Self::push(
-                self.shortcuts,
-                self.greedy,
-                &mut self.cands,
-                &mut self.heap,
-                goal,
-                self.bound,
-                idx,
-                v,
-                &outs,
-                e,
-                delta,
-                g,
-            );
+            self.push(&mut outs, idx, v, e, delta, g);
         }
         self.outs[v] = Some(outs);
     }
@@ -648,6 +758,21 @@ mod tests {
     use super::*;
     use crate::roadmap::tests::Rng;
 
+    /// Maps with about a tenth of their pixels blocked at random (xorshift, fixed seeds),
+    /// the 3 × 3 cells at two opposite corners free.
+    fn dense_map(seed: u64, w: usize, h: usize) -> ObstacleMap {
+        let mut rng = Rng(0x9E37_79B9_7F4A_7C15 ^ seed);
+        let mask: Vec<bool> = (0..w * h)
+            .map(|i| {
+                let blocked = rng.next() % 10 == 0;
+                let (col, row) = (i % w, i / w);
+                let corner = (col < 3 && row < 3) || (col + 3 >= w && row + 3 >= h);
+                !corner && blocked
+            })
+            .collect();
+        ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+    }
+
     /// Maps with about a sixth of their pixels blocked at random (xorshift, fixed seeds),
     /// the 3 × 3 cells at two opposite corners free.
     fn random_map(seed: u64, w: usize, h: usize) -> ObstacleMap {
@@ -661,6 +786,91 @@ mod tests {
             })
             .collect();
         ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+    }
+
+    /// A candidate of an edge that has one on the heap at no greater `g` is held back;
+    /// when a candidate of the edge fails on its arc, the held-back ones go on the heap
+    /// with their own `f` and index, and none is held back from then on.
+    #[test]
+    fn held_back_candidates_go_on_the_heap_with_their_own_keys_when_released() {
+        let map = random_map(7, 8, 8);
+        let graph = VisibilityGraph::new(&map);
+        let goal = Point::new(7.5, 7.5);
+        let ctx = Context::new(&graph, Point::new(0.5, 0.5), goal);
+        let mut s = Search::new(&ctx, 0.25, f64::INFINITY, true, false);
+        let t_in = Point::new(3.5, 7.5);
+        let out = Out {
+            to: 0,
+            u_out: Vec2::new(1.0, 0.0),
+            t_out: Point::new(1.5, 7.5),
+            u_in: Vec2::new(1.0, 0.0),
+            t_in,
+            len: 2.0,
+            slot: NONE,
+        };
+        let mut outs = Outs::new(vec![out]);
+        let (from, h) = (1, (goal - t_in).norm());
+        for g in [5.0, 7.0, 6.0, 5.0] {
+            s.push(&mut outs, usize::MAX, from, 0, 0.0, g);
+        }
+        assert_eq!(s.cands.len(), 4);
+        let keys = |s: &Search| {
+            let mut k: Vec<(f64, usize)> = s.heap.iter().map(|i| (i.f, i.idx)).collect();
+            k.sort_by(|a, b| a.partial_cmp(b).unwrap());
+            k
+        };
+        assert_eq!(keys(&s), [(5.0 + h, 0)], "only the first is on the heap");
+        s.outs[from] = Some(outs);
+        let first = s.cands[0];
+        s.release_held_back(&first);
+        assert_eq!(s.released, 1);
+        assert_eq!(
+            keys(&s),
+            [(5.0 + h, 0), (5.0 + h, 3), (6.0 + h, 2), (7.0 + h, 1)]
+        );
+        let mut outs = s.outs[from].take().unwrap();
+        s.push(&mut outs, usize::MAX, from, 0, 0.0, 9.0);
+        assert_eq!(s.heap.len(), 5, "after an arc failure nothing is held back");
+        assert_eq!(outs.held_back[0], NONE);
+    }
+
+    /// Where arcs fail (dense clutter, clearances up to the largest), releasing held-back
+    /// candidates gives the routes of the search that holds none back.
+    #[test]
+    fn held_back_candidates_released_after_an_arc_fails_change_no_route() {
+        let mut released = 0;
+        let mut rng = Rng(0xD1B5_4A32_D192_ED03);
+        for seed in 1..=12u64 {
+            let map = dense_map(seed, 40, 40);
+            let graph = VisibilityGraph::new(&map);
+            for _ in 0..4 {
+                let mut free = || loop {
+                    let p = Point::new(
+                        (rng.next() % 40) as f64 + 0.5,
+                        (rng.next() % 40) as f64 + 0.5,
+                    );
+                    if !map.point_in_obstacle(p) {
+                        return p;
+                    }
+                };
+                let (start, goal) = (free(), free());
+                if start == goal {
+                    continue;
+                }
+                let ctx = Context::new(&graph, start, goal);
+                for k in 4..=10 {
+                    let c = 0.09 * k as f64;
+                    let (with, n) = ctx.search_counting(c, f64::INFINITY, true, false);
+                    let without = ctx.search(c, f64::INFINITY, false, false);
+                    assert_eq!(
+                        with, without,
+                        "seed {seed}, {start:?} -> {goal:?}, clearance {c}"
+                    );
+                    released += n;
+                }
+            }
+        }
+        assert!(released >= 20, "only {released} releases");
     }
 
     /// On random maps (no exact ties) the shortcuts change no route at any clearance: the
