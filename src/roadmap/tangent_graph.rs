@@ -45,6 +45,7 @@
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
+use std::sync::OnceLock;
 
 use imoabc_geometry::{ObstacleMap, Point};
 
@@ -106,14 +107,17 @@ pub(crate) struct Context<'g, 'm> {
     goal_sees: Vec<bool>,
     /// Whether the segment from start to goal has zero inside length.
     direct: bool,
-    /// The pixels that proved corner nodes' edges blocked, shared by all levels.
-    witnesses: Witnesses,
+    /// The pixels that proved corner nodes' edges blocked, shared by all levels (made on
+    /// the first search at `c > 0`).
+    witnesses: OnceLock<Witnesses>,
 }
 
 /// One outgoing candidate edge of a node, independent of how the node was reached.
 #[derive(Clone, Copy, Debug)]
 struct Out {
-    to: usize,
+    /// The far node (`u32`, with `slot`, keeps an edge at 80 bytes: a map has fewer than
+    /// 2³¹ convex corners).
+    to: u32,
     u_out: Vec2,
     t_out: Point,
     u_in: Vec2,
@@ -139,20 +143,25 @@ const NONE: u32 = u32::MAX;
 struct Outs {
     list: Vec<Out>,
     state: Vec<u8>,
-    /// Per edge, the least `g` of its candidates on the heap.
+    /// Per edge, the least `g` of its candidates on the heap; empty when none are held
+    /// back.
     least_g: Vec<f64>,
-    /// Per edge, the last of its held-back candidates (see [`Search::held_back`]).
+    /// Per edge, the last of its held-back candidates (see [`Search::held_back`]); empty
+    /// when none are held back.
     held_back: Vec<u32>,
 }
 
 impl Outs {
-    fn new(list: Vec<Out>) -> Self {
+    /// The edges `list`, none closed or tested, with room to hold candidates back when
+    /// `hold_back`.
+    fn new(list: Vec<Out>, hold_back: bool) -> Self {
         let n = list.len();
+        let per_edge = if hold_back { n } else { 0 };
         Outs {
             list,
             state: vec![0; n],
-            least_g: vec![f64::INFINITY; n],
-            held_back: vec![NONE; n],
+            least_g: vec![f64::INFINITY; per_edge],
+            held_back: vec![NONE; per_edge],
         }
     }
 }
@@ -208,7 +217,7 @@ struct Search<'c, 'g, 'm> {
     outs: Vec<Option<Outs>>,
     cands: Vec<Cand>,
     /// Per candidate, the edge's previous held-back candidate ([`NONE`] for those on the
-    /// heap and the first held back).
+    /// heap and the first held back); empty when none are held back.
     ///
     /// A candidate of an edge that already has one on the heap at no greater `g` is held
     /// back rather than pushed (with `shortcuts`). The edge's candidates share their
@@ -258,8 +267,14 @@ impl<'g, 'm> Context<'g, 'm> {
             start_sees,
             goal_sees,
             direct,
-            witnesses: Witnesses::new(2 * n),
+            witnesses: OnceLock::new(),
         }
+    }
+
+    /// The kept pixels (see [`Witnesses`]).
+    fn witnesses(&self) -> &Witnesses {
+        let nodes = 2 * self.graph.corners().len();
+        self.witnesses.get_or_init(|| Witnesses::new(nodes))
     }
 
     /// The waypoints of the shortest route with clearance at least `c` (see
@@ -376,7 +391,9 @@ impl Search<'_, '_, '_> {
             t_in: start,
             delta: 0.0,
         });
-        self.held_back.push(NONE);
+        if self.holds_back() {
+            self.held_back.push(NONE);
+        }
         self.expand(0);
         while let Some(Item { idx, .. }) = self.heap.pop() {
             let cand = self.cands[idx];
@@ -430,7 +447,7 @@ impl Search<'_, '_, '_> {
         if slot != NONE {
             let edges = 2 * self.ctx.graph.visible_from(cand.from / 2).len();
             self.ctx
-                .witnesses
+                .witnesses()
                 .of(cand.from, edges)
                 .set(slot as usize, pixel);
         }
@@ -444,7 +461,10 @@ impl Search<'_, '_, '_> {
             return;
         };
         outs.state[cand.edge] |= ARC_FAILED;
-        let mut i = std::mem::replace(&mut outs.held_back[cand.edge], NONE);
+        let Some(head) = outs.held_back.get_mut(cand.edge) else {
+            return;
+        };
+        let mut i = std::mem::replace(head, NONE);
         self.released += usize::from(i != NONE);
         while i != NONE {
             let held = &self.cands[i as usize];
@@ -600,7 +620,7 @@ impl Search<'_, '_, '_> {
                     continue;
                 }
                 list.push(Out {
-                    to: 2 * k + si,
+                    to: (2 * k + si) as u32,
                     u_out,
                     t_out,
                     u_in,
@@ -615,7 +635,7 @@ impl Search<'_, '_, '_> {
             if let Some((d, len)) = tangent(a, sr, goal, 0.0) {
                 if let Some((u_out, t_out)) = source_ok(d) {
                     list.push(Out {
-                        to: self.goal_node,
+                        to: self.goal_node as u32,
                         u_out,
                         t_out,
                         u_in: Vec2::zeros(),
@@ -660,23 +680,32 @@ impl Search<'_, '_, '_> {
             parent,
             from,
             edge,
-            to: o.to,
+            to: o.to as usize,
             t_out: o.t_out,
             u_in: o.u_in,
             t_in: o.t_in,
             delta,
         });
-        if self.shortcuts && state & ARC_FAILED == 0 && g >= outs.least_g[edge] {
-            self.held_back.push(outs.held_back[edge]);
-            outs.held_back[edge] = idx as u32;
-            return;
+        if let Some(least) = outs.least_g.get_mut(edge) {
+            if state & ARC_FAILED == 0 && g >= *least {
+                self.held_back.push(outs.held_back[edge]);
+                outs.held_back[edge] = idx as u32;
+                return;
+            }
+            *least = least.min(g);
+            self.held_back.push(NONE);
         }
-        outs.least_g[edge] = outs.least_g[edge].min(g);
-        self.held_back.push(NONE);
         self.heap.push(Item {
             f: if self.greedy { h } else { f },
             idx,
         });
+    }
+
+    /// Whether candidates are held back (see [`Search::held_back`]): with `shortcuts`,
+    /// except at `c = 0` by A*, where a node is expanded once, so an edge has one
+    /// candidate.
+    fn holds_back(&self) -> bool {
+        self.shortcuts && (self.r > 0.0 || self.greedy)
     }
 
     fn expand(&mut self, idx: usize) {
@@ -686,19 +715,25 @@ impl Search<'_, '_, '_> {
             return;
         }
         let goal = self.ctx.goal;
+        let hold_back = self.holds_back();
         let mut outs = match self.outs[v].take() {
             Some(outs) => outs,
-            None => Outs::new(if v == self.start_node {
-                let ctx = self.ctx;
-                self.tangents_from(ctx.start, 0.0, None, &ctx.start_sees, ctx.direct, None)
-            } else {
-                let (a, s) = self.node(v);
-                let i = v / 2;
-                let targets = self.ctx.graph.visible_from(i);
-                let to_goal = self.ctx.goal_sees[i];
-                let witness = self.ctx.witnesses.of(v, 2 * targets.len());
-                self.tangents_from(a, s * self.r, Some((i, s)), targets, to_goal, Some(witness))
-            }),
+            None => Outs::new(
+                if v == self.start_node {
+                    let ctx = self.ctx;
+                    self.tangents_from(ctx.start, 0.0, None, &ctx.start_sees, ctx.direct, None)
+                } else {
+                    let (a, s) = self.node(v);
+                    let i = v / 2;
+                    let targets = self.ctx.graph.visible_from(i);
+                    let to_goal = self.ctx.goal_sees[i];
+                    // (Pixels are kept only at c > 0, by `crosses_pixel`.)
+                    let witness =
+                        (self.c > 0.0).then(|| self.ctx.witnesses().of(v, 2 * targets.len()));
+                    self.tangents_from(a, s * self.r, Some((i, s)), targets, to_goal, witness)
+                },
+                hold_back,
+            ),
         };
         let at_start = v == self.start_node;
         let s = if at_start { 0.0 } else { self.node(v).1 };
@@ -808,7 +843,7 @@ mod tests {
             len: 2.0,
             slot: NONE,
         };
-        let mut outs = Outs::new(vec![out]);
+        let mut outs = Outs::new(vec![out], true);
         let (from, h) = (1, (goal - t_in).norm());
         for g in [5.0, 7.0, 6.0, 5.0] {
             s.push(&mut outs, usize::MAX, from, 0, 0.0, g);
