@@ -29,7 +29,12 @@
 //! by insertion), so the search pops, accepts and returns the same route. Likewise an edge
 //! whose segment already failed is not pushed again when another arrival at its node is
 //! expanded (a node is reached along several edges, each arrival with its own arc, and
-//! would push every failed edge once per arrival).
+//! would push every failed edge once per arrival). Two more savings change nothing the
+//! search pops in a way that matters: a candidate of an edge that already has one on the
+//! heap at no greater cost is held back until that one fails on its arc
+//! ([`Search::held_back`]), and at `c > 0` an edge whose segment crossed an obstacle
+//! pixel at another level is dropped before it is pushed when it still passes that pixel
+//! closer than `c` (`super::witness`).
 //!
 //! At `c = 0` a corner node is expanded only on its first (cheapest) arrival. Every
 //! arrival is at the corner itself, so a later one costs at least as much; a departure
