@@ -924,7 +924,8 @@ mod tests {
             let graph = VisibilityGraph::new(&map);
             let (start, goal) = (Point::new(1.5, 1.5), Point::new(62.5, 62.5));
             let ctx = Context::new(&graph, start, goal);
-            for k in 0..8 {
+            // Down, then up: pixels kept at one level are used at lower and at higher ones.
+            for k in (1..8).rev().chain(0..8) {
                 let c = 0.06 * k as f64;
                 let with = ctx.search(c, f64::INFINITY, true, false);
                 let without = ctx.search(c, f64::INFINITY, false, false);
@@ -932,6 +933,6 @@ mod tests {
                 compared += usize::from(with.is_some());
             }
         }
-        assert!(compared >= 30, "only {compared} routes compared");
+        assert!(compared >= 60, "only {compared} routes compared");
     }
 }
