@@ -798,13 +798,13 @@ mod tests {
     use super::*;
     use crate::roadmap::tests::Rng;
 
-    /// Maps with about a tenth of their pixels blocked at random (xorshift, fixed seeds),
-    /// the 3 × 3 cells at two opposite corners free.
-    fn dense_map(seed: u64, w: usize, h: usize) -> ObstacleMap {
-        let mut rng = Rng(0x9E37_79B9_7F4A_7C15 ^ seed);
+    /// A `w × h` map with about one pixel in `one_in` blocked at random (xorshift from
+    /// `state`), the 3 × 3 cells at two opposite corners free.
+    fn map_blocking_one_in(state: u64, one_in: u64, w: usize, h: usize) -> ObstacleMap {
+        let mut rng = Rng(state);
         let mask: Vec<bool> = (0..w * h)
             .map(|i| {
-                let blocked = rng.next() % 10 == 0;
+                let blocked = rng.next() % one_in == 0;
                 let (col, row) = (i % w, i / w);
                 let corner = (col < 3 && row < 3) || (col + 3 >= w && row + 3 >= h);
                 !corner && blocked
@@ -813,19 +813,14 @@ mod tests {
         ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
     }
 
-    /// Maps with about a sixth of their pixels blocked at random (xorshift, fixed seeds),
-    /// the 3 × 3 cells at two opposite corners free.
+    /// Maps with about a tenth of their pixels blocked at random (fixed seeds).
+    fn sparse_map(seed: u64, w: usize, h: usize) -> ObstacleMap {
+        map_blocking_one_in(0x9E37_79B9_7F4A_7C15 ^ seed, 10, w, h)
+    }
+
+    /// Maps with about a sixth of their pixels blocked at random (fixed seeds).
     fn random_map(seed: u64, w: usize, h: usize) -> ObstacleMap {
-        let mut rng = Rng(seed);
-        let mask: Vec<bool> = (0..w * h)
-            .map(|i| {
-                let blocked = rng.next() % 6 == 0;
-                let (col, row) = (i % w, i / w);
-                let corner = (col < 3 && row < 3) || (col + 3 >= w && row + 3 >= h);
-                !corner && blocked
-            })
-            .collect();
-        ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+        map_blocking_one_in(seed, 6, w, h)
     }
 
     /// A candidate of an edge that has one on the heap at no greater `g` is held back;
@@ -874,14 +869,14 @@ mod tests {
         assert_eq!(outs.held_back[0], NONE);
     }
 
-    /// Where arcs fail (dense clutter, clearances up to the largest), releasing held-back
+    /// Where arcs fail (sparse clutter, clearances up to 0.9), releasing held-back
     /// candidates gives the routes of the search that holds none back.
     #[test]
     fn held_back_candidates_released_after_an_arc_fails_change_no_route() {
         let mut released = 0;
         let mut rng = Rng(0xD1B5_4A32_D192_ED03);
         for seed in 1..=12u64 {
-            let map = dense_map(seed, 40, 40);
+            let map = sparse_map(seed, 40, 40);
             let graph = VisibilityGraph::new(&map);
             for _ in 0..4 {
                 let mut free = || loop {
