@@ -168,7 +168,7 @@ mod nalgebra_vec {
 /// start or goal is too close to an obstacle), and for fewer than two points or a
 /// clearance that is not positive (NaN included).
 ///
-/// Tightening moves a waypoint only where both its segments pass [`keeps`], so the
+/// Tightening moves a waypoint only where both its segments pass `keeps`, so the
 /// tightened route keeps `clearance` wherever the pushed one did: whether there is a
 /// route is decided by the pushes alone ([`inflates`]).
 pub fn inflate(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec<Point>> {

@@ -236,8 +236,7 @@ impl Problem for PathProblem<'_> {
     /// routes with one call each; the others, and the violation, per route as in
     /// [`evaluate`](Self::evaluate), in parallel when `parallel` is set. The same values as
     /// route by route, whatever the thread count; with a minimum turn radius, each route's
-    /// filleted path is made first and the objectives score it (see
-    /// [`evaluate_filleted`](Self::evaluate_filleted)).
+    /// filleted path is made first and the objectives score it.
     ///
     /// [`RouteObjective::batched`]: crate::objectives::RouteObjective::batched
     fn evaluate_batch(

@@ -565,7 +565,11 @@ impl Search<'_, '_, '_> {
     /// Tangents from a circle (centre `a`, signed radius `sr`; a point has `sr = 0`) to
     /// the corner circles in both orientations of the corners in `targets` (by increasing
     /// index) and to the goal when `to_goal`, with both ends in their cones and tangent
-    /// points in the map box. `own` is the source corner and orientation.
+    /// points in the map box. `own` is the source corner and orientation. `witness` holds
+    /// the source node's kept pixels (see `super::witness`), one slot per target and
+    /// orientation (`2·j + si` for the `j`-th target): at `c > 0`, with `shortcuts`, a
+    /// tangent whose segment passes its slot's pixel closer than `c` is left out, since the
+    /// geometry crate's test would fail it.
     fn tangents_from(
         &self,
         a: Point,
