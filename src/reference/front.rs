@@ -5,8 +5,10 @@ use imoabc_geometry::Point;
 
 use super::{ReferenceError, ReferencePoint};
 use crate::planner::polyline;
+use crate::roadmap::hint::{Hint, Reached};
 use crate::roadmap::tangent_graph::Context;
 use crate::roadmap::VisibilityGraph;
+use rayon::prelude::*;
 
 /// Stop the search for the largest clearance when the bracket is narrower than this
 /// fraction of its upper bound.
@@ -30,17 +32,15 @@ impl Context<'_, '_> {
     /// The shortest route with clearance at least `c` (see [`super::shortest_path`]), as a point of the
     /// reference front.
     pub(crate) fn solve(&self, c: f64) -> Option<ReferencePoint> {
-        self.point(self.route(c)?)
+        self.point(self.route(c)?, false)
     }
 
-    /// [`solve`](Self::solve)`(c)` when the search finds its route at most `bound` long
-    /// (see [`Context::route_within`]), else `None`.
-    fn solve_within(&self, c: f64, bound: f64) -> Option<ReferencePoint> {
-        self.point(self.route_within(c, bound)?)
-    }
-
-    /// The front point of a route.
-    fn point(&self, waypoints: Vec<Point>) -> Option<ReferencePoint> {
+    /// The front point of a route, given from start to goal or (`reversed`) from goal to
+    /// start.
+    fn point(&self, mut waypoints: Vec<Point>, reversed: bool) -> Option<ReferencePoint> {
+        if reversed {
+            waypoints.reverse();
+        }
         let length = polyline::length(&waypoints);
         let clearance = self
             .map
@@ -56,42 +56,46 @@ impl Context<'_, '_> {
 
     /// The largest clearance with a route (see [`super::max_clearance`]); NaN without any.
     pub(crate) fn max_clearance(&self) -> f64 {
-        self.max_clearance_solved().map_or(f64::NAN, |m| m.top)
+        self.max_clearance_solved(&self.reversed())
+            .map_or(f64::NAN, |m| m.top)
     }
 
-    /// The largest clearance with a route, with the routes found on the way at clearance
-    /// 0 and at that largest clearance (each exactly what [`solve`](Self::solve) gives
-    /// there); `None` without any route.
-    fn max_clearance_solved(&self) -> Option<MaxClearance> {
-        let zero = self.solve(0.0)?;
-        let found = |top: f64, at_top: ReferencePoint| MaxClearance {
-            top,
-            zero: zero.clone(),
-            at_top,
+    /// This context with start and goal exchanged.
+    fn reversed(&self) -> Context<'_, '_> {
+        Context::new(self.graph, self.goal, self.start)
+    }
+
+    /// The largest clearance with a route, with the front's first level: a shortest route
+    /// at clearance 0, searched from the goal on `back` (this context reversed); `None`
+    /// without any route.
+    fn max_clearance_solved(&self, back: &Context<'_, '_>) -> Option<MaxClearance> {
+        let zero = Level::anchor(self, back, 0.0)?;
+        let found = |top: f64| {
+            Some(MaxClearance {
+                top,
+                zero: zero.clone(),
+            })
         };
         let endpoint_clearance = |p: Point| self.map.segment_clearance(p, p).distance;
         let hi0 = endpoint_clearance(self.start)
             .min(endpoint_clearance(self.goal))
             .min(self.diagonal);
         if hi0 <= 0.0 {
-            return Some(found(0.0, zero.clone()));
+            return found(0.0);
         }
-        if let Some(p) = self.solve(hi0) {
-            return Some(found(hi0, p));
+        if self.reachable(hi0) {
+            return found(hi0);
         }
         // Often the start or goal itself is the bottleneck: try just below its clearance,
         // where the circles round the nearest corners (a hair bigger than c) still leave
         // it outside.
         let just_below = hi0 * (1.0 - 1e-8) - 1e-8;
-        if just_below > 0.0 {
-            if let Some(p) = self.solve(just_below) {
-                return Some(found(just_below, p));
-            }
+        if just_below > 0.0 && self.reachable(just_below) {
+            return found(just_below);
         }
         // Trisection: two probes per round, run in parallel; the probes are fixed by the
         // bracket alone, so the result does not depend on the number of threads. A probe
-        // only asks whether a route exists (`reachable`, which answers as `solve` would),
-        // and the shortest route is searched once, at the end.
+        // only asks whether a route exists (`reachable`, which answers as `solve` would).
         let (mut lo, mut hi) = (0.0f64, hi0);
         let tol = BRACKET_TOL * hi0;
         while hi - lo > tol {
@@ -107,62 +111,78 @@ impl Context<'_, '_> {
                 hi = a;
             }
         }
-        let at_lo = if lo == 0.0 {
-            zero.clone()
-        } else {
-            self.solve(lo)?
-        };
-        Some(found(lo, at_lo))
+        found(lo)
     }
 
     /// The reference front over `levels` clearance levels (see [`super::reference_front`]).
     ///
-    /// The routes at clearance 0 and at the largest clearance come from the search for the
-    /// latter. The levels between are searched from the top down in two interleaved
-    /// chains (run in parallel), each level bounded by the length of the route found two
-    /// levels up: a route with clearance `c' > c` has clearance `c` too, so the shortest
-    /// at `c` is almost always no longer, and the bounded search
-    /// ([`Context::route_within`]) returns the same route while pushing far fewer
-    /// candidates. When it gives up (a bound too tight), the level is searched unbounded.
-    /// Each level's result is that of [`solve`](Self::solve), whatever the order or the
-    /// number of threads.
+    /// The levels come in blocks of [`ANCHOR_EVERY`], searched in parallel. A block's
+    /// first level (its anchor) is searched plainly from the goal; the block's other
+    /// levels are searched from the start with the anchor's distances in their heuristic
+    /// (`roadmap::hint`), which keeps each search to the corridor round the anchor's route
+    /// instead of every node whose straight detour is within the route's excess length.
+    /// Each level's route is a shortest one, as [`solve`](Self::solve)'s (where several
+    /// tie, possibly another of them), whatever the number of threads. Level 0 is the
+    /// first anchor, from the search for the largest clearance.
     pub(crate) fn front(&self, levels: usize) -> Result<Vec<ReferencePoint>, ReferenceError> {
-        let Some(MaxClearance { top, zero, at_top }) = self.max_clearance_solved() else {
+        let back = self.reversed();
+        let Some(MaxClearance { top, zero }) = self.max_clearance_solved(&back) else {
             return Err(ReferenceError::NoRoute);
         };
         let cs = clearance_levels(top, levels);
-        let solved = |k: usize| {
-            if k == 0 && cs[0] == 0.0 {
+        let block = |first: usize| -> Vec<Option<ReferencePoint>> {
+            let anchor = if first == 0 {
                 Some(zero.clone())
-            } else if cs[k] == top {
-                Some(at_top.clone())
             } else {
-                None
-            }
-        };
-        let slack = |length: f64| length * (1.0 + BOUND_SLACK) + BOUND_SLACK;
-        // The chain of the levels `k ≡ parity (mod 2)`, from the top down.
-        let chain = |parity: usize| -> Vec<(usize, Option<ReferencePoint>)> {
-            let mut bound = at_top.length;
-            let mut out = Vec::new();
-            for k in (0..levels).rev().filter(|k| k % 2 == parity) {
-                let p = solved(k).or_else(|| {
-                    self.solve_within(cs[k], slack(bound))
-                        .or_else(|| self.solve(cs[k]))
-                });
-                if let Some(q) = &p {
-                    bound = q.length;
-                }
-                out.push((k, p));
+                Level::anchor(self, &back, cs[first])
+            };
+            let mut out = vec![anchor.as_ref().map(|a| a.point.clone())];
+            for &c in &cs[first + 1..levels.min(first + ANCHOR_EVERY)] {
+                let point = match &anchor {
+                    Some(a) if c > a.reached.c => {
+                        let hint = Hint::after(self.graph, &a.reached, c);
+                        self.route_hinted(c, &hint)
+                            .and_then(|route| self.point(route, false))
+                    }
+                    _ => self.solve(c),
+                };
+                out.push(point);
             }
             out
         };
-        let (even, odd) = rayon::join(|| chain(0), || chain(1));
-        let mut found: Vec<Option<ReferencePoint>> = vec![None; levels];
-        for (k, p) in even.into_iter().chain(odd) {
-            found[k] = p;
-        }
+        let firsts: Vec<usize> = (0..levels).step_by(ANCHOR_EVERY).collect();
+        let found: Vec<Option<ReferencePoint>> = firsts
+            .into_par_iter()
+            .map(block)
+            .collect::<Vec<_>>()
+            .into_iter()
+            .flatten()
+            .collect();
         Ok(non_dominated(found.into_iter().flatten().collect()))
+    }
+}
+
+/// The levels per block of [`Context::front`]: one searched plainly, the others with its
+/// distances as their heuristic.
+const ANCHOR_EVERY: usize = 8;
+
+/// A level searched plainly from the goal: its front point and what its search reached
+/// (for the hints of the levels above).
+#[derive(Clone)]
+struct Level {
+    point: ReferencePoint,
+    reached: Reached,
+}
+
+impl Level {
+    /// The level at clearance `c`, searched on `back` (`ctx` reversed); `None` without a
+    /// route.
+    fn anchor(ctx: &Context<'_, '_>, back: &Context<'_, '_>, c: f64) -> Option<Level> {
+        let (route, reached) = back.route_reaching(c)?;
+        Some(Level {
+            point: ctx.point(route, true)?,
+            reached,
+        })
     }
 }
 
@@ -182,19 +202,12 @@ pub(crate) fn clearance_levels(top: f64, levels: usize) -> Vec<f64> {
         .collect()
 }
 
-/// The relative (and absolute) slack added to a route's length when it bounds a search:
-/// far above the rounding by which the search's sum of a route's pieces and the route's
-/// measured length may differ.
-const BOUND_SLACK: f64 = 1e-9;
-
 /// What the search for the largest clearance found.
 struct MaxClearance {
     /// The largest clearance proved feasible.
     top: f64,
-    /// The route at clearance 0.
-    zero: ReferencePoint,
-    /// The route at `top`.
-    at_top: ReferencePoint,
+    /// The front's level 0, searched from the goal.
+    zero: Level,
 }
 
 /// The points no other point dominates (shorter or equal and at least as clear, one of

@@ -31,8 +31,12 @@
 //! ## The front
 //! [`reference_front`] searches levels `c_k = k·c_max/(levels − 1)`, `k = 0..levels`
 //! (just `c = 0` for one level), where `c_max` = [`max_clearance`], in parallel, and keeps
-//! the non-dominated (length, clearance) pairs, by increasing length. The result is
-//! deterministic and independent of the number of threads.
+//! the non-dominated (length, clearance) pairs, by increasing length. The levels come in
+//! blocks of eight: a block's first level is searched plainly, the others with that
+//! search's distances as a lower bound in their heuristic (`src/roadmap/hint.rs`), which
+//! keeps them to the corridor round its route; each level's route is still a shortest
+//! one (where several tie, it may be another of them than [`shortest_path`]'s). The
+//! result is deterministic and independent of the number of threads.
 //!
 //! ```
 //! use imoabc::geometry::ObstacleMap;

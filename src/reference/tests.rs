@@ -1,6 +1,6 @@
-//! The front of `Context::front` (bounded searches, routes shared with the
-//! search for the largest clearance) against the plain one: every level searched on its
-//! own by the plain, unbounded search, on random raster maps.
+//! The front of `Context::front` (anchor levels searched from the goal, the levels
+//! between with the anchors' distances in their heuristic) against the plain one: every
+//! level searched on its own by the plain search, on random raster maps.
 
 use imoabc_geometry::ObstacleMap;
 
@@ -84,7 +84,17 @@ fn assert_same_front(a: &[ReferencePoint], b: &[ReferencePoint], what: &str) {
             q.length,
             q.clearance
         );
-        assert_eq!(p.waypoints, q.waypoints, "{what}: the routes differ");
+        // Where shortest routes tie, the two searches may return different ones.
+        assert_eq!(
+            p.waypoints.first(),
+            q.waypoints.first(),
+            "{what}: the starts differ"
+        );
+        assert_eq!(
+            p.waypoints.last(),
+            q.waypoints.last(),
+            "{what}: the goals differ"
+        );
     }
 }
 
@@ -111,36 +121,6 @@ fn the_front_equals_independent_unbounded_levels_on_random_maps() {
         compared >= 30,
         "only {compared} random problems had a route"
     );
-}
-
-#[test]
-fn a_bounded_search_gives_the_route_or_gives_up() {
-    for seed in 100..120u64 {
-        let Some((map, s, g)) = random_problem(seed, 20, 20) else {
-            continue;
-        };
-        let graph = VisibilityGraph::new(&map);
-        let ctx = context(&graph, s, g).unwrap();
-        let top = ctx.max_clearance();
-        for c in clearance_levels(top, 5) {
-            let plain = ctx.route(c);
-            let Some(route) = &plain else {
-                assert_eq!(ctx.route_within(c, f64::INFINITY), None);
-                continue;
-            };
-            let length = crate::planner::polyline::length(route);
-            for bound in [length * (1.0 + 1e-9) + 1e-9, length + 1.0, f64::INFINITY] {
-                assert_eq!(
-                    ctx.route_within(c, bound).as_ref(),
-                    Some(route),
-                    "seed {seed}, c {c}"
-                );
-            }
-            for bound in [length * (1.0 - 1e-6), 0.5 * length] {
-                assert_eq!(ctx.route_within(c, bound), None, "seed {seed}, c {c}");
-            }
-        }
-    }
 }
 
 /// The search for the largest clearance, with every probe a full shortest-route search

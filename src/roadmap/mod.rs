@@ -26,6 +26,7 @@
 //! ```
 
 mod blockers;
+pub(crate) mod hint;
 pub(crate) mod inflate;
 mod lattice;
 mod raster;

@@ -47,6 +47,14 @@
 //! Where a node is reached from many directions this halves the candidates (and the
 //! memory) of the zero-clearance search, which finds the shortest guide of every plan.
 //! For `c > 0` the arrivals lie at different points of the circle, and each is expanded.
+//!
+//! A search may be given a [`Hint`] (see `super::hint`): per corner, a lower bound on the
+//! rest of the route that a search of the same start and goal at a lower clearance
+//! proved. The heuristic is then the larger of that bound and the straight distance. It
+//! is admissible but not consistent, so an arrival popped first need not be a node's
+//! cheapest: the search then reopens (an edge already accepted is accepted again from a
+//! cheaper arrival, [`Search::reopens`]) and takes none of the expand-once shortcuts,
+//! and A* with an admissible heuristic and reopening returns a shortest route.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -54,6 +62,7 @@ use std::sync::OnceLock;
 
 use imoabc_geometry::{ObstacleMap, Point};
 
+use super::hint::{Hint, Reached};
 use super::inflate::{
     arc_bulge, arc_length, arc_vertices, cross, perp, tangent, turn, Obstacles, Vec2, TURN_EPS,
 };
@@ -154,12 +163,15 @@ struct Outs {
     /// Per edge, the last of its held-back candidates (see [`Search::held_back`]); empty
     /// when none are held back.
     held_back: Vec<u32>,
+    /// Per edge, the cost `g` at which it was last accepted (see [`Search::reopens`]);
+    /// empty when arrivals are not reopened.
+    closed_g: Vec<f64>,
 }
 
 impl Outs {
     /// The edges `list`, none closed or tested, with room to hold candidates back when
     /// `hold_back`.
-    fn new(list: Vec<Out>, hold_back: bool) -> Self {
+    fn new(list: Vec<Out>, hold_back: bool, reopen: bool) -> Self {
         let n = list.len();
         let per_edge = if hold_back { n } else { 0 };
         Outs {
@@ -167,7 +179,15 @@ impl Outs {
             state: vec![0; n],
             least_g: vec![f64::INFINITY; per_edge],
             held_back: vec![NONE; per_edge],
+            closed_g: vec![f64::INFINITY; if reopen { n } else { 0 }],
         }
+    }
+
+    /// Whether edge `e` is closed to a candidate at cost `g`: accepted, and (when arrivals
+    /// are reopened) at no greater cost.
+    #[inline]
+    fn closed_to(&self, e: usize, g: f64) -> bool {
+        self.state[e] & CLOSED != 0 && self.closed_g.get(e).is_none_or(|&c| g >= c)
     }
 }
 
@@ -235,8 +255,6 @@ struct Search<'c, 'g, 'm> {
     /// clutter at `c > 0`.
     held_back: Vec<u32>,
     heap: BinaryHeap<Item>,
-    /// Candidates whose `f` exceeds this are not pushed (infinity: every one is).
-    bound: f64,
     /// Whether the search takes two shortcuts that change no route's length (`false` only
     /// in the tests that compare): an edge whose segment failed its test is not pushed
     /// again by a later arrival at its node, and at `c = 0` a corner node is expanded only
@@ -248,6 +266,16 @@ struct Search<'c, 'g, 'm> {
     greedy: bool,
     /// The number of edges whose held-back candidates were pushed.
     released: usize,
+    /// Per corner, a lower bound on the rest of a route from its circle (see
+    /// `super::hint`; `None`: the straight distance alone). The bound is not consistent,
+    /// so with it an accepted arrival is reopened when a candidate reaches it at less cost
+    /// (A* with reopening, which an admissible heuristic keeps exact).
+    hint: Option<&'c Hint>,
+    /// Per corner, the least `g` of an accepted arrival on its circle (kept only for
+    /// [`Context::route_reaching`]; empty otherwise).
+    arrivals: Vec<f64>,
+    /// The number of arrivals accepted again at less cost (with a hint).
+    reopened: usize,
 }
 
 impl<'g, 'm> Context<'g, 'm> {
@@ -285,21 +313,7 @@ impl<'g, 'm> Context<'g, 'm> {
     /// The waypoints of the shortest route with clearance at least `c` (see
     /// [`crate::reference::shortest_path`]).
     pub fn route(&self, c: f64) -> Option<Vec<Point>> {
-        self.route_within(c, f64::INFINITY)
-    }
-
-    /// [`route`](Self::route)`(c)` when the search finds it no longer than `bound`, else
-    /// `None`.
-    ///
-    /// The search leaves out the candidates whose `f` (cost so far plus the straight
-    /// distance to the goal, a lower bound on every route through them) exceeds `bound`.
-    /// A* pops candidates by increasing `(f, insertion order)` and stops at the goal, whose
-    /// `f` is the route's length; when that length is at most `bound`, no candidate left
-    /// out would have been popped before it, and the others keep their relative order, so
-    /// the search pops, accepts and returns exactly what the unbounded one does. A bound
-    /// below the length only makes the search give up (`None`).
-    pub fn route_within(&self, c: f64, bound: f64) -> Option<Vec<Point>> {
-        self.search(c, bound, true, false)
+        self.search(c, true, false)
     }
 
     /// Whether a route with clearance at least `c` exists: exactly when
@@ -314,13 +328,13 @@ impl<'g, 'm> Context<'g, 'm> {
     /// of them before it gives up. The zero-clearance shortcut of expanding a corner once
     /// relies on A*'s order and is not taken.
     pub fn reachable(&self, c: f64) -> bool {
-        self.search(c, f64::INFINITY, true, true).is_some()
+        self.search(c, true, true).is_some()
     }
 
-    /// [`route_within`](Self::route_within), with or without the search's shortcuts (see
+    /// [`route`](Self::route), with or without the search's shortcuts (see
     /// [`Search::shortcuts`]), by A* or greedily (see [`Search::greedy`]).
-    fn search(&self, c: f64, bound: f64, shortcuts: bool, greedy: bool) -> Option<Vec<Point>> {
-        self.search_counting(c, bound, shortcuts, greedy).0
+    fn search(&self, c: f64, shortcuts: bool, greedy: bool) -> Option<Vec<Point>> {
+        self.search_counting(c, shortcuts, greedy).0
     }
 
     /// [`search`](Self::search), with the number of edges whose held-back candidates were
@@ -328,19 +342,50 @@ impl<'g, 'm> Context<'g, 'm> {
     fn search_counting(
         &self,
         c: f64,
-        bound: f64,
         shortcuts: bool,
         greedy: bool,
     ) -> (Option<Vec<Point>>, usize) {
-        let mut s = Search::new(self, c, bound, shortcuts, greedy);
+        let mut s = Search::new(self, c, shortcuts, greedy);
         let route = s.run().map(|goal_idx| s.waypoints(goal_idx));
         (route, s.released)
+    }
+
+    /// [`route`](Self::route)`(c)` with what the search reached, from which
+    /// [`Hint::after`] bounds a higher level's distances to this context's start.
+    pub(crate) fn route_reaching(&self, c: f64) -> Option<(Vec<Point>, Reached)> {
+        let n = self.graph.corners().len();
+        let mut s = Search::new(self, c, true, false);
+        s.arrivals = vec![f64::INFINITY; n];
+        let goal_idx = s.run()?;
+        let route = s.waypoints(goal_idx);
+        let expanded = (0..n)
+            .filter(|&k| s.outs[2 * k].is_some() || s.outs[2 * k + 1].is_some())
+            .map(|k| k as u32)
+            .collect();
+        let reached = Reached {
+            c,
+            from: self.start,
+            to: self.goal,
+            length: s.cands[goal_idx].g,
+            arrivals: std::mem::take(&mut s.arrivals),
+            from_sees: self.start_sees.clone(),
+            expanded,
+        };
+        Some((route, reached))
+    }
+
+    /// [`route`](Self::route)`(c)`, searched with `hint`'s bounds in the heuristic (see
+    /// `super::hint`): a shortest route (where several tie, possibly another of them).
+    pub(crate) fn route_hinted(&self, c: f64, hint: &Hint) -> Option<Vec<Point>> {
+        let mut s = Search::new(self, c, true, false);
+        s.hint = Some(hint);
+        s.run().map(|goal_idx| s.waypoints(goal_idx))
     }
 }
 
 impl<'c, 'g, 'm> Search<'c, 'g, 'm> {
     /// A search at clearance `c` with nothing pushed yet.
-    fn new(ctx: &'c Context<'g, 'm>, c: f64, bound: f64, shortcuts: bool, greedy: bool) -> Self {
+    fn new(ctx: &'c Context<'g, 'm>, c: f64, shortcuts: bool, greedy: bool) -> Self {
         let n_nodes = 2 * ctx.graph.corners().len();
         Search {
             ctx,
@@ -354,10 +399,12 @@ impl<'c, 'g, 'm> Search<'c, 'g, 'm> {
             cands: Vec::new(),
             held_back: Vec::new(),
             heap: BinaryHeap::new(),
-            bound,
             shortcuts,
             greedy,
             released: 0,
+            hint: None,
+            arrivals: Vec::new(),
+            reopened: 0,
         }
     }
 }
@@ -368,6 +415,17 @@ impl Search<'_, '_, '_> {
     fn node(&self, v: usize) -> (Point, f64) {
         let s = if v % 2 == 0 { 1.0 } else { -1.0 };
         (self.obstacles.corners[v / 2].p, s)
+    }
+
+    /// The heuristic at an arrival at `t_in` on node `to`: the straight distance to the
+    /// goal, or the hint's bound on `to`'s corner when that is larger.
+    #[inline]
+    fn heuristic(&self, to: usize, t_in: Point) -> f64 {
+        let straight = (self.ctx.goal - t_in).norm();
+        match self.hint {
+            Some(hint) if to < self.n_nodes => straight.max(hint.at(to / 2)),
+            _ => straight,
+        }
     }
 
     #[inline]
@@ -403,7 +461,7 @@ impl Search<'_, '_, '_> {
         while let Some(Item { idx, .. }) = self.heap.pop() {
             let cand = self.cands[idx];
             let state = self.state(&cand);
-            if state & CLOSED != 0 {
+            if self.closed_to(&cand) {
                 continue;
             }
             if !self.edge_free(&cand, state) {
@@ -415,7 +473,11 @@ impl Search<'_, '_, '_> {
             if cand.to == self.goal_node {
                 return Some(idx);
             }
-            self.set_state(&cand, CLOSED);
+            self.reopened += usize::from(state & CLOSED != 0);
+            self.close(&cand);
+            if let Some(a) = self.arrivals.get_mut(cand.to / 2) {
+                *a = a.min(cand.g);
+            }
             self.expand(idx);
         }
         None
@@ -426,6 +488,31 @@ impl Search<'_, '_, '_> {
         self.outs[cand.from]
             .as_ref()
             .map_or(0, |o| o.state[cand.edge])
+    }
+
+    /// Whether the candidate's edge is closed to it (see [`Outs::closed_to`]).
+    #[inline]
+    fn closed_to(&self, cand: &Cand) -> bool {
+        self.outs[cand.from]
+            .as_ref()
+            .is_some_and(|o| o.closed_to(cand.edge, cand.g))
+    }
+
+    /// Accepts the candidate's arrival: closes its edge at its cost.
+    #[inline]
+    fn close(&mut self, cand: &Cand) {
+        if let Some(o) = self.outs[cand.from].as_mut() {
+            o.state[cand.edge] |= CLOSED;
+            if let Some(c) = o.closed_g.get_mut(cand.edge) {
+                *c = cand.g;
+            }
+        }
+    }
+
+    /// Whether accepted arrivals are reopened (with a hint, which is not consistent).
+    #[inline]
+    fn reopens(&self) -> bool {
+        self.hint.is_some()
     }
 
     #[inline]
@@ -473,7 +560,7 @@ impl Search<'_, '_, '_> {
         self.released += usize::from(i != NONE);
         while i != NONE {
             let held = &self.cands[i as usize];
-            let h = (self.ctx.goal - held.t_in).norm();
+            let h = self.heuristic(held.to, held.t_in);
             let f = if self.greedy { h } else { held.g + h };
             self.heap.push(Item { f, idx: i as usize });
             i = self.held_back[i as usize];
@@ -659,8 +746,8 @@ impl Search<'_, '_, '_> {
     }
 
     /// Pushes the candidate of `from`'s edge `edge`, reached at cost `g` after turning by
-    /// `delta`, unless the edge is closed, or (with `shortcuts`) its segment already
-    /// failed its test, or its `f` exceeds `bound`; with `shortcuts` it is held back
+    /// `delta`, unless the edge is closed to it, or (with `shortcuts`) its segment already
+    /// failed its test; with `shortcuts` it is held back
     /// instead when the edge has a candidate on the heap at no greater `g` (see
     /// [`Search::held_back`]). Its key on the heap is `f`, or with `greedy` its straight
     /// distance to the goal.
@@ -674,15 +761,12 @@ impl Search<'_, '_, '_> {
         g: f64,
     ) {
         let state = outs.state[edge];
-        if state & CLOSED != 0 || (self.shortcuts && state & (TESTED | SEG_OK) == TESTED) {
+        if outs.closed_to(edge, g) || (self.shortcuts && state & (TESTED | SEG_OK) == TESTED) {
             return;
         }
         let o = &outs.list[edge];
-        let h = (self.ctx.goal - o.t_in).norm();
+        let h = self.heuristic(o.to as usize, o.t_in);
         let f = g + h;
-        if f > self.bound {
-            return;
-        }
         let idx = self.cands.len();
         self.cands.push(Cand {
             g,
@@ -720,11 +804,16 @@ impl Search<'_, '_, '_> {
     fn expand(&mut self, idx: usize) {
         let cand = self.cands[idx];
         let v = cand.to;
-        if self.shortcuts && !self.greedy && self.r == 0.0 && self.outs[v].is_some() {
+        if self.shortcuts
+            && !self.greedy
+            && !self.reopens()
+            && self.r == 0.0
+            && self.outs[v].is_some()
+        {
             return;
         }
-        let goal = self.ctx.goal;
         let hold_back = self.holds_back();
+        let reopen = self.reopens();
         let mut outs = match self.outs[v].take() {
             Some(outs) => outs,
             None => Outs::new(
@@ -742,6 +831,7 @@ impl Search<'_, '_, '_> {
                     self.tangents_from(a, s * self.r, Some((i, s)), targets, to_goal, witness)
                 },
                 hold_back,
+                reopen,
             ),
         };
         let at_start = v == self.start_node;
@@ -752,11 +842,7 @@ impl Search<'_, '_, '_> {
             // the arrival, turning the corner's way.
             let (delta, g) = if at_start {
                 (0.0, o.len)
-            } else if s * cross(cand.u_in, o.u_out) < -TURN_EPS
-                || cand.g + o.len + (goal - o.t_in).norm() > self.bound
-            {
-                // (The arc only adds to `f`: a candidate already over the bound is left
-                // out before its turn is measured.)
+            } else if s * cross(cand.u_in, o.u_out) < -TURN_EPS {
                 continue;
             } else {
                 let delta = turn(cand.u_in, o.u_out, s);
@@ -800,6 +886,7 @@ impl Search<'_, '_, '_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::roadmap::hint::Hint;
     use crate::roadmap::tests::Rng;
 
     /// A `w × h` map with about one pixel in `one_in` blocked at random (xorshift from
@@ -815,6 +902,109 @@ mod tests {
             })
             .collect();
         ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
+    }
+
+    /// The corners a search expanded.
+    fn expanded(s: &Search) -> usize {
+        (0..s.n_nodes / 2)
+            .filter(|&k| s.outs[2 * k].is_some() || s.outs[2 * k + 1].is_some())
+            .count()
+    }
+
+    /// A hint from a plain search at `c₁` never exceeds a distance at `c₂ > c₁` from the
+    /// same start: the cost of every arrival on a corner's circle that the plain search
+    /// at `c₂` accepted. Most bounds there say more than the straight distance.
+    #[test]
+    fn a_hint_bounds_the_distances_of_a_higher_level() {
+        let (mut checked, mut informative) = (0, 0);
+        for seed in 1..=5u64 {
+            let map = random_map(0x5DEE_CE66_D1CE_4E5B ^ seed, 96, 96);
+            let graph = VisibilityGraph::new(&map);
+            let (start, goal) = (Point::new(1.5, 1.5), Point::new(94.5, 94.5));
+            let ctx = Context::new(&graph, start, goal);
+            for (c1, c2) in [
+                (0.0, 0.05),
+                (0.0, 0.3),
+                (0.1, 0.15),
+                (0.2, 0.21),
+                (0.2, 0.4),
+            ] {
+                let (Some((_, below)), Some((_, at))) =
+                    (ctx.route_reaching(c1), ctx.route_reaching(c2))
+                else {
+                    continue;
+                };
+                let hint = Hint::after(&graph, &below, c2);
+                let r2 = inflated_radius(c2);
+                for (w, &d) in at.arrivals.iter().enumerate() {
+                    if d.is_finite() {
+                        assert!(
+                            hint.at(w) <= d,
+                            "seed {seed}, {c1} -> {c2}, corner {w}: bound {} above {d}",
+                            hint.at(w)
+                        );
+                        checked += 1;
+                        let straight = (graph.corners()[w] - start).norm() + r2;
+                        informative += usize::from(hint.at(w) > straight);
+                    }
+                }
+            }
+        }
+        assert!(
+            checked >= 2000 && 2 * informative >= checked,
+            "{informative} of {checked} bounds above the straight distance"
+        );
+    }
+
+    /// With a hint from a lower level, searched from the goal, the search finds the plain
+    /// search's length, expands fewer corners, and reopens arrivals (the hint is not
+    /// consistent).
+    #[test]
+    fn a_hinted_search_finds_the_plain_length_expanding_fewer_corners() {
+        let (mut hinted, mut plain, mut reopened, mut compared) = (0, 0, 0, 0);
+        for seed in 1..=5u64 {
+            let map = random_map(0x2545_F491_4F6C_DD1D ^ seed, 96, 96);
+            let graph = VisibilityGraph::new(&map);
+            let (start, goal) = (Point::new(1.5, 1.5), Point::new(94.5, 94.5));
+            let ctx = Context::new(&graph, start, goal);
+            let back = Context::new(&graph, goal, start);
+            for (c1, c2) in [
+                (0.0, 0.02),
+                (0.0, 0.2),
+                (0.1, 0.12),
+                (0.25, 0.3),
+                (0.3, 0.42),
+            ] {
+                let Some((_, below)) = back.route_reaching(c1) else {
+                    continue;
+                };
+                let hint = Hint::after(&graph, &below, c2);
+                let mut with = Search::new(&ctx, c2, true, false);
+                with.hint = Some(&hint);
+                let found = with.run().map(|i| with.cands[i].g);
+                let mut without = Search::new(&ctx, c2, true, false);
+                let expected = without.run().map(|i| without.cands[i].g);
+                match (found, expected) {
+                    (Some(a), Some(b)) => {
+                        assert!(
+                            (a - b).abs() <= 1e-9 * b,
+                            "seed {seed}, {c2}: {a} against {b}"
+                        )
+                    }
+                    (a, b) => assert_eq!(a, b, "seed {seed}, {c2}"),
+                }
+                compared += 1;
+                hinted += expanded(&with);
+                plain += expanded(&without);
+                reopened += with.reopened;
+            }
+        }
+        assert!(compared >= 20, "only {compared} levels compared");
+        assert!(
+            3 * hinted < 2 * plain,
+            "{hinted} corners expanded against {plain}"
+        );
+        assert!(reopened > 0, "no arrival reopened");
     }
 
     /// Maps with about a tenth of their pixels blocked at random (fixed seeds).
@@ -836,7 +1026,7 @@ mod tests {
         let graph = VisibilityGraph::new(&map);
         let goal = Point::new(7.5, 7.5);
         let ctx = Context::new(&graph, Point::new(0.5, 0.5), goal);
-        let mut s = Search::new(&ctx, 0.25, f64::INFINITY, true, false);
+        let mut s = Search::new(&ctx, 0.25, true, false);
         let t_in = Point::new(3.5, 7.5);
         let out = Out {
             to: 0,
@@ -847,7 +1037,7 @@ mod tests {
             len: 2.0,
             slot: NONE,
         };
-        let mut outs = Outs::new(vec![out], true);
+        let mut outs = Outs::new(vec![out], true, false);
         let (from, h) = (1, (goal - t_in).norm());
         for g in [5.0, 7.0, 6.0, 5.0] {
             s.push(&mut outs, usize::MAX, from, 0, 0.0, g);
@@ -899,8 +1089,8 @@ mod tests {
                 let ctx = Context::new(&graph, start, goal);
                 for k in 4..=10 {
                     let c = 0.09 * k as f64;
-                    let (with, n) = ctx.search_counting(c, f64::INFINITY, true, false);
-                    let without = ctx.search(c, f64::INFINITY, false, false);
+                    let (with, n) = ctx.search_counting(c, true, false);
+                    let without = ctx.search(c, false, false);
                     assert_eq!(
                         with, without,
                         "seed {seed}, {start:?} -> {goal:?}, clearance {c}"
@@ -926,8 +1116,8 @@ mod tests {
             // Down, then up: pixels kept at one level are used at lower and at higher ones.
             for k in (1..8).rev().chain(0..8) {
                 let c = 0.06 * k as f64;
-                let with = ctx.search(c, f64::INFINITY, true, false);
-                let without = ctx.search(c, f64::INFINITY, false, false);
+                let with = ctx.search(c, true, false);
+                let without = ctx.search(c, false, false);
                 assert_eq!(with, without, "seed {seed}, clearance {c}");
                 compared += usize::from(with.is_some());
             }
