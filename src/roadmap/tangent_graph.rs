@@ -956,6 +956,63 @@ mod tests {
         );
     }
 
+    /// What `super::hint` proves, at points of the circles no search arrives at: the
+    /// bound at a corner is at most the length of the shortest route at `c₂` from the
+    /// start to any point of the corner's level-`c₂` circle that has clearance `c₂` (eight
+    /// points round each of the corners where the bound is above the straight distance,
+    /// each a search of its own).
+    #[test]
+    fn a_hint_bounds_the_distance_to_every_point_of_a_circle() {
+        let (mut checked, mut tight) = (0, 0);
+        for seed in 1..=3u64 {
+            let map = random_map(0x9E37_79B9_7F4A_7C15 ^ seed, 40, 40);
+            let graph = VisibilityGraph::new(&map);
+            let (start, goal) = (Point::new(1.5, 1.5), Point::new(38.5, 38.5));
+            let ctx = Context::new(&graph, start, goal);
+            for (c1, c2) in [(0.0, 0.1), (0.2, 0.4), (0.3, 0.31)] {
+                let Some((_, below)) = ctx.route_reaching(c1) else {
+                    continue;
+                };
+                let hint = Hint::after(&graph, &below, c2);
+                let r2 = inflated_radius(c2);
+                for (w, &corner) in graph.corners().iter().enumerate() {
+                    if hint.at(w) <= (corner - start).norm() {
+                        continue;
+                    }
+                    for k in 0..8 {
+                        let angle = std::f64::consts::FRAC_PI_4 * k as f64;
+                        let p = corner + r2 * Vec2::new(angle.cos(), angle.sin());
+                        let inside = map.bounds();
+                        if p.x <= inside.min.x
+                            || p.y <= inside.min.y
+                            || p.x >= inside.max.x
+                            || p.y >= inside.max.y
+                            || map.segment_clearance(p, p).distance < c2
+                        {
+                            continue;
+                        }
+                        let Some((_, to_p)) = Context::new(&graph, start, p).route_reaching(c2)
+                        else {
+                            continue;
+                        };
+                        assert!(
+                            hint.at(w) <= to_p.length,
+                            "seed {seed}, {c1} -> {c2}, corner {w}, point {k}: bound {} above {}",
+                            hint.at(w),
+                            to_p.length
+                        );
+                        checked += 1;
+                        tight += usize::from(to_p.length - hint.at(w) < 0.5);
+                    }
+                }
+            }
+        }
+        assert!(
+            checked >= 300 && 10 * tight >= checked,
+            "{tight} of {checked} bounds within 0.5 of the distance"
+        );
+    }
+
     /// With a hint from a lower level, searched from the goal, the search finds the plain
     /// search's length, expands fewer corners, and reopens arrivals (the hint is not
     /// consistent).
