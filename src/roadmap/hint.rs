@@ -40,7 +40,7 @@
 
 use imoabc_geometry::Point;
 
-use super::tangent_graph::inflated_radius;
+use super::inflate::inflated_radius;
 use super::VisibilityGraph;
 
 /// Per corner, a lower bound on the length of every route at one clearance level from a

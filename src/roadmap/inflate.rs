@@ -12,6 +12,17 @@
 use imoabc_geometry::parry2d_f64::na::Vector2;
 use imoabc_geometry::{ring_area, ObstacleMap, Point};
 
+/// The circle radius used for clearance `c`: a hair more, so that tangent segments pass
+/// the geometry crate's "clearance >= c" test despite rounding.
+#[inline]
+pub(crate) fn inflated_radius(c: f64) -> f64 {
+    if c > 0.0 {
+        c * (1.0 + 1e-9) + 1e-9
+    } else {
+        0.0
+    }
+}
+
 /// A 2-D vector (the difference of two [`Point`]s).
 pub(crate) type Vec2 = Vector2<f64>;
 

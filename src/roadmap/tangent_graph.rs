@@ -64,22 +64,12 @@ use imoabc_geometry::{ObstacleMap, Point};
 
 use super::hint::{Hint, Reached};
 use super::inflate::{
-    arc_bulge, arc_length, arc_vertices, cross, perp, tangent, turn, Obstacles, Vec2, TURN_EPS,
+    arc_bulge, arc_length, arc_vertices, cross, inflated_radius, perp, tangent, turn, Obstacles,
+    Vec2, TURN_EPS,
 };
 use super::raster::segment_box_dist2;
 use super::witness::{Slots, Witnesses};
 use super::VisibilityGraph;
-
-/// The circle radius used for clearance `c`: a hair more, so that tangent segments pass
-/// the geometry crate's "clearance >= c" test despite rounding.
-#[inline]
-pub(crate) fn inflated_radius(c: f64) -> f64 {
-    if c > 0.0 {
-        c * (1.0 + 1e-9) + 1e-9
-    } else {
-        0.0
-    }
-}
 
 impl VisibilityGraph<'_> {
     /// The shortest collision-free route from `start` to `goal` (touching obstacles
