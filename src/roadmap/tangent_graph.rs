@@ -348,10 +348,7 @@ impl<'g, 'm> Context<'g, 'm> {
         s.arrivals = vec![f64::INFINITY; n];
         let goal_idx = s.run()?;
         let route = s.waypoints(goal_idx);
-        let expanded = (0..n)
-            .filter(|&k| s.outs[2 * k].is_some() || s.outs[2 * k + 1].is_some())
-            .map(|k| k as u32)
-            .collect();
+        let expanded = s.expanded_corners().map(|k| k as u32).collect();
         let reached = Reached {
             c,
             from: self.start,
@@ -497,6 +494,12 @@ impl Search<'_, '_, '_> {
                 *c = cand.g;
             }
         }
+    }
+
+    /// The corners expanded in either orientation, by increasing index.
+    fn expanded_corners(&self) -> impl Iterator<Item = usize> + '_ {
+        (0..self.n_nodes / 2)
+            .filter(|&k| self.outs[2 * k].is_some() || self.outs[2 * k + 1].is_some())
     }
 
     /// Whether accepted arrivals are reopened (with a hint, which is not consistent).
@@ -894,13 +897,6 @@ mod tests {
         ObstacleMap::from_mask(w, h, &mask, 1.0, [0.0, 0.0]).unwrap()
     }
 
-    /// The corners a search expanded.
-    fn expanded(s: &Search) -> usize {
-        (0..s.n_nodes / 2)
-            .filter(|&k| s.outs[2 * k].is_some() || s.outs[2 * k + 1].is_some())
-            .count()
-    }
-
     /// A hint from a plain search at `c₁` never exceeds a distance at `c₂ > c₁` from the
     /// same start: the cost of every arrival on a corner's circle that the plain search
     /// at `c₂` accepted. Most bounds there say more than the straight distance.
@@ -959,6 +955,7 @@ mod tests {
             let graph = VisibilityGraph::new(&map);
             let (start, goal) = (Point::new(1.5, 1.5), Point::new(38.5, 38.5));
             let ctx = Context::new(&graph, start, goal);
+            let inside = map.bounds();
             for (c1, c2) in [(0.0, 0.1), (0.2, 0.4), (0.3, 0.31)] {
                 let Some((_, below)) = ctx.route_reaching(c1) else {
                     continue;
@@ -972,7 +969,6 @@ mod tests {
                     for k in 0..8 {
                         let angle = std::f64::consts::FRAC_PI_4 * k as f64;
                         let p = corner + r2 * Vec2::new(angle.cos(), angle.sin());
-                        let inside = map.bounds();
                         if p.x <= inside.min.x
                             || p.y <= inside.min.y
                             || p.x >= inside.max.x
@@ -1041,8 +1037,8 @@ mod tests {
                     (a, b) => assert_eq!(a, b, "seed {seed}, {c2}"),
                 }
                 compared += 1;
-                hinted += expanded(&with);
-                plain += expanded(&without);
+                hinted += with.expanded_corners().count();
+                plain += without.expanded_corners().count();
                 reopened += with.reopened;
             }
         }
