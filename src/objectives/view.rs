@@ -3,6 +3,7 @@
 //! computed once and shared by every objective of the route.
 
 use crate::planner::polyline;
+use crate::planner::segment_cache::SegmentCache;
 use crate::planner::smooth::FilletedPath;
 use imoabc_geometry::{ObstacleMap, Point};
 use std::cell::OnceCell;
@@ -15,6 +16,7 @@ pub struct RouteView<'a> {
     driven: OnceCell<Vec<Point>>,
     safety_cap: f64,
     clearance: OnceCell<f64>,
+    cache: Option<&'a SegmentCache>,
 }
 
 impl<'a> RouteView<'a> {
@@ -28,7 +30,15 @@ impl<'a> RouteView<'a> {
             driven: OnceCell::new(),
             safety_cap,
             clearance: OnceCell::new(),
+            cache: None,
         }
+    }
+
+    /// The same route, its clearance computed with what `cache` knows of its segments
+    /// (the same value: see `crate::planner::segment_cache`).
+    pub(crate) fn with_cache(mut self, cache: &'a SegmentCache) -> Self {
+        self.cache = Some(cache);
+        self
     }
 
     /// The same route driven along `fillet` (its curvature-bounded path).
@@ -84,9 +94,9 @@ impl<'a> RouteView<'a> {
     /// segments to the obstacles), capped at [`safety_cap`](Self::safety_cap); computed
     /// once per view.
     pub fn clearance(&self) -> f64 {
-        *self
-            .clearance
-            .get_or_init(|| polyline::clearance(self.map, self.driven(), self.safety_cap))
+        *self.clearance.get_or_init(|| {
+            polyline::clearance_cached(self.map, self.driven(), self.safety_cap, self.cache)
+        })
     }
 
     /// The clearance when something has computed it already.

@@ -1,6 +1,7 @@
 //! The measures of a polyline (a route's start, waypoints and goal, or the samples of the
 //! path it drives) that the planner, the objectives and the reference front share.
 
+use super::segment_cache::{Known, SegmentCache};
 use imoabc_geometry::{ObstacleMap, Point};
 
 /// The length of the polyline through `points` (eq. 8): the sum of its segments' lengths,
@@ -20,6 +21,17 @@ pub fn length(points: &[Point]) -> f64 {
 /// same in any order): the nearest obstacle is usually there, so the searches after it
 /// look less far, and a route that collides is found to at once.
 pub fn clearance(map: &ObstacleMap, points: &[Point], cap: f64) -> f64 {
+    clearance_cached(map, points, cap, None)
+}
+
+/// [`clearance`], asking `cache` first about each segment and telling it what each query
+/// proved (the same value to the bit: see `super::segment_cache`).
+pub(crate) fn clearance_cached(
+    map: &ObstacleMap,
+    points: &[Point],
+    cap: f64,
+    cache: Option<&SegmentCache>,
+) -> f64 {
     let (least, at) = points
         .iter()
         .enumerate()
@@ -28,22 +40,45 @@ pub fn clearance(map: &ObstacleMap, points: &[Point], cap: f64) -> f64 {
     let first = at.saturating_sub(1);
     let limit = least * (1.0 + 1e-9) + 1e-12;
     if limit < cap {
-        if let Some(d) = clearance_below(map, points, limit, first) {
+        if let Some(d) = clearance_below(map, points, limit, first, cache) {
             return d;
         }
     }
-    clearance_below(map, points, cap, first).unwrap_or(cap)
+    clearance_below(map, points, cap, first, cache).unwrap_or(cap)
 }
 
 /// The clearance of the route through `points` when it is below `limit`, else `None`.
 /// The segments are searched from segment `first` to the last, then from the first on;
-/// each only searches for obstacles closer than the best so far.
-fn clearance_below(map: &ObstacleMap, points: &[Point], limit: f64, first: usize) -> Option<f64> {
+/// each only searches for obstacles closer than the best so far, unless `cache` already
+/// knows its distance, or that it is no less than that.
+fn clearance_below(
+    map: &ObstacleMap,
+    points: &[Point],
+    limit: f64,
+    first: usize,
+    cache: Option<&SegmentCache>,
+) -> Option<f64> {
     let segments = points.len().saturating_sub(1);
     let mut best: Option<f64> = None;
     for i in (first..segments).chain(0..first.min(segments)) {
         let (a, b) = (points[i], points[i + 1]);
-        if let Some(d) = map.segment_distance_below(a, b, best.unwrap_or(limit)) {
+        let below = best.unwrap_or(limit);
+        let found = match cache.and_then(|c| c.clearance(a, b)) {
+            Some(Known::Exactly(d)) => (d < below).then_some(d),
+            Some(Known::AtLeast(lo)) if lo >= below => None,
+            _ => {
+                let found = map.segment_distance_below(a, b, below);
+                if let Some(cache) = cache {
+                    match found {
+                        Some(d) => cache.put_clearance(a, b, Known::Exactly(d)),
+                        None if below > 0.0 => cache.put_clearance(a, b, Known::AtLeast(below)),
+                        None => {}
+                    }
+                }
+                found
+            }
+        };
+        if let Some(d) = found {
             best = Some(d);
             if d == 0.0 {
                 break;
@@ -109,6 +144,67 @@ mod tests {
         assert!(
             free >= 200 && colliding >= 200,
             "{free} free, {colliding} colliding"
+        );
+    }
+
+    /// A cache shared by many routes changes no clearance: routes that share most of their
+    /// segments (a route and variants of it with a run of up to three points moved, as
+    /// colony moves make them), measured in turn under caps below, near and above their
+    /// clearance, give the least distance of every segment to the bit (also after a cap just
+    /// below it has bounded every segment), and the cache both answers with distances and
+    /// lets segments be skipped by its bounds.
+    #[test]
+    fn a_shared_cache_changes_no_clearance() {
+        use crate::planner::test_maps::{random_map_of, Lcg};
+        let mut rng = Lcg(0x9e37_79b9_7f4a_7c15u64);
+        let mut next = |n: u64| rng.below(n);
+        let (mut exact, mut bounds, mut free) = (0, 0, 0);
+        for seed in 0..6u64 {
+            let map = random_map_of(seed, 60, 1);
+            let cache = SegmentCache::for_routes_of(16);
+            let base: Vec<Point> = (0..14)
+                .map(|i| {
+                    Point::new(
+                        1.0 + i as f64 * 15.0 / 13.0,
+                        3.0 + 0.002 * next(1000) as f64,
+                    )
+                })
+                .collect();
+            for _ in 0..150 {
+                let mut points = base.clone();
+                let at = 1 + next(11) as usize;
+                for p in &mut points[at..(at + 1 + next(3) as usize).min(13)] {
+                    p.y = (p.y + 0.004 * next(1001) as f64 - 2.0).clamp(-2.0, 8.0);
+                }
+                let cap = [0.05, 0.3, 100.0][next(3) as usize];
+                let expected = clearance_of_every_segment(&map, &points, cap);
+                assert_eq!(
+                    clearance_cached(&map, &points, cap, Some(&cache)),
+                    expected,
+                    "{points:?} under {cap}"
+                );
+                if expected > 0.0 && expected < cap {
+                    // Under a cap a little below its clearance every segment is bounded;
+                    // then the bounds must not hide the nearest segment.
+                    free += 1;
+                    let fresh = SegmentCache::for_routes_of(16);
+                    let below = 0.9 * expected;
+                    assert_eq!(clearance_cached(&map, &points, below, Some(&fresh)), below);
+                    assert_eq!(
+                        clearance_cached(&map, &points, 100.0, Some(&fresh)),
+                        expected,
+                        "{points:?} after the cap {below}"
+                    );
+                }
+            }
+            for known in cache.all_known() {
+                exact += usize::from(matches!(known, Known::Exactly(_)));
+                bounds += usize::from(matches!(known, Known::AtLeast(_)));
+            }
+        }
+        assert!(
+            exact >= 100 && bounds >= 100 && free >= 100,
+            "{exact} distances, {bounds} bounds kept; {free} routes free"
         );
     }
 

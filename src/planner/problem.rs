@@ -2,6 +2,7 @@
 //! route inside obstacles or outside the map as its constraint violation.
 
 use super::encoding::Decoder;
+use super::segment_cache::SegmentCache;
 use super::smooth::{fillet, fillet_tolerance, FilletFailure, FilletedPath};
 use crate::objectives::{ObjectiveSet, RouteView};
 use imoabc_core::Problem;
@@ -33,6 +34,8 @@ pub struct PathProblem<'m> {
     tolerance: f64,
     /// The first objective value found not finite: (objective name, value).
     failure: std::sync::OnceLock<(String, f64)>,
+    /// What the evaluations learnt of single segments' clearance.
+    segments: SegmentCache,
 }
 
 impl<'m> PathProblem<'m> {
@@ -48,6 +51,7 @@ impl<'m> PathProblem<'m> {
         let b = map.bounds();
         let diagonal = (b.max - b.min).norm();
         let safety_cap = safe_distance.map_or(diagonal, |d| d.min(diagonal));
+        let decoder_segments = decoder.waypoints() + 1;
         Self {
             map,
             decoder,
@@ -56,6 +60,7 @@ impl<'m> PathProblem<'m> {
             min_turn_radius: 0.0,
             tolerance: fillet_tolerance(map),
             failure: std::sync::OnceLock::new(),
+            segments: SegmentCache::for_routes_of(decoder_segments),
         }
     }
 
@@ -83,7 +88,7 @@ impl<'m> PathProblem<'m> {
 
     /// The view the objectives get of the route through `points`.
     pub fn view<'a>(&'a self, points: &'a [Point]) -> RouteView<'a> {
-        RouteView::new(self.map, points, self.safety_cap)
+        RouteView::new(self.map, points, self.safety_cap).with_cache(&self.segments)
     }
 
     /// The filleted path of the route through `points` for this problem's minimum turn
@@ -152,7 +157,11 @@ impl<'m> PathProblem<'m> {
             // An inside length within rounding of zero is a route that touches obstacles
             // (waypoints on a guide's segment between two obstacle corners are a few ulps
             // off it); `routes_of` string-pulls such a route before it is reported.
-            let inside = self.map.segment_inside_length(w[0], w[1]);
+            let inside = self.segments.inside(w[0], w[1]).unwrap_or_else(|| {
+                let inside = self.map.segment_inside_length(w[0], w[1]);
+                self.segments.put_inside(w[0], w[1], inside);
+                inside
+            });
             if inside > crate::roadmap::inside_tolerance(w[0], w[1]) {
                 violation += inside;
             }
