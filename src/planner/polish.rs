@@ -82,6 +82,11 @@ pub fn tighten(map: &ObstacleMap, route: &mut [Point], clearance: f64) -> usize 
             }
             let (prev, at, next) = (route[i - 1], route[i], route[i + 1]);
             let target = Point::new(0.5 * (prev.x + next.x), 0.5 * (prev.y + next.y));
+            if target == at {
+                // Every step of the move leaves the waypoint where it is (as the midpoints
+                // `subdivide` inserts): no test can change that.
+                continue;
+            }
             // Both segments must keep the clearance; the one that failed the last step is
             // tested first (a failing test stops at the first obstacle it finds, a
             // passing one must rule them all out), which changes nothing but the time.
