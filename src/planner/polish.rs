@@ -48,6 +48,14 @@ pub(crate) fn keeps(map: &ObstacleMap, a: Point, b: Point, c: f64) -> bool {
         && (c > crate::roadmap::inside_tolerance(a, b) || !map.segment_collides(a, b))
 }
 
+/// [`keeps`] for a segment known to be at least `c` from the obstacles: the tests other
+/// than the clearance test.
+fn keeps_clear(map: &ObstacleMap, a: Point, b: Point, c: f64) -> bool {
+    map.point_in_box(a)
+        && map.point_in_box(b)
+        && (c > crate::roadmap::inside_tolerance(a, b) || !map.segment_collides(a, b))
+}
+
 /// Inserts the midpoint of every segment (the route itself does not change), so that
 /// [`tighten`] has vertices to wrap round corners with.
 pub fn subdivide(route: &[Point]) -> Vec<Point> {
@@ -218,6 +226,9 @@ fn pushed(map: &ObstacleMap, route: &[Point], clearance: f64) -> Option<Vec<Poin
             }
             let Some(c) = map.segment_clearance_within(r[i], r[i + 1], target) else {
                 clear[i] = true;
+                // At least the target from the obstacles, so at least `clearance`: `keeps`
+                // needs only its other tests.
+                kept[i].get_or_insert_with(|| keeps_clear(map, r[i], r[i + 1], clearance));
                 continue;
             };
             worst = worst.min(c.distance);
