@@ -147,6 +147,32 @@ pub(crate) fn clearance_with<P: PieceSet + ?Sized>(
     .map(|(_, (d2, (ps, po)))| (d2, ps, po))
 }
 
+/// A lower bound of the squared distance from a segment to a box: the distance between the
+/// box and the segment's bounding box, a little lowered, so that rounding never lifts it
+/// above the true distance.
+struct BoxBound {
+    min: Point,
+    max: Point,
+}
+
+impl BoxBound {
+    #[inline]
+    fn new(a: Point, d: Vector) -> Self {
+        let b = a + d;
+        Self {
+            min: a.inf(&b),
+            max: a.sup(&b),
+        }
+    }
+
+    #[inline]
+    fn dist2(&self, min: Point, max: Point) -> f64 {
+        let gx = (min.x - self.max.x).max(self.min.x - max.x).max(0.0);
+        let gy = (min.y - self.max.y).max(self.min.y - max.y).max(0.0);
+        (gx * gx + gy * gy) * (1.0 - 1e-9)
+    }
+}
+
 /// A lower bound of the squared distance from a segment to a box: the box's distance to
 /// the segment's supporting line (0 when the line meets the box, or the segment is a
 /// point). A little lowered, so that rounding never lifts it above the true distance.
@@ -192,7 +218,14 @@ pub(crate) fn clearance_at_least_with<P: PieceSet + ?Sized>(
 ) -> bool {
     let mut close = false;
     let line = LineBound::new(a, d);
+    let ends = BoxBound::new(a, d);
     bvh.traverse(|node| {
+        let (min, max) = node_box(node);
+        // The cheap lower bounds first (the node's box against the segment's, then against
+        // its line): most nodes the traversal meets are pruned by them.
+        if ends.dist2(min, max) >= c2 {
+            return TraversalAction::Prune;
+        }
         if let Some(i) = node.leaf_data() {
             if pieces.dist2(i as usize, a, d).0 < c2 {
                 close = true;
@@ -200,7 +233,6 @@ pub(crate) fn clearance_at_least_with<P: PieceSet + ?Sized>(
             }
             return TraversalAction::Prune;
         }
-        let (min, max) = node_box(node);
         if line.dist2(min, max) < c2 && segment_box_dist2(a, d, min, max) < c2 {
             TraversalAction::Continue
         } else {
