@@ -221,8 +221,10 @@ pub(crate) fn clearance_at_least_with<P: PieceSet + ?Sized>(
     let ends = BoxBound::new(a, d);
     bvh.traverse(|node| {
         let (min, max) = node_box(node);
-        // The cheap lower bounds first (the node's box against the segment's, then against
-        // its line): most nodes the traversal meets are pruned by them.
+        // Lower bounds only (the node's box against the segment's, then against its
+        // line): most nodes the traversal meets are pruned by them, and the exact
+        // distance to an inner node's box cost more than descending into the few it would
+        // prune besides (15 % of a maze plan's instructions); the leaves are exact.
         if ends.dist2(min, max) >= c2 {
             return TraversalAction::Prune;
         }
@@ -233,7 +235,7 @@ pub(crate) fn clearance_at_least_with<P: PieceSet + ?Sized>(
             }
             return TraversalAction::Prune;
         }
-        if line.dist2(min, max) < c2 && segment_box_dist2(a, d, min, max) < c2 {
+        if line.dist2(min, max) < c2 {
             TraversalAction::Continue
         } else {
             TraversalAction::Prune
