@@ -147,6 +147,34 @@ pub(crate) fn clearance_with<P: PieceSet + ?Sized>(
     .map(|(_, (d2, (ps, po)))| (d2, ps, po))
 }
 
+/// [`clearance_with`]'s distance alone: the squared distance to the nearest piece when it
+/// is below `max_d2`. Nodes are ranked by lower bounds only (the node's box against the
+/// segment's box and line), which cost less than the exact distance to a box and miss no
+/// piece; the leaves are exact, so the distance is [`clearance_with`]'s to the bit (where
+/// pieces tie, another of them may be the one found).
+pub(crate) fn distance_with<P: PieceSet + ?Sized>(
+    bvh: &Bvh,
+    pieces: &P,
+    a: Point,
+    d: Vector,
+    max_d2: f64,
+) -> Option<f64> {
+    let ends = BoxBound::new(a, d);
+    let line = LineBound::new(a, d);
+    bvh.find_best(
+        max_d2,
+        |node, best| {
+            if best == 0.0 {
+                return f64::MAX;
+            }
+            let (min, max) = node_box(node);
+            ends.dist2(min, max).max(line.dist2(min, max))
+        },
+        |i, _best| Some(pieces.dist2(i as usize, a, d).0),
+    )
+    .map(|(_, d2)| d2)
+}
+
 /// A lower bound of the squared distance from a segment to a box: the distance between the
 /// box and the segment's bounding box, a little lowered, so that rounding never lifts it
 /// above the true distance.

@@ -5,7 +5,7 @@
 use super::ObstacleMap;
 use crate::distance::ClearanceBound;
 use crate::pieces::Pieces;
-use crate::query::{clearance_at_least_with, clearance_with};
+use crate::query::{clearance_at_least_with, clearance_with, distance_with};
 use crate::Point;
 
 /// Where (as fractions of the way from `a` to `b`) an unbounded segment clearance query
@@ -58,8 +58,21 @@ impl ObstacleMap {
     /// farther than `limit` are never visited). For the minimum over a polyline, pass the
     /// best distance found so far.
     pub fn segment_distance_below(&self, a: Point, b: Point, limit: f64) -> Option<f64> {
-        self.segment_clearance_within(a, b, limit)
-            .map(|c| c.distance)
+        if limit.is_nan() || limit <= 0.0 {
+            return None;
+        }
+        if !limit.is_finite() {
+            return self
+                .segment_clearance_within(a, b, limit)
+                .map(|c| c.distance);
+        }
+        let d = b - a;
+        let limit2 = limit * limit;
+        let found = match &self.pieces {
+            Pieces::Rects(r) => distance_with(&self.piece_bvh, r.as_slice(), a, d, limit2),
+            Pieces::Convex(c) => distance_with(&self.piece_bvh, c.as_slice(), a, d, limit2),
+        };
+        found.map(f64::sqrt)
     }
 
     /// Whether the segment's clearance is at least `c` (faster than computing it: stops at
