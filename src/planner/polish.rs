@@ -275,6 +275,26 @@ mod tests {
     use crate::planner::polyline::length;
     use crate::planner::test_maps::{door_map, s_bend_ends, s_bend_map, s_bend_touching};
 
+    /// Inflation answers for routes inside the box only: a route that leaves the box, far
+    /// from every obstacle (the box's edge is none), does not inflate, and the same route
+    /// inside the box does.
+    #[test]
+    fn a_route_outside_the_box_does_not_inflate() {
+        use crate::planner::test_maps::map_where;
+        let map = map_where(20, 8, 1.0, [0.0, 0.0], |x, y| x == 10 && y == 6);
+        let dip = |y: f64| {
+            [
+                Point::new(1.0, 2.0),
+                Point::new(10.0, y),
+                Point::new(19.0, 2.0),
+            ]
+        };
+        assert_eq!(pushed(&map, &dip(-1.0), 0.5), None);
+        assert!(!inflates(&map, &dip(-1.0), 0.5));
+        let inside = pushed(&map, &dip(1.0), 0.5).expect("far from the one obstacle");
+        assert!(inside.iter().all(|&p| map.point_in_box(p)), "{inside:?}");
+    }
+
     #[test]
     fn a_bent_route_in_free_space_becomes_nearly_straight() {
         let map = ObstacleMap::from_mask(10, 10, &[false; 100], 1.0, [0.0, 0.0]).unwrap();
