@@ -42,11 +42,9 @@ impl Context<'_, '_> {
             waypoints.reverse();
         }
         let length = polyline::length(&waypoints);
-        let clearance = self
-            .map
-            .polyline_clearance(&waypoints)
-            .distance
-            .min(self.diagonal);
+        // The capped distance alone, searched from the route's least-bounded point on
+        // (routes here have thousands of points, their arcs' pieces).
+        let clearance = polyline::clearance(self.map, &waypoints, self.diagonal);
         Some(ReferencePoint {
             clearance,
             length,
