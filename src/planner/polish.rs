@@ -42,10 +42,7 @@ const INFLATE_DECAY: f64 = 0.8;
 pub(crate) fn keeps(map: &ObstacleMap, a: Point, b: Point, c: f64) -> bool {
     // The clearance test (true for `c <= 0`) first: the moves that fail, fail it more
     // often than the collision test, which it then spares.
-    map.point_in_box(a)
-        && map.point_in_box(b)
-        && map.segment_clearance_at_least(a, b, c)
-        && (c > crate::roadmap::inside_tolerance(a, b) || !map.segment_collides(a, b))
+    map.segment_clearance_at_least(a, b, c) && keeps_clear(map, a, b, c)
 }
 
 /// [`keeps`] for a segment known to be at least `c` from the obstacles: the tests other

@@ -118,9 +118,7 @@ pub(crate) fn clearance_with<P: PieceSet + ?Sized>(
     d: Vector,
     max_d2: f64,
 ) -> Option<(f64, Point, Point)> {
-    let b = a + d;
-    let smin = a.inf(&b);
-    let smax = a.sup(&b);
+    let ends = BoxBound::new(a, d);
     let line = LineBound::new(a, d);
     bvh.find_best(
         max_d2,
@@ -131,9 +129,7 @@ pub(crate) fn clearance_with<P: PieceSet + ?Sized>(
             let (min, max) = node_box(node);
             // Cheap lower bounds first (box to box, then box to the segment's line); the
             // exact one only if the node may beat `best`.
-            let gx = (min.x - smax.x).max(smin.x - max.x).max(0.0);
-            let gy = (min.y - smax.y).max(smin.y - max.y).max(0.0);
-            let lb = (gx * gx + gy * gy).max(line.dist2(min, max));
+            let lb = ends.gap2(min, max).max(line.dist2(min, max));
             if lb >= best {
                 return lb;
             }
@@ -193,11 +189,20 @@ impl BoxBound {
         }
     }
 
+    /// The squared gap between the boxes, as computed (rounding may lift it a hair above
+    /// the true distance; [`clearance_with`] only ranks nodes by it).
     #[inline]
-    fn dist2(&self, min: Point, max: Point) -> f64 {
+    fn gap2(&self, min: Point, max: Point) -> f64 {
         let gx = (min.x - self.max.x).max(self.min.x - max.x).max(0.0);
         let gy = (min.y - self.max.y).max(self.min.y - max.y).max(0.0);
-        (gx * gx + gy * gy) * (1.0 - 1e-9)
+        gx * gx + gy * gy
+    }
+
+    /// [`gap2`](Self::gap2) lowered against rounding: a bound that never exceeds the true
+    /// squared distance.
+    #[inline]
+    fn dist2(&self, min: Point, max: Point) -> f64 {
+        self.gap2(min, max) * (1.0 - 1e-9)
     }
 }
 
