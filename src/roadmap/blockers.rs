@@ -80,6 +80,13 @@ pub(super) struct Blockers {
     /// in the bin is certainly hidden (a known block spans the whole bin, and such a point
     /// lies behind it); infinity where no block is known to.
     hidden_beyond: Vec<f64>,
+    /// The number of bins still at infinity in `hidden_beyond`.
+    open: usize,
+    /// The largest of `hidden_beyond` once no bin is at infinity, unless `stale`.
+    largest: f64,
+    /// Whether `largest` must be recomputed: a bin that may have been the largest was
+    /// lowered, or the last infinite one was.
+    stale: bool,
 }
 
 impl Blockers {
@@ -88,6 +95,9 @@ impl Blockers {
             o: raster.cell(p),
             bins: vec![None; BINS],
             hidden_beyond: vec![f64::INFINITY; BINS],
+            open: BINS,
+            largest: 0.0,
+            stale: true,
         }
     }
 
@@ -180,8 +190,7 @@ impl Blockers {
         let first = ((lo + HIDE_MARGIN) * per).ceil() as usize;
         let end = ((hi - HIDE_MARGIN) * per).floor() as usize;
         for b in first..end {
-            let slot = &mut self.hidden_beyond[b % BINS];
-            *slot = slot.min(far);
+            self.lower(b % BINS, far);
         }
     }
 
@@ -191,15 +200,31 @@ impl Blockers {
     /// with a margin of [`WEDGE_MARGIN`] (relative to the direction's 1-norm), so every
     /// direction between them does, far beyond that test's slack and rounding.
     pub(super) fn hide_wedge(&mut self, n0: Vec2, n1: Vec2) {
-        let inside = |d: Vec2| {
+        self.hide_cone(|d| {
             let m = -WEDGE_MARGIN * (d.x.abs() + d.y.abs());
             n0.dot(&d) < m && n1.dot(&d) < m
-        };
+        });
+    }
+
+    /// Marks as hidden at every distance the bins whose directions all lie outside the
+    /// wedge from `from` counter-clockwise to `to` (less than a half turn), by a margin
+    /// of [`WEDGE_MARGIN`]: a bin whose two ends both lie on the far side of one of the
+    /// wedge's edges, `cross(from, d) < 0` or `cross(d, to) < 0`.
+    pub(super) fn hide_outside(&mut self, from: Vec2, to: Vec2) {
+        let margin = |d: Vec2| -WEDGE_MARGIN * (d.x.abs() + d.y.abs());
+        self.hide_cone(|d| from.x * d.y - from.y * d.x < margin(d));
+        self.hide_cone(|d| d.x * to.y - d.y * to.x < margin(d));
+    }
+
+    /// Marks as hidden at every distance the bins both of whose ends satisfy `inside`, a
+    /// test for directions in a convex cone of at most a half turn (open or closed): every
+    /// direction between two of its directions less than a half turn apart lies in it.
+    fn hide_cone(&mut self, inside: impl Fn(Vec2) -> bool) {
         let mut lo_in = inside(direction(0.0));
         for b in 0..BINS {
             let hi_in = inside(direction((b + 1) as f64 * (4.0 / BINS as f64)));
             if lo_in && hi_in {
-                self.hidden_beyond[b] = 0.0;
+                self.lower(b, 0.0);
             }
             lo_in = hi_in;
         }
@@ -240,9 +265,31 @@ impl Blockers {
         self.hidden_beyond[bin_of(pseudo_angle(du, dv))] < du * du + dv * dv
     }
 
+    /// Lowers bin `b`'s distance hidden beyond to `d` where that is less.
+    #[inline]
+    fn lower(&mut self, b: usize, d: f64) {
+        let slot = &mut self.hidden_beyond[b];
+        if d < *slot {
+            if *slot == f64::INFINITY {
+                self.open -= 1;
+                self.stale |= self.open == 0;
+            } else {
+                self.stale |= *slot >= self.largest;
+            }
+            *slot = d;
+        }
+    }
+
     /// The largest squared distance any bin is hidden beyond.
-    pub(super) fn hidden_everywhere_beyond(&self) -> f64 {
-        self.hidden_beyond.iter().copied().fold(0.0, f64::max)
+    pub(super) fn hidden_everywhere_beyond(&mut self) -> f64 {
+        if self.open > 0 {
+            return f64::INFINITY;
+        }
+        if self.stale {
+            self.largest = self.hidden_beyond.iter().copied().fold(0.0, f64::max);
+            self.stale = false;
+        }
+        self.largest
     }
 }
 

@@ -26,6 +26,7 @@
 //! ```
 
 mod blockers;
+mod grid_bound;
 pub(crate) mod hint;
 pub(crate) mod inflate;
 mod lattice;
@@ -34,12 +35,13 @@ pub(crate) mod tangent_graph;
 mod tiles;
 mod witness;
 
+use std::borrow::Cow;
 use std::sync::OnceLock;
 
 use imoabc_geometry::{ObstacleMap, Point};
 
 use blockers::Blockers;
-use inflate::{Corner, Obstacles};
+use inflate::{Corner, Obstacles, Vec2};
 use raster::Raster;
 pub(crate) use raster::{segment_box_dist2, NearPixels};
 use tiles::{ring_tiles, CornerTiles, TileCorner, TILE};
@@ -160,7 +162,7 @@ impl<'m> VisibilityGraph<'m> {
         if !(p.x.is_finite() && p.y.is_finite()) {
             return Vec::new();
         }
-        self.scan(p, None, |c, blockers| {
+        self.scan(p, None, None, |c, blockers| {
             let q = c.p;
             if q == p || c.enters(p - q) {
                 return false;
@@ -180,11 +182,14 @@ impl<'m> VisibilityGraph<'m> {
     /// corners' segments from `p` certainly crosses an obstacle, so `keep` (which must
     /// reject such corners) would reject it. When `p` is the corner `wedge`, the
     /// directions that start into its obstacle ([`Corner::enters`]) are hidden from the
-    /// start (`keep` must reject those corners too). Elsewhere every corner is visited.
+    /// start (`keep` must reject those corners too), and so are those certainly outside
+    /// the wedge `within` ([`Blockers::hide_outside`]) when one is given, whose corners
+    /// `keep` may list or not. Elsewhere every corner is visited.
     fn scan(
         &self,
         p: Point,
         wedge: Option<&Corner>,
+        within: Option<(Vec2, Vec2)>,
         mut keep: impl FnMut(&TileCorner, Option<&mut Blockers>) -> bool,
     ) -> Vec<u32> {
         let (Some(r), Some(tiles)) = (self.raster.as_ref(), self.tiles.as_ref()) else {
@@ -199,6 +204,9 @@ impl<'m> VisibilityGraph<'m> {
         if let Some(corner) = wedge {
             let (n0, n1) = corner.normals();
             blockers.hide_wedge(n0, n1);
+        }
+        if let Some((from, to)) = within {
+            blockers.hide_outside(from, to);
         }
         let mut out = Vec::new();
         let (ou, ov) = blockers.o;
@@ -275,17 +283,40 @@ impl<'m> VisibilityGraph<'m> {
         !map.segment_collides(a, b) || map.segment_inside_length(a, b) <= inside_tolerance(a, b)
     }
 
-    /// The list of [`visible_from`](Self::visible_from)`(i)`. The tests before the
-    /// geometry crate's only reject pairs whose segment certainly enters the obstacles,
-    /// except two that decide exactly as it does: the partner's list, and between grid
-    /// vertices of a raster map the integer walk ([`Raster::lattice_blocker`]: zero inside
-    /// length is within the tolerance, a positive one far above it). So their order changes
-    /// the cost, never the list: the cheap arithmetic on data at hand comes first.
+    /// The corners that corner `i` sees in the directions of the wedge from `from`
+    /// counter-clockwise to `to` (less than a half turn), by increasing index: every `j`
+    /// of [`visible_from`](Self::visible_from)`(i)` whose direction from the corner lies
+    /// in the wedge, and possibly other members of that list. The cached list when it was
+    /// made; otherwise a scan of the wedge alone (which is not cached), far cheaper than
+    /// the whole list where a search needs only the corners ahead of it.
+    pub(crate) fn visible_within(&self, i: usize, from: Vec2, to: Vec2) -> Cow<'_, [u32]> {
+        match self.visible.get(i) {
+            Some(cell) => match cell.get() {
+                Some(list) => Cow::Borrowed(list),
+                None => Cow::Owned(self.scan_visible(i, Some((from, to)))),
+            },
+            None => Cow::Borrowed(&[]),
+        }
+    }
+
+    /// The list of [`visible_from`](Self::visible_from)`(i)`.
     fn compute_visible(&self, i: usize) -> Box<[u32]> {
+        self.scan_visible(i, None).into_boxed_slice()
+    }
+
+    /// The corners that corner `i` sees (see [`visible_from`](Self::visible_from)), of
+    /// those visited by a scan limited to the wedge `within` when one is given (see
+    /// [`scan`](Self::scan)). The tests before the geometry crate's only reject pairs
+    /// whose segment certainly enters the obstacles, except two that decide exactly as it
+    /// does: the partner's list, and between grid vertices of a raster map the integer walk
+    /// ([`Raster::lattice_blocker`]: zero inside length is within the tolerance, a
+    /// positive one far above it). So their order changes the cost, never the list: the
+    /// cheap arithmetic on data at hand comes first.
+    fn scan_visible(&self, i: usize, within: Option<(Vec2, Vec2)>) -> Vec<u32> {
         let pi = self.points[i];
         let ci = &self.obstacles.corners[i];
         let lattice = self.raster.as_ref().and_then(|r| r.lattice(pi));
-        self.scan(pi, Some(ci), |c, blockers| {
+        self.scan(pi, Some(ci), within, |c, blockers| {
             let (j, pj) = (c.j as usize, c.p);
             if j == i || pj == pi {
                 return false;
@@ -323,7 +354,6 @@ impl<'m> VisibilityGraph<'m> {
             let (a, b) = if i < j { (pi, pj) } else { (pj, pi) };
             self.exact_clear(a, b)
         })
-        .into_boxed_slice()
     }
 
     /// The obstacle pixels near corner `i` (see [`NearPixels`]), computed on first use.

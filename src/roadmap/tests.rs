@@ -3,6 +3,7 @@
 
 use imoabc_geometry::{ObstacleMap, Point};
 
+use super::inflate::{cross, Vec2};
 use super::{inside_tolerance, VisibilityGraph};
 
 /// A small xorshift generator, so the maps are the same on every run.
@@ -114,4 +115,45 @@ fn visible_lists_equal_brute_force_on_random_raster_maps() {
             check_map(&map, &mut rng, &what);
         }
     }
+}
+
+/// The lists of a scan limited to a wedge hold every corner of the whole list whose
+/// direction lies in the wedge by a margin, and only corners of the whole list: on random
+/// raster maps, for random corners and wedges of up to a half turn.
+#[test]
+fn wedge_scans_hold_the_whole_lists_corners_in_the_wedge() {
+    let mut checked = 0;
+    for seed in 1..=4u64 {
+        let mut rng = Rng(0xD6E8_FEB8_6659_FD93 ^ seed);
+        let (w, h) = (48 + 8 * seed as usize, 40);
+        let mask = random_mask(&mut rng, w, h, 0.2);
+        for (res, origin) in [(1.0, [0.0, 0.0]), (0.05, [-1.3, 2.7])] {
+            let map = ObstacleMap::from_mask(w, h, &mask, res, origin).unwrap();
+            // A fresh graph per scan, so that no cached list answers it.
+            let whole = VisibilityGraph::new(&map);
+            let n = whole.corners().len();
+            for _ in 0..40 {
+                let i = rng.below(n);
+                let a = std::f64::consts::TAU * rng.unit();
+                let b = a + std::f64::consts::PI * (0.02 + 0.97 * rng.unit());
+                let (from, to) = (Vec2::new(a.cos(), a.sin()), Vec2::new(b.cos(), b.sin()));
+                let fresh = VisibilityGraph::new(&map);
+                let list = fresh.visible_within(i, from, to);
+                let all = whole.visible_from(i);
+                assert!(list.iter().all(|j| all.contains(j)), "corner {i}");
+                let pi = whole.corners()[i];
+                for &j in all {
+                    let d = whole.corners()[j as usize] - pi;
+                    let d = d / d.norm();
+                    let inside = cross(from, d) > 1e-4 && cross(d, to) > 1e-4;
+                    assert!(
+                        !inside || list.contains(&j),
+                        "corner {i} sees {j} in its wedge"
+                    );
+                    checked += usize::from(inside);
+                }
+            }
+        }
+    }
+    assert!(checked > 1000, "only {checked} corners in wedges");
 }
