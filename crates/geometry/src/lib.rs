@@ -44,6 +44,7 @@
 
 #![warn(missing_docs)]
 
+mod buckets;
 pub mod costmap;
 mod decompose;
 pub mod dev;

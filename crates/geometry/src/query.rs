@@ -174,14 +174,14 @@ pub(crate) fn distance_with<P: PieceSet + ?Sized>(
 /// A lower bound of the squared distance from a segment to a box: the distance between the
 /// box and the segment's bounding box, a little lowered, so that rounding never lifts it
 /// above the true distance.
-struct BoxBound {
+pub(crate) struct BoxBound {
     min: Point,
     max: Point,
 }
 
 impl BoxBound {
     #[inline]
-    fn new(a: Point, d: Vector) -> Self {
+    pub(crate) fn new(a: Point, d: Vector) -> Self {
         let b = a + d;
         Self {
             min: a.inf(&b),
@@ -201,7 +201,7 @@ impl BoxBound {
     /// [`gap2`](Self::gap2) lowered against rounding: a bound that never exceeds the true
     /// squared distance.
     #[inline]
-    fn dist2(&self, min: Point, max: Point) -> f64 {
+    pub(crate) fn dist2(&self, min: Point, max: Point) -> f64 {
         self.gap2(min, max) * (1.0 - 1e-9)
     }
 }

@@ -327,6 +327,7 @@ impl ObstacleMap {
             walls,
             stats,
             clearance_bound: OnceLock::new(),
+            rect_buckets: OnceLock::new(),
             free_regions: OnceLock::new(),
         }
     }

@@ -3,6 +3,7 @@
 //! to cut the search short.
 
 use super::ObstacleMap;
+use crate::buckets::{clear_of, distance_in, reach, RectBuckets};
 use crate::distance::ClearanceBound;
 use crate::pieces::Pieces;
 use crate::query::{clearance_at_least_with, clearance_with, distance_with};
@@ -69,7 +70,15 @@ impl ObstacleMap {
         let d = b - a;
         let limit2 = limit * limit;
         let found = match &self.pieces {
-            Pieces::Rects(r) => distance_with(&self.piece_bvh, r.as_slice(), a, d, limit2),
+            Pieces::Rects(r) => {
+                match self
+                    .rect_buckets()
+                    .and_then(|k| k.near(a, d, reach(limit2)))
+                {
+                    Some(near) => distance_in(r, near, a, d, limit2),
+                    None => distance_with(&self.piece_bvh, r.as_slice(), a, d, limit2),
+                }
+            }
             Pieces::Convex(c) => distance_with(&self.piece_bvh, c.as_slice(), a, d, limit2),
         };
         found.map(f64::sqrt)
@@ -81,6 +90,15 @@ impl ObstacleMap {
         if c <= 0.0 || c.is_nan() {
             return true;
         }
+        let d = b - a;
+        let c2 = c * c;
+        // A short segment near the obstacles of a raster map: its buckets' rectangles, by
+        // the BVH leaves' test (the same answer as the search below).
+        if let Pieces::Rects(r) = &self.pieces {
+            if let Some(near) = self.rect_buckets().and_then(|k| k.near(a, d, reach(c2))) {
+                return clear_of(r, near, a, d, c2);
+            }
+        }
         // The segment is no farther from the obstacles than either end (the bound raised a
         // little against rounding, so that it never falls below the exact clearance).
         if let Some(bound) = self.clearance_bound() {
@@ -88,8 +106,6 @@ impl ObstacleMap {
                 return false;
             }
         }
-        let d = b - a;
-        let c2 = c * c;
         match &self.pieces {
             Pieces::Rects(r) => clearance_at_least_with(&self.piece_bvh, r.as_slice(), a, d, c2),
             Pieces::Convex(cv) => clearance_at_least_with(&self.piece_bvh, cv.as_slice(), a, d, c2),
@@ -138,6 +154,22 @@ impl ObstacleMap {
     pub fn clearance_upper_bound(&self, p: Point) -> f64 {
         self.clearance_bound()
             .map_or(f64::INFINITY, |bound| bound.at(p))
+    }
+
+    /// The rectangles by bucket, on raster maps (made on the first call).
+    fn rect_buckets(&self) -> Option<&RectBuckets> {
+        self.rect_buckets
+            .get_or_init(|| match &self.pieces {
+                Pieces::Rects(r) => RectBuckets::new(
+                    r,
+                    self.bounds.min,
+                    self.width_cells,
+                    self.height_cells,
+                    self.resolution,
+                ),
+                Pieces::Convex(_) => None,
+            })
+            .as_ref()
     }
 
     fn clearance_bound(&self) -> Option<&ClearanceBound> {

@@ -6,6 +6,7 @@ use std::sync::OnceLock;
 use parry2d_f64::partitioning::Bvh;
 use parry2d_f64::shape::ConvexPolygon;
 
+use crate::buckets::RectBuckets;
 use crate::distance::ClearanceBound;
 use crate::edge::BoxWalls;
 use crate::grid::OccupancyGrid;
@@ -98,6 +99,8 @@ pub struct ObstacleMap {
     pub(crate) stats: MapStats,
     /// Clearance upper bounds from the grid's distance transform, made on first use.
     pub(crate) clearance_bound: OnceLock<Option<ClearanceBound>>,
+    /// The rectangles of a raster map by bucket (`buckets.rs`), made on first use.
+    pub(crate) rect_buckets: OnceLock<Option<RectBuckets>>,
     /// The free regions of a raster map (`endpoints.rs`), made on first use.
     pub(crate) free_regions: OnceLock<Option<FreeRegions>>,
 }
