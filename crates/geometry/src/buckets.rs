@@ -197,7 +197,7 @@ pub(crate) fn distance_in(
 mod tests {
     use super::*;
     use crate::pieces::Pieces;
-    use crate::query::{clearance_at_least_with, distance_with};
+    use crate::query::{clearance_at_least_with, clearance_with, distance_with};
     use crate::ObstacleMap;
 
     /// A small xorshift generator, so the cases are the same on every run.
@@ -236,12 +236,19 @@ mod tests {
                         b.min.y + rng.unit() * (b.max.y - b.min.y),
                     );
                     let reach_cells = if rng.unit() < 0.8 { 2.0 } else { 20.0 };
-                    let d = Vector::new(rng.unit() - 0.5, rng.unit() - 0.5) * reach_cells * res;
+                    let end =
+                        a + Vector::new(rng.unit() - 0.5, rng.unit() - 0.5) * reach_cells * res;
+                    let d = end - a;
                     let c = res * [1e-6, 0.1, 0.5, 1.0, 3.0][(rng.unit() * 5.0) as usize];
                     let c2 = c * c;
                     let bvh_clear =
                         clearance_at_least_with(&map.piece_bvh, rects.as_slice(), a, d, c2);
                     let bvh_distance = distance_with(&map.piece_bvh, rects.as_slice(), a, d, c2);
+                    // The public queries, which take the buckets where they can.
+                    assert_eq!(map.segment_clearance_at_least(a, end, c), bvh_clear);
+                    let within = map.segment_clearance_within(a, end, c);
+                    let bvh_within = clearance_with(&map.piece_bvh, rects.as_slice(), a, d, c2);
+                    assert_eq!(within.map(|w| w.distance), bvh_within.map(|w| w.0.sqrt()));
                     if let Some(near) = buckets.near(a, d, reach(c2)) {
                         assert_eq!(clear_of(rects, near, a, d, c2), bvh_clear, "{a} {d} {c}");
                         let near = buckets.near(a, d, reach(c2)).unwrap();

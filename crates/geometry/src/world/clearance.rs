@@ -51,6 +51,19 @@ impl ObstacleMap {
         } else {
             f64::MAX
         };
+        // A short segment of a raster map that its buckets' rectangles prove at least
+        // `limit` away: the search below would find no piece closer (the same leaf test).
+        if let Pieces::Rects(r) = &self.pieces {
+            let d = b - a;
+            if let Some(near) = self
+                .rect_buckets()
+                .and_then(|k| k.near(a, d, reach(limit2)))
+            {
+                if clear_of(r, near, a, d, limit2) {
+                    return None;
+                }
+            }
+        }
         self.segment_clearance_below(a, b, limit2)
     }
 
