@@ -83,7 +83,8 @@ impl RectBuckets {
     /// The bucket range `(x0..=x1, y0..=y1)` a closed box `[min, max]` meets, clamped to
     /// the map.
     fn range(&self, min: Point, max: Point) -> (usize, usize, usize, usize) {
-        let clamp = |v: f64, n: usize| (v.floor().max(0.0) as usize).min(n - 1);
+        // Truncation is the floor for the non-negative (and cheaper than a call to it).
+        let clamp = |v: f64, n: usize| (v.max(0.0) as usize).min(n - 1);
         let lo = (min - self.origin) / self.side;
         let hi = (max - self.origin) / self.side;
         (
