@@ -2,6 +2,8 @@
 
 use imoabc_geometry::{Bounds, Point};
 use serde::{Deserialize, Serialize};
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
 use std::fmt;
 use std::str::FromStr;
 
@@ -82,6 +84,26 @@ struct Frame {
     normal: Vec<[f64; 2]>,
 }
 
+/// A segment's piece length and index, ordered by length (`total_cmp`), then index.
+struct Piece(f64, usize);
+
+impl PartialEq for Piece {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Piece {}
+impl PartialOrd for Piece {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Piece {
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.0.total_cmp(&other.0).then(self.1.cmp(&other.1))
+    }
+}
+
 impl Frame {
     /// Resamples `points` (start, bends, goal) to `n >= bends` waypoints: every bend is
     /// kept (with the bisector of its turn as normal) and the remaining waypoints split
@@ -89,14 +111,17 @@ impl Frame {
     fn new(points: &[Point], n: usize) -> Self {
         let segs = points.len() - 1;
         let len: Vec<f64> = points.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
+        // Each extra waypoint goes to the segment with the longest pieces (the last of
+        // equals), kept on a heap by piece length, then index.
         let mut extra = vec![0usize; segs];
+        let piece = |i: usize, k: usize| Piece(len[i] / (k + 1) as f64, i);
+        let mut longest: BinaryHeap<Piece> = (0..segs).map(|i| piece(i, 0)).collect();
         for _ in 0..n.saturating_sub(segs - 1) {
-            let i = (0..segs)
-                .max_by(|&a, &b| {
-                    (len[a] / (extra[a] + 1) as f64).total_cmp(&(len[b] / (extra[b] + 1) as f64))
-                })
-                .unwrap_or(0);
+            let Some(Piece(_, i)) = longest.pop() else {
+                break;
+            };
             extra[i] += 1;
+            longest.push(piece(i, extra[i]));
         }
         let unit = |a: Point, b: Point| {
             let d = b - a;
