@@ -2,7 +2,7 @@
 //! route inside obstacles or outside the map as its constraint violation.
 
 use super::encoding::Decoder;
-use super::segment_cache::SegmentCache;
+use super::segment_cache::{Known, SegmentCache};
 use super::smooth::{fillet, fillet_tolerance, FilletFailure, FilletedPath};
 use crate::objectives::{ObjectiveSet, RouteView};
 use imoabc_core::Problem;
@@ -158,7 +158,19 @@ impl<'m> PathProblem<'m> {
             // (waypoints on a guide's segment between two obstacle corners are a few ulps
             // off it); `routes_of` string-pulls such a route before it is reported.
             let inside = self.segments.inside(w[0], w[1]).unwrap_or_else(|| {
-                let inside = self.map.segment_inside_length(w[0], w[1]);
+                // A segment known to keep a positive distance from every obstacle (the
+                // evaluation's clearance search just asked about most) has none of its
+                // length inside one, nor along a wall of the box (which borders one).
+                let apart = match self.segments.clearance(w[0], w[1]) {
+                    Some(Known::Exactly(d)) => d > 0.0,
+                    Some(Known::AtLeast(lo)) => lo > 0.0,
+                    None => false,
+                };
+                let inside = if apart {
+                    0.0
+                } else {
+                    self.map.segment_inside_length(w[0], w[1])
+                };
                 self.segments.put_inside(w[0], w[1], inside);
                 inside
             });
@@ -390,5 +402,61 @@ impl PathProblem<'_> {
             Filleted::Path(_) if view.clearance() <= self.tolerance => PINCH_VIOLATION,
             Filleted::Path(_) => 0.0,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::planner::test_maps::{random_map_of, Lcg};
+
+    /// A route's violation is the length its segments run inside obstacles, whatever the
+    /// evaluations before it learnt of those segments' clearance (a segment that touches
+    /// or crosses an obstacle is at distance 0, and only one at a positive distance may
+    /// skip the inside length): random routes on random maps, each evaluated twice, against
+    /// the sum of the geometry crate's inside lengths.
+    #[test]
+    fn the_violation_is_the_inside_length_after_the_clearance_was_measured() {
+        let mut rng = Lcg(0x2545_F491_4F6C_DD1D);
+        let (mut colliding, mut clear) = (0, 0);
+        for seed in 0..8u64 {
+            let map = random_map_of(seed, 40, 1);
+            let b = map.bounds();
+            let start = Point::new(b.min.x + 0.2, b.min.y + 0.2);
+            let goal = Point::new(b.max.x - 0.2, b.max.y - 0.2);
+            if map.point_in_obstacle(start) || map.point_in_obstacle(goal) {
+                continue;
+            }
+            let guide = [start, goal];
+            let decoder = Decoder::guided(start, goal, &[&guide[..]], 6, 3.0);
+            let problem = PathProblem::new(&map, decoder, None, ObjectiveSet::default());
+            for _ in 0..60 {
+                let mut x = vec![0.0];
+                x.extend((0..12).map(|_| 0.0005 * rng.below(4001) as f64 - 1.0));
+                let points = problem.decoder.route(&x);
+                let inside: f64 = points
+                    .windows(2)
+                    .map(|w| map.segment_inside_length(w[0], w[1]))
+                    .filter(|&l| l > 1e-9)
+                    .sum();
+                let outside = problem.outside(&points);
+                let mut objectives = vec![0.0; 2];
+                for _ in 0..2 {
+                    let violation = problem.evaluate(&x, &mut objectives);
+                    if inside + outside > 0.0 {
+                        assert!((violation - (inside + outside)).abs() < 1e-9, "{points:?}");
+                    }
+                }
+                if inside > 0.0 {
+                    colliding += 1;
+                } else {
+                    clear += 1;
+                }
+            }
+        }
+        assert!(
+            colliding > 50 && clear > 50,
+            "{colliding} colliding, {clear} clear"
+        );
     }
 }

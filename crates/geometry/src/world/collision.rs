@@ -140,6 +140,13 @@ impl ObstacleMap {
 
     /// Length of the segment outside the closed map box.
     pub fn segment_outside_box_length(&self, a: Point, b: Point) -> f64 {
+        // Both ends inside the open box: the box is convex (and the clipping would give
+        // the whole segment, exactly).
+        let (min, max) = (self.bounds.min, self.bounds.max);
+        let inside = |p: Point| p.x > min.x && p.x < max.x && p.y > min.y && p.y < max.y;
+        if inside(a) && inside(b) {
+            return 0.0;
+        }
         let d = b - a;
         let len = d.norm();
         if !len.is_finite() {
