@@ -47,6 +47,13 @@
 //! Where a node is reached from many directions this halves the candidates (and the
 //! memory) of the zero-clearance search, which finds the shortest guide of every plan.
 //! For `c > 0` the arrivals lie at different points of the circle, and each is expanded.
+//! The one expansion of a corner at `c = 0` pushes only departures that turn the corner's
+//! way from its arrival, within its normal cone, so it scans only that wedge for the
+//! corners it sees ([`VisibilityGraph::visible_within`]) unless the whole list is at hand.
+//! A route that winds (the least `f` on the heap beyond [`WINDING`] times the straight
+//! distance) is searched again with the grid's consistent bound (`super::grid_bound`) as
+//! the heuristic where it exceeds the straight distance: the same length, far fewer
+//! corners on a maze.
 //!
 //! A search may be given a [`Hint`] (see `super::hint`): per corner, a lower bound on the
 //! rest of the route that a search of the same start and goal at a lower clearance
@@ -455,7 +462,7 @@ impl Search<'_, '_, '_> {
     }
 
     /// The heuristic at an arrival at `t_in` on node `to`: the straight distance to the
-    /// goal, or the hint's bound on `to`'s corner when that is larger.
+    /// goal, or the hint's or the grid's bound on `to`'s corner when that is larger.
     #[inline]
     fn heuristic(&self, to: usize, t_in: Point) -> f64 {
         let straight = (self.ctx.goal - t_in).norm();
