@@ -6,6 +6,7 @@ use super::ObstacleMap;
 use crate::buckets::{clear_of, distance_in, reach, RectBuckets};
 use crate::distance::ClearanceBound;
 use crate::pieces::Pieces;
+use crate::prim::Vector;
 use crate::query::{clearance_at_least_with, clearance_with, distance_with};
 use crate::Point;
 
@@ -53,15 +54,10 @@ impl ObstacleMap {
         };
         // A short segment of a raster map that its buckets' rectangles prove at least
         // `limit` away: the search below would find no piece closer (the same leaf test).
-        if let Pieces::Rects(r) = &self.pieces {
-            let d = b - a;
-            if let Some(near) = self
-                .rect_buckets()
-                .and_then(|k| k.near(a, d, reach(limit2)))
-            {
-                if clear_of(r, near, a, d, limit2) {
-                    return None;
-                }
+        let d = b - a;
+        if let Some((rects, near)) = self.near_rects(a, d, limit2) {
+            if clear_of(rects, near, a, d, limit2) {
+                return None;
             }
         }
         self.segment_clearance_below(a, b, limit2)
@@ -82,16 +78,11 @@ impl ObstacleMap {
         }
         let d = b - a;
         let limit2 = limit * limit;
+        if let Some((rects, near)) = self.near_rects(a, d, limit2) {
+            return distance_in(rects, near, a, d, limit2).map(f64::sqrt);
+        }
         let found = match &self.pieces {
-            Pieces::Rects(r) => {
-                match self
-                    .rect_buckets()
-                    .and_then(|k| k.near(a, d, reach(limit2)))
-                {
-                    Some(near) => distance_in(r, near, a, d, limit2),
-                    None => distance_with(&self.piece_bvh, r.as_slice(), a, d, limit2),
-                }
-            }
+            Pieces::Rects(r) => distance_with(&self.piece_bvh, r.as_slice(), a, d, limit2),
             Pieces::Convex(c) => distance_with(&self.piece_bvh, c.as_slice(), a, d, limit2),
         };
         found.map(f64::sqrt)
@@ -107,10 +98,8 @@ impl ObstacleMap {
         let c2 = c * c;
         // A short segment near the obstacles of a raster map: its buckets' rectangles, by
         // the BVH leaves' test (the same answer as the search below).
-        if let Pieces::Rects(r) = &self.pieces {
-            if let Some(near) = self.rect_buckets().and_then(|k| k.near(a, d, reach(c2))) {
-                return clear_of(r, near, a, d, c2);
-            }
+        if let Some((rects, near)) = self.near_rects(a, d, c2) {
+            return clear_of(rects, near, a, d, c2);
         }
         // The segment is no farther from the obstacles than either end (the bound raised a
         // little against rounding, so that it never falls below the exact clearance).
@@ -167,6 +156,22 @@ impl ObstacleMap {
     pub fn clearance_upper_bound(&self, p: Point) -> f64 {
         self.clearance_bound()
             .map_or(f64::INFINITY, |bound| bound.at(p))
+    }
+
+    /// On a raster map, a short query's candidates from the buckets: the rectangles, and
+    /// (with repeats) those of the buckets within reach of the segment `a + t·d` at squared
+    /// distance `c2`, among which is every rectangle closer. `None` where the BVH answers.
+    fn near_rects(
+        &self,
+        a: Point,
+        d: Vector,
+        c2: f64,
+    ) -> Option<(&[(Point, Point)], impl Iterator<Item = usize> + '_)> {
+        let Pieces::Rects(rects) = &self.pieces else {
+            return None;
+        };
+        let near = self.rect_buckets()?.near(a, d, reach(c2))?;
+        Some((rects.as_slice(), near))
     }
 
     /// The rectangles by bucket, on raster maps (made on the first call).
