@@ -194,12 +194,61 @@ pub(crate) fn distance_in(
     (best < max_d2).then_some(best)
 }
 
+/// Two rectangles among a query's candidates tie for the nearest with different nearest
+/// points ([`nearest_in`]): which of them the BVH's search reports depends on its order,
+/// so it must answer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Tied;
+
+/// The nearest rectangle among `candidates` closer than `√max_d2` to the segment `a + t·d`,
+/// as the squared distance with the nearest points on the segment and on the rectangle
+/// (`Ok(None)` when none is closer), by the distance the BVH's search computes at its
+/// leaves: the same answer as its search over all rectangles, when every rectangle closer
+/// than `√max_d2` is a candidate, unless the least distance is shared by rectangles with
+/// other nearest points (`Err(Tied)`: the BVH reports the first it meets).
+pub(crate) fn nearest_in(
+    rects: &[(Point, Point)],
+    candidates: impl Iterator<Item = usize>,
+    a: Point,
+    d: Vector,
+    max_d2: f64,
+) -> Result<Option<(f64, Point, Point)>, Tied> {
+    let ends = BoxBound::new(a, d);
+    let mut best: Option<(f64, Point, Point)> = None;
+    let mut tied = false;
+    for i in candidates {
+        let (min, max) = rects[i];
+        let bound = ends.dist2(min, max);
+        // A rectangle that cannot come closer than the best so far (nor tie with it).
+        if bound >= max_d2 || best.is_some_and(|b| bound > b.0) {
+            continue;
+        }
+        let found = segment_box(a, d, min, max);
+        if found.0 >= max_d2 {
+            continue;
+        }
+        match best {
+            Some(b) if found.0 > b.0 => {}
+            Some(b) if found.0 == b.0 => tied |= (found.1, found.2) != (b.1, b.2),
+            _ => {
+                best = Some(found);
+                tied = false;
+            }
+        }
+    }
+    if tied {
+        Err(Tied)
+    } else {
+        Ok(best)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::pieces::Pieces;
     use crate::query::{clearance_at_least_with, clearance_with, distance_with};
-    use crate::ObstacleMap;
+    use crate::{Clearance, ObstacleMap};
 
     /// A small xorshift generator, so the cases are the same on every run.
     struct Rng(u64);
@@ -218,7 +267,7 @@ mod tests {
     /// exactly, and short segments near the obstacles are answered by the buckets.
     #[test]
     fn the_buckets_answer_as_the_bvh_does() {
-        let mut by_buckets = 0;
+        let (mut by_buckets, mut ties) = (0, 0);
         for seed in 1..=4u64 {
             let mut rng = Rng(0x9E37_79B9_7F4A_7C15 ^ seed);
             let (w, h) = (30 + 7 * seed as usize, 40);
@@ -249,11 +298,18 @@ mod tests {
                     assert_eq!(map.segment_clearance_at_least(a, end, c), bvh_clear);
                     let within = map.segment_clearance_within(a, end, c);
                     let bvh_within = clearance_with(&map.piece_bvh, rects.as_slice(), a, d, c2);
-                    assert_eq!(within.map(|w| w.distance), bvh_within.map(|w| w.0.sqrt()));
+                    let points = |w: Clearance| (w.distance, w.on_segment, w.on_obstacle);
+                    let bvh_points = |(d2, s, o): (f64, Point, Point)| (d2.sqrt(), s, o);
+                    assert_eq!(within.map(points), bvh_within.map(bvh_points));
                     if let Some(near) = buckets.near(a, d, reach(c2)) {
                         assert_eq!(clear_of(rects, near, a, d, c2), bvh_clear, "{a} {d} {c}");
                         let near = buckets.near(a, d, reach(c2)).unwrap();
                         assert_eq!(distance_in(rects, near, a, d, c2), bvh_distance);
+                        let near = buckets.near(a, d, reach(c2)).unwrap();
+                        match nearest_in(rects, near, a, d, c2) {
+                            Ok(found) => assert_eq!(found, bvh_within, "{a} {d} {c}"),
+                            Err(Tied) => ties += 1,
+                        }
                         by_buckets += 1;
                     }
                 }
@@ -263,6 +319,8 @@ mod tests {
             by_buckets > 10_000,
             "only {by_buckets} queries by the buckets"
         );
+        // Ties (mostly a segment crossing two rectangles) leave most queries to the buckets.
+        assert!(ties * 5 < by_buckets, "{ties} ties in {by_buckets} queries");
     }
 
     /// The two ends of a query: a segment touching a rectangle is not clear of it at any

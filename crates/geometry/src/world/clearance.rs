@@ -3,7 +3,7 @@
 //! to cut the search short.
 
 use super::ObstacleMap;
-use crate::buckets::{clear_of, distance_in, reach, RectBuckets};
+use crate::buckets::{clear_of, distance_in, nearest_in, reach, RectBuckets};
 use crate::distance::ClearanceBound;
 use crate::pieces::Pieces;
 use crate::prim::Vector;
@@ -238,9 +238,17 @@ impl ObstacleMap {
     /// The nearest piece of the obstacles to `ab` closer than `limit2` (squared).
     fn segment_clearance_search(&self, a: Point, b: Point, limit2: f64) -> Option<Clearance> {
         let d = b - a;
-        let found = match &self.pieces {
-            Pieces::Rects(r) => clearance_with(&self.piece_bvh, r.as_slice(), a, d, limit2),
-            Pieces::Convex(c) => clearance_with(&self.piece_bvh, c.as_slice(), a, d, limit2),
+        // A short segment of a raster map: the nearest of its buckets' rectangles is the
+        // BVH's answer, unless rectangles tie with other nearest points.
+        let near = self
+            .near_rects(a, d, limit2)
+            .and_then(|(rects, near)| nearest_in(rects, near, a, d, limit2).ok());
+        let found = match (near, &self.pieces) {
+            (Some(found), _) => found,
+            (None, Pieces::Rects(r)) => clearance_with(&self.piece_bvh, r.as_slice(), a, d, limit2),
+            (None, Pieces::Convex(c)) => {
+                clearance_with(&self.piece_bvh, c.as_slice(), a, d, limit2)
+            }
         };
         found.map(|(d2, ps, po)| Clearance {
             distance: d2.sqrt(),
