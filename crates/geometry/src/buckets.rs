@@ -6,7 +6,7 @@
 //! pushes ask a million times in a maze plan) meets a handful of buckets and a few
 //! rectangles each; the BVH's root-to-leaf descent costs several times that.
 
-use crate::prim::{segment_box, Vector};
+use crate::prim::{clip_box, segment_box, Vector};
 use crate::query::BoxBound;
 use crate::Point;
 
@@ -194,6 +194,22 @@ pub(crate) fn distance_in(
     (best < max_d2).then_some(best)
 }
 
+/// Whether the segment `a + t·d`, `t ∈ [0, 1]`, enters the open interior of a rectangle
+/// among `candidates`, by the test the BVH applies at its leaves (the open box's clip): the
+/// same answer as its search over all rectangles, when every rectangle whose closed box
+/// meets the segment is a candidate.
+pub(crate) fn enters_any(
+    rects: &[(Point, Point)],
+    mut candidates: impl Iterator<Item = usize>,
+    a: Point,
+    d: Vector,
+) -> bool {
+    candidates.any(|i| {
+        let (min, max) = rects[i];
+        clip_box(a, d, min, max, true).is_some()
+    })
+}
+
 /// Two rectangles among a query's candidates tie for the nearest with different nearest
 /// points ([`nearest_in`]): which of them the BVH's search reports depends on its order,
 /// so it must answer.
@@ -247,7 +263,7 @@ pub(crate) fn nearest_in(
 mod tests {
     use super::*;
     use crate::pieces::Pieces;
-    use crate::query::{clearance_at_least_with, clearance_with, distance_with};
+    use crate::query::{clearance_at_least_with, clearance_with, collides_with, distance_with};
     use crate::{Clearance, ObstacleMap};
 
     /// A small xorshift generator, so the cases are the same on every run.
@@ -267,7 +283,7 @@ mod tests {
     /// exactly, and short segments near the obstacles are answered by the buckets.
     #[test]
     fn the_buckets_answer_as_the_bvh_does() {
-        let (mut by_buckets, mut ties) = (0, 0);
+        let (mut by_buckets, mut ties, mut entered) = (0, 0, 0);
         for seed in 1..=4u64 {
             let mut rng = Rng(0x9E37_79B9_7F4A_7C15 ^ seed);
             let (w, h) = (30 + 7 * seed as usize, 40);
@@ -301,6 +317,12 @@ mod tests {
                     let points = |w: Clearance| (w.distance, w.on_segment, w.on_obstacle);
                     let bvh_points = |(d2, s, o): (f64, Point, Point)| (d2.sqrt(), s, o);
                     assert_eq!(within.map(points), bvh_within.map(bvh_points));
+                    // The interior test, which looks within a hair of the segment.
+                    if let Some(near) = buckets.near(a, d, reach(0.0)) {
+                        let bvh = collides_with(&map.piece_bvh, rects.as_slice(), a, d);
+                        assert_eq!(enters_any(rects, near, a, d), bvh, "{a} {d}");
+                        entered += usize::from(bvh);
+                    }
                     if let Some(near) = buckets.near(a, d, reach(c2)) {
                         assert_eq!(clear_of(rects, near, a, d, c2), bvh_clear, "{a} {d} {c}");
                         let near = buckets.near(a, d, reach(c2)).unwrap();
@@ -321,10 +343,15 @@ mod tests {
         );
         // Ties (mostly a segment crossing two rectangles) leave most queries to the buckets.
         assert!(ties * 5 < by_buckets, "{ties} ties in {by_buckets} queries");
+        assert!(
+            entered * 4 > by_buckets,
+            "{entered} segments entering of {by_buckets}"
+        );
     }
 
     /// The two ends of a query: a segment touching a rectangle is not clear of it at any
-    /// positive clearance, and one exactly `c` from it is (the leaves' strict test).
+    /// positive clearance, and one exactly `c` from it is (the leaves' strict test); a
+    /// segment along its edge or through its corner does not enter it, one across does.
     #[test]
     fn a_segment_touching_a_rectangle_or_exactly_c_from_it() {
         let mask: Vec<bool> = (0..64).map(|i| i == 27).collect(); // cell (3, 4) of 8 x 8
@@ -343,5 +370,19 @@ mod tests {
         let below = Point::new(lo.x, lo.y - 0.5);
         assert!(query(below, Vector::new(1.0, 0.0), 0.5));
         assert!(!query(below, Vector::new(1.0, 0.0), 0.5 + 1e-12));
+        // The interior test: along an edge or through a corner is not entering, across is.
+        let enters = |a: Point, d: Vector| {
+            let near = buckets.near(a, d, reach(0.0)).expect("a short query");
+            enters_any(rects, near, a, d)
+        };
+        assert!(!enters(touching, Vector::new(3.0, 0.0)));
+        assert!(!enters(
+            Point::new(lo.x - 1.0, lo.y + 1.0),
+            Vector::new(2.0, -2.0)
+        ));
+        assert!(enters(
+            Point::new(lo.x - 1.0, lo.y + 0.5),
+            Vector::new(2.0, 0.0)
+        ));
     }
 }

@@ -161,7 +161,7 @@ impl ObstacleMap {
     /// On a raster map, a short query's candidates from the buckets: the rectangles, and
     /// (with repeats) those of the buckets within reach of the segment `a + t·d` at squared
     /// distance `c2`, among which is every rectangle closer. `None` where the BVH answers.
-    fn near_rects(
+    pub(super) fn near_rects(
         &self,
         a: Point,
         d: Vector,

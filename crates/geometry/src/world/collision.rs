@@ -4,6 +4,7 @@
 use parry2d_f64::partitioning::TraversalAction;
 
 use super::ObstacleMap;
+use crate::buckets::enters_any;
 use crate::grid_walk::{grid_inside_length, grid_point_interior, GRID_WALK_MAX_CELLS};
 use crate::pieces::Pieces;
 use crate::prim::{clip_box, collinear_overlap, point_on_segment, Vector};
@@ -72,9 +73,12 @@ impl ObstacleMap {
         if self.walls.segment_meets(a, b) {
             return true;
         }
-        let hit = match &self.pieces {
-            Pieces::Rects(r) => collides_with(&self.piece_bvh, r.as_slice(), a, d),
-            Pieces::Convex(c) => collides_with(&self.piece_bvh, c.as_slice(), a, d),
+        // A short segment of a raster map: the rectangles of its buckets, by the BVH
+        // leaves' test (the same answer).
+        let hit = match (self.near_rects(a, d, 0.0), &self.pieces) {
+            (Some((rects, near)), _) => enters_any(rects, near, a, d),
+            (None, Pieces::Rects(r)) => collides_with(&self.piece_bvh, r.as_slice(), a, d),
+            (None, Pieces::Convex(c)) => collides_with(&self.piece_bvh, c.as_slice(), a, d),
         };
         hit || self.touches_pinch(a, b) || self.seam_length(a, d, true) > 0.0
     }
