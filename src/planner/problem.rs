@@ -343,6 +343,7 @@ impl PathProblem<'_> {
         given: &[Option<f64>],
         objectives: &mut [f64],
     ) -> f64 {
+        self.segments.warm(points);
         let view = self.view(points);
         if !self.score_given(&view, given, objectives) {
             return f64::MAX;
