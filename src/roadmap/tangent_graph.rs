@@ -136,16 +136,17 @@ pub(crate) struct Context<'g, 'm> {
     grid_bound: OnceLock<Option<GridBound>>,
 }
 
-/// One outgoing candidate edge of a node, independent of how the node was reached.
+/// One outgoing candidate edge of a node, independent of how the node was reached: the
+/// far node, the unit normals at both ends and the tangent's length. (The tangent points
+/// are the ends' centres plus `r` times the normals, made where a candidate is pushed:
+/// a node's edges, hundreds on random clutter, are then 48 bytes each, not 80.)
 #[derive(Clone, Copy, Debug)]
 struct Out {
-    /// The far node (`u32`, with `slot`, keeps an edge at 80 bytes: a map has fewer than
+    /// The far node (`u32`, with `slot`, keeps an edge at 48 bytes: a map has fewer than
     /// 2³¹ convex corners).
     to: u32,
     u_out: Vec2,
-    t_out: Point,
     u_in: Vec2,
-    t_in: Point,
     len: f64,
     /// The edge's slot among its node's [`Witnesses`] ([`NONE`] from the start and to
     /// the goal).
@@ -297,6 +298,8 @@ struct Search<'c, 'g, 'm> {
     f_limit: f64,
     /// Whether the search stopped at `f_limit`.
     gave_up: bool,
+    /// The buffer of an arc's polyline (see [`edge_free`](Self::edge_free)).
+    arc: Vec<Point>,
 }
 
 impl<'g, 'm> Context<'g, 'm> {
@@ -449,6 +452,7 @@ impl<'c, 'g, 'm> Search<'c, 'g, 'm> {
             reopened: 0,
             f_limit: f64::INFINITY,
             gave_up: false,
+            arc: Vec::new(),
         }
     }
 }
@@ -647,9 +651,22 @@ impl Search<'_, '_, '_> {
         }
         let parent = &self.cands[cand.parent];
         let (center, s) = self.node(cand.from);
-        let mut pts = vec![parent.t_in];
+        // The arc's polyline, in a buffer the search keeps for the next arc.
+        let mut pts = std::mem::take(&mut self.arc);
+        pts.clear();
+        pts.push(parent.t_in);
         arc_vertices(center, self.r, parent.u_in, s, cand.delta, &mut pts);
         pts.push(cand.t_out);
+        let ok = self.arc_free(cand, &pts);
+        self.arc = pts;
+        ok
+    }
+
+    /// The arc part of [`edge_free`](Self::edge_free): whether the polyline `pts` of the
+    /// arc from `cand`'s parent's arrival to its departure lies in the box and keeps the
+    /// clearance.
+    fn arc_free(&self, cand: &Cand, pts: &[Point]) -> bool {
+        let parent = &self.cands[cand.parent];
         let map = self.ctx.map;
         if !pts.iter().all(|&p| map.point_in_box(p)) {
             return false;
@@ -664,7 +681,7 @@ impl Search<'_, '_, '_> {
         {
             return true;
         }
-        if let Some(ok) = self.arc_near_pixels(cand.from / 2, &pts) {
+        if let Some(ok) = self.arc_near_pixels(cand.from / 2, pts) {
             return ok;
         }
         pts.windows(2).all(|w| self.segment_free(w[0], w[1]))
@@ -775,9 +792,7 @@ impl Search<'_, '_, '_> {
                 list.push(Out {
                     to: (2 * k + si) as u32,
                     u_out,
-                    t_out,
                     u_in,
-                    t_in,
                     len,
                     slot: slot as u32,
                 });
@@ -786,13 +801,11 @@ impl Search<'_, '_, '_> {
         let goal = self.ctx.goal;
         if to_goal {
             if let Some((d, len)) = tangent(a, sr, goal, 0.0) {
-                if let Some((u_out, t_out)) = source_ok(d) {
+                if let Some((u_out, _)) = source_ok(d) {
                     list.push(Out {
                         to: self.goal_node as u32,
                         u_out,
-                        t_out,
                         u_in: Vec2::zeros(),
-                        t_in: goal,
                         len,
                         slot: NONE,
                     });
@@ -822,7 +835,8 @@ impl Search<'_, '_, '_> {
             return;
         }
         let o = &outs.list[edge];
-        let h = self.heuristic(o.to as usize, o.t_in);
+        let (t_out, t_in) = self.tangent_points(from, o);
+        let h = self.heuristic(o.to as usize, t_in);
         let f = g + h;
         let idx = self.cands.len();
         self.cands.push(Cand {
@@ -831,9 +845,9 @@ impl Search<'_, '_, '_> {
             from,
             edge,
             to: o.to as usize,
-            t_out: o.t_out,
+            t_out,
             u_in: o.u_in,
-            t_in: o.t_in,
+            t_in,
             delta,
         });
         if let Some(least) = outs.least_g.get_mut(edge) {
@@ -849,6 +863,26 @@ impl Search<'_, '_, '_> {
             f: if self.greedy { h } else { f },
             idx,
         });
+    }
+
+    /// The tangent points of `from`'s edge `o`: its departure, `from`'s centre (the start
+    /// for the start node) plus `r` times the departure normal, and its arrival, the far
+    /// corner's centre plus `r` times the arrival normal (the goal for the goal node), as
+    /// [`tangents_from`](Self::tangents_from) tested them.
+    #[inline]
+    fn tangent_points(&self, from: usize, o: &Out) -> (Point, Point) {
+        let a = if from == self.start_node {
+            self.ctx.start
+        } else {
+            self.node(from).0
+        };
+        let to = o.to as usize;
+        let t_in = if to == self.goal_node {
+            self.ctx.goal
+        } else {
+            self.node(to).0 + o.u_in * self.r
+        };
+        (a + o.u_out * self.r, t_in)
     }
 
     /// Whether candidates are held back (see [`Search::held_back`]): with `shortcuts`,
@@ -1215,16 +1249,14 @@ mod tests {
         let goal = Point::new(7.5, 7.5);
         let ctx = Context::new(&graph, Point::new(0.5, 0.5), goal);
         let mut s = Search::new(&ctx, 0.25, true, false);
-        let t_in = Point::new(3.5, 7.5);
         let out = Out {
             to: 0,
             u_out: Vec2::new(1.0, 0.0),
-            t_out: Point::new(1.5, 7.5),
             u_in: Vec2::new(1.0, 0.0),
-            t_in,
             len: 2.0,
             slot: NONE,
         };
+        let t_in = s.obstacles.corners[0].p + Vec2::new(1.0, 0.0) * s.r;
         let mut outs = Outs::new(vec![out], true, false);
         let (from, h) = (1, (goal - t_in).norm());
         for g in [5.0, 7.0, 6.0, 5.0] {
