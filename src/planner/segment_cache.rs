@@ -112,6 +112,9 @@ impl Slot {
         {
             return;
         }
+        // The odd version is ordered before the words' stores: a reader that sees one of
+        // them sees the version changed.
+        fence(Ordering::Release);
         let w: [u64; WORDS] = std::array::from_fn(|i| self.words[i].load(Ordering::Relaxed));
         let mut entry = decode(&w, key).unwrap_or_default();
         f(&mut entry);
