@@ -16,7 +16,7 @@ const HIDE_MARGIN: f64 = 1e-3;
 
 /// How far inside a corner's wedge (relative to the 1-norm) both ends of a bin must lie for
 /// [`Blockers::hide_wedge`] to hide the bin.
-const WEDGE_MARGIN: f64 = 1e-6;
+pub(super) const WEDGE_MARGIN: f64 = 1e-6;
 
 /// The pseudo-angle of `(dx, dy)` in `[0, 4]`, increasing with the angle from the +x axis.
 #[inline]

@@ -40,7 +40,7 @@ use std::sync::OnceLock;
 
 use imoabc_geometry::{ObstacleMap, Point};
 
-use blockers::Blockers;
+use blockers::{Blockers, WEDGE_MARGIN};
 use inflate::{Corner, Obstacles, Vec2};
 use raster::Raster;
 pub(crate) use raster::{segment_box_dist2, NearPixels};
@@ -184,7 +184,8 @@ impl<'m> VisibilityGraph<'m> {
     /// directions that start into its obstacle ([`Corner::enters`]) are hidden from the
     /// start (`keep` must reject those corners too), and so are those certainly outside
     /// the wedge `within` ([`Blockers::hide_outside`]) when one is given, whose corners
-    /// `keep` may list or not. Elsewhere every corner is visited.
+    /// `keep` may list or not: a tile beyond one of its edges (ring 2 on), by the same
+    /// margin, is skipped too. Elsewhere every corner is visited.
     fn scan(
         &self,
         p: Point,
@@ -208,6 +209,18 @@ impl<'m> VisibilityGraph<'m> {
         if let Some((from, to)) = within {
             blockers.hide_outside(from, to);
         }
+        // Whether every cell-unit offset of `ds` from the point lies certainly beyond one
+        // edge of the wedge `within` (by the margin of `Blockers::hide_outside`): then no
+        // direction to it lies in the wedge.
+        let beyond = |ds: &[(f64, f64)]| match within {
+            Some((from, to)) => {
+                let margin = |(x, y): (f64, f64)| -WEDGE_MARGIN * (x.abs() + y.abs());
+                let past_from = |&(x, y): &(f64, f64)| from.x * y - from.y * x < margin((x, y));
+                let past_to = |&(x, y): &(f64, f64)| x * to.y - y * to.x < margin((x, y));
+                ds.iter().all(past_from) || ds.iter().all(past_to)
+            }
+            None => false,
+        };
         let mut out = Vec::new();
         let (ou, ov) = blockers.o;
         let (cx, cy) = tiles.tile_of(ou, ov);
@@ -226,7 +239,13 @@ impl<'m> VisibilityGraph<'m> {
                     continue;
                 }
                 let (u0, v0) = (tx as f64 * TILE, ty as f64 * TILE);
-                if ring > 1 && blockers.hides_box((u0, v0), (u0 + TILE, v0 + TILE)) {
+                // A tile wholly outside the wedge (its four corners beyond one edge; the
+                // cheaper test first), or hidden by the blocks found so far.
+                let (du0, dv0, du1, dv1) = (u0 - ou, v0 - ov, u0 + TILE - ou, v0 + TILE - ov);
+                if ring > 1
+                    && (beyond(&[(du0, dv0), (du1, dv0), (du0, dv1), (du1, dv1)])
+                        || blockers.hides_box((u0, v0), (u0 + TILE, v0 + TILE)))
+                {
                     continue;
                 }
                 for c in list {

@@ -119,14 +119,20 @@ fn visible_lists_equal_brute_force_on_random_raster_maps() {
 
 /// The lists of a scan limited to a wedge hold every corner of the whole list whose
 /// direction lies in the wedge by a margin, and only corners of the whole list: on random
-/// raster maps, for random corners and wedges of up to a half turn.
+/// raster maps, for random corners and wedges of up to a half turn. Two of the maps are
+/// large and sparse, so that corners see corners many tiles away, in tiles that straddle
+/// a wedge's edge.
 #[test]
 fn wedge_scans_hold_the_whole_lists_corners_in_the_wedge() {
     let mut checked = 0;
-    for seed in 1..=4u64 {
+    for seed in 1..=6u64 {
         let mut rng = Rng(0xD6E8_FEB8_6659_FD93 ^ seed);
-        let (w, h) = (48 + 8 * seed as usize, 40);
-        let mask = random_mask(&mut rng, w, h, 0.2);
+        let (w, h, density) = if seed <= 4 {
+            (48 + 8 * seed as usize, 40, 0.2)
+        } else {
+            (120, 100, 0.004)
+        };
+        let mask = random_mask(&mut rng, w, h, density);
         for (res, origin) in [(1.0, [0.0, 0.0]), (0.05, [-1.3, 2.7])] {
             let map = ObstacleMap::from_mask(w, h, &mask, res, origin).unwrap();
             // A fresh graph per scan, so that no cached list answers it.
