@@ -53,7 +53,7 @@ impl Key {
 }
 
 /// What is known of one segment.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default)]
 struct Entry {
     clearance: Option<Known>,
     /// The segment's length inside obstacles, once measured.
@@ -75,9 +75,8 @@ const AT_LEAST: u64 = 3;
 /// One slot of the table, one cache line, guarded by a sequence lock: a reader copies the
 /// words and keeps them only when the version was even (no write under way) and the same
 /// before and after; a writer makes the version odd while it writes, and a writer that
-/// finds it odd leaves the slot as it is. A lookup thus never waits nor fences (a lock per
-/// lookup, a locked instruction, made each cache miss wait for the one before it: a
-/// quarter of a maze plan's time), and what it returns is what some write stored.
+/// finds it odd leaves the slot as it is. A lookup thus never waits for a lock, and what
+/// it returns is what some write stored.
 #[repr(C, align(64))]
 #[derive(Default)]
 struct Slot {
@@ -86,13 +85,18 @@ struct Slot {
 }
 
 impl Slot {
+    /// The slot's words as they are now (a reader checks the version round them).
+    fn words(&self) -> [u64; WORDS] {
+        std::array::from_fn(|i| self.words[i].load(Ordering::Relaxed))
+    }
+
     /// What the slot knows of segment `key`, if it holds it and no write is under way.
     fn entry(&self, key: &Key) -> Option<Entry> {
         let before = self.version.load(Ordering::Acquire);
         if before & 1 == 1 {
             return None;
         }
-        let w: [u64; WORDS] = std::array::from_fn(|i| self.words[i].load(Ordering::Relaxed));
+        let w = self.words();
         fence(Ordering::Acquire);
         if self.version.load(Ordering::Relaxed) != before {
             return None;
@@ -115,7 +119,7 @@ impl Slot {
         // The odd version is ordered before the words' stores: a reader that sees one of
         // them sees the version changed.
         fence(Ordering::Release);
-        let w: [u64; WORDS] = std::array::from_fn(|i| self.words[i].load(Ordering::Relaxed));
+        let w = self.words();
         let mut entry = decode(&w, key).unwrap_or_default();
         f(&mut entry);
         for (word, value) in self.words.iter().zip(encode(key, &entry)) {
@@ -191,8 +195,7 @@ impl SegmentCache {
         self.slots
             .iter()
             .filter_map(|slot| {
-                let w: [u64; WORDS] =
-                    std::array::from_fn(|i| slot.words[i].load(Ordering::Relaxed));
+                let w = slot.words();
                 let key = Key([w[0], w[1], w[2], w[3]]);
                 decode(&w, &key).and_then(|e| e.clearance)
             })

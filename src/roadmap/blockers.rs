@@ -16,7 +16,7 @@ const HIDE_MARGIN: f64 = 1e-3;
 
 /// How far inside a corner's wedge (relative to the 1-norm) both ends of a bin must lie for
 /// [`Blockers::hide_wedge`] to hide the bin.
-pub(super) const WEDGE_MARGIN: f64 = 1e-6;
+const WEDGE_MARGIN: f64 = 1e-6;
 
 /// The pseudo-angle of `(dx, dy)` in `[0, 4]`, increasing with the angle from the +x axis.
 #[inline]
@@ -211,9 +211,8 @@ impl Blockers {
     /// of [`WEDGE_MARGIN`]: a bin whose two ends both lie on the far side of one of the
     /// wedge's edges, `cross(from, d) < 0` or `cross(d, to) < 0`.
     pub(super) fn hide_outside(&mut self, from: Vec2, to: Vec2) {
-        let margin = |d: Vec2| -WEDGE_MARGIN * (d.x.abs() + d.y.abs());
-        self.hide_cone(|d| from.x * d.y - from.y * d.x < margin(d));
-        self.hide_cone(|d| d.x * to.y - d.y * to.x < margin(d));
+        self.hide_cone(|d| past_first_edge(from, d));
+        self.hide_cone(|d| past_second_edge(to, d));
     }
 
     /// Marks as hidden at every distance the bins both of whose ends satisfy `inside`, a
@@ -313,4 +312,24 @@ fn crosses_block((ou, ov): (f64, f64), (du, dv): (f64, f64), block: &Block) -> b
         }
     }
     hi - lo > WALK_GAP
+}
+
+/// Whether direction `d` lies beyond the first edge `from` of a wedge (clockwise of it) by
+/// a margin of [`WEDGE_MARGIN`] relative to its 1-norm.
+fn past_first_edge(from: Vec2, d: Vec2) -> bool {
+    from.x * d.y - from.y * d.x < -WEDGE_MARGIN * (d.x.abs() + d.y.abs())
+}
+
+/// Whether direction `d` lies beyond the second edge `to` of a wedge (counter-clockwise of
+/// it) by a margin of [`WEDGE_MARGIN`] relative to its 1-norm.
+fn past_second_edge(to: Vec2, d: Vec2) -> bool {
+    d.x * to.y - d.y * to.x < -WEDGE_MARGIN * (d.x.abs() + d.y.abs())
+}
+
+/// Whether the box with corner offsets `corners` (from the scan's point) lies wholly
+/// outside the wedge from `from` counter-clockwise to `to`: all four beyond one edge, by
+/// the margin of [`Blockers::hide_outside`].
+pub(super) fn box_outside_wedge((from, to): (Vec2, Vec2), corners: &[Vec2; 4]) -> bool {
+    corners.iter().all(|&d| past_first_edge(from, d))
+        || corners.iter().all(|&d| past_second_edge(to, d))
 }

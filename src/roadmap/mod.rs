@@ -40,7 +40,7 @@ use std::sync::OnceLock;
 
 use imoabc_geometry::{ObstacleMap, Point};
 
-use blockers::{Blockers, WEDGE_MARGIN};
+use blockers::{box_outside_wedge, Blockers};
 use inflate::{Corner, Obstacles, Vec2};
 use raster::Raster;
 pub(crate) use raster::{segment_box_dist2, NearPixels};
@@ -209,18 +209,6 @@ impl<'m> VisibilityGraph<'m> {
         if let Some((from, to)) = within {
             blockers.hide_outside(from, to);
         }
-        // Whether every cell-unit offset of `ds` from the point lies certainly beyond one
-        // edge of the wedge `within` (by the margin of `Blockers::hide_outside`): then no
-        // direction to it lies in the wedge.
-        let beyond = |ds: &[(f64, f64)]| match within {
-            Some((from, to)) => {
-                let margin = |(x, y): (f64, f64)| -WEDGE_MARGIN * (x.abs() + y.abs());
-                let past_from = |&(x, y): &(f64, f64)| from.x * y - from.y * x < margin((x, y));
-                let past_to = |&(x, y): &(f64, f64)| x * to.y - y * to.x < margin((x, y));
-                ds.iter().all(past_from) || ds.iter().all(past_to)
-            }
-            None => false,
-        };
         let mut out = Vec::new();
         let (ou, ov) = blockers.o;
         let (cx, cy) = tiles.tile_of(ou, ov);
@@ -242,8 +230,10 @@ impl<'m> VisibilityGraph<'m> {
                 // A tile wholly outside the wedge (its four corners beyond one edge; the
                 // cheaper test first), or hidden by the blocks found so far.
                 let (du0, dv0, du1, dv1) = (u0 - ou, v0 - ov, u0 + TILE - ou, v0 + TILE - ov);
+                let offsets =
+                    [(du0, dv0), (du1, dv0), (du0, dv1), (du1, dv1)].map(|(x, y)| Vec2::new(x, y));
                 if ring > 1
-                    && (beyond(&[(du0, dv0), (du1, dv0), (du0, dv1), (du1, dv1)])
+                    && (within.is_some_and(|w| box_outside_wedge(w, &offsets))
                         || blockers.hides_box((u0, v0), (u0 + TILE, v0 + TILE)))
                 {
                     continue;
