@@ -1,5 +1,6 @@
 //! From the optimizer's feasible set to ranked routes: tightening, measuring, filling
-//! the front's clearance gaps, merging and ranking by fuzzy membership.
+//! the front's clearance gaps, tightening the front in rounds, merging and ranking by
+//! fuzzy membership.
 
 use super::problem::PathProblem;
 use super::result::Route;
@@ -137,6 +138,45 @@ pub(super) fn fill_front(problem: &PathProblem<'_>, routes: &mut Vec<Measured>) 
     tried.len()
 }
 
+/// How much worse (relative) [`tighten_front`] lets an objective come out of a tightening
+/// that keeps it by construction: the measured clearance of a tightened route is its
+/// target within a few units in the last place.
+const ROUNDING: f64 = 1e-12;
+
+/// The routes of `measured` that no other dominates, [`polish::tighten_in_rounds`] at
+/// their own safety: each is replaced when the result measures and no objective comes out
+/// worse beyond [`ROUNDING`] (the caller's objectives are all kept by tightening).
+pub(super) fn tighten_front(problem: &PathProblem<'_>, measured: &mut [Measured]) {
+    use rayon::prelude::*;
+    let map = problem.map();
+    let values: Vec<Vec<f64>> = measured.iter().map(|m| m.minimised(problem)).collect();
+    let dominated = |i: usize| {
+        values
+            .iter()
+            .any(|v| imoabc_core::pareto::pareto_dominates(v, &values[i]))
+    };
+    let front: Vec<usize> = (0..measured.len()).filter(|&i| !dominated(i)).collect();
+    let better: Vec<(usize, Measured)> = front
+        .par_iter()
+        .filter_map(|&i| {
+            let m = &measured[i];
+            let points = polish::tighten_in_rounds(map, &m.points, m.safety);
+            let points = touching_free(map, points)?;
+            let safety = problem.safety_of(&points);
+            let t = measure(problem, points, safety)?;
+            let (old, new) = (&values[i], t.minimised(problem));
+            let no_worse = new
+                .iter()
+                .zip(old)
+                .all(|(n, o)| *n <= o + ROUNDING * o.abs().max(1.0));
+            no_worse.then_some((i, t))
+        })
+        .collect();
+    for (i, t) in better {
+        measured[i] = t;
+    }
+}
+
 /// The route itself when it is collision-free; else, when it only touches obstacles by
 /// rounding (its inside length within [`inside_tolerance`](crate::roadmap::inside_tolerance)
 /// of zero on every segment: waypoints on a guide's segment between obstacle corners lie
@@ -207,8 +247,10 @@ pub(super) fn with_least_points(map: &ObstacleMap, points: Vec<Point>, least: us
 /// objective, or a minimum turn radius, the untightened route is offered too), drops any
 /// route that an exact segment test finds colliding (none should) or whose fillets fail,
 /// fills the largest safety gaps of a guided front that has safety as an objective
-/// ([`fill_front`]), merges routes with the same rounded objectives, keeps the
-/// non-dominated ones and ranks them by fuzzy membership over the plan's objectives.
+/// ([`fill_front`]); where every objective is kept by tightening and there is no minimum
+/// turn radius, tightens the front's routes further in rounds ([`tighten_front`]) and
+/// fills again; merges routes with the same rounded objectives, keeps the non-dominated
+/// ones and ranks them by fuzzy membership over the plan's objectives.
 pub(super) fn routes_of(
     problem: &PathProblem<'_>,
     solutions: &[Solution],
@@ -241,8 +283,15 @@ pub(super) fn routes_of(
         })
         .collect();
     let mut measured: Vec<Measured> = measured.into_iter().flatten().collect();
-    if tighten && problem.objectives().iter().any(|o| o.is_clearance()) {
+    let fills = tighten && problem.objectives().iter().any(|o| o.is_clearance());
+    if fills {
         fill_front(problem, &mut measured);
+    }
+    if tighten && tightening_keeps_all && problem.min_turn_radius() == 0.0 {
+        tighten_front(problem, &mut measured);
+        if fills {
+            fill_front(problem, &mut measured);
+        }
     }
     let mut routes: Vec<(Route, Vec<f64>)> = Vec::new();
     // Every route has at least the encoding's waypoints, as decoded routes do; a filled

@@ -2,7 +2,7 @@
 //! [`Planner::patience`](super::Planner::patience) and the history points, on fronts
 //! written by hand.
 
-use super::finish::{fill_front, measure, routes_of, Measured};
+use super::finish::{fill_front, measure, routes_of, tighten_front, Measured};
 use super::stall::{history_point, Stall};
 use super::{
     polish, HistoryPoint, PathProblem, Planner, Preset, DEFAULT_PATIENCE, FILL_ROUTES,
@@ -544,4 +544,48 @@ fn midpoints_are_added_only_where_they_stay_collision_free() {
     let more = super::finish::with_least_points(&map, vec![c, d], 5);
     assert_eq!(more.len(), 5);
     assert_eq!((more[0], more[2], more[4]), (c, Point::new(2.0, 0.5), d));
+}
+
+/// The shortest route below the pillar of [`pillar_map`] from (5, 20) to (95, 20) at
+/// clearance `s`: tangent to the circle of radius `s` round the corner (40, 15), its arc
+/// to (40, 15 − s), along to (60, 15 − s), and the mirror image.
+fn below_the_pillar(s: f64) -> f64 {
+    let (dx, dy) = (-35.0f64, 5.0f64);
+    let d = dx.hypot(dy);
+    // The tangent point's angle at the corner (the route turns left round it) and the
+    // arc from there to the corner's lowest point.
+    let at = dy.atan2(dx) - 2.0 * std::f64::consts::PI + (s / d).acos();
+    let arc = -std::f64::consts::FRAC_PI_2 - at;
+    2.0 * ((d * d - s * s).sqrt() + s * arc) + 20.0
+}
+
+#[test]
+fn the_front_is_tightened_in_rounds_to_within_a_hair_of_the_shortest_at_each_safety() {
+    let map = pillar_map();
+    let (problem, mut routes) = pillar_routes(&map);
+    fill_front(&problem, &mut routes);
+    let excess = |m: &Measured| m.length / below_the_pillar(m.safety) - 1.0;
+    let before: Vec<(f64, f64, f64)> = routes
+        .iter()
+        .map(|m| (m.length, m.safety, excess(m)))
+        .collect();
+    tighten_front(&problem, &mut routes);
+    let median = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    for (m, &(length, safety, _)) in routes.iter().zip(&before) {
+        assert!(!map.polyline_collides(&m.points));
+        assert!((problem.safety_of(&m.points) - m.safety).abs() < 1e-12);
+        assert!(m.length <= length && m.safety >= safety * (1.0 - 1e-12));
+        // Never shorter than the shortest route at its clearance.
+        assert!(excess(m) > -1e-9, "{} at safety {}", m.length, m.safety);
+    }
+    // The routes, tightened once: a median of 0.13 % above the shortest at
+    // their safety; after the rounds, 0.02 %.
+    let (was, now) = (
+        median(before.iter().map(|b| b.2).collect()),
+        median(routes.iter().map(excess).collect()),
+    );
+    assert!(was > 1e-3 && now < 3e-4, "{was} -> {now}");
 }
