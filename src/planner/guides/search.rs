@@ -126,20 +126,23 @@ impl ClearanceLattice {
         let mut dist = vec![f64::INFINITY; n];
         let mut parent = vec![usize::MAX; n];
         let (gx, gy) = ((g % self.w) as f64, (g / self.w) as f64);
-        let h = |k: usize| {
-            let dx = ((k % self.w) as f64 - gx).abs();
-            let dy = ((k / self.w) as f64 - gy).abs();
+        // The octile distance to the goal from the cell at column `x`, row `y`.
+        let h = |x: usize, y: usize| {
+            let dx = (x as f64 - gx).abs();
+            let dy = (y as f64 - gy).abs();
             dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
         };
         let mut heap = BinaryHeap::new();
         dist[s] = 0.0;
-        heap.push(AStarKey {
-            f: h(s),
-            g: 0.0,
-            cell: s,
-        });
-        let ok = |k: usize| self.clear[k] >= c || k == s || k == g;
-        while let Some(AStarKey { f, cell: k, .. }) = heap.pop() {
+        heap.push(AStarKey::new(h(s % self.w, s / self.w), 0.0, s));
+        // The cells a route may enter (start and goal at any clearance), looked up once
+        // per step of the search.
+        let mut pass: Vec<bool> = self.clear.iter().map(|&v| v >= c).collect();
+        pass[s] = true;
+        pass[g] = true;
+        let (w, rows) = (self.w, self.h);
+        while let Some(key) = heap.pop() {
+            let (f, k) = (f64::from_bits(key.f_bits), key.cell);
             if k == g {
                 let mut path = vec![g];
                 let mut at = g;
@@ -151,21 +154,48 @@ impl ClearanceLattice {
                 return Some(path);
             }
             let dk = dist[k];
-            if f > dk + h(k) + 1e-9 {
+            let (x, y) = (k % w, k / w);
+            if f > dk + h(x, y) + 1e-9 {
                 continue;
             }
-            self.neighbours(k, ok, |m, step, _| {
+            let mut relax = |m: usize, mx: usize, my: usize, step: f64| {
                 let d = dk + step;
                 if d < dist[m] {
                     dist[m] = d;
                     parent[m] = k;
-                    heap.push(AStarKey {
-                        f: d + h(m),
-                        g: d,
-                        cell: m,
-                    });
+                    heap.push(AStarKey::new(d + h(mx, my), d, m));
                 }
-            });
+            };
+            // The steps of `neighbours`: a diagonal one passes both orthogonal cells.
+            let east = x + 1 < w && pass[k + 1];
+            let west = x > 0 && pass[k - 1];
+            let north = y + 1 < rows && pass[k + w];
+            let south = y > 0 && pass[k - w];
+            if east {
+                relax(k + 1, x + 1, y, 1.0);
+            }
+            if west {
+                relax(k - 1, x - 1, y, 1.0);
+            }
+            if north {
+                relax(k + w, x, y + 1, 1.0);
+            }
+            if south {
+                relax(k - w, x, y - 1, 1.0);
+            }
+            let diagonal = std::f64::consts::SQRT_2;
+            if east && north && pass[k + w + 1] {
+                relax(k + w + 1, x + 1, y + 1, diagonal);
+            }
+            if east && south && pass[k + 1 - w] {
+                relax(k + 1 - w, x + 1, y - 1, diagonal);
+            }
+            if west && north && pass[k + w - 1] {
+                relax(k + w - 1, x - 1, y + 1, diagonal);
+            }
+            if west && south && pass[k - w - 1] {
+                relax(k - w - 1, x - 1, y - 1, diagonal);
+            }
         }
         None
     }
@@ -173,17 +203,30 @@ impl ClearanceLattice {
 
 /// An A* open-list entry: the smallest `f` first, then the largest `g` (the deeper node),
 /// then the smaller cell index, so the search is deterministic.
-#[derive(PartialEq)]
+///
+/// `f` and `g` are finite and not negative, so their bit patterns order as the numbers
+/// do, and the heap compares integers.
+#[derive(PartialEq, Eq)]
 struct AStarKey {
-    f: f64,
-    g: f64,
+    f_bits: u64,
+    g_bits: u64,
     cell: usize,
 }
-impl Eq for AStarKey {}
+impl AStarKey {
+    fn new(f: f64, g: f64, cell: usize) -> Self {
+        debug_assert!(f >= 0.0 && g >= 0.0 && f.is_finite() && g.is_finite());
+        AStarKey {
+            f_bits: f.to_bits(),
+            g_bits: g.to_bits(),
+            cell,
+        }
+    }
+}
 impl Ord for AStarKey {
     fn cmp(&self, o: &Self) -> Ordering {
-        o.f.total_cmp(&self.f)
-            .then_with(|| self.g.total_cmp(&o.g))
+        o.f_bits
+            .cmp(&self.f_bits)
+            .then_with(|| self.g_bits.cmp(&o.g_bits))
             .then_with(|| o.cell.cmp(&self.cell))
     }
 }
