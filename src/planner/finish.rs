@@ -5,7 +5,7 @@
 use super::problem::PathProblem;
 use super::result::Route;
 use super::smooth::{turning, FilletedPath};
-use super::{guides, polish};
+use super::{guides, polish, rounds};
 use imoabc_core::pareto::fuzzy_membership;
 use imoabc_core::Solution;
 use imoabc_geometry::{ObstacleMap, Point};
@@ -143,7 +143,7 @@ pub(super) fn fill_front(problem: &PathProblem<'_>, routes: &mut Vec<Measured>) 
 /// target within a few units in the last place.
 const ROUNDING: f64 = 1e-12;
 
-/// The routes of `measured` that no other dominates, [`polish::tighten_in_rounds`] at
+/// The routes of `measured` that no other dominates, [`rounds::tighten_in_rounds`] at
 /// their own safety: each is replaced when the result measures and no objective comes out
 /// worse beyond [`ROUNDING`] (the caller's objectives are all kept by tightening).
 pub(super) fn tighten_front(problem: &PathProblem<'_>, measured: &mut [Measured]) {
@@ -160,7 +160,7 @@ pub(super) fn tighten_front(problem: &PathProblem<'_>, measured: &mut [Measured]
         .par_iter()
         .filter_map(|&i| {
             let m = &measured[i];
-            let points = polish::tighten_in_rounds(map, &m.points, m.safety);
+            let points = rounds::tighten_in_rounds(map, &m.points, m.safety);
             let points = touching_free(map, points)?;
             let safety = problem.safety_of(&points);
             let t = measure(problem, points, safety)?;

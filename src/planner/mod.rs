@@ -20,6 +20,7 @@ pub mod polyline;
 mod preset;
 mod problem;
 mod result;
+pub mod rounds;
 pub(crate) mod segment_cache;
 pub mod smooth;
 mod stall;

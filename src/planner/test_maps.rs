@@ -16,6 +16,14 @@ pub(crate) fn map_where(
     ObstacleMap::from_mask(w, h, &mask, resolution, origin).unwrap()
 }
 
+/// A 20 × 20 map with a bar of obstacle across x ∈ [0, 10), y ∈ [8, 12): a route from
+/// below it to above it must pass its right end.
+pub(crate) fn bar_map() -> ObstacleMap {
+    map_where(20, 20, 1.0, [0.0, 0.0], |x, y| {
+        (8..12).contains(&y) && x < 10
+    })
+}
+
 /// A 30 × 20 map with a wall at column 10 and a door in rows 8..13 (5 cells, bottom-up),
 /// at resolution 0.5 from (1, −2).
 pub(crate) fn door_map(door: bool) -> ObstacleMap {
