@@ -10,35 +10,44 @@ use imoabc_geometry::Point;
 use super::lattice::ClearanceLattice;
 
 impl ClearanceLattice {
-    /// clearance of the cells the step passes (the neighbour, and for a diagonal step both
-    /// orthogonal cells too); `ok` must hold for all of them.
+    /// Visits the 8-connected steps from cell `k` whose cells all pass `ok` (the neighbour,
+    /// and for a diagonal step both orthogonal cells too), as (neighbour, step length,
+    /// least clearance of the cells the step passes): east, west, north, south, then the
+    /// diagonals north-east, south-east, north-west, south-west.
+    #[inline]
     fn neighbours(
         &self,
         k: usize,
         ok: impl Fn(usize) -> bool,
         mut visit: impl FnMut(usize, f64, f64),
     ) {
-        let (cx, cy) = ((k % self.w) as i64, (k / self.w) as i64);
-        let at = |x: i64, y: i64| -> Option<usize> {
-            (x >= 0 && y >= 0 && x < self.w as i64 && y < self.h as i64)
-                .then(|| y as usize * self.w + x as usize)
-        };
-        for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
-            if let Some(n) = at(cx + dx, cy + dy) {
-                if ok(n) {
-                    visit(n, 1.0, self.clear[n]);
-                }
+        let (w, clear) = (self.w, &self.clear);
+        let (x, y) = (k % w, k / w);
+        let east = x + 1 < w && ok(k + 1);
+        let west = x > 0 && ok(k - 1);
+        let north = y + 1 < self.h && ok(k + w);
+        let south = y > 0 && ok(k - w);
+        for (open, n) in [(east, k + 1), (west, k.wrapping_sub(1))] {
+            if open {
+                visit(n, 1.0, clear[n]);
             }
         }
-        for (dx, dy) in [(1, 1), (1, -1), (-1, 1), (-1, -1)] {
-            let (Some(n), Some(a), Some(b)) =
-                (at(cx + dx, cy + dy), at(cx + dx, cy), at(cx, cy + dy))
-            else {
-                continue;
-            };
-            if ok(n) && ok(a) && ok(b) {
-                let gate = self.clear[n].min(self.clear[a]).min(self.clear[b]);
-                visit(n, std::f64::consts::SQRT_2, gate);
+        for (open, n) in [(north, k + w), (south, k.wrapping_sub(w))] {
+            if open {
+                visit(n, 1.0, clear[n]);
+            }
+        }
+        let diagonal = std::f64::consts::SQRT_2;
+        for (open, a, b) in [
+            (east && north, k + 1, k + w),
+            (east && south, k + 1, k.wrapping_sub(w)),
+            (west && north, k.wrapping_sub(1), k + w),
+            (west && south, k.wrapping_sub(1), k.wrapping_sub(w)),
+        ] {
+            // The diagonal neighbour is the orthogonal ones' other common neighbour.
+            let n = (a + b).wrapping_sub(k);
+            if open && ok(n) {
+                visit(n, diagonal, clear[n].min(clear[a]).min(clear[b]));
             }
         }
     }
@@ -140,7 +149,7 @@ impl ClearanceLattice {
         let mut pass: Vec<bool> = self.clear.iter().map(|&v| v >= c).collect();
         pass[s] = true;
         pass[g] = true;
-        let (w, rows) = (self.w, self.h);
+        let w = self.w;
         while let Some(key) = heap.pop() {
             let (f, k) = (f64::from_bits(key.f_bits), key.cell);
             if k == g {
@@ -158,44 +167,18 @@ impl ClearanceLattice {
             if f > dk + h(x, y) + 1e-9 {
                 continue;
             }
-            let mut relax = |m: usize, mx: usize, my: usize, step: f64| {
-                let d = dk + step;
-                if d < dist[m] {
-                    dist[m] = d;
-                    parent[m] = k;
-                    heap.push(AStarKey::new(d + h(mx, my), d, m));
-                }
-            };
-            // The steps of `neighbours`: a diagonal one passes both orthogonal cells.
-            let east = x + 1 < w && pass[k + 1];
-            let west = x > 0 && pass[k - 1];
-            let north = y + 1 < rows && pass[k + w];
-            let south = y > 0 && pass[k - w];
-            if east {
-                relax(k + 1, x + 1, y, 1.0);
-            }
-            if west {
-                relax(k - 1, x - 1, y, 1.0);
-            }
-            if north {
-                relax(k + w, x, y + 1, 1.0);
-            }
-            if south {
-                relax(k - w, x, y - 1, 1.0);
-            }
-            let diagonal = std::f64::consts::SQRT_2;
-            if east && north && pass[k + w + 1] {
-                relax(k + w + 1, x + 1, y + 1, diagonal);
-            }
-            if east && south && pass[k + 1 - w] {
-                relax(k + 1 - w, x + 1, y - 1, diagonal);
-            }
-            if west && north && pass[k + w - 1] {
-                relax(k + w - 1, x - 1, y + 1, diagonal);
-            }
-            if west && south && pass[k - w - 1] {
-                relax(k - w - 1, x - 1, y - 1, diagonal);
-            }
+            self.neighbours(
+                k,
+                |m| pass[m],
+                |m, step, _| {
+                    let d = dk + step;
+                    if d < dist[m] {
+                        dist[m] = d;
+                        parent[m] = k;
+                        heap.push(AStarKey::new(d + h(m % w, m / w), d, m));
+                    }
+                },
+            );
         }
         None
     }
