@@ -44,9 +44,12 @@ impl ClearanceLattice {
             (west && north, k.wrapping_sub(1), k + w),
             (west && south, k.wrapping_sub(1), k.wrapping_sub(w)),
         ] {
+            if !open {
+                continue;
+            }
             // The diagonal neighbour is the orthogonal ones' other common neighbour.
-            let n = (a + b).wrapping_sub(k);
-            if open && ok(n) {
+            let n = a + b - k;
+            if ok(n) {
                 visit(n, diagonal, clear[n].min(clear[a]).min(clear[b]));
             }
         }
