@@ -261,12 +261,12 @@ impl Decoder {
     /// The guide a guided vector picks.
     #[inline]
     pub fn guide_of(&self, x: &[f64]) -> usize {
-        let g = x[0].floor();
-        if g >= 0.0 {
-            (g as usize).min(self.frames.len().saturating_sub(1))
-        } else {
-            0
-        }
+        // ⌊x[0]⌋ clamped to the guides (NaN picks the first). Clamped as a float, the
+        // value converts in one instruction, and truncation is the floor of the
+        // non-negative: `floor` is a library call where the processor has no rounding
+        // instruction, and this runs for every route decoded.
+        let last = self.frames.len().saturating_sub(1) as u32;
+        x[0].max(0.0).min(f64::from(last)) as u32 as usize
     }
 
     /// The encoding.

@@ -6,7 +6,7 @@
 //! pushes ask a million times in a maze plan) meets a handful of buckets and a few
 //! rectangles each; the BVH's root-to-leaf descent costs several times that.
 
-use crate::prim::{clip_box, segment_box, Vector};
+use crate::prim::{cell_index, clip_box, segment_box, segment_box_within, Vector};
 use crate::query::BoxBound;
 use crate::Point;
 
@@ -30,7 +30,9 @@ pub(crate) struct RectBuckets {
     /// A bucket's side in world units.
     side: f64,
     columns: usize,
-    rows: usize,
+    /// `columns − 1` and `rows − 1` as floats, for [`cell_index`].
+    last_column: f64,
+    last_row: f64,
     starts: Vec<u32>,
     rects: Vec<u32>,
 }
@@ -53,7 +55,8 @@ impl RectBuckets {
             origin,
             side,
             columns,
-            rows,
+            last_column: (columns - 1) as f64,
+            last_row: (rows - 1) as f64,
             starts: Vec::new(),
             rects: Vec::new(),
         };
@@ -83,15 +86,14 @@ impl RectBuckets {
     /// The bucket range `(x0..=x1, y0..=y1)` a closed box `[min, max]` meets, clamped to
     /// the map.
     fn range(&self, min: Point, max: Point) -> (usize, usize, usize, usize) {
-        // Truncation is the floor for the non-negative (and cheaper than a call to it).
-        let clamp = |v: f64, n: usize| (v.max(0.0) as usize).min(n - 1);
         let lo = (min - self.origin) / self.side;
         let hi = (max - self.origin) / self.side;
+        let (last_x, last_y) = (self.last_column, self.last_row);
         (
-            clamp(lo.x, self.columns),
-            clamp(hi.x, self.columns),
-            clamp(lo.y, self.rows),
-            clamp(hi.y, self.rows),
+            cell_index(lo.x, last_x),
+            cell_index(hi.x, last_x),
+            cell_index(lo.y, last_y),
+            cell_index(hi.y, last_y),
         )
     }
 
@@ -158,7 +160,7 @@ pub(crate) fn clear_of(
         if ends.dist2(min, max) >= c2 {
             continue;
         }
-        if segment_box(a, d, min, max).0 < c2 {
+        if segment_box_within(a, d, min, max, c2) {
             return false;
         }
     }

@@ -4,6 +4,7 @@
 //! never visited), and planners can bound a whole route's search the same way
 //! ([`ObstacleMap::clearance_upper_bound`](crate::ObstacleMap::clearance_upper_bound)).
 
+use crate::prim::cell_index;
 use crate::{OccupancyGrid, Point};
 
 /// Squared Euclidean distance transform in one dimension (Felzenszwalb & Huttenlocher,
@@ -124,7 +125,9 @@ const MAX_SIDE: usize = 1024;
 #[derive(Clone, Debug)]
 pub struct ClearanceBound {
     w: usize,
-    h: usize,
+    /// `w − 1` and `h − 1`, the last column and row, as floats for [`cell_index`].
+    last_x: f64,
+    last_y: f64,
     cell: f64,
     /// `1 / cell`.
     inv_cell: f64,
@@ -136,7 +139,7 @@ pub struct ClearanceBound {
 enum Bounds {
     /// Per cell, the index of the obstacle cell nearest to its centre.
     Nearest {
-        grid_w: usize,
+        grid_w: u32,
         res: f64,
         nearest: Vec<u32>,
     },
@@ -162,12 +165,13 @@ impl ClearanceBound {
         if block == 1 {
             return Some(Self {
                 w: gw,
-                h: gh,
+                last_x: (gw - 1) as f64,
+                last_y: (gh - 1) as f64,
                 cell: res,
                 inv_cell: 1.0 / res,
                 origin,
                 bounds: Bounds::Nearest {
-                    grid_w: gw,
+                    grid_w: gw as u32,
                     res,
                     nearest: nearest.into_iter().map(|k| k as u32).collect(),
                 },
@@ -193,7 +197,8 @@ impl ClearanceBound {
         }
         Some(Self {
             w,
-            h,
+            last_x: (w - 1) as f64,
+            last_y: (h - 1) as f64,
             cell,
             inv_cell: 1.0 / cell,
             origin,
@@ -204,20 +209,18 @@ impl ClearanceBound {
     /// An upper bound of the clearance of `p` (its distance to the nearest obstacle).
     #[inline]
     pub fn at(&self, p: Point) -> f64 {
-        // The cell holding p, clamped to the grid (the bound holds from any cell); `as`
-        // truncates, which is the floor for the non-negative values it gets (NaN gives 0).
-        let u = ((p.x - self.origin.x) * self.inv_cell).max(0.0);
-        let v = ((p.y - self.origin.y) * self.inv_cell).max(0.0);
-        let (cx, cy) = ((u as usize).min(self.w - 1), (v as usize).min(self.h - 1));
+        // The cell holding p, clamped to the grid (the bound holds from any cell).
+        let cx = cell_index((p.x - self.origin.x) * self.inv_cell, self.last_x);
+        let cy = cell_index((p.y - self.origin.y) * self.inv_cell, self.last_y);
         match &self.bounds {
             Bounds::Nearest {
                 grid_w,
                 res,
                 nearest,
             } => {
-                let n = nearest[cy * self.w + cx] as usize;
-                let lo_x = self.origin.x + (n % grid_w) as f64 * res;
-                let lo_y = self.origin.y + (n / grid_w) as f64 * res;
+                let n = nearest[cy * self.w + cx];
+                let lo_x = self.origin.x + f64::from(n % grid_w) * res;
+                let lo_y = self.origin.y + f64::from(n / grid_w) * res;
                 let dx = (lo_x - p.x).max(p.x - (lo_x + res)).max(0.0);
                 let dy = (lo_y - p.y).max(p.y - (lo_y + res)).max(0.0);
                 (dx * dx + dy * dy).sqrt()

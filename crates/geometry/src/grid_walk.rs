@@ -122,7 +122,10 @@ fn next_crossing(a: f64, d: f64, c: i64, line: impl Fn(i64) -> f64) -> f64 {
 /// Locates `v` between grid lines: returns the cell index `c` with `line(c) <= v < line(c+1)`
 /// and whether `v == line(c)` exactly, using the same world coordinates as the pieces.
 fn locate(v: f64, origin: f64, res: f64, line: impl Fn(i64) -> f64) -> (i64, bool) {
-    let mut c = ((v - origin) / res).floor() as i64;
+    // Truncation is within one of the cell (the floor would be too, after rounding, and
+    // costs a library call where the processor has no rounding instruction): the loops
+    // settle it against the lines themselves.
+    let mut c = ((v - origin) / res) as i64;
     while line(c) > v {
         c -= 1;
     }

@@ -8,6 +8,17 @@ use crate::Point;
 /// A 2-D vector.
 pub(crate) type Vector = Vector2<f64>;
 
+/// The cell index `⌊v⌋` of a coordinate `v` in cells, clamped to `0..=last` (`last` a
+/// whole number below 2³²; NaN gives 0).
+///
+/// Clamped as a float first, the value converts in one instruction, where `as usize`
+/// alone (saturating at 0 and 2⁶⁴) takes about fifteen: this runs for every point of every
+/// route evaluated. Truncation is the floor for the non-negative.
+#[inline(always)]
+pub(crate) fn cell_index(v: f64, last: f64) -> usize {
+    v.max(0.0).min(last) as u32 as usize
+}
+
 /// Clips the parameter range `[lo, hi]` by the slab `min ≤ a + t·d ≤ max` (open when
 /// `strict`). Returns `false` once the range is known to be empty.
 #[inline(always)]
@@ -134,6 +145,26 @@ pub(crate) fn segment_box(a: Point, d: Vector, min: Point, max: Point) -> (f64, 
     best
 }
 
+/// Whether the segment comes closer to the closed box than `√c2`: `segment_box(a, d, min,
+/// max).0 < c2`, the same verdict from the same terms, but returning at the first term
+/// below `c2` (the ends' distances first, the cheapest), so that a segment that passes
+/// near a box's end costs a few of the seven terms.
+#[inline]
+pub(crate) fn segment_box_within(a: Point, d: Vector, min: Point, max: Point, c2: f64) -> bool {
+    if c2.is_nan() || c2 <= 0.0 {
+        return false;
+    }
+    if point_box(a, min, max).0 < c2 || point_box(a + d, min, max).0 < c2 {
+        return true;
+    }
+    for c in [min, Point::new(max.x, min.y), max, Point::new(min.x, max.y)] {
+        if point_segment(c, a, d).0 < c2 {
+            return true;
+        }
+    }
+    clip_box(a, d, min, max, false).is_some()
+}
+
 /// Squared distance only (a lower bound used to cull BVH nodes).
 #[inline]
 pub(crate) fn segment_box_dist2(a: Point, d: Vector, min: Point, max: Point) -> f64 {
@@ -226,5 +257,85 @@ pub(crate) fn collinear_overlap(a: Point, d: Vector, s0: Point, s1: Point) -> f6
         (hi - lo) * ee.sqrt()
     } else {
         0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// On random segments and boxes, many on whole and half coordinates (so that segments
+    /// touch, graze and cross boxes, and distances tie with the limit exactly), and limits
+    /// from 0 to several sides: [`segment_box_within`] is `segment_box`'s distance below
+    /// the limit, every time.
+    #[test]
+    fn segment_box_within_is_the_distance_below_the_limit() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = |n: u64| {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1);
+            (state >> 33) % n
+        };
+        let (mut near, mut far, mut crossing) = (0, 0, 0);
+        for i in 0..20_000 {
+            let coordinate = |n: &mut dyn FnMut(u64) -> u64| {
+                if i % 2 == 0 {
+                    n(13) as f64 * 0.5
+                } else {
+                    n(6_000) as f64 / 1_000.0
+                }
+            };
+            let a = Point::new(coordinate(&mut next), coordinate(&mut next));
+            let b = Point::new(coordinate(&mut next), coordinate(&mut next));
+            let (x0, y0) = (coordinate(&mut next), coordinate(&mut next));
+            let min = Point::new(x0, y0);
+            let max = Point::new(x0 + next(3) as f64 * 0.5, y0 + next(3) as f64 * 0.5);
+            let c = [0.0, 0.5, 1.0, 1.5, 3.0][next(5) as usize] + (i % 3) as f64 * 0.001;
+            let c2 = c * c;
+            let (d2, _, _) = segment_box(a, b - a, min, max);
+            assert_eq!(
+                segment_box_within(a, b - a, min, max, c2),
+                d2 < c2,
+                "{a} {b} {min} {max} {c2}"
+            );
+            near += usize::from(0.0 < d2 && d2 < c2);
+            far += usize::from(d2 >= c2);
+            crossing += usize::from(d2 == 0.0 && c2 > 0.0);
+        }
+        assert!(
+            near > 1000 && far > 1000 && crossing > 1000,
+            "{near} {far} {crossing}"
+        );
+        assert!(!segment_box_within(
+            Point::new(0.0, 0.0),
+            Vector::new(1.0, 0.0),
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 1.0),
+            f64::NAN
+        ));
+    }
+
+    #[test]
+    fn cell_index_is_the_floor_clamped_to_the_grid() {
+        for (v, cell) in [
+            (0.0, 0),
+            (0.999_999, 0),
+            (1.0, 1),
+            (2.5, 2),
+            (9.999, 9),
+            (10.0, 10),
+            (10.5, 10),
+            (11.0, 10),
+            (1e300, 10),
+            (f64::INFINITY, 10),
+            (f64::NAN, 0),
+            (-0.5, 0),
+            (-3.5, 0),
+            (f64::NEG_INFINITY, 0),
+        ] {
+            assert_eq!(cell_index(v, 10.0), cell, "{v}");
+        }
+        assert_eq!(cell_index(5e9, 4_294_967_295.0), u32::MAX as usize);
     }
 }
