@@ -218,19 +218,48 @@ struct Cand {
     delta: f64,
 }
 
-#[derive(PartialEq)]
+/// A heap entry: a candidate's key `f` and index. The heap pops the least `f` (in
+/// `f64::total_cmp`'s order), then the first pushed (deterministic ties). The key is kept
+/// as the integer whose order is that total order ([`Item::new`]), so a comparison on the
+/// heap is one integer comparison.
+#[derive(PartialEq, Eq)]
 struct Item {
-    f: f64,
+    key: u64,
     idx: usize,
 }
-impl Eq for Item {}
+impl Item {
+    const SIGN: u64 = 1 << 63;
+
+    fn new(f: f64, idx: usize) -> Self {
+        // As `total_cmp`: a negative number's other bits are flipped, so that the bits
+        // order as signed integers; the sign bit flipped orders them as unsigned.
+        let bits = f.to_bits();
+        let flip = if bits & Self::SIGN != 0 {
+            !Self::SIGN
+        } else {
+            0
+        };
+        Item {
+            key: (bits ^ flip) ^ Self::SIGN,
+            idx,
+        }
+    }
+
+    /// The `f` the entry was made with.
+    fn f(&self) -> f64 {
+        let bits = self.key ^ Self::SIGN;
+        let flip = if bits & Self::SIGN != 0 {
+            !Self::SIGN
+        } else {
+            0
+        };
+        f64::from_bits(bits ^ flip)
+    }
+}
 impl Ord for Item {
     fn cmp(&self, other: &Self) -> Ordering {
-        // Min-heap on f, then on insertion order (deterministic ties).
-        other
-            .f
-            .total_cmp(&self.f)
-            .then_with(|| other.idx.cmp(&self.idx))
+        // A min-heap: the least key first, then the first pushed.
+        (other.key, other.idx).cmp(&(self.key, self.idx))
     }
 }
 impl PartialOrd for Item {
@@ -300,6 +329,9 @@ struct Search<'c, 'g, 'm> {
     gave_up: bool,
     /// The buffer of an arc's polyline (see [`edge_free`](Self::edge_free)).
     arc: Vec<Point>,
+    /// The buffer [`tangents_from`](Self::tangents_from) fills and returns a copy of, at
+    /// its length: a node's list is allocated once, not grown push by push.
+    tangents: Vec<Out>,
 }
 
 impl<'g, 'm> Context<'g, 'm> {
@@ -453,6 +485,7 @@ impl<'c, 'g, 'm> Search<'c, 'g, 'm> {
             f_limit: f64::INFINITY,
             gave_up: false,
             arc: Vec::new(),
+            tangents: Vec::new(),
         }
     }
 }
@@ -509,7 +542,8 @@ impl Search<'_, '_, '_> {
             self.held_back.push(NONE);
         }
         self.expand(0);
-        while let Some(Item { f, idx }) = self.heap.pop() {
+        while let Some(item) = self.heap.pop() {
+            let (f, idx) = (item.f(), item.idx);
             if f > self.f_limit {
                 self.gave_up = true;
                 return None;
@@ -623,7 +657,7 @@ impl Search<'_, '_, '_> {
             let held = &self.cands[i as usize];
             let h = self.heuristic(held.to, held.t_in);
             let f = if self.greedy { h } else { held.g + h };
-            self.heap.push(Item { f, idx: i as usize });
+            self.heap.push(Item::new(f, i as usize));
             i = self.held_back[i as usize];
         }
     }
@@ -732,7 +766,7 @@ impl Search<'_, '_, '_> {
     /// tangent whose segment passes its slot's pixel closer than `c` is left out, since the
     /// geometry crate's test would fail it.
     fn tangents_from(
-        &self,
+        &mut self,
         a: Point,
         sr: f64,
         own: Option<(usize, f64)>,
@@ -742,7 +776,8 @@ impl Search<'_, '_, '_> {
     ) -> Vec<Out> {
         let map = self.ctx.map;
         let r = self.r;
-        let mut list = Vec::new();
+        let mut list = std::mem::take(&mut self.tangents);
+        list.clear();
         let corners = &self.obstacles.corners;
         // The departure direction and point, if `d` leaves the source inside its cone
         // (checked first: it rejects most targets); the box test comes last.
@@ -812,7 +847,9 @@ impl Search<'_, '_, '_> {
                 }
             }
         }
-        list
+        let exact = list.clone();
+        self.tangents = list;
+        exact
     }
 
     /// Pushes the candidate of `from`'s edge `edge`, reached at cost `g` after turning by
@@ -859,10 +896,8 @@ impl Search<'_, '_, '_> {
             *least = least.min(g);
             self.held_back.push(NONE);
         }
-        self.heap.push(Item {
-            f: if self.greedy { h } else { f },
-            idx,
-        });
+        self.heap
+            .push(Item::new(if self.greedy { h } else { f }, idx));
     }
 
     /// The tangent points of `from`'s edge `o`: its departure, `from`'s centre (the start
@@ -927,16 +962,16 @@ impl Search<'_, '_, '_> {
                 } else {
                     let (a, s) = self.node(v);
                     let i = v / 2;
+                    let ctx = self.ctx;
                     let targets = if self.expands_once() {
                         let (from, to) = self.departures(i, s, cand.u_in);
-                        self.ctx.graph.visible_within(i, from, to)
+                        ctx.graph.visible_within(i, from, to)
                     } else {
-                        Cow::Borrowed(self.ctx.graph.visible_from(i))
+                        Cow::Borrowed(ctx.graph.visible_from(i))
                     };
-                    let to_goal = self.ctx.goal_sees[i];
+                    let to_goal = ctx.goal_sees[i];
                     // (Pixels are kept only at c > 0, by `crosses_pixel`.)
-                    let witness =
-                        (self.c > 0.0).then(|| self.ctx.witnesses().of(v, 2 * targets.len()));
+                    let witness = (self.c > 0.0).then(|| ctx.witnesses().of(v, 2 * targets.len()));
                     self.tangents_from(a, s * self.r, Some((i, s)), &targets, to_goal, witness)
                 },
                 hold_back,
@@ -997,6 +1032,42 @@ mod tests {
     use super::*;
     use crate::roadmap::hint::Hint;
     use crate::roadmap::tests::Rng;
+
+    /// The heap's integer keys order as `f64::total_cmp` does, ties by insertion, and give
+    /// back the very `f` they were made from.
+    #[test]
+    fn heap_keys_order_as_the_total_order_of_their_f() {
+        let values = [
+            f64::NEG_INFINITY,
+            -1e300,
+            -2.5,
+            -f64::MIN_POSITIVE,
+            -0.0,
+            0.0,
+            f64::MIN_POSITIVE,
+            1.0,
+            1.0 + f64::EPSILON,
+            380.92,
+            f64::MAX,
+            f64::INFINITY,
+            f64::NAN,
+        ];
+        for (i, &a) in values.iter().enumerate() {
+            assert_eq!(Item::new(a, 7).f().to_bits(), a.to_bits());
+            for (j, &b) in values.iter().enumerate() {
+                // The heap is a max-heap of `Item`: the greater item is the one popped first.
+                let popped_first = Item::new(a, i).cmp(&Item::new(b, j)) == Ordering::Greater;
+                let expected = a.total_cmp(&b).then(i.cmp(&j)) == Ordering::Less;
+                assert_eq!(popped_first, expected, "{a} {b}");
+            }
+        }
+        let mut heap: BinaryHeap<Item> = [(2.0, 0), (1.0, 1), (2.0, 2), (0.5, 3), (1.0, 4)]
+            .into_iter()
+            .map(|(f, i)| Item::new(f, i))
+            .collect();
+        let order: Vec<usize> = std::iter::from_fn(|| heap.pop().map(|it| it.idx)).collect();
+        assert_eq!(order, [3, 1, 4, 0, 2]);
+    }
 
     /// A `w × h` map with about one pixel in `one_in` blocked at random (xorshift from
     /// `state`), the 3 × 3 cells at two opposite corners free.
@@ -1264,7 +1335,7 @@ mod tests {
         }
         assert_eq!(s.cands.len(), 4);
         let keys = |s: &Search| {
-            let mut k: Vec<(f64, usize)> = s.heap.iter().map(|i| (i.f, i.idx)).collect();
+            let mut k: Vec<(f64, usize)> = s.heap.iter().map(|i| (i.f(), i.idx)).collect();
             k.sort_by(|a, b| a.partial_cmp(b).unwrap());
             k
         };
