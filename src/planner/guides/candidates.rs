@@ -1,13 +1,22 @@
 //! Clearance guides from a lattice: one candidate per clearance threshold, and the
 //! dropping of candidates that run close to an earlier guide.
 
+use std::rc::Rc;
+
 use imoabc_geometry::{ObstacleMap, Point};
 
 use super::guide::Guide;
 use super::lattice::ClearanceLattice;
 use super::pull::pull;
+use super::search::RouteBound;
 use crate::planner::polish::{inflate, keeps};
 use crate::roadmap::inflate::point_segment_dist2;
+
+/// The fewest cells of a lattice whose threshold routes [`lattice_candidates`] bounds with
+/// a `RouteBound`. Its Dijkstra costs about one search; on the bundled 100 × 100 maps the
+/// octile distance already keeps the searches small (the plans took 4–6 % more
+/// instructions with the bound), on a 1200 × 1000 office map it does not.
+const BOUNDED_CELLS: usize = 1 << 16;
 
 /// One lattice's candidate guides, from its highest threshold down (before near-duplicates
 /// of other guides are dropped): the lattice route of each threshold `c_k = B·k/K`,
@@ -25,23 +34,9 @@ pub(super) fn lattice_candidates(
         return out;
     }
     let (s, g) = (lattice.cell_of(start), lattice.cell_of(goal));
-    // The lattice route of each threshold, searched from the lowest up: the shortest
-    // route at threshold `c` is also the shortest at every threshold up to its own
-    // lattice clearance (the feasible sets only shrink, and it stays feasible), so those
-    // levels share it without a search of their own.
-    let mut routes: Vec<Option<std::rc::Rc<Vec<usize>>>> = Vec::with_capacity(levels);
-    let mut covered = f64::NEG_INFINITY;
-    for k in 1..=levels {
-        let c = bottleneck * k as f64 / levels as f64;
-        let shared = routes.last().cloned().flatten().filter(|_| c <= covered);
-        let route = shared.or_else(|| {
-            let cells = lattice.route(s, g, c)?;
-            covered = lattice.route_clearance(&cells);
-            Some(std::rc::Rc::new(cells))
-        });
-        routes.push(route);
-    }
-    // Then the guides from the highest threshold down (each is string-pulled at its own
+    let bounded = lattice.clear.len() >= BOUNDED_CELLS;
+    let routes = threshold_routes(lattice, s, g, bottleneck, levels, bounded);
+    // The guides from the highest threshold down (each is string-pulled at its own
     // clearance, so levels that share a lattice route still give distinct guides).
     for k in (1..=levels).rev() {
         let c = bottleneck * k as f64 / levels as f64;
@@ -81,6 +76,47 @@ pub(super) fn lattice_candidates(
         });
     }
     out
+}
+
+/// The lattice route from cell `s` to cell `g` of each threshold `c_k = B·k/K`, `k = 1..=K`
+/// (`None` where there is none), searched from the lowest up: the shortest route at
+/// threshold `c` is also the shortest at every threshold up to its own lattice clearance
+/// (the feasible sets only shrink, and it stays feasible), so those levels share it without
+/// a search of their own. With `bounded`, the top threshold's route is searched first and,
+/// with the distances to `g` at the lowest, bounds the other searches (`RouteBound`): the
+/// same routes, fewer cells searched.
+fn threshold_routes(
+    lattice: &ClearanceLattice,
+    s: usize,
+    g: usize,
+    bottleneck: f64,
+    levels: usize,
+    bounded: bool,
+) -> Vec<Option<Rc<Vec<usize>>>> {
+    let level = |k: usize| bottleneck * k as f64 / levels as f64;
+    let top = (bounded && levels > 1)
+        .then(|| lattice.route(s, g, level(levels)).map(Rc::new))
+        .flatten();
+    let bound = top
+        .as_deref()
+        .map(|cells| RouteBound::new(lattice, s, g, level(1), cells));
+    let mut routes: Vec<Option<Rc<Vec<usize>>>> = Vec::with_capacity(levels);
+    let mut covered = f64::NEG_INFINITY;
+    for k in 1..=levels {
+        let c = level(k);
+        let shared = routes.last().cloned().flatten().filter(|_| c <= covered);
+        let route = shared.or_else(|| {
+            let cells = match (&top, &bound) {
+                (Some(top), _) if k == levels => top.clone(),
+                (_, Some(bound)) => Rc::new(lattice.route_within(s, g, c, bound)?),
+                _ => Rc::new(lattice.route(s, g, c)?),
+            };
+            covered = lattice.route_clearance(&cells);
+            Some(cells)
+        });
+        routes.push(route);
+    }
+    routes
 }
 
 /// Appends the `candidates` (one lattice's, in order) that do not run within `tol`
@@ -145,6 +181,39 @@ mod tests {
     use crate::planner::guides::{end_clearance, find_guides};
     use crate::planner::test_maps::{door_map, map_where, random_map, s_bend_ends, s_bend_map};
     use crate::roadmap::VisibilityGraph;
+
+    /// With and without the bound, the same route at every threshold: on random maps and
+    /// the S-bend, between opposite corners and cells inside, at 1, 2, 8 and 40 levels.
+    #[test]
+    fn bounded_threshold_routes_are_the_plain_ones() {
+        use crate::planner::test_maps::random_map_of;
+        let mut maps = vec![s_bend_map(), random_map()];
+        for seed in [5u64, 11, 12] {
+            maps.push(random_map_of(
+                seed.wrapping_mul(0x9e37_79b9_7f4a_7c15),
+                5,
+                1,
+            ));
+        }
+        let mut routes = 0;
+        for map in &maps {
+            let lattice = ClearanceLattice::new(map);
+            let n = lattice.clear.len();
+            for (s, g) in [(0, n - 1), (n - 1, 0), (lattice.w + 3, n / 2 + 7)] {
+                let Some(b) = lattice.bottleneck(s, g).filter(|&b| b > 0.0) else {
+                    continue;
+                };
+                for levels in [1, 2, 8, 40] {
+                    let plain = threshold_routes(&lattice, s, g, b, levels, false);
+                    let bounded = threshold_routes(&lattice, s, g, b, levels, true);
+                    assert_eq!(plain, bounded, "{s} -> {g}, {levels} levels");
+                    assert_eq!(plain.len(), levels);
+                    routes += plain.iter().flatten().count();
+                }
+            }
+        }
+        assert!(routes > 200, "{routes}");
+    }
 
     /// The largest distance from any vertex of `a` to the polyline `b`, over every
     /// vertex and segment (the oracle of [`vertices_within`]).

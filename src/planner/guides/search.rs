@@ -134,6 +134,30 @@ impl ClearanceLattice {
     /// least `c` (A* with the octile distance, exact for 8-connected steps, as heuristic;
     /// ties go to the deeper node), as cell indices.
     pub(super) fn route(&self, s: usize, g: usize, c: f64) -> Option<Vec<usize>> {
+        self.a_star(s, g, c, |_, _| true)
+    }
+
+    /// [`route`](Self::route), the same route, with a [`RouteBound`] of the same `s` and
+    /// `g` valid at `c`, which keeps the search off the cells no shortest route can pass.
+    pub(super) fn route_within(
+        &self,
+        s: usize,
+        g: usize,
+        c: f64,
+        bound: &RouteBound,
+    ) -> Option<Vec<usize>> {
+        self.a_star(s, g, c, |m, d| bound.may_pass(m, d))
+    }
+
+    /// The A* of [`route`](Self::route), pushing a cell `m` reached at cost `d` only when
+    /// `may_pass(m, d)` (generic, so that `route`'s search has no test at all).
+    fn a_star(
+        &self,
+        s: usize,
+        g: usize,
+        c: f64,
+        may_pass: impl Fn(usize, f64) -> bool,
+    ) -> Option<Vec<usize>> {
         let n = self.clear.len();
         let mut dist = vec![f64::INFINITY; n];
         let mut parent = vec![usize::MAX; n];
@@ -175,7 +199,7 @@ impl ClearanceLattice {
                 |m| pass[m],
                 |m, step, _| {
                     let d = dk + step;
-                    if d < dist[m] {
+                    if d < dist[m] && may_pass(m, d) {
                         dist[m] = d;
                         parent[m] = k;
                         heap.push(AStarKey::new(d + h(m % w, m / w), d, m));
@@ -184,6 +208,106 @@ impl ClearanceLattice {
             );
         }
         None
+    }
+
+    /// The length of a lattice route: 1 per orthogonal step, √2 per diagonal one.
+    pub(super) fn route_length(&self, cells: &[usize]) -> f64 {
+        let w = self.w;
+        cells
+            .windows(2)
+            .map(|p| {
+                if p[0] % w != p[1] % w && p[0] / w != p[1] / w {
+                    std::f64::consts::SQRT_2
+                } else {
+                    1.0
+                }
+            })
+            .sum()
+    }
+
+    /// Dijkstra from `g`: each cell's lattice distance to `g` through cells of clearance at
+    /// least `c` (`s` and `g` at any clearance, as in [`route`](Self::route)), for the
+    /// cells whose octile distance from `s` plus that distance is at most `longest`;
+    /// infinity for the others and where there is no such route. (A cell's shortest route
+    /// to `g` stays within that set when the cell is in it: the octile distance from `s`
+    /// grows by at most each step.)
+    fn distances_to(&self, s: usize, g: usize, c: f64, longest: f64) -> Vec<f64> {
+        let (sx, sy) = ((s % self.w) as f64, (s / self.w) as f64);
+        let from_start = |m: usize| {
+            let dx = ((m % self.w) as f64 - sx).abs();
+            let dy = ((m / self.w) as f64 - sy).abs();
+            dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
+        };
+        let mut dist = vec![f64::INFINITY; self.clear.len()];
+        let mut pass: Vec<bool> = self.clear.iter().map(|&v| v >= c).collect();
+        pass[s] = true;
+        pass[g] = true;
+        let mut heap = BinaryHeap::new();
+        dist[g] = 0.0;
+        heap.push(std::cmp::Reverse((0u64, g)));
+        while let Some(std::cmp::Reverse((bits, k))) = heap.pop() {
+            let dk = f64::from_bits(bits);
+            if dk > dist[k] {
+                continue;
+            }
+            self.neighbours(
+                k,
+                |m| pass[m],
+                |m, step, _| {
+                    let d = dk + step;
+                    if d < dist[m] && d + from_start(m) <= longest {
+                        dist[m] = d;
+                        // Non-negative: the bits order as the numbers do.
+                        heap.push(std::cmp::Reverse((d.to_bits(), m)));
+                    }
+                },
+            );
+        }
+        dist
+    }
+}
+
+/// What bounds every [`route`](ClearanceLattice::route) of one start and goal at the
+/// clearances from `c_low` to `c_high`: per cell, its lattice distance to the goal at
+/// `c_low` (the feasible cells only shrink as the clearance grows, so no route at a higher
+/// clearance is shorter), and the length of a route at `c_high` (feasible at every lower
+/// clearance, so the shortest route there is no longer).
+///
+/// A cell reached at cost `d` with `d + distance > longest` is on no shortest route
+/// through that arrival, and [`route_within`](ClearanceLattice::route_within) does not push
+/// it. That changes nothing it returns: the cells of shortest routes are pushed and popped
+/// as before, in the same order (the heap's order is that of their keys, whatever else is
+/// on it), each at its least cost, and each takes its parent from the first of them that
+/// reaches it at that cost, as before. On a map of rooms and doors the distance to the goal
+/// is far above the octile distance A* orders by, and this leaves most of the map alone.
+pub(super) struct RouteBound {
+    distance: Vec<f64>,
+    /// The length of the route at `c_high`, raised by a relative 10⁻⁹ against rounding
+    /// (the distances sum their steps in another order than the search).
+    longest: f64,
+}
+
+impl RouteBound {
+    /// The bound of the routes from `s` to `g` at `c_low ≤ c ≤ c_high`, from `route`, a
+    /// lattice route from `s` to `g` at `c_high`.
+    pub(super) fn new(
+        lattice: &ClearanceLattice,
+        s: usize,
+        g: usize,
+        c_low: f64,
+        route: &[usize],
+    ) -> Self {
+        let longest = lattice.route_length(route) * (1.0 + 1e-9) + 1e-9;
+        RouteBound {
+            distance: lattice.distances_to(s, g, c_low, longest),
+            longest,
+        }
+    }
+
+    /// Whether a shortest route may reach cell `m` at cost `d`.
+    #[inline]
+    fn may_pass(&self, m: usize, d: f64) -> bool {
+        d + self.distance[m] <= self.longest
     }
 }
 
@@ -346,6 +470,70 @@ mod tests {
             }
         }
         dist
+    }
+
+    /// The bounded searches return the very routes of the plain ones at every threshold
+    /// between the two the bound was made for, and the bound holds each cell's lattice
+    /// distance to the goal at the lower (a plain Dijkstra's from the goal; the steps are
+    /// symmetric) wherever that can matter; it keeps hundreds of the cells the plain search
+    /// may reach off the search.
+    #[test]
+    fn bounded_lattice_routes_are_the_plain_routes() {
+        let mut maps = vec![serpentine_map(), door_map(true), random_map()];
+        for seed in [3u64, 8] {
+            maps.push(random_map_of(
+                seed.wrapping_mul(0x9e37_79b9_7f4a_7c15),
+                4,
+                1,
+            ));
+        }
+        let octile_from = |s: usize, k: usize| {
+            let dx = (k % 30).abs_diff(s % 30) as f64;
+            let dy = (k / 30).abs_diff(s / 30) as f64;
+            dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
+        };
+        let (mut pruned, mut compared) = (0, 0);
+        for map in &maps {
+            let lattice = ClearanceLattice::new(map);
+            for (s, g) in [(0, 599), (599, 0), (124, 61), (436, 312), (31, 568)] {
+                let Some(b) = lattice.bottleneck(s, g).filter(|&b| b > 0.0) else {
+                    continue;
+                };
+                let levels = 6;
+                let level = |k: usize| b * k as f64 / levels as f64;
+                let top = lattice
+                    .route(s, g, level(levels))
+                    .expect("a route at the bottleneck");
+                let bound = RouteBound::new(&lattice, s, g, level(1), &top);
+                let ok = |k: usize| lattice.clear[k] >= level(1) || k == s || k == g;
+                let exact = dijkstra_from(30, 20, g, ok);
+                for (k, (&d, &e)) in bound.distance.iter().zip(&exact).enumerate() {
+                    if d.is_finite() {
+                        assert!((d - e).abs() < 1e-9, "{k}: {d} vs {e}");
+                    } else {
+                        assert!(
+                            e.is_infinite() || octile_from(s, k) + e > bound.longest - 1e-9,
+                            "{k}: left out at {} + {e}",
+                            octile_from(s, k)
+                        );
+                    }
+                    pruned += usize::from(e.is_finite() && !bound.may_pass(k, octile_from(s, k)));
+                }
+                for k in 1..=levels {
+                    let plain = lattice.route(s, g, level(k));
+                    assert_eq!(
+                        lattice.route_within(s, g, level(k), &bound),
+                        plain,
+                        "{s} -> {g} at {k}"
+                    );
+                    compared += usize::from(plain.is_some());
+                }
+            }
+        }
+        assert!(
+            compared > 100 && pruned > 3000,
+            "{compared} routes, {pruned} cells left out"
+        );
     }
 
     #[test]
