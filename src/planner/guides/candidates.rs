@@ -182,12 +182,17 @@ mod tests {
     use crate::planner::test_maps::{door_map, map_where, random_map, s_bend_ends, s_bend_map};
     use crate::roadmap::VisibilityGraph;
 
-    /// With and without the bound, the same route at every threshold: on random maps and
-    /// the S-bend, between opposite corners and cells inside, at 1, 2, 8 and 40 levels.
+    /// With and without the bound, the same route at every threshold: on random maps, the
+    /// S-bend and a wall with a narrow and a wide door (whose low thresholds take the narrow
+    /// door, the high ones the wide), between opposite corners and cells inside, at 1, 2, 8
+    /// and 40 levels.
     #[test]
     fn bounded_threshold_routes_are_the_plain_ones() {
         use crate::planner::test_maps::random_map_of;
-        let mut maps = vec![s_bend_map(), random_map()];
+        let two_doors = map_where(40, 30, 1.0, [0.0, 0.0], |x, y| {
+            (14..16).contains(&y) && x != 18 && !(32..38).contains(&x)
+        });
+        let mut maps = vec![two_doors, s_bend_map(), random_map()];
         for seed in [5u64, 11, 12] {
             maps.push(random_map_of(
                 seed.wrapping_mul(0x9e37_79b9_7f4a_7c15),
@@ -195,7 +200,7 @@ mod tests {
                 1,
             ));
         }
-        let mut routes = 0;
+        let (mut routes, mut changes) = (0, 0);
         for map in &maps {
             let lattice = ClearanceLattice::new(map);
             let n = lattice.clear.len();
@@ -209,10 +214,14 @@ mod tests {
                     assert_eq!(plain, bounded, "{s} -> {g}, {levels} levels");
                     assert_eq!(plain.len(), levels);
                     routes += plain.iter().flatten().count();
+                    changes += plain.windows(2).filter(|w| w[0] != w[1]).count();
                 }
             }
         }
-        assert!(routes > 200, "{routes}");
+        assert!(
+            routes > 200 && changes > 20,
+            "{routes} routes, {changes} changes"
+        );
     }
 
     /// The largest distance from any vertex of `a` to the polyline `b`, over every
