@@ -510,6 +510,12 @@ mod tests {
                 for (k, (&d, &e)) in bound.distance.iter().zip(&exact).enumerate() {
                     if d.is_finite() {
                         assert!((d - e).abs() < 1e-9, "{k}: {d} vs {e}");
+                        // Only where it can matter: the Dijkstra stops at the ellipse.
+                        assert!(
+                            octile_from(s, k) + e <= bound.longest + 1e-9,
+                            "{k}: kept at {} + {e}",
+                            octile_from(s, k)
+                        );
                     } else {
                         assert!(
                             e.is_infinite() || octile_from(s, k) + e > bound.longest - 1e-9,
