@@ -163,19 +163,11 @@ impl ClearanceLattice {
         let mut parent = vec![usize::MAX; n];
         let (gx, gy) = ((g % self.w) as f64, (g / self.w) as f64);
         // The octile distance to the goal from the cell at column `x`, row `y`.
-        let h = |x: usize, y: usize| {
-            let dx = (x as f64 - gx).abs();
-            let dy = (y as f64 - gy).abs();
-            dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
-        };
+        let h = |x: usize, y: usize| octile(x as f64 - gx, y as f64 - gy);
         let mut heap = BinaryHeap::new();
         dist[s] = 0.0;
         heap.push(AStarKey::new(h(s % self.w, s / self.w), 0.0, s));
-        // The cells a route may enter (start and goal at any clearance), looked up once
-        // per step of the search.
-        let mut pass: Vec<bool> = self.clear.iter().map(|&v| v >= c).collect();
-        pass[s] = true;
-        pass[g] = true;
+        let pass = self.passable(s, g, c);
         let w = self.w;
         while let Some(key) = heap.pop() {
             let (f, k) = (f64::from_bits(key.f_bits), key.cell);
@@ -210,6 +202,16 @@ impl ClearanceLattice {
         None
     }
 
+    /// Per cell, whether a route of [`route`](Self::route) at clearance `c` may enter it:
+    /// a clearance of at least `c`, or the start or the goal (at any clearance). Looked up
+    /// once per step of a search.
+    fn passable(&self, s: usize, g: usize, c: f64) -> Vec<bool> {
+        let mut pass: Vec<bool> = self.clear.iter().map(|&v| v >= c).collect();
+        pass[s] = true;
+        pass[g] = true;
+        pass
+    }
+
     /// The length of a lattice route: 1 per orthogonal step, √2 per diagonal one.
     pub(super) fn route_length(&self, cells: &[usize]) -> f64 {
         let w = self.w;
@@ -233,15 +235,9 @@ impl ClearanceLattice {
     /// grows by at most each step.)
     fn distances_to(&self, s: usize, g: usize, c: f64, longest: f64) -> Vec<f64> {
         let (sx, sy) = ((s % self.w) as f64, (s / self.w) as f64);
-        let from_start = |m: usize| {
-            let dx = ((m % self.w) as f64 - sx).abs();
-            let dy = ((m / self.w) as f64 - sy).abs();
-            dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
-        };
+        let from_start = |m: usize| octile((m % self.w) as f64 - sx, (m / self.w) as f64 - sy);
         let mut dist = vec![f64::INFINITY; self.clear.len()];
-        let mut pass: Vec<bool> = self.clear.iter().map(|&v| v >= c).collect();
-        pass[s] = true;
-        pass[g] = true;
+        let pass = self.passable(s, g, c);
         let mut heap = BinaryHeap::new();
         dist[g] = 0.0;
         heap.push(std::cmp::Reverse((0u64, g)));
@@ -265,6 +261,14 @@ impl ClearanceLattice {
         }
         dist
     }
+}
+
+/// The octile distance of a lattice offset `(dx, dy)`: the length of the shortest
+/// 8-connected path across an open lattice.
+#[inline]
+fn octile(dx: f64, dy: f64) -> f64 {
+    let (dx, dy) = (dx.abs(), dy.abs());
+    dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy)
 }
 
 /// What bounds every [`route`](ClearanceLattice::route) of one start and goal at the
