@@ -355,34 +355,25 @@ impl CostMap {
         let (au, av) = ((a.x - self.origin[0]) / res, (a.y - self.origin[1]) / res);
         let (bu, bv) = ((b.x - self.origin[0]) / res, (b.y - self.origin[1]) / res);
         let (du, dv) = (bu - au, bv - av);
-        // Every parameter where the segment crosses a grid line, then one piece per gap.
-        let mut ts = vec![0.0, 1.0];
-        let mut crossings = |o: f64, d: f64, n: usize| {
-            if d == 0.0 {
-                return;
-            }
-            let (lo, hi) = (o.min(o + d), o.max(o + d));
-            let first = lo.floor().max(0.0) as i64;
-            let last = hi.ceil().min(n as f64) as i64;
-            for k in first..=last {
-                let t = (k as f64 - o) / d;
-                if t > 0.0 && t < 1.0 {
-                    ts.push(t);
-                }
-            }
-        };
-        crossings(au, du, self.width);
-        crossings(av, dv, self.height);
-        ts.sort_by(f64::total_cmp);
+        // The parameters where the segment crosses a grid line, from both families of
+        // lines merged in increasing order; one piece per gap between them.
+        let mut columns = LineCrossings::new(au, du, self.width);
+        let mut rows = LineCrossings::new(av, dv, self.height);
         let mut sum = 0.0;
-        for w in ts.windows(2) {
-            let (t0, t1) = (w[0], w[1]);
-            if t1 <= t0 {
-                continue;
+        let mut t0 = 0.0;
+        loop {
+            let t1 = columns.next.min(rows.next).min(1.0);
+            if t1 > t0 {
+                let t = 0.5 * (t0 + t1);
+                let (u, v) = (au + t * du, av + t * dv);
+                sum += (t1 - t0) * self.piece_cost(u, v, du == 0.0, dv == 0.0);
             }
-            let t = 0.5 * (t0 + t1);
-            let (u, v) = (au + t * du, av + t * dv);
-            sum += (t1 - t0) * self.piece_cost(u, v, du == 0.0, dv == 0.0);
+            if t1 >= 1.0 {
+                break;
+            }
+            columns.pass(t1);
+            rows.pass(t1);
+            t0 = t1;
         }
         sum * len
     }
@@ -391,17 +382,17 @@ impl CostMap {
     /// grid line it runs along, the mean of the cells on both sides (the inside one alone
     /// on the map's edge); 0 outside the map.
     fn piece_cost(&self, u: f64, v: f64, vertical: bool, horizontal: bool) -> f64 {
-        let (cx, cy) = (u.floor() as i64, v.floor() as i64);
+        let (cx, cy) = (floor(u), floor(v));
         let get = |x: i64, y: i64| self.cost(x, y).map(f64::from);
         let mean = |a: Option<f64>, b: Option<f64>| match (a, b) {
             (Some(a), Some(b)) => 0.5 * (a + b),
             (Some(a), None) | (None, Some(a)) => a,
             (None, None) => 0.0,
         };
-        if vertical && u == u.floor() {
+        if vertical && u == cx as f64 {
             return mean(get(cx - 1, cy), get(cx, cy));
         }
-        if horizontal && v == v.floor() {
+        if horizontal && v == cy as f64 {
             return mean(get(cx, cy - 1), get(cx, cy));
         }
         get(cx, cy).unwrap_or(0.0)
@@ -413,6 +404,78 @@ impl CostMap {
             .windows(2)
             .map(|w| self.segment_integral(w[0], w[1]))
             .sum()
+    }
+}
+
+/// `x.floor()` as an integer, for finite `x` within `i64`'s range (saturating beyond it),
+/// without the library call `floor` is on targets without SSE4.1.
+#[inline]
+fn floor(x: f64) -> i64 {
+    let k = x as i64;
+    if (k as f64) > x {
+        k - 1
+    } else {
+        k
+    }
+}
+
+/// The crossings of a segment `o + t·d` (`t` in `[0, 1]`, cell units along one axis) with
+/// the grid lines `0..=n` of that axis, strictly inside `(0, 1)`, in increasing `t`.
+struct LineCrossings {
+    /// The next crossing's parameter (infinite past the last).
+    next: f64,
+    o: f64,
+    d: f64,
+    /// The grid line of `next`, and the last to visit, stepping by `step`.
+    k: i64,
+    end: i64,
+    step: i64,
+}
+
+impl LineCrossings {
+    /// The crossings of `o + t·d` with the lines `0..=n` (none when `d == 0` or the
+    /// segment's span along the axis meets none of them).
+    fn new(o: f64, d: f64, n: usize) -> Self {
+        let (lo, hi) = (o.min(o + d), o.max(o + d));
+        let first = lo.floor().max(0.0) as i64;
+        let last = hi.ceil().min(n as f64) as i64;
+        let (k, end, step) = if d > 0.0 {
+            (first, last, 1)
+        } else {
+            (last, first, -1)
+        };
+        let mut c = LineCrossings {
+            next: f64::INFINITY,
+            o,
+            d,
+            k: k - step,
+            end,
+            step,
+        };
+        if d != 0.0 && first <= last {
+            c.advance();
+        }
+        c
+    }
+
+    /// Moves `next` to the following line whose parameter is inside `(0, 1)`.
+    fn advance(&mut self) {
+        while self.k != self.end {
+            self.k += self.step;
+            let t = (self.k as f64 - self.o) / self.d;
+            if t > 0.0 && t < 1.0 {
+                self.next = t;
+                return;
+            }
+        }
+        self.next = f64::INFINITY;
+    }
+
+    /// Moves past the crossings at parameter `t` or before.
+    fn pass(&mut self, t: f64) {
+        while self.next <= t {
+            self.advance();
+        }
     }
 }
 

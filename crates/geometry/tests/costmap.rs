@@ -117,6 +117,31 @@ fn integrals_equal_the_clipping_on_random_segments() {
             );
         }
         assert!(on_lines > 20, "{on_lines} segments along grid lines");
+        // Segments that leave the map, or lie wholly beside it (nothing counts outside).
+        let mut outside = 0;
+        for k in 0..600 {
+            let mut pick = || {
+                let (x, y) = (rng.unit() * 3.0 - 1.0, rng.unit() * 3.0 - 1.0);
+                let (x, y) = if k % 2 == 0 {
+                    (
+                        (x * w as f64).round() / w as f64,
+                        (y * h as f64).round() / h as f64,
+                    )
+                } else {
+                    (x, y)
+                };
+                Point::new(origin[0] + x * ww, origin[1] + y * hh)
+            };
+            let (a, b) = (pick(), pick());
+            let got = cm.segment_integral(a, b);
+            let want = cost_integral(&cm, a, b);
+            outside += usize::from(want == 0.0);
+            assert!(
+                (got - want).abs() <= 1e-9 * (1.0 + want.abs()),
+                "{a} -> {b}: {got} vs {want}"
+            );
+        }
+        assert!(outside > 50, "{outside} segments wholly outside");
     }
 }
 
