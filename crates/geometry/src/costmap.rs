@@ -437,8 +437,10 @@ impl LineCrossings {
     /// segment's span along the axis meets none of them).
     fn new(o: f64, d: f64, n: usize) -> Self {
         let (lo, hi) = (o.min(o + d), o.max(o + d));
-        let first = lo.floor().max(0.0) as i64;
-        let last = hi.ceil().min(n as f64) as i64;
+        // `lo.floor().max(0)` and `hi.ceil().min(n)`, clamped first so that the casts
+        // are exact.
+        let first = floor(lo.max(0.0));
+        let last = -floor(-hi.min(n as f64));
         let (k, end, step) = if d > 0.0 {
             (first, last, 1)
         } else {
