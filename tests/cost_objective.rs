@@ -103,8 +103,9 @@ fn a_cost_plan_is_the_same_on_one_and_two_threads() {
 }
 
 /// The integral of a cost map as a user would write it: another name, the same sum, and
-/// the cost map offered to the guides.
-struct MyCost(Arc<CostMap>);
+/// the cost map offered to the guides; said to be additive (a sum over segments, so that
+/// the front is polished as the built-in's is) when `.1` is set.
+struct MyCost(Arc<CostMap>, bool);
 
 impl RouteObjective for MyCost {
     fn name(&self) -> &str {
@@ -116,13 +117,20 @@ impl RouteObjective for MyCost {
     fn cost_map(&self) -> Option<&CostMap> {
         Some(&self.0)
     }
+    fn additive(&self) -> bool {
+        self.1
+    }
 }
 
 #[test]
 fn a_user_objective_that_computes_the_integral_gives_the_built_in_front() {
     let (costs, map) = costed(3);
     let builtin = plan(&map, length_cost(&costs), 2);
-    let mine = ObjectiveSet::new(vec![Arc::new(Length), Arc::new(MyCost(costs.clone()))]).unwrap();
+    let mine = ObjectiveSet::new(vec![
+        Arc::new(Length),
+        Arc::new(MyCost(costs.clone(), true)),
+    ])
+    .unwrap();
     let user = plan(&map, mine, 2);
     assert_eq!(user.objectives, ["length", "my_cost"]);
     let strip = |r: &PlanResult| -> Vec<(Vec<[f64; 2]>, f64, f64)> {
@@ -137,7 +145,8 @@ fn a_user_objective_that_computes_the_integral_gives_the_built_in_front() {
     }
 }
 
-/// [`MyCost`] scored a batch at a time, as a Python objective is; counts its batches.
+/// [`MyCost`] scored a batch at a time, as a Python objective is; counts its batches. (A
+/// batched objective's front is not polished: the polish asks for two segments at a time.)
 struct BatchedCost(Arc<CostMap>, std::sync::atomic::AtomicUsize);
 
 impl RouteObjective for BatchedCost {
@@ -166,7 +175,11 @@ fn a_batched_objective_gives_the_same_front_as_one_scored_route_by_route() {
     let (costs, map) = costed(2);
     let one = plan(
         &map,
-        ObjectiveSet::new(vec![Arc::new(Length), Arc::new(MyCost(costs.clone()))]).unwrap(),
+        ObjectiveSet::new(vec![
+            Arc::new(Length),
+            Arc::new(MyCost(costs.clone(), false)),
+        ])
+        .unwrap(),
         2,
     );
     for threads in [1, 2] {
@@ -194,7 +207,11 @@ fn a_batched_objective_of_a_filleted_plan_gives_the_same_front_as_one_route_by_r
             .unwrap()
     };
     let one = plan_with(
-        ObjectiveSet::new(vec![Arc::new(Length), Arc::new(MyCost(costs.clone()))]).unwrap(),
+        ObjectiveSet::new(vec![
+            Arc::new(Length),
+            Arc::new(MyCost(costs.clone(), false)),
+        ])
+        .unwrap(),
         2,
     );
     assert!(!one.routes.is_empty());

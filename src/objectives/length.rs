@@ -25,6 +25,10 @@ impl RouteObjective for Length {
         true
     }
 
+    fn sums_over_segments(&self) -> bool {
+        true
+    }
+
     fn labels(&self) -> Labels {
         Labels::named(self.name()).with_axis("path length (world units)")
     }

@@ -139,6 +139,15 @@ pub trait RouteObjective: Send + Sync {
         false
     }
 
+    /// Whether the value is the sum, over the route's segments, of the value of each
+    /// segment alone (length and cost are; clearance, a minimum, and smoothness, of the
+    /// turns between segments, are not): the planner then polishes a front of such
+    /// objectives waypoint by waypoint, weighing only the two segments a waypoint moves.
+    /// Default: [`additive`](Self::additive).
+    fn sums_over_segments(&self) -> bool {
+        self.additive()
+    }
+
     /// Whether the planner should score each batch of routes (a colony phase) with one call
     /// of [`evaluate_batch`](Self::evaluate_batch) instead of one [`evaluate`](Self::evaluate)
     /// per route from many threads: for an objective that pays per call or serialises its

@@ -5,7 +5,7 @@
 use super::problem::PathProblem;
 use super::result::Route;
 use super::smooth::{turning, FilletedPath};
-use super::{guides, polish, rounds};
+use super::{guides, polish, rounds, weighted_polish};
 use imoabc_core::pareto::fuzzy_membership;
 use imoabc_core::Solution;
 use imoabc_geometry::{ObstacleMap, Point};
@@ -286,6 +286,9 @@ pub(super) fn routes_of(
     let fills = tighten && problem.objectives().iter().any(|o| o.is_clearance());
     if fills {
         fill_front(problem, &mut measured);
+    }
+    if weighted_polish::applies(problem) {
+        weighted_polish::polish_front(problem, &mut measured);
     }
     if tighten && tightening_keeps_all && problem.min_turn_radius() == 0.0 {
         tighten_front(problem, &mut measured);

@@ -28,6 +28,7 @@ mod stall;
 mod test_maps;
 #[cfg(test)]
 mod tests;
+mod weighted_polish;
 
 pub use builder::{default_reading, Planner, DEFAULT_WAYPOINTS, GUIDE_LEVELS, MAX_WAYPOINTS};
 pub use encoding::{Decoder, Encoding};
