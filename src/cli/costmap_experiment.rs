@@ -5,12 +5,40 @@ use super::{progress_bar, write_json, write_text, CliError};
 use imoabc::dev::experiments::costmap::{
     markdown, measure_case, CostCase, CostRow, INFLATION, NARROW_INFLATION,
 };
+use imoabc::dev::experiments::costmap_fine::{
+    markdown as fine_markdown, measure_fine, FineRow,
+};
 use imoabc::dev::experiments::paths::CASES;
 use imoabc::geometry::{load_scenarios, ObstacleMap};
+use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
 /// Where the README's table sits: between these two lines.
 pub const README_MARKERS: [&str; 2] = ["<!-- costmap table -->", "<!-- end costmap table -->"];
+
+/// Where the fine-front table sits: between these two lines.
+pub const FINE_MARKERS: [&str; 2] = [
+    "<!-- costmap fine table -->",
+    "<!-- end costmap fine table -->",
+];
+
+/// Arguments of `imoabc reproduce costmap-fine`.
+#[derive(clap::Args, Debug)]
+pub struct FineArgs {
+    /// Each cost-map cell is drawn as SUBDIVIDE × SUBDIVIDE cells for the fine grid.
+    #[arg(long, default_value_t = 2)]
+    pub subdivide: usize,
+    /// Runs per case of the plan and of one cycle (seeds 1..=RUNS).
+    #[arg(long, default_value_t = 5)]
+    pub runs: usize,
+    /// Also write the table into this markdown file, between the lines
+    /// `<!-- costmap fine table -->` and `<!-- end costmap fine table -->`.
+    #[arg(long)]
+    pub readme: Option<PathBuf>,
+    /// Output folder.
+    #[arg(long, default_value = "out/costmap-fine")]
+    pub out: PathBuf,
+}
 
 /// Arguments of `imoabc reproduce costmap`.
 #[derive(clap::Args, Debug)]
@@ -92,11 +120,8 @@ fn movingai_cases(dir: &Path) -> Result<Vec<CostCase>, CliError> {
     Ok(cases)
 }
 
-/// Runs `imoabc reproduce costmap`.
-pub fn run(args: &CostmapArgs) -> Result<(), CliError> {
-    if args.runs == 0 {
-        return Err("--runs must be at least 1".into());
-    }
+/// The bundled maps' cases (maps 1–4, both cases) on their cost maps by [`INFLATION`].
+fn bundled_cases() -> Result<Vec<CostCase>, CliError> {
     let mut cases = Vec::new();
     for (mi, map) in super::bundled::bundled_maps()?.iter().enumerate() {
         for (ci, &(start, goal)) in CASES.iter().enumerate() {
@@ -104,6 +129,59 @@ pub fn run(args: &CostmapArgs) -> Result<(), CliError> {
             cases.extend(CostCase::inflated(name, map, start, goal));
         }
     }
+    Ok(cases)
+}
+
+/// Writes `table` into the markdown file `readme` between the lines `markers`.
+fn write_between(readme: &Path, markers: [&str; 2], table: &str) -> Result<(), CliError> {
+    let text = std::fs::read_to_string(readme).map_err(|e| format!("{}: {e}", readme.display()))?;
+    let (Some(a), Some(b)) = (text.find(markers[0]), text.find(markers[1])) else {
+        return Err(format!(
+            "{} has no lines {} and {} to write the table between",
+            readme.display(),
+            markers[0],
+            markers[1]
+        )
+        .into());
+    };
+    let head = &text[..a + markers[0].len()];
+    write_text(readme, &format!("{head}\n{table}{}", &text[b..]))?;
+    println!("wrote the table into {}", readme.display());
+    Ok(())
+}
+
+/// Runs `imoabc reproduce costmap-fine` on the bundled cases, two at a time.
+pub fn run_fine(args: &FineArgs) -> Result<(), CliError> {
+    if args.runs == 0 || args.subdivide == 0 {
+        return Err("--runs and --subdivide must be at least 1".into());
+    }
+    let cases = bundled_cases()?;
+    let bar = progress_bar(cases.len() as u64, "cases");
+    let rows: Vec<(String, Option<FineRow>)> = cases
+        .par_iter()
+        .map(|case| {
+            let row = measure_fine(case, args.subdivide, args.runs);
+            bar.inc(1);
+            row.map(|r| (case.name.clone(), r))
+        })
+        .collect::<Result<_, _>>()?;
+    bar.finish_and_clear();
+    let table = fine_markdown(&rows, args.runs);
+    println!("{table}");
+    write_text(&args.out.join("costmap-fine.md"), &table)?;
+    write_json(&args.out.join("costmap-fine-rows.json"), &rows)?;
+    if let Some(readme) = &args.readme {
+        write_between(readme, FINE_MARKERS, &table)?;
+    }
+    Ok(())
+}
+
+/// Runs `imoabc reproduce costmap`.
+pub fn run(args: &CostmapArgs) -> Result<(), CliError> {
+    if args.runs == 0 {
+        return Err("--runs must be at least 1".into());
+    }
+    let mut cases = bundled_cases()?;
     cases.extend(movingai_cases(&args.movingai)?);
     let bar = progress_bar(cases.len() as u64, "cases");
     let mut rows: Vec<(String, Option<CostRow>)> = Vec::new();
@@ -121,22 +199,7 @@ pub fn run(args: &CostmapArgs) -> Result<(), CliError> {
     write_text(&args.out.join("costmap.md"), &md)?;
     write_json(&args.out.join("costmap-rows.json"), &rows)?;
     if let Some(readme) = &args.readme {
-        let text =
-            std::fs::read_to_string(readme).map_err(|e| format!("{}: {e}", readme.display()))?;
-        let (Some(a), Some(b)) = (text.find(README_MARKERS[0]), text.find(README_MARKERS[1]))
-        else {
-            return Err(format!(
-                "{} has no lines {} and {} to write the table between",
-                readme.display(),
-                README_MARKERS[0],
-                README_MARKERS[1]
-            )
-            .into());
-        };
-        let head = &text[..a + README_MARKERS[0].len()];
-        let updated = format!("{head}\n{table}{}", &text[b..]);
-        write_text(readme, &updated)?;
-        println!("wrote the table into {}", readme.display());
+        write_between(readme, README_MARKERS, &table)?;
     }
     Ok(())
 }

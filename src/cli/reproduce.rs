@@ -34,6 +34,9 @@ pub enum Experiment {
     /// (length, cost) plans on Nav2 cost maps against the exact grid front (BOA*),
     /// one cycle, NSGA-II and MOABC at equal evaluations.
     Costmap(super::costmap_experiment::CostmapArgs),
+    /// The exact front of a finer grid (the cost map subdivided, 32-connected, by BOA*) on
+    /// the bundled cost-map cases: what it holds above one cycle, and the plan's share.
+    CostmapFine(super::costmap_experiment::FineArgs),
 }
 
 /// Arguments of `imoabc reproduce smooth`.
@@ -138,6 +141,7 @@ pub fn run(args: &ReproduceArgs) -> Result<(), CliError> {
         Experiment::Uf(a) => run_uf(a),
         Experiment::Smooth(a) => run_smooth(a),
         Experiment::Costmap(a) => super::costmap_experiment::run(a),
+        Experiment::CostmapFine(a) => super::costmap_experiment::run_fine(a),
     }
 }
 
