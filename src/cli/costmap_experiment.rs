@@ -5,9 +5,7 @@ use super::{progress_bar, write_json, write_text, CliError};
 use imoabc::dev::experiments::costmap::{
     markdown, measure_case, CostCase, CostRow, INFLATION, NARROW_INFLATION,
 };
-use imoabc::dev::experiments::costmap_fine::{
-    markdown as fine_markdown, measure_fine, FineRow,
-};
+use imoabc::dev::experiments::costmap_fine::{markdown as fine_markdown, measure_fine, FineRow};
 use imoabc::dev::experiments::paths::CASES;
 use imoabc::geometry::{load_scenarios, ObstacleMap};
 use rayon::prelude::*;

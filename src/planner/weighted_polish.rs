@@ -1,10 +1,11 @@
 //! Polishing a front of routes whose two objectives are sums over segments
-//! ([`sums_over_segments`](crate::objectives::RouteObjective::sums_over_segments): length,
-//! a cost map's integral, a user's own such objective): each route of the front is moved, waypoint by
-//! waypoint, to lower the weighted sum of its objectives whose weights are the front's
-//! local trade-off at that route (the normal of the chord between its two neighbours),
-//! which only the waypoint's two segments decide. The polished route is offered beside the
-//! original; the front keeps whichever is not dominated.
+//! ([`sums_over_segments`](crate::objectives::RouteObjective::sums_over_segments):
+//! length, a cost map's integral, a user's own such objective): each route of the front
+//! is moved, waypoint by waypoint, to lower the weighted sum of its objectives whose
+//! weights are the front's local trade-off at that route (the normal of the chord between
+//! its two neighbours on the front), which only the waypoint's two segments decide. The
+//! polished route is offered beside the original; the front keeps whichever is not
+//! dominated.
 
 use super::finish::{measure, Measured};
 use super::polish;
@@ -24,8 +25,10 @@ const GROW: f64 = 2.0;
 const SHRINK: f64 = 0.5;
 
 /// A waypoint whose step shrank below `SHRINK^STEPS` times the first is done, until a
-/// neighbour moves.
-const STEPS: usize = 4;
+/// neighbour moves. On the bundled cost-map cases (seed 1) 3 gave the hypervolume of 4
+/// within 6·10⁻⁴ at 15 % fewer instructions on map 4 (2.77 against 3.24 G for the plan);
+/// 2 missed the refracted optimum of the unit test by more than 10⁻³.
+const STEPS: usize = 3;
 
 /// The most sweeps over the waypoints.
 const MAX_SWEEPS: usize = 200;
@@ -36,9 +39,9 @@ const MAX_SWEEPS: usize = 200;
 /// was 0.1–0.5 % lower).
 const DIRECTIONS: [(f64, f64); 4] = [(0.0, 1.0), (0.0, -1.0), (1.0, 0.0), (-1.0, 0.0)];
 
-/// Whether the front of `problem`'s routes can be polished by [`polish_front`]: two objectives, each a sum over the route's segments and
-/// cheap to call (not [`batched`](crate::objectives::RouteObjective::batched)), and no
-/// minimum turn radius.
+/// Whether the front of `problem`'s routes can be polished by [`polish_front`]: two
+/// objectives, each a sum over the route's segments and cheap to call (not
+/// [`batched`](crate::objectives::RouteObjective::batched)), and no minimum turn radius.
 pub(super) fn applies(problem: &PathProblem<'_>) -> bool {
     problem.objectives().len() == 2
         && problem.min_turn_radius() == 0.0

@@ -155,15 +155,12 @@ fn plan_points(result: &PlanResult) -> Vec<[f64; 2]> {
 
 /// Measures `case`: its fine front on the grid subdivided `k × k`, and its default plan and
 /// plan of one cycle over seeds `1..=runs`; `None` when either grid has no route.
-pub fn measure_fine(
-    case: &CostCase,
-    k: usize,
-    runs: usize,
-) -> Result<Option<FineRow>, PlanError> {
+pub fn measure_fine(case: &CostCase, k: usize, runs: usize) -> Result<Option<FineRow>, PlanError> {
     let Ok(front) = grid_front(&case.costs, case.start, case.goal) else {
         return Ok(None);
     };
-    let Some(top) = fine_front(case, k).map_err(|e| PlanError::InvalidSetting(e.to_string()))? else {
+    let Some(top) = fine_front(case, k).map_err(|e| PlanError::InvalidSetting(e.to_string()))?
+    else {
         return Ok(None);
     };
     if front.is_empty() {
