@@ -141,10 +141,10 @@ impl FineRow {
         self.hv_fine / self.hv_one_cycle - 1.0
     }
 
-    /// The share of that headroom the default plan takes (above 1 where the plan is
-    /// beyond the fine front).
-    pub fn taken(&self) -> f64 {
-        (self.hv_plan - self.hv_one_cycle) / (self.hv_fine - self.hv_one_cycle)
+    /// What the default plan holds above one cycle (the colony's gain): its ratio over
+    /// one cycle's, less 1.
+    pub fn gain(&self) -> f64 {
+        self.hv_plan / self.hv_one_cycle - 1.0
     }
 }
 
@@ -210,7 +210,7 @@ pub fn markdown(rows: &[(String, Option<FineRow>)], runs: usize) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "| case | fine grid front (infeasible) | BOA* s | fine front | plan | 1 cycle | fine front over 1 cycle | plan's share of it | checked |"
+        "| case | fine grid front (infeasible) | BOA* s | fine front | plan | 1 cycle | fine front over 1 cycle | plan over 1 cycle | checked |"
     );
     let _ = writeln!(s, "|---|---:|---:|---:|---:|---:|---:|---:|:---:|");
     for (name, row) in rows {
@@ -220,7 +220,7 @@ pub fn markdown(rows: &[(String, Option<FineRow>)], runs: usize) -> String {
         };
         let _ = writeln!(
             s,
-            "| {name} | {} ({}) | {:.1} | {:.4} | {:.4} | {:.4} | {:+.2} % | {:.0} % | {} |",
+            "| {name} | {} ({}) | {:.1} | {:.4} | {:.4} | {:.4} | {:+.2} % | {:+.2} % | {} |",
             r.grid_points,
             r.infeasible,
             r.seconds,
@@ -228,7 +228,7 @@ pub fn markdown(rows: &[(String, Option<FineRow>)], runs: usize) -> String {
             r.hv_plan,
             r.hv_one_cycle,
             100.0 * r.headroom(),
-            100.0 * r.taken(),
+            100.0 * r.gain(),
             if r.checked { "yes" } else { "**no**" }
         );
     }
