@@ -288,7 +288,18 @@ pub(super) fn routes_of(
         fill_front(problem, &mut measured);
     }
     if weighted_polish::applies(problem) {
-        weighted_polish::polish_front(problem, &mut measured);
+        let routes: Vec<(&[Point], &[f64])> = measured
+            .iter()
+            .map(|m| (m.points.as_slice(), m.values.as_slice()))
+            .collect();
+        let polished: Vec<Measured> = weighted_polish::polish_front(problem, &routes)
+            .into_par_iter()
+            .filter_map(|points| {
+                let safety = problem.safety_of(&points);
+                measure(problem, points, safety)
+            })
+            .collect();
+        measured.extend(polished);
     }
     if tighten && tightening_keeps_all && problem.min_turn_radius() == 0.0 {
         tighten_front(problem, &mut measured);

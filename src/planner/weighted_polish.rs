@@ -7,7 +7,6 @@
 //! polished route is offered beside the original; the front keeps whichever is not
 //! dominated.
 
-use super::finish::{measure, Measured};
 use super::polish;
 use super::problem::PathProblem;
 use imoabc_geometry::Point;
@@ -51,13 +50,14 @@ pub(super) fn applies(problem: &PathProblem<'_>) -> bool {
             .all(|o| o.sums_over_segments() && !o.batched())
 }
 
-/// Adds to `routes` the polished form of every route on their front (see the module
-/// docs).
-pub(super) fn polish_front(problem: &PathProblem<'_>, routes: &mut Vec<Measured>) {
-    let values: Vec<Vec<f64>> = routes
-        .iter()
-        .map(|m| minimised(problem, &m.values))
-        .collect();
+/// The polished forms of the routes on the front of `routes` (each its points and its
+/// objective values, in their own directions; see the module docs), in the front's order
+/// by its first objective; a route that no move improves gives none.
+pub(super) fn polish_front(
+    problem: &PathProblem<'_>,
+    routes: &[(&[Point], &[f64])],
+) -> Vec<Vec<Point>> {
+    let values: Vec<Vec<f64>> = routes.iter().map(|(_, v)| minimised(problem, v)).collect();
     let mut front: Vec<usize> = (0..routes.len())
         .filter(|&i| {
             !(0..routes.len())
@@ -67,7 +67,7 @@ pub(super) fn polish_front(problem: &PathProblem<'_>, routes: &mut Vec<Measured>
     front.sort_by(|&a, &b| values[a][0].total_cmp(&values[b][0]));
     front.dedup_by(|a, b| values[*a] == values[*b]);
     if front.len() < 2 || values[front[0]].len() != 2 {
-        return;
+        return Vec::new();
     }
     let weights: Vec<[f64; 2]> = (0..front.len())
         .map(|k| {
@@ -76,16 +76,11 @@ pub(super) fn polish_front(problem: &PathProblem<'_>, routes: &mut Vec<Measured>
             [lo[1] - hi[1], hi[0] - lo[0]]
         })
         .collect();
-    let polished: Vec<Measured> = front
+    front
         .par_iter()
         .zip(&weights)
-        .filter_map(|(&i, w)| {
-            let points = polished(problem, &routes[i].points, w)?;
-            let safety = problem.safety_of(&points);
-            measure(problem, points, safety)
-        })
-        .collect();
-    routes.extend(polished);
+        .filter_map(|(&i, w)| polished(problem, routes[i].0, w))
+        .collect()
 }
 
 /// The objective values as minimised.
