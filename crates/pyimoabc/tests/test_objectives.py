@@ -40,17 +40,25 @@ def test_a_cost_plan_reports_the_integral_of_each_route(map1, cm):
         assert not any((b <= a).all() and (b < a).any() for b in f)
 
 
-def test_python_objectives_that_compute_the_integral_give_the_built_in_front(map1, cm):
+def test_python_objectives_that_compute_the_integral_give_one_front_the_built_in_dominates(map1, cm):
     builtin = pyimoabc.plan(map1, costmap=cm, objectives="length,cost", **FAST)
     whole = RouteObjective("mine", lambda route: cm.route_cost(route), costmap=cm)
     per_segment = RouteObjective(
         "mine", lambda a, b: cm.route_cost(np.stack([a, b])), vectorized=False, costmap=cm
     )
+    plans = []
     for objective in (whole, per_segment):
         user = pyimoabc.plan(map1, costmap=cm, objectives=["length", objective], **FAST)
         assert user.objectives == ("length", "mine")
-        np.testing.assert_array_equal(user.front, builtin.front)
-        assert [x.waypoints.tolist() for x in user.routes] == [x.waypoints.tolist() for x in builtin.routes]
+        for route in user.routes:
+            assert route.objectives["mine"] == pytest.approx(cm.route_cost(route.waypoints), rel=1e-12)
+        plans.append(user)
+    np.testing.assert_array_equal(plans[0].front, plans[1].front)
+    assert [x.waypoints.tolist() for x in plans[0].routes] == [x.waypoints.tolist() for x in plans[1].routes]
+    # The built-in cost's front is the same colony's, polished by weighted sums (Python
+    # objectives are not polished): each of their routes is matched or beaten by one of it.
+    for a in plans[0].front:
+        assert any((b <= a).all() for b in builtin.front), a
 
 
 def exposure(route: np.ndarray) -> float:
